@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(quintess VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "G1 quintic triangle patches and C2 rational BB splines, evaluated with Vulkan")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(QUINTESS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(QUINTESS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(QUINTESS_BUILD_TESTS "Build the test suite" ON)
+option(QUINTESS_BUILD_SAMPLES "Build the samples (viewer needs GLFW)" ON)
+option(QUINTESS_BUILD_BENCH "Build the benchmarks" ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+# Warnings and sanitizers apply to every target of this project (not to consumers).
+add_library(quintess_build_flags INTERFACE)
+target_compile_options(quintess_build_flags INTERFACE -Wall -Wextra -Wshadow
+  $<$<BOOL:${QUINTESS_WARNINGS_AS_ERRORS}>:-Werror>)
+if(QUINTESS_SANITIZE)
+  target_compile_options(quintess_build_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(quintess_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+include(cmake/Dependencies.cmake)
+include(cmake/Shaders.cmake)
+
+add_subdirectory(shaders)
+add_subdirectory(host)
+add_subdirectory(tools)
+if(QUINTESS_BUILD_SAMPLES)
+  add_subdirectory(samples)
+endif()
+if(QUINTESS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

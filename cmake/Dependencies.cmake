@@ -1,0 +1,19 @@
+# Every dependency comes from a Debian package installed by tools/setup.sh.
+find_package(Vulkan 1.3 REQUIRED COMPONENTS glslangValidator)
+find_package(glm REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 QUIET CONFIG)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+find_package(glslang REQUIRED CONFIG)
+find_program(SPIRV_VAL spirv-val REQUIRED)
+
+# Debian's OpenSubdiv CMake config names libosdCPU.a, which the package does not ship
+# (see shared/MATH.md): find the shared library and headers directly.
+find_path(OPENSUBDIV_INCLUDE_DIR opensubdiv/far/topologyRefiner.h REQUIRED)
+find_library(OPENSUBDIV_CPU_LIBRARY osdCPU REQUIRED)
+add_library(quintess_opensubdiv INTERFACE)
+target_include_directories(quintess_opensubdiv SYSTEM INTERFACE ${OPENSUBDIV_INCLUDE_DIR})
+target_link_libraries(quintess_opensubdiv INTERFACE ${OPENSUBDIV_CPU_LIBRARY})
+
+find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)

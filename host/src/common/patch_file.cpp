@@ -1,0 +1,200 @@
+// Patch file reader and writer. Format (docs/FORMATS.md): little-endian, a 16-byte header
+// ("QUINTESS", u32 version, u32 section count), then tagged sections, each
+// (char tag[4], u32 zero, u64 byte length, payload padded to 8 bytes). Readers skip sections
+// they do not know, so later versions can add sections without breaking older readers.
+#include <cmath>
+#include <cstring>
+
+#include "atomic_file.h"
+#include "quintess/patch_table.h"
+
+namespace quintess {
+namespace {
+
+constexpr char kMagic[8] = {'Q', 'U', 'I', 'N', 'T', 'E', 'S', 'S'};
+constexpr uint32_t kVersion = 1;
+
+struct HeadSection {
+    uint32_t type, patchCount, pointsPerPatch, controlPointCount;
+    uint32_t rows, cols, endU, endV;
+};
+
+class Writer {
+public:
+    template <class T> void pod(const T& v) { bytes.append(reinterpret_cast<const char*>(&v), sizeof(T)); }
+    void section(const char tag[4], const void* data, uint64_t size) {
+        bytes.append(tag, 4);
+        pod(uint32_t(0));
+        pod(size);
+        bytes.append(static_cast<const char*>(data), size_t(size));
+        bytes.append(size_t((8 - size % 8) % 8), '\0');
+        ++sections;
+    }
+    template <class T> void vec(const char tag[4], const std::vector<T>& v) {
+        if (!v.empty()) section(tag, v.data(), v.size() * sizeof(T));
+    }
+    std::string bytes;
+    uint32_t sections = 0;
+};
+
+} // namespace
+
+Status validatePatchTable(const PatchTable& t) {
+    const uint32_t ppp = pointsPerPatch(t.type);
+    if (t.type != PatchType::QuinticTriangle && t.type != PatchType::BBSurface &&
+        t.type != PatchType::BBCurve)
+        return Error{"unknown patch type " + std::to_string(uint32_t(t.type))};
+    if (t.controlIndices.size() % ppp != 0)
+        return Error{"control index count " + std::to_string(t.controlIndices.size()) +
+                     " is not a multiple of " + std::to_string(ppp)};
+    const uint32_t patches = t.patchCount();
+    for (size_t i = 0; i < t.controlIndices.size(); ++i)
+        if (t.controlIndices[i] >= t.controlPoints.size())
+            return Error{"patch " + std::to_string(i / ppp) + ": control index " +
+                         std::to_string(t.controlIndices[i]) + " out of range (" +
+                         std::to_string(t.controlPoints.size()) + " control points)"};
+    for (size_t i = 0; i < t.controlPoints.size(); ++i) {
+        const glm::dvec4& p = t.controlPoints[i];
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(p.w))
+            return Error{"control point " + std::to_string(i) + " is not finite"};
+    }
+    if (!t.edges.empty()) {
+        if (t.type != PatchType::QuinticTriangle)
+            return Error{"edge adjacency is only defined for quintic triangle patches"};
+        if (t.edges.size() != size_t(patches) * 3)
+            return Error{"edge table has " + std::to_string(t.edges.size()) + " entries, expected " +
+                         std::to_string(size_t(patches) * 3)};
+        for (size_t i = 0; i < t.edges.size(); ++i) {
+            const PatchEdge& e = t.edges[i];
+            if (e.flags & kEdgeBoundary) continue;
+            if (e.neighbourPatch >= patches || e.neighbourEdge > 2)
+                return Error{"patch " + std::to_string(i / 3) + " edge " + std::to_string(i % 3) +
+                             ": neighbour out of range"};
+            const PatchEdge& back = t.edges[size_t(e.neighbourPatch) * 3 + e.neighbourEdge];
+            if (back.neighbourPatch != i / 3 || back.neighbourEdge != i % 3)
+                return Error{"patch " + std::to_string(i / 3) + " edge " + std::to_string(i % 3) +
+                             ": adjacency is not symmetric"};
+        }
+    }
+    const PatchSource& s = t.source;
+    if (!s.weights.empty() && s.weights.size() != s.points.size())
+        return Error{"source has " + std::to_string(s.weights.size()) + " weights for " +
+                     std::to_string(s.points.size()) + " points"};
+    if (!s.cornerNormals.empty() && s.cornerNormals.size() != size_t(patches) * 3)
+        return Error{"source corner normals: expected 3 per patch"};
+    if (!s.cornerVertices.empty()) {
+        if (s.cornerVertices.size() != size_t(patches) * 3)
+            return Error{"source corner vertices: expected 3 per patch"};
+        for (size_t i = 0; i < s.cornerVertices.size(); ++i)
+            if (s.cornerVertices[i] >= s.points.size())
+                return Error{"patch " + std::to_string(i / 3) + " corner " + std::to_string(i % 3) +
+                             ": source vertex out of range"};
+    }
+    return {};
+}
+
+Status writePatchFile(const PatchTable& t, const std::string& path) {
+    if (Status st = validatePatchTable(t); !st) return Error{"cannot write '" + path + "': " + st.error().message};
+    Writer w;
+    w.bytes.append(kMagic, 8);
+    w.pod(kVersion);
+    w.pod(uint32_t(0)); // section count, patched below
+    const HeadSection head{uint32_t(t.type), t.patchCount(), pointsPerPatch(t.type),
+                           uint32_t(t.controlPoints.size()), t.source.rows, t.source.cols,
+                           uint32_t(t.source.endU), uint32_t(t.source.endV)};
+    w.section("HEAD", &head, sizeof(head));
+    w.vec("CPTS", t.controlPoints);
+    w.vec("CIDX", t.controlIndices);
+    w.vec("EDGE", t.edges);
+    w.vec("SPTS", t.source.points);
+    w.vec("SWGT", t.source.weights);
+    w.vec("SNRM", t.source.cornerNormals);
+    w.vec("SCVX", t.source.cornerVertices);
+    std::memcpy(w.bytes.data() + 12, &w.sections, 4);
+    return detail::writeFileAtomically(path, w.bytes);
+}
+
+Result<PatchTable> readPatchFile(const std::string& path) {
+    Result<std::string> data = detail::readWholeFile(path);
+    if (!data) return data.error();
+    const std::string& b = *data;
+    auto fail = [&](const std::string& why) { return Error{"'" + path + "': " + why}; };
+    if (b.size() < 16 || std::memcmp(b.data(), kMagic, 8) != 0)
+        return fail("not a quintess patch file (bad magic)");
+    uint32_t version, sectionCount;
+    std::memcpy(&version, b.data() + 8, 4);
+    std::memcpy(&sectionCount, b.data() + 12, 4);
+    if (version != kVersion) return fail("unsupported patch file version " + std::to_string(version));
+
+    PatchTable t;
+    bool haveHead = false;
+    HeadSection head{};
+    size_t pos = 16;
+    for (uint32_t s = 0; s < sectionCount; ++s) {
+        if (b.size() - pos < 16) return fail("truncated section header at byte " + std::to_string(pos));
+        char tag[5] = {};
+        std::memcpy(tag, b.data() + pos, 4);
+        uint64_t size;
+        std::memcpy(&size, b.data() + pos + 8, 8);
+        pos += 16;
+        // Every length is checked against the bytes actually present before anything is allocated.
+        if (size > b.size() - pos) return fail(std::string("section ") + tag + " is truncated");
+        const char* payload = b.data() + pos;
+        auto load = [&](auto& vec) -> bool {
+            using T = typename std::decay_t<decltype(vec)>::value_type;
+            if (size % sizeof(T) != 0) return false;
+            vec.resize(size_t(size / sizeof(T)));
+            std::memcpy(vec.data(), payload, size_t(size));
+            return true;
+        };
+        bool good = true;
+        const std::string_view name(tag, 4);
+        if (name == "HEAD") {
+            if (size != sizeof(HeadSection)) good = false;
+            else { std::memcpy(&head, payload, sizeof(head)); haveHead = true; }
+        } else if (name == "CPTS") good = load(t.controlPoints);
+        else if (name == "CIDX") good = load(t.controlIndices);
+        else if (name == "EDGE") good = load(t.edges);
+        else if (name == "SPTS") good = load(t.source.points);
+        else if (name == "SWGT") good = load(t.source.weights);
+        else if (name == "SNRM") good = load(t.source.cornerNormals);
+        else if (name == "SCVX") good = load(t.source.cornerVertices);
+        if (!good) return fail(std::string("section ") + tag + " has a bad size (" + std::to_string(size) + " bytes)");
+        pos += size_t(size);
+        pos += std::min(size_t((8 - size % 8) % 8), b.size() - pos);
+    }
+    if (!haveHead) return fail("missing HEAD section");
+    if (head.type < 1 || head.type > 3) return fail("unknown patch type " + std::to_string(head.type));
+    t.type = PatchType(head.type);
+    if (head.pointsPerPatch != pointsPerPatch(t.type)) return fail("HEAD: wrong points per patch");
+    if (head.endU > 2 || head.endV > 2) return fail("HEAD: unknown end condition");
+    t.source.rows = head.rows;
+    t.source.cols = head.cols;
+    t.source.endU = EndCondition(head.endU);
+    t.source.endV = EndCondition(head.endV);
+    if (t.controlPoints.size() != head.controlPointCount)
+        return fail("CPTS holds " + std::to_string(t.controlPoints.size()) + " points, HEAD says " +
+                    std::to_string(head.controlPointCount));
+    if (t.patchCount() != head.patchCount || t.controlIndices.size() % head.pointsPerPatch != 0)
+        return fail("CIDX holds " + std::to_string(t.controlIndices.size()) + " indices, HEAD says " +
+                    std::to_string(head.patchCount) + " patches");
+    if (Status st = validatePatchTable(t); !st) return fail(st.error().message);
+    return t;
+}
+
+BoundingBox boundingBox(const PatchTable& t) {
+    BoundingBox box;
+    bool first = true;
+    auto add = [&](const glm::dvec3& p) {
+        if (first) { box.min = box.max = p; first = false; }
+        box.min = glm::min(box.min, p);
+        box.max = glm::max(box.max, p);
+    };
+    if (!t.source.points.empty())
+        for (const glm::dvec3& p : t.source.points) add(p);
+    else
+        for (const glm::dvec4& p : t.controlPoints) add(glm::dvec3(p) / p.w);
+    return box;
+}
+
+} // namespace quintess

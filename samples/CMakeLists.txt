@@ -1,0 +1,1 @@
+# Samples: the GLFW viewer and the "embed quintess in your renderer" example.

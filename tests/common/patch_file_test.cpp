@@ -1,0 +1,94 @@
+// Patch file round trip and rejection of damaged files.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "common/atomic_file.h"
+#include "quintess/patch_table.h"
+
+using namespace quintess;
+namespace fs = std::filesystem;
+
+namespace {
+
+PatchTable twoTriangles() {
+    PatchTable t;
+    t.type = PatchType::QuinticTriangle;
+    for (int i = 0; i < 30; ++i) t.controlPoints.push_back({i * 0.5, -i, i * i, 1.0});
+    for (int p = 0; p < 2; ++p)
+        for (uint32_t i = 0; i < 21; ++i) t.controlIndices.push_back(p * 9 + i);
+    t.edges.resize(6);
+    t.edges[0] = {1, 2, 0};
+    t.edges[5] = {0, 0, 0};
+    t.source.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+    t.source.cornerVertices = {0, 1, 2, 1, 3, 2};
+    t.source.cornerNormals.assign(6, glm::dvec3(0, 0, 1));
+    return t;
+}
+
+std::string tempPath(const std::string& name) {
+    return (fs::temp_directory_path() / ("quintess_test_" + name)).string();
+}
+
+} // namespace
+
+TEST(PatchFile, RoundTripsEveryField) {
+    const PatchTable t = twoTriangles();
+    const std::string path = tempPath("roundtrip.qtp");
+    ASSERT_TRUE(writePatchFile(t, path).ok());
+    Result<PatchTable> r = readPatchFile(path);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_EQ(r->type, t.type);
+    EXPECT_EQ(r->controlPoints, t.controlPoints);
+    EXPECT_EQ(r->controlIndices, t.controlIndices);
+    ASSERT_EQ(r->edges.size(), 6u);
+    EXPECT_EQ(r->edges[0].neighbourPatch, 1u);
+    EXPECT_EQ(r->edges[5].neighbourEdge, 0u);
+    EXPECT_EQ(r->source.points, t.source.points);
+    EXPECT_EQ(r->source.cornerVertices, t.source.cornerVertices);
+    fs::remove(path);
+}
+
+TEST(PatchFile, RejectsDamagedFiles) {
+    const std::string path = tempPath("damaged.qtp");
+    ASSERT_TRUE(writePatchFile(twoTriangles(), path).ok());
+    Result<std::string> bytes = detail::readWholeFile(path);
+    ASSERT_TRUE(bytes.ok());
+    // Every truncation is rejected with a message naming the file.
+    for (size_t len : {size_t(0), size_t(7), size_t(16), size_t(40), bytes->size() / 2, bytes->size() - 8}) {
+        ASSERT_TRUE(detail::writeFileAtomically(path, std::string_view(*bytes).substr(0, len)).ok());
+        Result<PatchTable> r = readPatchFile(path);
+        EXPECT_FALSE(r.ok()) << "truncated to " << len;
+        if (!r.ok()) {
+            EXPECT_NE(r.error().message.find(path), std::string::npos);
+        }
+    }
+    // An index out of range is caught by validation.
+    std::string corrupt = *bytes;
+    const size_t cidx = corrupt.find("CIDX");
+    ASSERT_NE(cidx, std::string::npos);
+    const uint32_t huge = 1000000;
+    std::memcpy(corrupt.data() + cidx + 16, &huge, 4);
+    ASSERT_TRUE(detail::writeFileAtomically(path, corrupt).ok());
+    Result<PatchTable> r = readPatchFile(path);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("out of range"), std::string::npos) << r.error().message;
+    fs::remove(path);
+}
+
+TEST(PatchFile, UnwritablePathFailsWithoutPartialFile) {
+    const PatchTable t = twoTriangles();
+    Status st = writePatchFile(t, "/nonexistent-dir/x.qtp");
+    ASSERT_FALSE(st.ok());
+    EXPECT_NE(st.error().message.find("/nonexistent-dir/x.qtp"), std::string::npos);
+    EXPECT_FALSE(fs::exists("/nonexistent-dir/x.qtp"));
+}
+
+TEST(PatchFile, MissingFileNamesThePath) {
+    Result<PatchTable> r = readPatchFile("/nonexistent/none.qtp");
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("/nonexistent/none.qtp"), std::string::npos);
+}

@@ -1,0 +1,96 @@
+// quintess eval PATCHES --coords COORDS [--derivatives 0|1|2] [--device cpu]
+//
+// COORDS: text, one "patch u v" per line (curves: "segment t 0"); blank lines and lines starting
+// with '#' are skipped. Output: one line per coordinate, x y z [du dv [duu duv dvv]], every
+// number printed with %.17g so that it round-trips to the same double.
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "quintess/evaluate.h"
+#include "../../host/src/common/atomic_file.h"
+
+namespace quintess::cli {
+namespace {
+
+struct EvalArgs {
+    std::string patches, coords, device = "cpu";
+    int derivatives = 0;
+};
+
+Result<std::vector<PatchCoord>> readCoords(const std::string& path, const PatchTable& table) {
+    Result<std::string> text = detail::readWholeFile(path);
+    if (!text) return text.error();
+    std::vector<PatchCoord> coords;
+    std::istringstream in(*text);
+    std::string line;
+    size_t lineNo = 0;
+    const uint32_t patches = table.patchCount();
+    while (std::getline(in, line)) {
+        ++lineNo;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        const size_t first = line.find_first_not_of(" \t");
+        if (first == std::string::npos || line[first] == '#') continue;
+        auto where = [&] { return "'" + path + "' line " + std::to_string(lineNo) + ": "; };
+        std::istringstream fields(line);
+        long long patch;
+        double u, v;
+        std::string extra;
+        if (!(fields >> patch >> u >> v)) return Error{where() + "expected 'patch u v'"};
+        if (fields >> extra) return Error{where() + "unexpected '" + extra + "' after 'patch u v'"};
+        if (patch < 0 || patch >= patches)
+            return Error{where() + "patch " + std::to_string(patch) + " out of range (" +
+                         std::to_string(patches) + " patches)"};
+        if (!std::isfinite(u) || !std::isfinite(v)) return Error{where() + "u and v must be finite"};
+        constexpr double eps = 1e-12;
+        const bool triangle = table.type == PatchType::QuinticTriangle;
+        if (u < -eps || v < -eps || u > 1 + eps || v > 1 + eps || (triangle && u + v > 1 + eps))
+            return Error{where() + "(u, v) = (" + std::to_string(u) + ", " + std::to_string(v) +
+                         ") is outside the patch domain" + (triangle ? " (u, v >= 0, u + v <= 1)" : " [0,1]^2")};
+        coords.push_back({uint32_t(patch), u, v});
+    }
+    return coords;
+}
+
+int runEval(const EvalArgs& a) {
+    Result<PatchTable> table = readPatchFile(a.patches);
+    if (!table) return fail("eval", table.error().message);
+    Result<std::vector<PatchCoord>> coords = readCoords(a.coords, *table);
+    if (!coords) return fail("eval", coords.error().message);
+    std::string out;
+    char buf[32];
+    auto num = [&](double x) {
+        std::snprintf(buf, sizeof(buf), "%.17g", x);
+        if (!out.empty() && out.back() != '\n') out += ' ';
+        out += buf;
+    };
+    auto vec = [&](const glm::dvec3& p) { num(p.x); num(p.y); num(p.z); };
+    for (const PatchCoord& c : *coords) {
+        const PatchSample s = evaluatePatch(*table, c, a.derivatives);
+        vec(s.position);
+        if (a.derivatives >= 1) { vec(s.du); vec(s.dv); }
+        if (a.derivatives >= 2) { vec(s.duu); vec(s.duv); vec(s.dvv); }
+        out += '\n';
+    }
+    std::fwrite(out.data(), 1, out.size(), stdout);
+    return std::fflush(stdout) == 0 ? 0 : fail("eval", "cannot write to standard output");
+}
+
+} // namespace
+
+void addEvalCommand(CLI::App& app, int& exitCode) {
+    auto args = std::make_shared<EvalArgs>();
+    CLI::App* cmd = app.add_subcommand("eval", "Evaluate patches at patch coordinates");
+    cmd->add_option("PATCHES", args->patches, "Patch file (from `quintess bb` or `quintess g1`)")->required();
+    cmd->add_option("--coords", args->coords, "Text file, one 'patch u v' per line (curves: 'segment t 0')")->required();
+    cmd->add_option("--derivatives", args->derivatives, "0: x y z; 1: also du dv; 2: also duu duv dvv")
+        ->check(CLI::Range(0, 2));
+    cmd->add_option("--device", args->device, "Evaluator: cpu (double precision reference)")
+        ->check(CLI::IsMember({"cpu"}));
+    cmd->callback([args, &exitCode] { exitCode = runEval(*args); });
+}
+
+} // namespace quintess::cli

@@ -1,0 +1,24 @@
+// The `quintess` command-line tool: one binary, one file per subcommand.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include "quintess/patch_table.h"
+
+namespace quintess::cli {
+
+/// Each subcommand adds itself to the app; its callback sets `exitCode`.
+void addInfoCommand(CLI::App& app, int& exitCode);
+void addEvalCommand(CLI::App& app, int& exitCode);
+void addCheckCommand(CLI::App& app, int& exitCode);
+void addBBCommand(CLI::App& app, int& exitCode);
+void addG1Command(CLI::App& app, int& exitCode);
+
+/// `quintess check` for each patch family (cmd_bb.cpp, cmd_g1.cpp); returns the exit code.
+int checkBBPatches(const PatchTable& table, bool json);
+int checkG1Patches(const PatchTable& table, bool json);
+
+/// Prints "quintess <command>: <message>" to stderr and returns 2 (bad input / usage) .
+int fail(const std::string& command, const std::string& message);
+
+} // namespace quintess::cli
