@@ -17,3 +17,4 @@ target_include_directories(quintess_opensubdiv SYSTEM INTERFACE ${OPENSUBDIV_INC
 target_link_libraries(quintess_opensubdiv INTERFACE ${OPENSUBDIV_CPU_LIBRARY})
 
 find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
+find_library(STB_LIBRARY stb REQUIRED)

@@ -5,7 +5,8 @@ add_executable(quintess_cli
   quintess/cmd_bb.cpp
   quintess/cmd_g1.cpp
   quintess/cmd_eval.cpp
-  quintess/cmd_check.cpp)
+  quintess/cmd_check.cpp
+  quintess/cmd_diff.cpp)
 set_target_properties(quintess_cli PROPERTIES OUTPUT_NAME quintess)
 target_compile_definitions(quintess_cli PRIVATE QUINTESS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(quintess_cli PRIVATE quintess nlohmann_json::nlohmann_json quintess_build_flags)

@@ -3,3 +3,10 @@ add_test(NAME consumer_find_package
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${CMAKE_BINARY_DIR})
 # The script fails (set -e) when any step or the consumer's own check fails.
 set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 300)
+
+# Command-line tests run build/bin/quintess as a subprocess (tests/cli/cli_runner.h).
+quintess_add_gtest(NAME test_cli
+  SOURCES cli/cli_diff_test.cpp
+  LIBS qt_image qt_common)
+target_compile_definitions(test_cli PRIVATE QUINTESS_CLI="$<TARGET_FILE:quintess_cli>")
+add_dependencies(test_cli quintess_cli)

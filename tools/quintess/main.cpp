@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     addG1Command(app, exitCode);
     addEvalCommand(app, exitCode);
     addCheckCommand(app, exitCode);
+    addDiffCommand(app, exitCode);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
