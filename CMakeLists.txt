@@ -43,3 +43,15 @@ if(QUINTESS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# API reference: `cmake --build build --target docs` (fails on undocumented public API).
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  configure_file(docs/Doxyfile.in ${CMAKE_BINARY_DIR}/Doxyfile @ONLY)
+  add_custom_target(docs
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/docs/api
+    COMMAND Doxygen::doxygen ${CMAKE_BINARY_DIR}/Doxyfile
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+    COMMENT "Doxygen: API reference from host/include/quintess"
+    VERBATIM)
+endif()
