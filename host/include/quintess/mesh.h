@@ -23,6 +23,8 @@ struct TriangleMesh {
     std::vector<uint32_t> sourceFace;
     /// For each triangle, the 1-based line of the file's face (0 for binary files).
     std::vector<uint32_t> sourceLine;
+    /// The file the mesh was read from (empty for generated meshes); prefixes topology errors.
+    std::string sourceName;
 };
 
 /// Reads OBJ, OFF or PLY (ASCII or binary little-endian), chosen by extension, case-insensitive.

@@ -1,3 +1,5 @@
 # Source files of host/src/mesh (owned by that area).
-set(AREA_SOURCES)
-set(AREA_DEPS qt_common)
+set(AREA_SOURCES
+  mesh_topology.cpp
+  mesh_generators.cpp)
+set(AREA_DEPS qt_common quintess_opensubdiv)
