@@ -92,3 +92,24 @@ TEST(PatchFile, MissingFileNamesThePath) {
     ASSERT_FALSE(r.ok());
     EXPECT_NE(r.error().message.find("/nonexistent/none.qtp"), std::string::npos);
 }
+
+// Found by fuzz_patch_file: a section with zero payload bytes (memcpy from a null pointer).
+TEST(PatchFile, EmptySectionsAreHandled) {
+    std::string bytes = "QUINTESS";
+    const uint32_t version = 1, sections = 2;
+    bytes.append(reinterpret_cast<const char*>(&version), 4);
+    bytes.append(reinterpret_cast<const char*>(&sections), 4);
+    const uint32_t head[8] = {1, 0, 21, 0, 0, 0, 0, 0};
+    const uint32_t zero = 0;
+    const uint64_t headSize = sizeof(head), empty = 0;
+    bytes.append("HEAD", 4);
+    bytes.append(reinterpret_cast<const char*>(&zero), 4);
+    bytes.append(reinterpret_cast<const char*>(&headSize), 8);
+    bytes.append(reinterpret_cast<const char*>(head), sizeof(head));
+    bytes.append("CPTS", 4);
+    bytes.append(reinterpret_cast<const char*>(&zero), 4);
+    bytes.append(reinterpret_cast<const char*>(&empty), 8);
+    Result<PatchTable> r = parsePatchFile(bytes, "empty-sections");
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_EQ(r->patchCount(), 0u);
+}

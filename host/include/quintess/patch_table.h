@@ -22,6 +22,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -109,6 +110,9 @@ Status writePatchFile(const PatchTable& table, const std::string& path);
 
 /// Reads and validates a patch file; errors name the file and the offending section or patch.
 Result<PatchTable> readPatchFile(const std::string& path);
+
+/// Parses patch file bytes already in memory; `name` is used in error messages.
+Result<PatchTable> parsePatchFile(std::string_view bytes, const std::string& name);
 
 /// Axis-aligned bounding box of the (Euclidean) control points' source points, or of the
 /// control points if the source is empty.

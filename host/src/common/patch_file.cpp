@@ -117,7 +117,10 @@ Status writePatchFile(const PatchTable& t, const std::string& path) {
 Result<PatchTable> readPatchFile(const std::string& path) {
     Result<std::string> data = detail::readWholeFile(path);
     if (!data) return data.error();
-    const std::string& b = *data;
+    return parsePatchFile(*data, path);
+}
+
+Result<PatchTable> parsePatchFile(std::string_view b, const std::string& path) {
     auto fail = [&](const std::string& why) { return Error{"'" + path + "': " + why}; };
     if (b.size() < 16 || std::memcmp(b.data(), kMagic, 8) != 0)
         return fail("not a quintess patch file (bad magic)");
@@ -144,7 +147,8 @@ Result<PatchTable> readPatchFile(const std::string& path) {
             using T = typename std::decay_t<decltype(vec)>::value_type;
             if (size % sizeof(T) != 0) return false;
             vec.resize(size_t(size / sizeof(T)));
-            std::memcpy(vec.data(), payload, size_t(size));
+            if (size > 0) std::memcpy(vec.data(), payload, size_t(size)); // data() may be null
+
             return true;
         };
         bool good = true;
