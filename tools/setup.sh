@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libstb-dev
   xvfb xauth
+  clang libclang-rt-14-dev doxygen
 )
 
 missing=()
