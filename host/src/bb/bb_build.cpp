@@ -1,0 +1,233 @@
+// Builder of rational BB spline curves and surfaces: grid + weights + end conditions -> patch
+// table of homogeneous control points.
+//
+// Paper: Fang & Zhu (shared/papers/001_47249833e6260f75.txt), sections 2 and 3: the rational
+// patch RP_kl = BB(u)^T (w P)_kl BB(v) / BB(u)^T W_kl BB(v) is the polynomial BB spline of the
+// homogeneous points (w P, w), so patches share homogeneous control points and C2 across joins is
+// inherited from the polynomial basis (BB, BB', BB'' agree at the ends).
+// Deviations:
+//  - Patch (k, l) of the paper uses rows k..k+3, columns l..l+3 (the `given` mode). `natural`
+//    adds phantom control points outside the grid (bb_end_conditions.cpp) so that every grid
+//    point is interpolated; `closed` wraps indices cyclically.
+//  - Surface corners with both directions natural need a phantom point diagonally outside the
+//    corner. Applying the curve rule along the phantom row or along the phantom column gives
+//    different points once weights differ; we take their mean, so transposing the grid
+//    transposes the result. It only affects the twist at the corner and the interior of the two
+//    boundary patches' outer edges, not interpolation or the zero second derivatives at grid
+//    points.
+//  - The paper's ratio bound is replaced by a per-patch positivity proof (bb_denominator.cpp).
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#include "quintess/bb_spline.h"
+
+namespace quintess {
+namespace {
+
+std::string fmt(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof(buf), "%.6g", x);
+    return buf;
+}
+
+bool finite3(const glm::dvec3& p) {
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
+
+// Control point indices of the extended grid: rows -1..R, columns -1..C (phantoms where an end
+// is natural), with cyclic wrap in closed directions.
+class ExtendedGrid {
+public:
+    ExtendedGrid(uint32_t rows, uint32_t cols, EndCondition endU, EndCondition endV)
+        : rows_(rows), cols_(cols), endU_(endU), endV_(endV),
+          index_(size_t(rows + 2) * (cols + 2), UINT32_MAX) {
+        for (uint32_t r = 0; r < rows; ++r)
+            for (uint32_t c = 0; c < cols; ++c) at(int(r), int(c)) = r * cols + c;
+    }
+    uint32_t& at(int r, int c) { return index_[size_t(r + 1) * (cols_ + 2) + size_t(c + 1)]; }
+    /// Extended (row, column) after wrapping closed directions.
+    uint32_t lookup(int r, int c) {
+        if (endV_ == EndCondition::Closed) r = (r % int(rows_) + int(rows_)) % int(rows_);
+        if (endU_ == EndCondition::Closed) c = (c % int(cols_) + int(cols_)) % int(cols_);
+        return at(r, c);
+    }
+
+private:
+    uint32_t rows_, cols_;
+    EndCondition endU_, endV_;
+    std::vector<uint32_t> index_;
+};
+
+Result<BBSpline> build(PatchType type, uint32_t rows, uint32_t cols, std::span<const glm::dvec3> points,
+                       std::span<const double> weights, EndCondition endU, EndCondition endV,
+                       const BBSplineOptions& options) {
+    const bool curve = type == PatchType::BBCurve;
+    const char* what = curve ? "curve" : "surface";
+    // ---- validation: bad data is reported, never asserted ----
+    if (!curve) {
+        if (cols < bbMinPoints(endU))
+            return Error{std::string("surface: ") + std::to_string(cols) + " columns are too few for u = " +
+                         endConditionName(endU) + " (needs at least " + std::to_string(bbMinPoints(endU)) + ")"};
+        if (rows < bbMinPoints(endV))
+            return Error{std::string("surface: ") + std::to_string(rows) + " rows are too few for v = " +
+                         endConditionName(endV) + " (needs at least " + std::to_string(bbMinPoints(endV)) + ")"};
+    } else if (cols < bbMinPoints(endU)) {
+        return Error{std::string("curve: ") + std::to_string(cols) + " points are too few for end = " +
+                     endConditionName(endU) + " (needs at least " + std::to_string(bbMinPoints(endU)) + ")"};
+    }
+    const uint64_t count = uint64_t(rows) * cols;
+    // Phantoms add at most 2 (rows + cols) + 4 control points; keep every index in 32 bits.
+    if (count + 2ull * (uint64_t(rows) + cols) + 4 >= uint64_t(UINT32_MAX))
+        return Error{std::string(what) + ": " + std::to_string(count) + " points are too many"};
+    if (points.size() != count)
+        return Error{std::string(what) + ": " + std::to_string(points.size()) + " points given, " +
+                     (curve ? std::string("expected ") + std::to_string(count)
+                            : "rows x cols = " + std::to_string(rows) + " x " + std::to_string(cols) +
+                                  " = " + std::to_string(count))};
+    if (!weights.empty() && weights.size() != points.size())
+        return Error{std::string(what) + ": " + std::to_string(weights.size()) + " weights for " +
+                     std::to_string(points.size()) + " points (give one weight per point, or none)"};
+    auto where = [&](size_t i) {
+        return curve ? "point " + std::to_string(i)
+                     : "point " + std::to_string(i) + " (row " + std::to_string(i / cols) + ", column " +
+                           std::to_string(i % cols) + ")";
+    };
+    for (size_t i = 0; i < points.size(); ++i)
+        if (!finite3(points[i])) return Error{std::string(what) + ": " + where(i) + " is not finite"};
+    for (size_t i = 0; i < weights.size(); ++i)
+        if (!std::isfinite(weights[i]) || !(weights[i] > 0.0))
+            return Error{std::string(what) + ": weight of " + where(i) + " is " + fmt(weights[i]) +
+                         "; weights must be finite and > 0"};
+
+    BBSpline out;
+    PatchTable& t = out.table;
+    t.type = type;
+    t.source.points.assign(points.begin(), points.end());
+    if (weights.empty()) t.source.weights.assign(points.size(), 1.0);
+    else t.source.weights.assign(weights.begin(), weights.end());
+    t.source.rows = rows;
+    t.source.cols = cols;
+    t.source.endU = endU;
+    t.source.endV = curve ? EndCondition::Natural : endV;
+    const std::vector<double>& w = t.source.weights;
+
+    t.controlPoints.reserve(size_t(count) + 2 * (size_t(rows) + cols) + 4);
+    for (size_t i = 0; i < count; ++i) t.controlPoints.push_back(glm::dvec4(w[i] * points[i], w[i]));
+
+    // ---- phantom control points of natural ends ----
+    ExtendedGrid grid(rows, cols, endU, curve ? EndCondition::Given : endV);
+    auto Q = [&](uint32_t r, uint32_t c) { return points[size_t(r) * cols + c]; };
+    auto W = [&](uint32_t r, uint32_t c) { return w[size_t(r) * cols + c]; };
+    auto addPhantom = [&](int r, int c, const glm::dvec3& p, double weight) {
+        grid.at(r, c) = uint32_t(t.controlPoints.size());
+        t.controlPoints.push_back(glm::dvec4(weight * p, weight));
+    };
+    // Euclidean phantom point (row-wise or column-wise), kept for the corners.
+    std::vector<glm::dvec3> rowPhantom[2], colPhantom[2];
+    const bool naturalV = !curve && endV == EndCondition::Natural;
+    const bool naturalU = endU == EndCondition::Natural;
+    if (naturalV)
+        for (int side = 0; side < 2; ++side) {
+            const uint32_t r0 = side ? rows - 1 : 0, r1 = side ? rows - 2 : 1;
+            for (uint32_t c = 0; c < cols; ++c) {
+                const glm::dvec3 p = bbNaturalPhantomPoint(Q(r0, c), W(r0, c), Q(r1, c), W(r1, c));
+                rowPhantom[side].push_back(p);
+                addPhantom(side ? int(rows) : -1, int(c), p, W(r0, c));
+            }
+        }
+    if (naturalU)
+        for (int side = 0; side < 2; ++side) {
+            const uint32_t c0 = side ? cols - 1 : 0, c1 = side ? cols - 2 : 1;
+            for (uint32_t r = 0; r < rows; ++r) {
+                const glm::dvec3 p = bbNaturalPhantomPoint(Q(r, c0), W(r, c0), Q(r, c1), W(r, c1));
+                colPhantom[side].push_back(p);
+                addPhantom(int(r), side ? int(cols) : -1, p, W(r, c0));
+            }
+        }
+    if (naturalU && naturalV)
+        for (int sr = 0; sr < 2; ++sr)
+            for (int sc = 0; sc < 2; ++sc) {
+                const uint32_t r0 = sr ? rows - 1 : 0, r1 = sr ? rows - 2 : 1;
+                const uint32_t c0 = sc ? cols - 1 : 0, c1 = sc ? cols - 2 : 1;
+                // Phantom row extended along u, and phantom column extended along v.
+                const glm::dvec3 alongRow = bbNaturalPhantomPoint(rowPhantom[sr][c0], W(r0, c0),
+                                                                  rowPhantom[sr][c1], W(r0, c1));
+                const glm::dvec3 alongCol = bbNaturalPhantomPoint(colPhantom[sc][r0], W(r0, c0),
+                                                                  colPhantom[sc][r1], W(r1, c0));
+                addPhantom(sr ? int(rows) : -1, sc ? int(cols) : -1, 0.5 * (alongRow + alongCol), W(r0, c0));
+            }
+
+    // ---- patches ----
+    const uint32_t patchesU = bbPatchCount(cols, endU);
+    const uint32_t patchesV = curve ? 1 : bbPatchCount(rows, endV);
+    // Extended index of the first control point of patch p: the patch maps 0 to its start point.
+    auto first = [](uint32_t p, EndCondition end) { return int(bbPatchStartPoint(p, 0, end)) - 1; };
+    const uint32_t ppp = pointsPerPatch(type);
+    t.controlIndices.reserve(size_t(patchesU) * patchesV * ppp);
+    for (uint32_t pv = 0; pv < patchesV; ++pv)
+        for (uint32_t pu = 0; pu < patchesU; ++pu) {
+            const int c0 = first(pu, endU);
+            if (curve) {
+                for (int j = 0; j < 4; ++j) t.controlIndices.push_back(grid.lookup(0, c0 + j));
+                continue;
+            }
+            const int r0 = first(pv, endV);
+            for (int i = 0; i < 4; ++i)
+                for (int j = 0; j < 4; ++j) t.controlIndices.push_back(grid.lookup(r0 + i, c0 + j));
+        }
+
+    // ---- denominator positivity, patch by patch ----
+    out.minDenominator = std::numeric_limits<double>::infinity();
+    for (uint32_t p = 0; p < t.patchCount(); ++p) {
+        double pw[16];
+        for (uint32_t i = 0; i < ppp; ++i) pw[i] = t.point(p, i).w;
+        const DenominatorBounds b = bbDenominatorBounds(type, pw, options.denominatorTolerance);
+        if (b.upper < out.minDenominator) {
+            out.minDenominator = b.upper;
+            out.minDenominatorPatch = p;
+        }
+        if (b.provenPositive) continue;
+        ++out.unprovenPatches;
+        if (options.allowNonPositiveDenominator) continue;
+        std::ostringstream msg;
+        msg << what << ": " << (curve ? "segment " : "patch ") << p;
+        if (!curve) msg << " (patch row " << p / patchesU << ", column " << p % patchesU << ")";
+        msg << ": the denominator is " << (b.upper <= 0.0 ? "not positive" : "not safely positive")
+            << ": its minimum is " << fmt(b.upper) << " at " << (curve ? "t = " : "(u, v) = (") << fmt(b.u);
+        if (!curve) msg << ", " << fmt(b.v) << ")";
+        msg << "; the patch weights are ";
+        if (curve) {
+            msg << "[" << fmt(pw[0]) << ", " << fmt(pw[1]) << ", " << fmt(pw[2]) << ", " << fmt(pw[3]) << "]";
+        } else {
+            msg << "[";
+            for (int i = 0; i < 4; ++i)
+                msg << (i ? ", " : "") << "[" << fmt(pw[4 * i]) << ", " << fmt(pw[4 * i + 1]) << ", "
+                    << fmt(pw[4 * i + 2]) << ", " << fmt(pw[4 * i + 3]) << "]";
+            msg << "] (rows along v, columns along u)";
+        }
+        msg << ". Neighbouring weights within a ratio of 2*sqrt(2) are always safe; "
+               "the explicit option to allow a non-positive denominator builds it anyway";
+        return Error{msg.str()};
+    }
+    if (Status st = validatePatchTable(t); !st) return Error{std::string(what) + ": " + st.error().message};
+    return out;
+}
+
+} // namespace
+
+Result<BBSpline> buildBBSplineCurve(std::span<const glm::dvec3> points, std::span<const double> weights,
+                                    EndCondition end, const BBSplineOptions& options) {
+    if (points.size() >= size_t(UINT32_MAX)) return Error{"curve: too many points"};
+    return build(PatchType::BBCurve, 1, uint32_t(points.size()), points, weights, end,
+                 EndCondition::Natural, options);
+}
+
+Result<BBSpline> buildBBSplineSurface(uint32_t rows, uint32_t cols, std::span<const glm::dvec3> points,
+                                      std::span<const double> weights, EndCondition endU,
+                                      EndCondition endV, const BBSplineOptions& options) {
+    return build(PatchType::BBSurface, rows, cols, points, weights, endU, endV, options);
+}
+
+} // namespace quintess
