@@ -1,5 +1,9 @@
 # Source files of host/src/mesh (owned by that area).
 set(AREA_SOURCES
   mesh_topology.cpp
-  mesh_generators.cpp)
+  mesh_generators.cpp
+  read_mesh.cpp
+  read_obj.cpp
+  read_off.cpp
+  read_ply.cpp)
 set(AREA_DEPS qt_common quintess_opensubdiv)

@@ -1,0 +1,15 @@
+// Internal: the format-specific parsers behind quintess::parseMesh / readMesh.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "quintess/mesh.h"
+
+namespace quintess::detail {
+
+Result<TriangleMesh> parseObj(std::string_view bytes, const std::string& name);
+Result<TriangleMesh> parseOff(std::string_view bytes, const std::string& name);
+Result<TriangleMesh> parsePly(std::string_view bytes, const std::string& name);
+
+} // namespace quintess::detail

@@ -1,0 +1,34 @@
+// readMesh / parseMesh: format dispatch by file extension.
+#include <algorithm>
+#include <cctype>
+
+#include "common/atomic_file.h"
+#include "mesh_readers.h"
+
+namespace quintess {
+
+Result<TriangleMesh> parseMesh(std::string_view bytes, MeshFormat format, const std::string& name) {
+    switch (format) {
+    case MeshFormat::Obj: return detail::parseObj(bytes, name);
+    case MeshFormat::Off: return detail::parseOff(bytes, name);
+    case MeshFormat::Ply: return detail::parsePly(bytes, name);
+    }
+    return Error{name + ": unknown mesh format"};
+}
+
+Result<TriangleMesh> readMesh(const std::string& path) {
+    const size_t dot = path.find_last_of('.');
+    const size_t slash = path.find_last_of('/');
+    std::string ext = dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : path.substr(dot + 1);
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    MeshFormat format;
+    if (ext == "obj") format = MeshFormat::Obj;
+    else if (ext == "off") format = MeshFormat::Off;
+    else if (ext == "ply") format = MeshFormat::Ply;
+    else return Error{path + ": unknown mesh file extension '." + ext + "' (expected .obj, .off or .ply)"};
+    Result<std::string> bytes = detail::readWholeFile(path);
+    if (!bytes.ok()) return bytes.error();
+    return parseMesh(*bytes, format, path);
+}
+
+} // namespace quintess

@@ -1,0 +1,337 @@
+// PLY reader, ASCII and binary little-endian (see quintess/mesh.h for the subset).
+//
+// Reference: Greg Turk, "The PLY Polygon File Format" (1994), and the type names of
+// rply/Paul Bourke's description (int8..float64 as synonyms of char..double).
+// Binary big-endian is rejected rather than byte-swapped: no test data, and a clear error
+// is better than an untested path.
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "mesh_readers.h"
+#include "mesh_text.h"
+
+namespace quintess::detail {
+namespace {
+
+enum class Type : uint8_t { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
+
+bool parseType(std::string_view s, Type& t) {
+    struct Name { std::string_view a, b; Type t; };
+    static constexpr Name kNames[] = {
+        {"char", "int8", Type::Int8},      {"uchar", "uint8", Type::UInt8},   {"short", "int16", Type::Int16},
+        {"ushort", "uint16", Type::UInt16}, {"int", "int32", Type::Int32},    {"uint", "uint32", Type::UInt32},
+        {"float", "float32", Type::Float32}, {"double", "float64", Type::Float64}};
+    for (const Name& n : kNames)
+        if (s == n.a || s == n.b) {
+            t = n.t;
+            return true;
+        }
+    return false;
+}
+
+size_t sizeOf(Type t) {
+    switch (t) {
+    case Type::Int8: case Type::UInt8: return 1;
+    case Type::Int16: case Type::UInt16: return 2;
+    case Type::Int32: case Type::UInt32: case Type::Float32: return 4;
+    case Type::Float64: return 8;
+    }
+    return 1;
+}
+
+bool isInteger(Type t) { return t != Type::Float32 && t != Type::Float64; }
+
+struct Property {
+    std::string name;
+    Type type = Type::Float32;
+    bool isList = false;
+    Type countType = Type::UInt8;
+};
+
+struct Element {
+    std::string name;
+    uint64_t count = 0;
+    uint32_t line = 0;
+    std::vector<Property> properties;
+};
+
+// Reads one little-endian scalar at `p` (bounds checked by the caller) as a double.
+double loadLE(const unsigned char* p, Type t) {
+    uint64_t u = 0;
+    const size_t n = sizeOf(t);
+    for (size_t i = 0; i < n; ++i) u |= uint64_t(p[i]) << (8 * i);
+    switch (t) {
+    case Type::Int8: return double(int8_t(uint8_t(u)));
+    case Type::UInt8: return double(uint8_t(u));
+    case Type::Int16: return double(int16_t(uint16_t(u)));
+    case Type::UInt16: return double(uint16_t(u));
+    case Type::Int32: return double(int32_t(uint32_t(u)));
+    case Type::UInt32: return double(uint32_t(u));
+    case Type::Float32: { uint32_t b = uint32_t(u); float f; std::memcpy(&f, &b, 4); return double(f); }
+    case Type::Float64: { double d; std::memcpy(&d, &u, 8); return d; }
+    }
+    return 0;
+}
+
+// The source of element values: either tokens of an ASCII line or bytes of a binary body.
+class ValueReader {
+public:
+    ValueReader(std::string_view bytes, size_t start, uint32_t headerLines, bool binary, const std::string& name)
+        : bytes_(bytes), binary_(binary), name_(name), pos_(start), lines_(bytes, start, headerLines) {}
+
+    // Starts the next element instance (ASCII: the next non-blank line).
+    std::optional<Error> beginInstance(const std::string& element, uint64_t index, uint64_t count) {
+        instanceOffset_ = pos_;
+        if (binary_) return std::nullopt;
+        std::string_view raw;
+        while (lines_.next(raw)) {
+            if (!isBlank(raw)) {
+                line_ = raw;
+                return std::nullopt;
+            }
+        }
+        return Error{name_ + ": file ends after " + std::to_string(index) + " of " + std::to_string(count) + " " +
+                     element + " elements (truncated?)"};
+    }
+
+    std::optional<Error> read(Type t, double& out) {
+        if (binary_) {
+            const size_t n = sizeOf(t);
+            if (bytes_.size() - pos_ < n)
+                return byteError(name_, pos_, "file ends inside an element (truncated?)");
+            out = loadLE(reinterpret_cast<const unsigned char*>(bytes_.data()) + pos_, t);
+            pos_ += n;
+            return std::nullopt;
+        }
+        std::string_view token;
+        if (!nextToken(line_, token)) return here("line ends before all properties of the element were read");
+        if (auto e = parseDouble(token, out)) return here(*e);
+        if (isInteger(t) && !(out >= -2147483648.0 && out <= 4294967295.0 && out == std::floor(out)))
+            return here("expected a 32-bit integer, found " + quoted(token));
+        return std::nullopt;
+    }
+
+    // Remaining bytes (binary) or characters on the line (ASCII): bounds list lengths.
+    size_t remaining() const { return binary_ ? bytes_.size() - pos_ : line_.size(); }
+    bool binary() const { return binary_; }
+    uint32_t lineNumber() const { return lines_.lineNumber(); }
+    size_t instanceOffset() const { return instanceOffset_; }
+
+    Error here(const std::string& what) const {
+        return binary_ ? byteError(name_, instanceOffset_, what) : lineError(name_, lines_.lineNumber(), what);
+    }
+
+private:
+    std::string_view bytes_;
+    bool binary_;
+    const std::string& name_;
+    size_t pos_;
+    size_t instanceOffset_ = 0;
+    LineReader lines_;
+    std::string_view line_;
+};
+
+} // namespace
+
+Result<TriangleMesh> parsePly(std::string_view bytes, const std::string& name) {
+    if (bytes.empty()) return Error{name + ": empty file"};
+    LineReader header(bytes);
+    std::string_view raw, token;
+    if (!header.next(raw) || raw != "ply") return lineError(name, 1, "not a PLY file (the first line is not 'ply')");
+
+    bool binary = false, haveFormat = false, ended = false;
+    std::vector<Element> elements;
+    while (!ended && header.next(raw)) {
+        const uint32_t line = header.lineNumber();
+        if (raw.find('\0') != std::string_view::npos) return lineError(name, line, "binary data (a NUL byte) in the PLY header");
+        std::string_view rest = raw;
+        if (!nextToken(rest, token)) continue;
+        if (token == "comment" || token == "obj_info") continue;
+        if (token == "end_header") {
+            ended = true;
+        } else if (token == "format") {
+            std::string_view fmt, version;
+            nextToken(rest, fmt);
+            nextToken(rest, version);
+            if (fmt == "binary_big_endian")
+                return lineError(name, line, "binary big-endian PLY is not supported (convert it to binary_little_endian or ascii)");
+            if (fmt != "ascii" && fmt != "binary_little_endian") return lineError(name, line, "unknown PLY format " + quoted(fmt));
+            if (version != "1.0") return lineError(name, line, "unsupported PLY version " + quoted(version) + " (expected 1.0)");
+            binary = fmt == "binary_little_endian";
+            haveFormat = true;
+        } else if (token == "element") {
+            Element e;
+            std::string_view elementName, count;
+            if (!nextToken(rest, elementName) || !nextToken(rest, count)) return lineError(name, line, "expected 'element NAME COUNT'");
+            int64_t c = 0;
+            if (auto err = parseInt(count, c)) return lineError(name, line, "element count: " + *err);
+            if (c < 0) return lineError(name, line, "negative element count " + quoted(count));
+            e.name = std::string(elementName);
+            e.count = uint64_t(c);
+            e.line = line;
+            elements.push_back(std::move(e));
+        } else if (token == "property") {
+            if (elements.empty()) return lineError(name, line, "property before any element");
+            Property p;
+            std::string_view type, propertyName;
+            if (!nextToken(rest, type)) return lineError(name, line, "expected 'property TYPE NAME'");
+            if (type == "list") {
+                std::string_view countType, itemType;
+                if (!nextToken(rest, countType) || !nextToken(rest, itemType))
+                    return lineError(name, line, "expected 'property list COUNT_TYPE ITEM_TYPE NAME'");
+                if (!parseType(countType, p.countType) || !isInteger(p.countType))
+                    return lineError(name, line, "list count type must be an integer type, found " + quoted(countType));
+                if (!parseType(itemType, p.type)) return lineError(name, line, "unknown property type " + quoted(itemType));
+                p.isList = true;
+            } else if (!parseType(type, p.type)) {
+                return lineError(name, line, "unknown property type " + quoted(type));
+            }
+            if (!nextToken(rest, propertyName)) return lineError(name, line, "property has no name");
+            p.name = std::string(propertyName);
+            elements.back().properties.push_back(std::move(p));
+        } else {
+            return lineError(name, line, "unknown PLY header keyword " + quoted(token));
+        }
+    }
+    if (!ended) return Error{name + ": PLY header has no 'end_header' line (truncated?)"};
+    if (!haveFormat) return Error{name + ": PLY header has no 'format' line"};
+
+    // Locate what we need, and reject counts the rest of the file cannot hold.
+    const size_t bodyStart = header.offset();
+    const uint64_t bodyBytes = bytes.size() - bodyStart;
+    int vertexElement = -1, faceElement = -1;
+    int px[3] = {-1, -1, -1}, pn[3] = {-1, -1, -1}, pIndices = -1;
+    uint64_t minBytes = 0;
+    for (size_t ei = 0; ei < elements.size(); ++ei) {
+        const Element& e = elements[ei];
+        uint64_t perInstance = 0;
+        for (const Property& p : e.properties) perInstance += binary ? sizeOf(p.isList ? p.countType : p.type) : 2;
+        if (perInstance == 0 && e.count > 0)
+            return lineError(name, e.line, "element '" + e.name + "' has no properties");
+        if (perInstance > 0 && e.count > (bodyBytes - std::min(bodyBytes, minBytes)) / perInstance)
+            return lineError(name, e.line, "declared count " + std::to_string(e.count) + " of element '" + e.name +
+                                               "' cannot fit in the " + std::to_string(bodyBytes) + " bytes after the header");
+        minBytes += e.count * perInstance;
+        if (e.name == "vertex") {
+            vertexElement = int(ei);
+            for (size_t pi = 0; pi < e.properties.size(); ++pi) {
+                const Property& p = e.properties[pi];
+                static constexpr const char* kXyz[] = {"x", "y", "z"};
+                static constexpr const char* kNxyz[] = {"nx", "ny", "nz"};
+                for (int k = 0; k < 3; ++k) {
+                    if (p.name == kXyz[k] && !p.isList) px[k] = int(pi);
+                    if (p.name == kNxyz[k] && !p.isList) pn[k] = int(pi);
+                }
+            }
+        } else if (e.name == "face") {
+            faceElement = int(ei);
+            for (size_t pi = 0; pi < e.properties.size(); ++pi) {
+                const Property& p = e.properties[pi];
+                if ((p.name == "vertex_indices" || p.name == "vertex_index") && pIndices < 0) {
+                    if (!p.isList) return lineError(name, e.line, "face property '" + p.name + "' must be a list");
+                    if (!isInteger(p.type)) return lineError(name, e.line, "face vertex indices must have an integer type");
+                    pIndices = int(pi);
+                }
+            }
+        }
+    }
+    if (vertexElement < 0) return Error{name + ": PLY header declares no 'vertex' element"};
+    if (px[0] < 0 || px[1] < 0 || px[2] < 0)
+        return lineError(name, elements[vertexElement].line, "vertex element lacks an x, y or z property");
+    if (faceElement < 0 || elements[faceElement].count == 0) return Error{name + ": PLY file has no faces"};
+    if (pIndices < 0) return lineError(name, elements[faceElement].line, "face element has no 'vertex_indices' list");
+    const bool hasNormals = pn[0] >= 0 && pn[1] >= 0 && pn[2] >= 0;
+    const uint64_t vertexCount = elements[vertexElement].count;
+    if (vertexCount >= UINT32_MAX) return lineError(name, elements[vertexElement].line, "too many vertices");
+
+    TriangleMesh mesh;
+    mesh.sourceName = name;
+    mesh.positions.reserve(vertexCount);
+    std::vector<glm::dvec3> vertexNormals;
+    struct Face { uint32_t first, count, line; size_t offset; };
+    std::vector<Face> faces;
+    std::vector<uint32_t> corners;
+    std::vector<int64_t> faceIndices;
+
+    ValueReader in(bytes, bodyStart, header.lineNumber(), binary, name);
+    for (size_t ei = 0; ei < elements.size(); ++ei) {
+        const Element& e = elements[ei];
+        const bool isVertex = int(ei) == vertexElement, isFace = int(ei) == faceElement;
+        for (uint64_t i = 0; i < e.count; ++i) {
+            if (auto err = in.beginInstance(e.name, i, e.count)) return *err;
+            double xyz[3] = {0, 0, 0}, nxyz[3] = {0, 0, 0};
+            faceIndices.clear();
+            for (size_t pi = 0; pi < e.properties.size(); ++pi) {
+                const Property& p = e.properties[pi];
+                if (p.isList) {
+                    double count = 0;
+                    if (auto err = in.read(p.countType, count)) return *err;
+                    if (count < 0) return in.here("negative list length in element '" + e.name + "'");
+                    const size_t itemBytes = binary ? sizeOf(p.type) : 2;
+                    if (count > double(in.remaining() / itemBytes + 1))
+                        return in.here("list of " + std::to_string(int64_t(count)) + " items in element '" + e.name +
+                                       "' runs past the end of the " + (binary ? "file" : "line"));
+                    for (int64_t k = 0; k < int64_t(count); ++k) {
+                        double item = 0;
+                        if (auto err = in.read(p.type, item)) return *err;
+                        if (isFace && int(pi) == pIndices) faceIndices.push_back(int64_t(item));
+                    }
+                    continue;
+                }
+                double value = 0;
+                if (auto err = in.read(p.type, value)) return *err;
+                if (isVertex)
+                    for (int k = 0; k < 3; ++k) {
+                        if (int(pi) == px[k]) xyz[k] = value;
+                        if (int(pi) == pn[k]) nxyz[k] = value;
+                    }
+            }
+            if (isVertex) {
+                for (int k = 0; k < 3; ++k)
+                    if (auto err = checkCoordinate(xyz[k], "coordinate")) return in.here("vertex " + std::to_string(i) + ": " + *err);
+                mesh.positions.push_back({xyz[0], xyz[1], xyz[2]});
+                if (hasNormals) {
+                    glm::dvec3 n(nxyz[0], nxyz[1], nxyz[2]);
+                    if (auto err = checkNormal(n)) return in.here("vertex " + std::to_string(i) + ": " + *err);
+                    vertexNormals.push_back(n);
+                }
+            } else if (isFace) {
+                if (faceIndices.size() < 3)
+                    return in.here("face " + std::to_string(i) + " has " + std::to_string(faceIndices.size()) +
+                                   " vertices (at least 3 needed)");
+                if (faces.size() >= UINT32_MAX - 1) return in.here("too many faces");
+                faces.push_back({uint32_t(corners.size()), uint32_t(faceIndices.size()), binary ? 0u : in.lineNumber(),
+                                 in.instanceOffset()});
+                for (int64_t v : faceIndices) {
+                    if (v < 0 || uint64_t(v) >= vertexCount) {
+                        // Range is known only once the vertex element is read; it may come later.
+                        if (int(ei) > vertexElement)
+                            return in.here("face " + std::to_string(i) + ": vertex index " + std::to_string(v) +
+                                           " out of range (the file has " + std::to_string(vertexCount) + " vertices)");
+                        if (v < 0) return in.here("face " + std::to_string(i) + ": negative vertex index " + std::to_string(v));
+                    }
+                    corners.push_back(uint32_t(v));
+                }
+            }
+        }
+    }
+    for (uint32_t f = 0; f < faces.size(); ++f) {
+        const Face& face = faces[f];
+        for (uint32_t k = 0; k < face.count; ++k)
+            if (corners[face.first + k] >= vertexCount) {
+                const std::string what = "face " + std::to_string(f) + ": vertex index " + std::to_string(corners[face.first + k]) +
+                                         " out of range (the file has " + std::to_string(vertexCount) + " vertices)";
+                return binary ? byteError(name, face.offset, what) : lineError(name, face.line, what);
+            }
+        const size_t first = mesh.triangles.size();
+        appendPolygon(mesh, &corners[face.first], face.count, f, face.line);
+        if (hasNormals)
+            for (size_t t = first; t < mesh.triangles.size(); ++t)
+                for (uint32_t v : mesh.triangles[t]) mesh.cornerNormals.push_back(vertexNormals[v]);
+    }
+    return mesh;
+}
+
+} // namespace quintess::detail
