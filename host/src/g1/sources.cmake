@@ -1,3 +1,12 @@
-# Source files of host/src/g1 (owned by that area).
-set(AREA_SOURCES)
-set(AREA_DEPS qt_common)
+# Source files of host/src/g1 (owned by that area): the G1 quintic construction, one stage per
+# file (g1_build.cpp runs them in order), and the check.
+set(AREA_SOURCES
+  g1_build.cpp
+  g1_tangents.cpp
+  g1_defaults.cpp
+  g1_scalars.cpp
+  g1_equations.cpp
+  g1_energy.cpp
+  g1_solve.cpp
+  g1_check.cpp)
+set(AREA_DEPS qt_common qt_mesh Eigen3::Eigen)

@@ -1,0 +1,93 @@
+// quintess — G1 quintic triangular Bezier patches over a triangle mesh (Jiang, section 3).
+//
+// One quintic triangle patch (21 control points, PatchType::QuinticTriangle) per mesh triangle:
+// patch t is triangle t, with the triangle's corner order ((u,v) = (0,0) first corner). The
+// surface interpolates the mesh vertices and the corner normals and is G1 across every interior
+// edge that is not a crease; crease and boundary edges are C0 (boundary curves are stored once,
+// so C0 is exact bit for bit).
+//
+// Vocabulary (used by the builder, the check and the CLI):
+//   tangent point   the boundary control point next to a corner (b_410 etc.); fixed by the
+//                   tangent rule, it lies in the corner's tangent plane.
+//   inner points    the two middle points of every boundary curve (a032/a023 in the paper) and
+//                   the six interior points of every patch (three corner twists b_311, b_131,
+//                   b_113 and three edge-middle points b_221, b_212, b_122). These are the
+//                   unknowns of the G1 solve.
+//   X vertex        an interior vertex of valence 4 whose opposite edge tangents are collinear
+//                   (octahedron, quad grids split into triangles). Its G1 equations are singular;
+//                   the builder uses quadratic scalar functions on its edges (see g1_scalars.cpp).
+//   excursion       largest distance of a patch's control point from its flat position on the
+//                   triangle (b_ijk vs (i P0 + j P1 + k P2)/5), relative to the longest edge.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "quintess/mesh.h"
+#include "quintess/mesh_topology.h"
+#include "quintess/patch_table.h"
+#include "quintess/status.h"
+
+namespace quintess {
+
+struct G1Options {
+    /// Where vertex normals come from (mesh_topology.h). Auto = file normals if present, else
+    /// angle-weighted.
+    NormalMode normals = NormalMode::Auto;
+    /// Interior edges whose dihedral angle exceeds this (degrees) are creases (C0 only, normals
+    /// split per sector). Negative: no creases.
+    double creaseAngleDegrees = -1.0;
+    /// A valence-4 interior vertex whose opposite tangent directions are within this angle
+    /// (radians) of collinear is made an exact X vertex (directions snapped to collinear), since
+    /// nearly-X vertices are as ill-conditioned as exact ones.
+    double xVertexTolerance = 0.05;
+    /// Objective of the G1 solve, per patch: thinPlateWeight * (thin-plate energy of the change
+    /// from the default patch, times the triangle area) + pullWeight * (sum of squared changes
+    /// of the inner points). Both are scale-free; see g1_solve.cpp.
+    double thinPlateWeight = 1.0;
+    double pullWeight = 1e-3;
+    /// Called with (done, total) during long builds (may be empty).
+    std::function<void(const char* stage, double fraction)> progress;
+};
+
+/// What the builder measured on its own result.
+struct G1BuildReport {
+    uint32_t unknowns = 0;          ///< inner points solved for
+    uint32_t equations = 0;         ///< scalar-coefficient G1 equations (each applies to x, y, z)
+    uint32_t xVertices = 0;         ///< exact or snapped X vertices
+    uint32_t quadraticEdges = 0;    ///< edges with quadratic scalar functions
+    uint32_t iterations = 0;        ///< augmented-Lagrangian iterations of the solve
+    double g1Residual = 0.0;        ///< max |equation| / (longest edge length), after the solve
+    double maxExcursion = 0.0;      ///< see the vocabulary above
+    double maxCorrection = 0.0;     ///< max |inner point - default| / longest edge of its patch
+    double thinPlateEnergy = 0.0;   ///< sum over patches of the integral of |Hessian|^2 (x, y, z)
+};
+
+/// Builds the patches of a triangle mesh. Errors: invalid topology (non-manifold, bad indices,
+/// ...), missing normals for NormalMode::File, or a G1 system the solver could not satisfy
+/// (the error names the worst edge). `report` may be null.
+Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& options = {},
+                                  G1BuildReport* report = nullptr);
+
+/// Continuity and interpolation of a QuinticTriangle patch table, measured from the patches and
+/// table.source only (what `quintess check` prints; the JSON keys are the member names).
+struct G1CheckReport {
+    double g1_max_angle_rad = 0.0;     ///< max angle between the two patches' normals cross(du,dv)
+                                       ///< at 17 points along every interior non-crease edge
+    double c0_max_gap = 0.0;           ///< max position gap along interior edges / bbox diagonal
+    double interp_max_error = 0.0;     ///< max |corner - vertex| / bbox diagonal
+    double normal_max_angle_rad = 0.0; ///< max angle between corner normals and source normals
+    double g1_residual = 0.0;          ///< max over edges of the least-squares residual of
+                                       ///< nu a + mu e + lambda c = 0 with quadratic scalars,
+                                       ///< relative (smallest / largest singular value)
+    uint32_t x_vertices = 0;           ///< interior valence-4 vertices with collinear opposite
+                                       ///< tangents (within 1e-8 rad)
+    double max_excursion = 0.0;        ///< see the vocabulary above
+};
+
+/// Precondition: table.type == QuinticTriangle and validatePatchTable(table) succeeded; edges
+/// and source (cornerNormals, cornerVertices) may be empty, then the related measures are 0.
+G1CheckReport checkG1Table(const PatchTable& table);
+
+} // namespace quintess

@@ -1,0 +1,134 @@
+// Internal: the data the G1 construction passes between its stages (g1_build.cpp runs them).
+//
+// Control point numbering of the whole surface (PatchTable::controlPoints):
+//   [0, V)              mesh vertices (patch corners)
+//   [V, V + 4E)         4 points per undirected edge, ordered from the origin of the edge's
+//                       canonical half-edge (the one with the smaller index): c1 c2 c3 c4
+//   [V + 4E, + 6F)      6 interior points per triangle: slot c (0..2) = twist at corner c
+//                       (barycentric index 3 at c, 1 elsewhere); slot 3+e = middle point next
+//                       to edge e (2 at corners e and e+1, 1 at corner e+2)
+// A patch point is addressed by barycentric indices (n0, n1, n2) on the patch's corners,
+// n0+n1+n2 = 5; in PatchTable order that is quinticIndex(n1, n2).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "quintess/g1_quintic.h"
+#include "quintess/mesh_topology.h"
+
+namespace quintess::g1 {
+
+struct Layout {
+    uint32_t vertexCount = 0, edgeCount = 0, faceCount = 0;
+    std::vector<uint32_t> edgeOf;        ///< per half-edge
+    std::vector<uint32_t> canonical;     ///< per edge: its canonical half-edge
+
+    uint32_t pointCount() const { return vertexCount + 4 * edgeCount + 6 * faceCount; }
+    uint32_t edgeBase(uint32_t edge) const { return vertexCount + 4 * edge; }
+    uint32_t faceBase(uint32_t t) const { return vertexCount + 4 * edgeCount + 6 * t; }
+    /// The m-th point (m = 1..4) of the boundary curve of half-edge h, counted from its origin.
+    uint32_t edgePoint(uint32_t h, int m) const {
+        const uint32_t e = edgeOf[h];
+        return edgeBase(e) + uint32_t(canonical[e] == h ? m - 1 : 4 - m);
+    }
+    /// Global index of the point with barycentric indices n of triangle t.
+    uint32_t patchPoint(const TriangleMesh& mesh, uint32_t t, int n0, int n1, int n2) const;
+};
+
+Layout makeLayout(const TriangleMesh& mesh, const MeshTopology& topo);
+
+/// Barycentric indices of patch point with local (j, k) index order, for all 21 points.
+struct Bary {
+    int n[3];
+};
+const std::array<Bary, 21>& patchBary();
+
+/// Tangent rule and X vertices (g1_tangents.cpp).
+struct Tangents {
+    /// Per edge, the tangent vector (c1 - c0 and c4 - c5 of the quintic boundary curve) at the
+    /// origin [2e] and at the target [2e+1] of the canonical half-edge.
+    std::vector<glm::dvec3> atEnd;
+    std::vector<uint8_t> isX;            ///< per vertex
+    uint32_t xCount = 0;
+};
+Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, const Layout& layout,
+                         const std::vector<glm::dvec3>& cornerNormals,
+                         const std::vector<uint8_t>& creases, const G1Options& options);
+
+/// Default positions of every control point (g1_defaults.cpp): the degree-elevated cubic
+/// (PN-like) patch built from the tangents. Tangent points are final; inner points are starting
+/// values and the target of the solve's pull.
+std::vector<glm::dvec3> defaultPoints(const TriangleMesh& mesh, const MeshTopology& topo,
+                                      const Layout& layout, const Tangents& tangents);
+
+/// The control points one interior edge's G1 equations see, as global indices, oriented along
+/// the canonical half-edge h (patch P = h/3) from a = origin(h) to b = target(h); Q = twin/3.
+/// c[m]: boundary curve, p[m] / q[m]: the row next to it in P / Q (adjacent to c[m], c[m+1]).
+struct EdgeFrame {
+    uint32_t edge = 0, h = 0, twin = 0;
+    uint32_t c[6], p[5], q[5];
+};
+EdgeFrame edgeFrame(const TriangleMesh& mesh, const Layout& layout, const MeshTopology& topo,
+                    uint32_t edge);
+
+/// Scalar functions of one edge's G1 condition nu a + mu e + lambda c = 0 (g1_scalars.cpp),
+/// Bernstein coefficients of degree 1 or 2 in the edge parameter.
+struct EdgeScalars {
+    int degree = 1;
+    double nu[3] = {1, 1, 1}, mu[3] = {0, 0, 0}, la[3] = {1, 1, 1};
+};
+
+/// For every interior non-crease edge (others: degree 0 = no condition). Edges at X vertices
+/// get quadratic functions whose middle coefficients satisfy each X vertex's compatibility.
+/// Returns an error when an X vertex's compatibility cannot be met.
+struct ScalarResult {
+    std::vector<EdgeScalars> edges;     ///< per edge; degree 0 for edges without G1 condition
+    uint32_t quadraticEdges = 0;
+    double compatibilityResidual = 0.0;
+};
+Result<ScalarResult> computeScalars(const TriangleMesh& mesh, const MeshTopology& topo,
+                                    const Layout& layout, const std::vector<uint8_t>& creases,
+                                    const Tangents& tangents,
+                                    const std::vector<glm::dvec3>& points);
+
+/// One scalar-coefficient G1 equation: sum coeff[i] * point[index[i]] = 0.
+struct Equation {
+    std::vector<std::pair<uint32_t, double>> terms;
+    uint32_t edge = 0;
+    int alpha = 0;
+};
+/// The equations alpha = 1 .. 3+degree of one edge (the end ones, alpha = 0 and 4+degree, hold
+/// by the tangent rule). Terms with equal indices are merged.
+void edgeEquations(const EdgeFrame& frame, const EdgeScalars& s, std::vector<Equation>& out);
+/// Only equation alpha of the edge.
+Equation edgeEquation(const EdgeFrame& frame, const EdgeScalars& s, int alpha);
+
+/// Thin-plate energy matrix of one quintic patch over the planar triangle with the given edge
+/// lengths (g1_energy.cpp): E = sum_mn K[m][n] <b_m, b_n> is the integral over the triangle of
+/// |x_ss|^2 + 2|x_st|^2 + |x_tt|^2 in its own orthonormal coordinates. Row-major 21 x 21,
+/// local points in PatchTable order.
+std::array<double, 441> thinPlateMatrix(const glm::dvec3& p0, const glm::dvec3& p1,
+                                        const glm::dvec3& p2);
+
+/// The equality-constrained least-squares solve (g1_solve.cpp). Moves the unknown points from
+/// their defaults so that every equation holds; returns the final points.
+struct SolveInput {
+    const TriangleMesh* mesh = nullptr;
+    const Layout* layout = nullptr;
+    const std::vector<Equation>* equations = nullptr;
+    std::vector<uint8_t> isUnknown;     ///< per control point
+    std::vector<double> rowScale;       ///< per equation: length scale of its edge
+};
+struct SolveOutput {
+    std::vector<glm::dvec3> points;
+    uint32_t iterations = 0;
+    double residual = 0.0;              ///< max |equation| / its length scale
+    uint32_t worstEquation = 0;
+};
+SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const G1Options& options);
+
+} // namespace quintess::g1

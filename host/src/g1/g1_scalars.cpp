@@ -1,0 +1,185 @@
+// Scalar functions nu, mu, lambda of every interior edge (Jiang, section 3, equation (3-2),
+// alpha = 0 and alpha = 5; quadratic functions at X vertices after shared/MATH.md).
+//
+// End values: with nu = 1 at both ends, the alpha = 0 equation a_0 + mu_0 e_0 + lambda_0 c_0 = 0
+// lies in the tangent plane at a and fixes (mu_0, lambda_0); the same at b. At an X vertex the
+// two cross tangents are collinear and the edge tangent drops out: mu = 0 exactly (relative to
+// the vertex), lambda = the length ratio.
+//
+// Deviation from the paper (which uses linear functions everywhere): at an X vertex the four
+// alpha = 1 equations (the vertex's twists) form a singular cyclic system (det = 1 - (-1)^4 = 0,
+// MATH.md), so G1 needs one 2D compatibility condition s^T f = 0 per X vertex, where s is the
+// left null vector of the twist coefficients and f the rest of the four equations. With linear
+// functions f is fixed by the tangents and the condition can fail (skew octahedron). Edges at X
+// vertices therefore get quadratic functions (degree-6 identity, alpha = 0..6), and their
+// middle coefficients (nu_1, mu_1, lambda_1), which enter f linearly, are the smallest change
+// from degree elevation that meets every X vertex's condition: one sparse least-norm problem
+// min |delta|^2 s.t. C delta = -g, solved as (C C^T) y = -g, delta = C^T y.
+#include <cmath>
+#include <string>
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+
+#include "g1_internal.h"
+
+namespace quintess::g1 {
+
+namespace {
+
+// Solves t + mu r + lambda s = 0 in least squares (the three vectors are coplanar); with
+// `collinear`, mu = 0 and lambda from t = -lambda s.
+void endValues(const glm::dvec3& t, const glm::dvec3& r, const glm::dvec3& s, bool collinear,
+               double& mu, double& lambda) {
+    if (collinear) {
+        mu = 0.0;
+        lambda = -glm::dot(t, s) / glm::dot(s, s);
+        return;
+    }
+    const double rr = glm::dot(r, r), rs = glm::dot(r, s), ss = glm::dot(s, s);
+    const double rt = glm::dot(r, t), st = glm::dot(s, t);
+    const double det = rr * ss - rs * rs;
+    mu = (-rt * ss + st * rs) / det;
+    lambda = (-st * rr + rt * rs) / det;
+}
+
+bool isG1Edge(const MeshTopology& topo, const std::vector<uint8_t>& creases, uint32_t h) {
+    return topo.twin[h] != kNoHalfedge && !creases[h];
+}
+
+} // namespace
+
+Result<ScalarResult> computeScalars(const TriangleMesh& mesh, const MeshTopology& topo,
+                                    const Layout& layout, const std::vector<uint8_t>& creases,
+                                    const Tangents& tangents,
+                                    const std::vector<glm::dvec3>& P) {
+    ScalarResult out;
+    out.edges.resize(layout.edgeCount);
+    std::vector<int32_t> quadIndex(layout.edgeCount, -1);
+    for (uint32_t e = 0; e < layout.edgeCount; ++e) {
+        const uint32_t h = layout.canonical[e];
+        EdgeScalars& s = out.edges[e];
+        if (!isG1Edge(topo, creases, h)) {
+            s.degree = 0;
+            continue;
+        }
+        const EdgeFrame f = edgeFrame(mesh, layout, topo, e);
+        const bool xa = tangents.isX[halfedgeOrigin(mesh, h)] != 0;
+        const bool xb = tangents.isX[halfedgeTarget(mesh, h)] != 0;
+        double mu0, la0, muRel1, la1;
+        endValues(P[f.p[0]] - P[f.c[0]], P[f.c[1]] - P[f.c[0]], P[f.q[0]] - P[f.c[0]], xa, mu0, la0);
+        endValues(P[f.p[4]] - P[f.c[5]], P[f.c[4]] - P[f.c[5]], P[f.q[4]] - P[f.c[5]], xb, muRel1,
+                  la1);
+        // back from the vertex-relative form at b: a_4 = tP - r, e_4 = -r, c_4 = tQ - r
+        const double mu1 = -muRel1 - 1.0 - la1;
+        if (xa || xb) {
+            s.degree = 2;
+            s.nu[0] = 1.0, s.nu[1] = 1.0, s.nu[2] = 1.0;
+            s.mu[0] = mu0, s.mu[1] = 0.5 * (mu0 + mu1), s.mu[2] = mu1;
+            s.la[0] = la0, s.la[1] = 0.5 * (la0 + la1), s.la[2] = la1;
+            quadIndex[e] = int32_t(out.quadraticEdges++);
+        } else {
+            s.degree = 1;
+            s.nu[0] = 1.0, s.nu[1] = 1.0;
+            s.mu[0] = mu0, s.mu[1] = mu1;
+            s.la[0] = la0, s.la[1] = la1;
+        }
+    }
+    if (tangents.xCount == 0) return out;
+
+    // ---- X vertex compatibility: rows 2 per X vertex, unknowns 3 per quadratic edge ----
+    std::vector<Eigen::Triplet<double>> cTriplets;
+    std::vector<double> g;
+    std::vector<uint32_t> rowVertex;
+    double lengthScale = 0.0;
+    for (uint32_t v = 0; v < layout.vertexCount; ++v) {
+        if (!tangents.isX[v]) continue;
+        uint32_t outH[4];
+        uint32_t h = topo.vertexHalfedge[v];
+        for (int k = 0; k < 4; ++k) {
+            outH[k] = h;
+            h = topo.nextAroundOrigin(h);
+        }
+        uint32_t twist[4];
+        for (int k = 0; k < 4; ++k) twist[k] = layout.faceBase(outH[k] / 3) + outH[k] % 3;
+        Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
+        glm::dvec3 f[4], grad[4][3];
+        for (int i = 0; i < 4; ++i) {
+            const uint32_t e = layout.edgeOf[outH[i]];
+            const bool atStart = layout.canonical[e] == outH[i];
+            const EdgeFrame fr = edgeFrame(mesh, layout, topo, e);
+            const EdgeScalars& s = out.edges[e];
+            const Equation eq = edgeEquation(fr, s, atStart ? 1 : 5);
+            f[i] = glm::dvec3(0.0);
+            for (const auto& [idx, w] : eq.terms) {
+                int k = 0;
+                while (k < 4 && twist[k] != idx) ++k;
+                if (k < 4)
+                    M(i, k) += w;
+                else
+                    f[i] += w * P[idx];
+            }
+            // d f / d (nu_1, mu_1, lambda_1): the j = 1 term, weight C(4,0 or 4) C(2,1) = 2
+            const uint32_t pi = atStart ? fr.p[0] : fr.p[4], qi = atStart ? fr.q[0] : fr.q[4];
+            const uint32_t ci = atStart ? fr.c[0] : fr.c[4], cn = atStart ? fr.c[1] : fr.c[5];
+            grad[i][0] = 2.0 * (P[pi] - P[ci]);
+            grad[i][1] = 2.0 * (P[cn] - P[ci]);
+            grad[i][2] = 2.0 * (P[qi] - P[ci]);
+            lengthScale = std::max(lengthScale, glm::length(P[cn] - P[ci]));
+        }
+        Eigen::JacobiSVD<Eigen::Matrix4d> svd(M, Eigen::ComputeFullU);
+        const Eigen::Vector4d sv = svd.matrixU().col(3);
+        const glm::dvec3 n = glm::normalize(glm::cross(P[layout.edgePoint(outH[0], 1)] - P[v],
+                                                       P[layout.edgePoint(outH[1], 1)] - P[v]));
+        const glm::dvec3 b1 = glm::normalize(P[layout.edgePoint(outH[0], 1)] - P[v]);
+        const glm::dvec3 b2 = glm::cross(n, b1);
+        glm::dvec3 g0(0.0);
+        for (int i = 0; i < 4; ++i) g0 += sv[i] * f[i];
+        for (int r = 0; r < 2; ++r) {
+            const glm::dvec3& axis = r == 0 ? b1 : b2;
+            const int row = int(g.size());
+            for (int i = 0; i < 4; ++i) {
+                const int q = quadIndex[layout.edgeOf[outH[i]]];
+                for (int c = 0; c < 3; ++c)
+                    cTriplets.emplace_back(row, 3 * q + c, sv[i] * glm::dot(grad[i][c], axis));
+            }
+            g.push_back(glm::dot(g0, axis));
+            rowVertex.push_back(v);
+        }
+    }
+    const int rows = int(g.size()), cols = int(3 * out.quadraticEdges);
+    Eigen::SparseMatrix<double> C(rows, cols);
+    C.setFromTriplets(cTriplets.begin(), cTriplets.end());
+    Eigen::SparseMatrix<double> CCt = C * C.transpose();
+    double maxDiag = 0.0;
+    for (int i = 0; i < rows; ++i) maxDiag = std::max(maxDiag, CCt.coeff(i, i));
+    Eigen::SparseMatrix<double> reg(rows, rows);
+    reg.setIdentity();
+    CCt += (1e-14 * maxDiag) * reg;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(CCt);
+    if (ldlt.info() != Eigen::Success)
+        return Error{"G1 construction: the X vertex compatibility system could not be factorised"};
+    Eigen::VectorXd rhs = -Eigen::Map<Eigen::VectorXd>(g.data(), rows);
+    Eigen::VectorXd delta = C.transpose() * ldlt.solve(rhs);
+    for (int it = 0; it < 3; ++it)  // iterative refinement against the regularisation
+        delta += C.transpose() * ldlt.solve(rhs - C * delta);
+    Eigen::VectorXd res = C * delta - rhs;
+    for (uint32_t e = 0; e < layout.edgeCount; ++e) {
+        if (quadIndex[e] < 0) continue;
+        EdgeScalars& s = out.edges[e];
+        s.nu[1] += delta[3 * quadIndex[e] + 0];
+        s.mu[1] += delta[3 * quadIndex[e] + 1];
+        s.la[1] += delta[3 * quadIndex[e] + 2];
+    }
+    int worst = 0;
+    for (int i = 0; i < rows; ++i)
+        if (std::abs(res[i]) > std::abs(res[worst])) worst = i;
+    out.compatibilityResidual = rows ? std::abs(res[worst]) / lengthScale : 0.0;
+    if (out.compatibilityResidual > 1e-9)
+        return Error{"G1 construction: the compatibility condition at X vertex " +
+                     std::to_string(rowVertex[worst]) + " cannot be met (residual " +
+                     std::to_string(out.compatibilityResidual) + ")"};
+    return out;
+}
+
+} // namespace quintess::g1

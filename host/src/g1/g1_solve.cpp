@@ -1,0 +1,135 @@
+// The G1 solve: one sparse equality-constrained least-squares problem for all inner points.
+//
+// Unknowns: the two middle points of every interior non-crease boundary curve and the six
+// interior points of every patch, as displacements delta from their defaults (g1_defaults.cpp).
+// Objective, summed over patches: thinPlateWeight * area * E_tp(delta) + pullWeight * |delta|^2,
+// with E_tp the exact thin-plate energy (g1_energy.cpp) of the patch's change; both terms are
+// scale-free (E_tp ~ |delta|^2 / h^2). Fixed points (corners, tangent points, boundary and crease
+// curves) have delta = 0, so there is no linear term.
+// Constraints: every alpha = 1..3+d equation of every G1 edge (g1_equations.cpp), one scalar row
+// shared by x, y and z, scaled to unit norm.
+//
+// Deviation from the paper (which solves the equations edge by edge in closed form, (3-3)-(3-6),
+// and breaks down when lambda_0 = lambda_1, mu = 0 or at X vertices; shared/MATH.md): the whole
+// system is solved at once, so redundant and dependent equations are harmless as long as they are
+// consistent (X vertex compatibility is arranged in g1_scalars.cpp). Method: augmented Lagrangian
+// (method of multipliers, Hestenes 1969 / Powell 1969): factor K = H + rho A^T A once (sparse
+// LDL^T, SPD because of the pull term), then iterate
+//     K delta = A^T (rho r - y),   y += rho (A delta - r),
+// which converges to the exact constrained minimiser even when A is rank deficient, and doubles
+// as iterative refinement, so the equations hold to rounding. Each iteration is one pair of
+// triangular solves for the three coordinates.
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Sparse>
+
+#include "g1_internal.h"
+
+namespace quintess::g1 {
+
+SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const G1Options& options) {
+    const TriangleMesh& mesh = *in.mesh;
+    const Layout& layout = *in.layout;
+    const std::vector<Equation>& equations = *in.equations;
+    SolveOutput out;
+
+    std::vector<int32_t> column(points.size(), -1);
+    int n = 0;
+    for (size_t i = 0; i < points.size(); ++i)
+        if (in.isUnknown[i]) column[i] = n++;
+
+    // ---- objective ----
+    std::vector<Eigen::Triplet<double>> hTriplets;
+    hTriplets.reserve(size_t(layout.faceCount) * 36 + size_t(n));
+    const auto& bary = patchBary();
+    for (uint32_t t = 0; t < layout.faceCount; ++t) {
+        const auto& tri = mesh.triangles[t];
+        const glm::dvec3 p0 = mesh.positions[tri[0]], p1 = mesh.positions[tri[1]],
+                         p2 = mesh.positions[tri[2]];
+        const std::array<double, 441> K = thinPlateMatrix(p0, p1, p2);
+        const double area = 0.5 * glm::length(glm::cross(p1 - p0, p2 - p0));
+        int local[21], col[21], count = 0;
+        for (int l = 0; l < 21; ++l) {
+            const uint32_t g = layout.patchPoint(mesh, t, bary[l].n[0], bary[l].n[1], bary[l].n[2]);
+            if (column[g] >= 0) local[count] = l, col[count] = column[g], ++count;
+        }
+        for (int a = 0; a < count; ++a) {
+            for (int b = 0; b < count; ++b)
+                hTriplets.emplace_back(col[a], col[b],
+                                       options.thinPlateWeight * area * K[local[a] * 21 + local[b]]);
+            hTriplets.emplace_back(col[a], col[a], options.pullWeight);
+        }
+    }
+    Eigen::SparseMatrix<double> H(n, n);
+    H.setFromTriplets(hTriplets.begin(), hTriplets.end());
+    hTriplets = {};
+
+    // ---- constraints A delta = r ----
+    const int m = int(equations.size());
+    std::vector<Eigen::Triplet<double>> aTriplets;
+    Eigen::MatrixXd r(m, 3);
+    for (int row = 0; row < m; ++row) {
+        const Equation& eq = equations[size_t(row)];
+        double norm2 = 0.0;
+        for (const auto& term : eq.terms) norm2 += term.second * term.second;
+        const double inv = 1.0 / std::sqrt(norm2);
+        glm::dvec3 rhs(0.0);
+        for (const auto& [idx, w] : eq.terms) {
+            rhs -= (w * inv) * points[idx];
+            if (column[idx] >= 0) aTriplets.emplace_back(row, column[idx], w * inv);
+        }
+        r(row, 0) = rhs.x, r(row, 1) = rhs.y, r(row, 2) = rhs.z;
+    }
+    Eigen::SparseMatrix<double> A(m, n);
+    A.setFromTriplets(aTriplets.begin(), aTriplets.end());
+    aTriplets = {};
+
+    double meanDiag = 0.0;
+    for (int i = 0; i < n; ++i) meanDiag += H.coeff(i, i);
+    meanDiag = n ? meanDiag / n : 1.0;
+    const double rho = 1e6 * meanDiag;
+    if (options.progress) options.progress("factorising", 0.0);
+    Eigen::SparseMatrix<double> At = A.transpose();
+    Eigen::SparseMatrix<double> K = H + rho * (At * A);
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(K);
+
+    Eigen::MatrixXd y = Eigen::MatrixXd::Zero(m, 3), delta = Eigen::MatrixXd::Zero(n, 3);
+    auto residual = [&](const Eigen::MatrixXd& res, uint32_t& worst) {
+        double maxRel = 0.0;
+        for (int row = 0; row < m; ++row) {
+            const double rel = res.row(row).cwiseAbs().maxCoeff() / in.rowScale[size_t(row)];
+            if (rel > maxRel) maxRel = rel, worst = uint32_t(row);
+        }
+        return maxRel;
+    };
+    double best = HUGE_VAL;
+    int stall = 0;
+    Eigen::MatrixXd res = -r;
+    out.residual = m ? residual(res, out.worstEquation) : 0.0;
+    const int kMaxIterations = 400;
+    for (int it = 0; it < kMaxIterations && m > 0 && ldlt.info() == Eigen::Success; ++it) {
+        delta = ldlt.solve(At * (rho * r - y));
+        res = A * delta - r;
+        y += rho * res;
+        out.iterations = uint32_t(it + 1);
+        out.residual = residual(res, out.worstEquation);
+        if (options.progress) options.progress("solving", std::min(1.0, it / 50.0));
+        if (out.residual <= 1e-15) break;
+        if (out.residual < 0.5 * best) {
+            best = out.residual;
+            stall = 0;
+        } else if (++stall > 20) {
+            break;
+        }
+    }
+    for (size_t i = 0; i < points.size(); ++i)
+        if (column[i] >= 0) {
+            const int c = column[i];
+            points[i] += glm::dvec3(delta(c, 0), delta(c, 1), delta(c, 2));
+        }
+    out.points = std::move(points);
+    return out;
+}
+
+} // namespace quintess::g1
