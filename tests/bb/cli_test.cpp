@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
+struct CliRun {
     int code = -1;
     std::string out, err;
 };
@@ -34,12 +34,12 @@ fs::path tmpDir() {
     return d;
 }
 
-Run quintess(const std::string& args) {
+CliRun quintess(const std::string& args) {
     const fs::path out = tmpDir() / "stdout.txt", err = tmpDir() / "stderr.txt";
     const std::string cmd = std::string("'") + QUINTESS_CLI_PATH + "' " + args + " >'" + out.string() + "' 2>'" +
                             err.string() + "'";
     const int status = std::system(cmd.c_str());
-    Run r;
+    CliRun r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     r.out = slurp(out);
     r.err = slurp(err);
@@ -56,11 +56,11 @@ TEST(BBCli, EverySampleBuildsAndChecksClean) {
         SCOPED_TRACE(entry.path().filename().string());
         const fs::path patches = tmpDir() / (entry.path().stem().string() + ".qtp");
         fs::remove(patches);
-        Run b = quintess("bb '" + entry.path().string() + "' -o '" + patches.string() + "'");
+        CliRun b = quintess("bb '" + entry.path().string() + "' -o '" + patches.string() + "'");
         ASSERT_EQ(b.code, 0) << b.err;
         EXPECT_NE(b.out.find("min denominator"), std::string::npos) << b.out;
         ASSERT_TRUE(fs::exists(patches));
-        Run c = quintess("check '" + patches.string() + "' --json");
+        CliRun c = quintess("check '" + patches.string() + "' --json");
         ASSERT_EQ(c.code, 0) << c.err;
         const nlohmann::json j = nlohmann::json::parse(c.out);
         ASSERT_EQ(j.size(), 5u) << c.out;
@@ -71,7 +71,7 @@ TEST(BBCli, EverySampleBuildsAndChecksClean) {
         EXPECT_LE(j["c1_max_jump"].get<double>(), 1e-12);
         EXPECT_LE(j["c2_max_jump"].get<double>(), 1e-12);
         EXPECT_GT(j["min_denominator"].get<double>(), 0.0);
-        Run table = quintess("check '" + patches.string() + "'");
+        CliRun table = quintess("check '" + patches.string() + "'");
         ASSERT_EQ(table.code, 0) << table.err;
         EXPECT_NE(table.out.find("C2 max jump"), std::string::npos) << table.out;
     }
@@ -82,7 +82,7 @@ TEST(BBCli, EvalAtPatchCornersGivesTheTorusGridPoints) {
     ASSERT_EQ(quintess("bb '" + data("bb/torus.json") + "' -o '" + patches.string() + "'").code, 0);
     // Patch (r, c) = r * 4 + c maps (0,0) to grid (r, c), (1,0) to (r, c+1), (0,1) to (r+1, c).
     std::ofstream(coords) << "0 0 0\n0 1 0\n0 0 1\n31 1 1\n13 0.5 0.5\n";
-    Run e = quintess("eval '" + patches.string() + "' --coords '" + coords.string() + "' --derivatives 2");
+    CliRun e = quintess("eval '" + patches.string() + "' --coords '" + coords.string() + "' --derivatives 2");
     ASSERT_EQ(e.code, 0) << e.err;
     std::istringstream lines(e.out);
     std::vector<std::vector<double>> rows;
@@ -107,12 +107,12 @@ TEST(BBCli, BadInputsFailWithAMessageAndNoOutputFile) {
         {"malformed.json", "malformed JSON"},
         {"empty.json", "malformed JSON"},
         {"nan_literal.json", "malformed JSON"},
-        {"inf_overflow.json", "points[1][0]"},
+        {"inf_overflow.json", "number overflow"},
         {"string_coordinate.json", "points[1][0] is not a number"},
         {"two_coordinates.json", "points[1] must be [x, y, z]"},
         {"weight_zero.json", "weights must be finite and > 0"},
         {"weight_negative.json", "weight of point 2 (row 1, column 0) is -2"},
-        {"weight_inf.json", "weights[1]"},
+        {"weight_inf.json", "number overflow"},
         {"count_mismatch.json", "rows x cols = 3 x 2 = 6"},
         {"weight_count.json", "3 weights for 4 points"},
         {"too_few_given_curve.json", "too few for end = given"},
@@ -136,7 +136,7 @@ TEST(BBCli, BadInputsFailWithAMessageAndNoOutputFile) {
         SCOPED_TRACE(name);
         const fs::path patches = tmpDir() / "bad.qtp";
         fs::remove(patches);
-        Run r = quintess("bb '" + data("bad/bb/" + name) + "' -o '" + patches.string() + "'");
+        CliRun r = quintess("bb '" + data("bad/bb/" + name) + "' -o '" + patches.string() + "'");
         EXPECT_EQ(r.code, 2);
         EXPECT_NE(r.err.find("quintess bb: "), std::string::npos) << r.err;
         EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
@@ -155,15 +155,15 @@ TEST(BBCli, BadInputsFailWithAMessageAndNoOutputFile) {
 TEST(BBCli, DenominatorMessageNamesWeightsAndTheOptionBuildsAnyway) {
     const fs::path patches = tmpDir() / "negative.qtp";
     fs::remove(patches);
-    Run r = quintess("bb '" + data("bad/bb/denominator_negative.json") + "' -o '" + patches.string() + "'");
+    CliRun r = quintess("bb '" + data("bad/bb/denominator_negative.json") + "' -o '" + patches.string() + "'");
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("not positive"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("weights are [["), std::string::npos) << r.err;
-    Run ok = quintess("bb '" + data("bad/bb/denominator_negative.json") + "' -o '" + patches.string() +
+    CliRun ok = quintess("bb '" + data("bad/bb/denominator_negative.json") + "' -o '" + patches.string() +
                       "' --allow-nonpositive-denominator");
     ASSERT_EQ(ok.code, 0) << ok.err;
     EXPECT_NE(ok.err.find("warning"), std::string::npos);
-    Run c = quintess("check '" + patches.string() + "' --json");
+    CliRun c = quintess("check '" + patches.string() + "' --json");
     ASSERT_EQ(c.code, 0) << c.err;
     EXPECT_LT(nlohmann::json::parse(c.out)["min_denominator"].get<double>(), 0.0);
 }

@@ -63,9 +63,15 @@ Result<double> parseNumber(const json& j, const std::string& where) {
 Result<BBInput> parseInput(const std::string& path) {
     Result<std::string> text = detail::readWholeFile(path, size_t(1) << 32);
     if (!text) return text.error();
-    const json doc = json::parse(*text, nullptr, /*allow_exceptions=*/false);
     auto fail = [&](const std::string& why) { return Error{"'" + path + "': " + why}; };
-    if (doc.is_discarded()) return fail("malformed JSON");
+    json doc;
+    try {
+        doc = json::parse(*text);
+    } catch (const json::exception& e) { // parse_error, and out_of_range for number overflow
+        // e.what() names the byte and the reason, e.g. "number overflow parsing '1e999'" (JSON
+        // has no NaN or Infinity, so non-finite numbers end up here).
+        return fail(std::string("malformed JSON: ") + e.what());
+    }
     if (!doc.is_object()) return fail("expected a JSON object");
     if (!doc.contains("kind") || !doc["kind"].is_string())
         return fail("missing \"kind\" (\"surface\" or \"curve\")");
