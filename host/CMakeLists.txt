@@ -20,6 +20,11 @@ foreach(area ${QUINTESS_AREAS})
   endif()
 endforeach()
 
+# The embedded SPIR-V of shaders/ (qt_shaders) goes into the library like an area.
+if(TARGET qt_shaders)
+  list(APPEND QUINTESS_AREA_TARGETS qt_shaders)
+endif()
+
 add_library(quintess SHARED)
 add_library(quintess::quintess ALIAS quintess)
 foreach(t ${QUINTESS_AREA_TARGETS})

@@ -1,3 +1,11 @@
-# Source files of host/src/vk (owned by that area).
-set(AREA_SOURCES)
-set(AREA_DEPS qt_common)
+# Source files of host/src/vk (owned by that area): the Vulkan runtime and GPU evaluators.
+set(AREA_SOURCES
+  names.cpp
+  debug_messenger.cpp
+  context.cpp
+  buffers.cpp
+  submit.cpp
+  targets.cpp
+  shader_modules.cpp
+  pipelines.cpp)
+set(AREA_DEPS qt_common Vulkan::Vulkan)

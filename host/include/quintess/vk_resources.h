@@ -1,0 +1,128 @@
+// quintess — small Vulkan resource helpers on top of VulkanContext: buffers, one-shot command
+// submission, readback, offscreen colour + depth targets, shader modules from the embedded
+// SPIR-V. Plain structs with free create/destroy functions; every failure is an Error value.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "quintess/vulkan_context.h"
+
+namespace quintess {
+
+enum class MemoryUsage {
+    DeviceLocal, ///< GPU only; uploadBuffer / readbackBuffer go through a staging buffer
+    HostVisible, ///< mapped for the buffer's lifetime (upload, readback, small dynamic data)
+};
+
+struct GpuBuffer {
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkDeviceSize size = 0;
+    void* mapped = nullptr;       ///< HostVisible only
+    bool hostCoherent = false;    ///< HostVisible: no flush / invalidate needed
+};
+
+/// Creates a buffer of `size` bytes (> 0). TRANSFER_SRC and TRANSFER_DST are always added to
+/// `usage` so that upload and readback work on any buffer.
+Result<GpuBuffer> createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage,
+                               MemoryUsage memory);
+void destroyBuffer(VulkanContext& ctx, GpuBuffer& buffer);
+
+/// Copies `size` bytes to `dst` at `offset`: memcpy + flush for HostVisible, a staging buffer
+/// and a one-shot copy (waited for) for DeviceLocal. Waits until the data is visible to every
+/// later submission.
+Status uploadBuffer(VulkanContext& ctx, GpuBuffer& dst, const void* data, VkDeviceSize size,
+                    VkDeviceSize offset = 0);
+
+/// Copies `size` bytes at `offset` of `src` to `data`. Precondition: the GPU work that wrote
+/// `src` has completed (its fence waited for) and made its writes available: with a barrier to
+/// HOST_READ for HostVisible buffers (recordHostReadBarrier), to TRANSFER_READ for DeviceLocal
+/// ones (recordHostReadBarrier also covers that). Invalidates non-coherent memory itself.
+Status readbackBuffer(VulkanContext& ctx, const GpuBuffer& src, void* data, VkDeviceSize size,
+                      VkDeviceSize offset = 0);
+
+/// Records the barrier that makes shader and transfer writes visible to host reads and to
+/// transfers (what readbackBuffer needs after a dispatch or draw).
+void recordHostReadBarrier(VkCommandBuffer cmd);
+
+/// Records `record` into a fresh primary command buffer, submits it with a fence and waits.
+Status submitOneShot(VulkanContext& ctx, const std::function<void(VkCommandBuffer)>& record);
+
+/// An offscreen render target: colour (R8G8B8A8_UNORM, sampled/copyable) + depth (D32_SFLOAT),
+/// for dynamic rendering. Both images stay in the layouts below between passes.
+struct OffscreenTarget {
+    VkExtent2D extent{};
+    VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+    VkImage color = VK_NULL_HANDLE, depth = VK_NULL_HANDLE;
+    VkDeviceMemory colorMemory = VK_NULL_HANDLE, depthMemory = VK_NULL_HANDLE;
+    VkImageView colorView = VK_NULL_HANDLE, depthView = VK_NULL_HANDLE;
+};
+
+/// Creates the images; they are transitioned to COLOR_ATTACHMENT_OPTIMAL and
+/// DEPTH_ATTACHMENT_OPTIMAL before the call returns.
+Result<OffscreenTarget> createOffscreenTarget(VulkanContext& ctx, uint32_t width, uint32_t height);
+void destroyOffscreenTarget(VulkanContext& ctx, OffscreenTarget& target);
+
+/// Records vkCmdBeginRendering on the target, clearing colour to `clear` and depth to 1, with a
+/// full-target viewport and scissor set (pipelines use them as dynamic state).
+void recordBeginRendering(VkCommandBuffer cmd, const OffscreenTarget& target,
+                          const float clear[4]);
+/// Reads the colour image back as tightly packed RGBA8 rows (width*height*4 bytes).
+Result<std::vector<uint8_t>> readbackColor(VulkanContext& ctx, const OffscreenTarget& target);
+
+/// The embedded SPIR-V of a shader of shaders/ by file name ("evaluate.comp"); empty if none.
+std::span<const uint32_t> findEmbeddedSpirv(std::string_view name);
+/// Names of all embedded shaders.
+std::vector<std::string_view> embeddedSpirvNames();
+
+Result<VkShaderModule> createShaderModule(VulkanContext& ctx, std::span<const uint32_t> spirv);
+/// createShaderModule(findEmbeddedSpirv(name)); error if there is no such shader.
+Result<VkShaderModule> createEmbeddedShaderModule(VulkanContext& ctx, std::string_view name);
+
+/// A descriptor set layout of storage buffers at bindings 0..storageBufferCount-1 (set 0), and a
+/// pipeline layout with it and one push-constant range at offset 0.
+struct StorageLayout {
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+};
+Result<StorageLayout> createStorageLayout(VulkanContext& ctx, uint32_t storageBufferCount,
+                                          VkShaderStageFlags stages, uint32_t pushConstantBytes);
+void destroyStorageLayout(VulkanContext& ctx, StorageLayout& layout);
+
+/// A descriptor pool + one set of `layout` whose binding i is buffers[i] (whole range).
+struct StorageSet {
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+};
+Result<StorageSet> createStorageSet(VulkanContext& ctx, const StorageLayout& layout,
+                                    std::span<const VkBuffer> buffers);
+void destroyStorageSet(VulkanContext& ctx, StorageSet& set);
+
+Result<VkPipeline> createComputePipeline(VulkanContext& ctx, VkPipelineLayout layout,
+                                         std::string_view shaderName);
+
+/// Everything a tessellation pipeline varies in. Shader names refer to embedded SPIR-V, or give
+/// modules directly (a module wins over a name). Viewport and scissor are dynamic state.
+/// Rendering: dynamic rendering with the given formats, or a caller's render pass + subpass.
+struct TessellationPipelineDesc {
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    std::string_view vertexShader, controlShader, evaluationShader, fragmentShader;
+    VkShaderModule vertexModule = VK_NULL_HANDLE, controlModule = VK_NULL_HANDLE,
+                   evaluationModule = VK_NULL_HANDLE, fragmentModule = VK_NULL_HANDLE;
+    uint32_t patchControlPoints = 1;
+    VkPolygonMode polygonMode = VK_POLYGON_MODE_FILL;
+    VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
+    bool depthTest = true;
+    VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+    VkRenderPass renderPass = VK_NULL_HANDLE; ///< if set, colorFormat/depthFormat are ignored
+    uint32_t subpass = 0;
+};
+Result<VkPipeline> createTessellationPipeline(VulkanContext& ctx, const TessellationPipelineDesc& desc);
+
+} // namespace quintess

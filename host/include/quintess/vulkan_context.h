@@ -1,0 +1,117 @@
+// quintess — the Vulkan runtime: instance, device, queue, validation.
+//
+// One VulkanContext per device. It works with no display (offscreen only) and on CPU devices
+// (Mesa lavapipe), which many samples' selection code skips. Device choice, in order:
+// VulkanContextOptions::device, else env QUINTESS_DEVICE (a device index in enumeration order,
+// or a case-insensitive substring of the device name), else the first device that has every
+// required feature, preferring discrete > integrated > virtual > CPU.
+//
+// Errors (no Vulkan driver, no matching device, a missing required feature, a failed Vulkan
+// call) come back as an Error value naming the VkResult / feature / device; nothing exits.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "quintess/status.h"
+
+namespace quintess {
+
+/// "VK_ERROR_DEVICE_LOST" etc.; "VkResult(<n>)" for values it does not know.
+const char* vkResultName(VkResult result);
+
+/// Features quintess requires by default; their names are VkPhysicalDeviceFeatures members.
+/// tessellationShader (tessellation pipelines), vertexPipelineStoresAndAtomics (the TES writes
+/// what it evaluated into a storage buffer), fillModeNonSolid (wireframe rendering).
+inline const std::vector<std::string> kDefaultRequiredFeatures = {
+    "tessellationShader", "vertexPipelineStoresAndAtomics", "fillModeNonSolid"};
+/// Enabled when present, never required.
+inline const std::vector<std::string> kDefaultOptionalFeatures = {
+    "shaderFloat64", "geometryShader", "wideLines", "fragmentStoresAndAtomics",
+    "pipelineStatisticsQuery"};
+
+struct VulkanContextOptions {
+    /// Enable VK_LAYER_KHRONOS_validation and a debug messenger that records every warning and
+    /// error of the validation layer. Also enabled by env QUINTESS_VALIDATION=1.
+    bool validation = false;
+    /// With validation: also enable synchronization validation.
+    bool synchronizationValidation = false;
+    /// Device index or name substring; empty: env QUINTESS_DEVICE, then automatic choice.
+    std::string device;
+    /// VkPhysicalDeviceFeatures member names that must be present (error otherwise).
+    std::vector<std::string> requiredFeatures = kDefaultRequiredFeatures;
+    /// VkPhysicalDeviceFeatures member names enabled when present.
+    std::vector<std::string> optionalFeatures = kDefaultOptionalFeatures;
+};
+
+/// What `quintess info` prints and what the evaluators need to know about the device.
+struct VulkanDeviceInfo {
+    uint32_t index = 0; ///< in vkEnumeratePhysicalDevices order (what QUINTESS_DEVICE=<n> picks)
+    std::string name;
+    VkPhysicalDeviceType type = VK_PHYSICAL_DEVICE_TYPE_OTHER;
+    uint32_t apiVersion = 0, driverVersion = 0, vendorId = 0, deviceId = 0;
+    std::string driverName, driverInfo; ///< VkPhysicalDeviceDriverProperties
+    VkPhysicalDeviceFeatures supported{}; ///< everything the device offers
+    VkPhysicalDeviceFeatures enabled{};   ///< what the context enabled
+    VkPhysicalDeviceLimits limits{};
+    uint32_t subgroupSize = 0;
+    VkShaderStageFlags subgroupStages = 0;
+    bool memoryHostCoherentOnly = false; ///< every host-visible memory type is also coherent
+};
+
+/// One message of the validation layer (warnings and errors only).
+struct ValidationMessage {
+    VkDebugUtilsMessageSeverityFlagBitsEXT severity;
+    std::string id; ///< pMessageIdName, e.g. "VUID-vkCmdDraw-None-02699"
+    std::string text;
+};
+
+struct VulkanContext {
+    VkInstance instance = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+    VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
+    VkDevice device = VK_NULL_HANDLE;
+    uint32_t queueFamily = 0; ///< graphics + compute (+ transfer)
+    VkQueue queue = VK_NULL_HANDLE;
+    VkCommandPool commandPool = VK_NULL_HANDLE; ///< for one-shot submissions (vk_resources.h)
+    VkPhysicalDeviceMemoryProperties memoryProperties{};
+    VulkanDeviceInfo info;
+    bool validation = false;
+
+    /// Written by the messenger callback (any thread); read with the functions below.
+    std::mutex validationMutex;
+    std::vector<ValidationMessage> validationMessages;
+
+    VulkanContext() = default;
+    VulkanContext(const VulkanContext&) = delete;
+    VulkanContext& operator=(const VulkanContext&) = delete;
+    ~VulkanContext(); ///< waits for the device to be idle, then destroys everything
+};
+
+/// Creates instance, messenger, device and queue. Heap-allocated because the messenger keeps
+/// a pointer to it.
+Result<std::unique_ptr<VulkanContext>> createVulkanContext(const VulkanContextOptions& options = {});
+
+/// Every physical device the loader sees (for `quintess info --all` and error messages).
+Result<std::vector<VulkanDeviceInfo>> listVulkanDevices();
+
+/// Number of validation warnings + errors recorded so far (0 when validation is off).
+size_t validationIssueCount(VulkanContext& ctx);
+/// All recorded validation messages, one per line ("" when none).
+std::string validationReport(VulkanContext& ctx);
+void clearValidationMessages(VulkanContext& ctx);
+
+/// "1.3.230" from a VK_MAKE_API_VERSION value.
+std::string apiVersionString(uint32_t version);
+const char* deviceTypeName(VkPhysicalDeviceType type);
+
+/// Looks up a VkPhysicalDeviceFeatures member by name; nullptr if there is no such feature.
+const VkBool32* findFeature(const VkPhysicalDeviceFeatures& features, const std::string& name);
+VkBool32* findFeature(VkPhysicalDeviceFeatures& features, const std::string& name);
+
+} // namespace quintess

@@ -1,0 +1,90 @@
+// The debug messenger: records what the validation layer reports so tests can assert zero.
+//
+// Created with vkCreateDebugUtilsMessengerEXT (a messenger chained only into
+// VkInstanceCreateInfo::pNext covers instance creation/destruction and nothing else; see
+// shared/NOTES-vulkan.md). Only the validation layer's warnings and errors count: the loader
+// reports through the same callback (pMessageIdName "Loader Message"), e.g. its WARNING when
+// layers are enabled by VK_INSTANCE_LAYERS, and that is no defect of ours.
+#include <cstdio>
+#include <cstring>
+
+#include "vk_check.h"
+#include "vk_internal.h"
+
+namespace quintess::detail {
+namespace {
+
+VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                              VkDebugUtilsMessageTypeFlagsEXT types,
+                                              const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                              void* user) {
+    if (severity < VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) return VK_FALSE;
+    const char* id = data && data->pMessageIdName ? data->pMessageIdName : "";
+    const char* text = data && data->pMessage ? data->pMessage : "";
+    const bool fromLoader = std::strncmp(id, "Loader", 6) == 0 || std::strncmp(text, "loader", 6) == 0;
+    const bool fromValidation =
+        (types & (VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                  VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT)) != 0;
+    if (fromLoader || !fromValidation) return VK_FALSE;
+    auto* ctx = static_cast<VulkanContext*>(user);
+    std::lock_guard<std::mutex> lock(ctx->validationMutex);
+    ctx->validationMessages.push_back({severity, id, text});
+    return VK_FALSE; // never abort the call: the test decides
+}
+
+} // namespace
+
+VkDebugUtilsMessengerCreateInfoEXT debugMessengerCreateInfo(VulkanContext* ctx) {
+    VkDebugUtilsMessengerCreateInfoEXT info = detail::vkStruct<VkDebugUtilsMessengerCreateInfoEXT>(VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT);
+    info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                           VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                       VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                       VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+    info.pfnUserCallback = onDebugMessage;
+    info.pUserData = ctx;
+    return info;
+}
+
+Status createDebugMessenger(VulkanContext& ctx) {
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(ctx.instance, "vkCreateDebugUtilsMessengerEXT"));
+    if (!create) return Error{"validation: vkCreateDebugUtilsMessengerEXT is not available"};
+    const VkDebugUtilsMessengerCreateInfoEXT info = debugMessengerCreateInfo(&ctx);
+    QT_VK_CHECK(create(ctx.instance, &info, nullptr, &ctx.messenger));
+    return {};
+}
+
+void destroyDebugMessenger(VulkanContext& ctx) {
+    if (!ctx.messenger) return;
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(ctx.instance, "vkDestroyDebugUtilsMessengerEXT"));
+    if (destroy) destroy(ctx.instance, ctx.messenger, nullptr);
+    ctx.messenger = VK_NULL_HANDLE;
+}
+
+} // namespace quintess::detail
+
+namespace quintess {
+
+size_t validationIssueCount(VulkanContext& ctx) {
+    std::lock_guard<std::mutex> lock(ctx.validationMutex);
+    return ctx.validationMessages.size();
+}
+
+std::string validationReport(VulkanContext& ctx) {
+    std::lock_guard<std::mutex> lock(ctx.validationMutex);
+    std::string out;
+    for (const ValidationMessage& m : ctx.validationMessages) {
+        out += m.severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT ? "error " : "warning ";
+        out += m.id + ": " + m.text + "\n";
+    }
+    return out;
+}
+
+void clearValidationMessages(VulkanContext& ctx) {
+    std::lock_guard<std::mutex> lock(ctx.validationMutex);
+    ctx.validationMessages.clear();
+}
+
+} // namespace quintess

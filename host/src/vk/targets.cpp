@@ -1,0 +1,152 @@
+// Offscreen colour + depth targets for dynamic rendering, and colour readback (vk_resources.h).
+#include <cstring>
+
+#include "quintess/vk_resources.h"
+#include "vk_check.h"
+
+namespace quintess {
+namespace {
+
+Status createImage(VulkanContext& ctx, VkFormat format, VkExtent2D extent, VkImageUsageFlags usage,
+                   VkImageAspectFlags aspect, VkImage& image, VkDeviceMemory& memory,
+                   VkImageView& view) {
+    VkImageCreateInfo info = detail::vkStruct<VkImageCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO);
+    info.imageType = VK_IMAGE_TYPE_2D;
+    info.format = format;
+    info.extent = {extent.width, extent.height, 1};
+    info.mipLevels = 1;
+    info.arrayLayers = 1;
+    info.samples = VK_SAMPLE_COUNT_1_BIT;
+    info.tiling = VK_IMAGE_TILING_OPTIMAL;
+    info.usage = usage;
+    info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    QT_VK_CHECK(vkCreateImage(ctx.device, &info, nullptr, &image));
+    VkMemoryRequirements req;
+    vkGetImageMemoryRequirements(ctx.device, image, &req);
+    uint32_t type = UINT32_MAX;
+    for (uint32_t i = 0; i < ctx.memoryProperties.memoryTypeCount && type == UINT32_MAX; ++i)
+        if ((req.memoryTypeBits & (1u << i)) &&
+            (ctx.memoryProperties.memoryTypes[i].propertyFlags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT))
+            type = i;
+    for (uint32_t i = 0; i < ctx.memoryProperties.memoryTypeCount && type == UINT32_MAX; ++i)
+        if (req.memoryTypeBits & (1u << i)) type = i;
+    if (type == UINT32_MAX) return Error{"no memory type for an offscreen image"};
+    VkMemoryAllocateInfo alloc = detail::vkStruct<VkMemoryAllocateInfo>(VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO);
+    alloc.allocationSize = req.size;
+    alloc.memoryTypeIndex = type;
+    QT_VK_CHECK(vkAllocateMemory(ctx.device, &alloc, nullptr, &memory));
+    QT_VK_CHECK(vkBindImageMemory(ctx.device, image, memory, 0));
+    VkImageViewCreateInfo viewInfo = detail::vkStruct<VkImageViewCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO);
+    viewInfo.image = image;
+    viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    viewInfo.format = format;
+    viewInfo.subresourceRange = {aspect, 0, 1, 0, 1};
+    QT_VK_CHECK(vkCreateImageView(ctx.device, &viewInfo, nullptr, &view));
+    return {};
+}
+
+void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
+                  VkImageLayout from, VkImageLayout to, VkPipelineStageFlags srcStage,
+                  VkAccessFlags srcAccess, VkPipelineStageFlags dstStage, VkAccessFlags dstAccess) {
+    VkImageMemoryBarrier b = detail::vkStruct<VkImageMemoryBarrier>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER);
+    b.srcAccessMask = srcAccess;
+    b.dstAccessMask = dstAccess;
+    b.oldLayout = from;
+    b.newLayout = to;
+    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.image = image;
+    b.subresourceRange = {aspect, 0, 1, 0, 1};
+    vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 0, nullptr, 1, &b);
+}
+
+} // namespace
+
+Result<OffscreenTarget> createOffscreenTarget(VulkanContext& ctx, uint32_t width, uint32_t height) {
+    OffscreenTarget t;
+    t.extent = {width, height};
+    Status s = createImage(ctx, t.colorFormat, t.extent,
+                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                               VK_IMAGE_USAGE_SAMPLED_BIT,
+                           VK_IMAGE_ASPECT_COLOR_BIT, t.color, t.colorMemory, t.colorView);
+    if (s) s = createImage(ctx, t.depthFormat, t.extent, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                           VK_IMAGE_ASPECT_DEPTH_BIT, t.depth, t.depthMemory, t.depthView);
+    if (s) s = submitOneShot(ctx, [&](VkCommandBuffer cmd) {
+        imageBarrier(cmd, t.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0,
+                     VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT);
+        imageBarrier(cmd, t.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0,
+                     VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
+                     VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+    });
+    if (!s) {
+        destroyOffscreenTarget(ctx, t);
+        return s.error();
+    }
+    return t;
+}
+
+void destroyOffscreenTarget(VulkanContext& ctx, OffscreenTarget& t) {
+    if (t.colorView) vkDestroyImageView(ctx.device, t.colorView, nullptr);
+    if (t.depthView) vkDestroyImageView(ctx.device, t.depthView, nullptr);
+    if (t.color) vkDestroyImage(ctx.device, t.color, nullptr);
+    if (t.depth) vkDestroyImage(ctx.device, t.depth, nullptr);
+    if (t.colorMemory) vkFreeMemory(ctx.device, t.colorMemory, nullptr);
+    if (t.depthMemory) vkFreeMemory(ctx.device, t.depthMemory, nullptr);
+    t = OffscreenTarget{};
+}
+
+void recordBeginRendering(VkCommandBuffer cmd, const OffscreenTarget& t, const float clear[4]) {
+    VkRenderingAttachmentInfo color = detail::vkStruct<VkRenderingAttachmentInfo>(VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO);
+    color.imageView = t.colorView;
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    std::memcpy(color.clearValue.color.float32, clear, 4 * sizeof(float));
+    VkRenderingAttachmentInfo depth = detail::vkStruct<VkRenderingAttachmentInfo>(VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO);
+    depth.imageView = t.depthView;
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo info = detail::vkStruct<VkRenderingInfo>(VK_STRUCTURE_TYPE_RENDERING_INFO);
+    info.renderArea = {{0, 0}, t.extent};
+    info.layerCount = 1;
+    info.colorAttachmentCount = 1;
+    info.pColorAttachments = &color;
+    info.pDepthAttachment = &depth;
+    vkCmdBeginRendering(cmd, &info);
+    const VkViewport viewport{0, 0, float(t.extent.width), float(t.extent.height), 0, 1};
+    const VkRect2D scissor{{0, 0}, t.extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
+Result<std::vector<uint8_t>> readbackColor(VulkanContext& ctx, const OffscreenTarget& t) {
+    const VkDeviceSize bytes = VkDeviceSize(t.extent.width) * t.extent.height * 4;
+    Result<GpuBuffer> staging = createBuffer(ctx, bytes, 0, MemoryUsage::HostVisible);
+    if (!staging) return staging.error();
+    Status s = submitOneShot(ctx, [&](VkCommandBuffer cmd) {
+        imageBarrier(cmd, t.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                     VK_ACCESS_TRANSFER_READ_BIT);
+        VkBufferImageCopy copy{};
+        copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        copy.imageExtent = {t.extent.width, t.extent.height, 1};
+        vkCmdCopyImageToBuffer(cmd, t.color, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging->buffer, 1, &copy);
+        imageBarrier(cmd, t.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                     VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT);
+        recordHostReadBarrier(cmd);
+    });
+    std::vector<uint8_t> pixels(static_cast<size_t>(bytes));
+    if (s) s = readbackBuffer(ctx, *staging, pixels.data(), bytes);
+    destroyBuffer(ctx, *staging);
+    if (!s) return s.error();
+    return pixels;
+}
+
+} // namespace quintess

@@ -1,0 +1,42 @@
+// quintess — body of the three tessellation evaluation stages (tess_*.tese define the domain
+// and QT_TESE_UV, then include this). Evaluates position and the true geometric normal from
+// analytic derivatives, optionally records them in the capture buffer, and projects.
+#include "quintess_shared.h"
+#include "quintess_buffers.glsl"
+#include "quintess_eval.glsl"
+layout(push_constant) uniform QtTessPush { GpuTessParams qtParams; };
+#include "quintess_tess.glsl"
+
+layout(std430, set = 0, binding = QT_BINDING_CAPTURE) buffer QtCapture {
+    uint qtCaptureCount;
+    uint qtCapturePad0, qtCapturePad1, qtCapturePad2;
+    GpuTessVertex qtCaptured[];
+};
+
+layout(location = 0) out vec3 qtWorldPosition;
+layout(location = 1) out vec3 qtWorldNormal;
+
+void main() {
+    vec2 uv = QT_TESE_UV;
+    uint patchIndex = uint(gl_PrimitiveID);
+    vec4 cp[QT_MAX_POINTS_PER_PATCH];
+    qtFetchPatch(qtParams.patchType, patchIndex, cp);
+    QtSample s = qtEvaluate(qtParams.patchType, cp, uv.x, uv.y);
+    if (qtParams.captureCapacity > 0u) {
+        uint slot = atomicAdd(qtCaptureCount, 1u);
+        if (slot < qtParams.captureCapacity) {
+            GpuTessVertex r;
+            r.position = vec4(s.position, 1.0);
+            r.normal = vec4(s.normal, 0.0);
+            r.tessCoord = vec4(gl_TessCoord, 0.0);
+            r.patchIndex = patchIndex;
+            r.u = uv.x;
+            r.v = uv.y;
+            r.pad0 = 0u;
+            qtCaptured[slot] = r;
+        }
+    }
+    qtWorldPosition = s.position;
+    qtWorldNormal = s.normal;
+    gl_Position = qtClip(s.position);
+}

@@ -1,0 +1,51 @@
+// quintess — tessellation-stage helpers shared by tess.tesc and the three tess_*.tese stages.
+// Composable: a renderer's own stages may include this after quintess_shared.h and
+// quintess_buffers.glsl, with GpuTessParams as push constants named `qtParams`.
+//
+// Parameter convention (where Vulkan's differs, this is where it bites):
+//  * Triangles: our (u, v) = (gl_TessCoord.x, gl_TessCoord.y), w = gl_TessCoord.z = 1-u-v.
+//    Vulkan: gl_TessLevelOuter[0] spaces the edge gl_TessCoord.x = 0, [1] the edge y = 0,
+//    [2] the edge z = 0. Our edges (patch_table.h PatchEdge): edge 0 is v = 0, edge 1 is
+//    u + v = 1, edge 2 is u = 0. So outer[0] <- our edge 2, outer[1] <- edge 0, outer[2] <- edge 1.
+//  * Quads (BB surfaces): our (u, v) = gl_TessCoord.xy; outer[0] spaces u = 0, outer[1] v = 0,
+//    outer[2] u = 1, outer[3] v = 1; inner[0] the u direction, inner[1] the v direction.
+//  * Isolines (BB curves): t = gl_TessCoord.x; outer[0] = 1 line, outer[1] = segments.
+// The tests check these by giving every edge a different level and counting vertices.
+#ifndef QUINTESS_TESS_GLSL
+#define QUINTESS_TESS_GLSL
+
+vec4 qtClip(vec3 p) {
+    vec4 p1 = vec4(p, 1.0);
+    return vec4(dot(qtParams.viewProjRow0, p1), dot(qtParams.viewProjRow1, p1),
+                dot(qtParams.viewProjRow2, p1), dot(qtParams.viewProjRow3, p1));
+}
+
+// Projected (pixel) position of a homogeneous control point; w <= 0 (behind the eye) gives
+// a far-away point so that the edge gets the maximum level.
+vec2 qtScreen(vec4 h) {
+    vec4 c = qtClip(h.xyz / h.w);
+    if (c.w <= 1e-6) return vec2(1e9);
+    return (c.xy / c.w * 0.5 + 0.5) * qtParams.viewport.xy;
+}
+
+// Tessellation level of an edge from the projected length of its boundary control polygon.
+// Crack-free: both patches sharing the edge see the same control points (stored once, patch
+// table invariant), and the sum below is symmetric in the point order, so the two patches
+// compute bit-identical levels even when they traverse the edge in opposite directions.
+float qtEdgeLevel4(vec4 a, vec4 b, vec4 c, vec4 d) {
+    if (qtParams.adaptivePixels <= 0.0) return qtParams.uniformLevel;
+    vec2 p0 = qtScreen(a), p1 = qtScreen(b), p2 = qtScreen(c), p3 = qtScreen(d);
+    precise float len = (distance(p0, p1) + distance(p2, p3)) + distance(p1, p2);
+    return clamp(len / qtParams.adaptivePixels, 1.0, QT_TESS_MAX_LEVEL);
+}
+
+float qtEdgeLevel6(vec4 a, vec4 b, vec4 c, vec4 d, vec4 e, vec4 f) {
+    if (qtParams.adaptivePixels <= 0.0) return qtParams.uniformLevel;
+    vec2 p0 = qtScreen(a), p1 = qtScreen(b), p2 = qtScreen(c), p3 = qtScreen(d), p4 = qtScreen(e),
+         p5 = qtScreen(f);
+    precise float len = ((distance(p0, p1) + distance(p4, p5)) + (distance(p1, p2) + distance(p3, p4))) +
+                        distance(p2, p3);
+    return clamp(len / qtParams.adaptivePixels, 1.0, QT_TESS_MAX_LEVEL);
+}
+
+#endif // QUINTESS_TESS_GLSL

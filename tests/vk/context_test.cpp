@@ -1,0 +1,150 @@
+// The Vulkan runtime: device selection, feature checks, error values, validation counting.
+#include <cstdlib>
+#include <string>
+
+#include "quintess_shared.h"
+#include "vk_test_util.h"
+
+namespace quintess {
+namespace {
+
+// Restores an environment variable when the test ends.
+struct ScopedEnv {
+    std::string name, old;
+    bool had;
+    ScopedEnv(const char* n, const char* value) : name(n) {
+        const char* o = std::getenv(n);
+        had = o != nullptr;
+        if (had) old = o;
+        if (value) setenv(n, value, 1); else unsetenv(n);
+    }
+    ~ScopedEnv() { if (had) setenv(name.c_str(), old.c_str(), 1); else unsetenv(name.c_str()); }
+};
+
+TEST(VulkanContextTest, CreatesValidatedContextOnSomeDevice) {
+    auto ctx = test::makeValidatedContext();
+    ASSERT_NE(ctx, nullptr);
+    EXPECT_NE(ctx->device, VK_NULL_HANDLE);
+    EXPECT_NE(ctx->messenger, VK_NULL_HANDLE);
+    EXPECT_TRUE(ctx->info.enabled.tessellationShader);
+    EXPECT_TRUE(ctx->info.enabled.vertexPipelineStoresAndAtomics);
+    EXPECT_FALSE(ctx->info.name.empty());
+    EXPECT_GE(ctx->info.limits.maxTessellationPatchSize, 32u);
+    EXPECT_EQ(validationIssueCount(*ctx), 0u) << validationReport(*ctx);
+}
+
+TEST(VulkanContextTest, DeviceSelectorByIndexAndName) {
+    Result<std::vector<VulkanDeviceInfo>> devices = listVulkanDevices();
+    ASSERT_TRUE(devices.ok()) << devices.error().message;
+    ASSERT_FALSE(devices->empty());
+    const VulkanDeviceInfo& last = devices->back();
+    VulkanContextOptions byIndex;
+    byIndex.device = std::to_string(last.index);
+    Result<std::unique_ptr<VulkanContext>> a = createVulkanContext(byIndex);
+    ASSERT_TRUE(a.ok()) << a.error().message;
+    EXPECT_EQ((*a)->info.name, last.name);
+    VulkanContextOptions byName;
+    byName.device = last.name.substr(0, 4); // a substring, any case
+    for (char& c : byName.device) c = char(std::toupper(static_cast<unsigned char>(c)));
+    Result<std::unique_ptr<VulkanContext>> b = createVulkanContext(byName);
+    ASSERT_TRUE(b.ok()) << b.error().message;
+}
+
+TEST(VulkanContextTest, SelectorNamingNoDeviceIsAnError) {
+    VulkanContextOptions o;
+    o.device = "no-such-gpu-xyz";
+    Result<std::unique_ptr<VulkanContext>> ctx = createVulkanContext(o);
+    ASSERT_FALSE(ctx.ok());
+    EXPECT_NE(ctx.error().message.find("no-such-gpu-xyz"), std::string::npos) << ctx.error().message;
+    EXPECT_NE(ctx.error().message.find("names no Vulkan device"), std::string::npos) << ctx.error().message;
+
+    ScopedEnv env("QUINTESS_DEVICE", "99");
+    Result<std::unique_ptr<VulkanContext>> byEnv = createVulkanContext({});
+    ASSERT_FALSE(byEnv.ok());
+    EXPECT_NE(byEnv.error().message.find("QUINTESS_DEVICE='99'"), std::string::npos) << byEnv.error().message;
+}
+
+TEST(VulkanContextTest, MissingRequiredFeatureNamesFeatureAndDevice) {
+    Result<std::vector<VulkanDeviceInfo>> devices = listVulkanDevices();
+    ASSERT_TRUE(devices.ok()) << devices.error().message;
+    const VulkanDeviceInfo& dev = devices->front();
+    // The first VkPhysicalDeviceFeatures member this device lacks (lavapipe: sparseBinding).
+    std::string missing;
+    for (const char* f : {"sparseBinding", "sparseResidencyBuffer", "sparseResidencyImage2D",
+                          "sparseResidency16Samples", "sparseResidencyAliased", "variableMultisampleRate"})
+        if (!*findFeature(dev.supported, f)) { missing = f; break; }
+    ASSERT_FALSE(missing.empty()) << "device '" << dev.name << "' has every probed feature";
+    VulkanContextOptions o;
+    o.device = std::to_string(dev.index);
+    o.requiredFeatures.push_back(missing);
+    Result<std::unique_ptr<VulkanContext>> ctx = createVulkanContext(o);
+    ASSERT_FALSE(ctx.ok());
+    EXPECT_NE(ctx.error().message.find(missing), std::string::npos) << ctx.error().message;
+    EXPECT_NE(ctx.error().message.find(dev.name), std::string::npos) << ctx.error().message;
+
+    o.requiredFeatures = {"noSuchFeature"};
+    Result<std::unique_ptr<VulkanContext>> bad = createVulkanContext(o);
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.error().message.find("noSuchFeature"), std::string::npos) << bad.error().message;
+}
+
+// Without any ICD the loader finds no driver: a clear error, no crash. Run in-process (the
+// loader rescans manifests on every vkCreateInstance) and, by ctest test vk_no_driver, in a
+// process whose environment names a nonexistent ICD from the start.
+TEST(NoDriver, CreateContextReportsNoDriver) {
+    ScopedEnv driver("VK_DRIVER_FILES", "/nonexistent/quintess_no_icd.json");
+    ScopedEnv legacy("VK_ICD_FILENAMES", "/nonexistent/quintess_no_icd.json");
+    Result<std::unique_ptr<VulkanContext>> ctx = createVulkanContext({});
+    ASSERT_FALSE(ctx.ok());
+    const std::string& m = ctx.error().message;
+    EXPECT_TRUE(m.find("no Vulkan driver") != std::string::npos ||
+                m.find("no Vulkan device") != std::string::npos) << m;
+    Result<std::vector<VulkanDeviceInfo>> devices = listVulkanDevices();
+    EXPECT_FALSE(devices.ok());
+}
+
+TEST(VulkanContextTest, ValidationMessagesAreCounted) {
+    auto ctx = test::makeValidatedContext();
+    ASSERT_NE(ctx, nullptr);
+    // A deliberate error: a buffer of size 0 (VUID-VkBufferCreateInfo-size-00912).
+    VkBufferCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO;
+    info.size = 0;
+    info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+    VkBuffer buffer = VK_NULL_HANDLE;
+    vkCreateBuffer(ctx->device, &info, nullptr, &buffer);
+    if (buffer) vkDestroyBuffer(ctx->device, buffer, nullptr);
+    EXPECT_GE(validationIssueCount(*ctx), 1u);
+    EXPECT_NE(validationReport(*ctx).find("VUID-VkBufferCreateInfo-size"), std::string::npos)
+        << validationReport(*ctx);
+    clearValidationMessages(*ctx);
+    EXPECT_EQ(validationIssueCount(*ctx), 0u);
+}
+
+TEST(VulkanContextTest, EmbeddedShadersAreRegistered) {
+    for (const char* name : {"evaluate.comp", "tess.vert", "tess.tesc", "tess_triangle.tese",
+                             "tess_quad.tese", "tess_isoline.tese", "tess.frag"}) {
+        std::span<const uint32_t> spirv = findEmbeddedSpirv(name);
+        ASSERT_GT(spirv.size(), 5u) << name;
+        EXPECT_EQ(spirv[0], 0x07230203u) << name; // SPIR-V magic
+    }
+    EXPECT_TRUE(findEmbeddedSpirv("nope.comp").empty());
+}
+
+class VulkanBufferTest : public test::VulkanTest {};
+
+TEST_F(VulkanBufferTest, DeviceLocalRoundTripThroughStaging) {
+    std::vector<uint32_t> data(10000);
+    for (size_t i = 0; i < data.size(); ++i) data[i] = uint32_t(i * 2654435761u);
+    Result<GpuBuffer> b = createBuffer(*ctx, data.size() * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                       MemoryUsage::DeviceLocal);
+    ASSERT_TRUE(b.ok()) << b.error().message;
+    ASSERT_TRUE(uploadBuffer(*ctx, *b, data.data(), data.size() * 4).ok());
+    std::vector<uint32_t> back(data.size());
+    ASSERT_TRUE(readbackBuffer(*ctx, *b, back.data(), back.size() * 4).ok());
+    EXPECT_EQ(back, data);
+    destroyBuffer(*ctx, *b);
+}
+
+} // namespace
+} // namespace quintess

@@ -1,0 +1,120 @@
+// Shared helpers of the Vulkan tests: a validation-enabled context that fails the test on any
+// validation message, random patch data, and the GPU-vs-CPU comparison figures.
+#pragma once
+
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "quintess/evaluate.h"
+#include "quintess/vk_resources.h"
+#include "quintess/vulkan_context.h"
+
+namespace quintess::test {
+
+/// Validation (and synchronization validation) on. A missing device is a failure: lavapipe is
+/// always present where these tests run.
+inline std::unique_ptr<VulkanContext> makeValidatedContext() {
+    VulkanContextOptions o;
+    o.validation = true;
+    o.synchronizationValidation = true;
+    Result<std::unique_ptr<VulkanContext>> ctx = createVulkanContext(o);
+    EXPECT_TRUE(ctx.ok()) << (ctx.ok() ? "" : ctx.error().message);
+    if (!ctx) return nullptr;
+    return std::move(ctx).value();
+}
+
+/// Fixture: a validated context; TearDown fails the test if the validation layer said anything.
+class VulkanTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ctx = makeValidatedContext();
+        ASSERT_NE(ctx, nullptr);
+    }
+    void TearDown() override {
+        if (!ctx) return;
+        vkDeviceWaitIdle(ctx->device);
+        EXPECT_EQ(validationIssueCount(*ctx), 0u) << validationReport(*ctx);
+    }
+    std::unique_ptr<VulkanContext> ctx;
+};
+
+/// `patches` random quintic triangle patches: every control point in [-1,1]^3, w = 1, no
+/// sharing (a random net has no degenerate corners with probability 1).
+inline PatchTable randomQuinticTable(uint32_t patches, uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> d(-1.0, 1.0);
+    PatchTable t;
+    t.type = PatchType::QuinticTriangle;
+    for (uint32_t p = 0; p < patches * 21; ++p) {
+        t.controlPoints.push_back({d(rng), d(rng), d(rng), 1.0});
+        t.controlIndices.push_back(p);
+    }
+    return t;
+}
+
+/// A random rows x cols BB control grid with weights in [0.5, 2] (homogeneous (w x, w, y, w z, w)),
+/// cut into the (rows-3) x (cols-3) patches that share points the way a BB spline surface does.
+inline PatchTable randomBBSurfaceTable(uint32_t rows, uint32_t cols, uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> jitter(-0.3, 0.3), weight(0.5, 2.0);
+    PatchTable t;
+    t.type = PatchType::BBSurface;
+    for (uint32_t r = 0; r < rows; ++r)
+        for (uint32_t c = 0; c < cols; ++c) {
+            const double w = weight(rng);
+            const glm::dvec3 p(c + jitter(rng), r + jitter(rng), 2.0 * jitter(rng));
+            t.controlPoints.push_back({w * p, w});
+        }
+    for (uint32_t r = 0; r + 3 < rows; ++r)
+        for (uint32_t c = 0; c + 3 < cols; ++c)
+            for (uint32_t i = 0; i < 4; ++i)
+                for (uint32_t j = 0; j < 4; ++j) t.controlIndices.push_back((r + i) * cols + c + j);
+    return t;
+}
+
+/// A random BB curve through `points` homogeneous points, cut into points-3 segments.
+inline PatchTable randomBBCurveTable(uint32_t points, uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> jitter(-0.4, 0.4), weight(0.5, 2.0);
+    PatchTable t;
+    t.type = PatchType::BBCurve;
+    for (uint32_t i = 0; i < points; ++i) {
+        const double w = weight(rng);
+        const glm::dvec3 p(i + jitter(rng), jitter(rng), jitter(rng));
+        t.controlPoints.push_back({w * p, w});
+    }
+    for (uint32_t s = 0; s + 3 < points; ++s)
+        for (uint32_t i = 0; i < 4; ++i) t.controlIndices.push_back(s + i);
+    return t;
+}
+
+/// Random coordinates in each patch's domain, plus its corners.
+inline std::vector<PatchCoord> randomCoords(const PatchTable& t, uint32_t perPatch, uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> d(0.0, 1.0);
+    std::vector<PatchCoord> coords;
+    for (uint32_t p = 0; p < t.patchCount(); ++p) {
+        coords.push_back({p, 0.0, 0.0});
+        coords.push_back({p, 1.0, 0.0});
+        coords.push_back({p, 0.0, t.type == PatchType::BBCurve ? 0.0 : 1.0});
+        for (uint32_t i = 0; i < perPatch; ++i) {
+            double u = d(rng), v = t.type == PatchType::BBCurve ? 0.0 : d(rng);
+            if (t.type == PatchType::QuinticTriangle && u + v > 1.0) {
+                u = 1.0 - u;
+                v = 1.0 - v;
+            }
+            coords.push_back({p, u, v});
+        }
+    }
+    return coords;
+}
+
+/// Angle between two unit vectors (robust near 0).
+inline double angleBetween(const glm::dvec3& a, const glm::dvec3& b) {
+    return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+}
+
+} // namespace quintess::test
