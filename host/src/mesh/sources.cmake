@@ -2,6 +2,9 @@
 set(AREA_SOURCES
   mesh_topology.cpp
   mesh_generators.cpp
+  mesh_creases.cpp
+  mesh_normals.cpp
+  mesh_normals_loop.cpp
   read_mesh.cpp
   read_obj.cpp
   read_off.cpp

@@ -1,0 +1,66 @@
+// Per-corner normals, split into sectors at creases: file, angle-weighted, area-weighted, Loop.
+//
+// Angle weighting: G. Thuermer, C. A. Wuethrich, "Computing vertex normals from polygonal
+// facets", JGT 3(1), 1998. Area weighting: the sum of the unnormalized face normals (cross
+// products), i.e. weights proportional to the triangle areas. Loop: mesh_normals_loop.cpp.
+#include <cmath>
+#include <string>
+
+#include "mesh_describe.h"
+#include "mesh_normals_loop.h"
+#include "quintess/mesh_topology.h"
+
+namespace quintess {
+
+Result<std::vector<glm::dvec3>> computeCornerNormals(const TriangleMesh& mesh, const MeshTopology& topo,
+                                                     NormalMode mode, const std::vector<uint8_t>& creases) {
+    const size_t cornerCount = 3 * mesh.triangles.size();
+    if (topo.twin.size() != cornerCount || topo.vertexHalfedge.size() != mesh.positions.size())
+        return Error{detail::meshPrefix(mesh) + "the topology does not belong to this mesh"};
+    if (!creases.empty() && creases.size() != cornerCount)
+        return Error{detail::meshPrefix(mesh) + "crease flags must be given per half-edge (" +
+                     std::to_string(cornerCount) + "), got " + std::to_string(creases.size())};
+    if (mode == NormalMode::Auto) mode = mesh.cornerNormals.empty() ? NormalMode::Angle : NormalMode::File;
+    if (mode == NormalMode::File && mesh.cornerNormals.size() != cornerCount)
+        return Error{detail::meshPrefix(mesh) + "normals from the file were requested, but the file has none "
+                                                "(OBJ: vn with v//vn or v/vt/vn corners; PLY: nx ny nz; OFF: NOFF)"};
+
+    uint32_t sectorCount = 0;
+    const std::vector<uint32_t> sector = computeCornerSectors(mesh, topo, creases, &sectorCount);
+    if (mode == NormalMode::Loop) return detail::loopCornerNormals(mesh, sector, sectorCount);
+
+    std::vector<glm::dvec3> sum(sectorCount, glm::dvec3(0.0));
+    for (uint32_t t = 0; t < mesh.triangles.size(); ++t) {
+        const auto& tri = mesh.triangles[t];
+        const glm::dvec3 p[3] = {mesh.positions[tri[0]], mesh.positions[tri[1]], mesh.positions[tri[2]]};
+        const glm::dvec3 cross = glm::cross(p[1] - p[0], p[2] - p[0]);
+        const glm::dvec3 unit = glm::normalize(cross);
+        for (int c = 0; c < 3; ++c) {
+            const uint32_t corner = 3 * t + c;
+            switch (mode) {
+            case NormalMode::File: sum[sector[corner]] += mesh.cornerNormals[corner]; break;
+            case NormalMode::Area: sum[sector[corner]] += cross; break;
+            default: {
+                const glm::dvec3 e1 = p[(c + 1) % 3] - p[c], e2 = p[(c + 2) % 3] - p[c];
+                const double angle = std::atan2(glm::length(glm::cross(e1, e2)), glm::dot(e1, e2));
+                sum[sector[corner]] += angle * unit;
+            }
+            }
+        }
+    }
+    std::vector<glm::dvec3> normals(cornerCount);
+    for (uint32_t corner = 0; corner < cornerCount; ++corner) {
+        const glm::dvec3 n = sum[sector[corner]];
+        const double len = glm::length(n);
+        if (!(len > 0.0)) {
+            // Only file normals can cancel: geometric sums over a manifold fan are never zero.
+            return Error{detail::meshPrefix(mesh) + "the file normals around vertex " +
+                         std::to_string(mesh.triangles[corner / 3][corner % 3]) + " cancel out (at " +
+                         detail::describeTriangle(mesh, corner / 3) + ")"};
+        }
+        normals[corner] = n / len;
+    }
+    return normals;
+}
+
+} // namespace quintess
