@@ -14,3 +14,7 @@ if(TARGET CLI11::CLI11)
   target_link_libraries(quintess_cli PRIVATE CLI11::CLI11)
 endif()
 install(TARGETS quintess_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(QUINTESS_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

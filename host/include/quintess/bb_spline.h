@@ -22,6 +22,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -96,9 +97,12 @@ struct DenominatorBounds {
 /// Bounds the denominator sum_ij w_ij BB_i(v) BB_j(u) of one patch from its weights
 /// (BBSurface: 16, row-major like the control points; BBCurve: 4) by converting it to Bernstein
 /// form and subdividing. `upper - lower <= tolerance * max weight` unless the patch is proven
-/// non-positive earlier. provenPositive additionally requires lower >= 1e-9 * max weight: a
-/// denominator that small is a numerical pole.
-DenominatorBounds bbDenominatorBounds(PatchType type, const double* weights, double tolerance = 1e-6);
+/// non-positive earlier, or unless the lower bound reached `cutoff` first: a caller looking for
+/// the minimum over many patches passes the smallest value found so far, and boxes that cannot
+/// go below it are not refined (their positivity is still proven). provenPositive additionally
+/// requires lower >= 1e-9 * max weight: a denominator that small is a numerical pole.
+DenominatorBounds bbDenominatorBounds(PatchType type, const double* weights, double tolerance = 1e-6,
+                                      double cutoff = std::numeric_limits<double>::infinity());
 
 /// What `quintess check` measures on a BB patch table. Jumps are the largest differences of
 /// value, first partials (u, v) and second partials (uu, uv, vv) between the two patches meeting

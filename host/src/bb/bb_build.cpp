@@ -183,7 +183,8 @@ Result<BBSpline> build(PatchType type, uint32_t rows, uint32_t cols, std::span<c
     for (uint32_t p = 0; p < t.patchCount(); ++p) {
         double pw[16];
         for (uint32_t i = 0; i < ppp; ++i) pw[i] = t.point(p, i).w;
-        const DenominatorBounds b = bbDenominatorBounds(type, pw, options.denominatorTolerance);
+        // Patches that cannot beat the minimum found so far are only proven positive, not refined.
+        const DenominatorBounds b = bbDenominatorBounds(type, pw, options.denominatorTolerance, out.minDenominator);
         if (b.upper < out.minDenominator) {
             out.minDenominator = b.upper;
             out.minDenominatorPatch = p;

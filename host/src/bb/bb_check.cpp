@@ -109,7 +109,7 @@ Result<BBCheckReport> checkBBSpline(const PatchTable& t, const BBCheckOptions& o
     for (uint32_t p = 0; p < t.patchCount(); ++p) {
         double w[16];
         for (uint32_t i = 0; i < ppp; ++i) w[i] = t.point(p, i).w;
-        rep.minDenominator = std::min(rep.minDenominator, bbDenominatorBounds(t.type, w).upper);
+        rep.minDenominator = std::min(rep.minDenominator, bbDenominatorBounds(t.type, w, 1e-6, rep.minDenominator).upper);
     }
     return rep;
 }

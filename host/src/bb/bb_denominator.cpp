@@ -47,7 +47,8 @@ inline void split6(const double* in, size_t s, double* left, double* right) {
 }
 
 template <int NV>
-DenominatorBounds minimise(const std::array<double, NV * 6>& root, double maxWeight, double tolerance) {
+DenominatorBounds minimise(const std::array<double, NV * 6>& root, double maxWeight, double tolerance,
+                           double cutoff) {
     const double tolAbs = std::max(tolerance, 0.0) * maxWeight;
     const double safeAbs = kSafeRelative * maxWeight;
     DenominatorBounds out;
@@ -56,7 +57,9 @@ DenominatorBounds minimise(const std::array<double, NV * 6>& root, double maxWei
     auto attain = [&](double value, double u, double v) {
         if (value < out.upper) { out.upper = value; out.u = u; out.v = v; }
     };
-    std::vector<Box<NV>> stack;
+    // Reused across calls: the builder calls this once per patch.
+    thread_local std::vector<Box<NV>> stack;
+    stack.clear();
     stack.push_back({root, 0.0, 0.0, 1.0, 0});
     size_t processed = 0;
     while (!stack.empty()) {
@@ -70,9 +73,9 @@ DenominatorBounds minimise(const std::array<double, NV * 6>& root, double maxWei
             attain(b.c[30], b.u0, b.v0 + s);
             attain(b.c[35], b.u0 + s, b.v0 + s);
         }
-        // Done with this box when it cannot improve the minimum by more than the tolerance and it
-        // either proves safety or safety is already refuted elsewhere.
-        const bool settled = lo >= out.upper - tolAbs && (lo >= safeAbs || out.upper < safeAbs);
+        // Done with this box when it cannot improve the minimum by more than the tolerance (or
+        // below the caller's cutoff) and it either proves safety or safety is already refuted.
+        const bool settled = (lo >= out.upper - tolAbs || lo >= cutoff) && (lo >= safeAbs || out.upper < safeAbs);
         if (settled || b.depth >= kMaxDepth || ++processed > kMaxBoxes) {
             lower = std::min(lower, lo);
             continue;
@@ -101,7 +104,7 @@ DenominatorBounds minimise(const std::array<double, NV * 6>& root, double maxWei
 
 } // namespace
 
-DenominatorBounds bbDenominatorBounds(PatchType type, const double* w, double tolerance) {
+DenominatorBounds bbDenominatorBounds(PatchType type, const double* w, double tolerance, double cutoff) {
     using detail::kBBBernstein;
     assert(type == PatchType::BBSurface || type == PatchType::BBCurve);
     if (type == PatchType::BBCurve) {
@@ -111,7 +114,7 @@ DenominatorBounds bbDenominatorBounds(PatchType type, const double* w, double to
             maxW = std::max(maxW, std::abs(w[i]));
             for (int k = 0; k < 6; ++k) c[k] += w[i] * kBBBernstein[i][k];
         }
-        return minimise<1>(c, maxW, tolerance);
+        return minimise<1>(c, maxW, tolerance, cutoff);
     }
     // Separable: first along u (columns) for each row, then along v (rows).
     double rowsU[4][6] = {};
@@ -126,7 +129,7 @@ DenominatorBounds bbDenominatorBounds(PatchType type, const double* w, double to
     for (int j = 0; j < 6; ++j)
         for (int r = 0; r < 4; ++r)
             for (int k = 0; k < 6; ++k) c[j * 6 + k] += kBBBernstein[r][j] * rowsU[r][k];
-    return minimise<6>(c, maxW, tolerance);
+    return minimise<6>(c, maxW, tolerance, cutoff);
 }
 
 } // namespace quintess
