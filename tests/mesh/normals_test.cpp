@@ -204,3 +204,63 @@ TEST(Normals, FileNormalsThatCancelAreReported) {
     ASSERT_FALSE(n.ok());
     EXPECT_NE(n.error().message.find("the file normals around vertex 0 cancel out"), std::string::npos) << n.error().message;
 }
+
+namespace {
+
+// 1-ring of an interior vertex in fan-walk order (counter-clockwise seen from outside).
+std::vector<glm::dvec3> oneRing(const TriangleMesh& m, const MeshTopology& topo, uint32_t v) {
+    std::vector<glm::dvec3> ring;
+    uint32_t h = topo.vertexHalfedge[v];
+    do {
+        ring.push_back(m.positions[halfedgeTarget(m, h)]);
+        h = topo.nextAroundOrigin(h);
+    } while (h != kNoHalfedge && h != topo.vertexHalfedge[v]);
+    return ring;
+}
+
+} // namespace
+
+TEST(Normals, LoopMatchesTheClosedFormInteriorTangentsOnAPerturbedSphere) {
+    // Loop limit tangents at an interior vertex of valence n (Hoppe et al. 1994, eq. for the
+    // tangent masks): t1 = sum cos(2 pi i/n) p_i, t2 = sum sin(2 pi i/n) p_i over the 1-ring in
+    // counter-clockwise order; the normal is t1 x t2. Computed here without OpenSubdiv.
+    TriangleMesh m = makeIcosphere(2);
+    perturbVertices(m, 0.03, 11);
+    const MeshTopology topo = topologyOf(m);
+    const auto loop = normalsOf(m, topo, NormalMode::Loop);
+    double worst = 0;
+    for (uint32_t v = 0; v < m.positions.size(); ++v) {
+        const auto ring = oneRing(m, topo, v);
+        glm::dvec3 t1(0.0), t2(0.0);
+        for (size_t i = 0; i < ring.size(); ++i) {
+            const double a = 2 * M_PI * double(i) / double(ring.size());
+            t1 += std::cos(a) * ring[i];
+            t2 += std::sin(a) * ring[i];
+        }
+        worst = std::max(worst, angle(loop[topo.vertexHalfedge[v]], glm::normalize(glm::cross(t1, t2))));
+    }
+    EXPECT_LT(worst, 1e-12);
+}
+
+TEST(Normals, LoopOnPole64IsOutwardAndPerpendicularToTheBoundaryCurve) {
+    auto m = readMesh(QUINTESS_TEST_DATA_DIR "/meshes/loop_pole64.obj");
+    ASSERT_TRUE(m.ok());
+    const MeshTopology topo = topologyOf(*m);
+    const auto loop = normalsOf(*m, topo, NormalMode::Loop);
+    const auto angleWeighted = normalsOf(*m, topo, NormalMode::Angle);
+    double worstDeviation = 0, worstBoundaryDot = 0;
+    for (uint32_t v = 0; v < m->positions.size(); ++v) {
+        const uint32_t h = topo.vertexHalfedge[v];
+        worstDeviation = std::max(worstDeviation, angle(loop[h], angleWeighted[h]));
+        if (!topo.isBoundaryVertex[v]) continue;
+        // Boundary limit curve (cubic B-spline with EDGE_AND_CORNER) has tangent p_next - p_prev.
+        const glm::dvec3 next = m->positions[halfedgeTarget(*m, h)];
+        uint32_t last = h;
+        while (topo.nextAroundOrigin(last) != kNoHalfedge) last = topo.nextAroundOrigin(last);
+        const glm::dvec3 prev = m->positions[halfedgeOrigin(*m, MeshTopology::prev(last))];
+        worstBoundaryDot = std::max(worstBoundaryDot, std::abs(glm::dot(loop[h], glm::normalize(next - prev))));
+    }
+    std::printf("loop_pole64: Loop vs angle-weighted normals differ by up to %.2f deg\n", worstDeviation * 180 / M_PI);
+    EXPECT_LT(worstBoundaryDot, 1e-12);
+    EXPECT_LT(worstDeviation, 8 * M_PI / 180);  // measured 6.0 degrees
+}

@@ -15,7 +15,9 @@ namespace quintess {
 
 /// A triangle mesh as read from a file, after triangulation of polygons.
 struct TriangleMesh {
+    /// Vertex positions.
     std::vector<glm::dvec3> positions;
+    /// Vertex indices of each triangle (counter-clockwise seen from outside), 0-based.
     std::vector<std::array<uint32_t, 3>> triangles;
     /// Per-corner normals from the file (OBJ vn, PLY nx/ny/nz); empty when the file has none,
     /// otherwise 3 per triangle, in corner order.
@@ -28,6 +30,7 @@ struct TriangleMesh {
     std::string sourceName;
 };
 
+/// Mesh file formats understood by parseMesh (readMesh picks one by extension).
 enum class MeshFormat { Obj, Off, Ply };
 
 /// Reads OBJ, OFF or PLY (ASCII or binary little-endian), chosen by extension, case-insensitive.

@@ -18,6 +18,8 @@ namespace quintess {
 
 constexpr uint32_t kNoHalfedge = UINT32_MAX;
 
+/// Half-edge connectivity of a TriangleMesh (built and validated by buildTopology): a manifold,
+/// consistently oriented triangle mesh, possibly with boundaries.
 struct MeshTopology {
     /// Opposite half-edge of each half-edge (3 per triangle), kNoHalfedge on a boundary.
     std::vector<uint32_t> twin;
@@ -25,20 +27,25 @@ struct MeshTopology {
     /// (the one whose twin is kNoHalfedge), so a fan walk from it visits every incident triangle.
     /// kNoHalfedge for an unreferenced vertex (only when TopologyOptions allows them).
     std::vector<uint32_t> vertexHalfedge;
+    /// Per vertex: 1 when the vertex lies on a boundary (has an outgoing boundary half-edge).
     std::vector<uint8_t> isBoundaryVertex;
     /// Per half-edge: index of its undirected edge, in [0, edgeCount); a half-edge and its twin
     /// share one. Edges are numbered in order of first appearance (half-edge order).
     std::vector<uint32_t> edgeOfHalfedge;
+    /// Number of undirected edges (interior edges count once).
     uint32_t edgeCount = 0;
 
+    /// The triangle that half-edge h belongs to.
     static uint32_t triangleOf(uint32_t h) { return h / 3; }
+    /// The next half-edge in h's triangle (starts where h ends).
     static uint32_t next(uint32_t h) { return h - h % 3 + (h % 3 + 1) % 3; }
+    /// The previous half-edge in h's triangle (ends where h starts).
     static uint32_t prev(uint32_t h) { return h - h % 3 + (h % 3 + 2) % 3; }
 
     /// The next outgoing half-edge around the origin vertex of outgoing half-edge h:
-    /// twin(prev(h)), i.e. the fan is walked from a boundary start towards the other boundary
-    /// (clockwise seen from outside for counter-clockwise triangles). kNoHalfedge at the
-    /// boundary. Walking from vertexHalfedge[v] until kNoHalfedge or back to the start visits
+    /// twin(prev(h)): for counter-clockwise triangles the fan is walked counter-clockwise seen
+    /// from outside (target(next) follows target(h) in the 1-ring), from the outgoing boundary
+    /// half-edge of a boundary vertex to its last triangle. kNoHalfedge past the boundary. Walking from vertexHalfedge[v] until kNoHalfedge or back to the start visits
     /// every triangle around v exactly once.
     uint32_t nextAroundOrigin(uint32_t h) const { return twin[prev(h)]; }
 };
@@ -51,6 +58,7 @@ inline uint32_t halfedgeTarget(const TriangleMesh& mesh, uint32_t h) {
     return mesh.triangles[h / 3][(h % 3 + 1) % 3];
 }
 
+/// What buildTopology accepts beyond a clean manifold mesh.
 struct TopologyOptions {
     /// Unreferenced (isolated) vertices: when true they are accepted and kept — indices are not
     /// renumbered, the vertex gets vertexHalfedge = kNoHalfedge and isBoundaryVertex = 0, and
