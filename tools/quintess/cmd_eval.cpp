@@ -1,9 +1,12 @@
-// quintess eval PATCHES --coords COORDS [--derivatives 0|1|2] [--device cpu]
+// quintess eval PATCHES --coords COORDS [--derivatives 0|1|2] [--device cpu|vulkan]
 //
 // COORDS: text, one "patch u v" per line (curves: "segment t 0"); blank lines and lines starting
 // with '#' are skipped. Output: one line per coordinate, x y z [du dv [duu duv dvv]], every
-// number printed with %.17g so that it round-trips to the same double.
+// number printed with %.17g so that it round-trips to the same double. --device vulkan evaluates
+// with the compute evaluator (float; gpu_evaluator.h) on the device QUINTESS_DEVICE selects and
+// prints its float results widened to double, in the same format.
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -11,6 +14,7 @@
 
 #include "commands.h"
 #include "quintess/evaluate.h"
+#include "quintess/gpu_evaluator.h"
 #include "../../host/src/common/atomic_file.h"
 
 namespace quintess::cli {
@@ -55,6 +59,44 @@ Result<std::vector<PatchCoord>> readCoords(const std::string& path, const PatchT
     return coords;
 }
 
+/// All samples on the GPU; only the outputs `derivatives` asks for are filled.
+Result<std::vector<PatchSample>> evaluateOnVulkan(const PatchTable& table,
+                                                  const std::vector<PatchCoord>& coords, int derivatives) {
+    Result<std::unique_ptr<VulkanContext>> ctx = createVulkanContext();
+    if (!ctx) return Error{"--device vulkan: " + ctx.error().message};
+    VulkanContext& c = **ctx;
+    Result<GpuEvaluator> evaluator = createGpuEvaluator(c);
+    if (!evaluator) return evaluator.error();
+    Result<GpuPatchTable> gpuTable = uploadPatchTable(c, table);
+    if (!gpuTable) {
+        destroyGpuEvaluator(c, *evaluator);
+        return gpuTable.error();
+    }
+    std::vector<PatchSample> samples(coords.size());
+    // PatchSample is 7 dvec3s: describe its members as strided double outputs.
+    double* base = samples.empty() ? nullptr : &samples[0].position.x;
+    const size_t stride = sizeof(PatchSample) / sizeof(double);
+    auto at = [&](size_t memberOffset) { return BufferDescriptor{memberOffset / sizeof(double), 3, stride}; };
+    EvalOutputs out;
+    if (base) {
+        out.position = base; out.positionDesc = at(offsetof(PatchSample, position));
+        if (derivatives >= 1) {
+            out.du = base; out.duDesc = at(offsetof(PatchSample, du));
+            out.dv = base; out.dvDesc = at(offsetof(PatchSample, dv));
+        }
+        if (derivatives >= 2) {
+            out.duu = base; out.duuDesc = at(offsetof(PatchSample, duu));
+            out.duv = base; out.duvDesc = at(offsetof(PatchSample, duv));
+            out.dvv = base; out.dvvDesc = at(offsetof(PatchSample, dvv));
+        }
+    }
+    Status s = evaluatePatchesGpu(c, *evaluator, *gpuTable, coords.data(), coords.size(), out);
+    destroyGpuPatchTable(c, *gpuTable);
+    destroyGpuEvaluator(c, *evaluator);
+    if (!s) return s.error();
+    return samples;
+}
+
 int runEval(const EvalArgs& a) {
     Result<PatchTable> table = readPatchFile(a.patches);
     if (!table) return fail("eval", table.error().message);
@@ -68,8 +110,14 @@ int runEval(const EvalArgs& a) {
         out += buf;
     };
     auto vec = [&](const glm::dvec3& p) { num(p.x); num(p.y); num(p.z); };
-    for (const PatchCoord& c : *coords) {
-        const PatchSample s = evaluatePatch(*table, c, a.derivatives);
+    std::vector<PatchSample> gpuSamples;
+    if (a.device == "vulkan") {
+        Result<std::vector<PatchSample>> r = evaluateOnVulkan(*table, *coords, a.derivatives);
+        if (!r) return fail("eval", r.error().message);
+        gpuSamples = std::move(r).value();
+    }
+    for (size_t i = 0; i < coords->size(); ++i) {
+        const PatchSample s = a.device == "vulkan" ? gpuSamples[i] : evaluatePatch(*table, (*coords)[i], a.derivatives);
         vec(s.position);
         if (a.derivatives >= 1) { vec(s.du); vec(s.dv); }
         if (a.derivatives >= 2) { vec(s.duu); vec(s.duv); vec(s.dvv); }
@@ -88,8 +136,10 @@ void addEvalCommand(CLI::App& app, int& exitCode) {
     cmd->add_option("--coords", args->coords, "Text file, one 'patch u v' per line (curves: 'segment t 0')")->required();
     cmd->add_option("--derivatives", args->derivatives, "0: x y z; 1: also du dv; 2: also duu duv dvv")
         ->check(CLI::Range(0, 2));
-    cmd->add_option("--device", args->device, "Evaluator: cpu (double precision reference)")
-        ->check(CLI::IsMember({"cpu"}));
+    cmd->add_option("--device", args->device,
+                    "Evaluator: cpu (double precision reference) or vulkan (compute shader, float; "
+                    "device from env QUINTESS_DEVICE, see `quintess info`)")
+        ->check(CLI::IsMember({"cpu", "vulkan"}));
     cmd->callback([args, &exitCode] { exitCode = runEval(*args); });
 }
 

@@ -192,7 +192,7 @@ Status selectDevice(VulkanContext& ctx, const VulkanContextOptions& o) {
     for (uint32_t i = 0; i < devices->size(); ++i) infos.push_back(queryDevice((*devices)[i], i));
 
     std::string selector = o.device;
-    std::string source = "the device option";
+    std::string source = "device selector";
     if (selector.empty()) {
         if (const char* env = std::getenv("QUINTESS_DEVICE")) selector = env;
         source = "QUINTESS_DEVICE";

@@ -7,5 +7,6 @@ set(AREA_SOURCES
   submit.cpp
   targets.cpp
   shader_modules.cpp
-  pipelines.cpp)
+  pipelines.cpp
+  gpu_evaluator.cpp)
 set(AREA_DEPS qt_common Vulkan::Vulkan)

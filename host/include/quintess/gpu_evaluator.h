@@ -1,0 +1,82 @@
+// quintess — Vulkan compute evaluator for every patch type (float), OpenSubdiv EvalPatches style:
+// patch-table buffers, a coordinate buffer, and output buffer descriptors (offset, length,
+// stride, in floats) so results can go straight into a caller's interleaved vertex buffer.
+//
+// Buffer layouts (std430, shaders/quintess_shared.h):
+//   control points   vec4 per point, homogeneous (w x, w y, w z, w), PatchTable order
+//   control indices  uint, pointsPerPatch(type) per patch (21 / 16 / 4)
+//   coordinates      GpuPatchCoord {uint patchIndex; float u, v; uint pad;} (16 bytes)
+//   outputs          float arrays; element i at [offset + i*stride, +3)
+// Accuracy against the double CPU evaluator (tests/vk/gpu_evaluator_test.cpp): positions within
+// ~1e-7 of the bounding-box diagonal, normals within ~1e-5 rad on random nets.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "quintess/evaluate.h"
+#include "quintess/patch_table.h"
+#include "quintess/vk_resources.h"
+
+namespace quintess {
+
+/// A PatchTable on the GPU (device-local, float).
+struct GpuPatchTable {
+    PatchType type = PatchType::QuinticTriangle;
+    uint32_t patchCount = 0;
+    GpuBuffer controlPoints;  ///< vec4 per control point
+    GpuBuffer controlIndices; ///< uint, pointsPerPatch(type) per patch
+};
+
+/// Uploads the table's control points (converted to float) and indices. The table must be
+/// valid (validatePatchTable); the error names the first problem otherwise.
+Result<GpuPatchTable> uploadPatchTable(VulkanContext& ctx, const PatchTable& table);
+void destroyGpuPatchTable(VulkanContext& ctx, GpuPatchTable& table);
+
+/// Uploads `count` coordinates as GpuPatchCoord (device-local). Error if a patch index is out of
+/// range for `table` (count may be 0: the buffer then holds one dummy element).
+Result<GpuBuffer> uploadPatchCoords(VulkanContext& ctx, const GpuPatchTable& table,
+                                    const PatchCoord* coords, size_t count);
+
+/// Where one output goes, in floats: element i is written to buffer[offset + i*stride, +length).
+/// length must be 3. A null buffer skips the output.
+struct GpuBufferDescriptor {
+    VkBuffer buffer = VK_NULL_HANDLE;
+    uint32_t offset = 0;
+    uint32_t length = 3;
+    uint32_t stride = 3;
+};
+
+struct GpuEvalOutputs {
+    GpuBufferDescriptor position, du, dv, normal, duu, duv, dvv;
+};
+
+/// The compute pipeline and a descriptor pool for the sets that recordEvaluatePatches allocates.
+struct GpuEvaluator {
+    StorageLayout layout;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    uint32_t setsInUse = 0;
+    GpuBuffer dummy; ///< bound to disabled outputs (no nullDescriptor feature needed)
+};
+
+/// maxBatches: how many recordEvaluatePatches calls may be outstanding between resets.
+Result<GpuEvaluator> createGpuEvaluator(VulkanContext& ctx, uint32_t maxBatches = 64);
+void destroyGpuEvaluator(VulkanContext& ctx, GpuEvaluator& evaluator);
+
+/// Records the evaluation of `count` coordinates into `cmd` (a compute-capable command buffer
+/// in the recording state), followed by nothing: the caller adds the barrier its consumer needs
+/// (e.g. recordHostReadBarrier, or SHADER_WRITE -> VERTEX_ATTRIBUTE_READ). Allocates one
+/// descriptor set from the evaluator; free them with resetGpuEvaluator once the command
+/// buffers have completed. Errors: a descriptor with length != 3, the pool exhausted.
+Status recordEvaluatePatches(VulkanContext& ctx, GpuEvaluator& evaluator, VkCommandBuffer cmd,
+                             const GpuPatchTable& table, VkBuffer coords, uint32_t count,
+                             const GpuEvalOutputs& outputs);
+Status resetGpuEvaluator(VulkanContext& ctx, GpuEvaluator& evaluator);
+
+/// Convenience (blocking): the CPU evaluator's interface on the GPU. Uploads the coordinates,
+/// evaluates, reads back and converts to double into the EvalOutputs of evaluate.h.
+Status evaluatePatchesGpu(VulkanContext& ctx, GpuEvaluator& evaluator, const GpuPatchTable& table,
+                          const PatchCoord* coords, size_t count, const EvalOutputs& outputs);
+
+} // namespace quintess

@@ -1,0 +1,222 @@
+// The Vulkan compute evaluator (gpu_evaluator.h); shader: shaders/evaluate.comp, which shares
+// its basis code (quintess_eval.glsl) with the tessellation stages.
+#include <cstring>
+
+#include "quintess/gpu_evaluator.h"
+#include "quintess_shared.h"
+#include "vk_check.h"
+
+namespace quintess {
+
+Result<GpuPatchTable> uploadPatchTable(VulkanContext& ctx, const PatchTable& table) {
+    QT_TRY(validatePatchTable(table));
+    GpuPatchTable g;
+    g.type = table.type;
+    g.patchCount = table.patchCount();
+    std::vector<glm::vec4> points(table.controlPoints.size());
+    for (size_t i = 0; i < points.size(); ++i) points[i] = glm::vec4(table.controlPoints[i]);
+    // Zero-sized buffers are invalid: keep at least one element.
+    const VkDeviceSize pointBytes = std::max<size_t>(1, points.size()) * sizeof(glm::vec4);
+    const VkDeviceSize indexBytes = std::max<size_t>(1, table.controlIndices.size()) * sizeof(uint32_t);
+    Result<GpuBuffer> cp = createBuffer(ctx, pointBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal);
+    if (!cp) return cp.error();
+    g.controlPoints = *cp;
+    Result<GpuBuffer> idx = createBuffer(ctx, indexBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal);
+    if (!idx) {
+        destroyGpuPatchTable(ctx, g);
+        return idx.error();
+    }
+    g.controlIndices = *idx;
+    Status s = uploadBuffer(ctx, g.controlPoints, points.data(), points.size() * sizeof(glm::vec4));
+    if (s) s = uploadBuffer(ctx, g.controlIndices, table.controlIndices.data(),
+                            table.controlIndices.size() * sizeof(uint32_t));
+    if (!s) {
+        destroyGpuPatchTable(ctx, g);
+        return s.error();
+    }
+    return g;
+}
+
+void destroyGpuPatchTable(VulkanContext& ctx, GpuPatchTable& t) {
+    destroyBuffer(ctx, t.controlPoints);
+    destroyBuffer(ctx, t.controlIndices);
+    t = GpuPatchTable{};
+}
+
+Result<GpuBuffer> uploadPatchCoords(VulkanContext& ctx, const GpuPatchTable& table,
+                                    const PatchCoord* coords, size_t count) {
+    std::vector<gpu::GpuPatchCoord> g(std::max<size_t>(1, count), gpu::GpuPatchCoord{0, 0.0f, 0.0f, 0});
+    for (size_t i = 0; i < count; ++i) {
+        if (coords[i].patch >= table.patchCount)
+            return Error{"coordinate " + std::to_string(i) + ": patch " + std::to_string(coords[i].patch) +
+                         " out of range (" + std::to_string(table.patchCount) + " patches)"};
+        g[i] = {coords[i].patch, float(coords[i].u), float(coords[i].v), 0};
+    }
+    Result<GpuBuffer> b = createBuffer(ctx, g.size() * sizeof(gpu::GpuPatchCoord),
+                                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal);
+    if (!b) return b.error();
+    Status s = uploadBuffer(ctx, *b, g.data(), g.size() * sizeof(gpu::GpuPatchCoord));
+    if (!s) {
+        destroyBuffer(ctx, *b);
+        return s.error();
+    }
+    return b;
+}
+
+Result<GpuEvaluator> createGpuEvaluator(VulkanContext& ctx, uint32_t maxBatches) {
+    GpuEvaluator e;
+    auto fail = [&](const Error& err) -> Result<GpuEvaluator> {
+        destroyGpuEvaluator(ctx, e);
+        return err;
+    };
+    Result<StorageLayout> layout = createStorageLayout(ctx, QT_BINDING_COUNT_COMPUTE, VK_SHADER_STAGE_COMPUTE_BIT,
+                                                       sizeof(gpu::GpuEvalParams));
+    if (!layout) return fail(layout.error());
+    e.layout = *layout;
+    Result<VkPipeline> pipeline = createComputePipeline(ctx, e.layout.layout, "evaluate.comp");
+    if (!pipeline) return fail(pipeline.error());
+    e.pipeline = *pipeline;
+    const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, maxBatches * QT_BINDING_COUNT_COMPUTE};
+    VkDescriptorPoolCreateInfo poolInfo = detail::vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
+    poolInfo.maxSets = maxBatches;
+    poolInfo.poolSizeCount = 1;
+    poolInfo.pPoolSizes = &size;
+    const VkResult r = vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &e.pool);
+    if (r != VK_SUCCESS) return fail(detail::vkError(r, "vkCreateDescriptorPool", __FILE__, __LINE__));
+    Result<GpuBuffer> dummy = createBuffer(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal);
+    if (!dummy) return fail(dummy.error());
+    e.dummy = *dummy;
+    return e;
+}
+
+void destroyGpuEvaluator(VulkanContext& ctx, GpuEvaluator& e) {
+    if (e.pipeline) vkDestroyPipeline(ctx.device, e.pipeline, nullptr);
+    if (e.pool) vkDestroyDescriptorPool(ctx.device, e.pool, nullptr);
+    destroyStorageLayout(ctx, e.layout);
+    destroyBuffer(ctx, e.dummy);
+    e = GpuEvaluator{};
+}
+
+Status resetGpuEvaluator(VulkanContext& ctx, GpuEvaluator& e) {
+    QT_VK_CHECK(vkResetDescriptorPool(ctx.device, e.pool, 0));
+    e.setsInUse = 0;
+    return {};
+}
+
+Status recordEvaluatePatches(VulkanContext& ctx, GpuEvaluator& e, VkCommandBuffer cmd,
+                             const GpuPatchTable& table, VkBuffer coords, uint32_t count,
+                             const GpuEvalOutputs& out) {
+    const GpuBufferDescriptor* descs[QT_OUTPUT_COUNT] = {};
+    descs[QT_OUTPUT_POSITION] = &out.position;
+    descs[QT_OUTPUT_DU] = &out.du;
+    descs[QT_OUTPUT_DV] = &out.dv;
+    descs[QT_OUTPUT_NORMAL] = &out.normal;
+    descs[QT_OUTPUT_DUU] = &out.duu;
+    descs[QT_OUTPUT_DUV] = &out.duv;
+    descs[QT_OUTPUT_DVV] = &out.dvv;
+    gpu::GpuEvalParams params{};
+    params.coordCount = count;
+    params.patchType = uint32_t(table.type);
+    VkBuffer buffers[QT_BINDING_COUNT_COMPUTE] = {table.controlPoints.buffer, table.controlIndices.buffer, coords};
+    for (uint32_t i = 0; i < QT_OUTPUT_COUNT; ++i) {
+        const GpuBufferDescriptor& d = *descs[i];
+        buffers[QT_BINDING_OUTPUT0 + i] = d.buffer ? d.buffer : e.dummy.buffer;
+        if (!d.buffer) continue;
+        if (d.length != 3) return Error{"recordEvaluatePatches: output length must be 3, got " + std::to_string(d.length)};
+        params.outputMask |= 1u << i;
+        params.outputOffset[i] = d.offset;
+        params.outputStride[i] = d.stride;
+    }
+    if (count == 0) return {};
+
+    VkDescriptorSetAllocateInfo alloc = detail::vkStruct<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
+    alloc.descriptorPool = e.pool;
+    alloc.descriptorSetCount = 1;
+    alloc.pSetLayouts = &e.layout.setLayout;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    const VkResult r = vkAllocateDescriptorSets(ctx.device, &alloc, &set);
+    if (r == VK_ERROR_OUT_OF_POOL_MEMORY || r == VK_ERROR_FRAGMENTED_POOL)
+        return Error{"recordEvaluatePatches: all descriptor sets of the evaluator are in use (" +
+                     std::to_string(e.setsInUse) + "); call resetGpuEvaluator after the work completed"};
+    QT_VK_CHECK(r);
+    ++e.setsInUse;
+    VkDescriptorBufferInfo infos[QT_BINDING_COUNT_COMPUTE];
+    VkWriteDescriptorSet writes[QT_BINDING_COUNT_COMPUTE];
+    for (uint32_t i = 0; i < QT_BINDING_COUNT_COMPUTE; ++i) {
+        infos[i] = {buffers[i], 0, VK_WHOLE_SIZE};
+        writes[i] = detail::vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
+        writes[i].dstSet = set;
+        writes[i].dstBinding = i;
+        writes[i].descriptorCount = 1;
+        writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        writes[i].pBufferInfo = &infos[i];
+    }
+    vkUpdateDescriptorSets(ctx.device, QT_BINDING_COUNT_COMPUTE, writes, 0, nullptr);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, e.pipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, e.layout.layout, 0, 1, &set, 0, nullptr);
+    vkCmdPushConstants(cmd, e.layout.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
+    vkCmdDispatch(cmd, (count + QT_EVAL_WORKGROUP_SIZE - 1) / QT_EVAL_WORKGROUP_SIZE, 1, 1);
+    return {};
+}
+
+Status evaluatePatchesGpu(VulkanContext& ctx, GpuEvaluator& e, const GpuPatchTable& table,
+                          const PatchCoord* coords, size_t count, const EvalOutputs& out) {
+    if (count == 0) return {};
+    if (count > UINT32_MAX / 24) return Error{"evaluatePatchesGpu: too many coordinates"};
+    Result<GpuBuffer> coordBuffer = uploadPatchCoords(ctx, table, coords, count);
+    if (!coordBuffer) return coordBuffer.error();
+    // One host-visible buffer, the requested outputs side by side (3 floats each per coordinate).
+    double* const cpu[QT_OUTPUT_COUNT] = {out.position, out.du, out.dv, out.normal, out.duu, out.duv, out.dvv};
+    const BufferDescriptor* const cpuDesc[QT_OUTPUT_COUNT] = {&out.positionDesc, &out.duDesc, &out.dvDesc,
+                                                              &out.normalDesc, &out.duuDesc, &out.duvDesc, &out.dvvDesc};
+    uint32_t used = 0;
+    for (double* p : cpu) used += p ? 1 : 0;
+    if (used == 0) {
+        destroyBuffer(ctx, *coordBuffer);
+        return {};
+    }
+    const uint32_t stride = 3 * used;
+    Result<GpuBuffer> result = createBuffer(ctx, VkDeviceSize(count) * stride * sizeof(float),
+                                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible);
+    if (!result) {
+        destroyBuffer(ctx, *coordBuffer);
+        return result.error();
+    }
+    GpuEvalOutputs g;
+    GpuBufferDescriptor* const gd[QT_OUTPUT_COUNT] = {&g.position, &g.du, &g.dv, &g.normal, &g.duu, &g.duv, &g.dvv};
+    uint32_t offset = 0;
+    for (uint32_t i = 0; i < QT_OUTPUT_COUNT; ++i)
+        if (cpu[i]) {
+            *gd[i] = {result->buffer, offset, 3, stride};
+            offset += 3;
+        }
+    Status recorded;
+    Status s = submitOneShot(ctx, [&](VkCommandBuffer cmd) {
+        recorded = recordEvaluatePatches(ctx, e, cmd, table, coordBuffer->buffer, uint32_t(count), g);
+        recordHostReadBarrier(cmd);
+    });
+    if (s && !recorded) s = recorded;
+    std::vector<float> values;
+    if (s) {
+        values.resize(size_t(count) * stride);
+        s = readbackBuffer(ctx, *result, values.data(), values.size() * sizeof(float));
+    }
+    if (s) {
+        for (size_t k = 0; k < count; ++k)
+            for (uint32_t i = 0; i < QT_OUTPUT_COUNT; ++i) {
+                if (!cpu[i]) continue;
+                const float* src = &values[k * stride + gd[i]->offset];
+                double* dst = cpu[i] + cpuDesc[i]->offset + k * cpuDesc[i]->stride;
+                dst[0] = src[0];
+                dst[1] = src[1];
+                dst[2] = src[2];
+            }
+    }
+    Status reset = resetGpuEvaluator(ctx, e);
+    destroyBuffer(ctx, *result);
+    destroyBuffer(ctx, *coordBuffer);
+    if (s && !reset) s = reset;
+    return s;
+}
+
+} // namespace quintess

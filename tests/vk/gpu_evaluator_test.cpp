@@ -1,0 +1,183 @@
+// The compute evaluator against the CPU reference: every patch type, random data, tolerances
+// relative to the bounding box (positions 1e-5 of the diagonal, normals 1e-4 rad).
+#include <chrono>
+
+#include "quintess/gpu_evaluator.h"
+#include "vk_test_util.h"
+
+namespace quintess {
+namespace {
+
+struct Figures {
+    double position = 0, du = 0, dv = 0, normalAngle = 0;
+};
+
+class GpuEvaluatorTest : public test::VulkanTest {
+protected:
+    void SetUp() override {
+        test::VulkanTest::SetUp();
+        ASSERT_NE(ctx, nullptr);
+        Result<GpuEvaluator> e = createGpuEvaluator(*ctx);
+        ASSERT_TRUE(e.ok()) << e.error().message;
+        evaluator = *e;
+    }
+    void TearDown() override {
+        if (ctx) destroyGpuEvaluator(*ctx, evaluator);
+        test::VulkanTest::TearDown();
+    }
+
+    /// Evaluates on both sides; returns the largest differences (position relative to the
+    /// bounding-box diagonal, derivatives relative to the largest CPU derivative).
+    Figures compare(const PatchTable& table, const std::vector<PatchCoord>& coords, const char* what) {
+        Figures f;
+        Result<GpuPatchTable> g = uploadPatchTable(*ctx, table);
+        EXPECT_TRUE(g.ok()) << (g.ok() ? "" : g.error().message);
+        if (!g) return f;
+        const size_t n = coords.size();
+        // Interleaved like a vertex buffer: position, du, dv, normal = 12 doubles per point.
+        std::vector<double> gpuOut(n * 12), cpuOut(n * 12);
+        EvalOutputs o;
+        o.position = o.du = o.dv = o.normal = nullptr;
+        auto wire = [&](std::vector<double>& buf) {
+            EvalOutputs e;
+            e.position = buf.data(); e.positionDesc = {0, 3, 12};
+            e.du = buf.data();       e.duDesc = {3, 3, 12};
+            e.dv = buf.data();       e.dvDesc = {6, 3, 12};
+            e.normal = buf.data();   e.normalDesc = {9, 3, 12};
+            return e;
+        };
+        const auto t0 = std::chrono::steady_clock::now();
+        Status s = evaluatePatchesGpu(*ctx, evaluator, *g, coords.data(), n, wire(gpuOut));
+        const auto t1 = std::chrono::steady_clock::now();
+        EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.error().message);
+        evaluatePatches(table, coords.data(), n, wire(cpuOut));
+        const auto t2 = std::chrono::steady_clock::now();
+        const double diag = boundingBox(table).diagonal();
+        double maxDeriv = 0;
+        for (size_t i = 0; i < n; ++i)
+            for (int k = 3; k < 9; ++k) maxDeriv = std::max(maxDeriv, std::abs(cpuOut[i * 12 + k]));
+        for (size_t i = 0; i < n; ++i) {
+            auto v3 = [&](const std::vector<double>& b, int at) {
+                return glm::dvec3(b[i * 12 + at], b[i * 12 + at + 1], b[i * 12 + at + 2]);
+            };
+            f.position = std::max(f.position, glm::length(v3(gpuOut, 0) - v3(cpuOut, 0)) / diag);
+            f.du = std::max(f.du, glm::length(v3(gpuOut, 3) - v3(cpuOut, 3)) / maxDeriv);
+            f.dv = std::max(f.dv, glm::length(v3(gpuOut, 6) - v3(cpuOut, 6)) / maxDeriv);
+            if (table.type != PatchType::BBCurve)
+                f.normalAngle = std::max(f.normalAngle, test::angleBetween(v3(gpuOut, 9), v3(cpuOut, 9)));
+        }
+        std::printf("[ figures  ] %s: %zu points, position %.3g of bbox diag, du %.3g, dv %.3g (rel. to max "
+                    "|d|), normal angle %.3g rad; GPU %.1f ms incl. upload/readback, CPU %.1f ms\n",
+                    what, n, f.position, f.du, f.dv, f.normalAngle,
+                    1e3 * std::chrono::duration<double>(t1 - t0).count(),
+                    1e3 * std::chrono::duration<double>(t2 - t1).count());
+        destroyGpuPatchTable(*ctx, *g);
+        return f;
+    }
+
+    GpuEvaluator evaluator;
+};
+
+TEST_F(GpuEvaluatorTest, RandomQuinticNetsMatchCpu) {
+    const PatchTable t = test::randomQuinticTable(64, 21);
+    const Figures f = compare(t, test::randomCoords(t, 200, 5), "quintic triangles");
+    EXPECT_LE(f.position, 1e-5);
+    EXPECT_LE(f.normalAngle, 1e-4);
+    EXPECT_LE(f.du, 1e-5);
+    EXPECT_LE(f.dv, 1e-5);
+}
+
+TEST_F(GpuEvaluatorTest, RandomRationalBBGridsMatchCpu) {
+    const PatchTable t = test::randomBBSurfaceTable(9, 12, 8);
+    const Figures f = compare(t, test::randomCoords(t, 200, 6), "rational BB surfaces");
+    EXPECT_LE(f.position, 1e-5);
+    EXPECT_LE(f.normalAngle, 1e-4);
+    EXPECT_LE(f.du, 1e-5);
+    EXPECT_LE(f.dv, 1e-5);
+}
+
+TEST_F(GpuEvaluatorTest, RandomRationalBBCurvesMatchCpu) {
+    const PatchTable t = test::randomBBCurveTable(30, 4);
+    const Figures f = compare(t, test::randomCoords(t, 200, 7), "rational BB curves");
+    EXPECT_LE(f.position, 1e-5);
+    EXPECT_LE(f.du, 1e-5);
+}
+
+// A collapsed corner (all of b_500's neighbours at b_500 itself is too much: collapse only the
+// first row's direction) must give a finite unit normal close to the CPU fallback.
+TEST_F(GpuEvaluatorTest, DegenerateCornerNormalMatchesCpuFallback) {
+    PatchTable t = test::randomQuinticTable(1, 99);
+    // du = 5 (b_410 - b_500) = 0 at corner (0,0): the corner is degenerate.
+    t.controlPoints[quinticIndex(1, 0)] = t.controlPoints[quinticIndex(0, 0)];
+    std::vector<PatchCoord> coords = {{0, 0.0, 0.0}};
+    Result<GpuPatchTable> g = uploadPatchTable(*ctx, t);
+    ASSERT_TRUE(g.ok());
+    std::vector<double> normal(3);
+    EvalOutputs o;
+    o.normal = normal.data();
+    ASSERT_TRUE(evaluatePatchesGpu(*ctx, evaluator, *g, coords.data(), 1, o).ok());
+    const PatchSample cpu = evaluatePatch(t, coords[0], 1);
+    ASSERT_NEAR(glm::length(cpu.normal), 1.0, 1e-12);
+    EXPECT_NEAR(glm::length(glm::dvec3(normal[0], normal[1], normal[2])), 1.0, 1e-6);
+    const double angle = test::angleBetween(cpu.normal, glm::dvec3(normal[0], normal[1], normal[2]));
+    std::printf("[ figures  ] degenerate corner normal angle GPU vs CPU %.3g rad\n", angle);
+    EXPECT_LE(angle, 1e-4);
+    destroyGpuPatchTable(*ctx, *g);
+}
+
+TEST_F(GpuEvaluatorTest, OutOfRangePatchIsAnError) {
+    const PatchTable t = test::randomQuinticTable(2, 1);
+    Result<GpuPatchTable> g = uploadPatchTable(*ctx, t);
+    ASSERT_TRUE(g.ok());
+    const PatchCoord bad{5, 0.1, 0.1};
+    std::vector<double> pos(3);
+    EvalOutputs o;
+    o.position = pos.data();
+    Status s = evaluatePatchesGpu(*ctx, evaluator, *g, &bad, 1, o);
+    ASSERT_FALSE(s.ok());
+    EXPECT_NE(s.error().message.find("patch 5 out of range"), std::string::npos) << s.error().message;
+    destroyGpuPatchTable(*ctx, *g);
+}
+
+TEST_F(GpuEvaluatorTest, ThroughputAgainstCpu) {
+    const PatchTable t = test::randomQuinticTable(256, 3);
+    const std::vector<PatchCoord> coords = test::randomCoords(t, 1000, 9);
+    Result<GpuPatchTable> g = uploadPatchTable(*ctx, t);
+    ASSERT_TRUE(g.ok());
+    Result<GpuBuffer> c = uploadPatchCoords(*ctx, *g, coords.data(), coords.size());
+    ASSERT_TRUE(c.ok());
+    const uint32_t n = uint32_t(coords.size());
+    Result<GpuBuffer> out = createBuffer(*ctx, VkDeviceSize(n) * 6 * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                         MemoryUsage::DeviceLocal);
+    ASSERT_TRUE(out.ok());
+    GpuEvalOutputs o;
+    o.position = {out->buffer, 0, 3, 6};
+    o.normal = {out->buffer, 3, 3, 6};
+    double best = 1e30;
+    for (int rep = 0; rep < 3; ++rep) {
+        const auto t0 = std::chrono::steady_clock::now();
+        Status recorded;
+        ASSERT_TRUE(submitOneShot(*ctx, [&](VkCommandBuffer cmd) {
+            recorded = recordEvaluatePatches(*ctx, evaluator, cmd, *g, c->buffer, n, o);
+        }).ok());
+        ASSERT_TRUE(recorded.ok()) << recorded.error().message;
+        best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        ASSERT_TRUE(resetGpuEvaluator(*ctx, evaluator).ok());
+    }
+    std::vector<double> pos(size_t(n) * 3), nrm(size_t(n) * 3);
+    EvalOutputs co;
+    co.position = pos.data();
+    co.normal = nrm.data();
+    const auto t0 = std::chrono::steady_clock::now();
+    evaluatePatches(t, coords.data(), n, co);
+    const double cpu = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("[ figures  ] %u quintic points (position+normal): GPU dispatch %.2f Mpts/s, CPU double "
+                "%.2f Mpts/s (1 thread), ratio %.2f on '%s'\n", n, n / best * 1e-6, n / cpu * 1e-6,
+                cpu / best, ctx->info.name.c_str());
+    destroyBuffer(*ctx, *out);
+    destroyBuffer(*ctx, *c);
+    destroyGpuPatchTable(*ctx, *g);
+}
+
+} // namespace
+} // namespace quintess
