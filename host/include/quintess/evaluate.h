@@ -60,6 +60,24 @@ struct EvalOutputs {
 void evaluatePatches(const PatchTable& table, const PatchCoord* coords, size_t count,
                      const EvalOutputs& outputs);
 
+/// Options of evaluatePatchesFast.
+struct FastEvalOptions {
+    /// Worker threads (the calling thread is one of them); 0 = std::thread::hardware_concurrency().
+    unsigned threads = 0;
+    /// Fewer coordinates than this per thread: use fewer threads (thread start-up is ~10-50 us).
+    size_t minPointsPerThread = 16384;
+};
+
+/// The throughput version of evaluatePatches: the same outputs, equal to rounding (about 1e-15
+/// relative to the size of the control net; tests/common/evaluate_fast_test.cpp checks 1e-12),
+/// for every patch type and derivative order. Coordinates are processed in blocks of 8 with the
+/// basis weights precomputed per coordinate in structure-of-arrays form (vectorised: AVX-512 or
+/// AVX2 where the CPU has them), split into contiguous ranges over `options.threads` threads.
+/// Fastest when consecutive coordinates share a patch (blocks of one patch skip the gather).
+/// Same preconditions as evaluatePatches; the output ranges must not overlap the inputs.
+void evaluatePatchesFast(const PatchTable& table, const PatchCoord* coords, size_t count,
+                         const EvalOutputs& outputs, const FastEvalOptions& options = {});
+
 /// Low-level: evaluate one patch given its homogeneous control points (pointsPerPatch(type)).
 PatchSample evaluateControlPoints(PatchType type, const glm::dvec4* points, double u, double v,
                                   int derivatives);
