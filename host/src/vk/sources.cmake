@@ -8,5 +8,6 @@ set(AREA_SOURCES
   targets.cpp
   shader_modules.cpp
   pipelines.cpp
-  gpu_evaluator.cpp)
+  gpu_evaluator.cpp
+  tessellation.cpp)
 set(AREA_DEPS qt_common Vulkan::Vulkan)

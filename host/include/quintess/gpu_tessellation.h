@@ -1,0 +1,82 @@
+// quintess — drawing patches with the hardware tessellator: quintic triangles in the triangle
+// domain, rational BB surfaces in the quad domain, BB curves as isolines.
+//
+// The pipeline draws one "vertex" per patch (patchControlPoints = 1, vkCmdDraw(patchCount)):
+// control points are fetched from the patch table's storage buffers by gl_PrimitiveID, so the
+// 21-point quintic and 16-point BB patches never meet maxTessellationPatchSize (32 on lavapipe).
+// The evaluation stage computes position and the true geometric normal from the analytic
+// derivatives (shaders/quintess_eval.glsl, the compute evaluator's code).
+//
+// Levels: uniform, or adaptive per edge = projected length (pixels) of the edge's boundary
+// control polygon / adaptivePixels, fractional_odd_spacing, clamped to [1, 64]. Only the edge's
+// boundary control points enter an edge's level, and they are shared by the two patches of the
+// edge, so neighbours agree on the level and the surface has no cracks.
+//
+// The (u, v) <-> gl_TessCoord mapping and gl_TessLevelOuter edge order are documented in
+// shaders/quintess_tess.glsl. Descriptor set 0: binding 0 control points, 1 control indices,
+// 2 capture buffer ({uint count; uint pad[3]; GpuTessVertex v[];}); push constants
+// GpuTessParams (quintess_shared.h), stages VERTEX|TESS_CONTROL|TESS_EVALUATION|FRAGMENT.
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "quintess/gpu_evaluator.h"
+#include "quintess_shared.h"
+
+namespace quintess {
+
+struct TessellationPipelineOptions {
+    PatchType type = PatchType::QuinticTriangle;
+    VkPolygonMode polygonMode = VK_POLYGON_MODE_FILL;
+    /// A renderer's own fragment stage (inputs: location 0 vec3 world position, location 1
+    /// vec3 world normal); VK_NULL_HANDLE: shaders/tess.frag (colour from the normal).
+    VkShaderModule fragmentShader = VK_NULL_HANDLE;
+    /// Dynamic rendering formats, or a caller's render pass (then the formats are ignored).
+    VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+    VkRenderPass renderPass = VK_NULL_HANDLE;
+    uint32_t subpass = 0;
+};
+
+struct GpuTessellator {
+    PatchType type = PatchType::QuinticTriangle;
+    StorageLayout layout;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    GpuBuffer dummyCapture; ///< bound when the caller captures nothing
+};
+
+Result<GpuTessellator> createGpuTessellator(VulkanContext& ctx, const TessellationPipelineOptions& options);
+void destroyGpuTessellator(VulkanContext& ctx, GpuTessellator& tessellator);
+
+/// Binds a patch table (and optionally a capture buffer, >= 16 bytes) for drawing.
+Result<StorageSet> createTessellationSet(VulkanContext& ctx, const GpuTessellator& tessellator,
+                                         const GpuPatchTable& table, VkBuffer capture = VK_NULL_HANDLE);
+
+struct TessellationParams {
+    glm::mat4 viewProjection{1.0f}; ///< world -> clip (column vectors, Vulkan clip space)
+    glm::vec2 viewport{1.0f};       ///< pixels, for adaptive levels
+    float uniformLevel = 8.0f;      ///< used when adaptivePixels <= 0
+    float adaptivePixels = 0.0f;    ///< > 0: target edge length in pixels
+    uint32_t captureCapacity = 0;   ///< > 0: record up to this many TES vertices
+};
+
+/// The push constants for `params` (exposed for renderers that compose their own stages).
+gpu::GpuTessParams tessellationPushConstants(const TessellationParams& params, PatchType type);
+
+/// Records the draw into the caller's command buffer, inside its render pass / dynamic
+/// rendering, with viewport and scissor already set (dynamic state).
+void recordTessellatedDraw(VkCommandBuffer cmd, const GpuTessellator& tessellator, VkDescriptorSet set,
+                           const GpuPatchTable& table, const TessellationParams& params);
+
+/// Convenience (blocking): draws `table` into `target` and returns every vertex the evaluation
+/// stage produced (one record per TES invocation; implementations may repeat vertices).
+/// Grows the capture buffer and redraws if it overflowed.
+Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx,
+                                                            const GpuTessellator& tessellator,
+                                                            const GpuPatchTable& table,
+                                                            const OffscreenTarget& target,
+                                                            TessellationParams params);
+
+} // namespace quintess

@@ -1,0 +1,298 @@
+// Tessellation pipelines against the CPU evaluator: every vertex the TES produced is compared
+// with evaluatePatch at the same (patch, u, v); edge-level order; watertight shared edges.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "quintess/gpu_tessellation.h"
+#include "vk_test_util.h"
+
+namespace quintess {
+namespace {
+
+struct TessFigures {
+    size_t vertices = 0;
+    double position = 0, normalAngle = 0;
+};
+
+/// World [-1,1]^2-ish -> clip: x, y scaled by `s`, z mapped into [0, 1].
+glm::mat4 orthoScale(float s, glm::vec2 shift = glm::vec2(0.0f)) {
+    glm::mat4 m(1.0f);
+    m[0][0] = s;
+    m[1][1] = s;
+    m[2][2] = 0.05f;
+    m[3] = glm::vec4(shift, 0.5f, 1.0f);
+    return m;
+}
+
+class TessellationTest : public test::VulkanTest {
+protected:
+    void SetUp() override {
+        test::VulkanTest::SetUp();
+        ASSERT_NE(ctx, nullptr);
+        Result<OffscreenTarget> t = createOffscreenTarget(*ctx, 128, 128);
+        ASSERT_TRUE(t.ok()) << t.error().message;
+        target = *t;
+    }
+    void TearDown() override {
+        if (ctx) destroyOffscreenTarget(*ctx, target);
+        test::VulkanTest::TearDown();
+    }
+
+    std::vector<gpu::GpuTessVertex> run(const PatchTable& table, const TessellationParams& params) {
+        std::vector<gpu::GpuTessVertex> out;
+        TessellationPipelineOptions o;
+        o.type = table.type;
+        o.polygonMode = table.type == PatchType::BBCurve ? VK_POLYGON_MODE_FILL : VK_POLYGON_MODE_LINE;
+        Result<GpuTessellator> tess = createGpuTessellator(*ctx, o);
+        EXPECT_TRUE(tess.ok()) << (tess.ok() ? "" : tess.error().message);
+        Result<GpuPatchTable> g = uploadPatchTable(*ctx, table);
+        EXPECT_TRUE(g.ok());
+        if (tess && g) {
+            Result<std::vector<gpu::GpuTessVertex>> v = tessellateAndCapture(*ctx, *tess, *g, target, params);
+            EXPECT_TRUE(v.ok()) << (v.ok() ? "" : v.error().message);
+            if (v) out = *v;
+        }
+        if (g) destroyGpuPatchTable(*ctx, *g);
+        if (tess) destroyGpuTessellator(*ctx, *tess);
+        return out;
+    }
+
+    TessFigures compareWithCpu(const PatchTable& table, const std::vector<gpu::GpuTessVertex>& vs, const char* what) {
+        TessFigures f;
+        f.vertices = vs.size();
+        const double diag = boundingBox(table).diagonal();
+        for (const gpu::GpuTessVertex& r : vs) {
+            EXPECT_LT(r.patchIndex, table.patchCount());
+            if (r.patchIndex >= table.patchCount()) continue;
+            const PatchSample s = evaluatePatch(table, {r.patchIndex, double(r.u), double(r.v)}, 1);
+            f.position = std::max(f.position, glm::length(s.position - glm::dvec3(glm::vec3(r.position))) / diag);
+            if (table.type != PatchType::BBCurve)
+                f.normalAngle = std::max(f.normalAngle, test::angleBetween(s.normal, glm::dvec3(glm::vec3(r.normal))));
+        }
+        std::printf("[ figures  ] %s: %zu TES vertices, max position error %.3g of bbox diag, max normal "
+                    "angle %.3g rad\n", what, f.vertices, f.position, f.normalAngle);
+        return f;
+    }
+
+    OffscreenTarget target;
+};
+
+TEST_F(TessellationTest, QuinticTrianglesUniformMatchCpu) {
+    const PatchTable t = test::randomQuinticTable(6, 17);
+    TessellationParams p;
+    p.viewProjection = orthoScale(0.5f);
+    p.viewport = {128, 128};
+    p.uniformLevel = 9;
+    const auto vs = run(t, p);
+    const TessFigures f = compareWithCpu(t, vs, "quintic, uniform level 9");
+    // Level 9 triangle: rings of 27, 21, 15, 9, 3 vertices = 75 per patch.
+    EXPECT_EQ(f.vertices, 6u * 75u);
+    EXPECT_LE(f.position, 1e-5);
+    EXPECT_LE(f.normalAngle, 1e-4);
+    for (const auto& r : vs) {
+        EXPECT_EQ(r.u, r.tessCoord.x);
+        EXPECT_EQ(r.v, r.tessCoord.y);
+    }
+}
+
+TEST_F(TessellationTest, RationalBBSurfaceUniformAndAdaptiveMatchCpu) {
+    const PatchTable t = test::randomBBSurfaceTable(7, 8, 12);
+    TessellationParams p;
+    p.viewProjection = orthoScale(0.2f, {-0.7f, -0.6f});
+    p.viewport = {128, 128};
+    p.uniformLevel = 7;
+    const TessFigures u = compareWithCpu(t, run(t, p), "BB surface, uniform level 7");
+    EXPECT_EQ(u.vertices, t.patchCount() * 64u); // 8 x 8 grid per quad
+    EXPECT_LE(u.position, 1e-5);
+    EXPECT_LE(u.normalAngle, 1e-4);
+    p.adaptivePixels = 2.0f;
+    const TessFigures a = compareWithCpu(t, run(t, p), "BB surface, adaptive 2 px");
+    EXPECT_GT(a.vertices, 0u);
+    EXPECT_LE(a.position, 1e-5);
+    EXPECT_LE(a.normalAngle, 1e-4);
+}
+
+TEST_F(TessellationTest, RationalBBCurveIsolinesMatchCpu) {
+    const PatchTable t = test::randomBBCurveTable(12, 3);
+    TessellationParams p;
+    p.viewProjection = orthoScale(0.15f, {-0.8f, 0.0f});
+    p.viewport = {128, 128};
+    p.uniformLevel = 9;
+    const TessFigures f = compareWithCpu(t, run(t, p), "BB curve isolines, level 9");
+    EXPECT_EQ(f.vertices, t.patchCount() * 10u);
+    EXPECT_LE(f.position, 1e-5);
+}
+
+/// Expected vertex count on an edge of level `level` with fractional_odd_spacing:
+/// the level rounds up to the next odd integer n, giving n segments.
+uint32_t oddSpacingVertices(double level) {
+    int n = int(std::ceil(level - 1e-9));
+    if (n % 2 == 0) ++n;
+    return uint32_t(n + 1);
+}
+
+double polygonPixels(const std::vector<glm::dvec4>& pts, double pixelsPerUnit) {
+    double len = 0;
+    for (size_t i = 0; i + 1 < pts.size(); ++i)
+        len += glm::length(glm::dvec3(pts[i + 1]) / pts[i + 1].w - glm::dvec3(pts[i]) / pts[i].w);
+    return len * pixelsPerUnit;
+}
+
+// Where Vulkan's edge order bites: give each edge of one triangle a different adaptive level
+// and count the vertices on our edges v = 0 (edge 0), u + v = 1 (edge 1), u = 0 (edge 2).
+TEST_F(TessellationTest, TriangleEdgeLevelsLandOnOurEdges) {
+    PatchTable t;
+    t.type = PatchType::QuinticTriangle;
+    // A flat linear net over the triangle (0,0), (2,0), (0,1): edge lengths 2, sqrt 5, 1.
+    for (uint32_t k = 0; k <= 5; ++k)
+        for (uint32_t j = 0; j + k <= 5; ++j) {
+            t.controlPoints.push_back({0.4 * j, 0.2 * k, 0.0, 1.0});
+            t.controlIndices.push_back(uint32_t(t.controlIndices.size()));
+        }
+    TessellationParams p;
+    p.viewProjection = orthoScale(0.4f, {-0.4f, -0.2f});
+    p.viewport = {100, 100};
+    p.adaptivePixels = 3.7f; // levels ~10.8, 12.1, 5.4: away from the odd integers where rounding flips
+    const auto vs = run(t, p);
+    const double ppu = 0.4 * 50; // pixels per world unit
+    auto edge = [&](auto pick) {
+        std::vector<glm::dvec4> pts;
+        for (int i = 0; i <= 5; ++i) pts.push_back(t.controlPoints[pick(i)]);
+        return polygonPixels(pts, ppu) / p.adaptivePixels;
+    };
+    const double l0 = edge([](int i) { return quinticIndex(i, 0); });
+    const double l1 = edge([](int i) { return quinticIndex(5 - i, i); });
+    const double l2 = edge([](int i) { return quinticIndex(0, i); });
+    std::map<int, std::set<float>> onEdge;
+    for (const auto& r : vs) {
+        if (r.v == 0.0f) onEdge[0].insert(r.u);
+        if (std::abs(r.tessCoord.z) <= 1e-7f) onEdge[1].insert(r.v);
+        if (r.u == 0.0f) onEdge[2].insert(r.v);
+    }
+    std::printf("[ figures  ] edge levels %.3f %.3f %.3f -> vertices %zu %zu %zu\n", l0, l1, l2,
+                onEdge[0].size(), onEdge[1].size(), onEdge[2].size());
+    EXPECT_EQ(onEdge[0].size(), oddSpacingVertices(l0));
+    EXPECT_EQ(onEdge[1].size(), oddSpacingVertices(l1));
+    EXPECT_EQ(onEdge[2].size(), oddSpacingVertices(l2));
+    EXPECT_NE(oddSpacingVertices(l0), oddSpacingVertices(l2));
+}
+
+TEST_F(TessellationTest, QuadEdgeLevelsLandOnOurEdges) {
+    // A flat BB grid whose four boundary curves (row 1, row 2, column 1, column 2) have
+    // different lengths: spacing grows with the column and the row.
+    PatchTable t;
+    t.type = PatchType::BBSurface;
+    const double xs[4] = {0.0, 1.0, 3.0, 4.0}, ys[4] = {0.0, 0.5, 2.0, 2.5};
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) {
+            t.controlPoints.push_back({xs[c] * (1.0 + 0.2 * r), ys[r] * (1.0 + 0.5 * c), 0.0, 1.0});
+            t.controlIndices.push_back(uint32_t(4 * r + c));
+        }
+    TessellationParams p;
+    p.viewProjection = orthoScale(0.15f, {-0.6f, -0.5f});
+    p.viewport = {100, 100};
+    p.adaptivePixels = 3.0f;
+    const auto vs = run(t, p);
+    const double ppu = 0.15 * 50;
+    auto level = [&](int a, int b, int c, int d) {
+        return polygonPixels({t.controlPoints[a], t.controlPoints[b], t.controlPoints[c], t.controlPoints[d]}, ppu) /
+               p.adaptivePixels;
+    };
+    const double u0 = level(1, 5, 9, 13), v0 = level(4, 5, 6, 7), u1 = level(2, 6, 10, 14), v1 = level(8, 9, 10, 11);
+    std::map<int, std::set<float>> e;
+    for (const auto& r : vs) {
+        if (r.u == 0.0f) e[0].insert(r.v);
+        if (r.v == 0.0f) e[1].insert(r.u);
+        if (r.u == 1.0f) e[2].insert(r.v);
+        if (r.v == 1.0f) e[3].insert(r.u);
+    }
+    std::printf("[ figures  ] quad levels u0 %.2f v0 %.2f u1 %.2f v1 %.2f -> vertices %zu %zu %zu %zu\n", u0, v0, u1,
+                v1, e[0].size(), e[1].size(), e[2].size(), e[3].size());
+    EXPECT_EQ(e[0].size(), oddSpacingVertices(u0));
+    EXPECT_EQ(e[1].size(), oddSpacingVertices(v0));
+    EXPECT_EQ(e[2].size(), oddSpacingVertices(u1));
+    EXPECT_EQ(e[3].size(), oddSpacingVertices(v1));
+}
+
+/// Positions of the vertices of `patch` on the edge selected by `onEdge`, and the largest
+/// distance from each to the nearest one in `other`.
+double maxGap(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>& b) {
+    double worst = 0;
+    for (const glm::dvec3& p : a) {
+        double best = 1e30;
+        for (const glm::dvec3& q : b) best = std::min(best, glm::length(p - q));
+        worst = std::max(worst, best);
+    }
+    return worst;
+}
+
+// Neighbouring BB patches share an edge curve (row/column of shared control points): with
+// adaptive fractional levels, every vertex on one side has a partner on the other side.
+TEST_F(TessellationTest, AdaptiveBBSurfaceIsWatertight) {
+    const PatchTable t = test::randomBBSurfaceTable(6, 6, 31);
+    const uint32_t patchCols = 3; // (6-3) x (6-3) patches, row-major
+    TessellationParams p;
+    p.viewProjection = orthoScale(0.25f, {-0.6f, -0.6f});
+    p.viewport = {128, 128};
+    p.adaptivePixels = 1.5f;
+    const auto vs = run(t, p);
+    const double diag = boundingBox(t).diagonal();
+    std::map<uint32_t, std::vector<glm::dvec3>> right, left, top, bottom;
+    for (const auto& r : vs) {
+        const glm::dvec3 pos(glm::vec3(r.position));
+        if (r.u == 1.0f) right[r.patchIndex].push_back(pos);
+        if (r.u == 0.0f) left[r.patchIndex].push_back(pos);
+        if (r.v == 1.0f) top[r.patchIndex].push_back(pos);
+        if (r.v == 0.0f) bottom[r.patchIndex].push_back(pos);
+    }
+    double worst = 0;
+    size_t edges = 0;
+    for (uint32_t patch = 0; patch < t.patchCount(); ++patch) {
+        const uint32_t row = patch / patchCols, col = patch % patchCols;
+        if (col + 1 < patchCols) {
+            const uint32_t n = patch + 1;
+            EXPECT_EQ(right[patch].size(), left[n].size()) << "patch " << patch;
+            worst = std::max({worst, maxGap(right[patch], left[n]), maxGap(left[n], right[patch])});
+            ++edges;
+        }
+        if (row + 1 < t.patchCount() / patchCols) {
+            const uint32_t n = patch + patchCols;
+            EXPECT_EQ(top[patch].size(), bottom[n].size()) << "patch " << patch;
+            worst = std::max({worst, maxGap(top[patch], bottom[n]), maxGap(bottom[n], top[patch])});
+            ++edges;
+        }
+    }
+    std::printf("[ figures  ] %zu shared BB edges, adaptive: max gap %.3g of bbox diag\n", edges, worst / diag);
+    EXPECT_EQ(edges, 12u);
+    EXPECT_LE(worst, 1e-6 * diag);
+}
+
+// Two quintic patches sharing an edge's six control points (stored once): A's edge v = 0 at
+// u = s is B's edge u = 0 at v = 1 - s. Adaptive levels must give coincident vertices.
+TEST_F(TessellationTest, AdaptiveQuinticSharedEdgeIsWatertight) {
+    PatchTable t = test::randomQuinticTable(2, 44);
+    for (uint32_t k = 0; k <= 5; ++k)
+        t.controlIndices[21 + quinticIndex(0, k)] = t.controlIndices[quinticIndex(5 - k, 0)];
+    TessellationParams p;
+    p.viewProjection = orthoScale(0.4f);
+    p.viewport = {128, 128};
+    p.adaptivePixels = 1.0f;
+    const auto vs = run(t, p);
+    std::vector<glm::dvec3> a, b;
+    for (const auto& r : vs) {
+        if (r.patchIndex == 0 && r.v == 0.0f) a.push_back(glm::dvec3(glm::vec3(r.position)));
+        if (r.patchIndex == 1 && r.u == 0.0f) b.push_back(glm::dvec3(glm::vec3(r.position)));
+    }
+    const double diag = boundingBox(t).diagonal();
+    const double gap = std::max(maxGap(a, b), maxGap(b, a));
+    std::printf("[ figures  ] quintic shared edge: %zu / %zu vertices, max gap %.3g of bbox diag\n", a.size(),
+                b.size(), gap / diag);
+    EXPECT_EQ(a.size(), b.size());
+    EXPECT_GT(a.size(), 3u);
+    EXPECT_LE(gap, 1e-6 * diag);
+}
+
+} // namespace
+} // namespace quintess
