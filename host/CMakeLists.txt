@@ -38,6 +38,7 @@ foreach(t ${QUINTESS_AREA_TARGETS})
 endforeach()
 target_include_directories(quintess PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/shaders>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(quintess PUBLIC Vulkan::Vulkan glm::glm PRIVATE quintess_build_flags)
 set_target_properties(quintess PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
@@ -50,6 +51,8 @@ install(TARGETS quintess EXPORT quintessTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/quintess DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The GPU buffer layouts shared by C++ and GLSL (included by gpu_tessellation.h).
+install(FILES ${PROJECT_SOURCE_DIR}/shaders/quintess_shared.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT quintessTargets NAMESPACE quintess::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quintess)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/quintessConfig.cmake.in
