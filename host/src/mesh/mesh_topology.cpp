@@ -2,14 +2,18 @@
 //
 // The classic half-edge structure (e.g. Botsch et al., "Polygon Mesh Processing", ch. 2) stored
 // implicitly: half-edge 3t+c belongs to triangle t, so only `twin` needs storing. Twins are found
-// with one open-addressing hash table keyed by the undirected edge (min, max), which also counts
-// how many faces use each edge (non-manifold edges) and sees both directions (orientation), and
-// sees duplicate faces for free: two triangles with the same three vertices share all their edges,
-// so comparing vertex sets whenever an edge gets its second face finds every duplicate.
+// by grouping the half-edges by undirected edge (min, max): a counting sort by the lower vertex,
+// then a sort of each (small) bucket by the upper vertex. Each group also tells how many faces
+// use the edge (non-manifold edges) and in which directions (orientation), and shows duplicate
+// faces for free: two triangles with the same three vertices share all their edges, so comparing
+// the vertices opposite the edge finds every duplicate.
 // Bowties are found by walking each vertex fan once and comparing its length with the number of
-// corners at that vertex. Everything is linear in the number of triangles.
+// corners at that vertex.
+// Cost: linear, plus sorting each vertex's bucket (O(k log k) for k edges whose lower vertex it
+// is; a fan centre of valence k costs k log k, not k^2). A hash table of edges was 2-3x slower at
+// 1M triangles: its probes miss the cache on every half-edge, while the counting sort touches
+// memory in vertex order, which follows the file's locality.
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <string>
 
@@ -23,21 +27,6 @@ namespace {
 // Rounding in the cross product is ~1e-16 of that, so this leaves 4 orders of margin while still
 // accepting slivers with aspect ratio up to 1e12.
 constexpr double kZeroAreaRelative = 1e-12;
-
-constexpr uint64_t kEmptyKey = UINT64_MAX;
-
-uint64_t edgeKey(uint32_t a, uint32_t b) {
-    return a < b ? (uint64_t(a) << 32) | b : (uint64_t(b) << 32) | a;
-}
-
-uint64_t mixHash(uint64_t k) {  // splitmix64 finaliser
-    k ^= k >> 30;
-    k *= 0xbf58476d1ce4e5b9ull;
-    k ^= k >> 27;
-    k *= 0x94d049bb133111ebull;
-    k ^= k >> 31;
-    return k;
-}
 
 // Two triangles on one edge have the same vertex set iff their vertices opposite it agree.
 bool sameVertexSet(const TriangleMesh& mesh, uint32_t h0, uint32_t h1) {
@@ -89,69 +78,81 @@ Result<MeshTopology> buildTopology(const TriangleMesh& mesh, const TopologyOptio
     }
 
     // ---- edges: twins, use counts, orientation, duplicates ----
+    // Half-edges are bucketed by their lower vertex (a counting sort), each bucket is sorted by
+    // (upper vertex, half-edge), and each run of equal upper vertices is one undirected edge with
+    // its half-edges in file order. Problems are kept by the half-edge that reveals them (the
+    // second or third use of an edge), smallest first, so the report is the first in file order.
     const uint32_t halfedgeCount = uint32_t(3 * triangleCount);
-    // At most 3T edges; 4T slots keeps the load <= 3/4 even for a triangle soup (~3/8 when closed).
-    const size_t capacity = std::bit_ceil(std::max<size_t>(16, 4 * triangleCount));
-    const size_t mask = capacity - 1;
-    std::vector<uint64_t> slotKey(capacity, kEmptyKey);
-    std::vector<uint32_t> slotEdge(capacity);
-    std::vector<uint32_t> edgeFirst;  // first half-edge of each edge
-    std::vector<uint32_t> edgeSecond;  // second half-edge, kNoHalfedge while there is none
-    std::vector<uint32_t> edgeUses;
-    edgeFirst.reserve(halfedgeCount / 2 + 16);
-    edgeSecond.reserve(halfedgeCount / 2 + 16);
-    edgeUses.reserve(halfedgeCount / 2 + 16);
+    std::vector<uint32_t> bucketStart(vertexCount + 1, 0);
+    for (uint32_t h = 0; h < halfedgeCount; ++h)
+        ++bucketStart[std::min(halfedgeOrigin(mesh, h), halfedgeTarget(mesh, h)) + 1];
+    for (size_t v = 0; v < vertexCount; ++v) bucketStart[v + 1] += bucketStart[v];
+    struct Entry {
+        uint32_t hi, h;
+        bool operator<(const Entry& o) const { return hi != o.hi ? hi < o.hi : h < o.h; }
+    };
+    std::vector<Entry> entries(halfedgeCount);
+    {
+        std::vector<uint32_t> fill(bucketStart.begin(), bucketStart.end() - 1);
+        for (uint32_t h = 0; h < halfedgeCount; ++h) {
+            const uint32_t a = halfedgeOrigin(mesh, h), b = halfedgeTarget(mesh, h);
+            entries[fill[std::min(a, b)]++] = {std::max(a, b), h};
+        }
+    }
 
     MeshTopology topo;
     topo.twin.assign(halfedgeCount, kNoHalfedge);
-    topo.edgeOfHalfedge.resize(halfedgeCount);
+    topo.edgeOfHalfedge.resize(halfedgeCount);  // first holds each edge's first half-edge
 
     uint32_t duplicateA = kNoHalfedge, duplicateB = kNoHalfedge;
-    uint32_t nonManifoldEdge = kNoHalfedge;
+    uint32_t nonManifoldTrigger = kNoHalfedge, nonManifoldUses = 0;
+    uint32_t nonManifold[3] = {0, 0, 0};
     uint32_t orientationA = kNoHalfedge, orientationB = kNoHalfedge;
 
-    for (uint32_t h = 0; h < halfedgeCount; ++h) {
-        const uint32_t from = halfedgeOrigin(mesh, h), to = halfedgeTarget(mesh, h);
-        const uint64_t key = edgeKey(from, to);
-        size_t slot = mixHash(key) & mask;
-        while (slotKey[slot] != kEmptyKey && slotKey[slot] != key) slot = (slot + 1) & mask;
-        if (slotKey[slot] == kEmptyKey) {
-            slotKey[slot] = key;
-            slotEdge[slot] = uint32_t(edgeFirst.size());
-            topo.edgeOfHalfedge[h] = uint32_t(edgeFirst.size());
-            edgeFirst.push_back(h);
-            edgeSecond.push_back(kNoHalfedge);
-            edgeUses.push_back(1);
-            continue;
-        }
-        const uint32_t e = slotEdge[slot];
-        topo.edgeOfHalfedge[h] = e;
-        const uint32_t first = edgeFirst[e];
-        // Duplicates are compared against the edge's first two faces, so a duplicate added to a
-        // closed mesh (third use of its edges) is still named as a duplicate.
-        for (uint32_t other : {first, edgeSecond[e]}) {
-            if (other != kNoHalfedge && duplicateA == kNoHalfedge &&
-                sameVertexSet(mesh, other, h)) {
-                duplicateA = other;
-                duplicateB = h;
-            }
-        }
-        if (++edgeUses[e] == 2) {
-            edgeSecond[e] = h;
-            if (halfedgeOrigin(mesh, first) == from) {
-                if (orientationA == kNoHalfedge) {
-                    orientationA = first;
-                    orientationB = h;
+    for (size_t lo = 0; lo < vertexCount; ++lo) {
+        Entry* begin = entries.data() + bucketStart[lo];
+        Entry* end = entries.data() + bucketStart[lo + 1];
+        if (end - begin > 1) std::sort(begin, end);
+        for (Entry* run = begin; run != end;) {
+            Entry* runEnd = run + 1;
+            while (runEnd != end && runEnd->hi == run->hi) ++runEnd;
+            const uint32_t uses = uint32_t(runEnd - run);
+            const uint32_t first = run[0].h;
+            for (Entry* e = run; e != runEnd; ++e) topo.edgeOfHalfedge[e->h] = first;
+            // Duplicates are compared against the edge's first two faces, so a duplicate added
+            // to a closed mesh (the third use of its edges) is still named as a duplicate.
+            for (uint32_t k = 1; k < uses; ++k)
+                for (uint32_t j = 0; j < std::min(k, 2u); ++j)
+                    if (run[k].h < duplicateB && sameVertexSet(mesh, run[j].h, run[k].h)) {
+                        duplicateA = run[j].h;
+                        duplicateB = run[k].h;
+                    }
+            if (uses == 2) {
+                const uint32_t second = run[1].h;
+                if (halfedgeOrigin(mesh, first) == halfedgeOrigin(mesh, second)) {
+                    if (second < orientationB) {
+                        orientationA = first;
+                        orientationB = second;
+                    }
+                } else {
+                    topo.twin[first] = second;
+                    topo.twin[second] = first;
                 }
-            } else {
-                topo.twin[first] = h;
-                topo.twin[h] = first;
+            } else if (uses > 2 && run[2].h < nonManifoldTrigger) {
+                nonManifoldTrigger = run[2].h;
+                nonManifoldUses = uses;
+                for (int k = 0; k < 3; ++k) nonManifold[k] = run[k].h;
             }
-        } else if (nonManifoldEdge == kNoHalfedge) {
-            nonManifoldEdge = e;
+            run = runEnd;
         }
     }
-    topo.edgeCount = uint32_t(edgeFirst.size());
+    // Number the edges in order of first appearance: an edge's first half-edge precedes the others.
+    uint32_t edgeCount = 0;
+    for (uint32_t h = 0; h < halfedgeCount; ++h) {
+        const uint32_t first = topo.edgeOfHalfedge[h];
+        topo.edgeOfHalfedge[h] = first == h ? edgeCount++ : topo.edgeOfHalfedge[first];
+    }
+    topo.edgeCount = edgeCount;
 
     if (duplicateA != kNoHalfedge) {
         const auto& tri = mesh.triangles[duplicateB / 3];
@@ -160,21 +161,13 @@ Result<MeshTopology> buildTopology(const TriangleMesh& mesh, const TopologyOptio
                                        std::to_string(tri[0]) + ", " + std::to_string(tri[1]) + ", " +
                                        std::to_string(tri[2]));
     }
-    if (nonManifoldEdge != kNoHalfedge) {
-        const uint32_t first = edgeFirst[nonManifoldEdge];
-        const uint32_t a = halfedgeOrigin(mesh, first), b = halfedgeTarget(mesh, first);
-        // Name the first three triangles on the edge: rescan (only on this error path).
+    if (nonManifoldTrigger != kNoHalfedge) {
+        const uint32_t a = halfedgeOrigin(mesh, nonManifold[0]), b = halfedgeTarget(mesh, nonManifold[0]);
         std::string names;
-        int named = 0;
-        for (uint32_t h = 0; h < halfedgeCount && named < 3; ++h) {
-            if (topo.edgeOfHalfedge[h] != nonManifoldEdge) continue;
-            names += (named ? ", " : "") + describeTriangle(mesh, h / 3);
-            ++named;
-        }
+        for (int k = 0; k < 3; ++k) names += (k ? ", " : "") + describeTriangle(mesh, nonManifold[k] / 3);
         return topologyError(mesh, "non-manifold edge between vertices " + std::to_string(a) + " and " +
-                                       std::to_string(b) + ": shared by " +
-                                       std::to_string(edgeUses[nonManifoldEdge]) +
-                                       " faces (at most 2 allowed): " + names + (edgeUses[nonManifoldEdge] > 3 ? ", ..." : ""));
+                                       std::to_string(b) + ": shared by " + std::to_string(nonManifoldUses) +
+                                       " faces (at most 2 allowed): " + names + (nonManifoldUses > 3 ? ", ..." : ""));
     }
     if (orientationA != kNoHalfedge) {
         const uint32_t a = halfedgeOrigin(mesh, orientationA), b = halfedgeTarget(mesh, orientationA);
