@@ -2,6 +2,9 @@
 // its own specific message, naming the file and where; the ok_* files load and build topology.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include "quintess/mesh.h"
 #include "quintess/mesh_topology.h"
 
@@ -73,4 +76,48 @@ TEST(BadMeshCorpus, AwkwardButValidFilesLoad) {
     EXPECT_EQ(mesh->triangles.size(), 2u);
     EXPECT_EQ(mesh->sourceLine[0], 6u);
     EXPECT_EQ(mesh->positions[2], glm::dvec3(1, 1, 0));
+}
+
+TEST(BadMeshCorpus, TruncationsAndByteFlipsGiveErrorsNotCrashes) {
+    // A deterministic stand-in for the libFuzzer run: every prefix and 300 single-byte mutations
+    // of each corpus file and of a good file per format either parse or fail with a message that
+    // names the input. (Run under ASan/UBSan in the sanitizer build.)
+    std::vector<std::pair<std::string, MeshFormat>> seeds;
+    for (const char* f : {"ok_bom_crlf.obj", "ok_crlf.off", "truncated_binary.ply", "index_out_of_range.ply",
+                          "absurd_counts.ply", "nan.ply", "duplicate_face.obj", "truncated.off"}) {
+        std::ifstream in(kBad + f, std::ios::binary);
+        std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        ASSERT_FALSE(bytes.empty()) << f;
+        const std::string name(f);
+        const MeshFormat format = name.ends_with(".obj") ? MeshFormat::Obj : name.ends_with(".off") ? MeshFormat::Off : MeshFormat::Ply;
+        seeds.emplace_back(bytes, format);
+    }
+    uint64_t state = 12345;
+    auto random = [&]() {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return uint32_t(state >> 33);
+    };
+    int parsed = 0, rejected = 0;
+    for (const auto& [bytes, format] : seeds) {
+        auto check = [&](const std::string& input) {
+            auto mesh = parseMesh(input, format, "mutant");
+            if (!mesh.ok()) {
+                EXPECT_EQ(mesh.error().message.rfind("mutant", 0), 0u) << mesh.error().message;
+                ++rejected;
+                return;
+            }
+            ++parsed;
+            auto topo = buildTopology(*mesh);
+            if (topo.ok()) (void)computeCornerNormals(*mesh, *topo, NormalMode::Loop, markCreaseEdges(*mesh, *topo, 30));
+        };
+        for (size_t n = 0; n < bytes.size(); ++n) check(bytes.substr(0, n));
+        for (int k = 0; k < 300; ++k) {
+            std::string m = bytes;
+            m[random() % m.size()] = char(random() % 4 == 0 ? "0 \n-/#.e9"[random() % 9] : random() & 0xFF);
+            check(m);
+        }
+    }
+    std::printf("mutants: %d parsed, %d rejected\n", parsed, rejected);
+    EXPECT_GT(parsed, 100);
+    EXPECT_GT(rejected, 1000);
 }
