@@ -64,7 +64,8 @@ struct OffscreenTarget {
 };
 
 /// Creates the images; they are transitioned to COLOR_ATTACHMENT_OPTIMAL and
-/// DEPTH_ATTACHMENT_OPTIMAL before the call returns.
+/// DEPTH_STENCIL_ATTACHMENT_OPTIMAL (valid without separateDepthStencilLayouts) before the call
+/// returns.
 Result<OffscreenTarget> createOffscreenTarget(VulkanContext& ctx, uint32_t width, uint32_t height);
 void destroyOffscreenTarget(VulkanContext& ctx, OffscreenTarget& target);
 

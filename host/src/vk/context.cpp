@@ -249,6 +249,8 @@ Status createDevice(VulkanContext& ctx, const VulkanContextOptions& o) {
     ctx.info.enabled = enabled;
 
     VkPhysicalDeviceVulkan13Features features13 = detail::vkStruct<VkPhysicalDeviceVulkan13Features>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES);
+    VkPhysicalDeviceVulkan12Features features12 = detail::vkStruct<VkPhysicalDeviceVulkan12Features>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES);
+    features13.pNext = &features12;
     VkPhysicalDeviceFeatures2 query = detail::vkStruct<VkPhysicalDeviceFeatures2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2);
     query.pNext = &features13;
     vkGetPhysicalDeviceFeatures2(ctx.physicalDevice, &query);
@@ -258,6 +260,10 @@ Status createDevice(VulkanContext& ctx, const VulkanContextOptions& o) {
     VkPhysicalDeviceVulkan13Features enable13 = detail::vkStruct<VkPhysicalDeviceVulkan13Features>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES);
     enable13.dynamicRendering = VK_TRUE;
     enable13.synchronization2 = features13.synchronization2;
+    // Optional: lets renderers use DEPTH_ATTACHMENT_OPTIMAL layouts (core 1.2, must be enabled).
+    VkPhysicalDeviceVulkan12Features enable12 = detail::vkStruct<VkPhysicalDeviceVulkan12Features>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES);
+    enable12.separateDepthStencilLayouts = features12.separateDepthStencilLayouts;
+    enable13.pNext = &enable12;
 
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo queue = detail::vkStruct<VkDeviceQueueCreateInfo>(VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO);

@@ -9,5 +9,6 @@ set(AREA_SOURCES
   shader_modules.cpp
   pipelines.cpp
   gpu_evaluator.cpp
-  tessellation.cpp)
-set(AREA_DEPS qt_common Vulkan::Vulkan)
+  tessellation.cpp
+  glsl_compiler.cpp)
+set(AREA_DEPS qt_common Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)

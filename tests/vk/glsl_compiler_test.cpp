@@ -1,0 +1,165 @@
+// Renderer integration: quintess's GLSL as composable text, compiled at run time through
+// glslang's library (errors with line numbers), and a renderer's own fragment stage drawing
+// the patches inside the renderer's own render pass and command buffer.
+#include "quintess/glsl_compiler.h"
+#include "quintess/gpu_tessellation.h"
+#include "vk_test_util.h"
+
+namespace quintess {
+namespace {
+
+TEST(GlslCompilerTest, EmbeddedStagesCompileAtRunTime) {
+    const std::pair<const char*, ShaderStage> stages[] = {
+        {"evaluate.comp", ShaderStage::Compute}, {"tess.vert", ShaderStage::Vertex},
+        {"tess.tesc", ShaderStage::TessControl}, {"tess_triangle.tese", ShaderStage::TessEvaluation},
+        {"tess_quad.tese", ShaderStage::TessEvaluation}, {"tess_isoline.tese", ShaderStage::TessEvaluation},
+        {"tess.frag", ShaderStage::Fragment}};
+    for (const auto& [name, stage] : stages) {
+        const std::string_view text = findEmbeddedGlsl(name);
+        ASSERT_FALSE(text.empty()) << name;
+        Result<std::vector<uint32_t>> spirv = compileGlsl(stage, text, name);
+        ASSERT_TRUE(spirv.ok()) << name << ": " << spirv.error().message;
+        EXPECT_EQ((*spirv)[0], 0x07230203u);
+    }
+    EXPECT_FALSE(findEmbeddedGlsl("quintess_eval.glsl").empty());
+    EXPECT_FALSE(findEmbeddedGlsl("quintess_shared.h").empty());
+}
+
+TEST(GlslCompilerTest, ErrorsNameTheFileAndLine) {
+    const char* broken = "#version 450\nvoid main() {\n    int x = ;\n}\n";
+    Result<std::vector<uint32_t>> r = compileGlsl(ShaderStage::Fragment, broken, "broken.frag");
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("broken.frag:3:"), std::string::npos) << r.error().message;
+
+    GlslCompileOptions o;
+    o.includes.push_back({"mine.glsl", "float ok() { return 1.0; }\nfloat bad() { return undefinedThing; }\n"});
+    const char* user = "#version 450\n#extension GL_GOOGLE_include_directive : require\n#include \"mine.glsl\"\n"
+                       "layout(location = 0) out vec4 c;\nvoid main() { c = vec4(bad()); }\n";
+    Result<std::vector<uint32_t>> inc = compileGlsl(ShaderStage::Fragment, user, "user.frag", o);
+    ASSERT_FALSE(inc.ok());
+    EXPECT_NE(inc.error().message.find("mine.glsl:2:"), std::string::npos) << inc.error().message;
+    EXPECT_NE(inc.error().message.find("undefinedThing"), std::string::npos) << inc.error().message;
+
+    const char* missing = "#version 450\n#extension GL_GOOGLE_include_directive : require\n#include \"nope.glsl\"\nvoid main() {}\n";
+    Result<std::vector<uint32_t>> m = compileGlsl(ShaderStage::Fragment, missing, "missing.frag");
+    ASSERT_FALSE(m.ok());
+    EXPECT_NE(m.error().message.find("nope.glsl"), std::string::npos) << m.error().message;
+}
+
+class RendererIntegrationTest : public test::VulkanTest {};
+
+// The renderer's own fragment stage, composed with quintess's shared header (a define picks its
+// colour), in the renderer's own VkRenderPass, recorded into its own command buffer.
+TEST_F(RendererIntegrationTest, OwnFragmentStageInOwnRenderPass) {
+    const char* frag = R"(#version 450
+#extension GL_GOOGLE_include_directive : require
+#include "quintess_shared.h"
+layout(location = 0) in vec3 qtWorldPosition;
+layout(location = 1) in vec3 qtWorldNormal;
+layout(location = 0) out vec4 color;
+void main() { color = vec4(MY_RED, 0.0, float(QT_PATCH_QUINTIC_TRIANGLE), 1.0); }
+)";
+    GlslCompileOptions co;
+    co.defines.push_back({"MY_RED", "1.0"});
+    Result<std::vector<uint32_t>> spirv = compileGlsl(ShaderStage::Fragment, frag, "renderer.frag", co);
+    ASSERT_TRUE(spirv.ok()) << spirv.error().message;
+    Result<VkShaderModule> module = createShaderModule(*ctx, *spirv);
+    ASSERT_TRUE(module.ok());
+
+    Result<OffscreenTarget> target = createOffscreenTarget(*ctx, 64, 64);
+    ASSERT_TRUE(target.ok());
+    VkAttachmentDescription att[2] = {};
+    att[0].format = target->colorFormat;
+    att[0].samples = VK_SAMPLE_COUNT_1_BIT;
+    att[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    att[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    att[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    att[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    att[0].initialLayout = att[0].finalLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    att[1] = att[0];
+    att[1].format = target->depthFormat;
+    att[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    att[1].initialLayout = att[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+    const VkAttachmentReference colorRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    const VkAttachmentReference depthRef{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+    VkSubpassDescription subpass{};
+    subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+    subpass.colorAttachmentCount = 1;
+    subpass.pColorAttachments = &colorRef;
+    subpass.pDepthStencilAttachment = &depthRef;
+    VkRenderPassCreateInfo rp{};
+    rp.sType = VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO;
+    rp.attachmentCount = 2;
+    rp.pAttachments = att;
+    rp.subpassCount = 1;
+    rp.pSubpasses = &subpass;
+    VkRenderPass renderPass = VK_NULL_HANDLE;
+    ASSERT_EQ(vkCreateRenderPass(ctx->device, &rp, nullptr, &renderPass), VK_SUCCESS);
+    const VkImageView views[2] = {target->colorView, target->depthView};
+    VkFramebufferCreateInfo fb{};
+    fb.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
+    fb.renderPass = renderPass;
+    fb.attachmentCount = 2;
+    fb.pAttachments = views;
+    fb.width = fb.height = 64;
+    fb.layers = 1;
+    VkFramebuffer framebuffer = VK_NULL_HANDLE;
+    ASSERT_EQ(vkCreateFramebuffer(ctx->device, &fb, nullptr, &framebuffer), VK_SUCCESS);
+
+    TessellationPipelineOptions o;
+    o.type = PatchType::QuinticTriangle;
+    o.fragmentShader = *module;
+    o.renderPass = renderPass;
+    Result<GpuTessellator> tess = createGpuTessellator(*ctx, o);
+    ASSERT_TRUE(tess.ok()) << tess.error().message;
+    const PatchTable table = test::randomQuinticTable(4, 5);
+    Result<GpuPatchTable> g = uploadPatchTable(*ctx, table);
+    ASSERT_TRUE(g.ok());
+    Result<StorageSet> set = createTessellationSet(*ctx, *tess, *g);
+    ASSERT_TRUE(set.ok());
+    TessellationParams p;
+    p.viewProjection = glm::mat4(0.5f);
+    p.viewProjection[2][2] = 0.05f;
+    p.viewProjection[3] = glm::vec4(0.0f, 0.0f, 0.5f, 1.0f);
+    p.uniformLevel = 6;
+    ASSERT_TRUE(submitOneShot(*ctx, [&](VkCommandBuffer cmd) {
+        VkClearValue clears[2] = {};
+        clears[1].depthStencil = {1.0f, 0};
+        VkRenderPassBeginInfo begin{};
+        begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
+        begin.renderPass = renderPass;
+        begin.framebuffer = framebuffer;
+        begin.renderArea = {{0, 0}, {64, 64}};
+        begin.clearValueCount = 2;
+        begin.pClearValues = clears;
+        vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+        const VkViewport viewport{0, 0, 64, 64, 0, 1};
+        const VkRect2D scissor{{0, 0}, {64, 64}};
+        vkCmdSetViewport(cmd, 0, 1, &viewport);
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        recordTessellatedDraw(cmd, *tess, set->set, *g, p);
+        vkCmdEndRenderPass(cmd);
+    }).ok());
+    Result<std::vector<uint8_t>> pixels = readbackColor(*ctx, *target);
+    ASSERT_TRUE(pixels.ok());
+    size_t mine = 0, other = 0;
+    for (size_t i = 0; i < pixels->size(); i += 4) {
+        const uint8_t* px = &(*pixels)[i];
+        if (px[0] == 255 && px[1] == 0 && px[2] == 255) ++mine;
+        else if (px[0] || px[1] || px[2]) ++other;
+    }
+    std::printf("[ figures  ] renderer's fragment stage covered %zu of %d pixels\n", mine, 64 * 64);
+    EXPECT_GT(mine, 100u);
+    EXPECT_EQ(other, 0u);
+
+    destroyStorageSet(*ctx, *set);
+    destroyGpuPatchTable(*ctx, *g);
+    destroyGpuTessellator(*ctx, *tess);
+    vkDestroyFramebuffer(ctx->device, framebuffer, nullptr);
+    vkDestroyRenderPass(ctx->device, renderPass, nullptr);
+    vkDestroyShaderModule(ctx->device, *module, nullptr);
+    destroyOffscreenTarget(*ctx, *target);
+}
+
+} // namespace
+} // namespace quintess
