@@ -22,4 +22,12 @@ if(QUINTESS_SHADER_STAGES)
   # Gives host/CMakeLists.txt a LINK_LIBRARIES entry it filters out (it reads that property of
   # every object target that goes into libquintess).
   target_link_libraries(qt_shaders PRIVATE quintess_build_flags)
+  # The same files as text (glsl_compiler.h: embeddedGlslSources), for renderers that compose
+  # their own stages and compile them at run time.
+  set(glsl_sources)
+  foreach(f ${QUINTESS_SHADER_STAGES} ${QUINTESS_GLSL_INCLUDES})
+    list(APPEND glsl_sources ${CMAKE_CURRENT_SOURCE_DIR}/${f})
+  endforeach()
+  quintess_embed_glsl_sources(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/qt_glsl_sources.cpp SOURCES ${glsl_sources})
+  target_sources(qt_shaders PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/qt_glsl_sources.cpp)
 endif()
