@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# Configures and builds quintess in build/ (Release with debug info). Idempotent.
+# Configures and builds quintess (RelWithDebInfo) in ${QUINTESS_BUILD_DIR:-build}. Idempotent.
+# Extra CMake options for the first configure: QUINTESS_CMAKE_ARGS.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+build_dir=${QUINTESS_BUILD_DIR:-build}
 jobs=$(nproc 2>/dev/null || echo 2)
-if [ ! -f build/CMakeCache.txt ]; then
-  cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo ${QUINTESS_CMAKE_ARGS:-}
+if [ ! -f "$build_dir/CMakeCache.txt" ]; then
+  # shellcheck disable=SC2086
+  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo ${QUINTESS_CMAKE_ARGS:-}
 fi
-cmake --build build -j "$jobs"
+cmake --build "$build_dir" -j "$jobs"
