@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 
@@ -94,6 +95,8 @@ TEST(BBNumbering, CurveSegmentsStartAtTheirPoint) {
 // first and second partials agree across every join to round-off (MATH.md: C2 is exact).
 TEST(BBContinuity, RandomRationalSurfacesAreC2AndInterpolate) {
     std::mt19937 rng(11);
+    BBCheckReport worst;
+    worst.minDenominator = 1e300;
     for (int trial = 0; trial < 3; ++trial)
         for (EndCondition eu : kModes)
             for (EndCondition ev : kModes) {
@@ -109,6 +112,10 @@ TEST(BBContinuity, RandomRationalSurfacesAreC2AndInterpolate) {
                 EXPECT_LE(rep->c1MaxJump, 1e-12);
                 EXPECT_LE(rep->c2MaxJump, 1e-12);
                 EXPECT_GT(rep->minDenominator, 0.0);
+                worst.interpMaxError = std::max(worst.interpMaxError, rep->interpMaxError);
+                worst.c1MaxJump = std::max(worst.c1MaxJump, rep->c1MaxJump);
+                worst.c2MaxJump = std::max(worst.c2MaxJump, rep->c2MaxJump);
+                worst.minDenominator = std::min(worst.minDenominator, rep->minDenominator);
                 const uint32_t interpolatedR = ev == EndCondition::Given ? R - 2 : R;
                 const uint32_t interpolatedC = eu == EndCondition::Given ? C - 2 : C;
                 EXPECT_EQ(rep->interpolatedPoints, interpolatedR * interpolatedC);
@@ -119,10 +126,33 @@ TEST(BBContinuity, RandomRationalSurfacesAreC2AndInterpolate) {
                 // The join is not trivially smooth: derivatives there are of order one.
                 EXPECT_GT(glm::length(evaluatePatch(s.table, {0, 1.0, 0.5}, 2).duu), 1e-3);
             }
+    std::printf("[ figures  ] 27 random rational surfaces: interp %.3g, c1 %.3g, c2 %.3g, min denominator %.4g\n",
+                worst.interpMaxError, worst.c1MaxJump, worst.c2MaxJump, worst.minDenominator);
+}
+
+// The jumps above are exactly zero (BB, BB', BB'' at t = 0 and 1 are small dyadic numbers, so
+// both sides sum the same products); this shows the measurement does see a broken join.
+TEST(BBContinuity, CheckSeesABrokenJoin) {
+    std::mt19937 rng(12);
+    const auto p = bbtest::wavyGrid(4, 5, rng);
+    BBSpline s = buildOk(4, 5, p, bbtest::randomWeights(p.size(), rng), EndCondition::Natural, EndCondition::Natural);
+    // Give patch 1 its own copy of its control point (row 1, column 3), moved slightly: the join
+    // with patch 0 (which uses it with BB_3(u) = 0 at u = 1, but BB_3'(1) != 0) loses C1 and C2.
+    PatchTable& t = s.table;
+    const uint32_t slot = 16 * 1 + 4 * 1 + 3;
+    glm::dvec4 moved = t.controlPoints[t.controlIndices[slot]];
+    moved.x += 1e-3 * moved.w;
+    t.controlPoints.push_back(moved);
+    t.controlIndices[slot] = uint32_t(t.controlPoints.size() - 1);
+    Result<BBCheckReport> rep = checkBBSpline(t);
+    ASSERT_TRUE(rep.ok());
+    EXPECT_GT(rep->c1MaxJump, 1e-6);
+    EXPECT_GT(rep->c2MaxJump, 1e-6);
 }
 
 TEST(BBContinuity, RandomRationalCurvesAreC2AndInterpolate) {
     std::mt19937 rng(5);
+    double c2 = 0.0, minDen = 1e300;
     for (int trial = 0; trial < 10; ++trial)
         for (EndCondition e : kModes) {
             const size_t n = 4 + trial;
@@ -138,7 +168,10 @@ TEST(BBContinuity, RandomRationalCurvesAreC2AndInterpolate) {
             EXPECT_LE(rep->c2MaxJump, 1e-12);
             EXPECT_EQ(rep->interpolatedPoints, e == EndCondition::Given ? n - 2 : n);
             EXPECT_EQ(rep->joins, e == EndCondition::Closed ? n : bbPatchCount(uint32_t(n), e) - 1);
+            c2 = std::max(c2, rep->c2MaxJump);
+            minDen = std::min(minDen, rep->minDenominator);
         }
+    std::printf("[ figures  ] 30 random rational curves: c2 %.3g, min denominator %.4g\n", c2, minDen);
 }
 
 TEST(BBNaturalEnd, PhantomRuleReducesToReflectionForEqualWeights) {

@@ -28,8 +28,9 @@ std::string slurp(const fs::path& p) {
     return s.str();
 }
 
+// One directory per test: ctest runs the tests of this executable in parallel.
 fs::path tmpDir() {
-    const fs::path d = QUINTESS_BB_TMP_DIR;
+    const fs::path d = fs::path(QUINTESS_BB_TMP_DIR) / ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::create_directories(d);
     return d;
 }
