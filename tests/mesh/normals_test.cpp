@@ -264,3 +264,14 @@ TEST(Normals, LoopOnPole64IsOutwardAndPerpendicularToTheBoundaryCurve) {
     EXPECT_LT(worstBoundaryDot, 1e-12);
     EXPECT_LT(worstDeviation, 8 * M_PI / 180);  // measured 6.0 degrees
 }
+
+TEST(Normals, ModeNamesRoundTrip) {
+    for (NormalMode m : {NormalMode::Auto, NormalMode::File, NormalMode::Angle, NormalMode::Area, NormalMode::Loop}) {
+        auto parsed = parseNormalMode(normalModeName(m));
+        ASSERT_TRUE(parsed.ok());
+        EXPECT_EQ(*parsed, m);
+    }
+    auto bad = parseNormalMode("phong");
+    ASSERT_FALSE(bad.ok());
+    EXPECT_EQ(bad.error().message, "unknown normal mode 'phong' (expected auto, file, angle, area or loop)");
+}

@@ -16,8 +16,19 @@ using namespace quintess;
 
 namespace {
 
+// A private temporary directory, removed when the test program exits.
+struct TempDir {
+    std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("quintess_mesh_test_" + std::to_string(getpid()));
+    ~TempDir() {
+        std::error_code ec;
+        std::filesystem::remove_all(path, ec);
+    }
+};
+
 std::string writeTemp(const std::string& name, const std::string& bytes) {
-    const auto dir = std::filesystem::temp_directory_path() / ("quintess_mesh_test_" + std::to_string(getpid()));
+    static TempDir temp;
+    const auto& dir = temp.path;
     std::filesystem::create_directories(dir);
     const std::string path = (dir / name).string();
     std::ofstream(path, std::ios::binary) << bytes;

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include "quintess/mesh.h"
@@ -89,6 +90,12 @@ enum class NormalMode {
     Area,   ///< Face normals weighted by the triangle area (cross products summed).
     Loop,   ///< The tangent plane of OpenSubdiv's Loop limit surface (see computeCornerNormals).
 };
+
+/// Parses the CLI spelling of a mode: "auto", "file", "angle", "area" or "loop"; the error
+/// lists the valid names.
+Result<NormalMode> parseNormalMode(std::string_view name);
+/// The CLI spelling of a mode ("auto", "file", "angle", "area", "loop").
+const char* normalModeName(NormalMode mode);
 
 /// Per half-edge crease flags (1 = crease) from a dihedral-angle threshold in degrees: an
 /// interior edge is a crease when the angle between its two face normals exceeds the threshold.

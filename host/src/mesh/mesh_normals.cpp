@@ -5,12 +5,31 @@
 // products), i.e. weights proportional to the triangle areas. Loop: mesh_normals_loop.cpp.
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "mesh_describe.h"
 #include "mesh_normals_loop.h"
 #include "quintess/mesh_topology.h"
 
 namespace quintess {
+
+namespace {
+constexpr std::pair<NormalMode, const char*> kModeNames[] = {
+    {NormalMode::Auto, "auto"}, {NormalMode::File, "file"}, {NormalMode::Angle, "angle"},
+    {NormalMode::Area, "area"}, {NormalMode::Loop, "loop"}};
+} // namespace
+
+Result<NormalMode> parseNormalMode(std::string_view name) {
+    for (const auto& [mode, text] : kModeNames)
+        if (name == text) return mode;
+    return Error{"unknown normal mode '" + std::string(name) + "' (expected auto, file, angle, area or loop)"};
+}
+
+const char* normalModeName(NormalMode mode) {
+    for (const auto& [m, text] : kModeNames)
+        if (m == mode) return text;
+    return "?";
+}
 
 Result<std::vector<glm::dvec3>> computeCornerNormals(const TriangleMesh& mesh, const MeshTopology& topo,
                                                      NormalMode mode, const std::vector<uint8_t>& creases) {
