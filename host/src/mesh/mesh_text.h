@@ -141,6 +141,14 @@ inline uint32_t lineOfFirstNul(std::string_view text) {
     return line;
 }
 
+/// Reserves the triangle arrays of `mesh` for `count` more triangles.
+inline void reserveTriangles(TriangleMesh& mesh, size_t count, bool withNormals) {
+    mesh.triangles.reserve(mesh.triangles.size() + count);
+    mesh.sourceFace.reserve(mesh.sourceFace.size() + count);
+    mesh.sourceLine.reserve(mesh.sourceLine.size() + count);
+    if (withNormals) mesh.cornerNormals.reserve(mesh.cornerNormals.size() + 3 * count);
+}
+
 /// Appends polygon `corners` (already validated indices) as a fan from its first vertex.
 inline void appendPolygon(TriangleMesh& mesh, const uint32_t* corners, size_t n, uint32_t face, uint32_t line) {
     for (size_t k = 1; k + 1 < n; ++k) {

@@ -64,6 +64,21 @@ Result<TriangleMesh> parseObj(std::string_view bytes, const std::string& name) {
     std::vector<Face> faces;
     std::vector<uint32_t> cornerVertex, cornerNormal;  // cornerNormal: kNone when absent
 
+    // Count the lines starting with "v " and "f " first: reserving avoids the copies of a growing
+    // vector, which were a third of the time on a 50 MB file. (An estimate: a count too small or
+    // too large only costs time; memory stays proportional to the file size.)
+    {
+        size_t v = 0, f = 0;
+        for (size_t i = 0; i + 1 < bytes.size(); ++i) {
+            if (i != 0 && bytes[i - 1] != '\n') continue;
+            v += bytes[i] == 'v' && (bytes[i + 1] == ' ' || bytes[i + 1] == '\t');
+            f += bytes[i] == 'f' && (bytes[i + 1] == ' ' || bytes[i + 1] == '\t');
+        }
+        mesh.positions.reserve(v);
+        faces.reserve(f);
+        cornerVertex.reserve(3 * f);
+        cornerNormal.reserve(3 * f);
+    }
     LineReader reader(bytes);
     std::string_view raw;
     while (reader.next(raw)) {
@@ -161,6 +176,9 @@ Result<TriangleMesh> parseObj(std::string_view bytes, const std::string& name) {
                 return lineError(name, f.line, "vertex index " + std::to_string(uint64_t(cornerVertex[f.firstCorner + k]) + 1) +
                                                    " out of range (the file has " + std::to_string(vertexCount) + " vertices)");
     }
+    size_t triangleCount = 0;
+    for (const Face& f : faces) triangleCount += f.cornerCount - 2;
+    reserveTriangles(mesh, triangleCount, useNormals);
     for (uint32_t fi = 0; fi < faces.size(); ++fi) {
         const Face& f = faces[fi];
         appendPolygon(mesh, &cornerVertex[f.firstCorner], f.cornerCount, fi, f.line);

@@ -91,6 +91,7 @@ Result<TriangleMesh> parseOff(std::string_view bytes, const std::string& name) {
             vertexNormals.push_back(n);
         }
     }
+    reserveTriangles(mesh, faceCount, hasNormals);  // exact for triangle meshes; bounded by the file size
     std::vector<uint32_t> corners;
     for (uint64_t f = 0; f < faceCount; ++f) {
         if (!nextContentLine(reader, rest))

@@ -207,12 +207,18 @@ Result<TriangleMesh> parsePly(std::string_view bytes, const std::string& name) {
     for (size_t ei = 0; ei < elements.size(); ++ei) {
         const Element& e = elements[ei];
         uint64_t perInstance = 0;
-        for (const Property& p : e.properties) perInstance += binary ? sizeOf(p.isList ? p.countType : p.type) : 2;
+        for (const Property& p : e.properties) {
+            // A face's index list needs at least 3 items; other lists may be empty.
+            const bool indexList = p.isList && e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index");
+            perInstance += binary ? sizeOf(p.isList ? p.countType : p.type) + (indexList ? 3 * sizeOf(p.type) : 0)
+                                  : (indexList ? 8 : 2);
+        }
         if (perInstance == 0 && e.count > 0)
             return lineError(name, e.line, "element '" + e.name + "' has no properties");
         if (perInstance > 0 && e.count > (bodyBytes - std::min(bodyBytes, minBytes)) / perInstance)
             return lineError(name, e.line, "declared count " + std::to_string(e.count) + " of element '" + e.name +
-                                               "' cannot fit in the " + std::to_string(bodyBytes) + " bytes after the header");
+                                               "' cannot fit in the " + std::to_string(bodyBytes) +
+                                               " bytes after the header (wrong count or truncated file)");
         minBytes += e.count * perInstance;
         if (e.name == "vertex") {
             vertexElement = int(ei);
@@ -254,6 +260,10 @@ Result<TriangleMesh> parsePly(std::string_view bytes, const std::string& name) {
     std::vector<Face> faces;
     std::vector<uint32_t> corners;
     std::vector<int64_t> faceIndices;
+    // Counts were checked against the file size above, so these reservations are bounded by it.
+    faces.reserve(elements[faceElement].count);
+    corners.reserve(3 * elements[faceElement].count);
+    if (hasNormals) vertexNormals.reserve(vertexCount);
 
     ValueReader in(bytes, bodyStart, header.lineNumber(), binary, name);
     for (size_t ei = 0; ei < elements.size(); ++ei) {
@@ -317,6 +327,7 @@ Result<TriangleMesh> parsePly(std::string_view bytes, const std::string& name) {
             }
         }
     }
+    reserveTriangles(mesh, corners.size() - 2 * faces.size(), hasNormals);
     for (uint32_t f = 0; f < faces.size(); ++f) {
         const Face& face = faces[f];
         for (uint32_t k = 0; k < face.count; ++k)

@@ -23,7 +23,7 @@ w('garbage_text.obj', "hello world\nthis is not a mesh\n")
 w('garbage.ply', b'ply\nformat ascii 1.0\n' + bytes(r.randrange(1, 256) for _ in range(64)) + b'\n')
 w('truncated.off', "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n")
 w('truncated_binary.ply', ("ply\nformat binary_little_endian 1.0\n" + ply_xyz +
-  "element face 1\nproperty list uchar int vertex_indices\nend_header\n").encode() + xyz3 + struct.pack('<B2i', 3, 0, 1))
+  "element face 1\nproperty list uchar int vertex_indices\nend_header\n").encode() + xyz3 + struct.pack('<B3i', 4, 0, 1, 2))  # a quad cut off before its last index
 w('index_zero.obj', tri + "f 0 1 2\n")
 w('index_out_of_range.obj', tri + "f 1 2 4\n")
 w('index_out_of_range.off', "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n")
