@@ -46,6 +46,7 @@ using vec4 = glm::vec4;
 #define QT_BINDING_CAPTURE 2          // GpuTessCapture capture       (tessellation)
 #define QT_BINDING_OUTPUT0 3          // float out_i[] for i < QT_OUTPUT_COUNT (compute)
 #define QT_BINDING_COUNT_COMPUTE (QT_BINDING_OUTPUT0 + QT_OUTPUT_COUNT)
+#define QT_BINDING_PRIMITIVES 3       // GpuTessPrimitives (tessellation, geometry-stage capture)
 
 // Degenerate-normal test on the GPU: cross(du, dv) counts as vanishing when
 // |du x dv|^2 <= QT_DEGENERATE_NORMAL_EPS * (|du|^2 + |dv|^2)^2. The CPU uses 1e-28, below
@@ -103,7 +104,16 @@ struct GpuTessVertex {
     uint pad0;
 };
 
+/// One primitive the tessellator produced, as the geometry capture stage saw it
+/// (tess_capture.geom: triangles; tess_capture_lines.geom: segments, corner 2 unused). The
+/// capture buffer is {uint count; uint capacity; uint pad[2]; GpuTessPrimitive primitives[];}.
+struct GpuTessPrimitive {
+    vec4 position[3]; // xyz, w = 1
+    vec4 normal[3];   // xyz, w = 0
+};
+
 #ifdef __cplusplus
+static_assert(sizeof(GpuTessPrimitive) == 96);
 static_assert(sizeof(GpuPatchCoord) == 16);
 static_assert(sizeof(GpuEvalParams) == 80 && offsetof(GpuEvalParams, outputOffset) == 16 &&
               offsetof(GpuEvalParams, outputStride) == 48);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <array>
 
 #include "quintess/gpu_tessellation.h"
 #include "vk_test_util.h"
@@ -292,6 +293,140 @@ TEST_F(TessellationTest, AdaptiveQuinticSharedEdgeIsWatertight) {
     EXPECT_EQ(a.size(), b.size());
     EXPECT_GT(a.size(), 3u);
     EXPECT_LE(gap, 1e-6 * diag);
+}
+
+} // namespace
+} // namespace quintess
+
+namespace quintess {
+namespace {
+
+/// A closed (periodic in u and v) rational BB torus: R x C control points, R*C patches.
+PatchTable closedBBTorus(uint32_t R, uint32_t C) {
+    PatchTable t;
+    t.type = PatchType::BBSurface;
+    for (uint32_t r = 0; r < R; ++r)
+        for (uint32_t c = 0; c < C; ++c) {
+            const double a = 2 * M_PI * r / R, b = 2 * M_PI * c / C;
+            const glm::dvec3 p((2 + std::cos(a)) * std::cos(b), (2 + std::cos(a)) * std::sin(b), std::sin(a));
+            const double w = 1.0 + 0.3 * ((r + c) % 2);
+            t.controlPoints.push_back({w * p, w});
+        }
+    for (uint32_t r = 0; r < R; ++r)
+        for (uint32_t c = 0; c < C; ++c)
+            for (uint32_t i = 0; i < 4; ++i)
+                for (uint32_t j = 0; j < 4; ++j) t.controlIndices.push_back(((r + i) % R) * C + (c + j) % C);
+    return t;
+}
+
+/// A tetrahedron of four flat quintic patches whose boundary control points are stored once.
+PatchTable closedQuinticTetrahedron() {
+    const glm::dvec3 V[4] = {{1, 1, 1}, {-1, -1, 1}, {-1, 1, -1}, {1, -1, -1}};
+    const int faces[4][3] = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+    PatchTable t;
+    t.type = PatchType::QuinticTriangle;
+    std::map<std::array<long long, 3>, uint32_t> index;
+    for (const auto& f : faces)
+        for (uint32_t k = 0; k <= 5; ++k)
+            for (uint32_t j = 0; j + k <= 5; ++j) {
+                const uint32_t i = 5 - j - k;
+                const glm::dvec3 p = (double(i) * V[f[0]] + double(j) * V[f[1]] + double(k) * V[f[2]]) / 5.0;
+                const std::array<long long, 3> key = {std::llround(p.x * 1e6), std::llround(p.y * 1e6), std::llround(p.z * 1e6)};
+                auto [it, inserted] = index.emplace(key, uint32_t(t.controlPoints.size()));
+                if (inserted) t.controlPoints.push_back({p, 1.0});
+                t.controlIndices.push_back(it->second);
+            }
+    return t;
+}
+
+/// Number of undirected edges used by other than exactly two triangles.
+size_t openEdges(const TessellatedMesh& m) {
+    std::map<std::pair<uint32_t, uint32_t>, int> uses;
+    for (size_t f = 0; f + 2 < m.indices.size(); f += 3)
+        for (int e = 0; e < 3; ++e) {
+            uint32_t a = m.indices[f + e], b = m.indices[f + (e + 1) % 3];
+            if (a > b) std::swap(a, b);
+            ++uses[{a, b}];
+        }
+    size_t open = 0;
+    for (const auto& [edge, n] : uses) open += n != 2;
+    return open;
+}
+
+class TessellatedMeshTest : public test::VulkanTest {
+protected:
+    TessellatedMesh tessellate(const PatchTable& table, const TessellationParams& p) {
+        TessellationPipelineOptions o;
+        o.type = table.type;
+        o.capturePrimitives = true;
+        Result<GpuTessellator> tess = createGpuTessellator(*ctx, o);
+        EXPECT_TRUE(tess.ok()) << (tess.ok() ? "" : tess.error().message);
+        Result<GpuPatchTable> g = uploadPatchTable(*ctx, table);
+        EXPECT_TRUE(g.ok());
+        TessellatedMesh mesh;
+        if (tess && g) {
+            Result<TessellatedMesh> m = tessellateToMesh(*ctx, *tess, table, p, 1e-6 * boundingBox(table).diagonal());
+            EXPECT_TRUE(m.ok()) << (m.ok() ? "" : m.error().message);
+            if (m) mesh = *m;
+        }
+        if (g) destroyGpuPatchTable(*ctx, *g);
+        if (tess) destroyGpuTessellator(*ctx, *tess);
+        return mesh;
+    }
+};
+
+TEST_F(TessellatedMeshTest, ClosedBBTorusWeldsToClosedMesh) {
+    const PatchTable t = closedBBTorus(8, 12);
+    TessellationParams p;
+    p.viewProjection = orthoScale(0.3f);
+    p.viewport = {512, 512};
+    p.uniformLevel = 5;
+    const TessellatedMesh u = tessellate(t, p);
+    EXPECT_EQ(u.indices.size() / 3, t.patchCount() * 5u * 5u * 2u);
+    EXPECT_EQ(openEdges(u), 0u);
+    p.viewport = {256, 256};
+    p.adaptivePixels = 3.0f;
+    const TessellatedMesh a = tessellate(t, p);
+    std::printf("[ figures  ] BB torus: uniform 5 -> %zu triangles, %zu vertices; adaptive 3 px -> %zu "
+                "triangles, %zu vertices, %zu open edges (%zu of %zu captured primitives were repeats)\n",
+                u.indices.size() / 3, u.positions.size(), a.indices.size() / 3, a.positions.size(), openEdges(a),
+                a.duplicatePrimitives, a.capturedPrimitives);
+    EXPECT_GT(a.indices.size(), 0u);
+    EXPECT_EQ(openEdges(a), 0u);
+    // Euler characteristic of a torus: V - E + F = 0.
+    const size_t F = a.indices.size() / 3, E = 3 * F / 2;
+    EXPECT_EQ(long(a.positions.size()) - long(E) + long(F), 0);
+}
+
+// More than 65536 tessellated vertices in total: on lavapipe one draw of them all hands the
+// geometry stage aliased vertices (tessellateToMesh draws in batches to avoid it).
+TEST_F(TessellatedMeshTest, ManyVerticesStayClosed) {
+    const PatchTable t = closedBBTorus(6, 8);
+    TessellationParams p;
+    p.viewProjection = orthoScale(0.3f);
+    p.uniformLevel = 41;
+    const TessellatedMesh m = tessellate(t, p);
+    std::printf("[ figures  ] BB torus level 41: %zu triangles, %zu vertices, %zu open edges\n",
+                m.indices.size() / 3, m.positions.size(), openEdges(m));
+    EXPECT_EQ(m.indices.size() / 3, t.patchCount() * 41u * 41u * 2u);
+    EXPECT_EQ(m.positions.size(), t.patchCount() * 41u * 41u);
+    EXPECT_EQ(openEdges(m), 0u);
+}
+
+TEST_F(TessellatedMeshTest, ClosedQuinticTetrahedronWeldsToClosedMesh) {
+    const PatchTable t = closedQuinticTetrahedron();
+    ASSERT_EQ(t.controlPoints.size(), 4u + 6u * 4u + 4u * 6u); // corners, edge interiors, face interiors
+    TessellationParams p;
+    p.viewProjection = orthoScale(0.3f, {0.05f, -0.02f});
+    p.viewport = {512, 512};
+    p.adaptivePixels = 4.0f;
+    const TessellatedMesh m = tessellate(t, p);
+    std::printf("[ figures  ] quintic tetrahedron adaptive 4 px: %zu triangles, %zu vertices, %zu open edges\n",
+                m.indices.size() / 3, m.positions.size(), openEdges(m));
+    EXPECT_GT(m.indices.size(), 12u);
+    EXPECT_EQ(openEdges(m), 0u);
+    const size_t F = m.indices.size() / 3, E = 3 * F / 2;
+    EXPECT_EQ(long(m.positions.size()) - long(E) + long(F), 2); // a sphere
 }
 
 } // namespace

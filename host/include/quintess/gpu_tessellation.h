@@ -38,21 +38,27 @@ struct TessellationPipelineOptions {
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     VkRenderPass renderPass = VK_NULL_HANDLE;
     uint32_t subpass = 0;
+    /// Add the geometry capture stage (tess_capture*.geom; needs geometryShader): every
+    /// tessellated triangle / segment is appended to the primitive buffer (binding 3).
+    bool capturePrimitives = false;
 };
 
 struct GpuTessellator {
     PatchType type = PatchType::QuinticTriangle;
     StorageLayout layout;
     VkPipeline pipeline = VK_NULL_HANDLE;
+    bool capturePrimitives = false;
     GpuBuffer dummyCapture; ///< bound when the caller captures nothing
 };
 
 Result<GpuTessellator> createGpuTessellator(VulkanContext& ctx, const TessellationPipelineOptions& options);
 void destroyGpuTessellator(VulkanContext& ctx, GpuTessellator& tessellator);
 
-/// Binds a patch table (and optionally a capture buffer, >= 16 bytes) for drawing.
+/// Binds a patch table (and optionally a vertex capture buffer and a primitive capture buffer,
+/// each >= 16 bytes) for drawing.
 Result<StorageSet> createTessellationSet(VulkanContext& ctx, const GpuTessellator& tessellator,
-                                         const GpuPatchTable& table, VkBuffer capture = VK_NULL_HANDLE);
+                                         const GpuPatchTable& table, VkBuffer capture = VK_NULL_HANDLE,
+                                         VkBuffer primitives = VK_NULL_HANDLE);
 
 struct TessellationParams {
     glm::mat4 viewProjection{1.0f}; ///< world -> clip (column vectors, Vulkan clip space)
@@ -78,5 +84,24 @@ Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx,
                                                             const GpuPatchTable& table,
                                                             const OffscreenTarget& target,
                                                             TessellationParams params);
+
+/// A tessellated mesh: triangles (surfaces) or segments (curves), indexed, positions welded.
+struct TessellatedMesh {
+    bool lines = false;                 ///< BB curves: `indices` holds 2 per segment
+    std::vector<glm::dvec3> positions;
+    std::vector<glm::dvec3> normals;    ///< unit; zero for curves
+    std::vector<uint32_t> indices;      ///< 3 per triangle (or 2 per segment)
+    size_t capturedPrimitives = 0;      ///< what the geometry stage saw
+    size_t duplicatePrimitives = 0;     ///< primitives seen more than once (dropped)
+};
+
+/// Draws `table` through a capturePrimitives tessellator (blocking; uploads the table itself,
+/// drawing in batches of patches) and returns the primitive soup welded: vertices closer than
+/// `weldTolerance` (world units) become one vertex, which joins the patches along their shared
+/// edges (the levels make both sides of an edge produce the same vertices). Degenerate and
+/// repeated primitives are dropped.
+Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellator& tessellator,
+                                         const PatchTable& table, TessellationParams params,
+                                         double weldTolerance);
 
 } // namespace quintess

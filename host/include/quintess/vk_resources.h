@@ -112,9 +112,10 @@ Result<VkPipeline> createComputePipeline(VulkanContext& ctx, VkPipelineLayout la
 /// Rendering: dynamic rendering with the given formats, or a caller's render pass + subpass.
 struct TessellationPipelineDesc {
     VkPipelineLayout layout = VK_NULL_HANDLE;
-    std::string_view vertexShader, controlShader, evaluationShader, fragmentShader;
+    std::string_view vertexShader, controlShader, evaluationShader, geometryShader, fragmentShader;
     VkShaderModule vertexModule = VK_NULL_HANDLE, controlModule = VK_NULL_HANDLE,
-                   evaluationModule = VK_NULL_HANDLE, fragmentModule = VK_NULL_HANDLE;
+                   evaluationModule = VK_NULL_HANDLE, geometryModule = VK_NULL_HANDLE,
+                   fragmentModule = VK_NULL_HANDLE; ///< geometry and fragment are optional
     uint32_t patchControlPoints = 1;
     VkPolygonMode polygonMode = VK_POLYGON_MODE_FILL;
     VkCullModeFlags cullMode = VK_CULL_MODE_NONE;

@@ -91,6 +91,7 @@ Result<VkPipeline> createTessellationPipeline(VulkanContext& ctx, const Tessella
     const Stage stages[] = {{VK_SHADER_STAGE_VERTEX_BIT, d.vertexShader, d.vertexModule},
                             {VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT, d.controlShader, d.controlModule},
                             {VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT, d.evaluationShader, d.evaluationModule},
+                            {VK_SHADER_STAGE_GEOMETRY_BIT, d.geometryShader, d.geometryModule},
                             {VK_SHADER_STAGE_FRAGMENT_BIT, d.fragmentShader, d.fragmentModule}};
     std::vector<VkPipelineShaderStageCreateInfo> infos;
     std::vector<VkShaderModule> owned;
@@ -99,7 +100,8 @@ Result<VkPipeline> createTessellationPipeline(VulkanContext& ctx, const Tessella
         VkShaderModule m = s.given;
         if (!m) {
             if (s.name.empty()) {
-                if (s.bit == VK_SHADER_STAGE_FRAGMENT_BIT) continue; // rasterization-only capture
+                if (s.bit == VK_SHADER_STAGE_FRAGMENT_BIT || s.bit == VK_SHADER_STAGE_GEOMETRY_BIT)
+                    continue; // optional stages
                 cleanup();
                 return Error{"createTessellationPipeline: a vertex, control and evaluation shader are required"};
             }

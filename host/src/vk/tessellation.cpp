@@ -1,5 +1,10 @@
 // Tessellation pipelines for every patch type (gpu_tessellation.h); shaders: tess.vert,
 // tess.tesc, tess_{triangle,quad,isoline}.tese, tess.frag.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <unordered_map>
+
 #include "quintess/gpu_tessellation.h"
 #include "vk_check.h"
 
@@ -7,7 +12,9 @@ namespace quintess {
 namespace {
 
 constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT |
-                                       VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+                                       VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT | VK_SHADER_STAGE_GEOMETRY_BIT |
+                                       VK_SHADER_STAGE_FRAGMENT_BIT;
+constexpr uint32_t kBindings = QT_BINDING_PRIMITIVES + 1;
 constexpr VkDeviceSize kCaptureHeader = 16;
 
 const char* evaluationShader(PatchType type) {
@@ -24,7 +31,11 @@ const char* evaluationShader(PatchType type) {
 Result<GpuTessellator> createGpuTessellator(VulkanContext& ctx, const TessellationPipelineOptions& o) {
     GpuTessellator t;
     t.type = o.type;
-    Result<StorageLayout> layout = createStorageLayout(ctx, 3, kStages, sizeof(gpu::GpuTessParams));
+    t.capturePrimitives = o.capturePrimitives;
+    if (o.capturePrimitives && !ctx.info.enabled.geometryShader)
+        return Error{"capturePrimitives needs the geometryShader feature, which device '" + ctx.info.name +
+                     "' lacks"};
+    Result<StorageLayout> layout = createStorageLayout(ctx, kBindings, kStages, sizeof(gpu::GpuTessParams));
     if (!layout) return layout.error();
     t.layout = *layout;
     TessellationPipelineDesc d;
@@ -33,6 +44,13 @@ Result<GpuTessellator> createGpuTessellator(VulkanContext& ctx, const Tessellati
     d.controlShader = "tess.tesc";
     d.evaluationShader = evaluationShader(o.type);
     d.fragmentShader = "tess.frag";
+    if (o.capturePrimitives) {
+        // Capture only: the geometry stage emits nothing, so no fragment stage (whose inputs
+        // would then have no producer).
+        d.geometryShader = o.type == PatchType::BBCurve ? "tess_capture_lines.geom" : "tess_capture.geom";
+        d.fragmentShader = {};
+        d.fragmentModule = VK_NULL_HANDLE;
+    }
     d.fragmentModule = o.fragmentShader;
     d.polygonMode = o.polygonMode;
     d.colorFormat = o.colorFormat;
@@ -52,6 +70,13 @@ Result<GpuTessellator> createGpuTessellator(VulkanContext& ctx, const Tessellati
         return dummy.error();
     }
     t.dummyCapture = *dummy;
+    // Zero: a primitive capture stage bound to the dummy then sees capacity 0 and writes nothing.
+    const std::vector<uint8_t> zeros(size_t(t.dummyCapture.size), 0);
+    Status zeroed = uploadBuffer(ctx, t.dummyCapture, zeros.data(), zeros.size());
+    if (!zeroed) {
+        destroyGpuTessellator(ctx, t);
+        return zeroed.error();
+    }
     return t;
 }
 
@@ -63,10 +88,11 @@ void destroyGpuTessellator(VulkanContext& ctx, GpuTessellator& t) {
 }
 
 Result<StorageSet> createTessellationSet(VulkanContext& ctx, const GpuTessellator& t, const GpuPatchTable& table,
-                                         VkBuffer capture) {
+                                         VkBuffer capture, VkBuffer primitives) {
     if (table.type != t.type) return Error{"createTessellationSet: the patch table's type differs from the pipeline's"};
-    const VkBuffer buffers[3] = {table.controlPoints.buffer, table.controlIndices.buffer,
-                                 capture ? capture : t.dummyCapture.buffer};
+    const VkBuffer buffers[kBindings] = {table.controlPoints.buffer, table.controlIndices.buffer,
+                                         capture ? capture : t.dummyCapture.buffer,
+                                         primitives ? primitives : t.dummyCapture.buffer};
     return createStorageSet(ctx, t.layout, buffers);
 }
 
@@ -149,6 +175,157 @@ Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx,
         return vertices;
     }
     return Error{"tessellateAndCapture: the capture buffer overflowed twice"};
+}
+
+namespace {
+
+/// Welds positions closer than `tol` with a hash grid of cell size `tol` (27-cell search), so a
+/// pair straddling a cell boundary is still found.
+class Welder {
+public:
+    Welder(double tol, TessellatedMesh& mesh) : tol_(tol > 0 ? tol : 1e-12), mesh_(mesh) {}
+    uint32_t add(const glm::dvec3& p, const glm::dvec3& n) {
+        const glm::ivec3 c = cell(p);
+        for (int dz = -1; dz <= 1; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    auto it = grid_.find(key(c + glm::ivec3(dx, dy, dz)));
+                    if (it == grid_.end()) continue;
+                    for (uint32_t v : it->second)
+                        if (glm::length(mesh_.positions[v] - p) <= tol_) return v;
+                }
+        const uint32_t v = uint32_t(mesh_.positions.size());
+        mesh_.positions.push_back(p);
+        mesh_.normals.push_back(n);
+        grid_[key(c)].push_back(v);
+        return v;
+    }
+
+private:
+    glm::ivec3 cell(const glm::dvec3& p) const { return glm::ivec3(glm::floor(p / tol_)); }
+    static uint64_t key(const glm::ivec3& c) {
+        return (uint64_t(uint32_t(c.x) & 0x1FFFFF) << 42) | (uint64_t(uint32_t(c.y) & 0x1FFFFF) << 21) |
+               uint64_t(uint32_t(c.z) & 0x1FFFFF);
+    }
+    double tol_;
+    TessellatedMesh& mesh_;
+    std::unordered_map<uint64_t, std::vector<uint32_t>> grid_;
+};
+
+} // namespace
+
+Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellator& t, const PatchTable& table,
+                                         TessellationParams params, double weldTolerance) {
+    if (!t.capturePrimitives) return Error{"tessellateToMesh needs a tessellator created with capturePrimitives"};
+    if (table.type != t.type) return Error{"tessellateToMesh: the patch table's type differs from the pipeline's"};
+    Result<GpuPatchTable> full = uploadPatchTable(ctx, table);
+    if (!full) return full.error();
+    params.captureCapacity = 0; // no per-vertex capture
+    const float level = params.adaptivePixels > 0 ? float(QT_TESS_MAX_LEVEL) : std::clamp(params.uniformLevel, 1.0f, 64.0f);
+    const uint32_t verticesPerPatch = uint32_t((level + 3) * (level + 3));
+    // Draw in batches of at most ~60k tessellated vertices. Measured on lavapipe (Mesa 22.3.6):
+    // past 65536 tessellated vertices in one draw, the vertices the geometry stage receives
+    // alias earlier ones (16-bit vertex indices between the tessellator and the geometry stage,
+    // it seems), while the evaluation stage's own values are right. Each batch is its own draw
+    // with its own control-index buffer, so gl_PrimitiveID is the patch index within the batch.
+    const uint32_t batch = std::max(1u, 60000u / verticesPerPatch);
+    const uint32_t patches = table.patchCount();
+    const uint32_t ppp = pointsPerPatch(table.type);
+    uint32_t capacity = std::max(1024u, std::min(patches * 2 * verticesPerPatch, 1u << 22));
+    Result<OffscreenTarget> target = createOffscreenTarget(ctx, 1, 1);
+    if (!target) {
+        destroyGpuPatchTable(ctx, *full);
+        return target.error();
+    }
+    // Per batch: a control-index buffer and a descriptor set.
+    std::vector<GpuPatchTable> views;
+    std::vector<StorageSet> sets;
+    std::vector<gpu::GpuTessPrimitive> prims;
+    Status s;
+    for (uint32_t first = 0; first < patches && s; first += batch) {
+        GpuPatchTable view = *full;
+        view.patchCount = std::min(batch, patches - first);
+        Result<GpuBuffer> idx = createBuffer(ctx, VkDeviceSize(view.patchCount) * ppp * 4,
+                                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal);
+        if (!idx) {
+            s = idx.error();
+            break;
+        }
+        view.controlIndices = *idx;
+        views.push_back(view);
+        s = uploadBuffer(ctx, view.controlIndices, table.controlIndices.data() + size_t(first) * ppp,
+                         size_t(view.patchCount) * ppp * 4);
+    }
+    for (int attempt = 0; attempt < 2 && s; ++attempt) {
+        constexpr VkDeviceSize kHeader = 16;
+        Result<GpuBuffer> buf = createBuffer(ctx, kHeader + VkDeviceSize(capacity) * sizeof(gpu::GpuTessPrimitive),
+                                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible);
+        if (!buf) {
+            s = buf.error();
+            break;
+        }
+        const uint32_t header[4] = {0, capacity, 0, 0};
+        s = uploadBuffer(ctx, *buf, header, sizeof(header));
+        for (const GpuPatchTable& view : views) {
+            if (!s) break;
+            Result<StorageSet> set = createTessellationSet(ctx, t, view, VK_NULL_HANDLE, buf->buffer);
+            if (!set) s = set.error();
+            else sets.push_back(*set);
+        }
+        const float clear[4] = {0, 0, 0, 0};
+        if (s) s = submitOneShot(ctx, [&](VkCommandBuffer cmd) {
+            recordBeginRendering(cmd, *target, clear);
+            for (size_t b = 0; b < views.size(); ++b) recordTessellatedDraw(cmd, t, sets[b].set, views[b], params);
+            vkCmdEndRendering(cmd);
+            recordHostReadBarrier(cmd);
+        });
+        uint32_t count = 0;
+        if (s) s = readbackBuffer(ctx, *buf, &count, sizeof(count));
+        if (s && count <= capacity) {
+            prims.resize(count);
+            s = readbackBuffer(ctx, *buf, prims.data(), count * sizeof(gpu::GpuTessPrimitive), kHeader);
+            attempt = 2;
+        } else if (s) {
+            capacity = count; // overflowed: redraw with room for everything
+            if (attempt == 1) s = Error{"tessellateToMesh: the primitive buffer overflowed twice"};
+        }
+        for (StorageSet& set : sets) destroyStorageSet(ctx, set);
+        sets.clear();
+        destroyBuffer(ctx, *buf);
+    }
+    for (GpuPatchTable& view : views) destroyBuffer(ctx, view.controlIndices);
+    destroyGpuPatchTable(ctx, *full);
+    destroyOffscreenTarget(ctx, *target);
+    if (!s) return s.error();
+
+    TessellatedMesh mesh;
+    mesh.lines = table.type == PatchType::BBCurve;
+    const int corners = mesh.lines ? 2 : 3;
+    Welder welder(weldTolerance, mesh);
+    // The pipeline may hand a primitive to the geometry stage more than once (lavapipe does at
+    // high adaptive levels: the same triangles arrive several times), so keep each vertex set once.
+    std::unordered_map<uint64_t, std::vector<std::array<uint32_t, 3>>> seen;
+    size_t duplicates = 0;
+    for (const gpu::GpuTessPrimitive& p : prims) {
+        uint32_t v[3] = {0, 0, 0};
+        for (int i = 0; i < corners; ++i)
+            v[i] = welder.add(glm::dvec3(glm::vec3(p.position[i])), glm::dvec3(glm::vec3(p.normal[i])));
+        const bool degenerate = v[0] == v[1] || (corners == 3 && (v[1] == v[2] || v[0] == v[2]));
+        if (degenerate) continue;
+        std::array<uint32_t, 3> sorted = {v[0], v[1], v[2]};
+        std::sort(sorted.begin(), sorted.begin() + corners);
+        const uint64_t h = (uint64_t(sorted[0]) * 0x9E3779B97F4A7C15ull) ^ (uint64_t(sorted[1]) << 21) ^ sorted[2];
+        std::vector<std::array<uint32_t, 3>>& bucket = seen[h];
+        if (std::find(bucket.begin(), bucket.end(), sorted) != bucket.end()) {
+            ++duplicates;
+            continue;
+        }
+        bucket.push_back(sorted);
+        mesh.indices.insert(mesh.indices.end(), v, v + corners);
+    }
+    mesh.duplicatePrimitives = duplicates;
+    mesh.capturedPrimitives = prims.size();
+    return mesh;
 }
 
 } // namespace quintess

@@ -1,0 +1,7 @@
+// quintess — geometry capture of tessellated line segments (BB curve isolines).
+#version 450
+#extension GL_GOOGLE_include_directive : require
+layout(lines) in;
+layout(points, max_vertices = 1) out;
+#define QT_CAPTURE_CORNERS 2
+#include "quintess_capture_geom.glsl"
