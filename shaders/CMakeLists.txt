@@ -8,6 +8,8 @@ set(QUINTESS_SHADER_STAGES
   tess_quad.tese
   tess_isoline.tese
   tess.frag
+  tess_capture.geom
+  tess_capture_lines.geom
 )
 set(QUINTESS_GLSL_INCLUDES
   quintess_shared.h
@@ -15,6 +17,7 @@ set(QUINTESS_GLSL_INCLUDES
   quintess_eval.glsl
   quintess_tess.glsl
   quintess_tese_main.glsl
+  quintess_capture_geom.glsl
 )
 if(QUINTESS_SHADER_STAGES)
   quintess_add_shaders(TARGET qt_shaders INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}
