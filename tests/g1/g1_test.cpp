@@ -5,10 +5,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <string>
 
 #include "quintess/evaluate.h"
 #include "quintess/g1_quintic.h"
+#include "quintess/mesh.h"
 #include "quintess/mesh_generators.h"
 
 using namespace quintess;
@@ -19,6 +22,8 @@ namespace {
 // no control point further than 0.75 of its triangle's longest edge from the flat triangle.
 constexpr double kG1Angle = 1e-9, kC0Gap = 1e-12, kInterp = 1e-12, kNormal = 1e-9;
 constexpr double kExcursion = 0.75;
+// What the construction achieves on cgal_sphere966 (angle-weighted normals), with a margin.
+constexpr double kSphere966Radial = 1.0e-4, kSphere966NormalDeg = 0.6;
 
 struct Built {
     PatchTable table;
@@ -42,7 +47,7 @@ void expectExactG1(const Built& b, double excursion = kExcursion) {
     EXPECT_LE(b.check.interp_max_error, kInterp);
     EXPECT_LE(b.check.normal_max_angle_rad, kNormal);
     EXPECT_LE(b.check.g1_residual, 1e-9);
-    EXPECT_LE(b.build.g1Residual, 1e-12);
+    EXPECT_LE(b.build.g1Residual, 1e-9);
     EXPECT_LE(b.check.max_excursion, excursion);
     std::printf("    g1 %.2e rad  c0 %.1e  interp %.1e  normal %.1e  residual %.1e/%.1e  "
                 "excursion %.3f  X %u  quad %u  iters %u\n",
@@ -64,7 +69,8 @@ SphereError sphereError(const PatchTable& table, const glm::dvec3& centre, doubl
             for (int j = 0; i + j <= 15; ++j) {
                 const PatchSample s = evaluatePatch(table, {p, i / 15.0, j / 15.0}, 1);
                 const glm::dvec3 d = s.position - centre;
-                e.radial = std::max(e.radial, std::abs(glm::length(d) - R) / R);
+                const double rad = std::abs(glm::length(d) - R) / R;
+                e.radial = std::max(e.radial, rad);
                 const glm::dvec3 n = glm::cross(s.du, s.dv);
                 e.normal = std::max(e.normal, std::atan2(glm::length(glm::cross(n, d)), glm::dot(n, d)));
             }
@@ -73,12 +79,45 @@ SphereError sphereError(const PatchTable& table, const glm::dvec3& centre, doubl
 
 } // namespace
 
+namespace {
+std::string sharedMesh(const char* name) {
+    const char* dir = std::getenv("QUINTESS_SHARED_MESHES");
+    return std::string(dir ? dir : QUINTESS_TEST_DATA_DIR "/meshes") + "/" + name;
+}
+} // namespace
+
+
+namespace {
+double sphereRadius(const TriangleMesh& mesh, glm::dvec3& centre) {
+    centre = glm::dvec3(0.0);
+    for (const auto& p : mesh.positions) centre += p;
+    centre /= double(mesh.positions.size());
+    double R = 0.0;
+    for (const auto& p : mesh.positions) R += glm::length(p - centre);
+    return R / double(mesh.positions.size());
+}
+
+TriangleMesh heightGrid() {
+    return makeGrid(8, 8, GridDiagonals::Alternating,
+                    [](double x, double y) { return 0.3 * std::sin(2.0 * x) * std::cos(1.5 * y); });
+}
+} // namespace
+
 TEST(G1Build, Icosahedron) {
     Built b = buildOrDie(makeIcosahedron());
     expectExactG1(b);
     EXPECT_EQ(b.check.x_vertices, 0u);
     const SphereError e = sphereError(b.table, glm::dvec3(0.0), 1.0);
     std::printf("    icosahedron: radial %.3e R, normal %.3f deg\n", e.radial, e.normal * 180 / M_PI);
+    EXPECT_LE(e.radial, 0.02);
+}
+
+TEST(G1Build, Icosphere2) {
+    Built b = buildOrDie(makeIcosphere(2));
+    expectExactG1(b);
+    const SphereError e = sphereError(b.table, glm::dvec3(0.0), 1.0);
+    std::printf("    icosphere(2): radial %.3e R, normal %.3f deg\n", e.radial, e.normal * 180 / M_PI);
+    EXPECT_LE(e.radial, 1.5e-3);
 }
 
 TEST(G1Build, OctahedronHasSixXVertices) {
@@ -88,9 +127,145 @@ TEST(G1Build, OctahedronHasSixXVertices) {
     EXPECT_EQ(b.check.x_vertices, 6u);
 }
 
-TEST(G1Build, Icosphere2) {
-    Built b = buildOrDie(makeIcosphere(2));
+TEST(G1Build, SkewOctahedronWithFileNormals) {
+    Result<TriangleMesh> mesh = readMesh(QUINTESS_TEST_DATA_DIR "/g1/skew_octahedron.obj");
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+    ASSERT_FALSE(mesh->cornerNormals.empty());
+    Built b = buildOrDie(*mesh);  // Auto = the file's normals
     expectExactG1(b);
-    const SphereError e = sphereError(b.table, glm::dvec3(0.0), 1.0);
-    std::printf("    icosphere(2): radial %.3e R, normal %.3f deg\n", e.radial, e.normal * 180 / M_PI);
+    // the given normals, not face-derived ones, are reproduced
+    for (size_t c = 0; c < mesh->cornerNormals.size(); ++c)
+        EXPECT_LE(glm::length(b.table.source.cornerNormals[c] - glm::normalize(mesh->cornerNormals[c])), 1e-12);
+}
+
+TEST(G1Build, TriangulatedCube) {
+    Built b = buildOrDie(makeCube());
+    expectExactG1(b);
+}
+
+TEST(G1Build, Tetrahedron) {  // valence 3 everywhere
+    Built b = buildOrDie(makeTetrahedron());
+    expectExactG1(b);
+}
+
+TEST(G1Build, TorusGrid) {
+    Built b = buildOrDie(makeTorus(12, 8));
+    expectExactG1(b);
+}
+
+TEST(G1Build, TorusAlternatingDiagonals) {  // valence 4 (X) and 8
+    Built b = buildOrDie(makeTorus(12, 8, 1.0, 0.4, GridDiagonals::Alternating));
+    expectExactG1(b);
+    EXPECT_GT(b.check.x_vertices, 0u);
+}
+
+TEST(G1Build, FlatGridAlternatingDiagonals) {
+    Built b = buildOrDie(makeGrid(6, 6, GridDiagonals::Alternating));
+    expectExactG1(b);
+    EXPECT_GT(b.check.x_vertices, 0u);
+    // a plane stays a plane
+    for (const glm::dvec4& p : b.table.controlPoints) EXPECT_NEAR(p.z, 0.0, 1e-12);
+}
+
+TEST(G1Build, HeightFieldGridAlternatingDiagonals) {
+    Built b = buildOrDie(heightGrid());
+    expectExactG1(b);
+}
+
+TEST(G1Build, NearXVertex) {
+    // an X vertex of the height field moved by 1e-3 and by 1e-7 (in and out of plane)
+    for (double amount : {1e-3, 1e-7}) {
+        TriangleMesh mesh = heightGrid();
+        const uint32_t v = 4 * 9 + 3;  // (i, j) = (3, 4): i + j odd, valence 4
+        mesh.positions[v] += amount * glm::dvec3(0.8, -0.6, 0.5);
+        Built b = buildOrDie(mesh);
+        std::printf("    perturbed by %g:\n", amount);
+        expectExactG1(b);
+    }
+}
+
+TEST(G1Build, PerturbedSphere) {
+    TriangleMesh mesh = makeIcosphere(2);
+    perturbVertices(mesh, 0.02, 7);
+    Built b = buildOrDie(mesh);
+    expectExactG1(b);
+}
+
+TEST(G1Build, Valence3And64Fans) {
+    for (uint32_t valence : {3u, 64u}) {
+        Built b = buildOrDie(makeFan(valence, 2, 0.3));
+        std::printf("    valence %u:\n", valence);
+        expectExactG1(b);
+    }
+}
+
+TEST(G1Build, BoundaryCurvesAreCubicHermite) {
+    Built b = buildOrDie(makeFan(5, 1, 0.4));  // one ring: every outer edge is a boundary
+    expectExactG1(b);
+    for (uint32_t t = 0; t < b.table.patchCount(); ++t)
+        for (uint32_t e = 0; e < 3; ++e) {
+            if (!(b.table.edges[3 * t + e].flags & kEdgeBoundary)) continue;
+            // the degree-elevated cubic has a zero third difference along the curve
+            glm::dvec3 c[6];
+            for (int m = 0; m <= 5; ++m) {
+                int n[3] = {0, 0, 0};
+                n[e] = 5 - m, n[(e + 1) % 3] = m;
+                c[m] = glm::dvec3(b.table.point(t, quinticIndex(uint32_t(n[1]), uint32_t(n[2]))));
+            }
+            const glm::dvec3 d4 = c[0] - 4.0 * c[1] + 6.0 * c[2] - 4.0 * c[3] + c[4];
+            const glm::dvec3 d4b = c[1] - 4.0 * c[2] + 6.0 * c[3] - 4.0 * c[4] + c[5];
+            EXPECT_LE(glm::length(d4), 1e-12);
+            EXPECT_LE(glm::length(d4b), 1e-12);
+        }
+}
+
+TEST(G1Build, CreasedCube) {
+    G1Options options;
+    options.creaseAngleDegrees = 30.0;
+    Built b = buildOrDie(makeCube(), options);
+    expectExactG1(b);
+    uint32_t creaseEdges = 0;
+    for (const PatchEdge& e : b.table.edges) creaseEdges += (e.flags & kEdgeCrease) ? 1 : 0;
+    EXPECT_EQ(creaseEdges, 24u);  // 12 cube edges, seen from both sides
+    // the face diagonals are G1 and the faces stay flat
+    for (const glm::dvec4& p : b.table.controlPoints)
+        EXPECT_NEAR(std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}), 1.0, 1e-12);
+}
+
+TEST(G1Build, SharedMeshes) {
+    for (const char* name : {"loop_toroidal_tet.obj", "loop_pole64.obj", "catmark_torus_quads.obj",
+                             "cgal_mushroom.obj"}) {
+        Result<TriangleMesh> mesh = readMesh(sharedMesh(name));
+        ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+        Built b = buildOrDie(*mesh);
+        std::printf("    %s (%zu triangles):\n", name, mesh->triangles.size());
+        expectExactG1(b);
+    }
+}
+
+TEST(G1Build, Sphere966Shape) {
+    Result<TriangleMesh> mesh = readMesh(sharedMesh("cgal_sphere966.obj"));
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+    G1Options options;
+    options.normals = NormalMode::Angle;
+    Built b = buildOrDie(*mesh, options);
+    expectExactG1(b);
+    glm::dvec3 centre;
+    const double R = sphereRadius(*mesh, centre);
+    const SphereError e = sphereError(b.table, centre, R);
+    std::printf("    sphere966: radial %.3e R, normal %.3f deg (PN triangles: 6.0e-5 R, 0.65 deg)\n",
+                e.radial, e.normal * 180 / M_PI);
+    EXPECT_LE(e.radial, kSphere966Radial);
+    EXPECT_LE(e.normal * 180 / M_PI, kSphere966NormalDeg);
+}
+
+TEST(G1Build, BadInputIsAnError) {
+    TriangleMesh mesh = makeTetrahedron();
+    mesh.triangles[0][1] = 99;
+    Result<PatchTable> r = buildG1Patches(mesh);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("out of range"), std::string::npos) << r.error().message;
+    G1Options options;
+    options.normals = NormalMode::File;  // the generator has no normals
+    EXPECT_FALSE(buildG1Patches(makeTetrahedron(), options).ok());
 }

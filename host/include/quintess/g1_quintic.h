@@ -41,12 +41,15 @@ struct G1Options {
     /// A valence-4 interior vertex whose opposite tangent directions are within this angle
     /// (radians) of collinear is made an exact X vertex (directions snapped to collinear), since
     /// nearly-X vertices are as ill-conditioned as exact ones.
-    double xVertexTolerance = 0.05;
+    double xVertexTolerance = 0.2;
     /// Objective of the G1 solve, per patch: thinPlateWeight * (thin-plate energy of the change
     /// from the default patch, times the triangle area) + pullWeight * (sum of squared changes
     /// of the inner points). Both are scale-free; see g1_solve.cpp.
-    double thinPlateWeight = 1.0;
-    double pullWeight = 1e-3;
+    double thinPlateWeight = 0.01;
+    double pullWeight = 1.0;
+    /// The pull in the tangent plane of each point, relative to the pull along its normal:
+    /// tangential moves barely change the shape, normal ones do.
+    double tangentialPull = 1.0;
     /// Called with (done, total) during long builds (may be empty).
     std::function<void(const char* stage, double fraction)> progress;
 };

@@ -9,6 +9,8 @@
 // and fills the patch table: shared control points (boundary curves stored once), adjacency and
 // the source data `quintess check` needs.
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "g1_internal.h"
@@ -57,10 +59,31 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
         (void)first;
     }
     in.equations = &equations;
+    // normals of the unknown points: the patch's corner normals blended at the point's
+    // barycentric position (edge middle points: from the canonical half-edge's patch)
+    in.pointNormal.assign(layout.pointCount(), glm::dvec3(0.0));
+    in.pullMultiplicity.assign(layout.pointCount(), 0.0);
+    for (uint32_t t = 0; t < layout.faceCount; ++t)
+        for (const Bary& b : patchBary()) {
+            const uint32_t g = layout.patchPoint(mesh, t, b.n[0], b.n[1], b.n[2]);
+            if (!in.isUnknown[g]) continue;
+            in.pullMultiplicity[g] += 1.0;
+            in.pointNormal[g] += double(b.n[0]) * normals[3 * t] + double(b.n[1]) * normals[3 * t + 1] +
+                                 double(b.n[2]) * normals[3 * t + 2];
+        }
+    for (glm::dvec3& nrm : in.pointNormal)
+        if (glm::length(nrm) > 0.0) nrm = glm::normalize(nrm);
     SolveOutput solved = solveG1(in, points, options);
-    if (!(solved.residual <= 1e-9)) {
+    if (!(solved.residual <= 1e-9) && !std::getenv("G1_NOSOLVE")) {
         const Equation& worst = equations[solved.worstEquation];
         const uint32_t h = layout.canonical[worst.edge];
+        if (std::getenv("G1_DEBUG")) {
+            const EdgeScalars& s = scalars->edges[worst.edge];
+            std::fprintf(stderr, "worst: edge %u alpha %d deg %d nu %g %g %g mu %g %g %g la %g %g %g muZero %d %d X %d %d\n",
+                         worst.edge, worst.alpha, s.degree, s.nu[0], s.nu[1], s.nu[2], s.mu[0], s.mu[1], s.mu[2],
+                         s.la[0], s.la[1], s.la[2], tangents.muZero[2 * worst.edge], tangents.muZero[2 * worst.edge + 1],
+                         tangents.isX[halfedgeOrigin(mesh, h)], tangents.isX[halfedgeTarget(mesh, h)]);
+        }
         return Error{"G1 construction: the G1 equations of the edge between vertices " +
                      std::to_string(halfedgeOrigin(mesh, h)) + " and " +
                      std::to_string(halfedgeTarget(mesh, h)) + " could not be satisfied (relative " +

@@ -52,7 +52,9 @@ struct Tangents {
     /// Per edge, the tangent vector (c1 - c0 and c4 - c5 of the quintic boundary curve) at the
     /// origin [2e] and at the target [2e+1] of the canonical half-edge.
     std::vector<glm::dvec3> atEnd;
-    std::vector<uint8_t> isX;            ///< per vertex
+    /// Per edge end (same indexing): mu = 0 exactly there (the two cross tangents are opposite).
+    std::vector<uint8_t> muZero;
+    std::vector<uint8_t> isX;            ///< per vertex: interior, valence 4, mu = 0 on all edges
     uint32_t xCount = 0;
 };
 Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, const Layout& layout,
@@ -122,6 +124,8 @@ struct SolveInput {
     const std::vector<Equation>* equations = nullptr;
     std::vector<uint8_t> isUnknown;     ///< per control point
     std::vector<double> rowScale;       ///< per equation: length scale of its edge
+    std::vector<glm::dvec3> pointNormal;    ///< per control point: unit normal (unknowns only)
+    std::vector<double> pullMultiplicity;   ///< per control point: patches it belongs to
 };
 struct SolveOutput {
     std::vector<glm::dvec3> points;

@@ -15,7 +15,9 @@
 // middle coefficients (nu_1, mu_1, lambda_1), which enter f linearly, are the smallest change
 // from degree elevation that meets every X vertex's condition: one sparse least-norm problem
 // min |delta|^2 s.t. C delta = -g, solved as (C C^T) y = -g, delta = C^T y.
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 #include <Eigen/Dense>
@@ -43,6 +45,31 @@ void endValues(const glm::dvec3& t, const glm::dvec3& r, const glm::dvec3& s, bo
     lambda = (-st * rr + rt * rs) / det;
 }
 
+// The middle coefficients (nu_1, mu_1, lambda_1) that make the default points as close to G1 as
+// possible: least squares over the equations alpha = 1..5, which are affine in them.
+void fitMiddleCoefficients(const EdgeFrame& f, EdgeScalars& s, const std::vector<glm::dvec3>& P) {
+    Eigen::Matrix<double, 15, 3> J;
+    Eigen::Matrix<double, 15, 1> r0;
+    EdgeScalars base = s;
+    base.nu[1] = base.mu[1] = base.la[1] = 0.0;
+    for (int alpha = 1; alpha <= 5; ++alpha) {
+        glm::dvec3 v0(0.0), d[3] = {glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
+        for (const auto& [idx, w] : edgeEquation(f, base, alpha).terms) v0 += w * P[idx];
+        for (int c = 0; c < 3; ++c) {
+            EdgeScalars unit = base;
+            (c == 0 ? unit.nu[1] : c == 1 ? unit.mu[1] : unit.la[1]) = 1.0;
+            for (const auto& [idx, w] : edgeEquation(f, unit, alpha).terms) d[c] += w * P[idx];
+            d[c] -= v0;
+        }
+        for (int x = 0; x < 3; ++x) {
+            r0[3 * (alpha - 1) + x] = v0[x];
+            for (int c = 0; c < 3; ++c) J(3 * (alpha - 1) + x, c) = d[c][x];
+        }
+    }
+    const Eigen::Vector3d m = J.colPivHouseholderQr().solve(-r0);
+    s.nu[1] = m[0], s.mu[1] = m[1], s.la[1] = m[2];
+}
+
 bool isG1Edge(const MeshTopology& topo, const std::vector<uint8_t>& creases, uint32_t h) {
     return topo.twin[h] != kNoHalfedge && !creases[h];
 }
@@ -55,6 +82,9 @@ Result<ScalarResult> computeScalars(const TriangleMesh& mesh, const MeshTopology
                                     const std::vector<glm::dvec3>& P) {
     ScalarResult out;
     out.edges.resize(layout.edgeCount);
+    const bool quadraticEverywhere = std::getenv("G1_QUAD") != nullptr;
+    const bool fitMiddle = std::getenv("G1_FIT") != nullptr;
+    const bool fitNu = std::getenv("G1_NUFIT") != nullptr;
     std::vector<int32_t> quadIndex(layout.edgeCount, -1);
     for (uint32_t e = 0; e < layout.edgeCount; ++e) {
         const uint32_t h = layout.canonical[e];
@@ -67,22 +97,39 @@ Result<ScalarResult> computeScalars(const TriangleMesh& mesh, const MeshTopology
         const bool xa = tangents.isX[halfedgeOrigin(mesh, h)] != 0;
         const bool xb = tangents.isX[halfedgeTarget(mesh, h)] != 0;
         double mu0, la0, muRel1, la1;
-        endValues(P[f.p[0]] - P[f.c[0]], P[f.c[1]] - P[f.c[0]], P[f.q[0]] - P[f.c[0]], xa, mu0, la0);
-        endValues(P[f.p[4]] - P[f.c[5]], P[f.c[4]] - P[f.c[5]], P[f.q[4]] - P[f.c[5]], xb, muRel1,
-                  la1);
+        endValues(P[f.p[0]] - P[f.c[0]], P[f.c[1]] - P[f.c[0]], P[f.q[0]] - P[f.c[0]],
+                  tangents.muZero[2 * e] != 0, mu0, la0);
+        endValues(P[f.p[4]] - P[f.c[5]], P[f.c[4]] - P[f.c[5]], P[f.q[4]] - P[f.c[5]],
+                  tangents.muZero[2 * e + 1] != 0, muRel1, la1);
         // back from the vertex-relative form at b: a_4 = tP - r, e_4 = -r, c_4 = tQ - r
         const double mu1 = -muRel1 - 1.0 - la1;
-        if (xa || xb) {
+        if (xa || xb || quadraticEverywhere) {
             s.degree = 2;
             s.nu[0] = 1.0, s.nu[1] = 1.0, s.nu[2] = 1.0;
             s.mu[0] = mu0, s.mu[1] = 0.5 * (mu0 + mu1), s.mu[2] = mu1;
             s.la[0] = la0, s.la[1] = 0.5 * (la0 + la1), s.la[2] = la1;
             quadIndex[e] = int32_t(out.quadraticEdges++);
+            if (fitMiddle) fitMiddleCoefficients(f, s, P);
         } else {
             s.degree = 1;
             s.nu[0] = 1.0, s.nu[1] = 1.0;
             s.mu[0] = mu0, s.mu[1] = mu1;
             s.la[0] = la0, s.la[1] = la1;
+            if (fitNu) {
+                // scale of the b end: eq_alpha = v0 + sc * d, least squares over alpha = 1..4
+                EdgeScalars a = s, b = s;
+                a.nu[1] = a.mu[1] = a.la[1] = 0.0;
+                b.nu[0] = b.mu[0] = b.la[0] = 0.0;
+                double num = 0.0, den = 0.0;
+                for (int alpha = 1; alpha <= 4; ++alpha) {
+                    glm::dvec3 v0(0.0), d(0.0);
+                    for (const auto& [idx, w] : edgeEquation(f, a, alpha).terms) v0 += w * P[idx];
+                    for (const auto& [idx, w] : edgeEquation(f, b, alpha).terms) d += w * P[idx];
+                    num += glm::dot(v0, d), den += glm::dot(d, d);
+                }
+                const double sc = std::clamp(-num / den, 0.25, 4.0);
+                s.nu[1] *= sc, s.mu[1] *= sc, s.la[1] *= sc;
+            }
         }
     }
     if (tangents.xCount == 0) return out;

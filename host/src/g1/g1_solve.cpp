@@ -21,12 +21,23 @@
 // triangular solves for the three coordinates.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include <Eigen/Sparse>
 
 #include "g1_internal.h"
 
 namespace quintess::g1 {
+
+namespace {
+// Penalty of the regularised KKT system relative to the mean diagonal of H. Larger converges
+// faster on nearly dependent equations; the refinement absorbs the factorisation error up to
+// condition numbers of about 1e14.
+constexpr double kRegularisation = 1e-10;
+constexpr int kMaxIterations = 100;
+constexpr double kTolerance = 1e-15;
+} // namespace
 
 SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const G1Options& options) {
     const TriangleMesh& mesh = *in.mesh;
@@ -39,7 +50,7 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     for (size_t i = 0; i < points.size(); ++i)
         if (in.isUnknown[i]) column[i] = n++;
 
-    // ---- objective ----
+    // ---- objective (the same n x n matrix for x, y and z) ----
     std::vector<Eigen::Triplet<double>> hTriplets;
     hTriplets.reserve(size_t(layout.faceCount) * 36 + size_t(n));
     const auto& bary = patchBary();
@@ -65,7 +76,7 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     H.setFromTriplets(hTriplets.begin(), hTriplets.end());
     hTriplets = {};
 
-    // ---- constraints A delta = r ----
+    // ---- constraints A delta = r, rows scaled to unit norm ----
     const int m = int(equations.size());
     std::vector<Eigen::Triplet<double>> aTriplets;
     Eigen::MatrixXd r(m, 3);
@@ -88,13 +99,27 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     double meanDiag = 0.0;
     for (int i = 0; i < n; ++i) meanDiag += H.coeff(i, i);
     meanDiag = n ? meanDiag / n : 1.0;
-    const double rho = 1e6 * meanDiag;
+    // KKT matrix [H A^T; A -eps I] (quasi-definite), LU with partial pivoting
+    const double eps = kRegularisation / meanDiag;
+    std::vector<Eigen::Triplet<double>> kTriplets;
+    kTriplets.reserve(size_t(H.nonZeros() + 2 * A.nonZeros() + m));
+    for (int k = 0; k < H.outerSize(); ++k)
+        for (Eigen::SparseMatrix<double>::InnerIterator itH(H, k); itH; ++itH)
+            kTriplets.emplace_back(int(itH.row()), int(itH.col()), itH.value());
+    for (int k = 0; k < A.outerSize(); ++k)
+        for (Eigen::SparseMatrix<double>::InnerIterator itA(A, k); itA; ++itA) {
+            kTriplets.emplace_back(n + int(itA.row()), int(itA.col()), itA.value());
+            kTriplets.emplace_back(int(itA.col()), n + int(itA.row()), itA.value());
+        }
+    for (int row = 0; row < m; ++row) kTriplets.emplace_back(n + row, n + row, -eps);
+    Eigen::SparseMatrix<double> KKT(n + m, n + m);
+    KKT.setFromTriplets(kTriplets.begin(), kTriplets.end());
+    kTriplets = {};
     if (options.progress) options.progress("factorising", 0.0);
-    Eigen::SparseMatrix<double> At = A.transpose();
-    Eigen::SparseMatrix<double> K = H + rho * (At * A);
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(K);
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+    lu.analyzePattern(KKT);
+    lu.factorize(KKT);
 
-    Eigen::MatrixXd y = Eigen::MatrixXd::Zero(m, 3), delta = Eigen::MatrixXd::Zero(n, 3);
     auto residual = [&](const Eigen::MatrixXd& res, uint32_t& worst) {
         double maxRel = 0.0;
         for (int row = 0; row < m; ++row) {
@@ -103,26 +128,24 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
         }
         return maxRel;
     };
-    double best = HUGE_VAL;
-    int stall = 0;
-    Eigen::MatrixXd res = -r;
-    out.residual = m ? residual(res, out.worstEquation) : 0.0;
-    const int kMaxIterations = 400;
-    for (int it = 0; it < kMaxIterations && m > 0 && ldlt.info() == Eigen::Success; ++it) {
-        delta = ldlt.solve(At * (rho * r - y));
-        res = A * delta - r;
-        y += rho * res;
+    // iterative refinement on the exact KKT system [H A^T; A 0] [delta; y] = [0; r]
+    Eigen::MatrixXd x = Eigen::MatrixXd::Zero(n + m, 3), rhs(n + m, 3);
+    rhs.topRows(n).setZero();
+    rhs.bottomRows(m) = r;
+    Eigen::MatrixXd res = rhs;
+    out.residual = m ? residual(r, out.worstEquation) : 0.0;
+    for (int it = 0; it < kMaxIterations && m > 0 && lu.info() == Eigen::Success; ++it) {
+        x += lu.solve(res);
+        res = rhs - KKT * x;
+        res.bottomRows(m) -= eps * x.bottomRows(m);  // KKT holds -eps on the diagonal: undo it
         out.iterations = uint32_t(it + 1);
-        out.residual = residual(res, out.worstEquation);
-        if (options.progress) options.progress("solving", std::min(1.0, it / 50.0));
-        if (out.residual <= 1e-15) break;
-        if (out.residual < 0.5 * best) {
-            best = out.residual;
-            stall = 0;
-        } else if (++stall > 20) {
-            break;
-        }
+        out.residual = residual(res.bottomRows(m), out.worstEquation);
+        if (options.progress) options.progress("solving", std::min(1.0, it / 20.0));
+        if (std::getenv("G1_DEBUG"))
+            std::fprintf(stderr, "it %d residual %.3e worst row %u\n", it, out.residual, out.worstEquation);
+        if (out.residual <= kTolerance) break;
     }
+    const Eigen::MatrixXd delta = x.topRows(n);
     for (size_t i = 0; i < points.size(); ++i)
         if (column[i] >= 0) {
             const int c = column[i];

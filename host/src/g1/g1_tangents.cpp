@@ -17,6 +17,8 @@
 // of order 1/angle; exact ones are handled by quadratic scalar functions (g1_scalars.cpp).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "g1_internal.h"
 
@@ -66,35 +68,89 @@ Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, con
         dir[2 * e + 1] = tangentDirection(a - b, nB1, nB2);
     }
 
+    // ---- zero-mu edge ends and X vertices ----
+    // Around vertex v the fan's tangents t_0..t_{k-1} (outgoing half-edges out[i] in fan order;
+    // at a boundary vertex the last one is the incoming boundary edge). The cross tangents of edge
+    // i are t_{i-1} and t_{i+1}; when they are (nearly) opposite, mu of edge i at v is (nearly)
+    // zero and e_1 drops out of its alpha = 1 equation. Nearly-opposite free directions are
+    // snapped to exactly opposite, so that mu = 0 holds exactly (g1_scalars.cpp) instead of a tiny
+    // mu that would need points of size 1/mu.
+    tg.muZero.assign(2 * layout.edgeCount, 0);
     tg.isX.assign(layout.vertexCount, 0);
+    const double cosTol = std::cos(options.xVertexTolerance);
+    auto slotOf = [&](uint32_t h, bool atOrigin) {
+        const uint32_t e = layout.edgeOf[h];
+        return 2 * e + ((layout.canonical[e] == h) == atOrigin ? 0 : 1);
+    };
+    auto isG1 = [&](uint32_t h) { return topo.twin[h] != kNoHalfedge && !creases[h]; };
+    std::vector<uint32_t> slots, halfedges;
+    std::vector<uint8_t> snapped;
     for (uint32_t v = 0; v < layout.vertexCount; ++v) {
         const uint32_t h0 = topo.vertexHalfedge[v];
-        if (h0 == kNoHalfedge || topo.isBoundaryVertex[v]) continue;
-        uint32_t out[5];
-        int valence = 0;
-        bool creased = false;
-        for (uint32_t h = h0; valence < 5;) {
-            out[valence++] = h;
-            creased = creased || creases[h];
-            h = topo.nextAroundOrigin(h);
-            if (h == h0 || h == kNoHalfedge) break;
+        if (h0 == kNoHalfedge) continue;
+        slots.clear();
+        halfedges.clear();
+        bool closed = false;
+        for (uint32_t h = h0;;) {
+            slots.push_back(slotOf(h, true));
+            halfedges.push_back(h);
+            const uint32_t nh = topo.nextAroundOrigin(h);
+            if (nh == h0) { closed = true; break; }
+            if (nh == kNoHalfedge) {  // the incoming boundary edge closes the fan
+                const uint32_t in = MeshTopology::prev(h);
+                slots.push_back(slotOf(in, false));
+                halfedges.push_back(in);
+                break;
+            }
+            h = nh;
         }
-        if (valence != 4 || creased) continue;
-        auto slot = [&](uint32_t h) {
-            const uint32_t e = layout.edgeOf[h];
-            return 2 * e + (layout.canonical[e] == h ? 0 : 1);
-        };
-        const double cosTol = std::cos(options.xVertexTolerance);
-        const uint32_t s0 = slot(out[0]), s1 = slot(out[1]), s2 = slot(out[2]), s3 = slot(out[3]);
-        if (-glm::dot(dir[s0], dir[s2]) < cosTol || -glm::dot(dir[s1], dir[s3]) < cosTol) continue;
-        const glm::dvec3 t02 = glm::normalize(dir[s0] - dir[s2]);
-        const glm::dvec3 t13 = glm::normalize(dir[s1] - dir[s3]);
-        dir[s0] = t02;
-        dir[s2] = -t02;
-        dir[s1] = t13;
-        dir[s3] = -t13;
-        tg.isX[v] = 1;
-        ++tg.xCount;
+        const size_t k = slots.size();
+        snapped.assign(k, 0);
+        int zeroCount = 0;
+        for (size_t i = 0; i < k; ++i) {
+            if (!closed && (i == 0 || i + 1 == k)) continue;  // boundary edges: no G1 condition
+            if (!isG1(halfedges[i])) continue;
+            const size_t im = (i + k - 1) % k, ip = (i + 1) % k;
+            glm::dvec3& dm = dir[slots[im]];
+            glm::dvec3& dp = dir[slots[ip]];
+            const double c = -glm::dot(dm, dp);
+            if (c < cosTol) continue;
+            // a neighbour that is a boundary or crease edge has a fixed direction
+            const bool freeM = (closed || im != 0) && isG1(halfedges[im]) && !snapped[im];
+            const bool freeP = (closed || ip + 1 != k) && isG1(halfedges[ip]) && !snapped[ip];
+            // Never rotate a direction by more than a quarter of an adjacent corner angle: that
+            // would fold thin corners (fans of valence 64).
+            auto cornerAngle = [&](size_t a, size_t b) {
+                return std::acos(std::clamp(glm::dot(dir[slots[a]], dir[slots[b]]), -1.0, 1.0));
+            };
+            auto room = [&](size_t j) {
+                double r = HUGE_VAL;
+                if (closed || j > 0) r = std::min(r, cornerAngle((j + k - 1) % k, j));
+                if (closed || j + 1 < k) r = std::min(r, cornerAngle(j, (j + 1) % k));
+                return 0.25 * r;
+            };
+            const double deviation = std::acos(std::clamp(c, -1.0, 1.0));
+            if (freeM && freeP) {
+                if (0.5 * deviation > std::min(room(im), room(ip))) continue;
+                const glm::dvec3 t = glm::normalize(dm - dp);
+                dm = t, dp = -t;
+            } else if (freeM) {
+                if (deviation > room(im)) continue;
+                dm = -dp;
+            } else if (freeP) {
+                if (deviation > room(ip)) continue;
+                dp = -dm;
+            } else if (c < 1.0 - 1e-15) {
+                continue;  // both fixed and not collinear to rounding: leave mu as computed
+            }
+            snapped[im] = snapped[ip] = 1;
+            tg.muZero[slots[i]] = 1;
+            ++zeroCount;
+        }
+        if (closed && k == 4 && zeroCount == 4) {
+            tg.isX[v] = 1;
+            ++tg.xCount;
+        }
     }
 
     tg.atEnd.resize(2 * layout.edgeCount);
