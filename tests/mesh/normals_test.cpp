@@ -275,3 +275,28 @@ TEST(Normals, ModeNamesRoundTrip) {
     ASSERT_FALSE(bad.ok());
     EXPECT_EQ(bad.error().message, "unknown normal mode 'phong' (expected auto, file, angle, area or loop)");
 }
+
+TEST(Normals, LoopWithACreaseLineEndingInsideTheMesh) {
+    // Crease flags along one spoke of a 2-ring fan: the centre is a dart (1 crease edge: one
+    // sector, the smooth rule), first-ring vertex 1 has 2 crease edges (2 sectors), outer vertex
+    // 7 is a boundary vertex split by 1 crease. On a flat fan every normal is still exactly up.
+    const TriangleMesh flat = makeFan(6, 2);
+    const MeshTopology topo = topologyOf(flat);
+    std::vector<uint8_t> creases(topo.twin.size(), 0);
+    for (uint32_t h = 0; h < topo.twin.size(); ++h) {
+        const uint32_t a = halfedgeOrigin(flat, h), b = halfedgeTarget(flat, h);
+        if ((std::min(a, b) == 0 && std::max(a, b) == 1) || (std::min(a, b) == 1 && std::max(a, b) == 7)) creases[h] = 1;
+    }
+    uint32_t sectors = 0;
+    computeCornerSectors(flat, topo, creases, &sectors);
+    EXPECT_EQ(sectors, flat.positions.size() + 2);
+    for (const auto& n : normalsOf(flat, topo, NormalMode::Loop, creases)) EXPECT_LT(angle(n, glm::dvec3(0, 0, 1)), 1e-14);
+    // On a paraboloid cap the dart centre keeps the smooth (uncreased) Loop normal.
+    const TriangleMesh cap = makeFan(6, 2, 0.4);
+    const auto creased = normalsOf(cap, topo, NormalMode::Loop, creases);
+    const auto smooth = normalsOf(cap, topo, NormalMode::Loop);
+    for (uint32_t c : cornersOf(cap, 0)) EXPECT_LT(angle(creased[c], smooth[c]), 1e-15);
+    std::set<std::array<double, 3>> atVertex1;
+    for (uint32_t c : cornersOf(cap, 1)) atVertex1.insert({creased[c].x, creased[c].y, creased[c].z});
+    EXPECT_EQ(atVertex1.size(), 2u);
+}

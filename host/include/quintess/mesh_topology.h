@@ -127,12 +127,13 @@ std::vector<uint32_t> computeCornerSectors(const TriangleMesh& mesh, const MeshT
 ///   (a file with hard edges that are not in `creases`) they are averaged, not reported; call
 ///   markFileNormalCreases first to split there instead. Error when the mesh has no normals, or
 ///   when a sector's normals cancel out.
-/// - Loop: the mesh is cut along the crease edges (one vertex per sector), so each sector is a
-///   boundary of its own piece, and OpenSubdiv Far (TopologyRefinerFactory<TopologyDescriptor>,
-///   Sdc::SCHEME_LOOP, boundary interpolation VTX_BOUNDARY_EDGE_AND_CORNER) gives the limit
-///   tangents of every vertex at level 0 (PrimvarRefiner::Limit); normal = cross(tan1, tan2).
-///   An infinitely sharp crease in Loop follows the boundary rules, so this is the limit
-///   normal of the creased surface on each side.
+/// - Loop: OpenSubdiv Far (TopologyRefinerFactory<TopologyDescriptor>, Sdc::SCHEME_LOOP,
+///   boundary interpolation VTX_BOUNDARY_EDGE_AND_CORNER) gives the limit tangents at level 0
+///   (PrimvarRefiner::Limit); normal = cross(tan1, tan2). Vertices with one sector (smooth,
+///   boundary, or a dart: one crease edge) use the mesh as is; the sectors of vertices with
+///   several come from the mesh cut along the creases (one vertex per sector), where each
+///   sector ends at boundary edges. An infinitely sharp crease in Loop follows the boundary
+///   rules, so this is the limit normal of the creased surface on each side.
 /// `creases` is per half-edge, or empty for none. The topology must come from buildTopology
 /// of the same mesh (it is validated there: OpenSubdiv is never given unchecked indices).
 Result<std::vector<glm::dvec3>> computeCornerNormals(const TriangleMesh& mesh,

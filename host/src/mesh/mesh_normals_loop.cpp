@@ -5,11 +5,11 @@
 // reconstruction", SIGGRAPH 1994) are OpenSubdiv's Sdc::Scheme<SCHEME_LOOP>.
 //
 // Sectors: instead of tagging crease edges infinitely sharp — which gives one tangent pair per
-// vertex, not one per side — the mesh handed to OpenSubdiv is cut along the creases: every
-// (vertex, sector) becomes its own vertex, so a crease edge becomes two boundary edges. An
-// infinitely sharp Loop crease uses the boundary rules, so each piece's boundary limit normal is
-// the creased surface's normal on that side. No refinement is needed: PrimvarRefiner::Limit
-// applies the limit masks at level 0.
+// vertex, not one per side — the sectors of vertices with several are taken from the mesh cut
+// along the creases: every (vertex, sector) becomes its own vertex, so a crease edge becomes two
+// boundary edges. An infinitely sharp Loop crease uses the boundary rules, so each piece's
+// boundary limit normal is the creased surface's normal on that side. No refinement is needed:
+// PrimvarRefiner::Limit applies the limit masks at level 0.
 #include <cmath>
 #include <memory>
 #include <string>
@@ -33,6 +33,31 @@ struct Vec3 {
     void AddWithWeight(const Vec3& src, double w) { p += w * src.p; }
 };
 
+// Limit normals (cross(tan1, tan2), not normalized; zero where the tangents are parallel) of a
+// triangle mesh given as per-corner point ids into `points`.
+std::vector<glm::dvec3> limitNormals(const std::vector<Far::Index>& cornerPoint, const std::vector<Vec3>& points) {
+    std::vector<int> vertsPerFace(cornerPoint.size() / 3, 3);
+    Far::TopologyDescriptor desc;
+    desc.numVertices = int(points.size());
+    desc.numFaces = int(vertsPerFace.size());
+    desc.numVertsPerFace = vertsPerFace.data();
+    desc.vertIndicesPerFace = cornerPoint.data();
+
+    Sdc::Options sdcOptions;
+    sdcOptions.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
+    using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
+    Factory::Options options(Sdc::SCHEME_LOOP, sdcOptions);
+    options.validateFullTopology = false;
+    std::unique_ptr<Far::TopologyRefiner> refiner(Factory::Create(desc, options));
+    if (!refiner) return {};
+
+    std::vector<Vec3> limit(points.size()), tan1(points.size()), tan2(points.size());
+    Far::PrimvarRefinerReal<double>(*refiner).Limit(points, limit, tan1, tan2);
+    std::vector<glm::dvec3> normals(points.size());
+    for (size_t i = 0; i < points.size(); ++i) normals[i] = glm::cross(tan1[i].p, tan2[i].p);
+    return normals;
+}
+
 } // namespace
 
 Result<std::vector<glm::dvec3>> loopCornerNormals(const TriangleMesh& mesh, const std::vector<uint32_t>& sector,
@@ -41,48 +66,62 @@ Result<std::vector<glm::dvec3>> loopCornerNormals(const TriangleMesh& mesh, cons
     if (sectorCount > uint32_t(INT32_MAX) || cornerCount > size_t(INT32_MAX))
         return Error{meshPrefix(mesh) + "mesh too large for OpenSubdiv (int indices)"};
 
-    std::vector<int> vertsPerFace(mesh.triangles.size(), 3);
-    std::vector<Far::Index> indices(cornerCount);
-    std::vector<Vec3> points(sectorCount);
+    // Two OpenSubdiv meshes: (A) the mesh itself, for every vertex with one sector — no crease, a
+    // boundary, or a dart (a single crease edge ends there, and Loop's dart rule is the smooth
+    // rule); (B) the mesh cut along the creases, for the sectors of vertices with several. (B)
+    // alone is wrong at darts: cutting at the dart's creased neighbour opens the dart's fan into a
+    // boundary whose two ends coincide. The limit masks at a vertex depend only on its 1-ring
+    // and rule, so in (A) creases need no tags and in (B) each sector sees just its own faces.
+    std::vector<uint32_t> sectorsOfVertex(mesh.positions.size(), 0);
+    std::vector<uint32_t> vertexOfSector(sectorCount, UINT32_MAX);
     for (size_t corner = 0; corner < cornerCount; ++corner) {
-        // sector ids are validated here rather than trusted: OpenSubdiv does not check them.
+        // sector ids are checked rather than trusted: OpenSubdiv does not check its indices.
         if (sector[corner] >= sectorCount) return Error{meshPrefix(mesh) + "internal error: corner without a sector"};
-        indices[corner] = Far::Index(sector[corner]);
-        points[sector[corner]].p = mesh.positions[mesh.triangles[corner / 3][corner % 3]];
-    }
-
-    Far::TopologyDescriptor desc;
-    desc.numVertices = int(sectorCount);
-    desc.numFaces = int(mesh.triangles.size());
-    desc.numVertsPerFace = vertsPerFace.data();
-    desc.vertIndicesPerFace = indices.data();
-
-    Sdc::Options sdcOptions;
-    sdcOptions.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
-    using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-    Factory::Options options(Sdc::SCHEME_LOOP, sdcOptions);
-    options.validateFullTopology = false;
-    std::unique_ptr<Far::TopologyRefiner> refiner(Factory::Create(desc, options));
-    if (!refiner) return Error{meshPrefix(mesh) + "OpenSubdiv could not build the Loop topology"};
-
-    std::vector<Vec3> limit(sectorCount), tan1(sectorCount), tan2(sectorCount);
-    Far::PrimvarRefinerReal<double>(*refiner).Limit(points, limit, tan1, tan2);
-
-    std::vector<glm::dvec3> sectorNormal(sectorCount);
-    for (uint32_t s = 0; s < sectorCount; ++s) {
-        const glm::dvec3 n = glm::cross(tan1[s].p, tan2[s].p);
-        const double len = glm::length(n);
-        if (!(len > 0.0) || !std::isfinite(len)) {
-            for (size_t corner = 0; corner < cornerCount; ++corner)
-                if (sector[corner] == s)
-                    return Error{meshPrefix(mesh) + "the Loop limit tangents at vertex " +
-                                 std::to_string(mesh.triangles[corner / 3][corner % 3]) + " are parallel (at " +
-                                 describeTriangle(mesh, uint32_t(corner / 3)) + ")"};
+        const uint32_t v = mesh.triangles[corner / 3][corner % 3];
+        if (vertexOfSector[sector[corner]] == UINT32_MAX) {
+            vertexOfSector[sector[corner]] = v;
+            ++sectorsOfVertex[v];
         }
-        sectorNormal[s] = n / len;
     }
+
+    // (A): referenced vertices, renumbered densely (OpenSubdiv is not given isolated vertices).
+    std::vector<Far::Index> densePoint(mesh.positions.size(), -1);
+    std::vector<Vec3> points;
+    std::vector<Far::Index> cornerPoint(cornerCount);
+    for (size_t corner = 0; corner < cornerCount; ++corner) {
+        const uint32_t v = mesh.triangles[corner / 3][corner % 3];
+        if (densePoint[v] < 0) {
+            densePoint[v] = Far::Index(points.size());
+            points.push_back({mesh.positions[v]});
+        }
+        cornerPoint[corner] = densePoint[v];
+    }
+    const std::vector<glm::dvec3> vertexNormal = limitNormals(cornerPoint, points);
+    if (vertexNormal.empty()) return Error{meshPrefix(mesh) + "OpenSubdiv could not build the Loop topology"};
+
+    // (B): only when some vertex has several sectors.
+    std::vector<glm::dvec3> sectorNormal;
+    if (sectorCount > points.size()) {
+        std::vector<Vec3> sectorPoints(sectorCount);
+        std::vector<Far::Index> cornerSector(cornerCount);
+        for (size_t corner = 0; corner < cornerCount; ++corner) {
+            cornerSector[corner] = Far::Index(sector[corner]);
+            sectorPoints[sector[corner]].p = mesh.positions[vertexOfSector[sector[corner]]];
+        }
+        sectorNormal = limitNormals(cornerSector, sectorPoints);
+        if (sectorNormal.empty()) return Error{meshPrefix(mesh) + "OpenSubdiv could not build the creased Loop topology"};
+    }
+
     std::vector<glm::dvec3> normals(cornerCount);
-    for (size_t corner = 0; corner < cornerCount; ++corner) normals[corner] = sectorNormal[sector[corner]];
+    for (size_t corner = 0; corner < cornerCount; ++corner) {
+        const uint32_t v = mesh.triangles[corner / 3][corner % 3];
+        const glm::dvec3 n = sectorsOfVertex[v] > 1 ? sectorNormal[sector[corner]] : vertexNormal[densePoint[v]];
+        const double len = glm::length(n);
+        if (!(len > 0.0) || !std::isfinite(len))
+            return Error{meshPrefix(mesh) + "the Loop limit tangents at vertex " + std::to_string(v) +
+                         " are parallel (at " + describeTriangle(mesh, uint32_t(corner / 3)) + ")"};
+        normals[corner] = n / len;
+    }
     return normals;
 }
 
