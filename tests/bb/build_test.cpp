@@ -267,6 +267,24 @@ TEST(BBPatchFile, CheckFromTheFileAloneMatchesInMemory) {
     EXPECT_EQ(a->joins, b->joins);
 }
 
+TEST(BBPatchFile, CheckRejectsATableThatDoesNotMatchItsSource) {
+    std::mt19937 rng(10);
+    const auto p = bbtest::wavyGrid(4, 4, rng);
+    BBSpline s = buildOk(4, 4, p, {}, EndCondition::Natural, EndCondition::Natural);
+    PatchTable t = s.table;
+    t.source.endU = EndCondition::Given; // 1 x 3 patches expected, 3 x 3 present
+    Result<BBCheckReport> r = checkBBSpline(t);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("patch count 9 does not match"), std::string::npos) << r.error().message;
+    t = s.table;
+    t.source.points.pop_back();
+    EXPECT_FALSE(checkBBSpline(t).ok());
+    t = s.table;
+    t.source.rows = 1; // too few rows for natural
+    t.source.cols = 16;
+    EXPECT_FALSE(checkBBSpline(t).ok());
+}
+
 // ---- bad input: errors as values with a message saying what and where ----
 
 TEST(BBBadInput, TooFewPointsForTheMode) {
