@@ -203,6 +203,15 @@ TEST(BBNaturalEnd, SecondDerivativeVanishesWithUnequalWeights) {
     ASSERT_GE(phantomIndex, p.size());
     reflected.controlPoints[phantomIndex] = glm::dvec4(w[0] * phantom, w[0]);
     EXPECT_GT(glm::length(evaluatePatch(reflected, {0, 0.0, 0.0}, 2).duu), 0.1);
+
+    // w1 > 3 w0 at both ends: c < 0, the phantom lies on the same side as Q1.
+    const std::vector<double> steep = {0.4, 1.3, 0.8, 2.0, 0.6};
+    Result<BBSpline> t = buildBBSplineCurve(p, steep, EndCondition::Natural);
+    ASSERT_TRUE(t.ok()) << t.error().message;
+    EXPECT_LT(glm::length(evaluatePatch(t->table, {0, 0.0, 0.0}, 2).duu), 1e-13);
+    EXPECT_LT(glm::length(evaluatePatch(t->table, {3, 1.0, 0.0}, 2).duu), 1e-13);
+    const glm::dvec3 ph = bbNaturalPhantomPoint(p[0], 0.4, p[1], 1.3);
+    EXPECT_GT(glm::dot(ph - p[0], p[1] - p[0]), 0.0);
 }
 
 TEST(BBNaturalEnd, SurfaceSecondDerivativesVanishAtEveryBoundaryGridPoint) {

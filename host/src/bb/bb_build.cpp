@@ -209,7 +209,8 @@ Result<BBSpline> build(PatchType type, uint32_t rows, uint32_t cols, std::span<c
             msg << "] (rows along v, columns along u)";
         }
         msg << ". Neighbouring weights within a ratio of 2*sqrt(2) are always safe; "
-               "the explicit option to allow a non-positive denominator builds it anyway";
+               "BBSplineOptions::allowNonPositiveDenominator (quintess bb "
+               "--allow-nonpositive-denominator) builds it anyway";
         return Error{msg.str()};
     }
     if (Status st = validatePatchTable(t); !st) return Error{std::string(what) + ": " + st.error().message};
