@@ -6,6 +6,7 @@ add_executable(quintess_cli
   quintess/cmd_g1.cpp
   quintess/cmd_eval.cpp
   quintess/cmd_check.cpp
+  quintess/cmd_tessellate.cpp
   quintess/cmd_diff.cpp)
 set_target_properties(quintess_cli PROPERTIES OUTPUT_NAME quintess)
 target_compile_definitions(quintess_cli PRIVATE QUINTESS_VERSION="${PROJECT_VERSION}")

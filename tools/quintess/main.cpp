@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     addEvalCommand(app, exitCode);
     addCheckCommand(app, exitCode);
     addDiffCommand(app, exitCode);
+    addTessellateCommand(app, exitCode);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
