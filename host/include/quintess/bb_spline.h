@@ -7,7 +7,10 @@
 //                  (increasing row index).
 //   control point  a homogeneous point (w*x, w*y, w*z, w) of the PatchTable. Control point i for
 //                  i < rows*cols is grid point i; natural ends append phantom control points
-//                  (the point outside each end that makes the second derivative vanish there).
+//                  (the point outside each end that makes the second derivative vanish there),
+//                  in this order: row -1 and row R (C each, natural v), column -1 and column C
+//                  (R each, natural u), then the corners (-1,-1), (-1,C), (R,-1), (R,C) when both
+//                  directions are natural. Phantom weights equal the adjacent end point's.
 //   patch          BBSurface: 4x4 control points; BBCurve: 4. Numbering (the CLI contract):
 //                  surface patch index = r * patchesU + c; per direction with n points:
 //                    natural  n-1 patches, patch p maps parameter 0 to point p
