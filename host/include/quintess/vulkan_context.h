@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -47,6 +48,14 @@ struct VulkanContextOptions {
     std::vector<std::string> requiredFeatures = kDefaultRequiredFeatures;
     /// VkPhysicalDeviceFeatures member names enabled when present.
     std::vector<std::string> optionalFeatures = kDefaultOptionalFeatures;
+    /// Extra instance extensions (e.g. what glfwGetRequiredInstanceExtensions lists); a missing
+    /// one is an error naming it.
+    std::vector<std::string> instanceExtensions;
+    /// Extra device extensions (e.g. VK_KHR_swapchain); a device lacking one is unsuitable.
+    std::vector<std::string> deviceExtensions;
+    /// When set, the context's queue family must also pass this test (e.g. presentation support:
+    /// glfwGetPhysicalDevicePresentationSupport); devices with no such family are unsuitable.
+    std::function<bool(VkInstance, VkPhysicalDevice, uint32_t queueFamily)> queueFamilyFilter;
 };
 
 /// What `quintess info` prints and what the evaluators need to know about the device.

@@ -1,6 +1,8 @@
 // Instance, physical-device selection, logical device and queue (vulkan_context.h).
 //
-// Works headless: no surface extensions are requested, and CPU devices (lavapipe) are
+// Works headless: no surface extensions are requested unless the caller asks for them
+// (VulkanContextOptions::instanceExtensions / deviceExtensions / queueFamilyFilter, what a
+// windowed application such as samples/viewer needs), and CPU devices (lavapipe) are
 // candidates like any other. Requires Vulkan 1.3 on the device (dynamic rendering for the
 // offscreen targets).
 #include <algorithm>
@@ -64,15 +66,17 @@ VulkanDeviceInfo queryDevice(VkPhysicalDevice pd, uint32_t index) {
     return info;
 }
 
-/// A queue family with graphics and compute (graphics families also do transfers).
-bool findQueueFamily(VkPhysicalDevice pd, uint32_t& family) {
+/// A queue family with graphics and compute (graphics families also do transfers) that passes
+/// the caller's filter (presentation support), if any.
+bool findQueueFamily(VkInstance instance, VkPhysicalDevice pd, const VulkanContextOptions& o, uint32_t& family) {
     uint32_t n = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, nullptr);
     std::vector<VkQueueFamilyProperties> families(n);
     vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, families.data());
     for (uint32_t i = 0; i < n; ++i) {
         const VkQueueFlags need = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
-        if ((families[i].queueFlags & need) == need && families[i].queueCount > 0) {
+        if ((families[i].queueFlags & need) == need && families[i].queueCount > 0 &&
+            (!o.queueFamilyFilter || o.queueFamilyFilter(instance, pd, i))) {
             family = i;
             return true;
         }
@@ -81,14 +85,26 @@ bool findQueueFamily(VkPhysicalDevice pd, uint32_t& family) {
 }
 
 /// Why `info` cannot be used ("" if it can).
-std::string unsuitable(const VulkanDeviceInfo& info, VkPhysicalDevice pd,
-                       const std::vector<std::string>& required) {
+std::string unsuitable(const VulkanDeviceInfo& info, VkInstance instance, VkPhysicalDevice pd,
+                       const VulkanContextOptions& o) {
+    const std::vector<std::string>& required = o.requiredFeatures;
     uint32_t family;
     if (info.apiVersion < kRequiredApi)
         return "device '" + info.name + "' supports Vulkan " + apiVersionString(info.apiVersion) +
                ", quintess needs 1.3";
-    if (!findQueueFamily(pd, family))
-        return "device '" + info.name + "' has no queue family with graphics and compute";
+    if (!findQueueFamily(instance, pd, o, family))
+        return "device '" + info.name + "' has no queue family with graphics and compute" +
+               (o.queueFamilyFilter ? " that can present to the window" : "");
+    if (!o.deviceExtensions.empty()) {
+        uint32_t n = 0;
+        vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, nullptr);
+        std::vector<VkExtensionProperties> available(n);
+        vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, available.data());
+        for (const std::string& e : o.deviceExtensions)
+            if (std::none_of(available.begin(), available.end(),
+                             [&](const VkExtensionProperties& p) { return e == p.extensionName; }))
+                return "device '" + info.name + "' lacks the device extension " + e;
+    }
     for (const std::string& f : required) {
         const VkBool32* v = findFeature(info.supported, f);
         if (!v) return "unknown Vulkan feature name '" + f + "' in the required features";
@@ -139,6 +155,18 @@ Status createInstance(VulkanContext& ctx, const VulkanContextOptions& o) {
                          " is not installed (Debian: vulkan-validationlayers)"};
         layers.push_back(kValidationLayer);
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    }
+    if (!o.instanceExtensions.empty()) {
+        uint32_t n = 0;
+        vkEnumerateInstanceExtensionProperties(nullptr, &n, nullptr);
+        std::vector<VkExtensionProperties> available(n);
+        vkEnumerateInstanceExtensionProperties(nullptr, &n, available.data());
+        for (const std::string& e : o.instanceExtensions) {
+            if (std::none_of(available.begin(), available.end(),
+                             [&](const VkExtensionProperties& p) { return e == p.extensionName; }))
+                return Error{"the Vulkan instance extension " + e + " is not available"};
+            extensions.push_back(e.c_str());
+        }
     }
 
     VkApplicationInfo app = detail::vkStruct<VkApplicationInfo>(VK_STRUCTURE_TYPE_APPLICATION_INFO);
@@ -217,12 +245,12 @@ Status selectDevice(VulkanContext& ctx, const VulkanContextOptions& o) {
                 return Error{source + "='" + selector + "' names no Vulkan device (devices: " +
                              deviceList(infos) + ")"};
         }
-        const std::string why = unsuitable(infos[chosen], (*devices)[chosen], o.requiredFeatures);
+        const std::string why = unsuitable(infos[chosen], ctx.instance, (*devices)[chosen], o);
         if (!why.empty()) return Error{why};
     } else {
         std::string firstWhy;
         for (const VulkanDeviceInfo& i : infos) {
-            const std::string why = unsuitable(i, (*devices)[i.index], o.requiredFeatures);
+            const std::string why = unsuitable(i, ctx.instance, (*devices)[i.index], o);
             if (!why.empty()) {
                 if (firstWhy.empty()) firstWhy = why;
                 continue;
@@ -233,7 +261,7 @@ Status selectDevice(VulkanContext& ctx, const VulkanContextOptions& o) {
     }
     ctx.physicalDevice = (*devices)[chosen];
     ctx.info = infos[chosen];
-    findQueueFamily(ctx.physicalDevice, ctx.queueFamily);
+    findQueueFamily(ctx.instance, ctx.physicalDevice, o, ctx.queueFamily);
     vkGetPhysicalDeviceMemoryProperties(ctx.physicalDevice, &ctx.memoryProperties);
     return {};
 }
@@ -275,6 +303,10 @@ Status createDevice(VulkanContext& ctx, const VulkanContextOptions& o) {
     info.queueCreateInfoCount = 1;
     info.pQueueCreateInfos = &queue;
     info.pEnabledFeatures = &enabled;
+    std::vector<const char*> extensions;
+    for (const std::string& e : o.deviceExtensions) extensions.push_back(e.c_str());
+    info.enabledExtensionCount = uint32_t(extensions.size());
+    info.ppEnabledExtensionNames = extensions.data();
     QT_VK_CHECK(vkCreateDevice(ctx.physicalDevice, &info, nullptr, &ctx.device));
     vkGetDeviceQueue(ctx.device, ctx.queueFamily, 0, &ctx.queue);
 
