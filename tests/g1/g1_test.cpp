@@ -131,8 +131,13 @@ TEST(G1Build, SkewOctahedronWithFileNormals) {
     Result<TriangleMesh> mesh = readMesh(QUINTESS_TEST_DATA_DIR "/g1/skew_octahedron.obj");
     ASSERT_TRUE(mesh.ok()) << mesh.error().message;
     ASSERT_FALSE(mesh->cornerNormals.empty());
-    Built b = buildOrDie(*mesh);  // Auto = the file's normals
+    // Its vertices are 17-34 degrees away from X; snapping them (up to 0.6 rad) keeps the
+    // excursion at 0.48; with the default 0.2 rad it would be 3.6 edge lengths.
+    G1Options options;  // normals Auto = the file's normals
+    options.xVertexTolerance = 0.6;
+    Built b = buildOrDie(*mesh, options);
     expectExactG1(b);
+    EXPECT_EQ(b.check.x_vertices, 6u);
     // the given normals, not face-derived ones, are reproduced
     for (size_t c = 0; c < mesh->cornerNormals.size(); ++c)
         EXPECT_LE(glm::length(b.table.source.cornerNormals[c] - glm::normalize(mesh->cornerNormals[c])), 1e-12);

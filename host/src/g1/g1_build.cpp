@@ -9,8 +9,6 @@
 // and fills the patch table: shared control points (boundary curves stored once), adjacency and
 // the source data `quintess check` needs.
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include "g1_internal.h"
@@ -18,6 +16,12 @@
 namespace quintess {
 
 using namespace g1;
+
+namespace {
+// Largest relative G1 equation residual the builder accepts (the check's G1 angle is then
+// about 1e-10 rad or less).
+constexpr double kMaxResidual = 1e-9;
+} // namespace
 
 Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& options,
                                   G1BuildReport* report) {
@@ -50,13 +54,11 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
         if (s.degree == 0) continue;
         in.isUnknown[layout.edgeBase(e) + 1] = 1;
         in.isUnknown[layout.edgeBase(e) + 2] = 1;
-        const size_t first = equations.size();
         edgeEquations(edgeFrame(mesh, layout, topo, e), s, equations);
         const uint32_t h = layout.canonical[e];
         const double len = glm::length(mesh.positions[halfedgeTarget(mesh, h)] -
                                        mesh.positions[halfedgeOrigin(mesh, h)]);
         in.rowScale.resize(equations.size(), len);
-        (void)first;
     }
     in.equations = &equations;
     // normals of the unknown points: the patch's corner normals blended at the point's
@@ -74,16 +76,9 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
     for (glm::dvec3& nrm : in.pointNormal)
         if (glm::length(nrm) > 0.0) nrm = glm::normalize(nrm);
     SolveOutput solved = solveG1(in, points, options);
-    if (!(solved.residual <= 1e-9) && !std::getenv("G1_NOSOLVE")) {
+    if (!(solved.residual <= kMaxResidual)) {
         const Equation& worst = equations[solved.worstEquation];
         const uint32_t h = layout.canonical[worst.edge];
-        if (std::getenv("G1_DEBUG")) {
-            const EdgeScalars& s = scalars->edges[worst.edge];
-            std::fprintf(stderr, "worst: edge %u alpha %d deg %d nu %g %g %g mu %g %g %g la %g %g %g muZero %d %d X %d %d\n",
-                         worst.edge, worst.alpha, s.degree, s.nu[0], s.nu[1], s.nu[2], s.mu[0], s.mu[1], s.mu[2],
-                         s.la[0], s.la[1], s.la[2], tangents.muZero[2 * worst.edge], tangents.muZero[2 * worst.edge + 1],
-                         tangents.isX[halfedgeOrigin(mesh, h)], tangents.isX[halfedgeTarget(mesh, h)]);
-        }
         return Error{"G1 construction: the G1 equations of the edge between vertices " +
                      std::to_string(halfedgeOrigin(mesh, h)) + " and " +
                      std::to_string(halfedgeTarget(mesh, h)) + " could not be satisfied (relative " +

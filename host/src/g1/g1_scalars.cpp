@@ -17,7 +17,6 @@
 // min |delta|^2 s.t. C delta = -g, solved as (C C^T) y = -g, delta = C^T y.
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <string>
 
 #include <Eigen/Dense>
@@ -45,30 +44,12 @@ void endValues(const glm::dvec3& t, const glm::dvec3& r, const glm::dvec3& s, bo
     lambda = (-st * rr + rt * rs) / det;
 }
 
-// The middle coefficients (nu_1, mu_1, lambda_1) that make the default points as close to G1 as
-// possible: least squares over the equations alpha = 1..5, which are affine in them.
-void fitMiddleCoefficients(const EdgeFrame& f, EdgeScalars& s, const std::vector<glm::dvec3>& P) {
-    Eigen::Matrix<double, 15, 3> J;
-    Eigen::Matrix<double, 15, 1> r0;
-    EdgeScalars base = s;
-    base.nu[1] = base.mu[1] = base.la[1] = 0.0;
-    for (int alpha = 1; alpha <= 5; ++alpha) {
-        glm::dvec3 v0(0.0), d[3] = {glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
-        for (const auto& [idx, w] : edgeEquation(f, base, alpha).terms) v0 += w * P[idx];
-        for (int c = 0; c < 3; ++c) {
-            EdgeScalars unit = base;
-            (c == 0 ? unit.nu[1] : c == 1 ? unit.mu[1] : unit.la[1]) = 1.0;
-            for (const auto& [idx, w] : edgeEquation(f, unit, alpha).terms) d[c] += w * P[idx];
-            d[c] -= v0;
-        }
-        for (int x = 0; x < 3; ++x) {
-            r0[3 * (alpha - 1) + x] = v0[x];
-            for (int c = 0; c < 3; ++c) J(3 * (alpha - 1) + x, c) = d[c][x];
-        }
-    }
-    const Eigen::Vector3d m = J.colPivHouseholderQr().solve(-r0);
-    s.nu[1] = m[0], s.mu[1] = m[1], s.la[1] = m[2];
-}
+// Relative smallest singular value of a valence-4 vertex's alpha = 1 system below which the
+// vertex counts as nearly X and gets the compatibility treatment.
+// Disabled (0: exact and snapped X vertices only): with 0.2 it also caught nearly-X vertices
+// but made the alternating torus worse (excursion 1.56 instead of 0.11) and did not fix the skew
+// octahedron; snapping (g1_tangents.cpp) is what works there.
+constexpr double kNearX = 0.0;
 
 bool isG1Edge(const MeshTopology& topo, const std::vector<uint8_t>& creases, uint32_t h) {
     return topo.twin[h] != kNoHalfedge && !creases[h];
@@ -82,9 +63,6 @@ Result<ScalarResult> computeScalars(const TriangleMesh& mesh, const MeshTopology
                                     const std::vector<glm::dvec3>& P) {
     ScalarResult out;
     out.edges.resize(layout.edgeCount);
-    const bool quadraticEverywhere = std::getenv("G1_QUAD") != nullptr;
-    const bool fitMiddle = std::getenv("G1_FIT") != nullptr;
-    const bool fitNu = std::getenv("G1_NUFIT") != nullptr;
     std::vector<int32_t> quadIndex(layout.edgeCount, -1);
     for (uint32_t e = 0; e < layout.edgeCount; ++e) {
         const uint32_t h = layout.canonical[e];
@@ -103,78 +81,116 @@ Result<ScalarResult> computeScalars(const TriangleMesh& mesh, const MeshTopology
                   tangents.muZero[2 * e + 1] != 0, muRel1, la1);
         // back from the vertex-relative form at b: a_4 = tP - r, e_4 = -r, c_4 = tQ - r
         const double mu1 = -muRel1 - 1.0 - la1;
-        if (xa || xb || quadraticEverywhere) {
-            s.degree = 2;
-            s.nu[0] = 1.0, s.nu[1] = 1.0, s.nu[2] = 1.0;
-            s.mu[0] = mu0, s.mu[1] = 0.5 * (mu0 + mu1), s.mu[2] = mu1;
-            s.la[0] = la0, s.la[1] = 0.5 * (la0 + la1), s.la[2] = la1;
-            quadIndex[e] = int32_t(out.quadraticEdges++);
-            if (fitMiddle) fitMiddleCoefficients(f, s, P);
-        } else {
+        (void)xa, (void)xb;
+        {
             s.degree = 1;
             s.nu[0] = 1.0, s.nu[1] = 1.0;
             s.mu[0] = mu0, s.mu[1] = mu1;
             s.la[0] = la0, s.la[1] = la1;
-            if (fitNu) {
-                // scale of the b end: eq_alpha = v0 + sc * d, least squares over alpha = 1..4
-                EdgeScalars a = s, b = s;
-                a.nu[1] = a.mu[1] = a.la[1] = 0.0;
-                b.nu[0] = b.mu[0] = b.la[0] = 0.0;
-                double num = 0.0, den = 0.0;
-                for (int alpha = 1; alpha <= 4; ++alpha) {
-                    glm::dvec3 v0(0.0), d(0.0);
-                    for (const auto& [idx, w] : edgeEquation(f, a, alpha).terms) v0 += w * P[idx];
-                    for (const auto& [idx, w] : edgeEquation(f, b, alpha).terms) d += w * P[idx];
-                    num += glm::dot(v0, d), den += glm::dot(d, d);
-                }
-                const double sc = std::clamp(-num / den, 0.25, 4.0);
-                s.nu[1] *= sc, s.mu[1] *= sc, s.la[1] *= sc;
-            }
         }
     }
-    if (tangents.xCount == 0) return out;
-
-    // ---- X vertex compatibility: rows 2 per X vertex, unknowns 3 per quadratic edge ----
-    std::vector<Eigen::Triplet<double>> cTriplets;
-    std::vector<double> g;
-    std::vector<uint32_t> rowVertex;
-    double lengthScale = 0.0;
-    for (uint32_t v = 0; v < layout.vertexCount; ++v) {
-        if (!tangents.isX[v]) continue;
+    // ---- X and nearly-X vertices ----
+    // The alpha = 1 equations of the four edges at an interior valence-4 vertex, in the four
+    // twists and the four boundary points next to the tangent points (whose coefficients are
+    // 4 mu: zero at an X vertex, small at a nearly-X one), form a 4 x 8 system V [w; c] = -f.
+    // When its smallest singular value is small, meeting it needs twists of size
+    // |u^T f| / sigma_min (u: the left singular vector); quadratic scalar functions on the four
+    // edges let us make u^T f = 0 instead. For an exact X vertex this is the compatibility
+    // condition of MATH.md (u = the left null vector of the twist matrix).
+    struct VertexSystem {
         uint32_t outH[4];
+        Eigen::Matrix<double, 4, 8> V;
+        glm::dvec3 f[4], grad[4][3];
+    };
+    auto vertexSystem = [&](uint32_t v, const std::vector<EdgeScalars>& edges, VertexSystem& vs) {
         uint32_t h = topo.vertexHalfedge[v];
         for (int k = 0; k < 4; ++k) {
-            outH[k] = h;
+            vs.outH[k] = h;
             h = topo.nextAroundOrigin(h);
         }
-        uint32_t twist[4];
-        for (int k = 0; k < 4; ++k) twist[k] = layout.faceBase(outH[k] / 3) + outH[k] % 3;
-        Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
-        glm::dvec3 f[4], grad[4][3];
+        uint32_t column[8];
+        for (int k = 0; k < 4; ++k) {
+            column[k] = layout.faceBase(vs.outH[k] / 3) + vs.outH[k] % 3;  // twist of face k at v
+            column[4 + k] = layout.edgePoint(vs.outH[k], 2);                // c2 seen from v
+        }
+        vs.V.setZero();
         for (int i = 0; i < 4; ++i) {
-            const uint32_t e = layout.edgeOf[outH[i]];
-            const bool atStart = layout.canonical[e] == outH[i];
+            const uint32_t e = layout.edgeOf[vs.outH[i]];
+            const bool atStart = layout.canonical[e] == vs.outH[i];
             const EdgeFrame fr = edgeFrame(mesh, layout, topo, e);
-            const EdgeScalars& s = out.edges[e];
+            EdgeScalars s = edges[e];
+            if (s.degree == 1) {  // elevate: same end coefficients, so the same V
+                s.degree = 2;
+                s.nu[2] = s.nu[1], s.mu[2] = s.mu[1], s.la[2] = s.la[1];
+                s.nu[1] = 0.5 * (s.nu[0] + s.nu[2]), s.mu[1] = 0.5 * (s.mu[0] + s.mu[2]),
+                s.la[1] = 0.5 * (s.la[0] + s.la[2]);
+            }
             const Equation eq = edgeEquation(fr, s, atStart ? 1 : 5);
-            f[i] = glm::dvec3(0.0);
+            vs.f[i] = glm::dvec3(0.0);
             for (const auto& [idx, w] : eq.terms) {
                 int k = 0;
-                while (k < 4 && twist[k] != idx) ++k;
-                if (k < 4)
-                    M(i, k) += w;
+                while (k < 8 && column[k] != idx) ++k;
+                if (k < 8)
+                    vs.V(i, k) += w;
                 else
-                    f[i] += w * P[idx];
+                    vs.f[i] += w * P[idx];
             }
             // d f / d (nu_1, mu_1, lambda_1): the j = 1 term, weight C(4,0 or 4) C(2,1) = 2
             const uint32_t pi = atStart ? fr.p[0] : fr.p[4], qi = atStart ? fr.q[0] : fr.q[4];
             const uint32_t ci = atStart ? fr.c[0] : fr.c[4], cn = atStart ? fr.c[1] : fr.c[5];
-            grad[i][0] = 2.0 * (P[pi] - P[ci]);
-            grad[i][1] = 2.0 * (P[cn] - P[ci]);
-            grad[i][2] = 2.0 * (P[qi] - P[ci]);
-            lengthScale = std::max(lengthScale, glm::length(P[cn] - P[ci]));
+            vs.grad[i][0] = 2.0 * (P[pi] - P[ci]);
+            vs.grad[i][1] = 2.0 * (P[cn] - P[ci]);
+            vs.grad[i][2] = 2.0 * (P[qi] - P[ci]);
         }
-        Eigen::JacobiSVD<Eigen::Matrix4d> svd(M, Eigen::ComputeFullU);
+    };
+    std::vector<uint32_t> compatVertices;
+    VertexSystem vs;
+    for (uint32_t v = 0; v < layout.vertexCount; ++v) {
+        const uint32_t h0 = topo.vertexHalfedge[v];
+        if (h0 == kNoHalfedge || topo.isBoundaryVertex[v]) continue;
+        int valence = 0;
+        bool allG1 = true;
+        for (uint32_t h = h0; valence < 5;) {
+            ++valence;
+            allG1 = allG1 && isG1Edge(topo, creases, h);
+            h = topo.nextAroundOrigin(h);
+            if (h == h0) break;
+        }
+        if (valence != 4 || !allG1) continue;
+        bool nearX = tangents.isX[v] != 0;
+        if (!nearX) {
+            vertexSystem(v, out.edges, vs);
+            Eigen::JacobiSVD<Eigen::Matrix<double, 4, 8>> svd(vs.V);
+            const auto& sv = svd.singularValues();
+            nearX = sv[3] < kNearX * sv[0];
+        }
+        if (!nearX) continue;
+        compatVertices.push_back(v);
+        for (uint32_t h = h0, k = 0; k < 4; ++k, h = topo.nextAroundOrigin(h)) {
+            const uint32_t e = layout.edgeOf[h];
+            if (quadIndex[e] >= 0) continue;
+            EdgeScalars& s = out.edges[e];
+            s.degree = 2;
+            s.nu[2] = s.nu[1], s.mu[2] = s.mu[1], s.la[2] = s.la[1];
+            s.nu[1] = 0.5 * (s.nu[0] + s.nu[2]), s.mu[1] = 0.5 * (s.mu[0] + s.mu[2]),
+            s.la[1] = 0.5 * (s.la[0] + s.la[2]);
+            quadIndex[e] = int32_t(out.quadraticEdges++);
+        }
+    }
+    if (compatVertices.empty()) return out;
+
+    // ---- compatibility: rows 2 per vertex, unknowns 3 per quadratic edge ----
+    std::vector<Eigen::Triplet<double>> cTriplets;
+    std::vector<double> g;
+    std::vector<uint32_t> rowVertex;
+    double lengthScale = 0.0;
+    for (uint32_t v : compatVertices) {
+        vertexSystem(v, out.edges, vs);
+        const uint32_t* outH = vs.outH;
+        const glm::dvec3* f = vs.f;
+        for (int i = 0; i < 4; ++i) lengthScale = std::max(lengthScale, glm::length(vs.grad[i][1]));
+        auto& grad = vs.grad;
+        Eigen::JacobiSVD<Eigen::Matrix<double, 4, 8>> svd(vs.V, Eigen::ComputeFullU);
         const Eigen::Vector4d sv = svd.matrixU().col(3);
         const glm::dvec3 n = glm::normalize(glm::cross(P[layout.edgePoint(outH[0], 1)] - P[v],
                                                        P[layout.edgePoint(outH[1], 1)] - P[v]));

@@ -21,8 +21,6 @@
 // triangular solves for the three coordinates.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include <Eigen/Sparse>
 
@@ -134,16 +132,38 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     rhs.bottomRows(m) = r;
     Eigen::MatrixXd res = rhs;
     out.residual = m ? residual(r, out.worstEquation) : 0.0;
-    for (int it = 0; it < kMaxIterations && m > 0 && lu.info() == Eigen::Success; ++it) {
-        x += lu.solve(res);
+    // If LU meets a zero pivot (rare: very nearly dependent equations), fall back to the SPD
+    // normal-equations form K = H + A^T A / eps of the same regularised system (Cholesky never
+    // needs pivoting); both are used as approximate inverses of the exact KKT system.
+    const bool useLU = lu.info() == Eigen::Success;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+    Eigen::SparseMatrix<double> At;
+    if (!useLU && m > 0) {
+        At = A.transpose();
+        ldlt.compute(H + (1.0 / eps) * (At * A));
+    }
+    auto applyInverse = [&](const Eigen::MatrixXd& b) -> Eigen::MatrixXd {
+        if (useLU) return lu.solve(b);
+        Eigen::MatrixXd d(n + m, 3);
+        d.topRows(n) = ldlt.solve(b.topRows(n) - (1.0 / eps) * (At * b.bottomRows(m)));
+        d.bottomRows(m) = (1.0 / eps) * (A * d.topRows(n) - b.bottomRows(m));
+        return d;
+    };
+    const bool factorised = useLU || ldlt.info() == Eigen::Success;
+    double previous = HUGE_VAL;
+    for (int it = 0; it < kMaxIterations && m > 0 && factorised; ++it) {
+        x += applyInverse(res);
         res = rhs - KKT * x;
         res.bottomRows(m) -= eps * x.bottomRows(m);  // KKT holds -eps on the diagonal: undo it
         out.iterations = uint32_t(it + 1);
         out.residual = residual(res.bottomRows(m), out.worstEquation);
         if (options.progress) options.progress("solving", std::min(1.0, it / 20.0));
-        if (std::getenv("G1_DEBUG"))
-            std::fprintf(stderr, "it %d residual %.3e worst row %u\n", it, out.residual, out.worstEquation);
         if (out.residual <= kTolerance) break;
+        // stop when refinement no longer gains (nearly dependent equations converge slowly)
+        if (it % 10 == 9) {
+            if (out.residual > 0.99 * previous) break;
+            previous = out.residual;
+        }
     }
     const Eigen::MatrixXd delta = x.topRows(n);
     for (size_t i = 0; i < points.size(); ++i)

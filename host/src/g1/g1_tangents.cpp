@@ -17,8 +17,6 @@
 // of order 1/angle; exact ones are handled by quadratic scalar functions (g1_scalars.cpp).
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "g1_internal.h"
 
