@@ -1,3 +1,19 @@
+# quintess-bench: ours vs OpenSubdiv, bandwidth bound, lavapipe (docs/PERFORMANCE.md). Needs no
+# Google Benchmark: it prints a table of same-run ratios, or JSON with --json.
+set(_qb_gpu_default OFF)
+if(EXISTS ${PROJECT_SOURCE_DIR}/host/src/vk/gpu_evaluator.cpp AND EXISTS ${PROJECT_SOURCE_DIR}/host/include/quintess/gpu_evaluator.h)
+  set(_qb_gpu_default ON)
+endif()
+option(QUINTESS_BENCH_GPU "quintess-bench measures the Vulkan compute evaluator" ${_qb_gpu_default})
+add_executable(quintess-bench quintess_bench.cpp bench_memory.cpp bench_plot.cpp)
+target_link_libraries(quintess-bench PRIVATE qt_g1 qt_mesh qt_bb qt_image qt_common quintess_opensubdiv
+  nlohmann_json::nlohmann_json Eigen3::Eigen Threads::Threads quintess_build_flags)
+if(QUINTESS_BENCH_GPU)
+  target_link_libraries(quintess-bench PRIVATE qt_vk qt_shaders Vulkan::Vulkan)
+  target_compile_definitions(quintess-bench PRIVATE QUINTESS_BENCH_GPU=1)
+endif()
+# Its smoke test (ctest quintess_bench_smoke) is registered in tests/common/tests.cmake.
+
 # Benchmarks (Google Benchmark, Debian libbenchmark-dev). Each links only the areas it measures,
 # so it builds while other areas are mid-edit.
 find_package(benchmark QUIET)

@@ -24,6 +24,7 @@
 // baseline, chosen at load time (GCC/Clang target_clones), because the library itself is built
 // for the baseline ISA so that it runs everywhere.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <thread>
 #include <vector>
@@ -63,6 +64,10 @@ struct alignas(64) Block {
     double weight[kMaxOutputs][kMaxPoints][kLanes];
     double point[kMaxPoints][4][kLanes];   // gathered (non-uniform block)
     double shared[kMaxPoints][4];          // uniform block: one patch for all lanes
+    // Triangles, first order: the hodograph nets 5 (b_{j+1,k} - b_jk) and 5 (b_{j,k+1} - b_jk)
+    // (15 points each), contracted with the degree-4 basis like the reference does.
+    double diffShared[2][15][4];
+    double diffPoint[2][15][4][kLanes];
     double h[kMaxOutputs][4][kLanes];
 };
 
@@ -71,9 +76,27 @@ struct alignas(64) Block {
 constexpr int tri(int n, int j, int k) { return detail::triangleIndex(n, j, k); }
 
 // Triangle Bernstein polynomials of degree n at the block's coordinates: out[idx(n,j,k)][lane].
+// The multinomial coefficients come from a compile-time table (no divisions at run time).
+struct TriTerm {
+    int i, j, k;
+    double c;
+};
+template <int N>
+constexpr std::array<TriTerm, (N + 1) * (N + 2) / 2> triTerms() {
+    constexpr double kFactorial[6] = {1, 1, 2, 6, 24, 120};
+    std::array<TriTerm, (N + 1) * (N + 2) / 2> t{};
+    int e = 0;
+    for (int k = 0; k <= N; ++k)
+        for (int j = 0; j + k <= N; ++j, ++e) {
+            const int i = N - j - k;
+            t[size_t(e)] = {i, j, k, kFactorial[N] / (kFactorial[i] * kFactorial[j] * kFactorial[k])};
+        }
+    return t;
+}
+
 template <int N>
 QUINTESS_INLINE void triangleBasis(const Block& b, double (*out)[kLanes]) {
-    constexpr double kFactorial[6] = {1, 1, 2, 6, 24, 120};
+    static constexpr auto kTerms = triTerms<N>();
     double pw[N + 1][kLanes], pu[N + 1][kLanes], pv[N + 1][kLanes];
     for (int l = 0; l < kLanes; ++l) {
         pw[0][l] = pu[0][l] = pv[0][l] = 1.0;
@@ -85,13 +108,11 @@ QUINTESS_INLINE void triangleBasis(const Block& b, double (*out)[kLanes]) {
             pu[e][l] = pu[e - 1][l] * b.u[l];
             pv[e][l] = pv[e - 1][l] * b.v[l];
         }
-    for (int k = 0; k <= N; ++k)
-        for (int j = 0; j + k <= N; ++j) {
-            const int i = N - j - k;
-            const double c = kFactorial[N] / (kFactorial[i] * kFactorial[j] * kFactorial[k]);
-            double* o = out[tri(N, j, k)];
-            for (int l = 0; l < kLanes; ++l) o[l] = c * pw[i][l] * pu[j][l] * pv[k][l];
-        }
+#pragma GCC unroll 21
+    for (int e = 0; e < int(kTerms.size()); ++e) {
+        const TriTerm t = kTerms[size_t(e)];
+        for (int l = 0; l < kLanes; ++l) out[e][l] = t.c * pw[t.i][l] * pu[t.j][l] * pv[t.k][l];
+    }
 }
 
 // Derivative weights by scattering each lower-degree basis function onto the control points
@@ -100,7 +121,12 @@ QUINTESS_INLINE void triangleBasis(const Block& b, double (*out)[kLanes]) {
 //   huu = 20 sum_{j+k<=3} B3_jk (b_{j+2,k} - 2 b_{j+1,k} + b_jk), huv, hvv likewise.
 QUINTESS_INLINE void triangleWeights(Block& b, int order) {
     triangleBasis<5>(b, b.weight[0]);
-    if (order >= 1) {
+    if (order == 1) {
+        // First order only: the degree-4 basis, applied to the hodograph nets (contractHodograph).
+        triangleBasis<4>(b, b.weight[1]);
+        return;
+    }
+    if (order >= 2) {
         double b4[15][kLanes];
         triangleBasis<4>(b, b4);
         for (int s = 1; s <= 2; ++s)
@@ -209,22 +235,106 @@ QUINTESS_INLINE void bbCurveWeights(Block& b, int order) {
 
 // ---- 3. contraction ---------------------------------------------------------------------------
 
-template <int N>
-QUINTESS_INLINE void contract(Block& b, int sets, bool uniform) {
-    for (int s = 0; s < sets; ++s)
-        for (int c = 0; c < 4; ++c) {
-            double acc[kLanes] = {};
-            if (uniform) {
-                for (int k = 0; k < N; ++k) {
-                    const double p = b.shared[k][c];
-                    for (int l = 0; l < kLanes; ++l) acc[l] += b.weight[s][k][l] * p;
-                }
-            } else {
-                for (int k = 0; k < N; ++k)
-                    for (int l = 0; l < kLanes; ++l) acc[l] += b.weight[s][k][l] * b.point[k][c][l];
-            }
-            for (int l = 0; l < kLanes; ++l) b.h[s][c][l] = acc[l];
+// h[c][lane] = sum_k w[k][lane] * p_k[c] with the point loop outside, so each weight is loaded
+// once for all channels. `Rational`: also the w channel (otherwise every point has w = 1, as the
+// table invariant says for quintic triangles — checked per block so rational input stays exact —
+// and w is known: 1 for the value, 0 for derivatives).
+template <int Np, bool Rational>
+QUINTESS_INLINE void contractShared(const double (*w)[kLanes], const double (*p)[4], double (*h)[kLanes],
+                                    double w0) {
+    double a0[kLanes] = {}, a1[kLanes] = {}, a2[kLanes] = {}, a3[kLanes] = {};
+#pragma GCC unroll 21
+    for (int k = 0; k < Np; ++k) {
+        const double p0 = p[k][0], p1 = p[k][1], p2 = p[k][2], p3 = p[k][3];
+        for (int l = 0; l < kLanes; ++l) {
+            const double x = w[k][l];
+            a0[l] += x * p0;
+            a1[l] += x * p1;
+            a2[l] += x * p2;
+            if constexpr (Rational) a3[l] += x * p3;
         }
+    }
+    for (int l = 0; l < kLanes; ++l) {
+        h[0][l] = a0[l];
+        h[1][l] = a1[l];
+        h[2][l] = a2[l];
+        h[3][l] = Rational ? a3[l] : w0;
+    }
+}
+
+template <int Np, bool Rational>
+QUINTESS_INLINE void contractGathered(const double (*w)[kLanes], const double (*p)[4][kLanes],
+                                      double (*h)[kLanes], double w0) {
+    double a0[kLanes] = {}, a1[kLanes] = {}, a2[kLanes] = {}, a3[kLanes] = {};
+#pragma GCC unroll 21
+    for (int k = 0; k < Np; ++k)
+        for (int l = 0; l < kLanes; ++l) {
+            const double x = w[k][l];
+            a0[l] += x * p[k][0][l];
+            a1[l] += x * p[k][1][l];
+            a2[l] += x * p[k][2][l];
+            if constexpr (Rational) a3[l] += x * p[k][3][l];
+        }
+    for (int l = 0; l < kLanes; ++l) {
+        h[0][l] = a0[l];
+        h[1][l] = a1[l];
+        h[2][l] = a2[l];
+        h[3][l] = Rational ? a3[l] : w0;
+    }
+}
+
+template <int Np, bool Rational>
+QUINTESS_INLINE void contractSet(Block& b, const double (*w)[kLanes], bool uniform, double (*h)[kLanes], double w0) {
+    if (uniform) contractShared<Np, Rational>(w, b.shared, h, w0);
+    else contractGathered<Np, Rational>(w, b.point, h, w0);
+}
+
+template <int N>
+QUINTESS_INLINE void contract(Block& b, int sets, bool uniform, bool polynomial) {
+    for (int s = 0; s < sets; ++s) {
+        const double w0 = s == 0 ? 1.0 : 0.0;
+        if (polynomial) contractSet<N, false>(b, b.weight[s], uniform, b.h[s], w0);
+        else contractSet<N, true>(b, b.weight[s], uniform, b.h[s], w0);
+    }
+}
+
+// Quintic triangles, first order: hu = sum_{15} B4 * 5 (b_{j+1,k} - b_jk) (and hv), the
+// reference's formula, with the difference nets formed once per block (or per lane).
+QUINTESS_INLINE void contractHodograph(Block& b, bool uniform, bool polynomial) {
+    static constexpr auto kTerms = triTerms<4>();
+    if (uniform) {
+        for (int e = 0; e < 15; ++e) {
+            const int j = kTerms[size_t(e)].j, k = kTerms[size_t(e)].k;
+            const double* b0 = b.shared[tri(5, j, k)];
+            const double* bu = b.shared[tri(5, j + 1, k)];
+            const double* bv = b.shared[tri(5, j, k + 1)];
+            for (int c = 0; c < 4; ++c) {
+                b.diffShared[0][e][c] = 5.0 * (bu[c] - b0[c]);
+                b.diffShared[1][e][c] = 5.0 * (bv[c] - b0[c]);
+            }
+        }
+    } else {
+#pragma GCC unroll 15
+        for (int e = 0; e < 15; ++e) {
+            const int j = kTerms[size_t(e)].j, k = kTerms[size_t(e)].k;
+            for (int c = 0; c < 4; ++c)
+                for (int l = 0; l < kLanes; ++l) {
+                    const double b0 = b.point[tri(5, j, k)][c][l];
+                    b.diffPoint[0][e][c][l] = 5.0 * (b.point[tri(5, j + 1, k)][c][l] - b0);
+                    b.diffPoint[1][e][c][l] = 5.0 * (b.point[tri(5, j, k + 1)][c][l] - b0);
+                }
+        }
+    }
+    for (int d = 0; d < 2; ++d) {
+        double (*h)[kLanes] = b.h[1 + d];
+        if (uniform) {
+            if (polynomial) contractShared<15, false>(b.weight[1], b.diffShared[d], h, 0.0);
+            else contractShared<15, true>(b.weight[1], b.diffShared[d], h, 0.0);
+        } else {
+            if (polynomial) contractGathered<15, false>(b.weight[1], b.diffPoint[d], h, 0.0);
+            else contractGathered<15, true>(b.weight[1], b.diffPoint[d], h, 0.0);
+        }
+    }
 }
 
 // ---- 4. quotient rule, normals, stores --------------------------------------------------------
@@ -314,44 +424,64 @@ QUINTESS_INLINE void evalRange(const Job& job, size_t begin, size_t end) {
     const glm::dvec4* cp = job.table->controlPoints.data();
     const uint32_t* idx = job.table->controlIndices.data();
     Block b;
-    for (size_t first = begin; first < end; first += kLanes) {
-        const int lanes = int(std::min<size_t>(kLanes, end - first));
-        // Pad a short tail with copies of its first coordinate (computed, never stored).
-        uint32_t patch[kLanes];
+    size_t first = begin;
+    while (first < end) {
+        // A block is either one patch (a run of up to kLanes equal patch indices: the points are
+        // loaded once and broadcast) or, when the run is shorter than kMinRun, kLanes mixed
+        // coordinates with gathered points. Runs of a tessellation rarely align with multiples
+        // of kLanes, so fixed blocks would straddle patch boundaries most of the time.
+        constexpr int kMinRun = 4;
+        const size_t left = end - first;
+        const uint32_t p0 = job.coords[first].patch;
+        int run = 1;
+        while (run < kLanes && size_t(run) < left && job.coords[first + size_t(run)].patch == p0) ++run;
+        const bool uniform = run == kLanes || size_t(run) == left || run >= kMinRun;
+        const int lanes = uniform ? run : int(std::min<size_t>(kLanes, left));
+        // Pad a short block with copies of its first coordinate (computed, never stored).
         for (int l = 0; l < kLanes; ++l) {
             const PatchCoord& pc = job.coords[first + size_t(l < lanes ? l : 0)];
-            patch[l] = pc.patch;
             b.u[l] = pc.u;
             b.v[l] = pc.v;
         }
-        bool uniform = true;
-        for (int l = 1; l < kLanes; ++l) uniform = uniform && patch[l] == patch[0];
+        bool polynomial = true;
         if (uniform) {
-            const uint32_t* pi = idx + size_t(patch[0]) * N;
+            const uint32_t* pi = idx + size_t(p0) * N;
             for (int k = 0; k < N; ++k) {
                 const glm::dvec4& q = cp[pi[k]];
                 b.shared[k][0] = q.x;
                 b.shared[k][1] = q.y;
                 b.shared[k][2] = q.z;
                 b.shared[k][3] = q.w;
+                polynomial = polynomial && q.w == 1.0;
             }
         } else {
             for (int l = 0; l < kLanes; ++l) {
-                const uint32_t* pi = idx + size_t(patch[l]) * N;
+                const uint32_t* pi = idx + size_t(job.coords[first + size_t(l < lanes ? l : 0)].patch) * N;
                 for (int k = 0; k < N; ++k) {
                     const glm::dvec4& q = cp[pi[k]];
                     b.point[k][0][l] = q.x;
                     b.point[k][1][l] = q.y;
                     b.point[k][2][l] = q.z;
                     b.point[k][3][l] = q.w;
+                    polynomial = polynomial && q.w == 1.0;
                 }
             }
         }
         if constexpr (T == PatchType::QuinticTriangle) triangleWeights(b, job.order);
         else if constexpr (T == PatchType::BBSurface) bbSurfaceWeights(b, job.order);
         else bbCurveWeights(b, job.order);
-        contract<N>(b, sets, uniform);
+        if constexpr (T == PatchType::QuinticTriangle) {
+            if (job.order == 1) {
+                contract<N>(b, 1, uniform, polynomial);
+                contractHodograph(b, uniform, polynomial);
+            } else {
+                contract<N>(b, sets, uniform, polynomial);
+            }
+        } else {
+            contract<N>(b, sets, uniform, polynomial);
+        }
         finish<N>(job, b, first, lanes);
+        first += size_t(lanes);
     }
 }
 

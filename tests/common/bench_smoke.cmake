@@ -1,0 +1,35 @@
+# ctest quintess_bench_smoke (registered in tests/common/tests.cmake): runs quintess-bench
+# --quick --json on tiny inputs and checks the interchange keys (docs/PERFORMANCE.md): present, numbers, finite and > 0. The lavapipe keys
+# may be 0 only when the bench reports the GPU evaluator as unavailable. No timing assertions.
+execute_process(
+  COMMAND ${BENCH} --quick --json --max-faces 1300 --grid 40 --eval-points 20000
+  OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "quintess-bench exited with ${rc}\n${err}\n${out}")
+endif()
+string(JSON available ERROR_VARIABLE e GET "${out}" lavapipe_available)
+if(e)
+  message(FATAL_ERROR "not JSON or no lavapipe_available: ${e}\n${out}")
+endif()
+foreach(key build_time_ratio_vs_osd eval_d1_speedup_vs_osd eval_pos_fraction_of_bandwidth
+            lavapipe_compute_vs_cpu osd_build_us_per_face ours_build_us_per_face osd_eval_d1_mpts
+            ours_eval_d1_mpts ours_eval_pos_mpts bandwidth_bound_mpts lavapipe_compute_mpts faces)
+  string(JSON value ERROR_VARIABLE e GET "${out}" ${key})
+  if(e)
+    message(FATAL_ERROR "key ${key} missing: ${e}")
+  endif()
+  string(JSON type TYPE "${out}" ${key})
+  if(NOT type STREQUAL "NUMBER")
+    message(FATAL_ERROR "key ${key} is ${type}, not a number: ${value}")
+  endif()
+  if(key MATCHES "^lavapipe" AND NOT available)
+    message(STATUS "${key} = ${value} (lavapipe unavailable)")
+    continue()
+  endif()
+  # Finite and positive: a plain decimal or exponent form greater than zero (nan, inf, null,
+  # 0 and negatives are rejected).
+  if(NOT value MATCHES "^[0-9]+(\\.[0-9]*)?([eE][-+]?[0-9]+)?$" OR value EQUAL 0)
+    message(FATAL_ERROR "key ${key} = ${value}: not a finite positive number")
+  endif()
+  message(STATUS "${key} = ${value}")
+endforeach()

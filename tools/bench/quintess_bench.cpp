@@ -1,0 +1,768 @@
+// quintess-bench: construction and evaluation throughput against OpenSubdiv, a memory-bandwidth
+// bound and the lavapipe compute evaluator, all measured in one run on the same inputs, reported
+// as a table with ratio columns (or JSON with --json). Nothing asserts on time: on a shared
+// machine only same-run ratios mean something. docs/PERFORMANCE.md explains every figure.
+//
+//   construction  ours: buildG1Patches (topology, normals, tangents, G1 solve; phase timers from
+//                 its progress callback). OpenSubdiv: Far::TopologyRefinerFactory (Loop) +
+//                 RefineAdaptive + PatchTableFactory (Gregory end caps), the usual patch-table
+//                 build of a Loop limit surface of the same mesh.
+//   evaluation    ours: evaluatePatchesFast (all cores, double) and the reference evaluatePatches;
+//                 OpenSubdiv: Osd::CpuEvaluator::EvalPatches (one thread, float) on the same
+//                 per-face (u, v) samples, patch handles from Far::PatchMap found beforehand.
+//   bandwidth     memset and memcpy of the position output size on as many threads as the
+//                 evaluator uses: the bound for "positions only".
+//   memory        the counting allocator of bench_memory.cpp: peak heap growth during a build,
+//                 and the live heap of the result (patch table) after it.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <opensubdiv/far/patchMap.h>
+#include <opensubdiv/far/patchTableFactory.h>
+#include <opensubdiv/far/stencilTableFactory.h>
+#include <opensubdiv/far/topologyDescriptor.h>
+#include <opensubdiv/osd/cpuEvaluator.h>
+#include <opensubdiv/osd/cpuPatchTable.h>
+#include <opensubdiv/osd/cpuVertexBuffer.h>
+#include <opensubdiv/version.h>
+
+#include "bench_memory.h"
+#include "bench_plot.h"
+#include "quintess/bb_spline.h"
+#include "quintess/evaluate.h"
+#include "quintess/g1_quintic.h"
+#include "quintess/mesh.h"
+#include "quintess/mesh_generators.h"
+#include "quintess/mesh_topology.h"
+
+#if QUINTESS_BENCH_GPU
+#include "quintess/gpu_evaluator.h"
+#include "quintess/vulkan_context.h"
+#endif
+
+using namespace quintess;
+namespace Far = OpenSubdiv::Far;
+namespace Osd = OpenSubdiv::Osd;
+namespace Sdc = OpenSubdiv::Sdc;
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+// Smallest time of repeated runs: at least one run, more until `budget` seconds are spent or
+// `maxRuns` is reached. The minimum is the least noisy estimate on a shared machine.
+double bestTime(const std::function<void()>& f, double budget = 0.3, int maxRuns = 10) {
+    double best = 1e300, spent = 0.0;
+    for (int run = 0; run < maxRuns && (run == 0 || spent < budget); ++run) {
+        const auto t0 = Clock::now();
+        f();
+        const double t = seconds(t0, Clock::now());
+        best = std::min(best, t);
+        spent += t;
+    }
+    return best;
+}
+
+struct Args {
+    bool quick = false, json = false, gpu = true;
+    uint64_t maxFaces = 0;        // 0: 1.3M (full) or 100k (quick)
+    uint64_t maxG1Faces = 0;      // 0: 21k (full) or 5.2k (quick): the G1 build is superlinear
+    std::string meshPath;         // a scan, e.g. CGAL's armadillo.off
+    std::string plotPath;
+    uint32_t grid = 0;            // BB grid side; 0: 1000 (full) or 300 (quick)
+    size_t evalPoints = 0;        // 0: 2M (full) or 500k (quick)
+    int osdLevel = 2;
+    unsigned threads = 0;
+};
+
+void usage() {
+    std::puts(
+        "quintess-bench [--quick] [--json] [--max-faces N] [--max-g1-faces N] [--mesh FILE]\n"
+        "               [--plot FILE.png]"
+        "               [--grid N] [--eval-points N] [--osd-level L] [--threads T] [--no-gpu]\n"
+        "  --quick        meshes up to ~100k faces, 300x300 BB grid, 500k evaluation points\n"
+        "  --max-faces N  skip icospheres above N faces (the smoke test uses a few thousand)\n"
+        "  --max-g1-faces N  build our G1 patches only up to N faces (default 21k, quick 5.2k;\n"
+        "                 OpenSubdiv still runs on every mesh)\n"
+        "  --mesh FILE    also build a scanned mesh (OBJ/OFF/PLY), e.g. CGAL's armadillo.off\n"
+        "                 (docs/PERFORMANCE.md: how to get it from Debian's libcgal-demo)\n"
+        "  --plot FILE    PNG of construction time per face against mesh size, ours and OSD\n"
+        "  --osd-level L  OpenSubdiv adaptive isolation level (default 2)\n"
+        "  --threads T    threads of evaluatePatchesFast and of the bandwidth bound (default: all)");
+}
+
+std::optional<Args> parseArgs(int argc, char** argv) {
+    Args a;
+    for (int i = 1; i < argc; ++i) {
+        const std::string s = argv[i];
+        auto next = [&]() -> const char* {
+            if (i + 1 >= argc) {
+                std::fprintf(stderr, "quintess-bench: %s needs a value\n", s.c_str());
+                std::exit(2);
+            }
+            return argv[++i];
+        };
+        if (s == "--quick") a.quick = true;
+        else if (s == "--json") a.json = true;
+        else if (s == "--no-gpu") a.gpu = false;
+        else if (s == "--max-faces") a.maxFaces = std::strtoull(next(), nullptr, 10);
+        else if (s == "--max-g1-faces") a.maxG1Faces = std::strtoull(next(), nullptr, 10);
+        else if (s == "--mesh") a.meshPath = next();
+        else if (s == "--plot") a.plotPath = next();
+        else if (s == "--grid") a.grid = uint32_t(std::strtoul(next(), nullptr, 10));
+        else if (s == "--eval-points") a.evalPoints = std::strtoull(next(), nullptr, 10);
+        else if (s == "--osd-level") a.osdLevel = std::atoi(next());
+        else if (s == "--threads") a.threads = unsigned(std::atoi(next()));
+        else if (s == "--help" || s == "-h") {
+            usage();
+            std::exit(0);
+        } else {
+            std::fprintf(stderr, "quintess-bench: unknown option %s\n", s.c_str());
+            usage();
+            return std::nullopt;
+        }
+    }
+    if (!a.maxFaces) a.maxFaces = a.quick ? 100000 : 1400000;
+    if (!a.maxG1Faces) a.maxG1Faces = a.quick ? 5200 : 21000;
+    if (!a.grid) a.grid = a.quick ? 300 : 1000;
+    if (!a.evalPoints) a.evalPoints = a.quick ? 500000 : 2000000;
+    if (a.osdLevel < 1 || a.osdLevel > 10) a.osdLevel = 2;
+    if (!a.threads) a.threads = std::max(1u, std::thread::hardware_concurrency());
+    return a;
+}
+
+// ---- machine -----------------------------------------------------------------------------------
+
+std::string cpuModel() {
+    std::ifstream f("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(f, line))
+        if (line.rfind("model name", 0) == 0) {
+            const size_t colon = line.find(':');
+            return colon == std::string::npos ? line : line.substr(colon + 2);
+        }
+    return "unknown";
+}
+
+double loadAverage() {
+    std::ifstream f("/proc/loadavg");
+    double l = 0.0;
+    f >> l;
+    return l;
+}
+
+// ---- construction --------------------------------------------------------------------------------
+
+struct BuildRow {
+    std::string name;
+    size_t faces = 0;
+    bool oursOk = false;
+    std::string oursError;
+    double oursSec = 0.0, osdSec = 0.0;
+    int64_t oursPeak = 0, osdPeak = 0;        // heap growth during the build
+    int64_t oursTable = 0, osdTable = 0;      // live heap of the result
+    std::vector<std::pair<std::string, double>> phases; // ours, from G1Options::progress
+    G1BuildReport report;
+    std::optional<PatchTable> table; // ours, kept for the evaluation benchmark
+};
+
+struct OsdMesh {
+    std::vector<int> vertsPerFace, indices;
+    std::vector<float> positions;
+};
+
+OsdMesh toOsd(const TriangleMesh& m) {
+    OsdMesh o;
+    o.vertsPerFace.assign(m.triangles.size(), 3);
+    for (const auto& t : m.triangles)
+        for (uint32_t v : t) o.indices.push_back(int(v));
+    for (const auto& p : m.positions) {
+        o.positions.push_back(float(p.x));
+        o.positions.push_back(float(p.y));
+        o.positions.push_back(float(p.z));
+    }
+    return o;
+}
+
+Far::TopologyRefiner* osdRefiner(const TriangleMesh& m, const OsdMesh& o) {
+    Far::TopologyDescriptor desc;
+    desc.numVertices = int(m.positions.size());
+    desc.numFaces = int(m.triangles.size());
+    desc.numVertsPerFace = o.vertsPerFace.data();
+    desc.vertIndicesPerFace = o.indices.data();
+    Sdc::Options sdc;
+    sdc.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
+    using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
+    return Factory::Create(desc, Factory::Options(Sdc::SCHEME_LOOP, sdc));
+}
+
+Far::PatchTable* osdPatchTable(Far::TopologyRefiner& refiner, int level) {
+    refiner.RefineAdaptive(Far::TopologyRefiner::AdaptiveOptions(level));
+    Far::PatchTableFactory::Options po(level);
+    po.endCapType = Far::PatchTableFactory::Options::ENDCAP_GREGORY_BASIS;
+    return Far::PatchTableFactory::Create(refiner, po);
+}
+
+// Runs after buildTopology accepted the mesh: OpenSubdiv corrupts memory on bad indices.
+void measureOsdBuild(const TriangleMesh& mesh, int level, BuildRow& row, bool repeat) {
+    const OsdMesh o = toOsd(mesh);
+    row.osdSec = bestTime(
+        [&] {
+            Far::TopologyRefiner* r = osdRefiner(mesh, o);
+            Far::PatchTable* pt = osdPatchTable(*r, level);
+            delete pt;
+            delete r;
+        },
+        repeat ? 0.3 : 0.0, repeat ? 5 : 1);
+    const int64_t before = bench::liveBytes();
+    bench::resetPeak();
+    Far::TopologyRefiner* r = osdRefiner(mesh, o);
+    Far::PatchTable* pt = osdPatchTable(*r, level);
+    row.osdPeak = bench::peakBytes() - before;
+    delete r;
+    row.osdTable = bench::liveBytes() - before;
+    delete pt;
+}
+
+// One run measures time, heap and phases together (the counting allocator costs a few atomics
+// per allocation); fast builds are then timed again for the best of several.
+void measureOursBuild(const TriangleMesh& mesh, BuildRow& row, bool repeat) {
+    G1Options opt;
+    std::string stage;
+    Clock::time_point stageStart;
+    opt.progress = [&](const char* s, double) {
+        const auto now = Clock::now();
+        if (stage != s) {
+            if (!stage.empty()) row.phases.emplace_back(stage, seconds(stageStart, now));
+            stage = s;
+            stageStart = now;
+        }
+    };
+    const int64_t before = bench::liveBytes();
+    bench::resetPeak();
+    const auto t0 = Clock::now();
+    stageStart = t0;
+    Result<PatchTable> t = buildG1Patches(mesh, opt, &row.report);
+    const auto t1 = Clock::now();
+    if (!stage.empty()) row.phases.emplace_back(stage, seconds(stageStart, t1));
+    row.oursPeak = bench::peakBytes() - before;
+    row.oursTable = bench::liveBytes() - before;
+    row.oursSec = seconds(t0, t1);
+    row.oursOk = t.ok();
+    if (!t.ok()) {
+        row.oursError = t.error().message;
+        return;
+    }
+    row.table = std::move(t).value();
+    if (repeat && row.oursSec < 0.3)
+        row.oursSec = std::min(row.oursSec, bestTime([&] { (void)buildG1Patches(mesh); }, 0.3, 5));
+}
+
+// ---- evaluation ----------------------------------------------------------------------------------
+
+// K fixed samples inside the unit triangle (u, v >= 0, u + v <= 1), the same for every face.
+std::vector<std::pair<double, double>> triangleSamples(size_t k) {
+    std::vector<std::pair<double, double>> s;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> d(0.0, 1.0);
+    for (size_t i = 0; i < k; ++i) {
+        double u = d(rng), v = d(rng);
+        if (u + v > 1.0) {
+            u = 1.0 - u;
+            v = 1.0 - v;
+        }
+        s.emplace_back(u, v);
+    }
+    return s;
+}
+
+struct EvalRow {
+    std::string name;
+    size_t patches = 0, points = 0;
+    double oursPos = 0, oursD1 = 0;      // points / s, evaluatePatchesFast
+    double refPos = 0, refD1 = 0;        // points / s, reference evaluatePatches
+    double osdPos = 0, osdD1 = 0;        // points / s, Osd::CpuEvaluator (0: not measured)
+    double memsetBound = 0, memcpyBound = 0; // points / s at 24 bytes per point
+    double bound() const { return std::max(memsetBound, memcpyBound); }
+};
+
+void forThreads(unsigned threads, size_t n, const std::function<void(size_t, size_t)>& f) {
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t)
+        pool.emplace_back([&, t] { f(n * t / threads, n * (t + 1) / threads); });
+    f(0, n / threads);
+    for (auto& th : pool) th.join();
+}
+
+// memset / memcpy of `points` positions (3 doubles) over `threads` threads, in points / s.
+void measureBandwidth(size_t points, unsigned threads, EvalRow& row) {
+    const size_t bytes = points * 3 * sizeof(double);
+    std::vector<char> a(bytes, 1), b(bytes, 2);
+    const double ts = bestTime([&] {
+        forThreads(threads, bytes, [&](size_t x, size_t y) { std::memset(a.data() + x, int(y & 0x7f), y - x); });
+    }, 0.2, 10);
+    const double tc = bestTime([&] {
+        forThreads(threads, bytes, [&](size_t x, size_t y) { std::memcpy(b.data() + x, a.data() + x, y - x); });
+    }, 0.2, 10);
+    row.memsetBound = double(points) / ts;
+    row.memcpyBound = double(points) / tc;
+}
+
+void measureOurs(const PatchTable& table, const std::vector<PatchCoord>& coords, unsigned threads,
+                 EvalRow& row) {
+    const size_t n = coords.size();
+    std::vector<double> pos(3 * n), du(3 * n), dv(3 * n);
+    EvalOutputs p;
+    p.position = pos.data();
+    EvalOutputs d1 = p;
+    d1.du = du.data();
+    d1.dv = dv.data();
+    FastEvalOptions opt;
+    opt.threads = threads;
+    row.oursPos = double(n) / bestTime([&] { evaluatePatchesFast(table, coords.data(), n, p, opt); });
+    row.oursD1 = double(n) / bestTime([&] { evaluatePatchesFast(table, coords.data(), n, d1, opt); });
+    // The reference is ~5-10x slower: a prefix is enough for its rate.
+    const size_t m = std::min<size_t>(n, 200000);
+    row.refPos = double(m) / bestTime([&] { evaluatePatches(table, coords.data(), m, p); }, 0.2, 3);
+    row.refD1 = double(m) / bestTime([&] { evaluatePatches(table, coords.data(), m, d1); }, 0.2, 3);
+}
+
+void measureOsdEval(const TriangleMesh& mesh, int level, const std::vector<std::pair<double, double>>& samples,
+                    EvalRow& row) {
+    const OsdMesh o = toOsd(mesh);
+    Far::TopologyRefiner* r = osdRefiner(mesh, o);
+    Far::PatchTable* pt = osdPatchTable(*r, level);
+    Far::StencilTableFactory::Options so;
+    so.generateOffsets = true;
+    so.generateIntermediateLevels = true; // adaptive patches refer to points of every level
+    const Far::StencilTable* st = Far::StencilTableFactory::Create(*r, so);
+    if (const Far::StencilTable* local = pt->GetLocalPointStencilTable()) {
+        const Far::StencilTable* all = Far::StencilTableFactory::AppendLocalPointStencilTable(*r, st, local);
+        delete st;
+        st = all;
+    }
+    const int coarse = int(mesh.positions.size());
+    const int total = coarse + st->GetNumStencils();
+    Osd::CpuVertexBuffer* vb = Osd::CpuVertexBuffer::Create(3, total);
+    vb->UpdateData(o.positions.data(), 0, coarse);
+    Osd::CpuEvaluator::EvalStencils(vb, Osd::BufferDescriptor(0, 3, 3), vb,
+                                    Osd::BufferDescriptor(coarse * 3, 3, 3), st);
+    Far::PatchMap map(*pt);
+    std::vector<Osd::PatchCoord> coords;
+    coords.reserve(mesh.triangles.size() * samples.size());
+    for (size_t f = 0; f < mesh.triangles.size(); ++f)
+        for (const auto& [u, v] : samples) {
+            const Far::PatchTable::PatchHandle* h = map.FindPatch(int(f), u, v);
+            if (h) coords.emplace_back(*h, float(u), float(v));
+        }
+    Osd::CpuPatchTable* cpt = Osd::CpuPatchTable::Create(pt);
+    const int n = int(coords.size());
+    std::vector<float> pos(3 * size_t(n)), du(3 * size_t(n)), dv(3 * size_t(n));
+    const Osd::BufferDescriptor src(0, 3, 3), dst(0, 3, 3);
+    const float* srcData = vb->BindCpuBuffer();
+    row.osdPos = double(n) / bestTime([&] {
+        Osd::CpuEvaluator::EvalPatches(srcData, src, pos.data(), dst, n, coords.data(), cpt->GetPatchArrayBuffer(),
+                                       cpt->GetPatchIndexBuffer(), cpt->GetPatchParamBuffer());
+    });
+    row.osdD1 = double(n) / bestTime([&] {
+        Osd::CpuEvaluator::EvalPatches(srcData, src, pos.data(), dst, du.data(), dst, dv.data(), dst, n, coords.data(),
+                                       cpt->GetPatchArrayBuffer(), cpt->GetPatchIndexBuffer(),
+                                       cpt->GetPatchParamBuffer());
+    });
+    delete cpt;
+    delete vb;
+    delete st;
+    delete pt;
+    delete r;
+}
+
+// ---- lavapipe --------------------------------------------------------------------------------------
+
+struct GpuRow {
+    bool available = false;
+    std::string why;            // when not available
+    std::string device, driver;
+    double posRate = 0, d1Rate = 0; // points / s, evaluation only (coordinates already uploaded)
+    double trianglesPerSec = 0;     // uniform tessellation evaluated by the compute evaluator
+    uint32_t tessLevel = 0;
+};
+
+#if QUINTESS_BENCH_GPU
+GpuRow measureGpu(const PatchTable& table, const std::vector<PatchCoord>& coords, uint32_t tessLevel) {
+    GpuRow g;
+    VulkanContextOptions vo;
+    vo.requiredFeatures.clear(); // compute only
+    Result<std::unique_ptr<VulkanContext>> ctxR = createVulkanContext(vo);
+    if (!ctxR) {
+        g.why = "no Vulkan device: " + ctxR.error().message;
+        return g;
+    }
+    VulkanContext& ctx = **ctxR;
+    g.device = ctx.info.name;
+    g.driver = ctx.info.driverName + " " + ctx.info.driverInfo;
+    Result<GpuEvaluator> evR = createGpuEvaluator(ctx);
+    Result<GpuPatchTable> tR = uploadPatchTable(ctx, table);
+    if (!evR || !tR) {
+        g.why = !evR ? evR.error().message : tR.error().message;
+        return g;
+    }
+    GpuEvaluator& ev = *evR;
+    GpuPatchTable& gt = *tR;
+    // Rate of evaluating `list` (already on the GPU) into device-local outputs.
+    auto rate = [&](const std::vector<PatchCoord>& list, bool d1) -> double {
+        Result<GpuBuffer> cb = uploadPatchCoords(ctx, gt, list.data(), list.size());
+        const VkDeviceSize bytes = VkDeviceSize(list.size()) * 3 * sizeof(float);
+        Result<GpuBuffer> out[3] = {
+            createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal),
+            createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal),
+            createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal)};
+        if (!cb || !out[0] || !out[1] || !out[2]) {
+            g.why = "buffer allocation failed";
+            return 0.0;
+        }
+        GpuEvalOutputs o;
+        o.position.buffer = out[0]->buffer;
+        if (d1) {
+            o.du.buffer = out[1]->buffer;
+            o.dv.buffer = out[2]->buffer;
+        }
+        bool failed = false;
+        const double t = bestTime([&] {
+            Status s = submitOneShot(ctx, [&](VkCommandBuffer cmd) {
+                if (!recordEvaluatePatches(ctx, ev, cmd, gt, cb->buffer, uint32_t(list.size()), o)) failed = true;
+            });
+            if (!s) failed = true;
+            (void)resetGpuEvaluator(ctx, ev);
+        }, 0.5, 5);
+        for (auto& b : out) destroyBuffer(ctx, *b);
+        destroyBuffer(ctx, *cb);
+        if (failed) {
+            g.why = "evaluation failed";
+            return 0.0;
+        }
+        return double(list.size()) / t;
+    };
+    g.posRate = rate(coords, false);
+    g.d1Rate = rate(coords, true);
+    // Uniform tessellation at level L: (L+1)(L+2)/2 vertices and L^2 triangles per triangle patch.
+    g.tessLevel = tessLevel;
+    std::vector<PatchCoord> tess;
+    const uint32_t patches = std::min<uint32_t>(table.patchCount(), uint32_t(coords.size() / ((tessLevel + 1) * (tessLevel + 2) / 2) + 1));
+    for (uint32_t p = 0; p < patches; ++p)
+        for (uint32_t j = 0; j <= tessLevel; ++j)
+            for (uint32_t i = 0; i + j <= tessLevel; ++i)
+                tess.push_back({p, double(i) / tessLevel, double(j) / tessLevel});
+    const double vps = rate(tess, false);
+    const double trisPerPatch = double(tessLevel) * tessLevel;
+    const double vertsPerPatch = double(tess.size()) / patches;
+    g.trianglesPerSec = vps / vertsPerPatch * trisPerPatch;
+    g.available = g.why.empty() && g.posRate > 0.0;
+    destroyGpuPatchTable(ctx, gt);
+    destroyGpuEvaluator(ctx, ev);
+    return g;
+}
+#endif
+
+// ---- output ---------------------------------------------------------------------------------------
+
+std::string fmt(const char* f, double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, f, v);
+    return b;
+}
+
+double perFaceUs(double sec, size_t faces) { return faces ? sec / double(faces) * 1e6 : 0.0; }
+
+} // namespace
+
+int main(int argc, char** argv) {
+    const std::optional<Args> parsed = parseArgs(argc, argv);
+    if (!parsed) return 2;
+    const Args& args = *parsed;
+    const double loadStart = loadAverage();
+    auto say = [&](const std::string& s) {
+        if (!args.json) {
+            std::fputs(s.c_str(), stdout);
+            std::fflush(stdout);
+        }
+    };
+    say("quintess-bench: " + cpuModel() + ", " + std::to_string(std::thread::hardware_concurrency()) +
+        " hardware threads, load average " + fmt("%.2f", loadStart) + "\n");
+
+    // Inputs: icospheres of 20 * 4^s faces up to --max-faces, then the scan if given.
+    std::vector<std::pair<std::string, TriangleMesh>> meshes;
+    for (uint32_t s = 2; s <= 8; ++s) {
+        const size_t faces = size_t(20) << (2 * s);
+        if (faces > args.maxFaces) break;
+        if (faces < 1000 && args.maxFaces >= 1000) continue; // from ~1k up, unless told smaller
+        meshes.emplace_back("icosphere(" + std::to_string(s) + ")", makeIcosphere(s));
+    }
+    if (!args.meshPath.empty()) {
+        Result<TriangleMesh> m = readMesh(args.meshPath);
+        if (!m) {
+            std::fprintf(stderr, "quintess-bench: %s\n", m.error().message.c_str());
+            return 1;
+        }
+        std::string name = args.meshPath.substr(args.meshPath.find_last_of('/') + 1);
+        meshes.emplace_back(name, std::move(m).value());
+    }
+    if (meshes.empty()) {
+        std::fprintf(stderr, "quintess-bench: no mesh within --max-faces %llu\n", (unsigned long long)args.maxFaces);
+        return 2;
+    }
+
+    // ---- construction ----
+    std::vector<BuildRow> builds;
+    for (auto& [name, mesh] : meshes) {
+        BuildRow row;
+        row.name = name;
+        row.faces = mesh.triangles.size();
+        Result<MeshTopology> topo = buildTopology(mesh);
+        if (!topo) {
+            std::fprintf(stderr, "quintess-bench: %s rejected: %s\n", name.c_str(), topo.error().message.c_str());
+            return 1;
+        }
+        say("build " + name + " (" + std::to_string(row.faces) + " faces) ...");
+        const bool repeat = row.faces <= 100000;
+        measureOsdBuild(mesh, args.osdLevel, row, repeat);
+        if (row.faces <= args.maxG1Faces) measureOursBuild(mesh, row, repeat);
+        else row.oursError = "skipped (above --max-g1-faces)";
+        say(" OSD " + fmt("%.3f", row.osdSec) + " s, ours " +
+            (row.oursOk ? fmt("%.3f", row.oursSec) + " s\n" : row.oursError + "\n"));
+        builds.push_back(std::move(row));
+    }
+
+    // ---- evaluation: on the largest icosphere that we built, evalPoints / faces samples per
+    // face, face after face (a tessellator's order); the same samples for OpenSubdiv ----
+    size_t evalMesh = SIZE_MAX;
+    for (size_t i = 0; i < meshes.size(); ++i)
+        if (meshes[i].first.rfind("icosphere", 0) == 0 && builds[i].oursOk) evalMesh = i;
+    std::vector<EvalRow> evals;
+    const PatchTable* evalTable = nullptr;
+    std::vector<PatchCoord> evalCoords;
+    if (evalMesh != SIZE_MAX) {
+        const TriangleMesh& mesh = meshes[evalMesh].second;
+        const PatchTable& t = *builds[evalMesh].table;
+        EvalRow row;
+        row.name = "G1 " + meshes[evalMesh].first;
+        const size_t k = std::max<size_t>(1, args.evalPoints / mesh.triangles.size());
+        const auto samples = triangleSamples(k);
+        for (uint32_t f = 0; f < t.patchCount(); ++f)
+            for (const auto& [u, v] : samples) evalCoords.push_back({f, u, v});
+        row.patches = t.patchCount();
+        row.points = evalCoords.size();
+        say("evaluate " + row.name + ": " + std::to_string(row.points) + " points ...\n");
+        measureOurs(t, evalCoords, args.threads, row);
+        measureOsdEval(mesh, args.osdLevel, samples, row);
+        measureBandwidth(row.points, args.threads, row);
+        evals.push_back(row);
+        evalTable = &t;
+    }
+    double bbBuildSec = 0.0;
+    uint32_t bbPatches = 0;
+    {
+        const uint32_t n = args.grid;
+        std::vector<glm::dvec3> pts;
+        std::vector<double> w;
+        std::mt19937 rng(1);
+        std::uniform_real_distribution<double> wd(0.6, 1.6), jd(-0.2, 0.2);
+        for (uint32_t y = 0; y < n; ++y)
+            for (uint32_t x = 0; x < n; ++x) {
+                pts.push_back({x + jd(rng), y + jd(rng), std::sin(0.05 * x) * std::cos(0.03 * y) * 10.0});
+                w.push_back(wd(rng));
+            }
+        say("build BB grid " + std::to_string(n) + "x" + std::to_string(n) + " ...\n");
+        std::optional<BBSpline> spline;
+        bbBuildSec = bestTime([&] {
+            Result<BBSpline> s = buildBBSplineSurface(n, n, pts, w, EndCondition::Natural, EndCondition::Natural);
+            if (s) spline = std::move(s).value();
+        }, 0.0, 1);
+        if (spline) {
+            const PatchTable& t = spline->table;
+            bbPatches = t.patchCount();
+            EvalRow row;
+            row.name = "BB grid " + std::to_string(n) + "x" + std::to_string(n);
+            row.patches = t.patchCount();
+            std::mt19937 r2(3);
+            std::uniform_real_distribution<double> d(0.0, 1.0);
+            const size_t k = std::max<size_t>(1, args.evalPoints / t.patchCount());
+            std::vector<PatchCoord> coords;
+            for (uint32_t p = 0; p < t.patchCount(); ++p)
+                for (size_t i = 0; i < k; ++i) coords.push_back({p, d(r2), d(r2)});
+            row.points = coords.size();
+            measureOurs(t, coords, args.threads, row);
+            measureBandwidth(row.points, args.threads, row);
+            evals.push_back(row);
+        }
+    }
+
+    // ---- lavapipe ----
+    GpuRow gpu;
+#if QUINTESS_BENCH_GPU
+    if (!args.gpu) gpu.why = "skipped (--no-gpu)";
+    else if (evalTable) {
+        say("lavapipe compute evaluator ...\n");
+        gpu = measureGpu(*evalTable, evalCoords, 16);
+    } else gpu.why = "no G1 table to evaluate";
+#else
+    gpu.why = "the bench was built without the GPU evaluator (host/src/vk/gpu_evaluator.cpp absent at configure time)";
+#endif
+
+    // ---- summary figures ----
+    const BuildRow* largest = nullptr;
+    for (const BuildRow& b : builds)
+        if (b.oursOk && (!largest || b.faces > largest->faces)) largest = &b;
+    const EvalRow* ev = evals.empty() || evals[0].osdD1 == 0 ? nullptr : &evals[0];
+    const double oursBuildUs = largest && largest->oursOk ? perFaceUs(largest->oursSec, largest->faces) : 0.0;
+    const double osdBuildUs = largest ? perFaceUs(largest->osdSec, largest->faces) : 0.0;
+    Json j;
+    j["build_time_ratio_vs_osd"] = osdBuildUs > 0 ? oursBuildUs / osdBuildUs : 0.0;
+    j["eval_d1_speedup_vs_osd"] = ev ? ev->oursD1 / ev->osdD1 : 0.0;
+    j["eval_pos_fraction_of_bandwidth"] = ev ? ev->oursPos / ev->bound() : 0.0;
+    j["lavapipe_compute_vs_cpu"] = gpu.available && ev ? gpu.posRate / ev->oursPos : 0.0;
+    j["osd_build_us_per_face"] = osdBuildUs;
+    j["ours_build_us_per_face"] = oursBuildUs;
+    j["osd_eval_d1_mpts"] = ev ? ev->osdD1 / 1e6 : 0.0;
+    j["ours_eval_d1_mpts"] = ev ? ev->oursD1 / 1e6 : 0.0;
+    j["ours_eval_pos_mpts"] = ev ? ev->oursPos / 1e6 : 0.0;
+    j["bandwidth_bound_mpts"] = ev ? ev->bound() / 1e6 : 0.0;
+    j["lavapipe_compute_mpts"] = gpu.available ? gpu.posRate / 1e6 : 0.0;
+    j["faces"] = largest ? largest->faces : 0;
+    size_t osdLargest = 0;
+    for (const BuildRow& b : builds) osdLargest = std::max(osdLargest, b.faces);
+    j["osd_faces_largest"] = osdLargest;
+    // Beyond the contract keys: everything behind them.
+    j["lavapipe_available"] = gpu.available;
+    if (!gpu.available) j["lavapipe_unavailable_reason"] = gpu.why;
+    j["lavapipe_compute_d1_mpts"] = gpu.d1Rate / 1e6;
+    j["lavapipe_tessellated_mtris"] = gpu.trianglesPerSec / 1e6;
+    j["lavapipe_device"] = gpu.device;
+    j["lavapipe_driver"] = gpu.driver;
+    j["cpu_model"] = cpuModel();
+    j["cpu_threads"] = std::thread::hardware_concurrency();
+    j["eval_threads"] = args.threads;
+    j["load_average_start"] = loadStart;
+    j["load_average_end"] = loadAverage();
+    j["osd_version"] = std::to_string(OPENSUBDIV_VERSION_MAJOR) + "." + std::to_string(OPENSUBDIV_VERSION_MINOR) + "." + std::to_string(OPENSUBDIV_VERSION_PATCH);
+    j["osd_isolation_level"] = args.osdLevel;
+    j["bb_grid_build_us_per_patch"] = bbPatches ? bbBuildSec / bbPatches * 1e6 : 0.0;
+    Json jb = Json::array();
+    for (const BuildRow& b : builds) {
+        Json r;
+        r["mesh"] = b.name;
+        r["faces"] = b.faces;
+        r["ours_ok"] = b.oursOk;
+        if (!b.oursOk) r["ours_error"] = b.oursError;
+        r["ours_us_per_face"] = b.oursOk ? perFaceUs(b.oursSec, b.faces) : 0.0;
+        r["osd_us_per_face"] = perFaceUs(b.osdSec, b.faces);
+        r["ours_peak_bytes_per_face"] = double(b.oursPeak) / double(b.faces);
+        r["osd_peak_bytes_per_face"] = double(b.osdPeak) / double(b.faces);
+        r["ours_table_bytes_per_face"] = double(b.oursTable) / double(b.faces);
+        r["osd_table_bytes_per_face"] = double(b.osdTable) / double(b.faces);
+        Json ph = Json::object();
+        for (const auto& [stage, sec] : b.phases) ph[stage] = ph.contains(stage) ? ph[stage].get<double>() + sec : sec;
+        r["ours_phases_s"] = ph;
+        r["g1_iterations"] = b.report.iterations;
+        r["g1_residual"] = b.report.g1Residual;
+        jb.push_back(r);
+    }
+    j["builds"] = jb;
+    Json je = Json::array();
+    for (const EvalRow& e : evals) {
+        Json r;
+        r["input"] = e.name;
+        r["patches"] = e.patches;
+        r["points"] = e.points;
+        r["ours_pos_mpts"] = e.oursPos / 1e6;
+        r["ours_d1_mpts"] = e.oursD1 / 1e6;
+        r["reference_pos_mpts"] = e.refPos / 1e6;
+        r["reference_d1_mpts"] = e.refD1 / 1e6;
+        r["osd_pos_mpts"] = e.osdPos / 1e6;
+        r["osd_d1_mpts"] = e.osdD1 / 1e6;
+        r["memset_mpts"] = e.memsetBound / 1e6;
+        r["memcpy_mpts"] = e.memcpyBound / 1e6;
+        je.push_back(r);
+    }
+    j["evals"] = je;
+
+    if (!args.plotPath.empty()) {
+        std::vector<bench::PlotSeries> series(2);
+        series[0].label = "ours (G1)";
+        series[0].rgb = {200, 40, 40};
+        series[1].label = "OpenSubdiv (Loop)";
+        series[1].rgb = {40, 80, 200};
+        for (const BuildRow& b : builds) {
+            if (b.name.rfind("icosphere", 0) != 0) continue;
+            if (b.oursOk) series[0].points.emplace_back(double(b.faces), perFaceUs(b.oursSec, b.faces));
+            series[1].points.emplace_back(double(b.faces), perFaceUs(b.osdSec, b.faces));
+        }
+        std::string err;
+        if (!bench::writeLogLogPlot(args.plotPath, "faces", "us per face", series, &err))
+            std::fprintf(stderr, "quintess-bench: plot: %s\n", err.c_str());
+    }
+
+    if (args.json) {
+        std::printf("%s\n", j.dump(2).c_str());
+        return 0;
+    }
+
+    // ---- human-readable tables ----
+    std::printf("\nConstruction (best of up to 5 runs; memory: heap growth, bytes per face)\n");
+    std::printf("%-22s %9s %11s %11s %8s %11s %11s %11s %11s\n", "mesh", "faces", "ours us/f", "OSD us/f",
+                "ours/OSD", "ours peak", "OSD peak", "ours table", "OSD table");
+    for (const BuildRow& b : builds) {
+        const double o = perFaceUs(b.oursSec, b.faces), s = perFaceUs(b.osdSec, b.faces);
+        std::printf("%-22s %9zu %11s %11.2f %8s %11.0f %11.0f %11.0f %11.0f\n", b.name.c_str(), b.faces,
+                    b.oursOk ? fmt("%.2f", o).c_str() : "failed", s, b.oursOk ? fmt("%.2f", o / s).c_str() : "-",
+                    double(b.oursPeak) / b.faces, double(b.osdPeak) / b.faces, double(b.oursTable) / b.faces,
+                    double(b.osdTable) / b.faces);
+    }
+    std::printf("\nG1 phases (s, from the builder's progress callback)\n");
+    for (const BuildRow& b : builds) {
+        std::printf("  %-20s", b.name.c_str());
+        for (const auto& [stage, sec] : b.phases) std::printf(" %s %.3f", stage.c_str(), sec);
+        std::printf("\n");
+    }
+    if (bbPatches)
+        std::printf("\nBB grid %ux%u: build %.3f s, %.2f us per patch\n", args.grid, args.grid, bbBuildSec,
+                    bbBuildSec / bbPatches * 1e6);
+    std::printf("\nEvaluation (Mpoints/s; ours = evaluatePatchesFast on %u threads, double; OSD = CpuEvaluator, "
+                "1 thread, float; bound = best of memset/memcpy of 24 B/point on %u threads)\n",
+                args.threads, args.threads);
+    std::printf("%-22s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s\n", "input", "points", "ours pos", "ours d1",
+                "ref pos", "ref d1", "OSD pos", "OSD d1", "bound", "d1/OSD", "pos/bound", "fast/ref");
+    for (const EvalRow& e : evals)
+        std::printf("%-22s %9zu %9.1f %9.1f %9.1f %9.1f %9s %9s %9.1f %9s %9.3f %9.1f\n", e.name.c_str(), e.points,
+                    e.oursPos / 1e6, e.oursD1 / 1e6, e.refPos / 1e6, e.refD1 / 1e6,
+                    e.osdPos ? fmt("%.1f", e.osdPos / 1e6).c_str() : "-",
+                    e.osdD1 ? fmt("%.1f", e.osdD1 / 1e6).c_str() : "-", e.bound() / 1e6,
+                    e.osdD1 ? fmt("%.2f", e.oursD1 / e.osdD1).c_str() : "-", e.oursPos / e.bound(),
+                    e.oursD1 / e.refD1);
+    std::printf("\nlavapipe: ");
+    if (gpu.available)
+        std::printf("%s (%s): compute %.2f Mpts/s positions, %.2f Mpts/s with d1 (%.2fx our CPU positions), "
+                    "%.2f M tessellated triangles/s (compute, uniform level %u)\n",
+                    gpu.device.c_str(), gpu.driver.c_str(), gpu.posRate / 1e6, gpu.d1Rate / 1e6,
+                    ev ? gpu.posRate / ev->oursPos : 0.0, gpu.trianglesPerSec / 1e6, gpu.tessLevel);
+    else
+        std::printf("unavailable: %s\n", gpu.why.c_str());
+    std::printf("\nload average %.2f at start, %.2f at end (2 cores shared: compare ratios, not times)\n", loadStart,
+                loadAverage());
+    return 0;
+}
