@@ -166,15 +166,17 @@ bool writeLogLogPlot(const std::string& path, const std::string& xLabel, const s
     c.line(kLeft, kTop + ph, kLeft + pw, kTop + ph, axis);
     c.text(kLeft + pw / 2 - int(xLabel.size()) * 6, kHeight - 24, xLabel);
     c.text(6, kTop + ph / 2 + int(yLabel.size()) * 6, yLabel, true);
-    int legendY = kTop + 10;
+    // Legend in the lower right corner, where time-per-face curves rarely go.
+    int legendY = kTop + ph - 10 - 20 * int(series.size());
+    const int legendX = kLeft + pw - 260;
     for (const PlotSeries& s : series) {
         std::vector<std::pair<double, double>> pts = s.points;
         std::sort(pts.begin(), pts.end());
         for (size_t i = 0; i + 1 < pts.size(); ++i)
             c.line(px(pts[i].first), py(pts[i].second), px(pts[i + 1].first), py(pts[i + 1].second), s.rgb, 2);
         for (const auto& [x, y] : pts) c.box(px(x), py(y), 3, s.rgb);
-        c.line(kLeft + 20, legendY + 7, kLeft + 50, legendY + 7, s.rgb, 3);
-        c.text(kLeft + 58, legendY, s.label);
+        c.line(legendX, legendY + 7, legendX + 30, legendY + 7, s.rgb, 3);
+        c.text(legendX + 38, legendY, s.label);
         legendY += 20;
     }
     const quintess::Status st = quintess::writePng(c.img, path);

@@ -85,6 +85,7 @@ struct Args {
     uint64_t maxG1Faces = 0;      // 0: 21k (full) or 5.2k (quick): the G1 build is superlinear
     std::string meshPath;         // a scan, e.g. CGAL's armadillo.off
     std::string plotPath;
+    std::string jsonPath;         // also write the JSON object here (table and JSON of one run)
     uint32_t grid = 0;            // BB grid side; 0: 1000 (full) or 300 (quick)
     size_t evalPoints = 0;        // 0: 2M (full) or 500k (quick)
     int osdLevel = 2;
@@ -94,7 +95,7 @@ struct Args {
 void usage() {
     std::puts(
         "quintess-bench [--quick] [--json] [--max-faces N] [--max-g1-faces N] [--mesh FILE]\n"
-        "               [--plot FILE.png]"
+        "               [--plot FILE.png] [--json-file FILE]\n"
         "               [--grid N] [--eval-points N] [--osd-level L] [--threads T] [--no-gpu]\n"
         "  --quick        meshes up to ~100k faces, 300x300 BB grid, 500k evaluation points\n"
         "  --max-faces N  skip icospheres above N faces (the smoke test uses a few thousand)\n"
@@ -103,6 +104,7 @@ void usage() {
         "  --mesh FILE    also build a scanned mesh (OBJ/OFF/PLY), e.g. CGAL's armadillo.off\n"
         "                 (docs/PERFORMANCE.md: how to get it from Debian's libcgal-demo)\n"
         "  --plot FILE    PNG of construction time per face against mesh size, ours and OSD\n"
+        "  --json-file F  also write the JSON object to F (with the table on stdout)\n"
         "  --osd-level L  OpenSubdiv adaptive isolation level (default 2)\n"
         "  --threads T    threads of evaluatePatchesFast and of the bandwidth bound (default: all)");
 }
@@ -125,6 +127,7 @@ std::optional<Args> parseArgs(int argc, char** argv) {
         else if (s == "--max-g1-faces") a.maxG1Faces = std::strtoull(next(), nullptr, 10);
         else if (s == "--mesh") a.meshPath = next();
         else if (s == "--plot") a.plotPath = next();
+        else if (s == "--json-file") a.jsonPath = next();
         else if (s == "--grid") a.grid = uint32_t(std::strtoul(next(), nullptr, 10));
         else if (s == "--eval-points") a.evalPoints = std::strtoull(next(), nullptr, 10);
         else if (s == "--osd-level") a.osdLevel = std::atoi(next());
@@ -249,7 +252,8 @@ void measureOursBuild(const TriangleMesh& mesh, BuildRow& row, bool repeat) {
     opt.progress = [&](const char* s, double) {
         const auto now = Clock::now();
         if (stage != s) {
-            if (!stage.empty()) row.phases.emplace_back(stage, seconds(stageStart, now));
+            // Before the first report: topology, creases and normals.
+            row.phases.emplace_back(stage.empty() ? "topology+normals" : stage, seconds(stageStart, now));
             stage = s;
             stageStart = now;
         }
@@ -717,6 +721,11 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "quintess-bench: plot: %s\n", err.c_str());
     }
 
+    if (!args.jsonPath.empty()) {
+        std::ofstream f(args.jsonPath);
+        f << j.dump(2) << "\n";
+        if (!f) std::fprintf(stderr, "quintess-bench: cannot write %s\n", args.jsonPath.c_str());
+    }
     if (args.json) {
         std::printf("%s\n", j.dump(2).c_str());
         return 0;
