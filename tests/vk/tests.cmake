@@ -7,3 +7,8 @@ quintess_add_gtest(NAME test_vk TIMEOUT 600
 add_test(NAME vk_no_driver COMMAND test_vk --gtest_filter=NoDriver.*)
 set_tests_properties(vk_no_driver PROPERTIES TIMEOUT 60 ENVIRONMENT
   "${QUINTESS_TEST_ENV};VK_DRIVER_FILES=/nonexistent/quintess_no_icd.json;VK_ICD_FILENAMES=/nonexistent/quintess_no_icd.json")
+# The CLI's Vulkan paths (eval --device vulkan, tessellate) as subprocesses; needs the whole
+# library (quintess_cli), so it is its own executable.
+quintess_add_gtest(NAME test_vk_cli TIMEOUT 300 SOURCES vk/cli_test.cpp LIBS qt_common)
+target_compile_definitions(test_vk_cli PRIVATE QUINTESS_CLI="$<TARGET_FILE:quintess_cli>")
+add_dependencies(test_vk_cli quintess_cli)

@@ -1,0 +1,124 @@
+// The CLI's Vulkan paths, run as a subprocess: `quintess eval --device vulkan` against
+// `--device cpu`, and `quintess tessellate` giving a closed mesh for a closed surface.
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sys/wait.h>
+#include <sstream>
+#include <string>
+
+#include "vk_test_util.h"
+
+namespace quintess {
+namespace {
+
+std::string run(const std::string& args, int& rc) {
+    const std::string cmd = std::string(QUINTESS_CLI) + " " + args + " 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    std::string out;
+    char buf[4096];
+    size_t n;
+    while (p && (n = fread(buf, 1, sizeof(buf), p)) > 0) out.append(buf, n);
+    const int status = p ? pclose(p) : -1;
+    rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return out;
+}
+
+std::string tempPath(const std::string& name) {
+    return ::testing::TempDir() + "quintess_vk_cli_" + name;
+}
+
+PatchTable closedTorus() {
+    PatchTable t;
+    t.type = PatchType::BBSurface;
+    const uint32_t R = 6, C = 8;
+    for (uint32_t r = 0; r < R; ++r)
+        for (uint32_t c = 0; c < C; ++c) {
+            const double a = 2 * M_PI * r / R, b = 2 * M_PI * c / C;
+            const double w = 1.0 + 0.25 * (c % 2);
+            t.controlPoints.push_back({w * (2 + std::cos(a)) * std::cos(b), w * (2 + std::cos(a)) * std::sin(b),
+                                       w * std::sin(a), w});
+        }
+    for (uint32_t r = 0; r < R; ++r)
+        for (uint32_t c = 0; c < C; ++c)
+            for (uint32_t i = 0; i < 4; ++i)
+                for (uint32_t j = 0; j < 4; ++j) t.controlIndices.push_back(((r + i) % R) * C + (c + j) % C);
+    t.source.rows = R;
+    t.source.cols = C;
+    t.source.endU = t.source.endV = EndCondition::Closed;
+    return t;
+}
+
+TEST(VulkanCliTest, EvalOnVulkanMatchesCpu) {
+    const PatchTable t = test::randomQuinticTable(3, 2);
+    const std::string patches = tempPath("random.qtp"), coords = tempPath("coords.txt");
+    ASSERT_TRUE(writePatchFile(t, patches).ok());
+    {
+        std::ofstream c(coords);
+        for (const PatchCoord& pc : test::randomCoords(t, 20, 3)) c << pc.patch << ' ' << pc.u << ' ' << pc.v << '\n';
+    }
+    int rcCpu = -1, rcGpu = -1;
+    const std::string cpu = run("eval " + patches + " --coords " + coords + " --derivatives 1", rcCpu);
+    const std::string gpu = run("eval " + patches + " --coords " + coords + " --derivatives 1 --device vulkan", rcGpu);
+    ASSERT_EQ(rcCpu, 0) << cpu;
+    ASSERT_EQ(rcGpu, 0) << gpu;
+    std::istringstream a(cpu), b(gpu);
+    std::string la, lb;
+    size_t lines = 0;
+    double worst = 0;
+    const double diag = boundingBox(t).diagonal();
+    while (std::getline(a, la)) {
+        ASSERT_TRUE(std::getline(b, lb)) << "GPU output has fewer lines";
+        std::istringstream fa(la), fb(lb);
+        double x, y;
+        int fields = 0;
+        while (fa >> x) {
+            ASSERT_TRUE(fb >> y);
+            if (fields < 3) worst = std::max(worst, std::abs(x - y) / diag);
+            ++fields;
+        }
+        EXPECT_EQ(fields, 9); // x y z, du, dv
+        ++lines;
+    }
+    EXPECT_FALSE(std::getline(b, lb)) << "GPU output has more lines";
+    EXPECT_EQ(lines, 3u * 23u);
+    std::printf("[ figures  ] eval --device vulkan vs cpu: %zu lines, max position difference %.3g of bbox diag\n",
+                lines, worst);
+    EXPECT_LE(worst, 1e-5);
+}
+
+TEST(VulkanCliTest, TessellateClosedTorusGivesClosedObj) {
+    const std::string patches = tempPath("torus.qtp"), obj = tempPath("torus.obj");
+    ASSERT_TRUE(writePatchFile(closedTorus(), patches).ok());
+    int rc = -1;
+    const std::string out = run("tessellate " + patches + " --adaptive 6 -o " + obj, rc);
+    ASSERT_EQ(rc, 0) << out;
+    std::ifstream in(obj);
+    std::string line;
+    size_t v = 0, vn = 0, f = 0;
+    std::map<std::pair<long, long>, int> uses;
+    while (std::getline(in, line)) {
+        if (line.rfind("v ", 0) == 0) ++v;
+        else if (line.rfind("vn ", 0) == 0) ++vn;
+        else if (line.rfind("f ", 0) == 0) {
+            ++f;
+            long idx[3];
+            ASSERT_EQ(std::sscanf(line.c_str(), "f %ld//%*d %ld//%*d %ld//%*d", &idx[0], &idx[1], &idx[2]), 3) << line;
+            for (int e = 0; e < 3; ++e) ++uses[{std::min(idx[e], idx[(e + 1) % 3]), std::max(idx[e], idx[(e + 1) % 3])}];
+        }
+    }
+    size_t open = 0;
+    for (const auto& [edge, n] : uses) open += n != 2;
+    std::printf("[ figures  ] tessellate --adaptive 6: %zu vertices, %zu triangles, %zu open edges\n", v, f, open);
+    EXPECT_GT(f, 1000u);
+    EXPECT_EQ(v, vn);
+    EXPECT_EQ(open, 0u);
+    EXPECT_EQ(long(v) - long(f) / 2, 0); // Euler characteristic of a torus
+
+    const std::string bad = run("tessellate " + patches + " --level 3 -o " + tempPath("x.stl"), rc);
+    EXPECT_EQ(rc, 2);
+    EXPECT_NE(bad.find("must end in .obj or .ply"), std::string::npos) << bad;
+}
+
+} // namespace
+} // namespace quintess
