@@ -10,6 +10,11 @@ set(QUINTESS_SHADER_STAGES
   tess.frag
   tess_capture.geom
   tess_capture_lines.geom
+  render_triangle.tese
+  render_quad.tese
+  render_isoline.tese
+  render_lines.vert
+  render_surface.frag
 )
 set(QUINTESS_GLSL_INCLUDES
   quintess_shared.h
@@ -18,6 +23,11 @@ set(QUINTESS_GLSL_INCLUDES
   quintess_tess.glsl
   quintess_tese_main.glsl
   quintess_capture_geom.glsl
+  render_shared.glsl
+  render_push.glsl
+  render_tese_main.glsl
+  render_colormap.glsl
+  render_camera.glsl
 )
 if(QUINTESS_SHADER_STAGES)
   quintess_add_shaders(TARGET qt_shaders INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}

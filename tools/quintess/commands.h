@@ -14,6 +14,7 @@ void addCheckCommand(CLI::App& app, int& exitCode);
 void addBBCommand(CLI::App& app, int& exitCode);
 void addG1Command(CLI::App& app, int& exitCode);
 void addDiffCommand(CLI::App& app, int& exitCode);
+void addRenderCommand(CLI::App& app, int& exitCode);
 void addTessellateCommand(CLI::App& app, int& exitCode);
 
 /// `quintess check` for each patch family (cmd_bb.cpp, cmd_g1.cpp); returns the exit code.

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     addEvalCommand(app, exitCode);
     addCheckCommand(app, exitCode);
     addDiffCommand(app, exitCode);
+    addRenderCommand(app, exitCode);
     addTessellateCommand(app, exitCode);
     try {
         app.parse(argc, argv);

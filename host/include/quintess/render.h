@@ -1,0 +1,177 @@
+// quintess — rendering patch tables with the Vulkan tessellation pipelines: surface-analysis
+// shading (reflection lines, isophotes, curvature, G1 error), overlays, and headless rendering
+// to an Image (what `quintess render` and the golden-image tests use).
+//
+// Two levels:
+//   renderPatchesToImage   one call: offscreen target (optionally MSAA), auto-framed camera,
+//                          legends, readback. Works with no display (lavapipe).
+//   PatchRenderer          for a host renderer (the viewer, an application): creates the
+//                          pipelines for the caller's attachment formats (dynamic rendering) or
+//                          render pass + subpass, and records the draw into the caller's command
+//                          buffer inside the caller's rendering scope (recordPatchDraw). The caller
+//                          owns the frame: it begins/ends rendering and sets viewport and scissor
+//                          (dynamic state).
+//
+// Camera convention: the world's up axis is +y; yaw turns about +y (0: the eye on +z looking
+// towards -z), pitch raises the eye above the xz plane. Clip space is Vulkan's (y down, depth in
+// [0, 1]).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <glm/glm.hpp>
+#include <vulkan/vulkan.h>
+
+#include "quintess/image.h"
+#include "quintess/mesh.h"
+#include "quintess/patch_table.h"
+#include "quintess/status.h"
+#include "quintess/vulkan_context.h"
+
+namespace quintess {
+
+/// Shading modes; the numbers are QT_SHADE_* of shaders/render_shared.glsl.
+enum class RenderShading : uint32_t {
+    Lit = 0,               ///< key + fill light, Blinn-Phong, two-sided
+    Normals = 1,           ///< unit geometric normal as colour (n * 0.5 + 0.5)
+    Zebra = 2,             ///< reflection lines: stripes of an environment fixed to the camera
+    Isophotes = 3,         ///< lines of constant angle between normal and light, over lit
+    MeanCurvature = 4,     ///< H (a sphere with outward normals: +1/r), Turbo map + legend
+    GaussianCurvature = 5, ///< K, Turbo map + legend
+    G1Error = 6,           ///< lit, with a log-scale heat map of the normal jump along edges
+    PatchId = 7,           ///< one colour per patch, lit
+};
+
+/// The CLI spelling: "lit", "normals", "zebra", "isophotes", "mean-curvature",
+/// "gaussian-curvature", "g1-error", "patch-id".
+const char* renderShadingName(RenderShading shading);
+std::optional<RenderShading> parseRenderShading(std::string_view name);
+
+/// A perspective camera in world units.
+struct RenderCamera {
+    glm::dvec3 eye{0.0, 0.0, 1.0}, target{0.0}, up{0.0, 1.0, 0.0};
+    double fovYDegrees = 35.0;
+    double nearPlane = 0.01, farPlane = 100.0;
+};
+
+/// Column-vector view-projection matrix into Vulkan clip space (y down, z in [0, 1]).
+glm::dmat4 viewProjection(const RenderCamera& camera, double aspect);
+
+/// Options of renderPatchesToImage (and the CLI flags of the same names).
+struct RenderOptions {
+    uint32_t width = 800, height = 600;
+    /// Camera orbit about the bounding-box centre (degrees, see the convention above).
+    double yawDegrees = 30.0, pitchDegrees = 20.0;
+    /// Eye distance from the bounding-box centre in world units; <= 0: the bounding sphere
+    /// just fits the narrower field of view (with a 5% margin).
+    double distance = 0.0;
+    /// Vertical field of view (degrees), in (0, 180).
+    double fovDegrees = 35.0;
+    /// Uniform tessellation level when > 0 (clamped to [1, 64]); otherwise adaptive.
+    float level = 0.0f;
+    /// Adaptive levels: target length in pixels of one tessellated edge segment, measured on
+    /// the edge's boundary control polygon (crack-free: quintess_tess.glsl).
+    float adaptivePixels = 8.0f;
+    /// Samples per pixel: 1, 2, 4, 8 (what the device supports).
+    uint32_t msaa = 1;
+    glm::vec3 background{1.0f, 1.0f, 1.0f};
+    RenderShading shading = RenderShading::Lit;
+    bool wireframe = false;  ///< tessellation lines (second pass, polygon mode LINE)
+    bool controlNet = false; ///< the control polygons of the patches
+    bool meshEdges = false;  ///< the patch boundaries (the input mesh's edges on the surface)
+    /// Colour legend (curvature and g1-error modes) drawn into the image.
+    bool legend = true;
+    /// Cull back faces (front = cross(du, dv) towards the eye). Only for closed, consistently
+    /// oriented surfaces: through a crack the viewer then sees the background, not the inside.
+    bool cullBackFaces = false;
+    /// Curvature map range; min == max: automatic (2nd to 98th percentile of CPU samples).
+    double curvatureMin = 0.0, curvatureMax = 0.0;
+};
+
+/// Auto-framing: the camera renderPatchesToImage uses for `options` on this bounding box.
+RenderCamera frameCamera(const BoundingBox& box, const RenderOptions& options);
+
+/// What a render measured.
+struct RenderStats {
+    double setupSeconds = 0.0;  ///< pipelines (first lavapipe compile: ~20 s), buffers, CPU data
+    double drawSeconds = 0.0;   ///< submission to readback done
+    uint32_t patches = 0;
+    double mapMin = 0.0, mapMax = 0.0; ///< the curvature range used (curvature modes)
+    std::string device;
+};
+
+/// Renders `table` offscreen and reads the image back (RGBA8, alpha 255). Errors: invalid
+/// options (size 0 or > 16384, unsupported MSAA count, bad fov), an invalid table, Vulkan
+/// failures. Identical inputs give identical images on the same device.
+Result<Image> renderPatchesToImage(VulkanContext& ctx, const PatchTable& table,
+                                   const RenderOptions& options, RenderStats* stats = nullptr);
+
+// ---- lower level: draw inside a caller's frame --------------------------------------------
+
+/// What a PatchRenderer's pipelines are created for.
+struct PatchRendererDesc {
+    VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    /// A caller's render pass: the pipelines are made for it (formats above ignored);
+    /// VK_NULL_HANDLE: dynamic rendering with the formats above.
+    VkRenderPass renderPass = VK_NULL_HANDLE;
+    uint32_t subpass = 0;
+    /// Cull back faces of the surface (see RenderOptions::cullBackFaces).
+    bool cullBackFaces = false;
+    /// Which overlay pipelines to build (each is a pipeline compile; lavapipe compiles slowly).
+    bool wireframe = true;
+    bool controlNet = true;
+};
+
+/// Per-draw parameters of recordPatchDraw.
+struct PatchDrawParams {
+    RenderCamera camera;
+    VkExtent2D viewport{800, 600}; ///< pixels; adaptive levels and the projection use it
+    float level = 0.0f;            ///< > 0: uniform
+    float adaptivePixels = 8.0f;
+    RenderShading shading = RenderShading::Lit;
+    bool wireframe = false, controlNet = false, meshEdges = false;
+    /// Curvature map range; min == max: the renderer's automatic range for the mode.
+    double curvatureMin = 0.0, curvatureMax = 0.0;
+};
+
+/// GPU buffers of one patch table (control points, indices, the CPU-computed normal jumps
+/// along edges, control-net lines), its pipelines and descriptor set. Opaque.
+struct PatchRenderer;
+void destroyPatchRenderer(PatchRenderer* renderer);
+struct PatchRendererDeleter {
+    void operator()(PatchRenderer* r) const { destroyPatchRenderer(r); }
+};
+using PatchRendererPtr = std::unique_ptr<PatchRenderer, PatchRendererDeleter>;
+
+/// Uploads the table and builds the pipelines. The context must outlive the renderer.
+Result<PatchRendererPtr> createPatchRenderer(VulkanContext& ctx, const PatchTable& table,
+                                             const PatchRendererDesc& desc = {});
+
+/// Records the surface (and the requested overlays, if their pipelines were built) into `cmd`,
+/// which must be inside a rendering scope compatible with the renderer's desc, with viewport
+/// and scissor set. Binds its own pipelines, descriptor set and push constants.
+void recordPatchDraw(const PatchRenderer& renderer, VkCommandBuffer cmd, const PatchDrawParams& params);
+
+/// The automatic colour-map range of a curvature mode (2nd and 98th percentiles of the CPU
+/// reference evaluator's values on a grid of every patch), widened if it is (nearly) empty.
+void autoCurvatureRange(const PatchRenderer& renderer, RenderShading shading, double* lo, double* hi);
+
+/// log10 of the normal-jump angle (radians) at the ends of the g1-error heat map.
+constexpr double kG1ErrorLog10Min = -7.0, kG1ErrorLog10Max = -1.0;
+
+/// Draws a colour legend for `shading` (curvature: [lo, hi]; g1-error: the fixed log range)
+/// into the right edge of `image`; text in black or white, whichever contrasts `background`.
+/// Other modes: nothing.
+void drawLegend(Image& image, RenderShading shading, double lo, double hi, glm::vec3 background);
+
+/// The flat input mesh as patches: each triangle a linear quintic (b_ijk = (i P0 + j P1 +
+/// k P2) / 5), with edge adjacency when the topology is valid (for the g1-error mode).
+Result<PatchTable> buildFlatPatches(const TriangleMesh& mesh);
+
+} // namespace quintess

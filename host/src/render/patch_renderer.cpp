@@ -1,0 +1,254 @@
+// PatchRenderer: the patch table's GPU buffers, the render pipelines (shaders/render_* with the
+// runtime's tess.vert / tess.tesc), and recording a draw into a caller's command buffer.
+//
+// Pipelines are made here rather than with createTessellationPipeline (host/src/vk) because
+// the renderer needs what that helper does not offer: multisampling, LINE_LIST pipelines
+// without tessellation for the control net, and one push-constant range for two blocks.
+#include <cstring>
+
+#include "quintess/evaluate.h"
+#include "quintess_shared.h"
+#include "render_shared.glsl"
+#include "render_internal.h"
+#include "vk/vk_check.h"
+
+namespace quintess {
+namespace {
+
+constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT |
+                                       VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+constexpr uint32_t kPushBytes = sizeof(gpu::GpuTessParams) + sizeof(gpu::GpuRenderParams);
+
+struct PipelineSpec {
+    const char* vertex;
+    const char* control;    // nullptr: no tessellation (LINE_LIST)
+    const char* evaluation;
+    VkPolygonMode polygonMode;
+};
+
+Result<VkPipeline> createPipeline(VulkanContext& ctx, VkPipelineLayout layout, const PatchRendererDesc& d,
+                                  const PipelineSpec& spec) {
+    const char* names[4] = {spec.vertex, spec.control, spec.evaluation, "render_surface.frag"};
+    const VkShaderStageFlagBits bits[4] = {VK_SHADER_STAGE_VERTEX_BIT, VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT,
+                                           VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT, VK_SHADER_STAGE_FRAGMENT_BIT};
+    std::vector<VkShaderModule> modules;
+    std::vector<VkPipelineShaderStageCreateInfo> stages;
+    auto cleanup = [&] { for (VkShaderModule m : modules) vkDestroyShaderModule(ctx.device, m, nullptr); };
+    for (int i = 0; i < 4; ++i) {
+        if (!names[i]) continue;
+        Result<VkShaderModule> m = createEmbeddedShaderModule(ctx, names[i]);
+        if (!m) {
+            cleanup();
+            return m.error();
+        }
+        modules.push_back(*m);
+        VkPipelineShaderStageCreateInfo s = detail::vkStruct<VkPipelineShaderStageCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO);
+        s.stage = bits[i];
+        s.module = *m;
+        s.pName = "main";
+        stages.push_back(s);
+    }
+    const bool tess = spec.control != nullptr;
+    VkPipelineVertexInputStateCreateInfo vertexInput = detail::vkStruct<VkPipelineVertexInputStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO);
+    VkPipelineInputAssemblyStateCreateInfo assembly = detail::vkStruct<VkPipelineInputAssemblyStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO);
+    assembly.topology = tess ? VK_PRIMITIVE_TOPOLOGY_PATCH_LIST : VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+    // One "vertex" per patch: control points come from storage buffers by gl_PrimitiveID
+    // (lavapipe's maxTessellationPatchSize is 32).
+    VkPipelineTessellationStateCreateInfo tessState = detail::vkStruct<VkPipelineTessellationStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_TESSELLATION_STATE_CREATE_INFO);
+    tessState.patchControlPoints = 1;
+    VkPipelineViewportStateCreateInfo viewport = detail::vkStruct<VkPipelineViewportStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO);
+    viewport.viewportCount = 1;
+    viewport.scissorCount = 1;
+    VkPipelineRasterizationStateCreateInfo raster = detail::vkStruct<VkPipelineRasterizationStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO);
+    raster.polygonMode = spec.polygonMode;
+    // Two-sided by default: open meshes and BB sheets show both sides.
+    raster.cullMode = d.cullBackFaces && tess ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
+    raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    raster.lineWidth = 1.0f;
+    VkPipelineMultisampleStateCreateInfo multisample = detail::vkStruct<VkPipelineMultisampleStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO);
+    multisample.rasterizationSamples = d.samples;
+    VkPipelineDepthStencilStateCreateInfo depth = detail::vkStruct<VkPipelineDepthStencilStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO);
+    depth.depthTestEnable = VK_TRUE;
+    depth.depthWriteEnable = VK_TRUE;
+    depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+    VkPipelineColorBlendAttachmentState blendAttachment{};
+    blendAttachment.colorWriteMask = 0xF;
+    VkPipelineColorBlendStateCreateInfo blend = detail::vkStruct<VkPipelineColorBlendStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO);
+    blend.attachmentCount = 1;
+    blend.pAttachments = &blendAttachment;
+    const VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    VkPipelineDynamicStateCreateInfo dynamic = detail::vkStruct<VkPipelineDynamicStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO);
+    dynamic.dynamicStateCount = 2;
+    dynamic.pDynamicStates = dynamicStates;
+    VkPipelineRenderingCreateInfo rendering = detail::vkStruct<VkPipelineRenderingCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO);
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachmentFormats = &d.colorFormat;
+    rendering.depthAttachmentFormat = d.depthFormat;
+    VkGraphicsPipelineCreateInfo info = detail::vkStruct<VkGraphicsPipelineCreateInfo>(VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO);
+    info.pNext = d.renderPass ? nullptr : &rendering;
+    info.stageCount = uint32_t(stages.size());
+    info.pStages = stages.data();
+    info.pVertexInputState = &vertexInput;
+    info.pInputAssemblyState = &assembly;
+    info.pTessellationState = tess ? &tessState : nullptr;
+    info.pViewportState = &viewport;
+    info.pRasterizationState = &raster;
+    info.pMultisampleState = &multisample;
+    info.pDepthStencilState = &depth;
+    info.pColorBlendState = &blend;
+    info.pDynamicState = &dynamic;
+    info.layout = layout;
+    info.renderPass = d.renderPass;
+    info.subpass = d.subpass;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    const VkResult r = vkCreateGraphicsPipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+    cleanup();
+    QT_VK_CHECK(r);
+    return pipeline;
+}
+
+template <class T>
+Status uploadVector(VulkanContext& ctx, GpuBuffer& buffer, const std::vector<T>& data) {
+    const VkDeviceSize bytes = std::max<VkDeviceSize>(data.size() * sizeof(T), 16);
+    Result<GpuBuffer> b = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal);
+    if (!b) return b.error();
+    buffer = *b;
+    if (data.empty()) return {};
+    return uploadBuffer(ctx, buffer, data.data(), data.size() * sizeof(T));
+}
+
+Status buildRenderer(VulkanContext& ctx, PatchRenderer& r, const PatchTable& table, const PatchRendererDesc& desc) {
+    if (ctx.info.limits.maxPushConstantsSize < kPushBytes)
+        return Error{"device '" + ctx.info.name + "' offers " + std::to_string(ctx.info.limits.maxPushConstantsSize) +
+                     " bytes of push constants; the renderer needs " + std::to_string(kPushBytes)};
+    std::vector<glm::vec4> points(table.controlPoints.size());
+    for (size_t i = 0; i < points.size(); ++i) points[i] = glm::vec4(table.controlPoints[i]);
+    QT_TRY(uploadVector(ctx, r.controlPoints, points));
+    QT_TRY(uploadVector(ctx, r.controlIndices, table.controlIndices));
+    QT_TRY(uploadVector(ctx, r.edgeJump, render_detail::computeEdgeJumps(table)));
+    const std::vector<glm::vec4> net = desc.controlNet ? render_detail::controlNetLines(table) : std::vector<glm::vec4>{};
+    r.netVertexCount = uint32_t(net.size());
+    QT_TRY(uploadVector(ctx, r.netLines, net));
+
+    Result<StorageLayout> layout = createStorageLayout(ctx, QT_RENDER_BINDING_COUNT, kStages, kPushBytes);
+    if (!layout) return layout.error();
+    r.layout = *layout;
+    const VkBuffer buffers[QT_RENDER_BINDING_COUNT] = {r.controlPoints.buffer, r.controlIndices.buffer,
+                                                       r.edgeJump.buffer, r.netLines.buffer};
+    Result<StorageSet> set = createStorageSet(ctx, r.layout, buffers);
+    if (!set) return set.error();
+    r.set = *set;
+
+    const char* tese = table.type == PatchType::QuinticTriangle ? "render_triangle.tese"
+                     : table.type == PatchType::BBSurface       ? "render_quad.tese"
+                                                                : "render_isoline.tese";
+    Result<VkPipeline> surface = createPipeline(ctx, r.layout.layout, desc, {"tess.vert", "tess.tesc", tese, VK_POLYGON_MODE_FILL});
+    if (!surface) return surface.error();
+    r.surface = *surface;
+    if (desc.wireframe && table.type != PatchType::BBCurve) {
+        Result<VkPipeline> wire = createPipeline(ctx, r.layout.layout, desc, {"tess.vert", "tess.tesc", tese, VK_POLYGON_MODE_LINE});
+        if (!wire) return wire.error();
+        r.wireframe = *wire;
+    }
+    if (desc.controlNet && r.netVertexCount) {
+        Result<VkPipeline> net2 = createPipeline(ctx, r.layout.layout, desc, {"render_lines.vert", nullptr, nullptr, VK_POLYGON_MODE_FILL});
+        if (!net2) return net2.error();
+        r.net = *net2;
+    }
+    render_detail::curvaturePercentiles(table, false, &r.meanLo, &r.meanHi);
+    render_detail::curvaturePercentiles(table, true, &r.gaussLo, &r.gaussHi);
+    return {};
+}
+
+gpu::vec4 row(const glm::dmat4& m, int i) { return gpu::vec4(float(m[0][i]), float(m[1][i]), float(m[2][i]), float(m[3][i])); }
+
+} // namespace
+
+void destroyPatchRenderer(PatchRenderer* r) {
+    if (!r) return;
+    VulkanContext& ctx = *r->ctx;
+    for (VkPipeline p : {r->surface, r->wireframe, r->net})
+        if (p) vkDestroyPipeline(ctx.device, p, nullptr);
+    destroyStorageSet(ctx, r->set);
+    destroyStorageLayout(ctx, r->layout);
+    for (GpuBuffer* b : {&r->controlPoints, &r->controlIndices, &r->edgeJump, &r->netLines})
+        if (b->buffer) destroyBuffer(ctx, *b);
+    delete r;
+}
+
+Result<PatchRendererPtr> createPatchRenderer(VulkanContext& ctx, const PatchTable& table, const PatchRendererDesc& desc) {
+    if (Status s = validatePatchTable(table); !s) return s.error();
+    if (table.patchCount() == 0) return Error{"the patch table has no patches"};
+    PatchRendererPtr r(new PatchRenderer);
+    r->ctx = &ctx;
+    r->type = table.type;
+    r->patchCount = table.patchCount();
+    r->box = boundingBox(table);
+    if (Status s = buildRenderer(ctx, *r, table, desc); !s) return s.error();
+    return r;
+}
+
+void autoCurvatureRange(const PatchRenderer& r, RenderShading shading, double* lo, double* hi) {
+    const bool gaussian = shading == RenderShading::GaussianCurvature;
+    *lo = gaussian ? r.gaussLo : r.meanLo;
+    *hi = gaussian ? r.gaussHi : r.meanHi;
+}
+
+void recordPatchDraw(const PatchRenderer& r, VkCommandBuffer cmd, const PatchDrawParams& p) {
+    const double aspect = p.viewport.height ? double(p.viewport.width) / double(p.viewport.height) : 1.0;
+    const glm::dmat4 m = viewProjection(p.camera, aspect);
+    gpu::GpuTessParams tess{};
+    tess.viewProjRow0 = row(m, 0);
+    tess.viewProjRow1 = row(m, 1);
+    tess.viewProjRow2 = row(m, 2);
+    tess.viewProjRow3 = row(m, 3);
+    tess.viewport = {float(p.viewport.width), float(p.viewport.height), 0.0f, 0.0f};
+    tess.uniformLevel = std::clamp(p.level > 0.0f ? p.level : 1.0f, 1.0f, float(QT_TESS_MAX_LEVEL));
+    tess.adaptivePixels = p.level > 0.0f ? 0.0f : std::max(p.adaptivePixels, 0.25f);
+    tess.patchType = uint32_t(r.type);
+    tess.captureCapacity = 0;
+
+    // Lights and the zebra environment are fixed to the camera; the shaders derive them from
+    // the matrix (shaders/render_camera.glsl).
+    gpu::GpuRenderParams rp{};
+    rp.shading = uint32_t(p.shading);
+    rp.flags = p.meshEdges ? QT_RENDER_FLAG_PATCH_EDGES : 0u;
+    rp.depthOffset = 0.0f;
+    rp.baseColor = r.type == PatchType::BBCurve ? 0xFF992A1Au : 0xFFB8A89Eu; // RGBA8, r low byte
+    if (p.shading == RenderShading::MeanCurvature || p.shading == RenderShading::GaussianCurvature) {
+        double lo = p.curvatureMin, hi = p.curvatureMax;
+        if (!(hi > lo)) autoCurvatureRange(r, p.shading, &lo, &hi);
+        rp.value = gpu::vec4(float(lo), float(hi), 0.0f, 0.0f);
+    } else if (p.shading == RenderShading::G1Error) {
+        rp.value = gpu::vec4(float(kG1ErrorLog10Min), float(kG1ErrorLog10Max), 3.0f, 0.0f);
+    }
+
+    auto push = [&] {
+        uint8_t bytes[kPushBytes];
+        std::memcpy(bytes, &tess, sizeof tess);
+        std::memcpy(bytes + QT_RENDER_PARAMS_OFFSET, &rp, sizeof rp);
+        vkCmdPushConstants(cmd, r.layout.layout, kStages, 0, kPushBytes, bytes);
+    };
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout.layout, 0, 1, &r.set.set, 0, nullptr);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.surface);
+    push();
+    vkCmdDraw(cmd, r.patchCount, 1, 0, 0);
+    if (p.wireframe && r.wireframe) {
+        rp.shading = QT_SHADE_FLAT_COLOR;
+        rp.value = gpu::vec4(0.1f, 0.12f, 0.3f, 1.0f);
+        rp.depthOffset = 2e-4f;
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.wireframe);
+        push();
+        vkCmdDraw(cmd, r.patchCount, 1, 0, 0);
+    }
+    if (p.controlNet && r.net) {
+        rp.shading = QT_SHADE_FLAT_COLOR;
+        rp.value = gpu::vec4(0.85f, 0.3f, 0.05f, 1.0f);
+        rp.depthOffset = 5e-4f;
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.net);
+        push();
+        vkCmdDraw(cmd, r.netVertexCount, 1, 0, 0);
+    }
+}
+
+} // namespace quintess

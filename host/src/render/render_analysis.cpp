@@ -1,0 +1,168 @@
+// CPU-side data of the renderer, all from the double-precision reference evaluator
+// (evaluate.h): normal jumps along edges (g1-error mode), curvature ranges, the control net,
+// and the flat input mesh as patches.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+
+#include "quintess/evaluate.h"
+#include "quintess/mesh_topology.h"
+#include "quintess_shared.h"
+#include "render_shared.glsl"
+#include "render_internal.h"
+
+namespace quintess::render_detail {
+namespace {
+
+// (u, v) of edge parameter t on edge e of a triangle patch, t from corner e to corner (e+1)%3.
+glm::dvec2 edgePoint(uint32_t e, double t) {
+    if (e == 0) return {t, 0.0};
+    if (e == 1) return {1.0 - t, t};
+    return {0.0, 1.0 - t};
+}
+
+double angleBetween(const glm::dvec3& a, const glm::dvec3& b) {
+    return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+}
+
+// The shader's curvature formulas in double (render_surface.frag).
+double curvature(const PatchSample& s, bool gaussian) {
+    const double E = glm::dot(s.du, s.du), F = glm::dot(s.du, s.dv), G = glm::dot(s.dv, s.dv);
+    const double L = glm::dot(s.duu, s.normal), M = glm::dot(s.duv, s.normal), N = glm::dot(s.dvv, s.normal);
+    const double det = E * G - F * F;
+    if (!(det > 1e-300)) return std::nan("");
+    return gaussian ? (L * N - M * M) / det : -(E * N - 2.0 * F * M + G * L) / (2.0 * det);
+}
+
+} // namespace
+
+std::vector<float> computeEdgeJumps(const PatchTable& table) {
+    constexpr uint32_t S = QT_RENDER_EDGE_SAMPLES;
+    if (table.type != PatchType::QuinticTriangle) return {-1.0f};
+    std::vector<float> jumps(size_t(table.patchCount()) * 3 * S, -1.0f);
+    if (table.edges.size() != size_t(table.patchCount()) * 3) return jumps;
+    for (uint32_t p = 0; p < table.patchCount(); ++p)
+        for (uint32_t e = 0; e < 3; ++e) {
+            const PatchEdge& edge = table.edges[3 * p + e];
+            if (edge.neighbourPatch == UINT32_MAX || (edge.flags & (kEdgeBoundary | kEdgeCrease))) continue;
+            for (uint32_t i = 0; i < S; ++i) {
+                const double t = double(i) / double(S - 1);
+                const glm::dvec2 a = edgePoint(e, t), b = edgePoint(edge.neighbourEdge, 1.0 - t);
+                const PatchSample sa = evaluatePatch(table, {p, a.x, a.y}, 1);
+                const PatchSample sb = evaluatePatch(table, {edge.neighbourPatch, b.x, b.y}, 1);
+                jumps[(size_t(p) * 3 + e) * S + i] = float(angleBetween(sa.normal, sb.normal));
+            }
+        }
+    return jumps;
+}
+
+std::vector<glm::vec4> controlNetLines(const PatchTable& table) {
+    std::vector<glm::vec4> lines;
+    auto add = [&](uint32_t patch, uint32_t a, uint32_t b) {
+        lines.push_back(glm::vec4(table.point(patch, a)));
+        lines.push_back(glm::vec4(table.point(patch, b)));
+    };
+    for (uint32_t p = 0; p < table.patchCount(); ++p) {
+        if (table.type == PatchType::QuinticTriangle) {
+            for (uint32_t k = 0; k <= 4; ++k)
+                for (uint32_t j = 0; j + k <= 4; ++j) {
+                    add(p, quinticIndex(j, k), quinticIndex(j + 1, k));
+                    add(p, quinticIndex(j, k), quinticIndex(j, k + 1));
+                    add(p, quinticIndex(j + 1, k), quinticIndex(j, k + 1));
+                }
+        } else if (table.type == PatchType::BBSurface) {
+            for (uint32_t r = 0; r < 4; ++r)
+                for (uint32_t c = 0; c < 3; ++c) {
+                    add(p, 4 * r + c, 4 * r + c + 1);
+                    add(p, 4 * c + r, 4 * (c + 1) + r);
+                }
+        } else {
+            for (uint32_t i = 0; i < 3; ++i) add(p, i, i + 1);
+        }
+    }
+    return lines;
+}
+
+void curvaturePercentiles(const PatchTable& table, bool gaussian, double* lo, double* hi) {
+    std::vector<double> values;
+    if (table.type != PatchType::BBCurve) {
+        const uint32_t n = 6;
+        for (uint32_t p = 0; p < table.patchCount(); ++p)
+            for (uint32_t i = 0; i <= n; ++i)
+                for (uint32_t j = 0; j <= n; ++j) {
+                    if (table.type == PatchType::QuinticTriangle && i + j > n) continue;
+                    const double c = curvature(evaluatePatch(table, {p, double(i) / n, double(j) / n}, 2), gaussian);
+                    if (std::isfinite(c)) values.push_back(c);
+                }
+    }
+    if (values.empty()) {
+        *lo = -1.0;
+        *hi = 1.0;
+        return;
+    }
+    auto at = [&](double q) {
+        const size_t k = std::min(values.size() - 1, size_t(q * double(values.size() - 1) + 0.5));
+        std::nth_element(values.begin(), values.begin() + ptrdiff_t(k), values.end());
+        return values[k];
+    };
+    double a = at(0.02), b = at(0.98);
+    // A (nearly) constant field: widen to +-1% of its magnitude so the map stays defined.
+    const double scale = std::max(std::abs(a), std::abs(b));
+    const double minWidth = std::max(0.02 * scale, 1e-12);
+    if (b - a < minWidth) {
+        const double mid = 0.5 * (a + b);
+        a = mid - 0.5 * minWidth;
+        b = mid + 0.5 * minWidth;
+    }
+    *lo = a;
+    *hi = b;
+}
+
+} // namespace quintess::render_detail
+
+namespace quintess {
+
+Result<PatchTable> buildFlatPatches(const TriangleMesh& mesh) {
+    Result<MeshTopology> topo = buildTopology(mesh);
+    if (!topo) return topo.error();
+    PatchTable t;
+    t.type = PatchType::QuinticTriangle;
+    // Points are keyed by (vertex, weight) pairs sorted by vertex, and summed in that order, so
+    // the two patches of an edge share the point bit for bit (crack-free adaptive levels).
+    std::map<std::array<uint32_t, 6>, uint32_t> pointIndex;
+    for (uint32_t tri = 0; tri < mesh.triangles.size(); ++tri) {
+        const auto& v = mesh.triangles[tri];
+        for (uint32_t k = 0; k <= 5; ++k)
+            for (uint32_t j = 0; j + k <= 5; ++j) {
+                std::array<std::pair<uint32_t, uint32_t>, 3> terms = {
+                    std::pair{v[0], 5 - j - k}, std::pair{v[1], j}, std::pair{v[2], k}};
+                std::sort(terms.begin(), terms.end());
+                std::array<uint32_t, 6> key{};
+                glm::dvec3 p(0.0);
+                uint32_t n = 0;
+                for (const auto& [vertex, weight] : terms)
+                    if (weight) {
+                        key[2 * n] = vertex;
+                        key[2 * n + 1] = weight;
+                        ++n;
+                        p += double(weight) * mesh.positions[vertex];
+                    }
+                auto [it, inserted] = pointIndex.emplace(key, uint32_t(t.controlPoints.size()));
+                if (inserted) t.controlPoints.push_back(glm::dvec4(p / 5.0, 1.0));
+                t.controlIndices.push_back(it->second);
+            }
+    }
+    t.edges.resize(mesh.triangles.size() * 3);
+    for (uint32_t h = 0; h < t.edges.size(); ++h) {
+        const uint32_t twin = topo->twin[h];
+        if (twin == kNoHalfedge) continue;
+        t.edges[h] = {twin / 3, twin % 3, 0u};
+    }
+    t.source.points = mesh.positions;
+    for (const auto& tri : mesh.triangles)
+        for (uint32_t c = 0; c < 3; ++c) t.source.cornerVertices.push_back(tri[c]);
+    return t;
+}
+
+} // namespace quintess

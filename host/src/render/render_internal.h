@@ -1,0 +1,43 @@
+// Internal: what the files of host/src/render share.
+#pragma once
+
+#include <vector>
+
+#include "quintess/render.h"
+#include "quintess/vk_resources.h"
+
+namespace quintess {
+
+struct PatchRenderer {
+    VulkanContext* ctx = nullptr;
+    PatchType type = PatchType::QuinticTriangle;
+    uint32_t patchCount = 0;
+    uint32_t netVertexCount = 0;
+    BoundingBox box;
+    GpuBuffer controlPoints, controlIndices, edgeJump, netLines;
+    StorageLayout layout;
+    StorageSet set;
+    VkPipeline surface = VK_NULL_HANDLE;   ///< fill (isolines for curves)
+    VkPipeline wireframe = VK_NULL_HANDLE; ///< polygon mode LINE (surfaces only)
+    VkPipeline net = VK_NULL_HANDLE;       ///< LINE_LIST of the control net
+    // Automatic curvature ranges (2nd, 98th percentile) for H and K.
+    double meanLo = 0, meanHi = 0, gaussLo = 0, gaussHi = 0;
+};
+
+namespace render_detail {
+
+/// Angle between the two patches' normals at QT_RENDER_EDGE_SAMPLES points along every edge of
+/// every triangle patch ([patch][edge][sample]); -1 where there is no G1 neighbour.
+std::vector<float> computeEdgeJumps(const PatchTable& table);
+
+/// Control polygon as LINE_LIST vertices (homogeneous).
+std::vector<glm::vec4> controlNetLines(const PatchTable& table);
+
+/// Percentile range of H (mean) or K (Gaussian) over a grid on every patch.
+void curvaturePercentiles(const PatchTable& table, bool gaussian, double* lo, double* hi);
+
+/// Turbo colour map (the same polynomial as shaders/render_colormap.glsl).
+glm::vec3 turbo(double t);
+
+} // namespace render_detail
+} // namespace quintess

@@ -1,0 +1,33 @@
+// quintess — body of the render tessellation evaluation stages (render_*.tese define the
+// domain and QT_TESE_UV, then include this). The control stage is the runtime's tess.tesc
+// (uniform or crack-free adaptive levels, see quintess_tess.glsl).
+//
+// Position and the true geometric normal come from the analytic derivatives (qtEvaluate).
+// The fragment stage re-evaluates the patch at the interpolated (u, v) for the analysis modes,
+// so it also gets the patch index and the parameters.
+#include "quintess_shared.h"
+#include "render_shared.glsl"
+#include "quintess_buffers.glsl"
+#include "quintess_eval.glsl"
+#include "render_push.glsl"
+#include "quintess_tess.glsl"
+
+layout(location = 0) out vec3 qtWorldPosition;
+layout(location = 1) out vec3 qtWorldNormal;
+layout(location = 2) out vec2 qtPatchUV;
+layout(location = 3) flat out uint qtPatchIndex;
+
+void main() {
+    vec2 uv = QT_TESE_UV;
+    uint patchIndex = uint(gl_PrimitiveID);
+    vec4 cp[QT_MAX_POINTS_PER_PATCH];
+    qtFetchPatch(qtParams.patchType, patchIndex, cp);
+    QtSample s = qtEvaluate(qtParams.patchType, cp, uv.x, uv.y);
+    qtWorldPosition = s.position;
+    qtWorldNormal = s.normal;
+    qtPatchUV = uv;
+    qtPatchIndex = patchIndex;
+    vec4 clip = qtClip(s.position);
+    clip.z -= qtRender.depthOffset * clip.w;
+    gl_Position = clip;
+}

@@ -1,0 +1,273 @@
+// quintess render INPUT -o OUT.png [--size WxH] [--yaw DEG --pitch DEG --distance D --fov DEG]
+//   [--level N | --adaptive PIXELS] [--msaa N] [--background R,G,B] [--shading MODE]
+//   [--wireframe] [--control-net] [--mesh-edges] [--patches g1|pn|flat]
+//   [--curvature-range MIN,MAX] [--no-legend] [--validation]
+//
+// INPUT: a mesh (.obj/.off/.ply; patches built with default options: G1, or --patches pn / flat),
+// a BB JSON grid (.json, as for `quintess bb`), or a patch file (anything else). Renders
+// offscreen with Vulkan (lavapipe needs no display) and writes the PNG atomically: on any error
+// no output file is left behind. Exit status 0 ok, 2 error.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "quintess/bb_spline.h"
+#include "quintess/g1_quintic.h"
+#include "quintess/mesh.h"
+#include "quintess/mesh_topology.h"
+#include "quintess/pn_triangles.h"
+#include "quintess/render.h"
+#include "../../host/src/common/atomic_file.h"
+
+namespace quintess::cli {
+namespace {
+
+struct RenderArgs {
+    std::string input, output, size = "800x600", background, shading = "lit", patches = "g1", curvatureRange;
+    double yaw = 30.0, pitch = 20.0, distance = 0.0, fov = 35.0;
+    float level = 0.0f, adaptive = 8.0f;
+    uint32_t msaa = 1;
+    bool wireframe = false, controlNet = false, meshEdges = false, noLegend = false, validation = false;
+};
+
+std::string lower(std::string s) {
+    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+std::string extensionOf(const std::string& path) {
+    const size_t dot = path.find_last_of('.');
+    const size_t slash = path.find_last_of('/');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+    return lower(path.substr(dot));
+}
+
+Result<std::vector<double>> parseList(const std::string& text, size_t count, const std::string& what) {
+    std::vector<double> values;
+    size_t start = 0;
+    while (start <= text.size()) {
+        const size_t comma = text.find(',', start);
+        const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        size_t used = 0;
+        double v = 0.0;
+        try {
+            v = std::stod(item, &used);
+        } catch (...) {
+            used = 0;
+        }
+        if (item.empty() || used != item.size() || !std::isfinite(v))
+            return Error{what + " '" + text + "': '" + item + "' is not a number"};
+        values.push_back(v);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    if (values.size() != count)
+        return Error{what + " '" + text + "': expected " + std::to_string(count) + " comma-separated numbers"};
+    return values;
+}
+
+// "R,G,B": integers 0..255, or numbers in [0, 1] when any is written with a decimal point.
+Result<glm::vec3> parseBackground(const std::string& text) {
+    Result<std::vector<double>> v = parseList(text, 3, "--background");
+    if (!v) return v.error();
+    const double scale = text.find('.') != std::string::npos ? 1.0 : 255.0;
+    glm::vec3 c;
+    for (int i = 0; i < 3; ++i) {
+        if ((*v)[i] < 0.0 || (*v)[i] > scale)
+            return Error{"--background '" + text + "': components must be in [0, " + (scale == 1.0 ? "1" : "255") + "]"};
+        c[i] = float((*v)[i] / scale);
+    }
+    return c;
+}
+
+Result<PatchTable> patchesFromMesh(const std::string& path, const std::string& kind) {
+    Result<TriangleMesh> mesh = readMesh(path);
+    if (!mesh) return mesh.error();
+    if (kind == "flat") return buildFlatPatches(*mesh);
+    if (kind == "pn") {
+        Result<MeshTopology> topo = buildTopology(*mesh);
+        if (!topo) return topo.error();
+        Result<std::vector<glm::dvec3>> normals = computeCornerNormals(*mesh, *topo, NormalMode::Auto, {});
+        if (!normals) return normals.error();
+        return buildPNTriangles(*mesh, *topo, *normals);
+    }
+    return buildG1Patches(*mesh);
+}
+
+// The BB JSON input of `quintess bb` (its parser is private to cmd_bb.cpp; this one accepts the
+// same documents and is as strict about the keys).
+Result<PatchTable> patchesFromBBJson(const std::string& path) {
+    using nlohmann::json;
+    Result<std::string> text = detail::readWholeFile(path, size_t(1) << 32);
+    if (!text) return text.error();
+    auto fail = [&](const std::string& why) { return Error{"'" + path + "': " + why}; };
+    json doc;
+    try {
+        doc = json::parse(*text);
+    } catch (const json::exception& e) {
+        return fail(std::string("malformed JSON: ") + e.what());
+    }
+    if (!doc.is_object() || !doc.contains("kind") || !doc["kind"].is_string())
+        return fail("expected an object with \"kind\" (\"surface\" or \"curve\")");
+    const std::string kind = doc["kind"].get<std::string>();
+    if (kind != "surface" && kind != "curve") return fail("\"kind\" must be \"surface\" or \"curve\"");
+    const bool curve = kind == "curve";
+    auto end = [&](const char* key) -> Result<EndCondition> {
+        if (!doc.contains(key) || !doc[key].is_string()) return fail(std::string("missing \"") + key + "\"");
+        const std::string s = doc[key].get<std::string>();
+        if (s == "natural") return EndCondition::Natural;
+        if (s == "closed") return EndCondition::Closed;
+        if (s == "given") return EndCondition::Given;
+        return fail(std::string("\"") + key + "\" must be \"natural\", \"closed\" or \"given\"");
+    };
+    if (!doc.contains("points") || !doc["points"].is_array()) return fail("\"points\" must be an array of [x, y, z]");
+    std::vector<glm::dvec3> points;
+    for (const json& p : doc["points"]) {
+        if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
+            return fail("points[" + std::to_string(points.size()) + "] must be [x, y, z]");
+        points.push_back({p[0].get<double>(), p[1].get<double>(), p[2].get<double>()});
+    }
+    std::vector<double> weights;
+    if (doc.contains("weights")) {
+        if (!doc["weights"].is_array()) return fail("\"weights\" must be an array of numbers");
+        for (const json& w : doc["weights"]) {
+            if (!w.is_number()) return fail("weights[" + std::to_string(weights.size()) + "] is not a number");
+            weights.push_back(w.get<double>());
+        }
+    }
+    Result<BBSpline> s = Error{""};
+    if (curve) {
+        Result<EndCondition> e = end("end");
+        if (!e) return e.error();
+        s = buildBBSplineCurve(points, weights, *e);
+    } else {
+        auto count = [&](const char* key) -> long long {
+            return doc.contains(key) && doc[key].is_number_integer() ? doc[key].get<long long>() : -1;
+        };
+        const long long rows = count("rows"), cols = count("cols");
+        if (rows < 1 || cols < 1 || rows > 1000000000 || cols > 1000000000)
+            return fail("\"rows\" and \"cols\" must be positive integers");
+        Result<EndCondition> u = end("u");
+        if (!u) return u.error();
+        Result<EndCondition> v = end("v");
+        if (!v) return v.error();
+        s = buildBBSplineSurface(uint32_t(rows), uint32_t(cols), points, weights, *u, *v);
+    }
+    if (!s) return fail(s.error().message);
+    return std::move(s->table);
+}
+
+Result<PatchTable> loadInput(const RenderArgs& a) {
+    const std::string ext = extensionOf(a.input);
+    if (ext == ".obj" || ext == ".off" || ext == ".ply") return patchesFromMesh(a.input, a.patches);
+    if (ext == ".json") return patchesFromBBJson(a.input);
+    return readPatchFile(a.input);
+}
+
+int runRender(const RenderArgs& a, bool patchesGiven) {
+    RenderOptions o;
+    unsigned w = 0, h = 0;
+    char tail = 0;
+    if (std::sscanf(a.size.c_str(), "%ux%u%c", &w, &h, &tail) != 2 || w == 0 || h == 0 || w > 16384 || h > 16384)
+        return fail("render", "--size '" + a.size + "': expected WxH with 1 <= W, H <= 16384, e.g. 800x600");
+    o.width = w;
+    o.height = h;
+    std::optional<RenderShading> shading = parseRenderShading(a.shading);
+    if (!shading)
+        return fail("render", "--shading '" + a.shading + "': expected lit, normals, zebra, isophotes, "
+                              "mean-curvature, gaussian-curvature, g1-error or patch-id");
+    o.shading = *shading;
+    if (!a.background.empty()) {
+        Result<glm::vec3> bg = parseBackground(a.background);
+        if (!bg) return fail("render", bg.error().message);
+        o.background = *bg;
+    }
+    if (!a.curvatureRange.empty()) {
+        Result<std::vector<double>> r = parseList(a.curvatureRange, 2, "--curvature-range");
+        if (!r) return fail("render", r.error().message);
+        if (!((*r)[1] > (*r)[0])) return fail("render", "--curvature-range: MIN must be below MAX");
+        o.curvatureMin = (*r)[0];
+        o.curvatureMax = (*r)[1];
+    }
+    o.yawDegrees = a.yaw;
+    o.pitchDegrees = a.pitch;
+    o.distance = a.distance;
+    o.fovDegrees = a.fov;
+    o.level = a.level;
+    o.adaptivePixels = a.adaptive;
+    o.msaa = a.msaa;
+    o.wireframe = a.wireframe;
+    o.controlNet = a.controlNet;
+    o.meshEdges = a.meshEdges;
+    o.legend = !a.noLegend;
+    if (extensionOf(a.output) != ".png") return fail("render", "-o '" + a.output + "': the output must be a .png file");
+    const std::string ext = extensionOf(a.input);
+    if (patchesGiven && ext != ".obj" && ext != ".off" && ext != ".ply")
+        return fail("render", "--patches applies to mesh inputs (.obj, .off, .ply) only");
+
+    Result<PatchTable> table = loadInput(a);
+    if (!table) return fail("render", table.error().message);
+    VulkanContextOptions co;
+    co.validation = a.validation;
+    Result<std::unique_ptr<VulkanContext>> ctx = createVulkanContext(co);
+    if (!ctx) return fail("render", ctx.error().message);
+    RenderStats stats;
+    Result<Image> image = renderPatchesToImage(**ctx, *table, o, &stats);
+    if (!image) return fail("render", image.error().message);
+    if ((*ctx)->validation && validationIssueCount(**ctx) > 0)
+        return fail("render", "the Vulkan validation layer reported problems (no image written):\n" +
+                                  validationReport(**ctx));
+    if (Status s = writePng(*image, a.output); !s) return fail("render", s.error().message);
+    std::printf("%s: %u patches, %ux%u, %s, %.3f s setup + %.3f s draw on %s\n", a.output.c_str(), stats.patches,
+                o.width, o.height, renderShadingName(o.shading), stats.setupSeconds, stats.drawSeconds,
+                stats.device.c_str());
+    if (o.shading == RenderShading::MeanCurvature || o.shading == RenderShading::GaussianCurvature)
+        std::printf("curvature map range: %.6g .. %.6g\n", stats.mapMin, stats.mapMax);
+    return 0;
+}
+
+} // namespace
+
+void addRenderCommand(CLI::App& app, int& exitCode) {
+    auto a = std::make_shared<RenderArgs>();
+    CLI::App* cmd = app.add_subcommand("render", "Render patches (or a mesh / BB grid built with default options) "
+                                                 "offscreen to a PNG with Vulkan");
+    cmd->add_option("INPUT", a->input, "Mesh (.obj/.off/.ply), BB JSON grid (.json) or patch file")->required();
+    cmd->add_option("-o,--output", a->output, "PNG to write (atomically)")->required();
+    cmd->add_option("--size", a->size, "Image size WxH")->capture_default_str();
+    cmd->add_option("--yaw", a->yaw, "Camera yaw about +y in degrees")->capture_default_str();
+    cmd->add_option("--pitch", a->pitch, "Camera pitch in degrees")->capture_default_str();
+    cmd->add_option("--distance", a->distance,
+                    "Eye distance from the bounding-box centre (world units; default: auto-framed)");
+    cmd->add_option("--fov", a->fov, "Vertical field of view in degrees")->capture_default_str();
+    CLI::Option* level = cmd->add_option("--level", a->level, "Uniform tessellation level (1-64)")
+                             ->check(CLI::Range(1.0f, 64.0f));
+    CLI::Option* adaptive = cmd->add_option("--adaptive", a->adaptive,
+                                            "Adaptive tessellation: target segment length in pixels (default 8)")
+                                ->check(CLI::PositiveNumber);
+    level->excludes(adaptive);
+    cmd->add_option("--msaa", a->msaa, "Samples per pixel (1, 2, 4, 8, as the device supports)")->capture_default_str();
+    cmd->add_option("--background", a->background,
+                    "Background R,G,B: integers 0-255, or 0-1 with a decimal point (default 255,255,255)");
+    cmd->add_option("--shading", a->shading,
+                    "lit|normals|zebra|isophotes|mean-curvature|gaussian-curvature|g1-error|patch-id")
+        ->capture_default_str();
+    cmd->add_flag("--wireframe", a->wireframe, "Overlay the tessellation");
+    cmd->add_flag("--control-net", a->controlNet, "Overlay the control nets");
+    cmd->add_flag("--mesh-edges", a->meshEdges, "Overlay the patch boundaries (the mesh edges)");
+    CLI::Option* patches = cmd->add_option("--patches", a->patches,
+                                           "Mesh input: g1 (G1 quintic), pn (PN triangles, C0) or flat (the mesh)")
+                               ->check(CLI::IsMember({"g1", "pn", "flat"}))->capture_default_str();
+    cmd->add_option("--curvature-range", a->curvatureRange, "Curvature colour map MIN,MAX (default: automatic)");
+    cmd->add_flag("--no-legend", a->noLegend, "No colour legend in curvature and g1-error modes");
+    cmd->add_flag("--validation", a->validation, "Vulkan validation; any message is an error (also QUINTESS_VALIDATION=1)");
+    cmd->callback([a, patches, &exitCode] { exitCode = runRender(*a, patches->count() > 0); });
+}
+
+} // namespace quintess::cli
