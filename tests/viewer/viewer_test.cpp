@@ -1,0 +1,180 @@
+// quintess-viewer, run as a subprocess under `xvfb-run -a` (a private X server per run):
+//  - `--frames N --screenshot` of a view equals `quintess render` of the same view, within the
+//    budget below (both on the same Vulkan device; the swapchain is B8G8R8A8_UNORM, the
+//    headless target R8G8B8A8_UNORM: the same bytes after the viewer's BGRA -> RGBA swap);
+//  - a different view does not pass that comparison (the test can fail);
+//  - validation on: no validation message, exit 0, "clean shutdown";
+//  - no display: exit 2 with a message that says so, never a signal.
+#include <cstdlib>
+#include <filesystem>
+#include <regex>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "cli/cli_runner.h"
+#include "quintess/image.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The budget: a channel may differ by at most kThreshold; at most kMaxBad pixels over it.
+// Measured on lavapipe: 0 bad pixels, max difference 0 (identical images); the budget only
+// allows for a driver whose rasterization differs by pipeline colour format.
+constexpr int kThreshold = 2;
+constexpr size_t kMaxBad = 0;
+
+std::string data(const std::string& rel) { return std::string(QUINTESS_TEST_DATA_DIR) + "/" + rel; }
+
+CliResult runCommand(const std::string& command) {
+    static int counter = 0;
+    const fs::path dir = fs::temp_directory_path();
+    const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
+    const std::string outPath = (dir / ("qt_viewer_out_" + tag)).string();
+    const std::string errPath = (dir / ("qt_viewer_err_" + tag)).string();
+    const int status = std::system((command + " >" + outPath + " 2>" + errPath).c_str());
+    CliResult r;
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.out = readTextFile(outPath);
+    r.err = readTextFile(errPath);
+    fs::remove(outPath);
+    fs::remove(errPath);
+    return r;
+}
+
+/// The viewer in a fresh Xvfb (xvfb-run -a picks a free display number).
+CliResult runViewer(const std::string& args) {
+    return runCommand(std::string(QUINTESS_XVFB_RUN) + " -a " + QUINTESS_VIEWER + " " + args);
+}
+
+CliResult runCli(const std::string& args) { return runCommand(std::string(QUINTESS_CLI) + " " + args); }
+
+/// Asserts a validation-clean run that shut down cleanly.
+void expectClean(const CliResult& r) {
+    EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+    EXPECT_EQ(r.out.find("VUID"), std::string::npos) << r.out;
+    EXPECT_EQ(r.err.find("VUID"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("alidation"), std::string::npos) << r.err;
+    EXPECT_NE(r.out.find("quintess-viewer: clean shutdown"), std::string::npos) << r.out;
+}
+
+struct DiffFigures {
+    int exitCode = -1;
+    size_t bad = 0;
+    int maxDifference = -1;
+};
+
+/// `quintess diff A B --threshold T --max-bad N`, its figures parsed from the summary line.
+DiffFigures diff(const std::string& a, const std::string& b) {
+    CliResult r = runCli("diff " + a + " " + b + " --threshold " + std::to_string(kThreshold) + " --max-bad " +
+                         std::to_string(kMaxBad));
+    DiffFigures f;
+    f.exitCode = r.exitCode;
+    std::smatch m;
+    if (std::regex_search(r.out, m, std::regex(R"((\d+) of \d+ pixels differ by more than \d+ \(max difference (\d+))"))) {
+        f.bad = std::stoul(m[1]);
+        f.maxDifference = std::stoi(m[2]);
+    }
+    std::printf("diff %s %s: %s", fs::path(a).filename().c_str(), fs::path(b).filename().c_str(), r.out.c_str());
+    return f;
+}
+
+class Viewer : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir = fs::temp_directory_path() / ("qt_viewer_" + std::to_string(::getpid()) + "_" +
+                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::create_directories(dir);
+    }
+    void TearDown() override { fs::remove_all(dir); }
+    std::string file(const std::string& name) const { return (dir / name).string(); }
+
+    /// Viewer screenshot and headless render of INPUT with the same view options; returns the
+    /// diff figures and checks both runs.
+    DiffFigures compare(const std::string& input, const std::string& view, const std::string& renderView = "") {
+        const std::string shot = file("viewer.png"), ref = file("render.png");
+        CliResult v = runViewer(input + " " + view + " --frames 4 --screenshot " + shot + " --validation");
+        expectClean(v);
+        std::printf("%s", v.out.c_str());
+        CliResult r = runCli("render " + input + " -o " + ref + " " + (renderView.empty() ? view : renderView) +
+                             " --validation");
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        quintess::Result<quintess::Image> a = quintess::readPng(shot), b = quintess::readPng(ref);
+        EXPECT_TRUE(a.ok() && b.ok());
+        if (!a.ok() || !b.ok()) return {};
+        EXPECT_EQ(a->width, b->width);
+        EXPECT_EQ(a->height, b->height);
+        return diff(shot, ref);
+    }
+    fs::path dir;
+};
+
+TEST_F(Viewer, BBTorusZebraScreenshotMatchesHeadlessRender) {
+    const DiffFigures f = compare(data("bb/torus.json"),
+                                  "--size 320x240 --yaw 40 --pitch 25 --shading zebra --level 8");
+    EXPECT_EQ(f.exitCode, 0);
+    EXPECT_LE(f.bad, kMaxBad);
+    EXPECT_LE(f.maxDifference, kThreshold);
+}
+
+TEST_F(Viewer, G1MeshLitAdaptiveWithWireframeMatchesHeadlessRender) {
+    const DiffFigures f = compare(data("meshes/loop_toroidal_tet.obj"),
+                                  "--size 256x200 --yaw -60 --pitch 30 --fov 40 --wireframe");
+    EXPECT_EQ(f.exitCode, 0);
+    EXPECT_LE(f.bad, kMaxBad);
+    EXPECT_LE(f.maxDifference, kThreshold);
+}
+
+TEST_F(Viewer, PatchFileScreenshotMatchesHeadlessRender) {
+    const std::string patches = file("cylinder.qtp");
+    CliResult b = runCli("bb " + data("bb/cylinder.json") + " -o " + patches);
+    ASSERT_EQ(b.exitCode, 0) << b.err;
+    const DiffFigures f = compare(patches, "--size 240x240 --yaw 10 --pitch 50 --shading patch-id --level 5");
+    EXPECT_EQ(f.exitCode, 0);
+    EXPECT_LE(f.bad, kMaxBad);
+}
+
+TEST_F(Viewer, AnotherViewDoesNotMatch) {
+    // Same image size and shading, the headless camera 5 degrees further round.
+    const DiffFigures f = compare(data("bb/torus.json"), "--size 320x240 --yaw 40 --pitch 25 --level 8",
+                                  "--size 320x240 --yaw 45 --pitch 25 --level 8");
+    EXPECT_EQ(f.exitCode, 1);
+    EXPECT_GT(f.bad, 1000u);
+}
+
+TEST_F(Viewer, ReportsFrameTimesAndPatchCounts) {
+    CliResult r = runViewer(data("bb/torus.json") + " --size 200x150 --frames 12 --level 6 --validation");
+    expectClean(r);
+    EXPECT_NE(r.out.find("12 frames: first"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("FIFO"), std::string::npos) << r.out;
+    // The title names the file, the patch count and kind, level, shading and frame time.
+    EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(title: quintess-viewer - torus\.json - \d+ BB surface patches - level 6 - lit - [0-9.]+ ms)")))
+        << r.out;
+    std::printf("%s", r.out.c_str());
+}
+
+TEST_F(Viewer, WithoutADisplayFailsWithAClearError) {
+    CliResult r = runCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(QUINTESS_VIEWER) + " " +
+                             data("bb/torus.json") + " --frames 1");
+    EXPECT_EQ(r.exitCode, 2) << r.out << r.err; // not 128 + signal
+    EXPECT_NE(r.err.find("cannot open a window"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("DISPLAY is unset"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("xvfb-run"), std::string::npos) << r.err;
+}
+
+TEST_F(Viewer, BadInputFailsWithItsNameAndShutsDown) {
+    const std::string missing = file("no_such_mesh.obj");
+    CliResult r = runViewer(missing + " --frames 1 --validation");
+    EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
+    EXPECT_NE(r.err.find("no_such_mesh.obj"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("VUID"), std::string::npos) << r.err;
+}
+
+TEST_F(Viewer, ScreenshotMustBePng) {
+    CliResult r = runCommand(std::string(QUINTESS_VIEWER) + " --frames 1 --screenshot " + file("x.jpg"));
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("must be a .png"), std::string::npos) << r.err;
+}
+
+} // namespace

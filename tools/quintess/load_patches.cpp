@@ -1,0 +1,64 @@
+// See load_patches.h.
+#include "load_patches.h"
+
+#include <cctype>
+#include <utility>
+#include <vector>
+
+#include "quintess/bb_spline.h"
+#include "quintess/g1_quintic.h"
+#include "quintess/mesh.h"
+#include "quintess/mesh_topology.h"
+#include "quintess/pn_triangles.h"
+#include "quintess/render.h"
+
+namespace quintess::tools {
+namespace {
+
+Result<PatchTable> patchesFromMesh(const std::string& path, const std::string& kind) {
+    Result<TriangleMesh> mesh = readMesh(path);
+    if (!mesh) return mesh.error();
+    if (kind == "flat") return buildFlatPatches(*mesh);
+    if (kind == "pn") {
+        Result<MeshTopology> topo = buildTopology(*mesh);
+        if (!topo) return topo.error();
+        Result<std::vector<glm::dvec3>> normals = computeCornerNormals(*mesh, *topo, NormalMode::Auto, {});
+        if (!normals) return normals.error();
+        return buildPNTriangles(*mesh, *topo, *normals);
+    }
+    if (kind != "g1") return Error{"unknown mesh patch kind '" + kind + "' (g1, pn or flat)"};
+    return buildG1Patches(*mesh);
+}
+
+// The BB JSON document of `quintess bb`, parsed and built by the library (bb_spline.h).
+Result<PatchTable> patchesFromBBJson(const std::string& path) {
+    Result<BBSplineInput> input = readBBSplineJson(path);
+    if (!input) return input.error();
+    Result<BBSpline> spline = buildBBSpline(*input);
+    if (!spline) return Error{"'" + path + "': " + spline.error().message};
+    return std::move(spline->table);
+}
+
+} // namespace
+
+std::string fileExtension(const std::string& path) {
+    const size_t dot = path.find_last_of('.');
+    const size_t slash = path.find_last_of('/');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+    std::string ext = path.substr(dot);
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
+bool isMeshPath(const std::string& path) {
+    const std::string ext = fileExtension(path);
+    return ext == ".obj" || ext == ".off" || ext == ".ply";
+}
+
+Result<PatchTable> loadPatches(const std::string& path, const std::string& meshPatches) {
+    if (isMeshPath(path)) return patchesFromMesh(path, meshPatches);
+    if (fileExtension(path) == ".json") return patchesFromBBJson(path);
+    return readPatchFile(path);
+}
+
+} // namespace quintess::tools
