@@ -1,6 +1,93 @@
-// Placeholder until the g1 area lands (replaced by its owner).
+// quintess g1 MESH -o PATCHES [--normals auto|file|angle|area|loop] [--crease-angle DEG]
+//   builds G1 quintic triangle patches (host/include/quintess/g1_quintic.h); patch p is the
+//   p-th triangle after triangulation of MESH.
+// quintess check PATCHES [--json] for QuinticTriangle tables: checkG1Patches below. The JSON keys
+// are an interchange contract: g1_max_angle_rad, c0_max_gap, interp_max_error,
+// normal_max_angle_rad, g1_residual, x_vertices, max_excursion.
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
 #include "commands.h"
+#include "quintess/g1_quintic.h"
+#include "quintess/mesh.h"
+
 namespace quintess::cli {
-void addG1Command(CLI::App&, int&) {}
-int checkG1Patches(const PatchTable&, bool) { return fail("check", "G1 check not built yet"); }
+
+void addG1Command(CLI::App& app, int& exitCode) {
+    struct Args {
+        std::string mesh, output, normals = "auto";
+        double creaseAngle = -1.0;
+    };
+    auto args = std::make_shared<Args>();
+    CLI::App* cmd = app.add_subcommand("g1", "Build G1 quintic triangle patches from a triangle mesh");
+    cmd->add_option("MESH", args->mesh, "Mesh file (OBJ, OFF, PLY)")->required();
+    cmd->add_option("-o,--output", args->output, "Patch file to write")->required();
+    cmd->add_option("--normals", args->normals,
+                    "Vertex normals: auto (file if present, else angle), file, angle, area, loop")
+        ->check(CLI::IsMember({"auto", "file", "angle", "area", "loop"}));
+    cmd->add_option("--crease-angle", args->creaseAngle,
+                    "Dihedral angle (degrees) above which an edge is a C0 crease; default: none");
+    cmd->callback([args, &exitCode] {
+        Result<TriangleMesh> mesh = readMesh(args->mesh);
+        if (!mesh) { exitCode = fail("g1", mesh.error().message); return; }
+        static const std::map<std::string, NormalMode> modes = {
+            {"auto", NormalMode::Auto}, {"file", NormalMode::File}, {"angle", NormalMode::Angle},
+            {"area", NormalMode::Area}, {"loop", NormalMode::Loop}};
+        G1Options options;
+        options.normals = modes.at(args->normals);
+        options.creaseAngleDegrees = args->creaseAngle;
+        if (isatty(STDERR_FILENO)) {
+            options.progress = [](const char* stage, double fraction) {
+                std::fprintf(stderr, "\rquintess g1: %-12s %3d%%", stage, int(100.0 * fraction));
+                std::fflush(stderr);
+            };
+        }
+        G1BuildReport report;
+        Result<PatchTable> table = buildG1Patches(*mesh, options, &report);
+        if (options.progress) std::fprintf(stderr, "\r%40s\r", "");
+        if (!table) { exitCode = fail("g1", table.error().message); return; }
+        Status written = writePatchFile(*table, args->output);
+        if (!written) { exitCode = fail("g1", written.error().message); return; }
+        std::printf("wrote %u patches to %s: %u unknowns, %u equations, %u X vertices, "
+                    "G1 residual %.2e, max excursion %.3f\n",
+                    table->patchCount(), args->output.c_str(), report.unknowns, report.equations,
+                    report.xVertices, report.g1Residual, report.maxExcursion);
+        exitCode = 0;
+    });
 }
+
+int checkG1Patches(const PatchTable& table, bool json) {
+    const G1CheckReport r = checkG1Table(table);
+    if (json) {
+        nlohmann::ordered_json j;
+        j["g1_max_angle_rad"] = r.g1_max_angle_rad;
+        j["c0_max_gap"] = r.c0_max_gap;
+        j["interp_max_error"] = r.interp_max_error;
+        j["normal_max_angle_rad"] = r.normal_max_angle_rad;
+        j["g1_residual"] = r.g1_residual;
+        j["x_vertices"] = r.x_vertices;
+        j["max_excursion"] = r.max_excursion;
+        std::cout << j.dump(2) << "\n";
+        return 0;
+    }
+    std::printf("G1 quintic triangle patches: %u\n", table.patchCount());
+    std::printf("  %-22s %.3e   (max angle between normals across interior edges)\n",
+                "g1_max_angle_rad", r.g1_max_angle_rad);
+    std::printf("  %-22s %.3e   (relative to the bounding box diagonal)\n", "c0_max_gap", r.c0_max_gap);
+    std::printf("  %-22s %.3e   (relative to the bounding box diagonal)\n", "interp_max_error",
+                r.interp_max_error);
+    std::printf("  %-22s %.3e   (corner normals vs the given normals)\n", "normal_max_angle_rad",
+                r.normal_max_angle_rad);
+    std::printf("  %-22s %.3e   (relative residual of the G1 equations)\n", "g1_residual", r.g1_residual);
+    std::printf("  %-22s %u\n", "x_vertices", r.x_vertices);
+    std::printf("  %-22s %.3f       (control points from the flat triangle / longest edge)\n",
+                "max_excursion", r.max_excursion);
+    return 0;
+}
+
+} // namespace quintess::cli

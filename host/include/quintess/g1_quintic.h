@@ -50,7 +50,7 @@ struct G1Options {
     /// The pull in the tangent plane of each point, relative to the pull along its normal:
     /// tangential moves barely change the shape, normal ones do.
     double tangentialPull = 1.0;
-    /// Called with (done, total) during long builds (may be empty).
+    /// Called with (stage name, fraction done in [0, 1]) during the build (may be empty).
     std::function<void(const char* stage, double fraction)> progress;
 };
 

@@ -97,7 +97,7 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     double meanDiag = 0.0;
     for (int i = 0; i < n; ++i) meanDiag += H.coeff(i, i);
     meanDiag = n ? meanDiag / n : 1.0;
-    // KKT matrix [H A^T; A -eps I] (quasi-definite), LU with partial pivoting
+    // regularised KKT matrix [H A^T; A -eps I] (quasi-definite)
     const double eps = kRegularisation / meanDiag;
     std::vector<Eigen::Triplet<double>> kTriplets;
     kTriplets.reserve(size_t(H.nonZeros() + 2 * A.nonZeros() + m));
@@ -114,9 +114,19 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     KKT.setFromTriplets(kTriplets.begin(), kTriplets.end());
     kTriplets = {};
     if (options.progress) options.progress("factorising", 0.0);
+    // Primary: the SPD normal-equations form K = H + A^T A / eps of the regularised KKT system
+    // (sparse Cholesky, no pivoting, about 3x faster than LU of the KKT matrix). Fallback when
+    // it fails: LU with partial pivoting of the KKT matrix itself. Either serves as approximate
+    // inverse for iterative refinement of the exact KKT system.
+    const Eigen::SparseMatrix<double> At = A.transpose();
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+    if (m > 0) ldlt.compute(H + (1.0 / eps) * (At * A));
+    const bool useLU = m > 0 && ldlt.info() != Eigen::Success;
     Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-    lu.analyzePattern(KKT);
-    lu.factorize(KKT);
+    if (useLU) {
+        lu.analyzePattern(KKT);
+        lu.factorize(KKT);
+    }
 
     auto residual = [&](const Eigen::MatrixXd& res, uint32_t& worst) {
         double maxRel = 0.0;
@@ -132,24 +142,14 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     rhs.bottomRows(m) = r;
     Eigen::MatrixXd res = rhs;
     out.residual = m ? residual(r, out.worstEquation) : 0.0;
-    // If LU meets a zero pivot (rare: very nearly dependent equations), fall back to the SPD
-    // normal-equations form K = H + A^T A / eps of the same regularised system (Cholesky never
-    // needs pivoting); both are used as approximate inverses of the exact KKT system.
-    const bool useLU = lu.info() == Eigen::Success;
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
-    Eigen::SparseMatrix<double> At;
-    if (!useLU && m > 0) {
-        At = A.transpose();
-        ldlt.compute(H + (1.0 / eps) * (At * A));
-    }
     auto applyInverse = [&](const Eigen::MatrixXd& b) -> Eigen::MatrixXd {
         if (useLU) return lu.solve(b);
         Eigen::MatrixXd d(n + m, 3);
-        d.topRows(n) = ldlt.solve(b.topRows(n) - (1.0 / eps) * (At * b.bottomRows(m)));
+        d.topRows(n) = ldlt.solve(b.topRows(n) + (1.0 / eps) * (At * b.bottomRows(m)));
         d.bottomRows(m) = (1.0 / eps) * (A * d.topRows(n) - b.bottomRows(m));
         return d;
     };
-    const bool factorised = useLU || ldlt.info() == Eigen::Success;
+    const bool factorised = useLU ? lu.info() == Eigen::Success : ldlt.info() == Eigen::Success;
     double previous = HUGE_VAL;
     for (int it = 0; it < kMaxIterations && m > 0 && factorised; ++it) {
         x += applyInverse(res);
