@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,28 @@ Result<BBSpline> buildBBSplineCurve(std::span<const glm::dvec3> points, std::spa
 Result<BBSpline> buildBBSplineSurface(uint32_t rows, uint32_t cols, std::span<const glm::dvec3> points,
                                       std::span<const double> weights, EndCondition endU,
                                       EndCondition endV, const BBSplineOptions& options = {});
+
+/// A parsed and checked BB JSON document (the input of `quintess bb`), not yet built.
+struct BBSplineInput {
+    bool curve = false;                    ///< "kind": "curve" (else "surface")
+    uint32_t rows = 1;                     ///< surface grid rows (1 for curves)
+    uint32_t cols = 0;                     ///< surface grid columns; curves: the point count
+    std::vector<glm::dvec3> points;        ///< row-major, rows * cols of them (not yet checked)
+    std::vector<double> weights;           ///< one per point, or empty for all 1
+    EndCondition endU = EndCondition::Natural; ///< "u" (surfaces) or "end" (curves)
+    EndCondition endV = EndCondition::Natural; ///< "v" (surfaces)
+};
+
+/// Parses the JSON document; errors name `name` and what is wrong (malformed JSON with its byte
+/// offset, a missing or unknown key, a non-finite number, a bad end condition). Counts are
+/// checked against each other by buildBBSpline.
+Result<BBSplineInput> parseBBSplineJson(std::string_view text, const std::string& name);
+
+/// Reads and parses a BB JSON file; errors name the path.
+Result<BBSplineInput> readBBSplineJson(const std::string& path);
+
+/// Builds the curve or surface the document describes (buildBBSplineCurve / ...Surface).
+Result<BBSpline> buildBBSpline(const BBSplineInput& input, const BBSplineOptions& options = {});
 
 /// The phantom point and weight beyond the end point Q0 (with neighbour Q1) that make the rational
 /// curve's second derivative vanish at Q0: w_-1 = w0, P_-1 = Q0 + c (Q0 - Q1),
