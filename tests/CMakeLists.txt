@@ -25,7 +25,7 @@ function(quintess_add_gtest)
     PROPERTIES ENVIRONMENT "${QUINTESS_TEST_ENV}" TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
-foreach(area common image bb mesh pn g1 vk cli render)
+foreach(area common image bb mesh pn g1 vk cli render viewer)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/tests.cmake)
     include(${area}/tests.cmake)
   endif()
