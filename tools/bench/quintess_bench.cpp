@@ -738,7 +738,7 @@ int main(int argc, char** argv) {
     for (const BuildRow& b : builds) {
         const double o = perFaceUs(b.oursSec, b.faces), s = perFaceUs(b.osdSec, b.faces);
         std::printf("%-22s %9zu %11s %11.2f %8s %11.0f %11.0f %11.0f %11.0f\n", b.name.c_str(), b.faces,
-                    b.oursOk ? fmt("%.2f", o).c_str() : "failed", s, b.oursOk ? fmt("%.2f", o / s).c_str() : "-",
+                    b.oursOk ? fmt("%.2f", o).c_str() : b.oursError.rfind("skipped", 0) == 0 ? "skipped" : "failed", s, b.oursOk ? fmt("%.2f", o / s).c_str() : "-",
                     double(b.oursPeak) / b.faces, double(b.osdPeak) / b.faces, double(b.oursTable) / b.faces,
                     double(b.osdTable) / b.faces);
     }

@@ -4,25 +4,28 @@
 // that every inner loop runs over kLanes coordinates and the compiler vectorises it:
 //
 //   1. basis:    for each of the kLanes coordinates of a block, the weight of every control point
-//                in the homogeneous value and each needed derivative (21, 16 or 4 weights per
-//                output), as weight[point][lane]. Derivative weights are folded into per-point
-//                weights (e.g. hu = sum_k dB_k/du b_k) so all outputs share one contraction.
-//   2. gather:   the control points of each lane's patch as point[k][xyzw][lane]; when all lanes
-//                of a block use the same patch (the usual case: tessellating patch by patch) the
-//                points are loaded once and broadcast instead.
-//   3. contract: h[out][xyzw][lane] = sum_k weight[out][k][lane] * point[k][xyzw][lane].
+//                (weight[point][lane]); multinomial coefficients from compile-time tables.
+//   2. gather:   a block is either a run of one patch (its points are loaded once and broadcast:
+//                the usual case, tessellating patch by patch) or kLanes mixed coordinates whose
+//                points are gathered as point[k][xyzw][lane].
+//   3. contract: h[out][xyzw][lane] = sum_k weight[k][lane] * point[k][xyzw], point loop outside
+//                so each weight is loaded once for all channels; the w channel is skipped when
+//                every point of the block has w = 1. Quintic triangles at first order contract
+//                the degree-4 basis with the two hodograph nets 5 (b_{j+1,k} - b_jk), like the
+//                reference; second order folds the derivatives into per-point weights instead.
 //   4. quotient rule and normal per lane, strided stores.
 //
 // Deviations from the reference, and why:
-// - Derivatives are sum_k w'_k b_k instead of forward differences of the net: one contraction for
-//   every output. The results differ by rounding only (~1e-15 relative to the net's size).
+// - Quintic triangle second derivatives are sum_k w_k b_k with folded weights instead of the
+//   reference's differences of the net: one contraction per output. The results differ by
+//   rounding only (~1e-15 relative to the net's size).
 // - The reference always computes second derivatives when a normal is requested, only for the
 //   fallback at degenerate points (cross(du, dv) ~ 0). Here such lanes are detected after the
 //   vectorised pass and re-evaluated with the reference, so the common case stays first order.
 //
 // The block kernels are compiled for x86-64-v4 (AVX-512), x86-64-v3 (AVX2 + FMA) and the
-// baseline, chosen at load time (GCC/Clang target_clones), because the library itself is built
-// for the baseline ISA so that it runs everywhere.
+// baseline, chosen at load time (GCC target_clones; other compilers get the plain build), because
+// the library itself is built for the baseline ISA so that it runs everywhere.
 #include <algorithm>
 #include <array>
 #include <cmath>
