@@ -38,9 +38,10 @@ struct G1Options {
     /// Interior edges whose dihedral angle exceeds this (degrees) are creases (C0 only, normals
     /// split per sector). Negative: no creases.
     double creaseAngleDegrees = -1.0;
-    /// A valence-4 interior vertex whose opposite tangent directions are within this angle
-    /// (radians) of collinear is made an exact X vertex (directions snapped to collinear), since
-    /// nearly-X vertices are as ill-conditioned as exact ones.
+    /// Edge-end cross tangents within this angle (radians) of opposite are snapped to exactly
+    /// opposite (mu = 0 there; four such ends at a valence-4 vertex make an exact X vertex), since
+    /// nearly-X vertices are as ill-conditioned as exact ones. No direction turns by more than a
+    /// quarter of an adjacent corner angle.
     double xVertexTolerance = 0.2;
     /// Objective of the G1 solve, per patch: thinPlateWeight * (thin-plate energy of the change
     /// from the default patch, times the triangle area) + pullWeight * (sum of squared changes

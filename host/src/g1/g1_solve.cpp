@@ -12,13 +12,16 @@
 // Deviation from the paper (which solves the equations edge by edge in closed form, (3-3)-(3-6),
 // and breaks down when lambda_0 = lambda_1, mu = 0 or at X vertices; shared/MATH.md): the whole
 // system is solved at once, so redundant and dependent equations are harmless as long as they are
-// consistent (X vertex compatibility is arranged in g1_scalars.cpp). Method: augmented Lagrangian
-// (method of multipliers, Hestenes 1969 / Powell 1969): factor K = H + rho A^T A once (sparse
-// LDL^T, SPD because of the pull term), then iterate
-//     K delta = A^T (rho r - y),   y += rho (A delta - r),
-// which converges to the exact constrained minimiser even when A is rank deficient, and doubles
-// as iterative refinement, so the equations hold to rounding. Each iteration is one pair of
-// triangular solves for the three coordinates.
+// consistent (X vertex compatibility is arranged in g1_scalars.cpp). Method: iterative
+// refinement of the exact KKT system [H A^T; A 0] [delta; y] = [0; r], using the regularised
+// quasi-definite system [H A^T; A -eps I] as approximate inverse, applied through the SPD matrix
+// K = H + A^T A / eps (sparse LDL^T; LU of the KKT matrix as fallback). This is the method of
+// multipliers (Hestenes 1969, Powell 1969) written as refinement, so it converges to the exact
+// constrained minimiser even when A is rank deficient and absorbs factorisation error. Each step
+// is one pair of triangular solves for the three coordinates. Known weakness: nearly dependent
+// equations (edges with lambda_0 ~ lambda_1 and mu_0 ~ mu_1, common on sphere-like meshes)
+// converge slowly; the loop stops when refinement no longer gains and the builder rejects a
+// relative residual above 1e-9.
 #include <algorithm>
 #include <cmath>
 

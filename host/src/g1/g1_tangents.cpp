@@ -11,10 +11,13 @@
 // (Deviation from the paper, which leaves tangents free; shared/MATH.md: the chord/5 rule flings
 // points away on curved meshes.)
 //
-// X vertices: an interior valence-4 vertex without creases whose opposite tangent directions are
-// collinear within options.xVertexTolerance is snapped to exactly collinear directions
-// (t0 = -t2 = normalise(t0 - t2), same for t1, t3). Nearly-X vertices would need twist changes
-// of order 1/angle; exact ones are handled by quadratic scalar functions (g1_scalars.cpp).
+// Zero-mu edge ends and X vertices: where the two cross tangents of an edge end (the fan
+// neighbours of the edge) are within options.xVertexTolerance of opposite, they are snapped to
+// exactly opposite (never rotating a direction by more than a quarter of an adjacent corner
+// angle, so thin corners cannot fold), and mu = 0 holds exactly there. An interior valence-4
+// vertex with mu = 0 on all four edges is an X vertex; its compatibility condition is met with
+// quadratic scalar functions (g1_scalars.cpp). Nearly-X vertices left unsnapped would need
+// points of size 1/mu.
 #include <algorithm>
 #include <cmath>
 
