@@ -136,11 +136,35 @@ TEST_F(Viewer, PatchFileScreenshotMatchesHeadlessRender) {
 }
 
 TEST_F(Viewer, AnotherViewDoesNotMatch) {
-    // Same image size and shading, the headless camera 5 degrees further round.
+    // Same size and shading, the headless eye 5 degrees higher (yaw would hardly show: the
+    // torus is symmetric about +y). Measured: 14984 of 76800 pixels over the threshold.
     const DiffFigures f = compare(data("bb/torus.json"), "--size 320x240 --yaw 40 --pitch 25 --level 8",
-                                  "--size 320x240 --yaw 45 --pitch 25 --level 8");
+                                  "--size 320x240 --yaw 40 --pitch 30 --level 8");
     EXPECT_EQ(f.exitCode, 1);
-    EXPECT_GT(f.bad, 1000u);
+    EXPECT_GT(f.bad, 5000u);
+}
+
+TEST_F(Viewer, SynchronizationValidationIsClean) {
+    // Every overlay and the swapchain copy, with the layer's synchronization checks on.
+    CliResult r = runCommand("VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT " +
+                             std::string(QUINTESS_XVFB_RUN) + " -a " + QUINTESS_VIEWER + " " + data("bb/torus.json") +
+                             " --size 200x150 --frames 6 --wireframe --control-net --mesh-edges --shading g1-error"
+                             " --screenshot " + file("sync.png") + " --validation");
+    expectClean(r);
+}
+
+TEST_F(Viewer, AValidationMessageFailsTheRun) {
+    // The best-practices checks always find something in this program (small dedicated
+    // allocations, the debug-utils extension, ...): proof that a recorded warning makes the
+    // viewer exit 3 with the messages on stderr and no screenshot.
+    const std::string shot = file("bp.png");
+    CliResult r = runCommand("VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_BEST_PRACTICES_EXT " +
+                             std::string(QUINTESS_XVFB_RUN) + " -a " + QUINTESS_VIEWER + " " + data("bb/torus.json") +
+                             " --size 160x120 --frames 1 --screenshot " + shot + " --validation");
+    EXPECT_EQ(r.exitCode, 3) << r.out << r.err;
+    EXPECT_NE(r.err.find("BestPractices"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("the Vulkan validation layer reported"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(shot));
 }
 
 TEST_F(Viewer, ReportsFrameTimesAndPatchCounts) {
