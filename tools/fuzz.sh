@@ -13,6 +13,8 @@ if [ ! -f build-fuzz/CMakeCache.txt ]; then
   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DQUINTESS_FUZZ=ON -DQUINTESS_BUILD_TESTS=OFF -DQUINTESS_BUILD_SAMPLES=OFF -DQUINTESS_BUILD_BENCH=OFF \
     "-DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" >/dev/null
+else
+  cmake build-fuzz >/dev/null # pick up new targets
 fi
 targets=$(cd tests/fuzz && ls fuzz_*.cpp | sed 's/\.cpp$//')
 cmake --build build-fuzz -j "$(nproc)" --target $targets
