@@ -10,3 +10,8 @@ quintess_add_gtest(NAME test_cli
   LIBS qt_image qt_common)
 target_compile_definitions(test_cli PRIVATE QUINTESS_CLI="$<TARGET_FILE:quintess_cli>")
 add_dependencies(test_cli quintess_cli)
+
+# Every example in docs/CLI.md runs and succeeds.
+add_test(NAME cli_doc_examples
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/doc_examples.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:quintess_cli>)
+set_tests_properties(cli_doc_examples PROPERTIES TIMEOUT 600 ENVIRONMENT "${QUINTESS_TEST_ENV}")
