@@ -15,6 +15,8 @@ set(QUINTESS_SHADER_STAGES
   render_isoline.tese
   render_lines.vert
   render_surface.frag
+  render_patch.vert
+  render_patch.tesc
 )
 set(QUINTESS_GLSL_INCLUDES
   quintess_shared.h

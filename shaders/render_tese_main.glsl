@@ -1,6 +1,6 @@
 // quintess — body of the render tessellation evaluation stages (render_*.tese define the
-// domain and QT_TESE_UV, then include this). The control stage is the runtime's tess.tesc
-// (uniform or crack-free adaptive levels, see quintess_tess.glsl).
+// domain and QT_TESE_UV, then include this). The control stage is render_patch.tesc (tess.tesc's
+// uniform or crack-free adaptive levels, quintess_tess.glsl).
 //
 // Position and the true geometric normal come from the analytic derivatives (qtEvaluate).
 // The fragment stage re-evaluates the patch at the interpolated (u, v) for the analysis modes,
@@ -16,10 +16,11 @@ layout(location = 0) out vec3 qtWorldPosition;
 layout(location = 1) out vec3 qtWorldNormal;
 layout(location = 2) out vec2 qtPatchUV;
 layout(location = 3) flat out uint qtPatchIndex;
+layout(location = 4) patch in uint qtControlPatch;
 
 void main() {
     vec2 uv = QT_TESE_UV;
-    uint patchIndex = uint(gl_PrimitiveID);
+    uint patchIndex = qtControlPatch; // not gl_PrimitiveID: see render_patch.vert
     vec4 cp[QT_MAX_POINTS_PER_PATCH];
     qtFetchPatch(qtParams.patchType, patchIndex, cp);
     QtSample s = qtEvaluate(qtParams.patchType, cp, uv.x, uv.y);

@@ -1,5 +1,6 @@
 // `quintess render`: output files, and clear errors with no partial files for bad input.
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -31,6 +32,82 @@ TEST_F(CliRender, RendersAMeshToPng) {
     ASSERT_TRUE(image.ok());
     EXPECT_EQ(image->width, 128u);
     EXPECT_EQ(image->height, 96u);
+}
+
+TEST_F(CliRender, SameInputGivesTheSameFile) {
+    const std::string a = (dir / "a.png").string(), b = (dir / "b.png").string();
+    const std::string args = " --size 96x72 --shading zebra --msaa 4";
+    ASSERT_EQ(runQuintess("render " + mesh("loop_toroidal_tet.obj") + " -o " + a + args).exitCode, 0);
+    ASSERT_EQ(runQuintess("render " + mesh("loop_toroidal_tet.obj") + " -o " + b + args).exitCode, 0);
+    EXPECT_EQ(readTextFile(a), readTextFile(b));
+}
+
+TEST_F(CliRender, RendersBBJsonAndPatchFiles) {
+    const std::string json = std::string(QUINTESS_TEST_DATA_DIR) + "/bb/torus.json";
+    const std::string patches = (dir / "torus.qtp").string();
+    CliResult r = runQuintess("render " + json + " -o " + (dir / "j.png").string() + " --size 96x72 --validation");
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    ASSERT_EQ(runQuintess("bb " + json + " -o " + patches).exitCode, 0);
+    r = runQuintess("render " + patches + " -o " + (dir / "p.png").string() + " --size 96x72 --shading mean-curvature");
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("curvature map range"), std::string::npos);
+    EXPECT_EQ(readTextFile((dir / "j.png").string()).size() > 0, true);
+}
+
+TEST_F(CliRender, PatchKindsOfAMesh) {
+    for (const char* kind : {"g1", "pn", "flat"}) {
+        CliResult r = runQuintess("render " + mesh("loop_toroidal_tet.obj") + " -o " + (dir / (std::string(kind) + ".png")).string() +
+                                  " --size 64x48 --patches " + kind);
+        EXPECT_EQ(r.exitCode, 0) << kind << ": " << r.err;
+    }
+    EXPECT_NE(readTextFile((dir / "g1.png").string()), readTextFile((dir / "flat.png").string()));
+}
+
+struct BadCase {
+    std::string args, expected;
+};
+
+TEST_F(CliRender, BadArgumentsFailWithAClearErrorAndNoFile) {
+    const std::string out = (dir / "bad.png").string();
+    const std::string in = mesh("loop_toroidal_tet.obj");
+    const BadCase cases[] = {
+        {in + " -o " + out + " --shading glossy", "--shading 'glossy'"},
+        {in + " -o " + out + " --size 0x10", "--size '0x10'"},
+        {in + " -o " + out + " --size big", "--size 'big'"},
+        {in + " -o " + out + " --background 1,2", "--background"},
+        {in + " -o " + out + " --background 300,0,0", "--background"},
+        {in + " -o " + out + " --level 4 --adaptive 8", "excludes"},
+        {in + " -o " + out + " --level 100", "--level"},
+        {in + " -o " + out + " --msaa 3", "MSAA 3"},
+        {in + " -o " + out + " --fov 0", "field of view"},
+        {in + " -o " + out + " --patches smooth", "--patches"},
+        {in + " -o " + out + " --curvature-range 2,1", "--curvature-range"},
+        {in + " -o " + (dir / "bad.jpg").string(), ".png"},
+        {std::string(QUINTESS_TEST_DATA_DIR) + "/bb/torus.json -o " + out + " --patches pn", "--patches"},
+        {(dir / "missing.obj").string() + " -o " + out, "missing.obj"},
+        {(dir / "missing.qtp").string() + " -o " + out, "missing.qtp"},
+        {in + " -o " + (dir / "no_such_dir" / "x.png").string(), "no_such_dir"},
+    };
+    for (const BadCase& c : cases) {
+        CliResult r = runQuintess("render " + c.args);
+        EXPECT_EQ(r.exitCode, 2) << c.args << "\n" << r.err;
+        EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.args << ": stderr was: " << r.err;
+        EXPECT_FALSE(fs::exists(out)) << c.args;
+    }
+    EXPECT_FALSE(fs::exists(dir / "bad.jpg"));
+    EXPECT_FALSE(fs::exists(dir / "no_such_dir"));
+}
+
+TEST_F(CliRender, UnreadableMeshIsAnError) {
+    const fs::path bad = dir / "bad.obj";
+    {
+        std::ofstream f(bad);
+        f << "v 0 0 0\nv 1 0 0\nf 1 2 7\n";
+    }
+    CliResult r = runQuintess("render " + bad.string() + " -o " + (dir / "o.png").string());
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("bad.obj"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "o.png"));
 }
 
 } // namespace

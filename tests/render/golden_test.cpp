@@ -1,7 +1,10 @@
 // Golden images: a few meshes, patch types and shading modes at 256x192, compared with
 // tests/data/golden/<device>/ (render_test_util.h says how to regenerate them).
+#include <cmath>
+
 #include "render_test_util.h"
 
+#include "quintess/bb_spline.h"
 #include "quintess/mesh_generators.h"
 
 namespace quintess {
@@ -22,6 +25,82 @@ protected:
 
 TEST_F(Golden, ToroidalTetG1Lit) {
     render("toroidal_tet_g1_lit", test::g1Table(test::loadMesh("loop_toroidal_tet.obj")), test::smallOptions());
+}
+
+TEST_F(Golden, ToroidalTetG1Zebra) {
+    RenderOptions o = test::smallOptions();
+    o.shading = RenderShading::Zebra;
+    render("toroidal_tet_g1_zebra", test::g1Table(test::loadMesh("loop_toroidal_tet.obj")), o);
+}
+
+TEST_F(Golden, ToroidalTetG1MeanCurvatureWithLegend) {
+    RenderOptions o = test::smallOptions();
+    o.shading = RenderShading::MeanCurvature;
+    render("toroidal_tet_g1_mean_curvature", test::g1Table(test::loadMesh("loop_toroidal_tet.obj")), o);
+}
+
+TEST_F(Golden, IcospherePnG1ErrorWithLegend) {
+    RenderOptions o = test::smallOptions();
+    o.shading = RenderShading::G1Error;
+    o.msaa = 4;
+    render("icosphere_pn_g1_error", test::pnTable(makeIcosphere(1)), o);
+}
+
+TEST_F(Golden, ToroidalTetFlatWireframeControlNetMsaa4) {
+    Result<PatchTable> flat = buildFlatPatches(test::loadMesh("loop_toroidal_tet.obj"));
+    ASSERT_TRUE(flat.ok());
+    RenderOptions o = test::smallOptions();
+    o.wireframe = true;
+    o.controlNet = true;
+    o.level = 3.0f;
+    o.msaa = 4;
+    o.background = {0.1f, 0.1f, 0.12f};
+    render("toroidal_tet_flat_wire_net", *flat, o);
+}
+
+TEST_F(Golden, IcosahedronG1PatchIdMeshEdges) {
+    RenderOptions o = test::smallOptions();
+    o.shading = RenderShading::PatchId;
+    o.meshEdges = true;
+    render("icosahedron_g1_patch_id_edges", test::g1Table(makeIcosahedron()), o);
+}
+
+// Quad domain: a closed BB torus (rational weights on one ring), isophotes.
+TEST_F(Golden, BBTorusIsophotes) {
+    const uint32_t rows = 8, cols = 12;
+    std::vector<glm::dvec3> points;
+    std::vector<double> weights;
+    for (uint32_t r = 0; r < rows; ++r)
+        for (uint32_t c = 0; c < cols; ++c) {
+            const double a = 2.0 * M_PI * c / cols, b = 2.0 * M_PI * r / rows;
+            points.push_back({(1.0 + 0.4 * std::cos(b)) * std::cos(a), 0.4 * std::sin(b), (1.0 + 0.4 * std::cos(b)) * std::sin(a)});
+            weights.push_back(r == 2 ? 1.5 : 1.0);
+        }
+    Result<BBSpline> s = buildBBSplineSurface(rows, cols, points, weights, EndCondition::Closed, EndCondition::Closed);
+    ASSERT_TRUE(s.ok()) << s.error().message;
+    RenderOptions o = test::smallOptions();
+    o.shading = RenderShading::Isophotes;
+    o.pitchDegrees = 40.0;
+    render("bb_torus_isophotes", s->table, o);
+}
+
+// Isolines: a BB helix curve.
+TEST_F(Golden, BBCurveHelix) {
+    std::vector<glm::dvec3> points;
+    for (int i = 0; i < 16; ++i) points.push_back({std::cos(0.8 * i), 0.15 * i, std::sin(0.8 * i)});
+    Result<BBSpline> s = buildBBSplineCurve(points, {}, EndCondition::Natural);
+    ASSERT_TRUE(s.ok()) << s.error().message;
+    RenderOptions o = test::smallOptions();
+    o.level = 16.0f;
+    render("bb_curve_helix", s->table, o);
+}
+
+TEST_F(Golden, ToroidalTetPnNormalsAdaptive) {
+    RenderOptions o = test::smallOptions();
+    o.shading = RenderShading::Normals;
+    o.adaptivePixels = 20.0f;
+    o.wireframe = true;
+    render("toroidal_tet_pn_normals_adaptive", test::pnTable(test::loadMesh("loop_toroidal_tet.obj")), o);
 }
 
 } // namespace

@@ -63,7 +63,9 @@ Result<VkPipeline> createPipeline(VulkanContext& ctx, VkPipelineLayout layout, c
     raster.polygonMode = spec.polygonMode;
     // Two-sided by default: open meshes and BB sheets show both sides.
     raster.cullMode = d.cullBackFaces && tess ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
-    raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    // The tessellator emits triangles that appear clockwise on screen for an outward
+    // cross(du, dv) (checked by Render.CullingBackFacesKeepsTheVisibleSide).
+    raster.frontFace = VK_FRONT_FACE_CLOCKWISE;
     raster.lineWidth = 1.0f;
     VkPipelineMultisampleStateCreateInfo multisample = detail::vkStruct<VkPipelineMultisampleStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO);
     multisample.rasterizationSamples = d.samples;
@@ -142,11 +144,11 @@ Status buildRenderer(VulkanContext& ctx, PatchRenderer& r, const PatchTable& tab
     const char* tese = table.type == PatchType::QuinticTriangle ? "render_triangle.tese"
                      : table.type == PatchType::BBSurface       ? "render_quad.tese"
                                                                 : "render_isoline.tese";
-    Result<VkPipeline> surface = createPipeline(ctx, r.layout.layout, desc, {"tess.vert", "tess.tesc", tese, VK_POLYGON_MODE_FILL});
+    Result<VkPipeline> surface = createPipeline(ctx, r.layout.layout, desc, {"render_patch.vert", "render_patch.tesc", tese, VK_POLYGON_MODE_FILL});
     if (!surface) return surface.error();
     r.surface = *surface;
     if (desc.wireframe && table.type != PatchType::BBCurve) {
-        Result<VkPipeline> wire = createPipeline(ctx, r.layout.layout, desc, {"tess.vert", "tess.tesc", tese, VK_POLYGON_MODE_LINE});
+        Result<VkPipeline> wire = createPipeline(ctx, r.layout.layout, desc, {"render_patch.vert", "render_patch.tesc", tese, VK_POLYGON_MODE_LINE});
         if (!wire) return wire.error();
         r.wireframe = *wire;
     }
@@ -158,6 +160,17 @@ Status buildRenderer(VulkanContext& ctx, PatchRenderer& r, const PatchTable& tab
     render_detail::curvaturePercentiles(table, false, &r.meanLo, &r.meanHi);
     render_detail::curvaturePercentiles(table, true, &r.gaussLo, &r.gaussHi);
     return {};
+}
+
+// Patches per vkCmdDraw. lavapipe (Mesa 22.3) corrupts large tessellated draws (a 1848-patch G1
+// sphere at level >= 7 in one draw showed other patches' surface and holes, deterministically);
+// small draws are correct. The patch index comes from gl_VertexIndex (render_patch.vert), so a
+// draw with firstVertex = first patch needs nothing else.
+constexpr uint32_t kPatchesPerDraw = 64;
+
+void drawPatches(VkCommandBuffer cmd, uint32_t patchCount) {
+    for (uint32_t first = 0; first < patchCount; first += kPatchesPerDraw)
+        vkCmdDraw(cmd, std::min(kPatchesPerDraw, patchCount - first), 1, first, 0);
 }
 
 gpu::vec4 row(const glm::dmat4& m, int i) { return gpu::vec4(float(m[0][i]), float(m[1][i]), float(m[2][i]), float(m[3][i])); }
@@ -232,14 +245,14 @@ void recordPatchDraw(const PatchRenderer& r, VkCommandBuffer cmd, const PatchDra
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout.layout, 0, 1, &r.set.set, 0, nullptr);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.surface);
     push();
-    vkCmdDraw(cmd, r.patchCount, 1, 0, 0);
+    drawPatches(cmd, r.patchCount);
     if (p.wireframe && r.wireframe) {
         rp.shading = QT_SHADE_FLAT_COLOR;
         rp.value = gpu::vec4(0.1f, 0.12f, 0.3f, 1.0f);
         rp.depthOffset = 2e-4f;
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.wireframe);
         push();
-        vkCmdDraw(cmd, r.patchCount, 1, 0, 0);
+        drawPatches(cmd, r.patchCount);
     }
     if (p.controlNet && r.net) {
         rp.shading = QT_SHADE_FLAT_COLOR;
