@@ -1,7 +1,7 @@
 // quintess-viewer [INPUT] [--size WxH] [--yaw DEG --pitch DEG --distance D --fov DEG]
 //   [--shading MODE] [--level N | --adaptive PIXELS] [--patches g1|pn|flat]
 //   [--wireframe] [--control-net] [--mesh-edges] [--no-vsync] [--validation]
-//   [--frames N] [--screenshot OUT.png]
+//   [--frames N] [--screenshot OUT.png] [--resize-to WxH] [--keys KEYS]
 //
 // An interactive window (GLFW + a Vulkan swapchain) showing a mesh (.obj/.off/.ply, as G1
 // patches), a BB JSON grid or a patch file, given here or dropped on the window; keys and mouse
@@ -36,7 +36,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 struct Args {
-    std::string input, size = "800x600", shading = "lit", patches = "g1", screenshot;
+    std::string input, size = "800x600", shading = "lit", patches = "g1", screenshot, resizeTo, keys;
     double yaw = 30.0, pitch = 20.0, distance = 0.0, fov = 35.0;
     float level = 0.0f, adaptive = 8.0f;
     bool wireframe = false, controlNet = false, meshEdges = false, noVsync = false, validation = false;
@@ -82,11 +82,17 @@ size_t shutdown(App& app) {
     return issues;
 }
 
-int run(const Args& a) {
-    unsigned w = 0, h = 0;
+bool parseSize(const std::string& text, unsigned& w, unsigned& h) {
     char tail = 0;
-    if (std::sscanf(a.size.c_str(), "%ux%u%c", &w, &h, &tail) != 2 || w == 0 || h == 0 || w > 16384 || h > 16384)
+    return std::sscanf(text.c_str(), "%ux%u%c", &w, &h, &tail) == 2 && w > 0 && h > 0 && w <= 16384 && h <= 16384;
+}
+
+int run(const Args& a) {
+    unsigned w = 0, h = 0, resizeW = 0, resizeH = 0;
+    if (!parseSize(a.size, w, h))
         return fail("--size '" + a.size + "': expected WxH with 1 <= W, H <= 16384, e.g. 800x600");
+    if (!a.resizeTo.empty() && !parseSize(a.resizeTo, resizeW, resizeH))
+        return fail("--resize-to '" + a.resizeTo + "': expected WxH with 1 <= W, H <= 16384");
     const std::optional<quintess::RenderShading> shading = quintess::parseRenderShading(a.shading);
     if (!shading)
         return fail("--shading '" + a.shading + "': expected lit, normals, zebra, isophotes, mean-curvature, "
@@ -158,10 +164,22 @@ int run(const Args& a) {
     if (!a.input.empty())
         if (quintess::Status s = load(a.input); !s) return failAndShutdown(s.error().message);
     if (frameLimit == 0) std::printf("%s", viewer::helpText());
+    // --keys: scripted key presses before the first frame (letters, digits, '+', '-').
+    for (char c : a.keys) {
+        int key = GLFW_KEY_UNKNOWN;
+        if (c >= 'a' && c <= 'z') key = GLFW_KEY_A + (c - 'a');
+        else if (c >= 'A' && c <= 'Z') key = GLFW_KEY_A + (c - 'A');
+        else if (c >= '0' && c <= '9') key = GLFW_KEY_0 + (c - '0');
+        else if (c == '+') key = GLFW_KEY_KP_ADD;
+        else if (c == '-') key = GLFW_KEY_MINUS;
+        else return failAndShutdown(std::string("--keys: no key for '") + c + "' (letters, digits, + and - only)");
+        app.window.input.keys.push_back(key);
+        app.window.input.keyMods.push_back(0);
+    }
 
     VkFormat rendererFormat = app.swapchain.format;
     bool stale = false;
-    unsigned frameCount = 0;
+    unsigned frameCount = 0, recreations = 0;
     std::vector<double> frameMs;
     auto lastTitle = Clock::now() - std::chrono::seconds(1);
     auto lastFrame = Clock::now();
@@ -207,6 +225,7 @@ int run(const Args& a) {
             rendererFormat = app.swapchain.format;
             in.framebufferResized = false;
             stale = false;
+            ++recreations;
             continue;
         }
 
@@ -229,6 +248,8 @@ int run(const Args& a) {
         if (!outcome) return failAndShutdown(outcome.error().message);
         stale = *outcome == viewer::FrameOutcome::SwapchainStale;
         ++frameCount;
+        // --resize-to: after the first frame, as a user dragging the window border would.
+        if (frameCount == 1 && resizeW) glfwSetWindowSize(app.window.handle, int(resizeW), int(resizeH));
 
         const auto now = Clock::now();
         frameMs.push_back(std::chrono::duration<double, std::milli>(now - lastFrame).count());
@@ -248,8 +269,9 @@ int run(const Args& a) {
     if (!frameMs.empty()) {
         // The first frame includes the first draw's shader work; report it apart.
         std::vector<double> rest(frameMs.begin() + 1, frameMs.end());
-        std::printf("%u frames: first %.2f ms, then median %.2f ms (%s)\n", frameCount, frameMs.front(),
-                    median(rest), viewer::presentModeName(app.swapchain.presentMode));
+        std::printf("%u frames: first %.2f ms, then median %.2f ms (%s); swapchain %ux%u, recreated %u times\n",
+                    frameCount, frameMs.front(), median(rest), viewer::presentModeName(app.swapchain.presentMode),
+                    app.swapchain.extent.width, app.swapchain.extent.height, recreations);
     }
     std::printf("title: %s\n", title.c_str());
     const size_t issues = shutdown(app);
@@ -294,6 +316,8 @@ int main(int argc, char** argv) {
     app.add_flag("--validation", a.validation, "Vulkan validation; any message fails with exit 3 (also QUINTESS_VALIDATION=1)");
     app.add_option("--frames", a.frames, "Render N frames, then exit (0: until the window is closed)");
     app.add_option("--screenshot", a.screenshot, "Write the last presented frame as PNG (with --frames N; default 1)");
+    app.add_option("--keys", a.keys, "Key presses applied before the first frame, e.g. \"w3+\" (see the help)");
+    app.add_option("--resize-to", a.resizeTo, "Resize the window to WxH after the first frame (swapchain recreation)");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

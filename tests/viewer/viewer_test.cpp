@@ -135,6 +135,29 @@ TEST_F(Viewer, PatchFileScreenshotMatchesHeadlessRender) {
     EXPECT_LE(f.bad, kMaxBad);
 }
 
+TEST_F(Viewer, ResizedWindowRecreatesTheSwapchainAndMatchesAtTheNewSize) {
+    // 200x150 for the first frame, then --resize-to: the last frame is presented at 300x220.
+    const std::string shot = file("viewer.png"), ref = file("render.png");
+    CliResult v = runViewer(data("bb/torus.json") + " --size 200x150 --resize-to 300x220 --yaw 40 --pitch 25 --level 8"
+                            " --frames 8 --screenshot " + shot + " --validation");
+    expectClean(v);
+    EXPECT_NE(v.out.find("swapchain 300x220, recreated 1 times"), std::string::npos) << v.out;
+    CliResult r = runCli("render " + data("bb/torus.json") + " -o " + ref +
+                         " --size 300x220 --yaw 40 --pitch 25 --level 8 --validation");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const DiffFigures f = diff(shot, ref);
+    EXPECT_EQ(f.exitCode, 0);
+    EXPECT_LE(f.bad, kMaxBad);
+}
+
+TEST_F(Viewer, KeysChangeTheViewLikeTheRenderFlags) {
+    // W: wireframe, 3: zebra, +: level 8 -> 9; A twice: adaptive on and off again.
+    const DiffFigures f = compare(data("bb/torus.json"), "--size 240x180 --yaw 40 --pitch 25 --level 8 --keys w3+aa",
+                                  "--size 240x180 --yaw 40 --pitch 25 --level 9 --wireframe --shading zebra");
+    EXPECT_EQ(f.exitCode, 0);
+    EXPECT_LE(f.bad, kMaxBad);
+}
+
 TEST_F(Viewer, AnotherViewDoesNotMatch) {
     // Same size and shading, the headless eye 5 degrees higher (yaw would hardly show: the
     // torus is symmetric about +y). Measured: 14984 of 76800 pixels over the threshold.
