@@ -7,8 +7,9 @@ if(TARGET quintess-viewer)
     set(XVFB_RUN xvfb-run) # the tests then fail with "xvfb-run: not found"
   endif()
   quintess_add_gtest(NAME test_viewer TIMEOUT 900
-    SOURCES viewer/viewer_test.cpp
-    LIBS qt_image qt_common)
+    SOURCES viewer/viewer_test.cpp viewer/camera_test.cpp ${PROJECT_SOURCE_DIR}/samples/viewer/camera.cpp
+    LIBS quintess)
+  target_include_directories(test_viewer PRIVATE ${PROJECT_SOURCE_DIR}/samples/viewer)
   target_compile_definitions(test_viewer PRIVATE
     QUINTESS_CLI="$<TARGET_FILE:quintess_cli>"
     QUINTESS_VIEWER="$<TARGET_FILE:quintess-viewer>"
