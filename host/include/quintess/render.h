@@ -49,13 +49,17 @@ enum class RenderShading : uint32_t {
 /// The CLI spelling: "lit", "normals", "zebra", "isophotes", "mean-curvature",
 /// "gaussian-curvature", "g1-error", "patch-id".
 const char* renderShadingName(RenderShading shading);
+/// The mode of a CLI spelling; nullopt for anything else.
 std::optional<RenderShading> parseRenderShading(std::string_view name);
 
 /// A perspective camera in world units.
 struct RenderCamera {
-    glm::dvec3 eye{0.0, 0.0, 1.0}, target{0.0}, up{0.0, 1.0, 0.0};
-    double fovYDegrees = 35.0;
-    double nearPlane = 0.01, farPlane = 100.0;
+    glm::dvec3 eye{0.0, 0.0, 1.0};    ///< eye position
+    glm::dvec3 target{0.0};           ///< the point looked at (image centre)
+    glm::dvec3 up{0.0, 1.0, 0.0};     ///< world direction that appears upwards
+    double fovYDegrees = 35.0;        ///< vertical field of view
+    double nearPlane = 0.01;          ///< distance of the near clipping plane
+    double farPlane = 100.0;          ///< distance of the far clipping plane
 };
 
 /// Column-vector view-projection matrix into Vulkan clip space (y down, z in [0, 1]).
@@ -63,9 +67,11 @@ glm::dmat4 viewProjection(const RenderCamera& camera, double aspect);
 
 /// Options of renderPatchesToImage (and the CLI flags of the same names).
 struct RenderOptions {
-    uint32_t width = 800, height = 600;
+    uint32_t width = 800;  ///< image width in pixels
+    uint32_t height = 600; ///< image height in pixels
     /// Camera orbit about the bounding-box centre (degrees, see the convention above).
-    double yawDegrees = 30.0, pitchDegrees = 20.0;
+    double yawDegrees = 30.0;
+    double pitchDegrees = 20.0; ///< see yawDegrees
     /// Eye distance from the bounding-box centre in world units; <= 0: the bounding sphere
     /// just fits the narrower field of view (with a 5% margin).
     double distance = 0.0;
@@ -78,8 +84,8 @@ struct RenderOptions {
     float adaptivePixels = 8.0f;
     /// Samples per pixel: 1, 2, 4, 8 (what the device supports).
     uint32_t msaa = 1;
-    glm::vec3 background{1.0f, 1.0f, 1.0f};
-    RenderShading shading = RenderShading::Lit;
+    glm::vec3 background{1.0f, 1.0f, 1.0f}; ///< clear colour, linear 0..1
+    RenderShading shading = RenderShading::Lit; ///< shading mode
     bool wireframe = false;  ///< tessellation lines (second pass, polygon mode LINE)
     bool controlNet = false; ///< the control polygons of the patches
     bool meshEdges = false;  ///< the patch boundaries (the input mesh's edges on the surface)
@@ -89,7 +95,8 @@ struct RenderOptions {
     /// oriented surfaces: through a crack the viewer then sees the background, not the inside.
     bool cullBackFaces = false;
     /// Curvature map range; min == max: automatic (2nd to 98th percentile of CPU samples).
-    double curvatureMin = 0.0, curvatureMax = 0.0;
+    double curvatureMin = 0.0;
+    double curvatureMax = 0.0; ///< see curvatureMin
 };
 
 /// Auto-framing: the camera renderPatchesToImage uses for `options` on this bounding box.
@@ -99,9 +106,10 @@ RenderCamera frameCamera(const BoundingBox& box, const RenderOptions& options);
 struct RenderStats {
     double setupSeconds = 0.0;  ///< pipelines (first lavapipe compile: ~20 s), buffers, CPU data
     double drawSeconds = 0.0;   ///< submission to readback done
-    uint32_t patches = 0;
-    double mapMin = 0.0, mapMax = 0.0; ///< the curvature range used (curvature modes)
-    std::string device;
+    uint32_t patches = 0;       ///< patches drawn
+    double mapMin = 0.0;        ///< low end of the curvature range used (curvature modes)
+    double mapMax = 0.0;        ///< high end of the curvature range used
+    std::string device;         ///< the Vulkan device's name
 };
 
 /// Renders `table` offscreen and reads the image back (RGBA8, alpha 255). Errors: invalid
@@ -114,39 +122,46 @@ Result<Image> renderPatchesToImage(VulkanContext& ctx, const PatchTable& table,
 
 /// What a PatchRenderer's pipelines are created for.
 struct PatchRendererDesc {
-    VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
-    VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
-    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;       ///< colour attachment format
+    VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;           ///< depth attachment format
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT; ///< rasterization samples
     /// A caller's render pass: the pipelines are made for it (formats above ignored);
     /// VK_NULL_HANDLE: dynamic rendering with the formats above.
     VkRenderPass renderPass = VK_NULL_HANDLE;
-    uint32_t subpass = 0;
+    uint32_t subpass = 0; ///< the subpass of renderPass
     /// Cull back faces of the surface (see RenderOptions::cullBackFaces).
     bool cullBackFaces = false;
     /// Which overlay pipelines to build (each is a pipeline compile; lavapipe compiles slowly).
     bool wireframe = true;
-    bool controlNet = true;
+    bool controlNet = true; ///< see wireframe
 };
 
 /// Per-draw parameters of recordPatchDraw.
 struct PatchDrawParams {
-    RenderCamera camera;
+    RenderCamera camera;           ///< the view
     VkExtent2D viewport{800, 600}; ///< pixels; adaptive levels and the projection use it
     float level = 0.0f;            ///< > 0: uniform
-    float adaptivePixels = 8.0f;
-    RenderShading shading = RenderShading::Lit;
-    bool wireframe = false, controlNet = false, meshEdges = false;
+    float adaptivePixels = 8.0f;   ///< adaptive levels when level <= 0 (RenderOptions)
+    RenderShading shading = RenderShading::Lit; ///< shading mode
+    bool wireframe = false;        ///< overlay: tessellation lines (needs desc.wireframe)
+    bool controlNet = false;       ///< overlay: control nets (needs desc.controlNet)
+    bool meshEdges = false;        ///< overlay: patch boundaries
     /// Curvature map range; min == max: the renderer's automatic range for the mode.
-    double curvatureMin = 0.0, curvatureMax = 0.0;
+    double curvatureMin = 0.0;
+    double curvatureMax = 0.0;     ///< see curvatureMin
 };
 
 /// GPU buffers of one patch table (control points, indices, the CPU-computed normal jumps
 /// along edges, control-net lines), its pipelines and descriptor set. Opaque.
 struct PatchRenderer;
+/// Frees everything createPatchRenderer made (the GPU must be done with it). Null is ignored.
 void destroyPatchRenderer(PatchRenderer* renderer);
+/// unique_ptr deleter calling destroyPatchRenderer.
 struct PatchRendererDeleter {
+    /// Destroys `r`.
     void operator()(PatchRenderer* r) const { destroyPatchRenderer(r); }
 };
+/// Owning handle of a PatchRenderer.
 using PatchRendererPtr = std::unique_ptr<PatchRenderer, PatchRendererDeleter>;
 
 /// Uploads the table and builds the pipelines. The context must outlive the renderer.
@@ -163,7 +178,8 @@ void recordPatchDraw(const PatchRenderer& renderer, VkCommandBuffer cmd, const P
 void autoCurvatureRange(const PatchRenderer& renderer, RenderShading shading, double* lo, double* hi);
 
 /// log10 of the normal-jump angle (radians) at the ends of the g1-error heat map.
-constexpr double kG1ErrorLog10Min = -7.0, kG1ErrorLog10Max = -1.0;
+constexpr double kG1ErrorLog10Min = -7.0;
+constexpr double kG1ErrorLog10Max = -1.0; ///< see kG1ErrorLog10Min
 
 /// Draws a colour legend for `shading` (curvature: [lo, hi]; g1-error: the fixed log range)
 /// into the right edge of `image`; text in black or white, whichever contrasts `background`.
