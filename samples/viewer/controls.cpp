@@ -75,7 +75,7 @@ const char* helpText() {
 }
 
 std::string windowTitle(const std::string& file, uint32_t patches, const char* patchType, const ViewState& s,
-                        double frameMs) {
+                        double frameMs, const std::string& mapRange) {
     std::string name = file;
     if (const size_t slash = name.find_last_of('/'); slash != std::string::npos) name = name.substr(slash + 1);
     char level[64];
@@ -87,6 +87,7 @@ std::string windowTitle(const std::string& file, uint32_t patches, const char* p
     if (file.empty()) return title + "drop a mesh, BB JSON or patch file - H: help";
     title += name + " - " + std::to_string(patches) + " " + patchType + " patches - " + level + " - " +
              quintess::renderShadingName(s.shading);
+    if (!mapRange.empty()) title += " (" + mapRange + ")";
     if (s.wireframe) title += " + wireframe";
     if (s.controlNet) title += " + control net";
     if (s.meshEdges) title += " + edges";

@@ -37,8 +37,10 @@ KeyAction applyKey(ViewState& state, int glfwKey, int glfwMods);
 
 const char* helpText();
 
-/// "quintess-viewer - torus.json - 64 BB surface patches - level 8 - lit - 12.3 ms - H: help".
+/// "quintess-viewer - torus.json - 64 BB surface patches - level 8 - lit - 12.3 ms - H: help";
+/// `mapRange` (e.g. "H -0.2 .. 1.5", the curvature colour map's ends) follows the shading mode,
+/// standing in for the headless render's legend.
 std::string windowTitle(const std::string& file, uint32_t patches, const char* patchType, const ViewState& state,
-                        double frameMs);
+                        double frameMs, const std::string& mapRange = "");
 
 } // namespace viewer

@@ -258,8 +258,24 @@ int run(const Args& a) {
             const size_t recent = std::min<size_t>(frameMs.size(), 30);
             double sum = 0.0;
             for (size_t i = frameMs.size() - recent; i < frameMs.size(); ++i) sum += frameMs[i];
+            std::string mapRange;
+            if (app.scene.renderer && (view.shading == quintess::RenderShading::MeanCurvature ||
+                                       view.shading == quintess::RenderShading::GaussianCurvature)) {
+                double lo = 0.0, hi = 0.0;
+                quintess::autoCurvatureRange(*app.scene.renderer, view.shading, &lo, &hi);
+                char text[96];
+                std::snprintf(text, sizeof text, "%s %.3g .. %.3g",
+                              view.shading == quintess::RenderShading::MeanCurvature ? "H" : "K", lo, hi);
+                mapRange = text;
+            } else if (view.shading == quintess::RenderShading::G1Error) {
+                char text[96];
+                std::snprintf(text, sizeof text, "normal jump 1e%g .. 1e%g rad", quintess::kG1ErrorLog10Min,
+                              quintess::kG1ErrorLog10Max);
+                mapRange = text;
+            }
             title = viewer::windowTitle(app.scene.path, app.scene.table.patchCount(),
-                                        viewer::patchTypeName(app.scene.table.type), view, sum / double(recent));
+                                        viewer::patchTypeName(app.scene.table.type), view, sum / double(recent),
+                                        mapRange);
             glfwSetWindowTitle(app.window.handle, title.c_str());
             lastTitle = now;
         }

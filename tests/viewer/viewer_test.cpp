@@ -190,6 +190,12 @@ TEST_F(Viewer, AValidationMessageFailsTheRun) {
     EXPECT_FALSE(fs::exists(shot));
 }
 
+TEST_F(Viewer, CurvatureModeTitleNamesTheMapRange) {
+    CliResult r = runViewer(data("bb/torus.json") + " --size 160x120 --frames 2 --shading mean-curvature --validation");
+    expectClean(r);
+    EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(mean-curvature \(H -?[0-9.e+-]+ \.\. -?[0-9.e+-]+\))"))) << r.out;
+}
+
 TEST_F(Viewer, ReportsFrameTimesAndPatchCounts) {
     CliResult r = runViewer(data("bb/torus.json") + " --size 200x150 --frames 12 --level 6 --validation");
     expectClean(r);
@@ -208,6 +214,11 @@ TEST_F(Viewer, WithoutADisplayFailsWithAClearError) {
     EXPECT_NE(r.err.find("cannot open a window"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("DISPLAY is unset"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("xvfb-run"), std::string::npos) << r.err;
+    // A display that names no X server: the same clear failure, with GLFW's reason.
+    CliResult bad = runCommand("env DISPLAY=:4711 " + std::string(QUINTESS_VIEWER) + " --frames 1");
+    EXPECT_EQ(bad.exitCode, 2) << bad.out << bad.err;
+    EXPECT_NE(bad.err.find("cannot open a window: glfwInit failed"), std::string::npos) << bad.err;
+    EXPECT_NE(bad.err.find(":4711"), std::string::npos) << bad.err;
 }
 
 TEST_F(Viewer, BadInputFailsWithItsNameAndShutsDown) {
