@@ -141,7 +141,8 @@ TEST_F(Viewer, ResizedWindowRecreatesTheSwapchainAndMatchesAtTheNewSize) {
     CliResult v = runViewer(data("bb/torus.json") + " --size 200x150 --resize-to 300x220 --yaw 40 --pitch 25 --level 8"
                             " --frames 8 --screenshot " + shot + " --validation");
     expectClean(v);
-    EXPECT_NE(v.out.find("swapchain 300x220, recreated 1 times"), std::string::npos) << v.out;
+    // At least one recreation (the X server may deliver the resize in more than one step).
+    EXPECT_TRUE(std::regex_search(v.out, std::regex(R"(swapchain 300x220, recreated [1-9]\d* times)"))) << v.out;
     CliResult r = runCli("render " + data("bb/torus.json") + " -o " + ref +
                          " --size 300x220 --yaw 40 --pitch 25 --level 8 --validation");
     ASSERT_EQ(r.exitCode, 0) << r.err;
