@@ -12,3 +12,7 @@ set_tests_properties(vk_no_driver PROPERTIES TIMEOUT 60 ENVIRONMENT
 quintess_add_gtest(NAME test_vk_cli TIMEOUT 300 SOURCES vk/cli_test.cpp LIBS qt_common)
 target_compile_definitions(test_vk_cli PRIVATE QUINTESS_CLI="$<TARGET_FILE:quintess_cli>")
 add_dependencies(test_vk_cli quintess_cli)
+# Compute evaluator vs CPU on real data (G1 patches of every mesh, BB grids with every end
+# condition, the shipped BB documents): added to test_vk, which then also needs the builders.
+target_sources(test_vk PRIVATE vk/real_data_compute_test.cpp)
+target_link_libraries(test_vk PRIVATE qt_g1 qt_mesh qt_bb)

@@ -1,0 +1,223 @@
+// The compute evaluator against the CPU reference on real data: G1 quintic patches built from
+// every mesh of tests/data/meshes, BB surfaces and curves built from random rational grids with
+// every end condition, and the shipped BB documents of tests/data/bb. Tolerances (issue 5):
+// position <= 1e-5 of the bounding-box diagonal, normal angle <= 1e-4 rad. Derivatives are
+// compared relative to the largest CPU derivative of the same order over the batch: first
+// derivatives <= 1e-5, second derivatives <= 5e-4. The GPU stores the control points in float,
+// so a second derivative (a second difference of control points, 20 (b0 - 2 b1 + b2)) carries an
+// error of order float eps * coordinate magnitude / patch size^2: largest on the finest mesh
+// (cgal_mushroom, 4608 patches: 8.6e-5 measured), hence 5e-4 rather than the 1e-5 of d1.
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "bb/bb_test_util.h"
+#include "quintess/bb_spline.h"
+#include "quintess/g1_quintic.h"
+#include "quintess/gpu_evaluator.h"
+#include "quintess/mesh.h"
+#include "vk_test_util.h"
+
+namespace quintess {
+namespace {
+
+/// Largest GPU-vs-CPU differences over a batch (see the file comment for the normalisation).
+struct Figures {
+    double position = 0, first = 0, second = 0, normalAngle = 0;
+    size_t points = 0;
+    void merge(const Figures& o) {
+        position = std::max(position, o.position);
+        first = std::max(first, o.first);
+        second = std::max(second, o.second);
+        normalAngle = std::max(normalAngle, o.normalAngle);
+        points += o.points;
+    }
+};
+
+constexpr double kPositionTol = 1e-5, kNormalTol = 1e-4, kFirstTol = 1e-5, kSecondTol = 5e-4;
+
+// Interleaved output: position, du, dv, normal, duu, duv, dvv = 21 doubles per point.
+constexpr int kStride = 21;
+enum Slot { kPos = 0, kDu = 3, kDv = 6, kNormal = 9, kDuu = 12, kDuv = 15, kDvv = 18 };
+
+EvalOutputs wire(std::vector<double>& buf) {
+    EvalOutputs e;
+    double* b = buf.data();
+    e.position = b; e.positionDesc = {kPos, 3, kStride};
+    e.du = b;       e.duDesc = {kDu, 3, kStride};
+    e.dv = b;       e.dvDesc = {kDv, 3, kStride};
+    e.normal = b;   e.normalDesc = {kNormal, 3, kStride};
+    e.duu = b;      e.duuDesc = {kDuu, 3, kStride};
+    e.duv = b;      e.duvDesc = {kDuv, 3, kStride};
+    e.dvv = b;      e.dvvDesc = {kDvv, 3, kStride};
+    return e;
+}
+
+void expectWithinTolerance(const Figures& f, bool curve, const std::string& what) {
+    SCOPED_TRACE(what);
+    EXPECT_GT(f.points, 0u);
+    EXPECT_LE(f.position, kPositionTol);
+    EXPECT_LE(f.first, kFirstTol);
+    EXPECT_LE(f.second, kSecondTol);
+    if (!curve) {
+        EXPECT_LE(f.normalAngle, kNormalTol);
+    }
+}
+
+class RealDataComputeTest : public test::VulkanTest {
+protected:
+    void SetUp() override {
+        test::VulkanTest::SetUp();
+        ASSERT_NE(ctx, nullptr);
+        Result<GpuEvaluator> e = createGpuEvaluator(*ctx);
+        ASSERT_TRUE(e.ok()) << e.error().message;
+        evaluator = *e;
+        haveEvaluator = true;
+    }
+    void TearDown() override {
+        if (ctx && haveEvaluator) destroyGpuEvaluator(*ctx, evaluator);
+        test::VulkanTest::TearDown();
+    }
+
+    /// Evaluates `coords` on the GPU and the CPU (every output, second derivatives included) and
+    /// returns the largest differences; prints one figures line.
+    Figures compare(const PatchTable& table, const std::vector<PatchCoord>& coords, const std::string& what) {
+        Figures f;
+        Result<GpuPatchTable> g = uploadPatchTable(*ctx, table);
+        EXPECT_TRUE(g.ok()) << what << ": " << (g.ok() ? "" : g.error().message);
+        if (!g) return f;
+        const size_t n = coords.size();
+        std::vector<double> gpu(n * kStride), cpu(n * kStride);
+        const auto t0 = std::chrono::steady_clock::now();
+        Status s = evaluatePatchesGpu(*ctx, evaluator, *g, coords.data(), n, wire(gpu));
+        const auto t1 = std::chrono::steady_clock::now();
+        EXPECT_TRUE(s.ok()) << what << ": " << (s.ok() ? "" : s.error().message);
+        destroyGpuPatchTable(*ctx, *g);
+        if (!s.ok()) return f;
+        evaluatePatches(table, coords.data(), n, wire(cpu));
+
+        auto v3 = [&](const std::vector<double>& b, size_t i, int at) {
+            return glm::dvec3(b[i * kStride + at], b[i * kStride + at + 1], b[i * kStride + at + 2]);
+        };
+        const double diag = boundingBox(table).diagonal();
+        double maxFirst = 0, maxSecond = 0;
+        for (size_t i = 0; i < n; ++i) {
+            maxFirst = std::max({maxFirst, glm::length(v3(cpu, i, kDu)), glm::length(v3(cpu, i, kDv))});
+            maxSecond = std::max({maxSecond, glm::length(v3(cpu, i, kDuu)), glm::length(v3(cpu, i, kDuv)),
+                                  glm::length(v3(cpu, i, kDvv))});
+        }
+        EXPECT_GT(diag, 0.0) << what;
+        EXPECT_GT(maxFirst, 0.0) << what;
+        if (maxSecond == 0.0) maxSecond = 1.0; // flat data: compare absolutely
+        const bool curve = table.type == PatchType::BBCurve;
+        for (size_t i = 0; i < n; ++i) {
+            f.position = std::max(f.position, glm::length(v3(gpu, i, kPos) - v3(cpu, i, kPos)) / diag);
+            for (int at : {kDu, kDv})
+                f.first = std::max(f.first, glm::length(v3(gpu, i, at) - v3(cpu, i, at)) / maxFirst);
+            for (int at : {kDuu, kDuv, kDvv})
+                f.second = std::max(f.second, glm::length(v3(gpu, i, at) - v3(cpu, i, at)) / maxSecond);
+            if (!curve) f.normalAngle = std::max(f.normalAngle, test::angleBetween(v3(gpu, i, kNormal), v3(cpu, i, kNormal)));
+        }
+        f.points = n;
+        std::printf("[ figures  ] %s: %zu patches, %zu points: position %.3g of bbox diag, d1 %.3g, d2 %.3g "
+                    "(rel. to max |d| of that order), normal %.3g rad; GPU %.0f ms incl. upload/readback\n",
+                    what.c_str(), size_t(table.patchCount()), n, f.position, f.first, f.second, f.normalAngle,
+                    1e3 * std::chrono::duration<double>(t1 - t0).count());
+        return f;
+    }
+
+    GpuEvaluator evaluator;
+    bool haveEvaluator = false;
+};
+
+const std::string kData = QUINTESS_TEST_DATA_DIR;
+
+std::vector<std::filesystem::path> filesIn(const std::string& dir, const std::string& ext) {
+    std::vector<std::filesystem::path> files;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+        if (e.is_regular_file() && e.path().extension() == ext) files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+// Every mesh of tests/data/meshes -> G1 quintic patches -> 15 points per patch (3 corners + 12
+// random), GPU vs CPU.
+TEST_F(RealDataComputeTest, G1PatchesOfEveryMeshMatchCpu) {
+    const auto meshes = filesIn(kData + "/meshes", ".obj");
+    ASSERT_GE(meshes.size(), 5u) << "tests/data/meshes";
+    Figures all;
+    for (const auto& path : meshes) {
+        Result<TriangleMesh> mesh = readMesh(path.string());
+        ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+        Result<PatchTable> table = buildG1Patches(*mesh);
+        ASSERT_TRUE(table.ok()) << path << ": " << table.error().message;
+        const Figures f = compare(*table, test::randomCoords(*table, 12, 17), "G1 " + path.filename().string());
+        expectWithinTolerance(f, false, path.filename().string());
+        all.merge(f);
+    }
+    std::printf("[ figures  ] all meshes: %zu points: position %.3g, d1 %.3g, d2 %.3g, normal %.3g rad\n",
+                all.points, all.position, all.first, all.second, all.normalAngle);
+}
+
+constexpr EndCondition kModes[] = {EndCondition::Natural, EndCondition::Closed, EndCondition::Given};
+
+// Random rational grids (wavy height fields, weights in [0.6, 1.6]) for every pair of end
+// conditions, two grid sizes each.
+TEST_F(RealDataComputeTest, RandomRationalBBSurfacesEveryEndConditionMatchCpu) {
+    std::mt19937 rng(11);
+    Figures all;
+    for (int trial = 0; trial < 2; ++trial)
+        for (EndCondition eu : kModes)
+            for (EndCondition ev : kModes) {
+                const uint32_t rows = 5 + trial, cols = 4 + 2 * trial;
+                const auto p = bbtest::wavyGrid(rows, cols, rng);
+                const auto w = bbtest::randomWeights(p.size(), rng);
+                Result<BBSpline> s = buildBBSplineSurface(rows, cols, p, w, eu, ev);
+                const std::string what = std::string("BB surface ") + std::to_string(rows) + "x" +
+                                         std::to_string(cols) + " u " + endConditionName(eu) + ", v " +
+                                         endConditionName(ev);
+                ASSERT_TRUE(s.ok()) << what << ": " << s.error().message;
+                const Figures f = compare(s->table, test::randomCoords(s->table, 40, 3 + trial), what);
+                expectWithinTolerance(f, false, what);
+                all.merge(f);
+            }
+    std::printf("[ figures  ] all random BB surfaces: %zu points: position %.3g, d1 %.3g, d2 %.3g, normal %.3g rad\n",
+                all.points, all.position, all.first, all.second, all.normalAngle);
+}
+
+TEST_F(RealDataComputeTest, RandomRationalBBCurvesEveryEndConditionMatchCpu) {
+    std::mt19937 rng(5);
+    Figures all;
+    for (EndCondition end : kModes)
+        for (uint32_t n : {5u, 9u}) {
+            const auto p = bbtest::randomCurvePoints(n, rng);
+            const auto w = bbtest::randomWeights(n, rng, 0.4, 1.1);
+            Result<BBSpline> s = buildBBSplineCurve(p, w, end);
+            const std::string what = std::string("BB curve ") + std::to_string(n) + " points, " + endConditionName(end);
+            ASSERT_TRUE(s.ok()) << what << ": " << s.error().message;
+            const Figures f = compare(s->table, test::randomCoords(s->table, 100, n), what);
+            expectWithinTolerance(f, true, what);
+            all.merge(f);
+        }
+    std::printf("[ figures  ] all random BB curves: %zu points: position %.3g, d1 %.3g, d2 %.3g\n", all.points,
+                all.position, all.first, all.second);
+}
+
+// The shipped documents through the library's own reader and builder (what `quintess bb` does).
+TEST_F(RealDataComputeTest, ShippedBBDocumentsMatchCpu) {
+    const auto docs = filesIn(kData + "/bb", ".json");
+    ASSERT_GE(docs.size(), 8u) << "tests/data/bb";
+    for (const auto& path : docs) {
+        Result<BBSplineInput> in = readBBSplineJson(path.string());
+        ASSERT_TRUE(in.ok()) << in.error().message;
+        Result<BBSpline> s = buildBBSpline(*in);
+        ASSERT_TRUE(s.ok()) << path << ": " << s.error().message;
+        const Figures f = compare(s->table, test::randomCoords(s->table, 60, 23), "BB " + path.filename().string());
+        expectWithinTolerance(f, in->curve, path.filename().string());
+    }
+}
+
+} // namespace
+} // namespace quintess
