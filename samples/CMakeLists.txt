@@ -23,3 +23,8 @@ if(glfw3_FOUND)
 else()
   message(STATUS "GLFW 3.3 not found (libglfw3-dev): quintess-viewer is not built")
 endif()
+
+# The "embed quintess in your renderer" sample (no window: renders offscreen, writes a PNG).
+# Links the installed library target like an application would. Its ctest is in tests/vk/tests.cmake.
+add_executable(quintess-embed-sample embed/main.cpp)
+target_link_libraries(quintess-embed-sample PRIVATE quintess quintess_build_flags)

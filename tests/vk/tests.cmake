@@ -16,3 +16,11 @@ add_dependencies(test_vk_cli quintess_cli)
 # condition, the shipped BB documents): added to test_vk, which then also needs the builders.
 target_sources(test_vk PRIVATE vk/real_data_compute_test.cpp)
 target_link_libraries(test_vk PRIVATE qt_g1 qt_mesh qt_bb)
+# The embed sample end to end (headless, validation on): exit 0 (3 = validation messages) and the
+# PNG it wrote shows the object (>= 2000 of 256x256 pixels differ from the background).
+if(TARGET quintess-embed-sample)
+  add_test(NAME vk_embed_sample
+    COMMAND quintess-embed-sample ${PROJECT_SOURCE_DIR}/tests/data/meshes/loop_toroidal_tet.obj
+            ${CMAKE_CURRENT_BINARY_DIR}/embed_sample.png --size 256 --validation --min-pixels 2000)
+  set_tests_properties(vk_embed_sample PROPERTIES TIMEOUT 180 ENVIRONMENT "${QUINTESS_TEST_ENV}")
+endif()
