@@ -18,7 +18,7 @@ function(quintess_add_shaders)
     set(spv ${out_dir}/${name}.spv)
     set(hdr ${out_dir}/${name}.h)
     add_custom_command(
-      OUTPUT ${hdr} ${spv}
+      OUTPUT ${spv} ${hdr}
       COMMAND Vulkan::glslangValidator -V --target-env vulkan1.1 -I${ARG_INCLUDE_DIR}
               --depfile ${hdr}.d -o ${spv} ${abs}
       COMMAND ${SPIRV_VAL} --target-env vulkan1.1 ${spv}

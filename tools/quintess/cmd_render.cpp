@@ -14,16 +14,10 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "quintess/bb_spline.h"
-#include "quintess/g1_quintic.h"
-#include "quintess/mesh.h"
-#include "quintess/mesh_topology.h"
-#include "quintess/pn_triangles.h"
+#include "load_patches.h"
 #include "quintess/render.h"
-#include "../../host/src/common/atomic_file.h"
 
 namespace quintess::cli {
 namespace {
@@ -35,18 +29,6 @@ struct RenderArgs {
     uint32_t msaa = 1;
     bool wireframe = false, controlNet = false, meshEdges = false, noLegend = false, validation = false;
 };
-
-std::string lower(std::string s) {
-    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-
-std::string extensionOf(const std::string& path) {
-    const size_t dot = path.find_last_of('.');
-    const size_t slash = path.find_last_of('/');
-    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-    return lower(path.substr(dot));
-}
 
 Result<std::vector<double>> parseList(const std::string& text, size_t count, const std::string& what) {
     std::vector<double> values;
@@ -86,89 +68,7 @@ Result<glm::vec3> parseBackground(const std::string& text) {
     return c;
 }
 
-Result<PatchTable> patchesFromMesh(const std::string& path, const std::string& kind) {
-    Result<TriangleMesh> mesh = readMesh(path);
-    if (!mesh) return mesh.error();
-    if (kind == "flat") return buildFlatPatches(*mesh);
-    if (kind == "pn") {
-        Result<MeshTopology> topo = buildTopology(*mesh);
-        if (!topo) return topo.error();
-        Result<std::vector<glm::dvec3>> normals = computeCornerNormals(*mesh, *topo, NormalMode::Auto, {});
-        if (!normals) return normals.error();
-        return buildPNTriangles(*mesh, *topo, *normals);
-    }
-    return buildG1Patches(*mesh);
-}
-
-// The BB JSON input of `quintess bb` (its parser is private to cmd_bb.cpp; this one accepts the
-// same documents and is as strict about the keys).
-Result<PatchTable> patchesFromBBJson(const std::string& path) {
-    using nlohmann::json;
-    Result<std::string> text = detail::readWholeFile(path, size_t(1) << 32);
-    if (!text) return text.error();
-    auto fail = [&](const std::string& why) { return Error{"'" + path + "': " + why}; };
-    json doc;
-    try {
-        doc = json::parse(*text);
-    } catch (const json::exception& e) {
-        return fail(std::string("malformed JSON: ") + e.what());
-    }
-    if (!doc.is_object() || !doc.contains("kind") || !doc["kind"].is_string())
-        return fail("expected an object with \"kind\" (\"surface\" or \"curve\")");
-    const std::string kind = doc["kind"].get<std::string>();
-    if (kind != "surface" && kind != "curve") return fail("\"kind\" must be \"surface\" or \"curve\"");
-    const bool curve = kind == "curve";
-    auto end = [&](const char* key) -> Result<EndCondition> {
-        if (!doc.contains(key) || !doc[key].is_string()) return fail(std::string("missing \"") + key + "\"");
-        const std::string s = doc[key].get<std::string>();
-        if (s == "natural") return EndCondition::Natural;
-        if (s == "closed") return EndCondition::Closed;
-        if (s == "given") return EndCondition::Given;
-        return fail(std::string("\"") + key + "\" must be \"natural\", \"closed\" or \"given\"");
-    };
-    if (!doc.contains("points") || !doc["points"].is_array()) return fail("\"points\" must be an array of [x, y, z]");
-    std::vector<glm::dvec3> points;
-    for (const json& p : doc["points"]) {
-        if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
-            return fail("points[" + std::to_string(points.size()) + "] must be [x, y, z]");
-        points.push_back({p[0].get<double>(), p[1].get<double>(), p[2].get<double>()});
-    }
-    std::vector<double> weights;
-    if (doc.contains("weights")) {
-        if (!doc["weights"].is_array()) return fail("\"weights\" must be an array of numbers");
-        for (const json& w : doc["weights"]) {
-            if (!w.is_number()) return fail("weights[" + std::to_string(weights.size()) + "] is not a number");
-            weights.push_back(w.get<double>());
-        }
-    }
-    Result<BBSpline> s = Error{""};
-    if (curve) {
-        Result<EndCondition> e = end("end");
-        if (!e) return e.error();
-        s = buildBBSplineCurve(points, weights, *e);
-    } else {
-        auto count = [&](const char* key) -> long long {
-            return doc.contains(key) && doc[key].is_number_integer() ? doc[key].get<long long>() : -1;
-        };
-        const long long rows = count("rows"), cols = count("cols");
-        if (rows < 1 || cols < 1 || rows > 1000000000 || cols > 1000000000)
-            return fail("\"rows\" and \"cols\" must be positive integers");
-        Result<EndCondition> u = end("u");
-        if (!u) return u.error();
-        Result<EndCondition> v = end("v");
-        if (!v) return v.error();
-        s = buildBBSplineSurface(uint32_t(rows), uint32_t(cols), points, weights, *u, *v);
-    }
-    if (!s) return fail(s.error().message);
-    return std::move(s->table);
-}
-
-Result<PatchTable> loadInput(const RenderArgs& a) {
-    const std::string ext = extensionOf(a.input);
-    if (ext == ".obj" || ext == ".off" || ext == ".ply") return patchesFromMesh(a.input, a.patches);
-    if (ext == ".json") return patchesFromBBJson(a.input);
-    return readPatchFile(a.input);
-}
+Result<PatchTable> loadInput(const RenderArgs& a) { return tools::loadPatches(a.input, a.patches); }
 
 int runRender(const RenderArgs& a, bool patchesGiven) {
     RenderOptions o;
@@ -206,8 +106,8 @@ int runRender(const RenderArgs& a, bool patchesGiven) {
     o.controlNet = a.controlNet;
     o.meshEdges = a.meshEdges;
     o.legend = !a.noLegend;
-    if (extensionOf(a.output) != ".png") return fail("render", "-o '" + a.output + "': the output must be a .png file");
-    const std::string ext = extensionOf(a.input);
+    if (tools::fileExtension(a.output) != ".png") return fail("render", "-o '" + a.output + "': the output must be a .png file");
+    const std::string ext = tools::fileExtension(a.input);
     if (patchesGiven && ext != ".obj" && ext != ".off" && ext != ".ply")
         return fail("render", "--patches applies to mesh inputs (.obj, .off, .ply) only");
 
