@@ -43,11 +43,6 @@ endif()
 if(QUINTESS_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
-if(QUINTESS_BUILD_TESTS)
-  enable_testing()
-  add_subdirectory(tests)
-endif()
-
 # API reference: `cmake --build build --target docs` (fails on undocumented public API).
 find_package(Doxygen QUIET)
 if(DOXYGEN_FOUND)
@@ -58,4 +53,9 @@ if(DOXYGEN_FOUND)
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
     COMMENT "Doxygen: API reference from host/include/quintess"
     VERBATIM)
+endif()
+
+if(QUINTESS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
 endif()

@@ -15,3 +15,9 @@ add_dependencies(test_cli quintess_cli)
 add_test(NAME cli_doc_examples
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/doc_examples.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:quintess_cli>)
 set_tests_properties(cli_doc_examples PROPERTIES TIMEOUT 600 ENVIRONMENT "${QUINTESS_TEST_ENV}")
+
+# The API reference builds with no Doxygen warning (undocumented public API fails the target).
+if(TARGET docs)
+  add_test(NAME api_docs_doxygen
+    COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target docs)
+endif()

@@ -51,6 +51,7 @@ uint32_t bbPatchStartPoint(uint32_t p, uint32_t n, EndCondition end);
 /// Name of an end condition as used in the JSON input ("natural", "closed", "given").
 const char* endConditionName(EndCondition end);
 
+/// Options of the BB spline builders.
 struct BBSplineOptions {
     /// Build even if a patch denominator cannot be proven safely positive (its minimum is then
     /// still reported). Off by default: such a patch has poles or sign changes.
@@ -59,13 +60,16 @@ struct BBSplineOptions {
     /// patch is located. Positivity is proven regardless of this tolerance.
     double denominatorTolerance = 1e-6;
 
+    /// Sets allowNonPositiveDenominator; returns *this for chaining.
     BBSplineOptions& setAllowNonPositiveDenominator(bool v) { allowNonPositiveDenominator = v; return *this; }
+    /// Sets denominatorTolerance; returns *this for chaining.
     BBSplineOptions& setDenominatorTolerance(double v) { denominatorTolerance = v; return *this; }
 };
 
 /// A built spline: the patch table (with PatchSource filled, so `quintess check` works from the
 /// file alone) and what the builder proved about its denominators.
 struct BBSpline {
+    /// The patches (BBSurface or BBCurve), with PatchSource filled.
     PatchTable table;
     double minDenominator = 0.0;      ///< smallest denominator value over all patches
     uint32_t minDenominatorPatch = 0; ///< the patch where it occurs
@@ -116,7 +120,10 @@ glm::dvec3 bbNaturalPhantomPoint(const glm::dvec3& q0, double w0, const glm::dve
 struct DenominatorBounds {
     double lower = 0.0; ///< certified: the denominator is >= lower on the whole patch
     double upper = 0.0; ///< attained: the denominator equals `upper` at (u, v)
+    /// Patch parameters where `upper` is attained.
+    ///@{
     double u = 0.0, v = 0.0;
+    ///@}
     bool provenPositive = false; ///< lower > 0 (and the patch is safely positive, see below)
 };
 
@@ -136,17 +143,25 @@ DenominatorBounds bbDenominatorBounds(PatchType type, const double* weights, dou
 /// bounding-box diagonal of the grid points. interpMaxError: largest distance between a grid
 /// point that should be interpolated and the patch corner that maps to it, also relative.
 struct BBCheckReport {
+    /// Largest interpolation error, relative (see above).
     double interpMaxError = 0.0;
+    /// Largest C0 / C1 / C2 jumps across joins, relative (see above).
+    ///@{
     double c0MaxJump = 0.0, c1MaxJump = 0.0, c2MaxJump = 0.0;
+    ///@}
+    /// Smallest denominator value over all patches.
     double minDenominator = 0.0;
     /// Largest |second derivative across a natural end| at the end grid points, relative (0 when
     /// no direction is natural); natural ends should make it round-off.
     double naturalEndMaxSecondDerivative = 0.0;
     uint32_t joins = 0;            ///< interior joins measured
+    /// Grid points checked for interpolation.
     uint32_t interpolatedPoints = 0;
+    /// Patches in the table.
     uint32_t patches = 0;
 };
 
+/// Options of checkBBSpline.
 struct BBCheckOptions {
     uint32_t samplesPerJoin = 33; ///< points along each surface join (curves: 1 per join)
 };

@@ -17,8 +17,12 @@ namespace quintess {
 /// A location on a patch. QuinticTriangle: u, v >= 0, u + v <= 1. BB: u, v in [0, 1].
 /// BBCurve: t = u; v is ignored.
 struct PatchCoord {
+    /// Patch index into the PatchTable (< patchCount()).
     uint32_t patch = 0;
+    /// Parameters on the patch (domain above).
+    ///@{
     double u = 0.0, v = 0.0;
+    ///@}
 };
 
 /// Everything the evaluator can compute at one point. Derivatives are with respect to the
@@ -26,9 +30,17 @@ struct PatchCoord {
 /// at a degenerate point (du x dv = 0, e.g. a collapsed corner) it falls back to the normal of
 /// the first non-degenerate second-order expansion, and is zero only if everything vanishes.
 struct PatchSample {
+    /// Point on the surface or curve.
     glm::dvec3 position{0.0};
+    /// First partial derivatives (derivatives >= 1; dv is zero for curves).
+    ///@{
     glm::dvec3 du{0.0}, dv{0.0};
+    ///@}
+    /// Second partial derivatives (derivatives >= 2).
+    ///@{
     glm::dvec3 duu{0.0}, duv{0.0}, dvv{0.0};
+    ///@}
+    /// Unit normal (derivatives >= 1; zero for curves).
     glm::dvec3 normal{0.0};
 };
 
@@ -39,19 +51,45 @@ PatchSample evaluatePatch(const PatchTable& table, const PatchCoord& coord, int 
 /// Where one output goes: element i is written to buffer[offset + i*stride .. +length).
 /// length must be 3 (x, y, z) for every output. A null buffer skips that output.
 struct BufferDescriptor {
+    /// Index (in doubles) of element 0 in the buffer.
     size_t offset = 0;
+    /// Doubles written per element; must be 3.
     size_t length = 3;
+    /// Distance (in doubles) between consecutive elements.
     size_t stride = 3;
 };
 
+/// Output buffers of evaluatePatches: one (buffer, descriptor) pair per quantity; a null
+/// buffer is not written (and its derivative order is not computed unless another output needs it).
 struct EvalOutputs {
+    /// Positions and their layout.
+    ///@{
     double* position = nullptr;  BufferDescriptor positionDesc;
+    ///@}
+    /// First partial d/du and its layout.
+    ///@{
     double* du = nullptr;        BufferDescriptor duDesc;
+    ///@}
+    /// First partial d/dv and its layout.
+    ///@{
     double* dv = nullptr;        BufferDescriptor dvDesc;
+    ///@}
+    /// Second partial d2/du2 and its layout.
+    ///@{
     double* duu = nullptr;       BufferDescriptor duuDesc;
+    ///@}
+    /// Mixed partial d2/dudv and its layout.
+    ///@{
     double* duv = nullptr;       BufferDescriptor duvDesc;
+    ///@}
+    /// Second partial d2/dv2 and its layout.
+    ///@{
     double* dvv = nullptr;       BufferDescriptor dvvDesc;
+    ///@}
+    /// Unit normals and their layout.
+    ///@{
     double* normal = nullptr;    BufferDescriptor normalDesc;
+    ///@}
 };
 
 /// Evaluates `count` coordinates into the given outputs (like Osd::CpuEvaluator::EvalPatches).

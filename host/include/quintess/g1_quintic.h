@@ -31,6 +31,7 @@
 
 namespace quintess {
 
+/// Options of buildG1Patches.
 struct G1Options {
     /// Where vertex normals come from (mesh_topology.h). Auto = file normals if present, else
     /// angle-weighted.
@@ -47,6 +48,7 @@ struct G1Options {
     /// from the default patch, times the triangle area) + pullWeight * (sum of squared changes
     /// of the inner points). Both are scale-free; see g1_solve.cpp.
     double thinPlateWeight = 0.01;
+    /// Weight of the pull term of the objective above (>= 0).
     double pullWeight = 1.0;
     /// The pull in the tangent plane of each point, relative to the pull along its normal:
     /// tangential moves barely change the shape, normal ones do.

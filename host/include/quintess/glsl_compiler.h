@@ -23,7 +23,9 @@ namespace quintess {
 
 /// One embedded GLSL file of shaders/ (name = file name).
 struct GlslSource {
+    /// File name, as used in `#include "name"`.
     std::string_view name;
+    /// The GLSL text.
     std::string_view text;
 };
 
@@ -32,12 +34,14 @@ std::span<const GlslSource> embeddedGlslSources();
 /// The text of one of them; empty if there is none of that name.
 std::string_view findEmbeddedGlsl(std::string_view name);
 
+/// Pipeline stage a GLSL source is compiled for.
 enum class ShaderStage { Vertex, TessControl, TessEvaluation, Geometry, Fragment, Compute };
 
+/// Options of compileGlsl.
 struct GlslCompileOptions {
-    /// Extra files for #include "name", searched before the embedded ones.
+    /// Extra files for \#include "name", searched before the embedded ones.
     std::vector<GlslSource> includes;
-    /// Preprocessor definitions (name, value), as if #define'd before the source.
+    /// Preprocessor definitions (name, value), as if \#define'd before the source.
     std::vector<std::pair<std::string, std::string>> defines;
 };
 

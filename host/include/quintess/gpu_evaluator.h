@@ -22,7 +22,9 @@ namespace quintess {
 
 /// A PatchTable on the GPU (device-local, float).
 struct GpuPatchTable {
+    /// Patch type of the uploaded table.
     PatchType type = PatchType::QuinticTriangle;
+    /// Number of patches.
     uint32_t patchCount = 0;
     GpuBuffer controlPoints;  ///< vec4 per control point
     GpuBuffer controlIndices; ///< uint, pointsPerPatch(type) per patch
@@ -41,21 +43,33 @@ Result<GpuBuffer> uploadPatchCoords(VulkanContext& ctx, const GpuPatchTable& tab
 /// Where one output goes, in floats: element i is written to buffer[offset + i*stride, +length).
 /// length must be 3. A null buffer skips the output.
 struct GpuBufferDescriptor {
+    /// Destination buffer (a storage buffer); VK_NULL_HANDLE skips this output.
     VkBuffer buffer = VK_NULL_HANDLE;
+    /// Index (in floats) of element 0.
     uint32_t offset = 0;
+    /// Floats written per element; must be 3.
     uint32_t length = 3;
+    /// Distance (in floats) between consecutive elements.
     uint32_t stride = 3;
 };
 
+/// Output buffers of recordEvaluatePatches; outputs with a null buffer are skipped.
 struct GpuEvalOutputs {
+    /// Position, first partials, unit normal and second partials.
+    ///@{
     GpuBufferDescriptor position, du, dv, normal, duu, duv, dvv;
+    ///@}
 };
 
 /// The compute pipeline and a descriptor pool for the sets that recordEvaluatePatches allocates.
 struct GpuEvaluator {
+    /// Descriptor set and pipeline layout of evaluate.comp.
     StorageLayout layout;
+    /// The compute pipeline.
     VkPipeline pipeline = VK_NULL_HANDLE;
+    /// Pool of the descriptor sets of recordEvaluatePatches (maxBatches sets).
     VkDescriptorPool pool = VK_NULL_HANDLE;
+    /// Sets allocated since the last resetGpuEvaluator.
     uint32_t setsInUse = 0;
     GpuBuffer dummy; ///< bound to disabled outputs (no nullDescriptor feature needed)
 };

@@ -27,26 +27,37 @@
 
 namespace quintess {
 
+/// Options of createGpuTessellator.
 struct TessellationPipelineOptions {
+    /// Patch type the pipeline draws (one pipeline per type).
     PatchType type = PatchType::QuinticTriangle;
+    /// Fill or wireframe (LINE needs fillModeNonSolid).
     VkPolygonMode polygonMode = VK_POLYGON_MODE_FILL;
     /// A renderer's own fragment stage (inputs: location 0 vec3 world position, location 1
     /// vec3 world normal); VK_NULL_HANDLE: shaders/tess.frag (colour from the normal).
     VkShaderModule fragmentShader = VK_NULL_HANDLE;
     /// Dynamic rendering formats, or a caller's render pass (then the formats are ignored).
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    /// Depth format for dynamic rendering.
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+    /// The caller's render pass; VK_NULL_HANDLE: dynamic rendering.
     VkRenderPass renderPass = VK_NULL_HANDLE;
+    /// Subpass of renderPass the pipeline is used in.
     uint32_t subpass = 0;
     /// Add the geometry capture stage (tess_capture*.geom; needs geometryShader): every
     /// tessellated triangle / segment is appended to the primitive buffer (binding 3).
     bool capturePrimitives = false;
 };
 
+/// A tessellation pipeline for one patch type (createGpuTessellator / destroyGpuTessellator).
 struct GpuTessellator {
+    /// Patch type it draws.
     PatchType type = PatchType::QuinticTriangle;
+    /// Descriptor set and pipeline layout (bind sets of createTessellationSet).
     StorageLayout layout;
+    /// The graphics pipeline.
     VkPipeline pipeline = VK_NULL_HANDLE;
+    /// The geometry capture stage is present.
     bool capturePrimitives = false;
     GpuBuffer dummyCapture; ///< bound when the caller captures nothing
 };
@@ -60,6 +71,7 @@ Result<StorageSet> createTessellationSet(VulkanContext& ctx, const GpuTessellato
                                          const GpuPatchTable& table, VkBuffer capture = VK_NULL_HANDLE,
                                          VkBuffer primitives = VK_NULL_HANDLE);
 
+/// Per-draw parameters of recordTessellatedDraw (sent as push constants).
 struct TessellationParams {
     glm::mat4 viewProjection{1.0f}; ///< world -> clip (column vectors, Vulkan clip space)
     glm::vec2 viewport{1.0f};       ///< pixels, for adaptive levels
@@ -88,6 +100,7 @@ Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx,
 /// A tessellated mesh: triangles (surfaces) or segments (curves), indexed, positions welded.
 struct TessellatedMesh {
     bool lines = false;                 ///< BB curves: `indices` holds 2 per segment
+    /// Welded vertex positions.
     std::vector<glm::dvec3> positions;
     std::vector<glm::dvec3> normals;    ///< unit; zero for curves
     std::vector<uint32_t> indices;      ///< 3 per triangle (or 2 per segment)

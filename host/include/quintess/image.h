@@ -12,10 +12,16 @@ namespace quintess {
 
 /// 8-bit RGBA, rows top to bottom, 4 bytes per pixel.
 struct Image {
+    /// Size in pixels.
+    ///@{
     uint32_t width = 0, height = 0;
+    ///@}
+    /// width * height * 4 bytes.
     std::vector<uint8_t> rgba;
 
+    /// The 4 bytes of pixel (x, y). Precondition: x < width, y < height.
     uint8_t* pixel(uint32_t x, uint32_t y) { return rgba.data() + (size_t(y) * width + x) * 4; }
+    /// The 4 bytes of pixel (x, y). Precondition: x < width, y < height.
     const uint8_t* pixel(uint32_t x, uint32_t y) const { return rgba.data() + (size_t(y) * width + x) * 4; }
 };
 
@@ -25,6 +31,7 @@ Result<Image> readPng(const std::string& path);
 /// Writes a PNG atomically (temporary file + rename): no partial file on failure.
 Status writePng(const Image& image, const std::string& path);
 
+/// Thresholds of diffImages.
 struct ImageDiffOptions {
     /// A pixel is bad when any channel (R, G, B, A) differs by more than this.
     int threshold = 8;
@@ -32,8 +39,11 @@ struct ImageDiffOptions {
     size_t maxBadPixels = 0;
 };
 
+/// What diffImages found.
 struct ImageDiffResult {
+    /// The images differ in width or height (nothing else is compared).
     bool sizeMismatch = false;
+    /// Pixels with a channel difference over ImageDiffOptions::threshold.
     size_t badPixels = 0;
     int maxDifference = 0;   ///< largest per-channel difference over all pixels
     bool same = false;       ///< !sizeMismatch && badPixels <= maxBadPixels

@@ -63,6 +63,7 @@ enum EdgeFlags : uint32_t {
 struct PatchEdge {
     uint32_t neighbourPatch = UINT32_MAX; ///< UINT32_MAX on a boundary
     uint32_t neighbourEdge = UINT32_MAX;  ///< the same edge's index (0..2) in the neighbour
+    /// EdgeFlags bits.
     uint32_t flags = kEdgeBoundary;
 };
 
@@ -77,7 +78,10 @@ struct PatchSource {
     std::vector<uint32_t> cornerVertices; ///< QuinticTriangle: 3 per patch, into points
 
     // BB input: the grid and its end conditions. Curves have rows = 1.
+    /// BB grid size (curves: rows = 1, cols = point count); 0 for meshes.
+    ///@{
     uint32_t rows = 0, cols = 0;
+    ///@}
     EndCondition endU = EndCondition::Natural; ///< along a row (across columns); curves: the end
     EndCondition endV = EndCondition::Natural; ///< along a column (across rows)
 };
@@ -86,12 +90,15 @@ struct PatchSource {
 /// controlIndices.size() == patchCount() * pointsPerPatch(type), every index < controlPoints.size(),
 /// edges is empty or has 3 entries per patch (QuinticTriangle only).
 struct PatchTable {
+    /// Type of every patch in the table.
     PatchType type = PatchType::QuinticTriangle;
     std::vector<glm::dvec4> controlPoints;  ///< homogeneous (wx, wy, wz, w)
     std::vector<uint32_t> controlIndices;   ///< pointsPerPatch(type) per patch
     std::vector<PatchEdge> edges;           ///< QuinticTriangle: 3 per patch (adjacency)
+    /// What the patches were built from (may be empty).
     PatchSource source;
 
+    /// Number of patches (controlIndices.size() / pointsPerPatch(type)).
     uint32_t patchCount() const {
         return uint32_t(controlIndices.size() / pointsPerPatch(type));
     }
@@ -117,7 +124,11 @@ Result<PatchTable> parsePatchFile(std::string_view bytes, const std::string& nam
 /// Axis-aligned bounding box of the (Euclidean) control points' source points, or of the
 /// control points if the source is empty.
 struct BoundingBox {
+    /// Smallest and largest coordinates.
+    ///@{
     glm::dvec3 min{0.0}, max{0.0};
+    ///@}
+    /// Length of the diagonal, max - min.
     double diagonal() const { return glm::length(max - min); }
 };
 BoundingBox boundingBox(const PatchTable& table);

@@ -18,9 +18,13 @@ enum class MemoryUsage {
     HostVisible, ///< mapped for the buffer's lifetime (upload, readback, small dynamic data)
 };
 
+/// A VkBuffer with its own memory allocation (createBuffer / destroyBuffer).
 struct GpuBuffer {
+    /// The buffer handle.
     VkBuffer buffer = VK_NULL_HANDLE;
+    /// Its dedicated memory.
     VkDeviceMemory memory = VK_NULL_HANDLE;
+    /// Size in bytes.
     VkDeviceSize size = 0;
     void* mapped = nullptr;       ///< HostVisible only
     bool hostCoherent = false;    ///< HostVisible: no flush / invalidate needed
@@ -55,12 +59,24 @@ Status submitOneShot(VulkanContext& ctx, const std::function<void(VkCommandBuffe
 /// An offscreen render target: colour (R8G8B8A8_UNORM, sampled/copyable) + depth (D32_SFLOAT),
 /// for dynamic rendering. Both images stay in the layouts below between passes.
 struct OffscreenTarget {
+    /// Size in pixels.
     VkExtent2D extent{};
+    /// Format of the colour image.
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    /// Format of the depth image.
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+    /// The colour and depth images.
+    ///@{
     VkImage color = VK_NULL_HANDLE, depth = VK_NULL_HANDLE;
+    ///@}
+    /// Their memory.
+    ///@{
     VkDeviceMemory colorMemory = VK_NULL_HANDLE, depthMemory = VK_NULL_HANDLE;
+    ///@}
+    /// Views of the whole images (attachments of recordBeginRendering).
+    ///@{
     VkImageView colorView = VK_NULL_HANDLE, depthView = VK_NULL_HANDLE;
+    ///@}
 };
 
 /// Creates the images; they are transitioned to COLOR_ATTACHMENT_OPTIMAL and
@@ -88,7 +104,9 @@ Result<VkShaderModule> createEmbeddedShaderModule(VulkanContext& ctx, std::strin
 /// A descriptor set layout of storage buffers at bindings 0..storageBufferCount-1 (set 0), and a
 /// pipeline layout with it and one push-constant range at offset 0.
 struct StorageLayout {
+    /// Set 0: storage buffers at bindings 0..storageBufferCount-1.
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    /// Pipeline layout: setLayout plus the push-constant range.
     VkPipelineLayout layout = VK_NULL_HANDLE;
 };
 Result<StorageLayout> createStorageLayout(VulkanContext& ctx, uint32_t storageBufferCount,
@@ -97,7 +115,9 @@ void destroyStorageLayout(VulkanContext& ctx, StorageLayout& layout);
 
 /// A descriptor pool + one set of `layout` whose binding i is buffers[i] (whole range).
 struct StorageSet {
+    /// The pool the set was allocated from (owned).
     VkDescriptorPool pool = VK_NULL_HANDLE;
+    /// The descriptor set to bind.
     VkDescriptorSet set = VK_NULL_HANDLE;
 };
 Result<StorageSet> createStorageSet(VulkanContext& ctx, const StorageLayout& layout,
@@ -111,18 +131,32 @@ Result<VkPipeline> createComputePipeline(VulkanContext& ctx, VkPipelineLayout la
 /// modules directly (a module wins over a name). Viewport and scissor are dynamic state.
 /// Rendering: dynamic rendering with the given formats, or a caller's render pass + subpass.
 struct TessellationPipelineDesc {
+    /// Pipeline layout (e.g. StorageLayout::layout).
     VkPipelineLayout layout = VK_NULL_HANDLE;
+    /// Embedded SPIR-V names per stage (findEmbeddedSpirv); empty geometry/fragment: no such stage.
+    ///@{
     std::string_view vertexShader, controlShader, evaluationShader, geometryShader, fragmentShader;
+    ///@}
+    /// Caller-owned modules per stage; a non-null module is used instead of the name.
+    ///@{
     VkShaderModule vertexModule = VK_NULL_HANDLE, controlModule = VK_NULL_HANDLE,
                    evaluationModule = VK_NULL_HANDLE, geometryModule = VK_NULL_HANDLE,
                    fragmentModule = VK_NULL_HANDLE; ///< geometry and fragment are optional
+    ///@}
+    /// Control points per input patch (VkPipelineTessellationStateCreateInfo).
     uint32_t patchControlPoints = 1;
+    /// Fill or line (LINE needs fillModeNonSolid).
     VkPolygonMode polygonMode = VK_POLYGON_MODE_FILL;
+    /// Face culling.
     VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
+    /// Depth test (LESS_OR_EQUAL) and depth write when true.
     bool depthTest = true;
+    /// Colour attachment format for dynamic rendering.
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    /// Depth attachment format for dynamic rendering.
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     VkRenderPass renderPass = VK_NULL_HANDLE; ///< if set, colorFormat/depthFormat are ignored
+    /// Subpass of renderPass.
     uint32_t subpass = 0;
 };
 Result<VkPipeline> createTessellationPipeline(VulkanContext& ctx, const TessellationPipelineDesc& desc);

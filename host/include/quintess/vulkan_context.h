@@ -23,7 +23,7 @@
 
 namespace quintess {
 
-/// "VK_ERROR_DEVICE_LOST" etc.; "VkResult(<n>)" for values it does not know.
+/// "VK_ERROR_DEVICE_LOST" etc.; "VkResult(\<n\>)" for values it does not know.
 const char* vkResultName(VkResult result);
 
 /// Features quintess requires by default; their names are VkPhysicalDeviceFeatures members.
@@ -36,6 +36,7 @@ inline const std::vector<std::string> kDefaultOptionalFeatures = {
     "shaderFloat64", "geometryShader", "wideLines", "fragmentStoresAndAtomics",
     "pipelineStatisticsQuery"};
 
+/// Options of createVulkanContext.
 struct VulkanContextOptions {
     /// Enable VK_LAYER_KHRONOS_validation and a debug messenger that records every warning and
     /// error of the validation layer. Also enabled by env QUINTESS_VALIDATION=1.
@@ -60,40 +61,62 @@ struct VulkanContextOptions {
 
 /// What `quintess info` prints and what the evaluators need to know about the device.
 struct VulkanDeviceInfo {
-    uint32_t index = 0; ///< in vkEnumeratePhysicalDevices order (what QUINTESS_DEVICE=<n> picks)
+    uint32_t index = 0; ///< in vkEnumeratePhysicalDevices order (what QUINTESS_DEVICE=\<n\> picks)
+    /// VkPhysicalDeviceProperties::deviceName.
     std::string name;
+    /// Discrete, integrated, virtual, CPU or other.
     VkPhysicalDeviceType type = VK_PHYSICAL_DEVICE_TYPE_OTHER;
+    /// VkPhysicalDeviceProperties fields of the same names.
+    ///@{
     uint32_t apiVersion = 0, driverVersion = 0, vendorId = 0, deviceId = 0;
+    ///@}
+    /// VkPhysicalDeviceDriverProperties driverName and driverInfo.
     std::string driverName, driverInfo; ///< VkPhysicalDeviceDriverProperties
     VkPhysicalDeviceFeatures supported{}; ///< everything the device offers
     VkPhysicalDeviceFeatures enabled{};   ///< what the context enabled
+    /// VkPhysicalDeviceProperties::limits.
     VkPhysicalDeviceLimits limits{};
+    /// VkPhysicalDeviceSubgroupProperties::subgroupSize.
     uint32_t subgroupSize = 0;
+    /// Stages that support subgroup operations.
     VkShaderStageFlags subgroupStages = 0;
     bool memoryHostCoherentOnly = false; ///< every host-visible memory type is also coherent
 };
 
 /// One message of the validation layer (warnings and errors only).
 struct ValidationMessage {
+    /// Warning or error.
     VkDebugUtilsMessageSeverityFlagBitsEXT severity;
     std::string id; ///< pMessageIdName, e.g. "VUID-vkCmdDraw-None-02699"
+    /// The message text (pMessage).
     std::string text;
 };
 
+/// The Vulkan objects quintess works with (createVulkanContext). Not copyable; the
+/// destructor waits for the device and destroys everything it created.
 struct VulkanContext {
+    /// The instance.
     VkInstance instance = VK_NULL_HANDLE;
+    /// Debug messenger (validation only).
     VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+    /// The chosen physical device.
     VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
+    /// The logical device.
     VkDevice device = VK_NULL_HANDLE;
     uint32_t queueFamily = 0; ///< graphics + compute (+ transfer)
+    /// Queue 0 of queueFamily.
     VkQueue queue = VK_NULL_HANDLE;
     VkCommandPool commandPool = VK_NULL_HANDLE; ///< for one-shot submissions (vk_resources.h)
+    /// The physical device's memory types and heaps.
     VkPhysicalDeviceMemoryProperties memoryProperties{};
+    /// Properties of the chosen device and the enabled features.
     VulkanDeviceInfo info;
+    /// Whether the validation layer is enabled.
     bool validation = false;
 
     /// Written by the messenger callback (any thread); read with the functions below.
     std::mutex validationMutex;
+    /// Recorded validation messages; lock validationMutex to access.
     std::vector<ValidationMessage> validationMessages;
 
     VulkanContext() = default;
