@@ -46,3 +46,8 @@ if(QUINTESS_SHADER_STAGES)
   quintess_embed_glsl_sources(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/qt_glsl_sources.cpp SOURCES ${glsl_sources})
   target_sources(qt_shaders PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/qt_glsl_sources.cpp)
 endif()
+
+# The GLSL sources (stages and includes) for renderers that compose their own stages offline
+# (at run time they are also available embedded: glsl_compiler.h).
+install(FILES ${QUINTESS_SHADER_STAGES} ${QUINTESS_GLSL_INCLUDES}
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/quintess/shaders)

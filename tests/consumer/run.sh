@@ -12,3 +12,11 @@ cmake --build "$work/build" > "$work/build.log"
 LD_LIBRARY_PATH="$work/prefix/lib:${LD_LIBRARY_PATH:-}" "$work/build/consumer"
 # The pkg-config file describes the same library.
 PKG_CONFIG_PATH="$work/prefix/lib/pkgconfig" pkg-config --modversion quintess
+# The GLSL sources are installed for composition (shaders/CMakeLists.txt).
+for f in quintess_shared.h quintess_buffers.glsl quintess_eval.glsl quintess_tess.glsl tess.tesc; do
+  test -f "$work/prefix/share/quintess/shaders/$f" || { echo "missing share/quintess/shaders/$f" >&2; exit 1; }
+done
+# The installed CLI reports the project version.
+version_out=$(LD_LIBRARY_PATH="$work/prefix/lib:${LD_LIBRARY_PATH:-}" "$work/prefix/bin/quintess" --version)
+echo "$version_out"
+grep -q "0\.1\.0" <<< "$version_out" || { echo "quintess --version does not print 0.1.0" >&2; exit 1; }
