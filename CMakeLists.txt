@@ -26,8 +26,9 @@ add_library(quintess_build_flags INTERFACE)
 target_compile_options(quintess_build_flags INTERFACE -Wall -Wextra -Wshadow
   $<$<BOOL:${QUINTESS_WARNINGS_AS_ERRORS}>:-Werror>)
 if(QUINTESS_SANITIZE)
-  target_compile_options(quintess_build_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  target_link_options(quintess_build_flags INTERFACE -fsanitize=address,undefined)
+  # vptr checks need RTTI of every base class; Debian builds glslang without RTTI.
+  target_compile_options(quintess_build_flags INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(quintess_build_flags INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
 include(GNUInstallDirs)
