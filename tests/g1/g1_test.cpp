@@ -23,7 +23,7 @@ namespace {
 constexpr double kG1Angle = 1e-9, kC0Gap = 1e-12, kInterp = 1e-12, kNormal = 1e-9;
 constexpr double kExcursion = 0.75;
 // What the construction achieves on cgal_sphere966 (angle-weighted normals), with a margin.
-constexpr double kSphere966Radial = 1.0e-4, kSphere966NormalDeg = 0.6;
+constexpr double kSphere966Radial = 7.2e-5, kSphere966NormalDeg = 0.45;
 
 struct Built {
     PatchTable table;
@@ -196,8 +196,8 @@ TEST(G1Build, PerturbedSphere) {
     expectExactG1(b);
 }
 
-TEST(G1Build, Valence3And64Fans) {
-    for (uint32_t valence : {3u, 64u}) {
+TEST(G1Build, Valence3And64And360Fans) {
+    for (uint32_t valence : {3u, 64u, 360u}) {
         Built b = buildOrDie(makeFan(valence, 2, 0.3));
         std::printf("    valence %u:\n", valence);
         expectExactG1(b);

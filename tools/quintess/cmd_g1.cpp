@@ -1,4 +1,5 @@
 // quintess g1 MESH -o PATCHES [--normals auto|file|angle|area|loop] [--crease-angle DEG]
+//                             [--x-tolerance RAD]
 //   builds G1 quintic triangle patches (host/include/quintess/g1_quintic.h); patch p is the
 //   p-th triangle after triangulation of MESH.
 // quintess check PATCHES [--json] for QuinticTriangle tables: checkG1Patches below. The JSON keys
@@ -22,6 +23,7 @@ void addG1Command(CLI::App& app, int& exitCode) {
     struct Args {
         std::string mesh, output, normals = "auto";
         double creaseAngle = -1.0;
+        double xTolerance = G1Options{}.xVertexTolerance;
     };
     auto args = std::make_shared<Args>();
     CLI::App* cmd = app.add_subcommand("g1", "Build G1 quintic triangle patches from a triangle mesh");
@@ -32,6 +34,10 @@ void addG1Command(CLI::App& app, int& exitCode) {
         ->check(CLI::IsMember({"auto", "file", "angle", "area", "loop"}));
     cmd->add_option("--crease-angle", args->creaseAngle,
                     "Dihedral angle (degrees) above which an edge is a C0 crease; default: none");
+    cmd->add_option("--x-tolerance", args->xTolerance,
+                    "Snap edge-end cross tangents within this angle (radians) of opposite to "
+                    "exactly opposite (nearly-X vertices); default 0.2")
+        ->check(CLI::Range(0.0, 1.5));
     cmd->callback([args, &exitCode] {
         Result<TriangleMesh> mesh = readMesh(args->mesh);
         if (!mesh) { exitCode = fail("g1", mesh.error().message); return; }
@@ -41,6 +47,7 @@ void addG1Command(CLI::App& app, int& exitCode) {
         G1Options options;
         options.normals = modes.at(args->normals);
         options.creaseAngleDegrees = args->creaseAngle;
+        options.xVertexTolerance = args->xTolerance;
         if (isatty(STDERR_FILENO)) {
             options.progress = [](const char* stage, double fraction) {
                 std::fprintf(stderr, "\rquintess g1: %-12s %3d%%", stage, int(100.0 * fraction));

@@ -50,9 +50,12 @@ struct G1Options {
     double thinPlateWeight = 0.01;
     /// Weight of the pull term of the objective above (>= 0).
     double pullWeight = 1.0;
-    /// The pull in the tangent plane of each point, relative to the pull along its normal:
-    /// tangential moves barely change the shape, normal ones do.
-    double tangentialPull = 1.0;
+    /// Extra factor on the pull of the two middle points of every boundary curve with a G1
+    /// condition. Moving a curve moves both patches and the edge itself, where the defaults are
+    /// most accurate (our tangent rule reproduces circular arcs), so the solve should prefer the
+    /// patches' interior points: on cgal_sphere966, 100 gives radial 7.0e-5 R / normal 0.40 deg
+    /// against 7.6e-5 R / 0.53 deg with 1.
+    double curvePullFactor = 100.0;
     /// Called with (stage name, fraction done in [0, 1]) during the build (may be empty).
     std::function<void(const char* stage, double fraction)> progress;
 };

@@ -18,10 +18,11 @@
 // K = H + A^T A / eps (sparse LDL^T; LU of the KKT matrix as fallback). This is the method of
 // multipliers (Hestenes 1969, Powell 1969) written as refinement, so it converges to the exact
 // constrained minimiser even when A is rank deficient and absorbs factorisation error. Each step
-// is one pair of triangular solves for the three coordinates. Known weakness: nearly dependent
-// equations (edges with lambda_0 ~ lambda_1 and mu_0 ~ mu_1, common on sphere-like meshes)
-// converge slowly; the loop stops when refinement no longer gains and the builder rejects a
-// relative residual above 1e-9.
+// is one pair of triangular solves for the three coordinates. Nearly dependent equations (edges
+// with lambda_0 ~ lambda_1 and mu_0 ~ mu_1, common on sphere-like meshes, and many snapped X
+// vertices) converge slowly, at about eps / (eps + sigma^2) per step, hence the small eps; the
+// loop stops when refinement no longer gains and the builder rejects a relative residual above
+// 1e-9. Known weakness: the global factorisation makes the build superlinear (about n^1.5).
 #include <algorithm>
 #include <cmath>
 
@@ -32,11 +33,16 @@
 namespace quintess::g1 {
 
 namespace {
-// Penalty of the regularised KKT system relative to the mean diagonal of H. Larger converges
-// faster on nearly dependent equations; the refinement absorbs the factorisation error up to
-// condition numbers of about 1e14.
-constexpr double kRegularisation = 1e-10;
+// Regularisations eps of the KKT system, relative to the mean diagonal of H, in the order they
+// are tried (see `attempt` below). With 1e-10 alone, sphere966 hit the 100-step cap at G1 angle
+// 3e-10 rad; 1e-13 reaches 4e-12 rad. 1e-15 factorises too inaccurately: the constraints are met
+// but the minimum is not (the stationarity check below catches that).
+constexpr double kRegularisations[] = {1e-13, 1e-11, 1e-9};
+// A relative residual below which a larger regularisation is not tried.
+constexpr double kGoodEnough = 1e-11;
 constexpr int kMaxIterations = 100;
+// Largest |H delta + A^T y| / |H delta| of an accepted solution.
+constexpr double kStationarity = 1e-6;
 constexpr double kTolerance = 1e-15;
 } // namespace
 
@@ -52,6 +58,8 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
         if (in.isUnknown[i]) column[i] = n++;
 
     // ---- objective (the same n x n matrix for x, y and z) ----
+    std::vector<uint32_t> globalOf(static_cast<size_t>(n));
+    for (size_t i = 0; i < points.size(); ++i) if (column[i] >= 0) globalOf[size_t(column[i])] = uint32_t(i);
     std::vector<Eigen::Triplet<double>> hTriplets;
     hTriplets.reserve(size_t(layout.faceCount) * 36 + size_t(n));
     const auto& bary = patchBary();
@@ -70,7 +78,10 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
             for (int b = 0; b < count; ++b)
                 hTriplets.emplace_back(col[a], col[b],
                                        options.thinPlateWeight * area * K[local[a] * 21 + local[b]]);
-            hTriplets.emplace_back(col[a], col[a], options.pullWeight);
+            // boundary-curve points are numbered before the faces' interior points
+            const bool onCurve = globalOf[size_t(col[a])] < layout.faceBase(0);
+            hTriplets.emplace_back(col[a], col[a],
+                                   options.pullWeight * (onCurve ? options.curvePullFactor : 1.0));
         }
     }
     Eigen::SparseMatrix<double> H(n, n);
@@ -100,10 +111,9 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     double meanDiag = 0.0;
     for (int i = 0; i < n; ++i) meanDiag += H.coeff(i, i);
     meanDiag = n ? meanDiag / n : 1.0;
-    // regularised KKT matrix [H A^T; A -eps I] (quasi-definite)
-    const double eps = kRegularisation / meanDiag;
+    // exact KKT matrix [H A^T; A 0], for the residuals of the refinement
     std::vector<Eigen::Triplet<double>> kTriplets;
-    kTriplets.reserve(size_t(H.nonZeros() + 2 * A.nonZeros() + m));
+    kTriplets.reserve(size_t(H.nonZeros() + 2 * A.nonZeros()));
     for (int k = 0; k < H.outerSize(); ++k)
         for (Eigen::SparseMatrix<double>::InnerIterator itH(H, k); itH; ++itH)
             kTriplets.emplace_back(int(itH.row()), int(itH.col()), itH.value());
@@ -112,24 +122,10 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
             kTriplets.emplace_back(n + int(itA.row()), int(itA.col()), itA.value());
             kTriplets.emplace_back(int(itA.col()), n + int(itA.row()), itA.value());
         }
-    for (int row = 0; row < m; ++row) kTriplets.emplace_back(n + row, n + row, -eps);
     Eigen::SparseMatrix<double> KKT(n + m, n + m);
     KKT.setFromTriplets(kTriplets.begin(), kTriplets.end());
     kTriplets = {};
     if (options.progress) options.progress("factorising", 0.0);
-    // Primary: the SPD normal-equations form K = H + A^T A / eps of the regularised KKT system
-    // (sparse Cholesky, no pivoting, about 3x faster than LU of the KKT matrix). Fallback when
-    // it fails: LU with partial pivoting of the KKT matrix itself. Either serves as approximate
-    // inverse for iterative refinement of the exact KKT system.
-    const Eigen::SparseMatrix<double> At = A.transpose();
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
-    if (m > 0) ldlt.compute(H + (1.0 / eps) * (At * A));
-    const bool useLU = m > 0 && ldlt.info() != Eigen::Success;
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-    if (useLU) {
-        lu.analyzePattern(KKT);
-        lu.factorize(KKT);
-    }
 
     auto residual = [&](const Eigen::MatrixXd& res, uint32_t& worst) {
         double maxRel = 0.0;
@@ -139,34 +135,80 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
         }
         return maxRel;
     };
-    // iterative refinement on the exact KKT system [H A^T; A 0] [delta; y] = [0; r]
-    Eigen::MatrixXd x = Eigen::MatrixXd::Zero(n + m, 3), rhs(n + m, 3);
+    Eigen::MatrixXd rhs(n + m, 3);
     rhs.topRows(n).setZero();
     rhs.bottomRows(m) = r;
-    Eigen::MatrixXd res = rhs;
+    Eigen::MatrixXd x = Eigen::MatrixXd::Zero(n + m, 3);
     out.residual = m ? residual(r, out.worstEquation) : 0.0;
-    auto applyInverse = [&](const Eigen::MatrixXd& b) -> Eigen::MatrixXd {
-        if (useLU) return lu.solve(b);
-        Eigen::MatrixXd d(n + m, 3);
-        d.topRows(n) = ldlt.solve(b.topRows(n) + (1.0 / eps) * (At * b.bottomRows(m)));
-        d.bottomRows(m) = (1.0 / eps) * (A * d.topRows(n) - b.bottomRows(m));
-        return d;
-    };
-    const bool factorised = useLU ? lu.info() == Eigen::Success : ldlt.info() == Eigen::Success;
-    double previous = HUGE_VAL;
-    for (int it = 0; it < kMaxIterations && m > 0 && factorised; ++it) {
-        x += applyInverse(res);
-        res = rhs - KKT * x;
-        res.bottomRows(m) -= eps * x.bottomRows(m);  // KKT holds -eps on the diagonal: undo it
-        out.iterations = uint32_t(it + 1);
-        out.residual = residual(res.bottomRows(m), out.worstEquation);
-        if (options.progress) options.progress("solving", std::min(1.0, it / 20.0));
-        if (out.residual <= kTolerance) break;
-        // stop when refinement no longer gains (nearly dependent equations converge slowly)
-        if (it % 10 == 9) {
-            if (out.residual > 0.99 * previous) break;
-            previous = out.residual;
+
+    // Primary approximate inverse: the SPD normal-equations form K = H + A^T A / eps of the
+    // regularised KKT system [H A^T; A -eps I] (sparse Cholesky, no pivoting, about 3x faster
+    // than LU of the KKT matrix; the pattern is analysed once). The smaller eps, the faster the
+    // refinement converges on nearly dependent equations (rate about eps / (eps + sigma^2) for
+    // a singular value sigma of A H^-1/2) but the less accurate the factorisation; the
+    // refinement absorbs that error while it is below 1. So: the smallest regularisation first,
+    // larger ones if the refinement stalls above the tolerance or diverges, and LU with partial
+    // pivoting of the regularised KKT matrix when Cholesky fails. The best result is kept.
+    const Eigen::SparseMatrix<double> At = A.transpose();
+    const Eigen::SparseMatrix<double> AtA = At * A;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+    if (m > 0) ldlt.analyzePattern(H + AtA);
+    auto attempt = [&](double relativeEps, Eigen::MatrixXd& xOut, double& residualOut,
+                       uint32_t& worstOut, uint32_t& iterationsOut) {
+        const double eps = relativeEps / meanDiag;
+        ldlt.factorize(H + (1.0 / eps) * AtA);
+        const bool useLU = ldlt.info() != Eigen::Success;
+        Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+        if (useLU) {
+            Eigen::SparseMatrix<double> regularised = KKT;
+            for (int row = 0; row < m; ++row) regularised.coeffRef(n + row, n + row) = -eps;
+            lu.analyzePattern(regularised);
+            lu.factorize(regularised);
+            if (lu.info() != Eigen::Success) return;
         }
+        auto applyInverse = [&](const Eigen::VectorXd& b) -> Eigen::VectorXd {
+            if (useLU) return lu.solve(b);
+            Eigen::VectorXd d(n + m);
+            d.head(n) = ldlt.solve(b.head(n) + (1.0 / eps) * (At * b.tail(m)));
+            d.tail(m) = (1.0 / eps) * (A * d.head(n) - b.tail(m));
+            return d;
+        };
+        // iterative refinement on the exact KKT system [H A^T; A 0] [delta; y] = [0; r]
+        // (tried: restarted GMRES with the same preconditioner; it was no faster here)
+        Eigen::MatrixXd xi = Eigen::MatrixXd::Zero(n + m, 3), res = rhs;
+        double best = HUGE_VAL, previous = HUGE_VAL;
+        for (int it = 0; it < kMaxIterations; ++it) {
+            for (int c = 0; c < 3; ++c) xi.col(c) += applyInverse(res.col(c));
+            res = rhs - KKT * xi;
+            uint32_t worst = 0;
+            const double rel = residual(res.bottomRows(m), worst);
+            if (options.progress) options.progress("solving", std::min(1.0, it / 20.0));
+            if (!std::isfinite(rel)) break;
+            // stationarity H delta + A^T y = 0, relative to |H delta|: a factorisation that is
+            // too inaccurate meets the constraints but not the minimum
+            const double scale = (H * xi.topRows(n)).cwiseAbs().maxCoeff();
+            const bool stationary = res.topRows(n).cwiseAbs().maxCoeff() <= kStationarity * scale;
+            if (rel < best) best = rel;
+            if (stationary && rel < residualOut) {
+                residualOut = rel, worstOut = worst, iterationsOut = uint32_t(it + 1);
+                xOut = xi;
+            }
+            if (stationary && rel <= kTolerance) break;
+            if (rel > 1e3 * best) break;  // diverging: the factorisation is too inaccurate
+            // stop when refinement no longer gains (nearly dependent equations converge slowly)
+            if (it % 10 == 9) {
+                if (best > 0.99 * previous) break;
+                previous = best;
+            }
+        }
+    };
+    if (m > 0) {
+        double bestResidual = HUGE_VAL;
+        for (double relativeEps : kRegularisations) {
+            attempt(relativeEps, x, bestResidual, out.worstEquation, out.iterations);
+            if (bestResidual <= kGoodEnough) break;
+        }
+        if (bestResidual < HUGE_VAL) out.residual = bestResidual;
     }
     const Eigen::MatrixXd delta = x.topRows(n);
     for (size_t i = 0; i < points.size(); ++i)

@@ -1,0 +1,156 @@
+// `quintess g1` with every --normals mode and --crease-angle, checked through `quintess check
+// --json` (the keys and bounds) and `quintess eval` (the output format and the
+// (u,v) = (0,0) / (1,0) / (0,1) = first / second / third corner parameterization).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string data(const std::string& name) { return std::string(QUINTESS_TEST_DATA_DIR) + "/" + name; }
+
+fs::path tmpFile(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("qt_cli_g1_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d / name;
+}
+
+nlohmann::json checkJson(const fs::path& patches) {
+    const CliResult c = runQuintess("check '" + patches.string() + "' --json");
+    EXPECT_EQ(c.exitCode, 0) << c.err;
+    return nlohmann::json::parse(c.out, nullptr, false);
+}
+
+void expectExactG1(const nlohmann::json& j) {
+    ASSERT_TRUE(j.is_object());
+    for (const char* key : {"g1_max_angle_rad", "c0_max_gap", "interp_max_error", "normal_max_angle_rad",
+                            "g1_residual", "x_vertices", "max_excursion"})
+        EXPECT_TRUE(j.contains(key)) << key;
+    EXPECT_LE(j["g1_max_angle_rad"].get<double>(), 1e-9);
+    EXPECT_LE(j["c0_max_gap"].get<double>(), 1e-12);
+    EXPECT_LE(j["interp_max_error"].get<double>(), 1e-12);
+    EXPECT_LE(j["normal_max_angle_rad"].get<double>(), 1e-9);
+    EXPECT_LE(j["max_excursion"].get<double>(), 0.75);
+}
+
+std::vector<std::vector<double>> evalLines(const std::string& out) {
+    std::vector<std::vector<double>> lines;
+    std::istringstream in(out);
+    std::string line;
+    while (std::getline(in, line)) {
+        std::istringstream ls(line);
+        std::vector<double> v;
+        double x;
+        while (ls >> x) v.push_back(x);
+        lines.push_back(v);
+    }
+    return lines;
+}
+
+} // namespace
+
+TEST(G1Cli, EveryNormalModeIsExactlyG1AndTheModesDiffer) {
+    const std::string mesh = data("meshes/loop_toroidal_tet.obj");
+    std::vector<std::string> files;
+    for (const char* mode : {"auto", "angle", "area", "loop"}) {
+        SCOPED_TRACE(mode);
+        const fs::path out = tmpFile(std::string("tet_") + mode + ".qtp");
+        const CliResult r = runQuintess("g1 '" + mesh + "' -o '" + out.string() + "' --normals " + mode);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        expectExactG1(checkJson(out));
+        files.push_back(readTextFile(out.string()));
+    }
+    EXPECT_EQ(files[0], files[1]);  // auto = angle for a mesh without vn
+    EXPECT_NE(files[1], files[2]);  // angle- and area-weighted normals differ on this mesh
+    EXPECT_NE(files[1], files[3]);  // and so do Loop limit normals
+    EXPECT_NE(files[2], files[3]);
+}
+
+TEST(G1Cli, FileNormalsAreReproducedAndRequired) {
+    const fs::path out = tmpFile("skew.qtp");
+    const CliResult r = runQuintess("g1 '" + data("g1/skew_octahedron.obj") + "' -o '" + out.string() +
+                                    "' --normals file --x-tolerance 0.6");
+    // The skew octahedron's vertices are 17-34 degrees from X: snapping them up to 0.6 rad keeps
+    // the excursion at 0.5 edge lengths (3.9 with the default 0.2)
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    expectExactG1(checkJson(out));
+    const fs::path loose = tmpFile("skew_default.qtp");
+    ASSERT_EQ(runQuintess("g1 '" + data("g1/skew_octahedron.obj") + "' -o '" + loose.string() + "'").exitCode, 0);
+    EXPECT_GT(checkJson(loose)["max_excursion"].get<double>(), 1.0);
+
+    const fs::path none = tmpFile("no_vn.qtp");
+    fs::remove(none);
+    const CliResult e = runQuintess("g1 '" + data("meshes/loop_toroidal_tet.obj") + "' -o '" + none.string() +
+                                    "' --normals file");
+    EXPECT_NE(e.exitCode, 0);
+    EXPECT_NE(e.err.find("normal"), std::string::npos) << e.err;
+    EXPECT_FALSE(fs::exists(none));
+
+    const CliResult bad = runQuintess("g1 '" + data("meshes/loop_toroidal_tet.obj") + "' -o '" + none.string() +
+                                      "' --normals sideways");
+    EXPECT_NE(bad.exitCode, 0);
+    EXPECT_NE(bad.err.find("sideways"), std::string::npos) << bad.err;
+}
+
+TEST(G1Cli, CreaseAngleSplitsNormalsAndKeepsC0) {
+    // loop_pole64 is a cone-like fan: at 20 degrees some edges become creases
+    const fs::path smooth = tmpFile("pole.qtp"), creased = tmpFile("pole_crease.qtp");
+    ASSERT_EQ(runQuintess("g1 '" + data("meshes/loop_pole64.obj") + "' -o '" + smooth.string() + "'").exitCode, 0);
+    const CliResult r = runQuintess("g1 '" + data("meshes/loop_pole64.obj") + "' -o '" + creased.string() +
+                                    "' --crease-angle 20");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json j = checkJson(creased);
+    expectExactG1(j);  // G1 across the non-crease edges, C0 everywhere
+    EXPECT_NE(readTextFile(smooth.string()), readTextFile(creased.string()));
+}
+
+TEST(G1Cli, EvalFormatAndCornerParameterization) {
+    const fs::path out = tmpFile("tet_eval.qtp"), coords = tmpFile("coords.txt");
+    ASSERT_EQ(runQuintess("g1 '" + data("meshes/loop_toroidal_tet.obj") + "' -o '" + out.string() + "'").exitCode, 0);
+    {
+        std::ofstream c(coords);
+        c << "0 0 0\n0 1 0\n0 0 1\n1 0.25 0.25\n";
+    }
+    // the first face's vertices, from the OBJ (v lines in order; f lines 1-based)
+    std::vector<std::vector<double>> v;
+    std::vector<int> face;
+    {
+        std::ifstream in(data("meshes/loop_toroidal_tet.obj"));
+        std::string line;
+        while (std::getline(in, line)) {
+            std::istringstream ls(line);
+            std::string tag;
+            ls >> tag;
+            if (tag == "v") {
+                double x, y, z;
+                ls >> x >> y >> z;
+                v.push_back({x, y, z});
+            } else if (tag == "f" && face.empty()) {
+                std::string item;
+                while (ls >> item) face.push_back(std::stoi(item.substr(0, item.find('/'))) - 1);
+            }
+        }
+    }
+    ASSERT_EQ(face.size(), 3u) << "the test expects an all-triangle OBJ";
+    for (int d = 0; d <= 2; ++d) {
+        const CliResult r = runQuintess("eval '" + out.string() + "' --coords '" + coords.string() +
+                                        "' --derivatives " + std::to_string(d));
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        const auto lines = evalLines(r.out);
+        ASSERT_EQ(lines.size(), 4u);
+        const size_t width = d == 0 ? 3 : d == 1 ? 9 : 18;
+        for (const auto& l : lines) EXPECT_EQ(l.size(), width);
+        for (int k = 0; k < 3; ++k)
+            for (int c = 0; c < 3; ++c) EXPECT_NEAR(lines[size_t(k)][size_t(c)], v[size_t(face[size_t(k)])][size_t(c)], 1e-14);
+    }
+}
