@@ -16,5 +16,20 @@ add_library(quintess_opensubdiv INTERFACE)
 target_include_directories(quintess_opensubdiv SYSTEM INTERFACE ${OPENSUBDIV_INCLUDE_DIR})
 target_link_libraries(quintess_opensubdiv INTERFACE ${OPENSUBDIV_CPU_LIBRARY})
 
+# SuiteSparse CHOLMOD (libsuitesparse-dev): supernodal Cholesky for the G1 solve, 5-10x faster
+# than Eigen's simplicial LDL^T on large meshes. Optional: without it the G1 build falls back to
+# Eigen::SimplicialLDLT (same results to rounding).
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(CHOLMOD_LIBRARY cholmod)
+add_library(quintess_cholmod INTERFACE)
+if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+  target_include_directories(quintess_cholmod SYSTEM INTERFACE ${CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(quintess_cholmod INTERFACE ${CHOLMOD_LIBRARY})
+  target_compile_definitions(quintess_cholmod INTERFACE QUINTESS_HAVE_CHOLMOD)
+  message(STATUS "G1 solver: CHOLMOD (${CHOLMOD_LIBRARY})")
+else()
+  message(STATUS "G1 solver: Eigen SimplicialLDLT (install libsuitesparse-dev for CHOLMOD)")
+endif()
+
 find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
 find_library(STB_LIBRARY stb REQUIRED)

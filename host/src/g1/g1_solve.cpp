@@ -27,6 +27,9 @@
 #include <cmath>
 
 #include <Eigen/Sparse>
+#ifdef QUINTESS_HAVE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
 
 #include "g1_internal.h"
 
@@ -151,13 +154,20 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     // pivoting of the regularised KKT matrix when Cholesky fails. The best result is kept.
     const Eigen::SparseMatrix<double> At = A.transpose();
     const Eigen::SparseMatrix<double> AtA = At * A;
+#ifdef QUINTESS_HAVE_CHOLMOD
+    // supernodal Cholesky (SuiteSparse CHOLMOD, METIS/AMD ordering, BLAS kernels)
+    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> ldlt;
+#else
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+#endif
     if (m > 0) ldlt.analyzePattern(H + AtA);
+    // (CHOLMOD's factorize dereferences the factor of a failed analysis: never call it then)
+    const bool analysed = m > 0 && ldlt.info() == Eigen::Success;
     auto attempt = [&](double relativeEps, Eigen::MatrixXd& xOut, double& residualOut,
                        uint32_t& worstOut, uint32_t& iterationsOut) {
         const double eps = relativeEps / meanDiag;
-        ldlt.factorize(H + (1.0 / eps) * AtA);
-        const bool useLU = ldlt.info() != Eigen::Success;
+        if (analysed) ldlt.factorize(H + (1.0 / eps) * AtA);
+        const bool useLU = !analysed || ldlt.info() != Eigen::Success;
         Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
         if (useLU) {
             Eigen::SparseMatrix<double> regularised = KKT;

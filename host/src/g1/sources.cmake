@@ -9,4 +9,4 @@ set(AREA_SOURCES
   g1_energy.cpp
   g1_solve.cpp
   g1_check.cpp)
-set(AREA_DEPS qt_common qt_mesh Eigen3::Eigen)
+set(AREA_DEPS qt_common qt_mesh Eigen3::Eigen quintess_cholmod)
