@@ -19,10 +19,13 @@ target_link_libraries(quintess_opensubdiv INTERFACE ${OPENSUBDIV_CPU_LIBRARY})
 # SuiteSparse CHOLMOD (libsuitesparse-dev): supernodal Cholesky for the G1 solve, 5-10x faster
 # than Eigen's simplicial LDL^T on large meshes. Optional: without it the G1 build falls back to
 # Eigen::SimplicialLDLT (same results to rounding).
-find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
-find_library(CHOLMOD_LIBRARY cholmod)
+option(QUINTESS_USE_CHOLMOD "Use SuiteSparse CHOLMOD for the G1 solve when it is installed" ON)
+if(QUINTESS_USE_CHOLMOD)
+  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  find_library(CHOLMOD_LIBRARY cholmod)
+endif()
 add_library(quintess_cholmod INTERFACE)
-if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+if(QUINTESS_USE_CHOLMOD AND CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
   target_include_directories(quintess_cholmod SYSTEM INTERFACE ${CHOLMOD_INCLUDE_DIR})
   target_link_libraries(quintess_cholmod INTERFACE ${CHOLMOD_LIBRARY})
   target_compile_definitions(quintess_cholmod INTERFACE QUINTESS_HAVE_CHOLMOD)
