@@ -2,6 +2,7 @@
 # Include-only files (*.glsl, quintess_shared.h) are tracked through glslang's depfiles.
 set(QUINTESS_SHADER_STAGES
   evaluate.comp
+  evaluate_texel.comp
   tess.vert
   tess.tesc
   tess_triangle.tese
@@ -22,6 +23,7 @@ set(QUINTESS_GLSL_INCLUDES
   quintess_shared.h
   quintess_buffers.glsl
   quintess_eval.glsl
+  quintess_compute_main.glsl
   quintess_tess.glsl
   quintess_tese_main.glsl
   quintess_capture_geom.glsl

@@ -161,4 +161,197 @@ QtSample qtEvaluate(uint patchType, vec4 cp[QT_MAX_POINTS_PER_PATCH], float u, f
     return s;
 }
 
+// ---- Unrolled evaluation (the compute evaluator's kernels) -----------------------------------
+// The same polynomials as above, written out so that every index into `cp` is a constant and the
+// amount of work is chosen by `order` (pass a constant, e.g. a specialization constant, and the
+// unused parts fold away): 0 = H only, 1 = also the first partials, 2 = also the second partials;
+// members that are not computed are 0. The loops above have bounds that only become constant
+// after inlining, and the private arrays they index dynamically end up in memory on CPU
+// implementations (lavapipe: several times slower), so the compute evaluator uses these.
+// The quintic sums are the Bernstein forms of the loops above, term by term in the same order
+// (multinomial coefficient times the monomial, w = 1 - u - v), as fma chains (one rounding per
+// term; CPU implementations do not fuse a * b + c by themselves).
+
+QtHomogeneous qtEvalQuinticTriangleUnrolled(vec4 cp[QT_MAX_POINTS_PER_PATCH], float u, float v, int order) {
+    float w = 1.0 - u - v;
+    float w1 = w, w2 = w * w, w3 = w2 * w, w4 = w2 * w2, w5 = w4 * w;
+    float u1 = u, u2 = u * u, u3 = u2 * u, u4 = u2 * u2, u5 = u4 * u;
+    float v1 = v, v2 = v * v, v3 = v2 * v, v4 = v2 * v2, v5 = v4 * v;
+    QtHomogeneous r;
+    r.h = r.hu = r.hv = r.huu = r.huv = r.hvv = vec4(0.0);
+    r.h = fma(vec4(w5), cp[0], vec4(0.0));
+    r.h = fma(vec4(5.0 * w4 * u1), cp[1], r.h);
+    r.h = fma(vec4(10.0 * w3 * u2), cp[2], r.h);
+    r.h = fma(vec4(10.0 * w2 * u3), cp[3], r.h);
+    r.h = fma(vec4(5.0 * w1 * u4), cp[4], r.h);
+    r.h = fma(vec4(u5), cp[5], r.h);
+    r.h = fma(vec4(5.0 * w4 * v1), cp[6], r.h);
+    r.h = fma(vec4(20.0 * w3 * u1 * v1), cp[7], r.h);
+    r.h = fma(vec4(30.0 * w2 * u2 * v1), cp[8], r.h);
+    r.h = fma(vec4(20.0 * w1 * u3 * v1), cp[9], r.h);
+    r.h = fma(vec4(5.0 * u4 * v1), cp[10], r.h);
+    r.h = fma(vec4(10.0 * w3 * v2), cp[11], r.h);
+    r.h = fma(vec4(30.0 * w2 * u1 * v2), cp[12], r.h);
+    r.h = fma(vec4(30.0 * w1 * u2 * v2), cp[13], r.h);
+    r.h = fma(vec4(10.0 * u3 * v2), cp[14], r.h);
+    r.h = fma(vec4(10.0 * w2 * v3), cp[15], r.h);
+    r.h = fma(vec4(20.0 * w1 * u1 * v3), cp[16], r.h);
+    r.h = fma(vec4(10.0 * u2 * v3), cp[17], r.h);
+    r.h = fma(vec4(5.0 * w1 * v4), cp[18], r.h);
+    r.h = fma(vec4(5.0 * u1 * v4), cp[19], r.h);
+    r.h = fma(vec4(v5), cp[20], r.h);
+    if (order >= 1) {
+        r.hu = fma(vec4(w4), (cp[1] - cp[0]), vec4(0.0));
+        r.hu = fma(vec4(4.0 * w3 * u1), (cp[2] - cp[1]), r.hu);
+        r.hu = fma(vec4(6.0 * w2 * u2), (cp[3] - cp[2]), r.hu);
+        r.hu = fma(vec4(4.0 * w1 * u3), (cp[4] - cp[3]), r.hu);
+        r.hu = fma(vec4(u4), (cp[5] - cp[4]), r.hu);
+        r.hu = fma(vec4(4.0 * w3 * v1), (cp[7] - cp[6]), r.hu);
+        r.hu = fma(vec4(12.0 * w2 * u1 * v1), (cp[8] - cp[7]), r.hu);
+        r.hu = fma(vec4(12.0 * w1 * u2 * v1), (cp[9] - cp[8]), r.hu);
+        r.hu = fma(vec4(4.0 * u3 * v1), (cp[10] - cp[9]), r.hu);
+        r.hu = fma(vec4(6.0 * w2 * v2), (cp[12] - cp[11]), r.hu);
+        r.hu = fma(vec4(12.0 * w1 * u1 * v2), (cp[13] - cp[12]), r.hu);
+        r.hu = fma(vec4(6.0 * u2 * v2), (cp[14] - cp[13]), r.hu);
+        r.hu = fma(vec4(4.0 * w1 * v3), (cp[16] - cp[15]), r.hu);
+        r.hu = fma(vec4(4.0 * u1 * v3), (cp[17] - cp[16]), r.hu);
+        r.hu = fma(vec4(v4), (cp[19] - cp[18]), r.hu);
+        r.hv = fma(vec4(w4), (cp[6] - cp[0]), vec4(0.0));
+        r.hv = fma(vec4(4.0 * w3 * u1), (cp[7] - cp[1]), r.hv);
+        r.hv = fma(vec4(6.0 * w2 * u2), (cp[8] - cp[2]), r.hv);
+        r.hv = fma(vec4(4.0 * w1 * u3), (cp[9] - cp[3]), r.hv);
+        r.hv = fma(vec4(u4), (cp[10] - cp[4]), r.hv);
+        r.hv = fma(vec4(4.0 * w3 * v1), (cp[11] - cp[6]), r.hv);
+        r.hv = fma(vec4(12.0 * w2 * u1 * v1), (cp[12] - cp[7]), r.hv);
+        r.hv = fma(vec4(12.0 * w1 * u2 * v1), (cp[13] - cp[8]), r.hv);
+        r.hv = fma(vec4(4.0 * u3 * v1), (cp[14] - cp[9]), r.hv);
+        r.hv = fma(vec4(6.0 * w2 * v2), (cp[15] - cp[11]), r.hv);
+        r.hv = fma(vec4(12.0 * w1 * u1 * v2), (cp[16] - cp[12]), r.hv);
+        r.hv = fma(vec4(6.0 * u2 * v2), (cp[17] - cp[13]), r.hv);
+        r.hv = fma(vec4(4.0 * w1 * v3), (cp[18] - cp[15]), r.hv);
+        r.hv = fma(vec4(4.0 * u1 * v3), (cp[19] - cp[16]), r.hv);
+        r.hv = fma(vec4(v4), (cp[20] - cp[18]), r.hv);
+        r.hu *= 5.0;
+        r.hv *= 5.0;
+    }
+    if (order >= 2) {
+        r.huu = fma(vec4(w3), (cp[2] - 2.0 * cp[1] + cp[0]), vec4(0.0));
+        r.huu = fma(vec4(3.0 * w2 * u1), (cp[3] - 2.0 * cp[2] + cp[1]), r.huu);
+        r.huu = fma(vec4(3.0 * w1 * u2), (cp[4] - 2.0 * cp[3] + cp[2]), r.huu);
+        r.huu = fma(vec4(u3), (cp[5] - 2.0 * cp[4] + cp[3]), r.huu);
+        r.huu = fma(vec4(3.0 * w2 * v1), (cp[8] - 2.0 * cp[7] + cp[6]), r.huu);
+        r.huu = fma(vec4(6.0 * w1 * u1 * v1), (cp[9] - 2.0 * cp[8] + cp[7]), r.huu);
+        r.huu = fma(vec4(3.0 * u2 * v1), (cp[10] - 2.0 * cp[9] + cp[8]), r.huu);
+        r.huu = fma(vec4(3.0 * w1 * v2), (cp[13] - 2.0 * cp[12] + cp[11]), r.huu);
+        r.huu = fma(vec4(3.0 * u1 * v2), (cp[14] - 2.0 * cp[13] + cp[12]), r.huu);
+        r.huu = fma(vec4(v3), (cp[17] - 2.0 * cp[16] + cp[15]), r.huu);
+        r.huv = fma(vec4(w3), (cp[7] - cp[1] - cp[6] + cp[0]), vec4(0.0));
+        r.huv = fma(vec4(3.0 * w2 * u1), (cp[8] - cp[2] - cp[7] + cp[1]), r.huv);
+        r.huv = fma(vec4(3.0 * w1 * u2), (cp[9] - cp[3] - cp[8] + cp[2]), r.huv);
+        r.huv = fma(vec4(u3), (cp[10] - cp[4] - cp[9] + cp[3]), r.huv);
+        r.huv = fma(vec4(3.0 * w2 * v1), (cp[12] - cp[7] - cp[11] + cp[6]), r.huv);
+        r.huv = fma(vec4(6.0 * w1 * u1 * v1), (cp[13] - cp[8] - cp[12] + cp[7]), r.huv);
+        r.huv = fma(vec4(3.0 * u2 * v1), (cp[14] - cp[9] - cp[13] + cp[8]), r.huv);
+        r.huv = fma(vec4(3.0 * w1 * v2), (cp[16] - cp[12] - cp[15] + cp[11]), r.huv);
+        r.huv = fma(vec4(3.0 * u1 * v2), (cp[17] - cp[13] - cp[16] + cp[12]), r.huv);
+        r.huv = fma(vec4(v3), (cp[19] - cp[16] - cp[18] + cp[15]), r.huv);
+        r.hvv = fma(vec4(w3), (cp[11] - 2.0 * cp[6] + cp[0]), vec4(0.0));
+        r.hvv = fma(vec4(3.0 * w2 * u1), (cp[12] - 2.0 * cp[7] + cp[1]), r.hvv);
+        r.hvv = fma(vec4(3.0 * w1 * u2), (cp[13] - 2.0 * cp[8] + cp[2]), r.hvv);
+        r.hvv = fma(vec4(u3), (cp[14] - 2.0 * cp[9] + cp[3]), r.hvv);
+        r.hvv = fma(vec4(3.0 * w2 * v1), (cp[15] - 2.0 * cp[11] + cp[6]), r.hvv);
+        r.hvv = fma(vec4(6.0 * w1 * u1 * v1), (cp[16] - 2.0 * cp[12] + cp[7]), r.hvv);
+        r.hvv = fma(vec4(3.0 * u2 * v1), (cp[17] - 2.0 * cp[13] + cp[8]), r.hvv);
+        r.hvv = fma(vec4(3.0 * w1 * v2), (cp[18] - 2.0 * cp[15] + cp[11]), r.hvv);
+        r.hvv = fma(vec4(3.0 * u1 * v2), (cp[19] - 2.0 * cp[16] + cp[12]), r.hvv);
+        r.hvv = fma(vec4(v3), (cp[20] - 2.0 * cp[18] + cp[15]), r.hvv);
+        r.huu *= 20.0;
+        r.huv *= 20.0;
+        r.hvv *= 20.0;
+    }
+    return r;
+}
+
+// qtBBBasis as vector Horner schemes (component i = BB_i), the same operations per component.
+void qtBBBasisUnrolled(float t, int order, out vec4 value, out vec4 d1, out vec4 d2) {
+    const vec4 c0 = vec4(0.0, 1.0, 0.0, 0.0), c1 = vec4(-0.5, 0.0, 0.5, 0.0),
+               c2 = vec4(0.5, -1.0, 0.5, 0.0), c3 = vec4(1.5, -4.5, 4.5, -1.5),
+               c4 = vec4(-2.5, 7.5, -7.5, 2.5), c5 = vec4(1.0, -3.0, 3.0, -1.0);
+    value = ((((c5 * t + c4) * t + c3) * t + c2) * t + c1) * t + c0;
+    d1 = d2 = vec4(0.0);
+    if (order >= 1) d1 = (((5.0 * c5 * t + 4.0 * c4) * t + 3.0 * c3) * t + 2.0 * c2) * t + c1;
+    if (order >= 2) d2 = ((20.0 * c5 * t + 12.0 * c4) * t + 6.0 * c3) * t + 2.0 * c2;
+}
+
+QtHomogeneous qtEvalBBSurfaceUnrolled(vec4 cp[QT_MAX_POINTS_PER_PATCH], float u, float v, int order) {
+    vec4 bu, bu1, bu2, bv, bv1, bv2;
+    qtBBBasisUnrolled(u, order, bu, bu1, bu2);
+    qtBBBasisUnrolled(v, order, bv, bv1, bv2);
+    QtHomogeneous r;
+    r.h = r.hu = r.hv = r.huu = r.huv = r.hvv = vec4(0.0);
+#define QT_BB_ROW(row)                                                                            \
+    {                                                                                             \
+        vec4 q0 = cp[4 * row], q1 = cp[4 * row + 1], q2 = cp[4 * row + 2], q3 = cp[4 * row + 3];  \
+        vec4 s = bu.x * q0 + bu.y * q1 + bu.z * q2 + bu.w * q3;                                   \
+        r.h += bv[row] * s;                                                                       \
+        if (order >= 1) {                                                                         \
+            vec4 su = bu1.x * q0 + bu1.y * q1 + bu1.z * q2 + bu1.w * q3;                          \
+            r.hu += bv[row] * su;                                                                 \
+            r.hv += bv1[row] * s;                                                                 \
+            if (order >= 2) {                                                                     \
+                vec4 suu = bu2.x * q0 + bu2.y * q1 + bu2.z * q2 + bu2.w * q3;                     \
+                r.huu += bv[row] * suu;                                                           \
+                r.huv += bv1[row] * su;                                                           \
+                r.hvv += bv2[row] * s;                                                            \
+            }                                                                                     \
+        }                                                                                         \
+    }
+    QT_BB_ROW(0) QT_BB_ROW(1) QT_BB_ROW(2) QT_BB_ROW(3)
+#undef QT_BB_ROW
+    return r;
+}
+
+QtHomogeneous qtEvalBBCurveUnrolled(vec4 cp[QT_MAX_POINTS_PER_PATCH], float t, int order) {
+    vec4 b, b1, b2;
+    qtBBBasisUnrolled(t, order, b, b1, b2);
+    QtHomogeneous r;
+    r.h = r.hu = r.hv = r.huu = r.huv = r.hvv = vec4(0.0);
+    r.h = b.x * cp[0] + b.y * cp[1] + b.z * cp[2] + b.w * cp[3];
+    if (order >= 1) r.hu = b1.x * cp[0] + b1.y * cp[1] + b1.z * cp[2] + b1.w * cp[3];
+    if (order >= 2) r.huu = b2.x * cp[0] + b2.y * cp[1] + b2.z * cp[2] + b2.w * cp[3];
+    return r;
+}
+
+// qtEvaluate with the work chosen by `order` (as above; the normal needs order 2, for the
+// degenerate-point fallback) and `normal` (false: s.normal = 0). Members not computed are 0.
+QtSample qtEvaluateUnrolled(uint patchType, vec4 cp[QT_MAX_POINTS_PER_PATCH], float u, float v, int order,
+                            bool normal) {
+    QtHomogeneous H;
+    if (patchType == QT_PATCH_QUINTIC_TRIANGLE) H = qtEvalQuinticTriangleUnrolled(cp, u, v, order);
+    else if (patchType == QT_PATCH_BB_SURFACE) H = qtEvalBBSurfaceUnrolled(cp, u, v, order);
+    else H = qtEvalBBCurveUnrolled(cp, u, order);
+    QtSample s;
+    s.du = s.dv = s.duu = s.duv = s.dvv = s.normal = vec3(0.0);
+    float iw = 1.0 / H.h.w;
+    s.position = H.h.xyz * iw;
+    if (order >= 1) {
+        s.du = (H.hu.xyz - s.position * H.hu.w) * iw;
+        s.dv = (H.hv.xyz - s.position * H.hv.w) * iw;
+    }
+    if (order >= 2) {
+        s.duu = (H.huu.xyz - 2.0 * s.du * H.hu.w - s.position * H.huu.w) * iw;
+        s.duv = (H.huv.xyz - s.du * H.hv.w - s.dv * H.hu.w - s.position * H.huv.w) * iw;
+        s.dvv = (H.hvv.xyz - 2.0 * s.dv * H.hv.w - s.position * H.hvv.w) * iw;
+    }
+    if (normal && order >= 2 && patchType != QT_PATCH_BB_CURVE) {
+        vec3 n = cross(s.du, s.dv);
+        float scale = dot(s.du, s.du) + dot(s.dv, s.dv);
+        if (dot(n, n) <= float(QT_DEGENERATE_NORMAL_EPS) * scale * scale)
+            n = cross(s.duu, s.dv) + cross(s.du, s.duv) + cross(s.duv, s.dv) + cross(s.du, s.dvv);
+        float len = length(n);
+        s.normal = len > 0.0 ? n / len : vec3(0.0);
+    }
+    return s;
+}
+
 #endif // QUINTESS_EVAL_GLSL

@@ -28,6 +28,13 @@ using vec4 = glm::vec4;
 // Compute evaluator workgroup size (x).
 #define QT_EVAL_WORKGROUP_SIZE 64
 
+// Specialization constant ids of evaluate.comp and evaluate_texel.comp (uint each). 0, the
+// default, means "read it from GpuEvalParams at run time" (one generic pipeline for everything);
+// the evaluator specializes one pipeline per patch type and output mask, so that a CPU
+// implementation does not execute the other patch types' code and the unrequested outputs.
+#define QT_SPEC_PATCH_TYPE 0   // a QT_PATCH_* id, or 0
+#define QT_SPEC_OUTPUT_MASK 1  // GpuEvalParams::outputMask, or 0
+
 // Evaluator outputs: bit i of GpuEvalParams::outputMask enables output i, written to
 // descriptor binding QT_BINDING_OUTPUT0 + i.
 #define QT_OUTPUT_POSITION 0
@@ -42,11 +49,16 @@ using vec4 = glm::vec4;
 // Descriptor bindings (set 0) of the compute evaluator and the tessellation pipelines.
 #define QT_BINDING_CONTROL_POINTS 0   // vec4 controlPoints[]  (homogeneous w*x, w*y, w*z, w)
 #define QT_BINDING_CONTROL_INDICES 1  // uint controlIndices[] (pointsPerPatch per patch)
+// evaluate_texel.comp binds the same two buffers as uniform texel buffers instead: bindings 0
+// (R32G32B32A32_SFLOAT: one point per texel) and 1 (R32G32B32A32_UINT: four indices per texel;
+// the buffer holds QT_INDEX_TEXEL_PADDING zero indices more, rounded up to whole texels, so
+// that the six texels read for the last quintic patch exist).
 #define QT_BINDING_COORDS 2           // GpuPatchCoord coords[]       (compute)
 #define QT_BINDING_CAPTURE 2          // GpuTessCapture capture       (tessellation)
 #define QT_BINDING_OUTPUT0 3          // float out_i[] for i < QT_OUTPUT_COUNT (compute)
 #define QT_BINDING_COUNT_COMPUTE (QT_BINDING_OUTPUT0 + QT_OUTPUT_COUNT)
 #define QT_BINDING_PRIMITIVES 3       // GpuTessPrimitives (tessellation, geometry-stage capture)
+#define QT_INDEX_TEXEL_PADDING 8
 
 // Degenerate-normal test on the GPU: cross(du, dv) counts as vanishing when
 // |du x dv|^2 <= QT_DEGENERATE_NORMAL_EPS * (|du|^2 + |dv|^2)^2. The CPU uses 1e-28, below

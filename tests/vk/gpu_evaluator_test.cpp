@@ -1,5 +1,6 @@
 // The compute evaluator against the CPU reference: every patch type, random data, tolerances
 // relative to the bounding box (positions 1e-5 of the diagonal, normals 1e-4 rad).
+#include <algorithm>
 #include <chrono>
 
 #include "quintess/gpu_evaluator.h"
@@ -123,6 +124,77 @@ TEST_F(GpuEvaluatorTest, DegenerateCornerNormalMatchesCpuFallback) {
     std::printf("[ figures  ] degenerate corner normal angle GPU vs CPU %.3g rad\n", angle);
     EXPECT_LE(angle, 1e-4);
     destroyGpuPatchTable(*ctx, *g);
+}
+
+// uploadPatchTable gives the table texel views, so the tests above run evaluate_texel.comp.
+// Without them the evaluator reads the storage buffers (evaluate.comp): the same values.
+TEST_F(GpuEvaluatorTest, StorageBufferPathMatchesTexelPath) {
+    const PatchTable tables[] = {test::randomQuinticTable(13, 4), test::randomBBSurfaceTable(6, 7, 5),
+                                 test::randomBBCurveTable(11, 6)};
+    for (const PatchTable& t : tables) {
+        Result<GpuPatchTable> g = uploadPatchTable(*ctx, t);
+        ASSERT_TRUE(g.ok()) << g.error().message;
+        ASSERT_NE(g->controlPointTexels, VK_NULL_HANDLE) << "lavapipe and every desktop GPU have texel buffers";
+        ASSERT_NE(g->controlIndexTexels, VK_NULL_HANDLE);
+        GpuPatchTable storageOnly = *g;
+        storageOnly.controlPointTexels = storageOnly.controlIndexTexels = VK_NULL_HANDLE;
+        const std::vector<PatchCoord> coords = test::randomCoords(t, 37, 8);
+        const size_t n = coords.size();
+        // All seven outputs, interleaved (21 doubles per coordinate).
+        auto run = [&](const GpuPatchTable& table, std::vector<double>& buf) {
+            buf.assign(n * 21, -1.0);
+            double* p = buf.data();
+            EvalOutputs o;
+            o.position = o.du = o.dv = o.normal = o.duu = o.duv = o.dvv = p;
+            o.positionDesc = {0, 3, 21};
+            o.duDesc = {3, 3, 21};
+            o.dvDesc = {6, 3, 21};
+            o.normalDesc = {9, 3, 21};
+            o.duuDesc = {12, 3, 21};
+            o.duvDesc = {15, 3, 21};
+            o.dvvDesc = {18, 3, 21};
+            Status s = evaluatePatchesGpu(*ctx, evaluator, table, coords.data(), n, o);
+            EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.error().message);
+        };
+        std::vector<double> texel, storage, cpu(n * 21);
+        run(*g, texel);
+        run(storageOnly, storage);
+        const size_t texelPipelines = std::count_if(evaluator.specialized.begin(), evaluator.specialized.end(),
+                                                    [&](const GpuEvalPipeline& p) { return p.type == t.type && p.texel; });
+        const size_t storagePipelines = std::count_if(evaluator.specialized.begin(), evaluator.specialized.end(),
+                                                      [&](const GpuEvalPipeline& p) { return p.type == t.type && !p.texel; });
+        EXPECT_EQ(texelPipelines, 1u);
+        EXPECT_EQ(storagePipelines, 1u);
+        EvalOutputs co;
+        co.position = co.du = co.dv = co.normal = co.duu = co.duv = co.dvv = cpu.data();
+        co.positionDesc = {0, 3, 21};
+        co.duDesc = {3, 3, 21};
+        co.dvDesc = {6, 3, 21};
+        co.normalDesc = {9, 3, 21};
+        co.duuDesc = {12, 3, 21};
+        co.duvDesc = {15, 3, 21};
+        co.dvvDesc = {18, 3, 21};
+        evaluatePatches(t, coords.data(), n, co);
+        // Per output (3 values each): the largest |CPU| value and the largest difference of the paths.
+        double scale[7] = {}, diff[7] = {};
+        for (size_t i = 0; i < n * 21; ++i) {
+            const size_t out = (i % 21) / 3;
+            scale[out] = std::max(scale[out], std::abs(cpu[i]));
+            diff[out] = std::max(diff[out], std::abs(texel[i] - storage[i]));
+        }
+        std::printf("[ figures  ] %s: texel vs storage path, largest difference per output relative to the "
+                    "largest |value|:", t.type == PatchType::QuinticTriangle ? "quintic triangles"
+                                        : t.type == PatchType::BBSurface   ? "BB surfaces"
+                                                                           : "BB curves");
+        for (int out = 0; out < 7; ++out) {
+            const double s = std::max(scale[out], 1e-300);
+            std::printf(" %.3g", diff[out] / s);
+            // Same arithmetic, same control points: equal up to rounding at most.
+            EXPECT_LE(diff[out], 1e-6 * s) << "output " << out;
+        }
+        std::printf("\n");
+        destroyGpuPatchTable(*ctx, *g);
+    }
 }
 
 TEST_F(GpuEvaluatorTest, OutOfRangePatchIsAnError) {

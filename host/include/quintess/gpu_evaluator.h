@@ -4,15 +4,21 @@
 //
 // Buffer layouts (std430, shaders/quintess_shared.h):
 //   control points   vec4 per point, homogeneous (w x, w y, w z, w), PatchTable order
-//   control indices  uint, pointsPerPatch(type) per patch (21 / 16 / 4)
+//   control indices  uint, pointsPerPatch(type) per patch (21 / 16 / 4), then a few zeros
+//   texel views      of the two buffers above (RGBA32F points, RGBA32UI indices), read by the
+//                    evaluator where the device has them (evaluate_texel.comp)
 //   coordinates      GpuPatchCoord {uint patchIndex; float u, v; uint pad;} (16 bytes)
 //   outputs          float arrays; element i at [offset + i*stride, +3)
 // Accuracy against the double CPU evaluator (tests/vk/gpu_evaluator_test.cpp): positions within
 // ~1e-7 of the bounding-box diagonal, normals within ~1e-5 rad on random nets.
+// Speed on lavapipe (2 cores): tens of millions of points per second for positions, once the
+// pipeline for a patch type and output set exists (created by the first recordEvaluatePatches
+// that needs it); tools/bench quintess-bench measures it (lavapipe_compute_mpts).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "quintess/evaluate.h"
 #include "quintess/patch_table.h"
@@ -27,7 +33,18 @@ struct GpuPatchTable {
     /// Number of patches.
     uint32_t patchCount = 0;
     GpuBuffer controlPoints;  ///< vec4 per control point
-    GpuBuffer controlIndices; ///< uint, pointsPerPatch(type) per patch
+    /// uint, pointsPerPatch(type) per patch, then QT_INDEX_TEXEL_PADDING zeros rounded up to a
+    /// multiple of 4 (quintess_shared.h; for the texel view)
+    GpuBuffer controlIndices;
+    /// R32G32B32A32_SFLOAT uniform texel buffer view of controlPoints, which the compute
+    /// evaluator reads through (evaluate_texel.comp; faster than storage-buffer reads on CPU
+    /// implementations). VK_NULL_HANDLE where the device cannot have it (maxTexelBufferElements,
+    /// format support): the evaluator then reads the storage buffers (evaluate.comp). Replace
+    /// controlPoints or controlIndices and both views must go (set them to VK_NULL_HANDLE).
+    VkBufferView controlPointTexels = VK_NULL_HANDLE;
+    /// R32G32B32A32_UINT uniform texel buffer view of controlIndices (four indices per texel), or
+    /// VK_NULL_HANDLE as for controlPointTexels.
+    VkBufferView controlIndexTexels = VK_NULL_HANDLE;
 };
 
 /// Uploads the table's control points (converted to float) and indices. The table must be
@@ -61,12 +78,32 @@ struct GpuEvalOutputs {
     ///@}
 };
 
-/// The compute pipeline and a descriptor pool for the sets that recordEvaluatePatches allocates.
+/// One compute pipeline specialized for a patch type and a set of outputs (GpuEvaluator).
+struct GpuEvalPipeline {
+    /// The patch type it evaluates (specialization constant QT_SPEC_PATCH_TYPE).
+    PatchType type = PatchType::QuinticTriangle;
+    /// The outputs it writes, bit i = output i of quintess_shared.h (QT_SPEC_OUTPUT_MASK).
+    uint32_t outputMask = 0;
+    /// True: evaluate_texel.comp (GpuEvaluator::texelLayout); false: evaluate.comp (layout).
+    bool texel = false;
+    /// The pipeline.
+    VkPipeline pipeline = VK_NULL_HANDLE;
+};
+
+/// The compute pipelines and a descriptor pool for the sets that recordEvaluatePatches allocates.
 struct GpuEvaluator {
     /// Descriptor set and pipeline layout of evaluate.comp.
     StorageLayout layout;
-    /// The compute pipeline.
+    /// evaluate.comp unspecialized: the patch type and the outputs are read at run time. Not
+    /// used by recordEvaluatePatches, which binds the specialized pipelines below.
     VkPipeline pipeline = VK_NULL_HANDLE;
+    /// Descriptor set and pipeline layout of evaluate_texel.comp: bindings 0 and 1 uniform texel
+    /// buffers (GpuPatchTable::controlPointTexels, controlIndexTexels), the others as in layout.
+    StorageLayout texelLayout;
+    /// Pipelines specialized per patch type and output mask (CPU implementations such as
+    /// lavapipe execute every branch, so an unspecialized kernel pays for all patch types and
+    /// outputs). recordEvaluatePatches creates each on first use (lavapipe: tens of ms each).
+    std::vector<GpuEvalPipeline> specialized;
     /// Pool of the descriptor sets of recordEvaluatePatches (maxBatches sets).
     VkDescriptorPool pool = VK_NULL_HANDLE;
     /// Sets allocated since the last resetGpuEvaluator.
@@ -82,7 +119,11 @@ void destroyGpuEvaluator(VulkanContext& ctx, GpuEvaluator& evaluator);
 /// in the recording state), followed by nothing: the caller adds the barrier its consumer needs
 /// (e.g. recordHostReadBarrier, or SHADER_WRITE -> VERTEX_ATTRIBUTE_READ). Allocates one
 /// descriptor set from the evaluator; free them with resetGpuEvaluator once the command
-/// buffers have completed. Errors: a descriptor with length != 3, the pool exhausted.
+/// buffers have completed. Reads the control points through the table's texel views where it
+/// has them, through its storage buffers otherwise; binds the pipeline specialized for the
+/// table's type and the requested outputs, creating it on first use (the evaluator is not
+/// thread-safe). No outputs or count 0: records nothing. Errors: a descriptor with length != 3,
+/// the pool exhausted, pipeline creation failing.
 Status recordEvaluatePatches(VulkanContext& ctx, GpuEvaluator& evaluator, VkCommandBuffer cmd,
                              const GpuPatchTable& table, VkBuffer coords, uint32_t count,
                              const GpuEvalOutputs& outputs);

@@ -1,12 +1,106 @@
-// The Vulkan compute evaluator (gpu_evaluator.h); shader: shaders/evaluate.comp, which shares
-// its basis code (quintess_eval.glsl) with the tessellation stages.
+// The Vulkan compute evaluator (gpu_evaluator.h); shaders: shaders/evaluate_texel.comp (control
+// points through texel views) and evaluate.comp (through the storage buffers), one pipeline of
+// either specialized per patch type and output mask; quintess_compute_main.glsl is their body,
+// quintess_eval.glsl (shared with the tessellation stages) their evaluation code.
+#include <algorithm>
 #include <cstring>
+#include <string>
+#include <vector>
 
 #include "quintess/gpu_evaluator.h"
 #include "quintess_shared.h"
 #include "vk_check.h"
 
 namespace quintess {
+
+namespace {
+
+// Formats of the texel views of GpuPatchTable (quintess_shared.h, evaluate_texel.comp).
+constexpr VkFormat kPointTexelFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+constexpr VkFormat kIndexTexelFormat = VK_FORMAT_R32G32B32A32_UINT;
+
+bool hasUniformTexelFormat(const VulkanContext& ctx, VkFormat format) {
+    VkFormatProperties p{};
+    vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice, format, &p);
+    return (p.bufferFeatures & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT) != 0;
+}
+
+Result<VkBufferView> createTexelView(VulkanContext& ctx, VkBuffer buffer, VkFormat format) {
+    VkBufferViewCreateInfo info = detail::vkStruct<VkBufferViewCreateInfo>(VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO);
+    info.buffer = buffer;
+    info.format = format;
+    info.offset = 0;
+    info.range = VK_WHOLE_SIZE;
+    VkBufferView view = VK_NULL_HANDLE;
+    QT_VK_CHECK(vkCreateBufferView(ctx.device, &info, nullptr, &view));
+    return view;
+}
+
+// Descriptor types of evaluate_texel.comp's set 0.
+VkDescriptorType texelBindingType(uint32_t binding) {
+    return binding == QT_BINDING_CONTROL_POINTS || binding == QT_BINDING_CONTROL_INDICES
+               ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER
+               : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+}
+
+Result<StorageLayout> createTexelLayout(VulkanContext& ctx) {
+    VkDescriptorSetLayoutBinding bindings[QT_BINDING_COUNT_COMPUTE];
+    for (uint32_t i = 0; i < QT_BINDING_COUNT_COMPUTE; ++i)
+        bindings[i] = {i, texelBindingType(i), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+    StorageLayout l;
+    VkDescriptorSetLayoutCreateInfo setInfo = detail::vkStruct<VkDescriptorSetLayoutCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
+    setInfo.bindingCount = QT_BINDING_COUNT_COMPUTE;
+    setInfo.pBindings = bindings;
+    QT_VK_CHECK(vkCreateDescriptorSetLayout(ctx.device, &setInfo, nullptr, &l.setLayout));
+    const VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::GpuEvalParams)};
+    VkPipelineLayoutCreateInfo info = detail::vkStruct<VkPipelineLayoutCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO);
+    info.setLayoutCount = 1;
+    info.pSetLayouts = &l.setLayout;
+    info.pushConstantRangeCount = 1;
+    info.pPushConstantRanges = &range;
+    const VkResult r = vkCreatePipelineLayout(ctx.device, &info, nullptr, &l.layout);
+    if (r != VK_SUCCESS) destroyStorageLayout(ctx, l);
+    QT_VK_CHECK(r);
+    return l;
+}
+
+// evaluate.comp or evaluate_texel.comp with QT_SPEC_PATCH_TYPE and QT_SPEC_OUTPUT_MASK set.
+Result<VkPipeline> createSpecializedPipeline(VulkanContext& ctx, VkPipelineLayout layout, std::string_view shader,
+                                             uint32_t patchType, uint32_t outputMask) {
+    Result<VkShaderModule> module = createEmbeddedShaderModule(ctx, shader);
+    if (!module) return module.error();
+    const uint32_t values[2] = {patchType, outputMask};
+    const VkSpecializationMapEntry entries[2] = {{QT_SPEC_PATCH_TYPE, 0, sizeof(uint32_t)},
+                                                 {QT_SPEC_OUTPUT_MASK, sizeof(uint32_t), sizeof(uint32_t)}};
+    const VkSpecializationInfo spec{2, entries, sizeof(values), values};
+    VkComputePipelineCreateInfo info = detail::vkStruct<VkComputePipelineCreateInfo>(VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO);
+    info.stage = detail::vkStruct<VkPipelineShaderStageCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO);
+    info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    info.stage.module = *module;
+    info.stage.pName = "main";
+    info.stage.pSpecializationInfo = &spec;
+    info.layout = layout;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    const VkResult r = vkCreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+    vkDestroyShaderModule(ctx.device, *module, nullptr);
+    QT_VK_CHECK(r);
+    return pipeline;
+}
+
+// The evaluator's pipeline for (type, outputMask, texel), created on first use.
+Result<VkPipeline> specializedPipeline(VulkanContext& ctx, GpuEvaluator& e, PatchType type, uint32_t outputMask,
+                                       bool texel) {
+    for (const GpuEvalPipeline& p : e.specialized)
+        if (p.type == type && p.outputMask == outputMask && p.texel == texel) return p.pipeline;
+    Result<VkPipeline> made = createSpecializedPipeline(ctx, texel ? e.texelLayout.layout : e.layout.layout,
+                                                        texel ? "evaluate_texel.comp" : "evaluate.comp",
+                                                        uint32_t(type), outputMask);
+    if (!made) return made.error();
+    e.specialized.push_back({type, outputMask, texel, *made});
+    return *made;
+}
+
+} // namespace
 
 Result<GpuPatchTable> uploadPatchTable(VulkanContext& ctx, const PatchTable& table) {
     QT_TRY(validatePatchTable(table));
@@ -17,19 +111,37 @@ Result<GpuPatchTable> uploadPatchTable(VulkanContext& ctx, const PatchTable& tab
     for (size_t i = 0; i < points.size(); ++i) points[i] = glm::vec4(table.controlPoints[i]);
     // Zero-sized buffers are invalid: keep at least one element.
     const VkDeviceSize pointBytes = std::max<size_t>(1, points.size()) * sizeof(glm::vec4);
-    const VkDeviceSize indexBytes = std::max<size_t>(1, table.controlIndices.size()) * sizeof(uint32_t);
-    Result<GpuBuffer> cp = createBuffer(ctx, pointBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal);
+    // Indices padded for the texel view (quintess_shared.h), whole texels of four.
+    const size_t indexCount = (table.controlIndices.size() + QT_INDEX_TEXEL_PADDING + 3) / 4 * 4;
+    const VkDeviceSize indexBytes = indexCount * sizeof(uint32_t);
+    // The compute evaluator reads through texel views where the device allows them.
+    const uint64_t maxTexels = ctx.info.limits.maxTexelBufferElements;
+    const bool texel = pointBytes / sizeof(glm::vec4) <= maxTexels && indexCount / 4 <= maxTexels &&
+                       hasUniformTexelFormat(ctx, kPointTexelFormat) && hasUniformTexelFormat(ctx, kIndexTexelFormat);
+    const VkBufferUsageFlags usage =
+        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | (texel ? VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT : 0);
+    Result<GpuBuffer> cp = createBuffer(ctx, pointBytes, usage, MemoryUsage::DeviceLocal);
     if (!cp) return cp.error();
     g.controlPoints = *cp;
-    Result<GpuBuffer> idx = createBuffer(ctx, indexBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal);
+    Result<GpuBuffer> idx = createBuffer(ctx, indexBytes, usage, MemoryUsage::DeviceLocal);
     if (!idx) {
         destroyGpuPatchTable(ctx, g);
         return idx.error();
     }
     g.controlIndices = *idx;
     Status s = uploadBuffer(ctx, g.controlPoints, points.data(), points.size() * sizeof(glm::vec4));
-    if (s) s = uploadBuffer(ctx, g.controlIndices, table.controlIndices.data(),
-                            table.controlIndices.size() * sizeof(uint32_t));
+    if (s) {
+        std::vector<uint32_t> indices(indexCount, 0u);
+        std::copy(table.controlIndices.begin(), table.controlIndices.end(), indices.begin());
+        s = uploadBuffer(ctx, g.controlIndices, indices.data(), indexBytes);
+    }
+    if (s && texel) {
+        Result<VkBufferView> pv = createTexelView(ctx, g.controlPoints.buffer, kPointTexelFormat);
+        if (pv) g.controlPointTexels = *pv;
+        Result<VkBufferView> iv = pv ? createTexelView(ctx, g.controlIndices.buffer, kIndexTexelFormat) : pv;
+        if (iv) g.controlIndexTexels = *iv;
+        if (!iv) s = iv.error();
+    }
     if (!s) {
         destroyGpuPatchTable(ctx, g);
         return s.error();
@@ -38,6 +150,8 @@ Result<GpuPatchTable> uploadPatchTable(VulkanContext& ctx, const PatchTable& tab
 }
 
 void destroyGpuPatchTable(VulkanContext& ctx, GpuPatchTable& t) {
+    if (t.controlPointTexels) vkDestroyBufferView(ctx.device, t.controlPointTexels, nullptr);
+    if (t.controlIndexTexels) vkDestroyBufferView(ctx.device, t.controlIndexTexels, nullptr);
     destroyBuffer(ctx, t.controlPoints);
     destroyBuffer(ctx, t.controlIndices);
     t = GpuPatchTable{};
@@ -76,11 +190,16 @@ Result<GpuEvaluator> createGpuEvaluator(VulkanContext& ctx, uint32_t maxBatches)
     Result<VkPipeline> pipeline = createComputePipeline(ctx, e.layout.layout, "evaluate.comp");
     if (!pipeline) return fail(pipeline.error());
     e.pipeline = *pipeline;
-    const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, maxBatches * QT_BINDING_COUNT_COMPUTE};
+    Result<StorageLayout> texelLayout = createTexelLayout(ctx);
+    if (!texelLayout) return fail(texelLayout.error());
+    e.texelLayout = *texelLayout;
+    // Each set is either layout's (all storage buffers) or texelLayout's (two texel buffers).
+    const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, maxBatches * QT_BINDING_COUNT_COMPUTE},
+                                           {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, maxBatches * 2}};
     VkDescriptorPoolCreateInfo poolInfo = detail::vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
     poolInfo.maxSets = maxBatches;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &size;
+    poolInfo.poolSizeCount = 2;
+    poolInfo.pPoolSizes = sizes;
     const VkResult r = vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &e.pool);
     if (r != VK_SUCCESS) return fail(detail::vkError(r, "vkCreateDescriptorPool", __FILE__, __LINE__));
     Result<GpuBuffer> dummy = createBuffer(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal);
@@ -91,8 +210,10 @@ Result<GpuEvaluator> createGpuEvaluator(VulkanContext& ctx, uint32_t maxBatches)
 
 void destroyGpuEvaluator(VulkanContext& ctx, GpuEvaluator& e) {
     if (e.pipeline) vkDestroyPipeline(ctx.device, e.pipeline, nullptr);
+    for (const GpuEvalPipeline& p : e.specialized) vkDestroyPipeline(ctx.device, p.pipeline, nullptr);
     if (e.pool) vkDestroyDescriptorPool(ctx.device, e.pool, nullptr);
     destroyStorageLayout(ctx, e.layout);
+    destroyStorageLayout(ctx, e.texelLayout);
     destroyBuffer(ctx, e.dummy);
     e = GpuEvaluator{};
 }
@@ -127,12 +248,17 @@ Status recordEvaluatePatches(VulkanContext& ctx, GpuEvaluator& e, VkCommandBuffe
         params.outputOffset[i] = d.offset;
         params.outputStride[i] = d.stride;
     }
-    if (count == 0) return {};
+    if (count == 0 || params.outputMask == 0) return {};
+
+    const bool texel = table.controlPointTexels && table.controlIndexTexels;
+    Result<VkPipeline> pipeline = specializedPipeline(ctx, e, table.type, params.outputMask, texel);
+    if (!pipeline) return pipeline.error();
+    const StorageLayout& layout = texel ? e.texelLayout : e.layout;
 
     VkDescriptorSetAllocateInfo alloc = detail::vkStruct<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
     alloc.descriptorPool = e.pool;
     alloc.descriptorSetCount = 1;
-    alloc.pSetLayouts = &e.layout.setLayout;
+    alloc.pSetLayouts = &layout.setLayout;
     VkDescriptorSet set = VK_NULL_HANDLE;
     const VkResult r = vkAllocateDescriptorSets(ctx.device, &alloc, &set);
     if (r == VK_ERROR_OUT_OF_POOL_MEMORY || r == VK_ERROR_FRAGMENTED_POOL)
@@ -140,6 +266,7 @@ Status recordEvaluatePatches(VulkanContext& ctx, GpuEvaluator& e, VkCommandBuffe
                      std::to_string(e.setsInUse) + "); call resetGpuEvaluator after the work completed"};
     QT_VK_CHECK(r);
     ++e.setsInUse;
+    const VkBufferView views[QT_BINDING_COUNT_COMPUTE] = {table.controlPointTexels, table.controlIndexTexels};
     VkDescriptorBufferInfo infos[QT_BINDING_COUNT_COMPUTE];
     VkWriteDescriptorSet writes[QT_BINDING_COUNT_COMPUTE];
     for (uint32_t i = 0; i < QT_BINDING_COUNT_COMPUTE; ++i) {
@@ -148,13 +275,16 @@ Status recordEvaluatePatches(VulkanContext& ctx, GpuEvaluator& e, VkCommandBuffe
         writes[i].dstSet = set;
         writes[i].dstBinding = i;
         writes[i].descriptorCount = 1;
-        writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        writes[i].pBufferInfo = &infos[i];
+        writes[i].descriptorType = texel ? texelBindingType(i) : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        if (writes[i].descriptorType == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER)
+            writes[i].pTexelBufferView = &views[i];
+        else
+            writes[i].pBufferInfo = &infos[i];
     }
     vkUpdateDescriptorSets(ctx.device, QT_BINDING_COUNT_COMPUTE, writes, 0, nullptr);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, e.pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, e.layout.layout, 0, 1, &set, 0, nullptr);
-    vkCmdPushConstants(cmd, e.layout.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, *pipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout.layout, 0, 1, &set, 0, nullptr);
+    vkCmdPushConstants(cmd, layout.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
     vkCmdDispatch(cmd, (count + QT_EVAL_WORKGROUP_SIZE - 1) / QT_EVAL_WORKGROUP_SIZE, 1, 1);
     return {};
 }
