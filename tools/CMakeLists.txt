@@ -18,6 +18,11 @@ if(TARGET CLI11::CLI11)
 endif()
 install(TARGETS quintess_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+# Sanitizer builds: a no-op dlclose() preloaded into the tests (see the file), uninstrumented.
+if(QUINTESS_SANITIZE)
+  add_library(quintess_keep_modules SHARED sanitizer_keep_modules.c)
+endif()
+
 if(QUINTESS_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -9,12 +9,11 @@ build_dir=build
 if [ "${1:-}" = "--sanitize" ]; then
   shift
   build_dir=build-asan
+  # Lean, because CI builds it from scratch: no benchmarks (QUINTESS_SANITIZE also compiles at
+  # -O1 -g1). The ASan/LSan/UBSan options, the LeakSanitizer suppressions (tools/lsan.supp,
+  # external libraries only) and the preloaded no-op dlclose are test properties
+  # (tests/CMakeLists.txt), so `ctest --test-dir build-asan` alone runs the same way.
   export QUINTESS_CMAKE_ARGS="-DQUINTESS_SANITIZE=ON -DQUINTESS_BUILD_BENCH=OFF ${QUINTESS_CMAKE_ARGS:-}"
-  # Leaks inside the Vulkan loader and the lavapipe driver (LLVM) are not ours: suppress them by
-  # library, everything in quintess must be leak-free.
-  export LSAN_OPTIONS="suppressions=$PWD/tools/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
-  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
-  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 fi
 tools/setup.sh
 QUINTESS_BUILD_DIR=$build_dir tools/build.sh

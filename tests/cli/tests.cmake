@@ -1,8 +1,15 @@
 # Tests that run the installed package and the command-line tool.
+# Sanitizer builds: the installed library needs the ASan runtime first in the process, which an
+# uninstrumented client does not load (it aborts: "ASan runtime does not come first"), so the
+# consumer is linked with the same -fsanitize flags there (the second argument of run.sh).
+set(QUINTESS_CONSUMER_LINK_FLAGS "")
+if(QUINTESS_SANITIZE)
+  set(QUINTESS_CONSUMER_LINK_FLAGS "-fsanitize=address,undefined")
+endif()
 add_test(NAME consumer_find_package
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${CMAKE_BINARY_DIR})
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${CMAKE_BINARY_DIR} "${QUINTESS_CONSUMER_LINK_FLAGS}")
 # The script fails (set -e) when any step or the consumer's own check fails.
-set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 300)
+set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 300 ENVIRONMENT "${QUINTESS_TEST_ENV}")
 
 # Command-line tests run build/bin/quintess as a subprocess (tests/cli/cli_runner.h).
 quintess_add_gtest(NAME test_cli

@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
 # Installs the build into a temporary prefix, then configures, builds and runs tests/consumer
-# against it with find_package(quintess 0.1).
+# against it with find_package(quintess 0.1). Optional second argument: link flags of the
+# consumer (a sanitizer build's -fsanitize flags, which its clients must link with too).
 set -euo pipefail
 build_dir=$1
+link_flags=${2:-}
 src_dir=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cmake --install "$build_dir" --prefix "$work/prefix" > "$work/install.log"
-cmake -S "$src_dir" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" > "$work/configure.log"
+cmake -S "$src_dir" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" \
+  -DCMAKE_EXE_LINKER_FLAGS="$link_flags" > "$work/configure.log"
 cmake --build "$work/build" > "$work/build.log"
 LD_LIBRARY_PATH="$work/prefix/lib:${LD_LIBRARY_PATH:-}" "$work/build/consumer"
 # The pkg-config file describes the same library.

@@ -1,5 +1,6 @@
 // The CLI's Vulkan paths, run as a subprocess: `quintess eval --device vulkan` against
-// `--device cpu`, and `quintess tessellate` giving a closed mesh for a closed surface.
+// `--device cpu`, `quintess tessellate` giving a closed mesh for a closed surface, and eval
+// failing cleanly when the device memory (QUINTESS_DEVICE_MEMORY_LIMIT) is exhausted.
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -7,6 +8,10 @@
 #include <sstream>
 #include <string>
 
+#include <algorithm>
+#include <unistd.h>
+
+#include "cli/cli_runner.h"
 #include "vk_test_util.h"
 
 namespace quintess {
@@ -118,6 +123,43 @@ TEST(VulkanCliTest, TessellateClosedTorusGivesClosedObj) {
     const std::string bad = run("tessellate " + patches + " --level 3 -o " + tempPath("x.stl"), rc);
     EXPECT_EQ(rc, 2);
     EXPECT_NE(bad.find("must end in .obj or .ply"), std::string::npos) << bad;
+}
+
+TEST(VulkanCliTest, EvalOverTheDeviceMemoryLimitExitsNonzeroWithTheMessage) {
+    const PatchTable t = test::randomQuinticTable(3, 4);
+    const std::string patches = tempPath("limit.qtp"), coords = tempPath("limit_coords.txt");
+    ASSERT_TRUE(writePatchFile(t, patches).ok());
+    {
+        // 20000 coordinates: 320000 bytes of GpuPatchCoord on the device.
+        std::ofstream c(coords);
+        const std::vector<PatchCoord> pcs = test::randomCoords(t, 20, 9);
+        for (size_t i = 0; i < 20000; ++i) c << pcs[i % pcs.size()].patch << ' ' << pcs[i % pcs.size()].u << ' '
+                                             << pcs[i % pcs.size()].v << '\n';
+    }
+    const std::string args = "eval " + patches + " --coords " + coords + " --device vulkan";
+    CliResult limited;
+    {
+        setenv("QUINTESS_DEVICE_MEMORY_LIMIT", "64K", 1);
+        limited = runQuintess(args);
+        unsetenv("QUINTESS_DEVICE_MEMORY_LIMIT");
+    }
+    EXPECT_EQ(limited.exitCode, 2) << limited.err;
+    EXPECT_EQ(limited.out, "");
+    EXPECT_EQ(limited.err.rfind("quintess eval: out of device memory for evaluatePatchesGpu: patch coordinates "
+                                "(20000): 320000 bytes (312.50 KiB) would exceed the device memory limit of "
+                                "65536 bytes (64.00 KiB) (QUINTESS_DEVICE_MEMORY_LIMIT=64K)", 0), 0u)
+        << limited.err;
+    EXPECT_EQ(std::count(limited.err.begin(), limited.err.end(), '\n'), 1) << limited.err;
+    // The same command without the limit evaluates every coordinate.
+    const CliResult free = runQuintess(args);
+    ASSERT_EQ(free.exitCode, 0) << free.err;
+    EXPECT_EQ(std::count(free.out.begin(), free.out.end(), '\n'), 20000);
+    // A malformed limit is named.
+    setenv("QUINTESS_DEVICE_MEMORY_LIMIT", "1.5M", 1);
+    const CliResult bad = runQuintess(args);
+    unsetenv("QUINTESS_DEVICE_MEMORY_LIMIT");
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("QUINTESS_DEVICE_MEMORY_LIMIT: '1.5M' is not a byte count"), std::string::npos) << bad.err;
 }
 
 } // namespace

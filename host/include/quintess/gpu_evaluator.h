@@ -48,12 +48,16 @@ struct GpuPatchTable {
 };
 
 /// Uploads the table's control points (converted to float) and indices. The table must be
-/// valid (validatePatchTable); the error names the first problem otherwise.
+/// valid (validatePatchTable); the error names the first problem otherwise. A table whose points
+/// or indices do not fit one storage-buffer binding (maxStorageBufferRange) is an error before
+/// anything is allocated; out of device memory is an error naming the buffer, its size and the
+/// heap or limit (allocateDeviceMemory). Nothing stays allocated after an error.
 Result<GpuPatchTable> uploadPatchTable(VulkanContext& ctx, const PatchTable& table);
 void destroyGpuPatchTable(VulkanContext& ctx, GpuPatchTable& table);
 
 /// Uploads `count` coordinates as GpuPatchCoord (device-local). Error if a patch index is out of
-/// range for `table` (count may be 0: the buffer then holds one dummy element).
+/// range for `table` (count may be 0: the buffer then holds one dummy element), or if the buffer
+/// would exceed maxStorageBufferRange or the device memory.
 Result<GpuBuffer> uploadPatchCoords(VulkanContext& ctx, const GpuPatchTable& table,
                                     const PatchCoord* coords, size_t count);
 
@@ -123,14 +127,19 @@ void destroyGpuEvaluator(VulkanContext& ctx, GpuEvaluator& evaluator);
 /// has them, through its storage buffers otherwise; binds the pipeline specialized for the
 /// table's type and the requested outputs, creating it on first use (the evaluator is not
 /// thread-safe). No outputs or count 0: records nothing. Errors: a descriptor with length != 3,
-/// the pool exhausted, pipeline creation failing.
+/// the pool exhausted, pipeline creation failing, more
+/// coordinates than one dispatch can cover (maxComputeWorkGroupCount[0] * 64).
 Status recordEvaluatePatches(VulkanContext& ctx, GpuEvaluator& evaluator, VkCommandBuffer cmd,
                              const GpuPatchTable& table, VkBuffer coords, uint32_t count,
                              const GpuEvalOutputs& outputs);
 Status resetGpuEvaluator(VulkanContext& ctx, GpuEvaluator& evaluator);
 
 /// Convenience (blocking): the CPU evaluator's interface on the GPU. Uploads the coordinates,
-/// evaluates, reads back and converts to double into the EvalOutputs of evaluate.h.
+/// evaluates, reads back and converts to double into the EvalOutputs of evaluate.h. Large counts
+/// go in batches that fit one dispatch and one storage-buffer binding; the coordinate and output
+/// buffers (16 bytes and 12 bytes per requested output per coordinate of a batch) are allocated
+/// once. Out of device memory is an Error naming the buffer and its size; the context and the
+/// evaluator stay usable. Resets the evaluator (resetGpuEvaluator) when done.
 Status evaluatePatchesGpu(VulkanContext& ctx, GpuEvaluator& evaluator, const GpuPatchTable& table,
                           const PatchCoord* coords, size_t count, const EvalOutputs& outputs);
 

@@ -90,7 +90,9 @@ void recordTessellatedDraw(VkCommandBuffer cmd, const GpuTessellator& tessellato
 
 /// Convenience (blocking): draws `table` into `target` and returns every vertex the evaluation
 /// stage produced (one record per TES invocation; implementations may repeat vertices).
-/// Grows the capture buffer and redraws if it overflowed.
+/// Grows the capture buffer and redraws if it overflowed. The capture buffer is bound whole, so it
+/// holds at most maxStorageBufferRange bytes: more vertices than that is an Error naming the
+/// buffer, its size and the limit, as is running out of device memory.
 Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx,
                                                             const GpuTessellator& tessellator,
                                                             const GpuPatchTable& table,

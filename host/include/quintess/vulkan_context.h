@@ -7,7 +7,13 @@
 // required feature, preferring discrete > integrated > virtual > CPU.
 //
 // Errors (no Vulkan driver, no matching device, a missing required feature, a failed Vulkan
-// call) come back as an Error value naming the VkResult / feature / device; nothing exits.
+// call, device memory exhausted) come back as an Error value naming the VkResult / feature /
+// device / allocation; nothing exits.
+//
+// Device memory: every allocation quintess makes goes through allocateDeviceMemory
+// (vk_resources.h), which checks the heap size, maxMemoryAllocationSize and an optional simulated
+// budget (VulkanContextOptions::deviceMemoryLimit, env QUINTESS_DEVICE_MEMORY_LIMIT) first and
+// names what was being allocated, how many bytes and which heap or limit when it fails.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +21,8 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -57,6 +65,13 @@ struct VulkanContextOptions {
     /// When set, the context's queue family must also pass this test (e.g. presentation support:
     /// glfwGetPhysicalDevicePresentationSupport); devices with no such family are unsuitable.
     std::function<bool(VkInstance, VkPhysicalDevice, uint32_t queueFamily)> queueFamilyFilter;
+    /// Simulated device-memory budget in bytes for everything quintess allocates through the
+    /// context (buffers, staging buffers, images; all heaps together). An allocation that would
+    /// take the total past it fails the way VK_ERROR_OUT_OF_DEVICE_MEMORY does, with an Error
+    /// naming what was being allocated, its size and the budget; the context stays usable. For
+    /// testing out-of-memory paths on a large device. 0: env QUINTESS_DEVICE_MEMORY_LIMIT (a
+    /// byte count, optionally with a K, M or G suffix for KiB, MiB, GiB), else no budget.
+    VkDeviceSize deviceMemoryLimit = 0;
 };
 
 /// What `quintess info` prints and what the evaluators need to know about the device.
@@ -81,6 +96,10 @@ struct VulkanDeviceInfo {
     /// Stages that support subgroup operations.
     VkShaderStageFlags subgroupStages = 0;
     bool memoryHostCoherentOnly = false; ///< every host-visible memory type is also coherent
+    /// VkPhysicalDeviceMaintenance3Properties::maxMemoryAllocationSize (0: not reported).
+    VkDeviceSize maxMemoryAllocationSize = 0;
+    /// VkPhysicalDeviceMaintenance4Properties::maxBufferSize (0: not reported).
+    VkDeviceSize maxBufferSize = 0;
 };
 
 /// One message of the validation layer (warnings and errors only).
@@ -119,6 +138,18 @@ struct VulkanContext {
     /// Recorded validation messages; lock validationMutex to access.
     std::vector<ValidationMessage> validationMessages;
 
+    /// Simulated device-memory budget in bytes (VulkanContextOptions::deviceMemoryLimit or env
+    /// QUINTESS_DEVICE_MEMORY_LIMIT); 0: none.
+    VkDeviceSize deviceMemoryLimit = 0;
+    /// Where deviceMemoryLimit came from (named in out-of-memory errors).
+    std::string deviceMemoryLimitSource;
+    /// Guards the allocation records below (allocateDeviceMemory / freeDeviceMemory).
+    std::mutex memoryMutex;
+    /// Live allocations of allocateDeviceMemory: size in bytes and memory heap index.
+    std::unordered_map<VkDeviceMemory, std::pair<VkDeviceSize, uint32_t>> memoryAllocations;
+    /// Sum of memoryAllocations per memory heap, in bytes.
+    VkDeviceSize heapBytesInUse[VK_MAX_MEMORY_HEAPS] = {};
+
     VulkanContext() = default;
     VulkanContext(const VulkanContext&) = delete;
     VulkanContext& operator=(const VulkanContext&) = delete;
@@ -131,6 +162,14 @@ Result<std::unique_ptr<VulkanContext>> createVulkanContext(const VulkanContextOp
 
 /// Every physical device the loader sees (for `quintess info --all` and error messages).
 Result<std::vector<VulkanDeviceInfo>> listVulkanDevices();
+
+/// Bytes of device memory allocated through allocateDeviceMemory on this context and not freed
+/// yet (all heaps).
+VkDeviceSize deviceMemoryInUse(VulkanContext& ctx);
+
+/// Parses a QUINTESS_DEVICE_MEMORY_LIMIT value: a byte count, optionally followed by K, M or G
+/// (KiB, MiB, GiB). Error for anything else, for 0 and for values that overflow.
+Result<VkDeviceSize> parseByteCount(const std::string& text);
 
 /// Number of validation warnings + errors recorded so far (0 when validation is off).
 size_t validationIssueCount(VulkanContext& ctx);

@@ -11,6 +11,7 @@
 #include "render_shared.glsl"
 #include "render_internal.h"
 #include "vk/vk_check.h"
+#include "vk/vk_internal.h"
 
 namespace quintess {
 namespace {
@@ -110,9 +111,11 @@ Result<VkPipeline> createPipeline(VulkanContext& ctx, VkPipelineLayout layout, c
 }
 
 template <class T>
-Status uploadVector(VulkanContext& ctx, GpuBuffer& buffer, const std::vector<T>& data) {
+Status uploadVector(VulkanContext& ctx, GpuBuffer& buffer, const std::vector<T>& data, const char* what) {
     const VkDeviceSize bytes = std::max<VkDeviceSize>(data.size() * sizeof(T), 16);
-    Result<GpuBuffer> b = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal);
+    const std::string name = std::string("renderer ") + what + " (" + std::to_string(data.size()) + ")";
+    QT_TRY(detail::checkStorageBufferRange(ctx, bytes, name));
+    Result<GpuBuffer> b = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal, name);
     if (!b) return b.error();
     buffer = *b;
     if (data.empty()) return {};
@@ -125,12 +128,12 @@ Status buildRenderer(VulkanContext& ctx, PatchRenderer& r, const PatchTable& tab
                      " bytes of push constants; the renderer needs " + std::to_string(kPushBytes)};
     std::vector<glm::vec4> points(table.controlPoints.size());
     for (size_t i = 0; i < points.size(); ++i) points[i] = glm::vec4(table.controlPoints[i]);
-    QT_TRY(uploadVector(ctx, r.controlPoints, points));
-    QT_TRY(uploadVector(ctx, r.controlIndices, table.controlIndices));
-    QT_TRY(uploadVector(ctx, r.edgeJump, render_detail::computeEdgeJumps(table)));
+    QT_TRY(uploadVector(ctx, r.controlPoints, points, "control points"));
+    QT_TRY(uploadVector(ctx, r.controlIndices, table.controlIndices, "control indices"));
+    QT_TRY(uploadVector(ctx, r.edgeJump, render_detail::computeEdgeJumps(table), "edge normal jumps"));
     const std::vector<glm::vec4> net = desc.controlNet ? render_detail::controlNetLines(table) : std::vector<glm::vec4>{};
     r.netVertexCount = uint32_t(net.size());
-    QT_TRY(uploadVector(ctx, r.netLines, net));
+    QT_TRY(uploadVector(ctx, r.netLines, net, "control net lines"));
 
     Result<StorageLayout> layout = createStorageLayout(ctx, QT_RENDER_BINDING_COUNT, kStages, kPushBytes);
     if (!layout) return layout.error();

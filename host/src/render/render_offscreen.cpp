@@ -17,7 +17,7 @@ struct Attachment {
 };
 
 Status createAttachment(VulkanContext& ctx, VkFormat format, VkExtent2D extent, VkSampleCountFlagBits samples,
-                        VkImageUsageFlags usage, VkImageAspectFlags aspect, Attachment& a) {
+                        VkImageUsageFlags usage, VkImageAspectFlags aspect, Attachment& a, const char* what) {
     VkImageCreateInfo info = detail::vkStruct<VkImageCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO);
     info.imageType = VK_IMAGE_TYPE_2D;
     info.format = format;
@@ -31,18 +31,12 @@ Status createAttachment(VulkanContext& ctx, VkFormat format, VkExtent2D extent, 
     QT_VK_CHECK(vkCreateImage(ctx.device, &info, nullptr, &a.image));
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(ctx.device, a.image, &req);
-    uint32_t type = UINT32_MAX;
-    for (uint32_t i = 0; i < ctx.memoryProperties.memoryTypeCount && type == UINT32_MAX; ++i)
-        if ((req.memoryTypeBits & (1u << i)) &&
-            (ctx.memoryProperties.memoryTypes[i].propertyFlags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT))
-            type = i;
-    for (uint32_t i = 0; i < ctx.memoryProperties.memoryTypeCount && type == UINT32_MAX; ++i)
-        if (req.memoryTypeBits & (1u << i)) type = i;
-    if (type == UINT32_MAX) return Error{"no memory type for a render target"};
-    VkMemoryAllocateInfo alloc = detail::vkStruct<VkMemoryAllocateInfo>(VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO);
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex = type;
-    QT_VK_CHECK(vkAllocateMemory(ctx.device, &alloc, nullptr, &a.memory));
+    Result<DeviceAllocation> alloc = allocateDeviceMemory(
+        ctx, req, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
+        std::string("render target ") + what + " (" + std::to_string(extent.width) + "x" +
+            std::to_string(extent.height) + ", " + std::to_string(int(samples)) + " samples)");
+    if (!alloc) return alloc.error(); // the caller destroys the image
+    a.memory = alloc->memory;
     QT_VK_CHECK(vkBindImageMemory(ctx.device, a.image, a.memory, 0));
     VkImageViewCreateInfo view = detail::vkStruct<VkImageViewCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO);
     view.image = a.image;
@@ -56,7 +50,7 @@ Status createAttachment(VulkanContext& ctx, VkFormat format, VkExtent2D extent, 
 void destroyAttachment(VulkanContext& ctx, Attachment& a) {
     if (a.view) vkDestroyImageView(ctx.device, a.view, nullptr);
     if (a.image) vkDestroyImage(ctx.device, a.image, nullptr);
-    if (a.memory) vkFreeMemory(ctx.device, a.memory, nullptr);
+    freeDeviceMemory(ctx, a.memory);
     a = {};
 }
 
@@ -123,16 +117,16 @@ Result<Image> renderPatchesToImage(VulkanContext& ctx, const PatchTable& table, 
     };
     Status s = createAttachment(ctx, desc.colorFormat, extent, VK_SAMPLE_COUNT_1_BIT,
                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                                VK_IMAGE_ASPECT_COLOR_BIT, resolved);
+                                VK_IMAGE_ASPECT_COLOR_BIT, resolved, "colour image");
     if (s && msaa)
         s = createAttachment(ctx, desc.colorFormat, extent, desc.samples, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
-                             VK_IMAGE_ASPECT_COLOR_BIT, colorMS);
+                             VK_IMAGE_ASPECT_COLOR_BIT, colorMS, "multisampled colour image");
     if (s)
         s = createAttachment(ctx, desc.depthFormat, extent, desc.samples, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                             VK_IMAGE_ASPECT_DEPTH_BIT, depth);
+                             VK_IMAGE_ASPECT_DEPTH_BIT, depth, "depth image");
     const VkDeviceSize bytes = VkDeviceSize(o.width) * o.height * 4;
     if (s) {
-        Result<GpuBuffer> b = createBuffer(ctx, bytes, 0, MemoryUsage::HostVisible);
+        Result<GpuBuffer> b = createBuffer(ctx, bytes, 0, MemoryUsage::HostVisible, "render readback buffer");
         if (b) staging = *b;
         else s = b.error();
     }

@@ -35,17 +35,24 @@ VulkanDeviceInfo queryDevice(VkPhysicalDevice pd, uint32_t index) {
     VkPhysicalDeviceDriverProperties driver = detail::vkStruct<VkPhysicalDeviceDriverProperties>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES);
     VkPhysicalDeviceSubgroupProperties subgroup = detail::vkStruct<VkPhysicalDeviceSubgroupProperties>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES);
     VkPhysicalDeviceProperties2 props = detail::vkStruct<VkPhysicalDeviceProperties2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2);
+    VkPhysicalDeviceMaintenance3Properties maintenance3 = detail::vkStruct<VkPhysicalDeviceMaintenance3Properties>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES);
+    VkPhysicalDeviceMaintenance4Properties maintenance4 = detail::vkStruct<VkPhysicalDeviceMaintenance4Properties>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_4_PROPERTIES);
     VkPhysicalDeviceProperties basic{};
     vkGetPhysicalDeviceProperties(pd, &basic);
     // The *2 query with these structs needs a 1.2 device; older ones report the basics only.
+    // Maintenance4 (maxBufferSize) is core in 1.3.
     if (basic.apiVersion >= VK_API_VERSION_1_2) {
         props.pNext = &driver;
         driver.pNext = &subgroup;
+        subgroup.pNext = &maintenance3;
+        if (basic.apiVersion >= VK_API_VERSION_1_3) maintenance3.pNext = &maintenance4;
         vkGetPhysicalDeviceProperties2(pd, &props);
         info.driverName = driver.driverName;
         info.driverInfo = driver.driverInfo;
         info.subgroupSize = subgroup.subgroupSize;
         info.subgroupStages = subgroup.supportedStages;
+        info.maxMemoryAllocationSize = maintenance3.maxMemoryAllocationSize;
+        if (basic.apiVersion >= VK_API_VERSION_1_3) info.maxBufferSize = maintenance4.maxBufferSize;
     }
     info.name = basic.deviceName;
     info.type = basic.deviceType;
@@ -346,9 +353,35 @@ VulkanContext::~VulkanContext() {
     }
 }
 
+Result<VkDeviceSize> parseByteCount(const std::string& text) {
+    const Error bad{"'" + text + "' is not a byte count (expected e.g. 1048576, 64K, 256M or 2G)"};
+    size_t digits = 0;
+    while (digits < text.size() && std::isdigit(static_cast<unsigned char>(text[digits]))) ++digits;
+    if (digits == 0 || digits > 19) return bad;
+    VkDeviceSize value = std::stoull(text.substr(0, digits));
+    const std::string suffix = lower(text.substr(digits));
+    int shift = 0;
+    if (suffix == "k" || suffix == "kib") shift = 10;
+    else if (suffix == "m" || suffix == "mib") shift = 20;
+    else if (suffix == "g" || suffix == "gib") shift = 30;
+    else if (!suffix.empty()) return bad;
+    if (value == 0) return Error{"'" + text + "': the byte count must be positive"};
+    if (value > (~VkDeviceSize(0) >> shift)) return Error{"'" + text + "' is too large"};
+    return value << shift;
+}
+
 Result<std::unique_ptr<VulkanContext>> createVulkanContext(const VulkanContextOptions& options) {
     auto ctx = std::make_unique<VulkanContext>();
     ctx->validation = options.validation || envFlag("QUINTESS_VALIDATION");
+    if (options.deviceMemoryLimit) {
+        ctx->deviceMemoryLimit = options.deviceMemoryLimit;
+        ctx->deviceMemoryLimitSource = "VulkanContextOptions::deviceMemoryLimit";
+    } else if (const char* env = std::getenv("QUINTESS_DEVICE_MEMORY_LIMIT"); env && *env) {
+        Result<VkDeviceSize> limit = parseByteCount(env);
+        if (!limit) return Error{"QUINTESS_DEVICE_MEMORY_LIMIT: " + limit.error().message};
+        ctx->deviceMemoryLimit = *limit;
+        ctx->deviceMemoryLimitSource = "QUINTESS_DEVICE_MEMORY_LIMIT=" + std::string(env);
+    }
     QT_TRY(createInstance(*ctx, options));
     QT_TRY(selectDevice(*ctx, options));
     QT_TRY(createDevice(*ctx, options));

@@ -10,10 +10,27 @@
 #include "quintess/gpu_evaluator.h"
 #include "quintess_shared.h"
 #include "vk_check.h"
+#include "vk_internal.h"
 
 namespace quintess {
 
 namespace {
+
+/// Checks coords[first, first + n) against the table and converts them to GpuPatchCoord.
+Status toGpuCoords(const GpuPatchTable& table, const PatchCoord* coords, size_t first, size_t n,
+                   std::vector<gpu::GpuPatchCoord>& out) {
+    out.resize(std::max<size_t>(1, n), gpu::GpuPatchCoord{0, 0.0f, 0.0f, 0});
+    for (size_t i = 0; i < n; ++i) {
+        const PatchCoord& c = coords[first + i];
+        if (c.patch >= table.patchCount)
+            return Error{"coordinate " + std::to_string(first + i) + ": patch " + std::to_string(c.patch) +
+                         " out of range (" + std::to_string(table.patchCount) + " patches)"};
+        out[i] = {c.patch, float(c.u), float(c.v), 0};
+    }
+    return {};
+}
+
+Error uploadError(const std::string& what, const Error& e) { return Error{"uploading " + what + ": " + e.message}; }
 
 // Formats of the texel views of GpuPatchTable (quintess_shared.h, evaluate_texel.comp).
 constexpr VkFormat kPointTexelFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
@@ -107,10 +124,8 @@ Result<GpuPatchTable> uploadPatchTable(VulkanContext& ctx, const PatchTable& tab
     GpuPatchTable g;
     g.type = table.type;
     g.patchCount = table.patchCount();
-    std::vector<glm::vec4> points(table.controlPoints.size());
-    for (size_t i = 0; i < points.size(); ++i) points[i] = glm::vec4(table.controlPoints[i]);
     // Zero-sized buffers are invalid: keep at least one element.
-    const VkDeviceSize pointBytes = std::max<size_t>(1, points.size()) * sizeof(glm::vec4);
+    const VkDeviceSize pointBytes = std::max<size_t>(1, table.controlPoints.size()) * sizeof(glm::vec4);
     // Indices padded for the texel view (quintess_shared.h), whole texels of four.
     const size_t indexCount = (table.controlIndices.size() + QT_INDEX_TEXEL_PADDING + 3) / 4 * 4;
     const VkDeviceSize indexBytes = indexCount * sizeof(uint32_t);
@@ -120,20 +135,31 @@ Result<GpuPatchTable> uploadPatchTable(VulkanContext& ctx, const PatchTable& tab
                        hasUniformTexelFormat(ctx, kPointTexelFormat) && hasUniformTexelFormat(ctx, kIndexTexelFormat);
     const VkBufferUsageFlags usage =
         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | (texel ? VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT : 0);
-    Result<GpuBuffer> cp = createBuffer(ctx, pointBytes, usage, MemoryUsage::DeviceLocal);
+    const std::string pointsWhat = "patch table control points (" + std::to_string(table.controlPoints.size()) +
+                                   " points of " + std::to_string(g.patchCount) + " patches)";
+    const std::string indicesWhat = "patch table control indices (" + std::to_string(table.controlIndices.size()) +
+                                    " indices of " + std::to_string(g.patchCount) + " patches)";
+    // Up front, before any conversion or allocation: each is bound whole as one storage buffer.
+    QT_TRY(detail::checkStorageBufferRange(ctx, pointBytes, pointsWhat));
+    QT_TRY(detail::checkStorageBufferRange(ctx, indexBytes, indicesWhat));
+    Result<GpuBuffer> cp = createBuffer(ctx, pointBytes, usage, MemoryUsage::DeviceLocal, pointsWhat);
     if (!cp) return cp.error();
     g.controlPoints = *cp;
-    Result<GpuBuffer> idx = createBuffer(ctx, indexBytes, usage, MemoryUsage::DeviceLocal);
+    Result<GpuBuffer> idx = createBuffer(ctx, indexBytes, usage, MemoryUsage::DeviceLocal, indicesWhat);
     if (!idx) {
         destroyGpuPatchTable(ctx, g);
         return idx.error();
     }
     g.controlIndices = *idx;
+    std::vector<glm::vec4> points(table.controlPoints.size());
+    for (size_t i = 0; i < points.size(); ++i) points[i] = glm::vec4(table.controlPoints[i]);
     Status s = uploadBuffer(ctx, g.controlPoints, points.data(), points.size() * sizeof(glm::vec4));
+    if (!s) s = uploadError(pointsWhat, s.error());
     if (s) {
         std::vector<uint32_t> indices(indexCount, 0u);
         std::copy(table.controlIndices.begin(), table.controlIndices.end(), indices.begin());
         s = uploadBuffer(ctx, g.controlIndices, indices.data(), indexBytes);
+        if (!s) s = uploadError(indicesWhat, s.error());
     }
     if (s && texel) {
         Result<VkBufferView> pv = createTexelView(ctx, g.controlPoints.buffer, kPointTexelFormat);
@@ -159,20 +185,17 @@ void destroyGpuPatchTable(VulkanContext& ctx, GpuPatchTable& t) {
 
 Result<GpuBuffer> uploadPatchCoords(VulkanContext& ctx, const GpuPatchTable& table,
                                     const PatchCoord* coords, size_t count) {
-    std::vector<gpu::GpuPatchCoord> g(std::max<size_t>(1, count), gpu::GpuPatchCoord{0, 0.0f, 0.0f, 0});
-    for (size_t i = 0; i < count; ++i) {
-        if (coords[i].patch >= table.patchCount)
-            return Error{"coordinate " + std::to_string(i) + ": patch " + std::to_string(coords[i].patch) +
-                         " out of range (" + std::to_string(table.patchCount) + " patches)"};
-        g[i] = {coords[i].patch, float(coords[i].u), float(coords[i].v), 0};
-    }
-    Result<GpuBuffer> b = createBuffer(ctx, g.size() * sizeof(gpu::GpuPatchCoord),
-                                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal);
+    const std::string what = "patch coordinates (" + std::to_string(count) + ")";
+    const VkDeviceSize bytes = VkDeviceSize(std::max<size_t>(1, count)) * sizeof(gpu::GpuPatchCoord);
+    QT_TRY(detail::checkStorageBufferRange(ctx, bytes, what));
+    std::vector<gpu::GpuPatchCoord> g;
+    QT_TRY(toGpuCoords(table, coords, 0, count, g));
+    Result<GpuBuffer> b = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal, what);
     if (!b) return b.error();
-    Status s = uploadBuffer(ctx, *b, g.data(), g.size() * sizeof(gpu::GpuPatchCoord));
+    Status s = uploadBuffer(ctx, *b, g.data(), bytes);
     if (!s) {
         destroyBuffer(ctx, *b);
-        return s.error();
+        return uploadError(what, s.error());
     }
     return b;
 }
@@ -202,7 +225,8 @@ Result<GpuEvaluator> createGpuEvaluator(VulkanContext& ctx, uint32_t maxBatches)
     poolInfo.pPoolSizes = sizes;
     const VkResult r = vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &e.pool);
     if (r != VK_SUCCESS) return fail(detail::vkError(r, "vkCreateDescriptorPool", __FILE__, __LINE__));
-    Result<GpuBuffer> dummy = createBuffer(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal);
+    Result<GpuBuffer> dummy = createBuffer(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal,
+                                           "the evaluator's placeholder output buffer");
     if (!dummy) return fail(dummy.error());
     e.dummy = *dummy;
     return e;
@@ -249,6 +273,14 @@ Status recordEvaluatePatches(VulkanContext& ctx, GpuEvaluator& e, VkCommandBuffe
         params.outputStride[i] = d.stride;
     }
     if (count == 0 || params.outputMask == 0) return {};
+    const uint64_t groups = (uint64_t(count) + QT_EVAL_WORKGROUP_SIZE - 1) / QT_EVAL_WORKGROUP_SIZE;
+    const uint32_t maxGroups = ctx.info.limits.maxComputeWorkGroupCount[0];
+    if (groups > maxGroups)
+        return Error{"recordEvaluatePatches: " + std::to_string(count) + " coordinates need " + std::to_string(groups) +
+                     " workgroups of " + std::to_string(QT_EVAL_WORKGROUP_SIZE) +
+                     ", more than maxComputeWorkGroupCount[0] (" + std::to_string(maxGroups) + ") of device '" +
+                     ctx.info.name + "'; evaluate at most " + std::to_string(uint64_t(maxGroups) * QT_EVAL_WORKGROUP_SIZE) +
+                     " per call (evaluatePatchesGpu splits by itself)"};
 
     const bool texel = table.controlPointTexels && table.controlIndexTexels;
     Result<VkPipeline> pipeline = specializedPipeline(ctx, e, table.type, params.outputMask, texel);
@@ -292,22 +324,35 @@ Status recordEvaluatePatches(VulkanContext& ctx, GpuEvaluator& e, VkCommandBuffe
 Status evaluatePatchesGpu(VulkanContext& ctx, GpuEvaluator& e, const GpuPatchTable& table,
                           const PatchCoord* coords, size_t count, const EvalOutputs& out) {
     if (count == 0) return {};
-    if (count > UINT32_MAX / 24) return Error{"evaluatePatchesGpu: too many coordinates"};
-    Result<GpuBuffer> coordBuffer = uploadPatchCoords(ctx, table, coords, count);
-    if (!coordBuffer) return coordBuffer.error();
+    for (size_t i = 0; i < count; ++i)
+        if (coords[i].patch >= table.patchCount)
+            return Error{"coordinate " + std::to_string(i) + ": patch " + std::to_string(coords[i].patch) +
+                         " out of range (" + std::to_string(table.patchCount) + " patches)"};
     // One host-visible buffer, the requested outputs side by side (3 floats each per coordinate).
     double* const cpu[QT_OUTPUT_COUNT] = {out.position, out.du, out.dv, out.normal, out.duu, out.duv, out.dvv};
     const BufferDescriptor* const cpuDesc[QT_OUTPUT_COUNT] = {&out.positionDesc, &out.duDesc, &out.dvDesc,
                                                               &out.normalDesc, &out.duuDesc, &out.duvDesc, &out.dvvDesc};
     uint32_t used = 0;
     for (double* p : cpu) used += p ? 1 : 0;
-    if (used == 0) {
-        destroyBuffer(ctx, *coordBuffer);
-        return {};
-    }
+    if (used == 0) return {};
     const uint32_t stride = 3 * used;
-    Result<GpuBuffer> result = createBuffer(ctx, VkDeviceSize(count) * stride * sizeof(float),
-                                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible);
+    // Batches that fit one dispatch and one storage-buffer binding of the coordinates and of the
+    // outputs; the buffers are allocated once, for the largest batch.
+    const VkPhysicalDeviceLimits& limits = ctx.info.limits;
+    const size_t batch = std::max<size_t>(1, std::min<uint64_t>(
+        {uint64_t(count), uint64_t(limits.maxComputeWorkGroupCount[0]) * QT_EVAL_WORKGROUP_SIZE,
+         limits.maxStorageBufferRange / sizeof(gpu::GpuPatchCoord), limits.maxStorageBufferRange / (stride * sizeof(float))}));
+    const std::string batchNote = batch < count ? ", in batches of " + std::to_string(batch) : "";
+    Result<GpuBuffer> coordBuffer =
+        createBuffer(ctx, VkDeviceSize(batch) * sizeof(gpu::GpuPatchCoord), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                     MemoryUsage::DeviceLocal,
+                     "evaluatePatchesGpu: patch coordinates (" + std::to_string(count) + batchNote + ")");
+    if (!coordBuffer) return coordBuffer.error();
+    Result<GpuBuffer> result =
+        createBuffer(ctx, VkDeviceSize(batch) * stride * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                     MemoryUsage::HostVisible,
+                     "evaluatePatchesGpu: outputs (" + std::to_string(used) + " per coordinate, " +
+                         std::to_string(count) + " coordinates" + batchNote + ")");
     if (!result) {
         destroyBuffer(ctx, *coordBuffer);
         return result.error();
@@ -320,32 +365,39 @@ Status evaluatePatchesGpu(VulkanContext& ctx, GpuEvaluator& e, const GpuPatchTab
             *gd[i] = {result->buffer, offset, 3, stride};
             offset += 3;
         }
-    Status recorded;
-    Status s = submitOneShot(ctx, [&](VkCommandBuffer cmd) {
-        recorded = recordEvaluatePatches(ctx, e, cmd, table, coordBuffer->buffer, uint32_t(count), g);
-        recordHostReadBarrier(cmd);
-    });
-    if (s && !recorded) s = recorded;
+    std::vector<gpu::GpuPatchCoord> gpuCoords;
     std::vector<float> values;
-    if (s) {
-        values.resize(size_t(count) * stride);
-        s = readbackBuffer(ctx, *result, values.data(), values.size() * sizeof(float));
+    Status s;
+    for (size_t first = 0; first < count && s; first += batch) {
+        const size_t n = std::min(batch, count - first);
+        s = toGpuCoords(table, coords, first, n, gpuCoords);
+        if (s) s = uploadBuffer(ctx, *coordBuffer, gpuCoords.data(), n * sizeof(gpu::GpuPatchCoord));
+        Status recorded;
+        if (s) s = submitOneShot(ctx, [&](VkCommandBuffer cmd) {
+            recorded = recordEvaluatePatches(ctx, e, cmd, table, coordBuffer->buffer, uint32_t(n), g);
+            recordHostReadBarrier(cmd);
+        });
+        if (s && !recorded) s = recorded;
+        if (s) {
+            values.resize(n * stride);
+            s = readbackBuffer(ctx, *result, values.data(), values.size() * sizeof(float));
+        }
+        if (s) {
+            for (size_t k = 0; k < n; ++k)
+                for (uint32_t i = 0; i < QT_OUTPUT_COUNT; ++i) {
+                    if (!cpu[i]) continue;
+                    const float* src = &values[k * stride + gd[i]->offset];
+                    double* dst = cpu[i] + cpuDesc[i]->offset + (first + k) * cpuDesc[i]->stride;
+                    dst[0] = src[0];
+                    dst[1] = src[1];
+                    dst[2] = src[2];
+                }
+        }
+        Status reset = resetGpuEvaluator(ctx, e);
+        if (s && !reset) s = reset;
     }
-    if (s) {
-        for (size_t k = 0; k < count; ++k)
-            for (uint32_t i = 0; i < QT_OUTPUT_COUNT; ++i) {
-                if (!cpu[i]) continue;
-                const float* src = &values[k * stride + gd[i]->offset];
-                double* dst = cpu[i] + cpuDesc[i]->offset + k * cpuDesc[i]->stride;
-                dst[0] = src[0];
-                dst[1] = src[1];
-                dst[2] = src[2];
-            }
-    }
-    Status reset = resetGpuEvaluator(ctx, e);
     destroyBuffer(ctx, *result);
     destroyBuffer(ctx, *coordBuffer);
-    if (s && !reset) s = reset;
     return s;
 }
 

@@ -1,5 +1,6 @@
 // Offscreen colour + depth targets for dynamic rendering, and colour readback (vk_resources.h).
 #include <cstring>
+#include <string>
 
 #include "quintess/vk_resources.h"
 #include "vk_check.h"
@@ -9,7 +10,7 @@ namespace {
 
 Status createImage(VulkanContext& ctx, VkFormat format, VkExtent2D extent, VkImageUsageFlags usage,
                    VkImageAspectFlags aspect, VkImage& image, VkDeviceMemory& memory,
-                   VkImageView& view) {
+                   VkImageView& view, const std::string& what) {
     VkImageCreateInfo info = detail::vkStruct<VkImageCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO);
     info.imageType = VK_IMAGE_TYPE_2D;
     info.format = format;
@@ -23,18 +24,9 @@ Status createImage(VulkanContext& ctx, VkFormat format, VkExtent2D extent, VkIma
     QT_VK_CHECK(vkCreateImage(ctx.device, &info, nullptr, &image));
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(ctx.device, image, &req);
-    uint32_t type = UINT32_MAX;
-    for (uint32_t i = 0; i < ctx.memoryProperties.memoryTypeCount && type == UINT32_MAX; ++i)
-        if ((req.memoryTypeBits & (1u << i)) &&
-            (ctx.memoryProperties.memoryTypes[i].propertyFlags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT))
-            type = i;
-    for (uint32_t i = 0; i < ctx.memoryProperties.memoryTypeCount && type == UINT32_MAX; ++i)
-        if (req.memoryTypeBits & (1u << i)) type = i;
-    if (type == UINT32_MAX) return Error{"no memory type for an offscreen image"};
-    VkMemoryAllocateInfo alloc = detail::vkStruct<VkMemoryAllocateInfo>(VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO);
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex = type;
-    QT_VK_CHECK(vkAllocateMemory(ctx.device, &alloc, nullptr, &memory));
+    Result<DeviceAllocation> alloc = allocateDeviceMemory(ctx, req, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, what);
+    if (!alloc) return alloc.error(); // the caller destroys the image
+    memory = alloc->memory;
     QT_VK_CHECK(vkBindImageMemory(ctx.device, image, memory, 0));
     VkImageViewCreateInfo viewInfo = detail::vkStruct<VkImageViewCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO);
     viewInfo.image = image;
@@ -62,14 +54,22 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
 } // namespace
 
 Result<OffscreenTarget> createOffscreenTarget(VulkanContext& ctx, uint32_t width, uint32_t height) {
+    const uint32_t maxSize = ctx.info.limits.maxImageDimension2D;
+    if (width == 0 || height == 0 || width > maxSize || height > maxSize)
+        return Error{"offscreen target " + std::to_string(width) + "x" + std::to_string(height) +
+                     ": each side must be 1.." + std::to_string(maxSize) + " (maxImageDimension2D of device '" +
+                     ctx.info.name + "')"};
     OffscreenTarget t;
     t.extent = {width, height};
+    const std::string size = " (" + std::to_string(width) + "x" + std::to_string(height) + ")";
     Status s = createImage(ctx, t.colorFormat, t.extent,
                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                                VK_IMAGE_USAGE_SAMPLED_BIT,
-                           VK_IMAGE_ASPECT_COLOR_BIT, t.color, t.colorMemory, t.colorView);
+                           VK_IMAGE_ASPECT_COLOR_BIT, t.color, t.colorMemory, t.colorView,
+                           "offscreen colour image" + size);
     if (s) s = createImage(ctx, t.depthFormat, t.extent, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                           VK_IMAGE_ASPECT_DEPTH_BIT, t.depth, t.depthMemory, t.depthView);
+                           VK_IMAGE_ASPECT_DEPTH_BIT, t.depth, t.depthMemory, t.depthView,
+                           "offscreen depth image" + size);
     if (s) s = submitOneShot(ctx, [&](VkCommandBuffer cmd) {
         imageBarrier(cmd, t.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0,
@@ -92,8 +92,8 @@ void destroyOffscreenTarget(VulkanContext& ctx, OffscreenTarget& t) {
     if (t.depthView) vkDestroyImageView(ctx.device, t.depthView, nullptr);
     if (t.color) vkDestroyImage(ctx.device, t.color, nullptr);
     if (t.depth) vkDestroyImage(ctx.device, t.depth, nullptr);
-    if (t.colorMemory) vkFreeMemory(ctx.device, t.colorMemory, nullptr);
-    if (t.depthMemory) vkFreeMemory(ctx.device, t.depthMemory, nullptr);
+    freeDeviceMemory(ctx, t.colorMemory);
+    freeDeviceMemory(ctx, t.depthMemory);
     t = OffscreenTarget{};
 }
 
@@ -125,7 +125,9 @@ void recordBeginRendering(VkCommandBuffer cmd, const OffscreenTarget& t, const f
 
 Result<std::vector<uint8_t>> readbackColor(VulkanContext& ctx, const OffscreenTarget& t) {
     const VkDeviceSize bytes = VkDeviceSize(t.extent.width) * t.extent.height * 4;
-    Result<GpuBuffer> staging = createBuffer(ctx, bytes, 0, MemoryUsage::HostVisible);
+    Result<GpuBuffer> staging = createBuffer(ctx, bytes, 0, MemoryUsage::HostVisible,
+                                             "readback buffer of a " + std::to_string(t.extent.width) + "x" +
+                                                 std::to_string(t.extent.height) + " colour image");
     if (!staging) return staging.error();
     Status s = submitOneShot(ctx, [&](VkCommandBuffer cmd) {
         imageBarrier(cmd, t.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,

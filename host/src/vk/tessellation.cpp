@@ -7,6 +7,7 @@
 
 #include "quintess/gpu_tessellation.h"
 #include "vk_check.h"
+#include "vk_internal.h"
 
 namespace quintess {
 namespace {
@@ -64,7 +65,8 @@ Result<GpuTessellator> createGpuTessellator(VulkanContext& ctx, const Tessellati
     }
     t.pipeline = *pipeline;
     Result<GpuBuffer> dummy = createBuffer(ctx, kCaptureHeader + sizeof(gpu::GpuTessVertex),
-                                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal);
+                                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal,
+                                           "the tessellator's placeholder capture buffer");
     if (!dummy) {
         destroyGpuTessellator(ctx, t);
         return dummy.error();
@@ -130,10 +132,17 @@ Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx,
         const float level = params.adaptivePixels > 0 ? 64.0f : std::min(64.0f, params.uniformLevel);
         const uint32_t perPatch = uint32_t((level + 3) * (level + 3));
         params.captureCapacity = std::max(1024u, std::min(table.patchCount * perPatch, 1u << 24));
+        // The capture buffer is bound whole: no more than one storage-buffer binding holds.
+        const VkDeviceSize fit = (ctx.info.limits.maxStorageBufferRange - kCaptureHeader) / sizeof(gpu::GpuTessVertex);
+        params.captureCapacity = uint32_t(std::min<VkDeviceSize>(params.captureCapacity, fit));
     }
     for (int attempt = 0; attempt < 2; ++attempt) {
         const VkDeviceSize bytes = kCaptureHeader + VkDeviceSize(params.captureCapacity) * sizeof(gpu::GpuTessVertex);
-        Result<GpuBuffer> capture = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible);
+        const std::string what = "tessellateAndCapture: vertex capture buffer (" +
+                                 std::to_string(params.captureCapacity) + " vertices)";
+        QT_TRY(detail::checkStorageBufferRange(ctx, bytes, what));
+        Result<GpuBuffer> capture = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible,
+                                                 what);
         if (!capture) return capture.error();
         Result<StorageSet> set = createTessellationSet(ctx, t, table, capture->buffer);
         if (!set) {
@@ -231,7 +240,11 @@ Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellato
     const uint32_t batch = std::max(1u, 60000u / verticesPerPatch);
     const uint32_t patches = table.patchCount();
     const uint32_t ppp = pointsPerPatch(table.type);
+    constexpr VkDeviceSize kHeader = 16;
     uint32_t capacity = std::max(1024u, std::min(patches * 2 * verticesPerPatch, 1u << 22));
+    // The primitive buffer is bound whole: no more than one storage-buffer binding holds.
+    capacity = uint32_t(std::min<VkDeviceSize>(
+        capacity, (ctx.info.limits.maxStorageBufferRange - kHeader) / sizeof(gpu::GpuTessPrimitive)));
     Result<OffscreenTarget> target = createOffscreenTarget(ctx, 1, 1);
     if (!target) {
         destroyGpuPatchTable(ctx, *full);
@@ -246,7 +259,9 @@ Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellato
         GpuPatchTable view = *full;
         view.patchCount = std::min(batch, patches - first);
         Result<GpuBuffer> idx = createBuffer(ctx, VkDeviceSize(view.patchCount) * ppp * 4,
-                                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal);
+                                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal,
+                                             "tessellateToMesh: control indices of a batch of " +
+                                                 std::to_string(view.patchCount) + " patches");
         if (!idx) {
             s = idx.error();
             break;
@@ -257,9 +272,12 @@ Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellato
                          size_t(view.patchCount) * ppp * 4);
     }
     for (int attempt = 0; attempt < 2 && s; ++attempt) {
-        constexpr VkDeviceSize kHeader = 16;
-        Result<GpuBuffer> buf = createBuffer(ctx, kHeader + VkDeviceSize(capacity) * sizeof(gpu::GpuTessPrimitive),
-                                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible);
+        const VkDeviceSize bytes = kHeader + VkDeviceSize(capacity) * sizeof(gpu::GpuTessPrimitive);
+        const std::string what = "tessellateToMesh: primitive capture buffer (" + std::to_string(capacity) +
+                                 " primitives)";
+        s = detail::checkStorageBufferRange(ctx, bytes, what);
+        if (!s) break;
+        Result<GpuBuffer> buf = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible, what);
         if (!buf) {
             s = buf.error();
             break;

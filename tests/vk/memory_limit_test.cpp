@@ -1,0 +1,391 @@
+// Device memory exhausted, and device limits exceeded, by large inputs: every allocation path
+// gives a clear Error (what, how many bytes, which heap or limit), nothing crashes, the
+// validation layer stays silent, nothing stays allocated, and the context keeps working (a small
+// evaluation afterwards matches the CPU).
+//
+// Exhaustion is simulated with VulkanContextOptions::deviceMemoryLimit / env
+// QUINTESS_DEVICE_MEMORY_LIMIT (honoured by allocateDeviceMemory, which every quintess allocation
+// goes through); smaller devices are simulated by lowering the limits and heap sizes the context
+// reports (ctx->info.limits, ctx->memoryProperties), which quintess checks against up front. The
+// real device's limits are larger, so the validation layer still sees valid usage.
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "quintess/gpu_evaluator.h"
+#include "quintess/gpu_tessellation.h"
+#include "vk_test_util.h"
+
+namespace quintess {
+namespace {
+
+constexpr VkDeviceSize kLimit = 1u << 20; // 1 MiB
+
+struct ScopedEnv {
+    ScopedEnv(const char* n, const char* value) : name(n) {
+        const char* o = std::getenv(n);
+        had = o != nullptr;
+        if (o) old = o;
+        if (value) setenv(n, value, 1);
+        else unsetenv(n);
+    }
+    ~ScopedEnv() {
+        if (had) setenv(name.c_str(), old.c_str(), 1);
+        else unsetenv(name.c_str());
+    }
+    std::string name, old;
+    bool had = false;
+};
+
+#define EXPECT_CONTAINS(text, part) \
+    EXPECT_NE(std::string(text).find(part), std::string::npos) << "expected \"" << (part) << "\" in: " << (text)
+
+/// Evaluates positions and normals of random coordinates on the GPU and compares with the CPU
+/// evaluator; returns the number of coordinates checked.
+size_t checkSmallEvaluationMatchesCpu(VulkanContext& ctx, GpuEvaluator& e, uint32_t seed) {
+    const PatchTable t = test::randomQuinticTable(3, seed);
+    Result<GpuPatchTable> g = uploadPatchTable(ctx, t);
+    EXPECT_TRUE(g.ok()) << (g.ok() ? "" : g.error().message);
+    if (!g) return 0;
+    const std::vector<PatchCoord> coords = test::randomCoords(t, 20, seed);
+    std::vector<double> pos(coords.size() * 3), nrm(coords.size() * 3);
+    EvalOutputs out;
+    out.position = pos.data();
+    out.normal = nrm.data();
+    const Status s = evaluatePatchesGpu(ctx, e, *g, coords.data(), coords.size(), out);
+    EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.error().message);
+    destroyGpuPatchTable(ctx, *g);
+    if (!s) return 0;
+    const double diag = boundingBox(t).diagonal();
+    for (size_t i = 0; i < coords.size(); ++i) {
+        const PatchSample c = evaluatePatch(t, coords[i], 1);
+        const glm::dvec3 p(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]), n(nrm[3 * i], nrm[3 * i + 1], nrm[3 * i + 2]);
+        EXPECT_LE(glm::length(p - c.position) / diag, 1e-6) << "coordinate " << i;
+        EXPECT_LE(test::angleBetween(n, c.normal), 1e-4) << "coordinate " << i;
+    }
+    return coords.size();
+}
+
+TEST(DeviceMemoryLimit, ParsesByteCounts) {
+    const std::pair<const char*, VkDeviceSize> good[] = {
+        {"1048576", 1048576}, {"64K", 65536}, {"64k", 65536}, {"256M", 256ull << 20},
+        {"2G", 2ull << 30},   {"3KiB", 3072}, {"1", 1}};
+    for (const auto& [text, value] : good) {
+        Result<VkDeviceSize> r = parseByteCount(text);
+        ASSERT_TRUE(r.ok()) << text << ": " << r.error().message;
+        EXPECT_EQ(*r, value) << text;
+    }
+    for (const char* bad : {"", "abc", "12X", "K", "-5", "1.5M", "0", "99999999999G", "1 M"}) {
+        Result<VkDeviceSize> r = parseByteCount(bad);
+        EXPECT_FALSE(r.ok()) << "'" << bad << "' was accepted";
+        if (!r) {
+            EXPECT_CONTAINS(r.error().message, "'" + std::string(bad) + "'");
+        }
+    }
+}
+
+TEST(DeviceMemoryLimit, EnvironmentVariableSetsTheBudgetAndTheOptionWins) {
+    {
+        ScopedEnv env("QUINTESS_DEVICE_MEMORY_LIMIT", "64K");
+        Result<std::unique_ptr<VulkanContext>> ctx = createVulkanContext();
+        ASSERT_TRUE(ctx.ok()) << ctx.error().message;
+        EXPECT_EQ((*ctx)->deviceMemoryLimit, 65536u);
+        EXPECT_EQ((*ctx)->deviceMemoryLimitSource, "QUINTESS_DEVICE_MEMORY_LIMIT=64K");
+        VulkanContextOptions o;
+        o.deviceMemoryLimit = 12345;
+        Result<std::unique_ptr<VulkanContext>> withOption = createVulkanContext(o);
+        ASSERT_TRUE(withOption.ok()) << withOption.error().message;
+        EXPECT_EQ((*withOption)->deviceMemoryLimit, 12345u);
+        EXPECT_EQ((*withOption)->deviceMemoryLimitSource, "VulkanContextOptions::deviceMemoryLimit");
+    }
+    {
+        ScopedEnv env("QUINTESS_DEVICE_MEMORY_LIMIT", "lots");
+        Result<std::unique_ptr<VulkanContext>> ctx = createVulkanContext();
+        ASSERT_FALSE(ctx.ok());
+        EXPECT_CONTAINS(ctx.error().message, "QUINTESS_DEVICE_MEMORY_LIMIT");
+        EXPECT_CONTAINS(ctx.error().message, "'lots'");
+    }
+    {
+        ScopedEnv env("QUINTESS_DEVICE_MEMORY_LIMIT", nullptr);
+        Result<std::unique_ptr<VulkanContext>> ctx = createVulkanContext();
+        ASSERT_TRUE(ctx.ok()) << ctx.error().message;
+        EXPECT_EQ((*ctx)->deviceMemoryLimit, 0u);
+    }
+}
+
+/// A validated context with a 1 MiB device-memory budget and an evaluator.
+class LimitedMemoryTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        VulkanContextOptions o;
+        o.validation = true;
+        o.synchronizationValidation = true;
+        o.deviceMemoryLimit = kLimit;
+        Result<std::unique_ptr<VulkanContext>> c = createVulkanContext(o);
+        ASSERT_TRUE(c.ok()) << c.error().message;
+        ctx = std::move(c).value();
+        ASSERT_EQ(ctx->deviceMemoryLimit, kLimit);
+        Result<GpuEvaluator> e = createGpuEvaluator(*ctx);
+        ASSERT_TRUE(e.ok()) << e.error().message;
+        evaluator = *e;
+        baseline = deviceMemoryInUse(*ctx);
+        EXPECT_GT(baseline, 0u); // the evaluator's placeholder buffer is counted
+        EXPECT_LT(baseline, 4096u);
+    }
+    void TearDown() override {
+        if (!ctx) return;
+        destroyGpuEvaluator(*ctx, evaluator);
+        EXPECT_EQ(deviceMemoryInUse(*ctx), 0u);
+        vkDeviceWaitIdle(ctx->device);
+        EXPECT_EQ(validationIssueCount(*ctx), 0u) << validationReport(*ctx);
+    }
+    std::unique_ptr<VulkanContext> ctx;
+    GpuEvaluator evaluator;
+    VkDeviceSize baseline = 0;
+};
+
+TEST_F(LimitedMemoryTest, PatchTableOverTheBudgetIsAClearErrorAndTheContextStaysUsable) {
+    // 4000 patches: 84000 points = 1344000 bytes as vec4, more than the 1 MiB budget by itself.
+    const PatchTable big = test::randomQuinticTable(4000, 1);
+    Result<GpuPatchTable> g = uploadPatchTable(*ctx, big);
+    ASSERT_FALSE(g.ok());
+    const std::string& m = g.error().message;
+    EXPECT_CONTAINS(m, "out of device memory for patch table control points (84000 points of 4000 patches)");
+    EXPECT_CONTAINS(m, "1344000 bytes");
+    EXPECT_CONTAINS(m, "device memory limit of 1048576 bytes (1.00 MiB)");
+    EXPECT_CONTAINS(m, "VulkanContextOptions::deviceMemoryLimit");
+    EXPECT_CONTAINS(m, "heap 0 (");
+    EXPECT_CONTAINS(m, ctx->info.name);
+    EXPECT_EQ(deviceMemoryInUse(*ctx), baseline);
+    EXPECT_EQ(checkSmallEvaluationMatchesCpu(*ctx, evaluator, 5), 3u * 23u);
+    EXPECT_EQ(deviceMemoryInUse(*ctx), baseline);
+}
+
+TEST_F(LimitedMemoryTest, StagingBufferOverTheBudgetNamesTheUpload) {
+    // 2000 patches: the points (672000 bytes) and indices (168000 bytes) fit, the staging buffer
+    // for the points does not.
+    const PatchTable big = test::randomQuinticTable(2000, 2);
+    Result<GpuPatchTable> g = uploadPatchTable(*ctx, big);
+    ASSERT_FALSE(g.ok());
+    const std::string& m = g.error().message;
+    EXPECT_CONTAINS(m, "uploading patch table control points (42000 points of 2000 patches)");
+    EXPECT_CONTAINS(m, "out of device memory for staging buffer of an upload of 672000 bytes");
+    EXPECT_CONTAINS(m, "device memory limit of 1048576 bytes");
+    EXPECT_EQ(deviceMemoryInUse(*ctx), baseline);
+    EXPECT_EQ(checkSmallEvaluationMatchesCpu(*ctx, evaluator, 6), 3u * 23u);
+}
+
+TEST_F(LimitedMemoryTest, CoordinatesOverTheBudgetAreAClearError) {
+    const PatchTable t = test::randomQuinticTable(3, 3);
+    Result<GpuPatchTable> g = uploadPatchTable(*ctx, t);
+    ASSERT_TRUE(g.ok()) << g.error().message;
+    const VkDeviceSize withTable = deviceMemoryInUse(*ctx);
+    // 100000 coordinates: 1600000 bytes of GpuPatchCoord.
+    const std::vector<PatchCoord> coords(100000, PatchCoord{1, 0.25, 0.25});
+    std::vector<double> pos(coords.size() * 3, -7.0);
+    EvalOutputs out;
+    out.position = pos.data();
+    const Status s = evaluatePatchesGpu(*ctx, evaluator, *g, coords.data(), coords.size(), out);
+    ASSERT_FALSE(s.ok());
+    EXPECT_CONTAINS(s.error().message, "out of device memory for evaluatePatchesGpu: patch coordinates (100000)");
+    EXPECT_CONTAINS(s.error().message, "1600000 bytes");
+    EXPECT_CONTAINS(s.error().message, "limit of 1048576 bytes");
+    EXPECT_EQ(pos[0], -7.0); // nothing written
+    EXPECT_EQ(deviceMemoryInUse(*ctx), withTable);
+    // uploadPatchCoords on its own says the same.
+    Result<GpuBuffer> b = uploadPatchCoords(*ctx, *g, coords.data(), coords.size());
+    ASSERT_FALSE(b.ok());
+    EXPECT_CONTAINS(b.error().message, "out of device memory for patch coordinates (100000)");
+    EXPECT_EQ(deviceMemoryInUse(*ctx), withTable);
+    destroyGpuPatchTable(*ctx, *g);
+    EXPECT_EQ(checkSmallEvaluationMatchesCpu(*ctx, evaluator, 7), 3u * 23u);
+}
+
+TEST_F(LimitedMemoryTest, OutputBufferOverTheBudgetIsAClearError) {
+    const PatchTable t = test::randomQuinticTable(3, 4);
+    Result<GpuPatchTable> g = uploadPatchTable(*ctx, t);
+    ASSERT_TRUE(g.ok()) << g.error().message;
+    // 20000 coordinates: 320000 bytes of coordinates fit; every output (7 x 3 floats) is
+    // 20000 * 84 = 1680000 bytes, which does not.
+    const std::vector<PatchCoord> coords(20000, PatchCoord{2, 0.5, 0.25});
+    std::vector<double> all(coords.size() * 21);
+    EvalOutputs out;
+    double** slots[] = {&out.position, &out.du, &out.dv, &out.normal, &out.duu, &out.duv, &out.dvv};
+    for (size_t i = 0; i < 7; ++i) *slots[i] = all.data() + i * coords.size() * 3;
+    const Status s = evaluatePatchesGpu(*ctx, evaluator, *g, coords.data(), coords.size(), out);
+    ASSERT_FALSE(s.ok());
+    EXPECT_CONTAINS(s.error().message,
+                    "out of device memory for evaluatePatchesGpu: outputs (7 per coordinate, 20000 coordinates)");
+    EXPECT_CONTAINS(s.error().message, "1680000 bytes");
+    destroyGpuPatchTable(*ctx, *g);
+    EXPECT_EQ(deviceMemoryInUse(*ctx), baseline);
+    EXPECT_EQ(checkSmallEvaluationMatchesCpu(*ctx, evaluator, 8), 3u * 23u);
+}
+
+TEST_F(LimitedMemoryTest, OffscreenTargetOverTheBudgetIsAClearError) {
+    // 1024 x 1024 RGBA8: 4 MiB for the colour image alone.
+    Result<OffscreenTarget> t = createOffscreenTarget(*ctx, 1024, 1024);
+    ASSERT_FALSE(t.ok());
+    EXPECT_CONTAINS(t.error().message, "out of device memory for offscreen colour image (1024x1024)");
+    EXPECT_CONTAINS(t.error().message, "limit of 1048576 bytes");
+    EXPECT_EQ(deviceMemoryInUse(*ctx), baseline);
+    Result<OffscreenTarget> small = createOffscreenTarget(*ctx, 64, 64);
+    ASSERT_TRUE(small.ok()) << small.error().message;
+    EXPECT_GT(deviceMemoryInUse(*ctx), baseline + 2 * 64 * 64 * 4 - 1);
+    destroyOffscreenTarget(*ctx, *small);
+    EXPECT_EQ(deviceMemoryInUse(*ctx), baseline);
+}
+
+/// A validated context whose reported limits a test lowers to those of a smaller device.
+class SmallDeviceTest : public test::VulkanTest {
+protected:
+    void SetUp() override {
+        test::VulkanTest::SetUp();
+        ASSERT_NE(ctx, nullptr);
+        Result<GpuEvaluator> e = createGpuEvaluator(*ctx);
+        ASSERT_TRUE(e.ok()) << e.error().message;
+        evaluator = *e;
+        real = ctx->info;
+        realMemory = ctx->memoryProperties;
+        baseline = deviceMemoryInUse(*ctx);
+    }
+    void TearDown() override {
+        if (ctx) {
+            ctx->info = real;
+            ctx->memoryProperties = realMemory;
+            destroyGpuEvaluator(*ctx, evaluator);
+            EXPECT_EQ(deviceMemoryInUse(*ctx), 0u);
+        }
+        test::VulkanTest::TearDown();
+    }
+    GpuEvaluator evaluator;
+    VulkanDeviceInfo real;
+    VkPhysicalDeviceMemoryProperties realMemory{};
+    VkDeviceSize baseline = 0;
+};
+
+TEST_F(SmallDeviceTest, PatchTableOverMaxStorageBufferRangeFailsBeforeAllocating) {
+    ctx->info.limits.maxStorageBufferRange = 65536;
+    const PatchTable big = test::randomQuinticTable(400, 9); // 8400 points: 134400 bytes
+    Result<GpuPatchTable> g = uploadPatchTable(*ctx, big);
+    ASSERT_FALSE(g.ok());
+    EXPECT_CONTAINS(g.error().message, "patch table control points (8400 points of 400 patches): 134400 bytes");
+    EXPECT_CONTAINS(g.error().message, "exceed maxStorageBufferRange (65536 bytes (64.00 KiB))");
+    EXPECT_EQ(deviceMemoryInUse(*ctx), baseline);
+    EXPECT_EQ(checkSmallEvaluationMatchesCpu(*ctx, evaluator, 10), 3u * 23u);
+}
+
+TEST_F(SmallDeviceTest, HeapSmallerThanTheTableIsAClearError) {
+    const VkDeviceSize heapSize = 100000;
+    for (uint32_t h = 0; h < ctx->memoryProperties.memoryHeapCount; ++h) ctx->memoryProperties.memoryHeaps[h].size = heapSize;
+    const PatchTable big = test::randomQuinticTable(400, 11); // 134400 bytes of points
+    Result<GpuPatchTable> g = uploadPatchTable(*ctx, big);
+    ASSERT_FALSE(g.ok());
+    EXPECT_CONTAINS(g.error().message, "out of device memory for patch table control points (8400 points of 400 patches)");
+    EXPECT_CONTAINS(g.error().message, "exceed the size of heap ");
+    EXPECT_CONTAINS(g.error().message, "(100000 bytes (97.66 KiB), ");
+    EXPECT_EQ(deviceMemoryInUse(*ctx), baseline);
+    ctx->memoryProperties = realMemory;
+    EXPECT_EQ(checkSmallEvaluationMatchesCpu(*ctx, evaluator, 12), 3u * 23u);
+}
+
+TEST_F(SmallDeviceTest, MaxAllocationAndMaxBufferSizeAreCheckedUpFront) {
+    ctx->info.maxMemoryAllocationSize = 4096;
+    Result<GpuBuffer> b = createBuffer(*ctx, 8192, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal, "a test buffer");
+    ASSERT_FALSE(b.ok());
+    EXPECT_CONTAINS(b.error().message, "out of device memory for a test buffer: 8192 bytes (8.00 KiB) in one allocation "
+                                       "exceed maxMemoryAllocationSize (4096 bytes (4.00 KiB))");
+    ctx->info = real;
+    ctx->info.maxBufferSize = 1000;
+    b = createBuffer(*ctx, 1001, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible, "another test buffer");
+    ASSERT_FALSE(b.ok());
+    EXPECT_CONTAINS(b.error().message, "cannot create a buffer for another test buffer: 1001 bytes exceed "
+                                       "maxBufferSize (1000 bytes)");
+    b = createBuffer(*ctx, 0, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible, "an empty buffer");
+    ASSERT_FALSE(b.ok());
+    EXPECT_CONTAINS(b.error().message, "0 bytes for an empty buffer");
+    EXPECT_EQ(deviceMemoryInUse(*ctx), baseline);
+    ctx->info = real;
+    Result<OffscreenTarget> t = createOffscreenTarget(*ctx, real.limits.maxImageDimension2D + 1, 4);
+    ASSERT_FALSE(t.ok());
+    EXPECT_CONTAINS(t.error().message, "maxImageDimension2D");
+    EXPECT_EQ(deviceMemoryInUse(*ctx), baseline);
+}
+
+TEST_F(SmallDeviceTest, LargeEvaluationsGoInBatchesThatFitTheDeviceLimits) {
+    // 10 workgroups of 64 per dispatch, and 12 KiB per storage binding: at most 640 coordinates
+    // per dispatch, 512 (12 KiB / 24 bytes of position + normal) per output binding.
+    ctx->info.limits.maxComputeWorkGroupCount[0] = 10;
+    ctx->info.limits.maxStorageBufferRange = 12288;
+    const PatchTable t = test::randomQuinticTable(3, 13);
+    Result<GpuPatchTable> g = uploadPatchTable(*ctx, t);
+    ASSERT_TRUE(g.ok()) << g.error().message;
+    std::vector<PatchCoord> coords;
+    for (int rep = 0; rep < 40; ++rep)
+        for (const PatchCoord& c : test::randomCoords(t, 30, 100 + rep)) coords.push_back(c);
+    ASSERT_EQ(coords.size(), 40u * 3u * 33u); // 3960: 8 batches
+    std::vector<double> pos(coords.size() * 3, 0.0), nrm(coords.size() * 3, 0.0);
+    EvalOutputs out;
+    out.position = pos.data();
+    out.normal = nrm.data();
+    const Status s = evaluatePatchesGpu(*ctx, evaluator, *g, coords.data(), coords.size(), out);
+    ASSERT_TRUE(s.ok()) << s.error().message;
+    const double diag = boundingBox(t).diagonal();
+    double worst = 0;
+    for (size_t i = 0; i < coords.size(); ++i) {
+        const PatchSample c = evaluatePatch(t, coords[i], 1);
+        worst = std::max(worst, glm::length(glm::dvec3(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]) - c.position) / diag);
+        EXPECT_LE(test::angleBetween(glm::dvec3(nrm[3 * i], nrm[3 * i + 1], nrm[3 * i + 2]), c.normal), 1e-4) << i;
+    }
+    EXPECT_LE(worst, 1e-6);
+    // One recorded dispatch may not exceed the workgroup count: a clear error, nothing recorded.
+    Result<GpuBuffer> cb = uploadPatchCoords(*ctx, *g, coords.data(), 641);
+    ASSERT_TRUE(cb.ok()) << cb.error().message;
+    Status recorded;
+    GpuEvalOutputs gout;
+    Result<GpuBuffer> ob = createBuffer(*ctx, 641 * 12, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible);
+    ASSERT_TRUE(ob.ok()) << ob.error().message;
+    gout.position = {ob->buffer, 0, 3, 3};
+    ASSERT_TRUE(submitOneShot(*ctx, [&](VkCommandBuffer cmd) {
+                    recorded = recordEvaluatePatches(*ctx, evaluator, cmd, *g, cb->buffer, 641, gout);
+                }).ok());
+    ASSERT_FALSE(recorded.ok());
+    EXPECT_CONTAINS(recorded.error().message, "641 coordinates need 11 workgroups of 64, more than "
+                                              "maxComputeWorkGroupCount[0] (10)");
+    destroyBuffer(*ctx, *ob);
+    destroyBuffer(*ctx, *cb);
+    destroyGpuPatchTable(*ctx, *g);
+}
+
+TEST_F(SmallDeviceTest, CaptureBufferOverMaxStorageBufferRangeIsAClearError) {
+    const PatchTable t = test::randomQuinticTable(6, 17);
+    Result<OffscreenTarget> target = createOffscreenTarget(*ctx, 64, 64);
+    ASSERT_TRUE(target.ok()) << target.error().message;
+    TessellationPipelineOptions o;
+    o.type = t.type;
+    o.polygonMode = VK_POLYGON_MODE_LINE;
+    Result<GpuTessellator> tess = createGpuTessellator(*ctx, o);
+    ASSERT_TRUE(tess.ok()) << tess.error().message;
+    Result<GpuPatchTable> g = uploadPatchTable(*ctx, t);
+    ASSERT_TRUE(g.ok()) << g.error().message;
+    TessellationParams p;
+    p.viewport = {64, 64};
+    p.uniformLevel = 9; // 75 vertices per patch, 450 in all
+    // Room for 200 captured vertices per binding: the first draw overflows, the second would
+    // need 450 * 64 + 16 bytes.
+    ctx->info.limits.maxStorageBufferRange = 16 + 200 * sizeof(gpu::GpuTessVertex);
+    Result<std::vector<gpu::GpuTessVertex>> v = tessellateAndCapture(*ctx, *tess, *g, *target, p);
+    ASSERT_FALSE(v.ok());
+    EXPECT_CONTAINS(v.error().message, "tessellateAndCapture: vertex capture buffer (450 vertices): 28816 bytes");
+    EXPECT_CONTAINS(v.error().message, "exceed maxStorageBufferRange (12816 bytes");
+    ctx->info = real;
+    v = tessellateAndCapture(*ctx, *tess, *g, *target, p);
+    ASSERT_TRUE(v.ok()) << v.error().message;
+    EXPECT_EQ(v->size(), 450u);
+    destroyGpuPatchTable(*ctx, *g);
+    destroyGpuTessellator(*ctx, *tess);
+    destroyOffscreenTarget(*ctx, *target);
+}
+
+} // namespace
+} // namespace quintess
