@@ -10,11 +10,15 @@
 //   evaluation    ours: evaluatePatchesFast (all cores, double) and the reference evaluatePatches;
 //                 OpenSubdiv: Osd::CpuEvaluator::EvalPatches (one thread, float) on the same
 //                 per-face (u, v) samples, patch handles from Far::PatchMap found beforehand.
-//   bandwidth     memset and memcpy of the position output size on as many threads as the
-//                 evaluator uses: the bound for "positions only".
+//   bandwidth     memset and memcpy of the position output itself on as many threads as the
+//                 evaluator uses: the bound for "positions only", timed alternately with our
+//                 evaluation. Every timed evaluation and bound run starts with the caches
+//                 evicted (evictCaches), so that the bound is not the L3 bandwidth of an output
+//                 left there by the previous repetition; the warm figures are reported beside it.
 //   memory        the counting allocator of bench_memory.cpp: peak heap growth during a build,
 //                 and the live heap of the result (patch table) after it.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -63,13 +67,17 @@ using Json = nlohmann::ordered_json;
 namespace {
 
 using Clock = std::chrono::steady_clock;
+unsigned gEvictThreads = 1; // threads of evictCaches: --threads
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
 // Smallest time of repeated runs: at least one run, more until `budget` seconds are spent or
-// `maxRuns` is reached. The minimum is the least noisy estimate on a shared machine.
-double bestTime(const std::function<void()>& f, double budget = 0.3, int maxRuns = 10) {
+// `maxRuns` is reached. The minimum is the least noisy estimate on a shared machine. `before`
+// (untimed) runs before every run.
+double bestTime(const std::function<void()>& f, double budget = 0.3, int maxRuns = 10,
+                const std::function<void()>& before = {}) {
     double best = 1e300, spent = 0.0;
     for (int run = 0; run < maxRuns && (run == 0 || spent < budget); ++run) {
+        if (before) before();
         const auto t0 = Clock::now();
         f();
         const double t = seconds(t0, Clock::now());
@@ -147,6 +155,7 @@ std::optional<Args> parseArgs(int argc, char** argv) {
     if (!a.evalPoints) a.evalPoints = a.quick ? 500000 : 2000000;
     if (a.osdLevel < 1 || a.osdLevel > 10) a.osdLevel = 2;
     if (!a.threads) a.threads = std::max(1u, std::thread::hardware_concurrency());
+    gEvictThreads = a.threads;
     return a;
 }
 
@@ -296,14 +305,35 @@ std::vector<std::pair<double, double>> triangleSamples(size_t k) {
     return s;
 }
 
+// Evicts the caches before a timed evaluation or bound run, so that each starts with its output
+// (and input) in memory, not in cache: `threads` threads (one per core, like the timed run; on
+// this EPYC each group of cores has its own L3) each read their own 128 MB. Without it, the
+// bound measured "memory bandwidth" on an output that the previous repetition had left in L3.
+void forThreads(unsigned threads, size_t n, const std::function<void(size_t, size_t)>& f);
+void evictCaches(unsigned threads) {
+    static std::vector<uint64_t> junk;
+    const size_t perThread = std::min<size_t>(size_t(128) << 20, (size_t(1) << 30) / std::max(1u, threads));
+    const size_t words = perThread / sizeof(uint64_t) * threads;
+    if (junk.size() != words) junk.assign(words, 1);
+    static std::atomic<uint64_t> sink{0};
+    forThreads(threads, words, [&](size_t a, size_t b) {
+        uint64_t sum = 0;
+        for (size_t i = a; i < b; ++i) sum += junk[i];
+        sink += sum;
+    });
+}
+
 struct EvalRow {
     std::string name;
     size_t patches = 0, points = 0;
     double oursPos = 0, oursD1 = 0;      // points / s, evaluatePatchesFast
     double refPos = 0, refD1 = 0;        // points / s, reference evaluatePatches
     double osdPos = 0, osdD1 = 0;        // points / s, Osd::CpuEvaluator (0: not measured)
-    double memsetBound = 0, memcpyBound = 0; // points / s at 24 bytes per point
+    double maxDiff = 0;                  // max |fast - reference| (pos, du, dv) / bbox diagonal
+    double memsetBound = 0, memcpyBound = 0; // points / s at 24 bytes per point, caches evicted
+    double memsetWarm = 0, memcpyWarm = 0;   // the same without eviction (output left in cache)
     double bound() const { return std::max(memsetBound, memcpyBound); }
+    double warmBound() const { return std::max(memsetWarm, memcpyWarm); }
 };
 
 void forThreads(unsigned threads, size_t n, const std::function<void(size_t, size_t)>& f) {
@@ -314,18 +344,28 @@ void forThreads(unsigned threads, size_t n, const std::function<void(size_t, siz
     for (auto& th : pool) th.join();
 }
 
-// memset / memcpy of `points` positions (3 doubles) over `threads` threads, in points / s.
-void measureBandwidth(size_t points, unsigned threads, EvalRow& row) {
-    const size_t bytes = points * 3 * sizeof(double);
-    std::vector<char> a(bytes, 1), b(bytes, 2);
-    const double ts = bestTime([&] {
-        forThreads(threads, bytes, [&](size_t x, size_t y) { std::memset(a.data() + x, int(y & 0x7f), y - x); });
-    }, 0.2, 10);
-    const double tc = bestTime([&] {
-        forThreads(threads, bytes, [&](size_t x, size_t y) { std::memcpy(b.data() + x, a.data() + x, y - x); });
-    }, 0.2, 10);
-    row.memsetBound = double(points) / ts;
-    row.memcpyBound = double(points) / tc;
+// What every timed evaluation and bound run starts from (see evictCaches).
+void coldStart() { evictCaches(gEvictThreads); }
+
+// Best times of several functions measured alternately, round after round, so that a slow
+// phase of a shared machine hits all of them alike: at least 3 rounds, at most `rounds`, and
+// no more once `budget` seconds of timed runs are spent. `before[i]` (untimed) precedes every
+// run of f[i].
+std::vector<double> bestTimesInterleaved(const std::vector<std::function<void()>>& f,
+                                         const std::vector<std::function<void()>>& before, int rounds,
+                                         double budget) {
+    std::vector<double> best(f.size(), 1e300);
+    double spent = 0.0;
+    for (int round = 0; round < rounds && (round < 3 || spent < budget); ++round)
+        for (size_t i = 0; i < f.size(); ++i) {
+            if (before[i]) before[i]();
+            const auto t0 = Clock::now();
+            f[i]();
+            const double t = seconds(t0, Clock::now());
+            best[i] = std::min(best[i], t);
+            spent += t;
+        }
+    return best;
 }
 
 void measureOurs(const PatchTable& table, const std::vector<PatchCoord>& coords, unsigned threads,
@@ -339,12 +379,43 @@ void measureOurs(const PatchTable& table, const std::vector<PatchCoord>& coords,
     d1.dv = dv.data();
     FastEvalOptions opt;
     opt.threads = threads;
-    row.oursPos = double(n) / bestTime([&] { evaluatePatchesFast(table, coords.data(), n, p, opt); });
-    row.oursD1 = double(n) / bestTime([&] { evaluatePatchesFast(table, coords.data(), n, d1, opt); });
-    // The reference is ~5-10x slower: a prefix is enough for its rate.
+    // Ours and the bandwidth bound, alternately. The bound: memset and memcpy (from a buffer as
+    // large) of the very position output the evaluator writes (24 B per point), on as many
+    // threads; "warm": the same run again right after itself, with its output still in cache.
+    const size_t bytes = pos.size() * sizeof(double);
+    std::vector<double> src(pos.size(), 1.0);
+    char* out = reinterpret_cast<char*>(pos.data());
+    auto set = [&] { forThreads(threads, bytes, [&](size_t x, size_t y) { std::memset(out + x, int(y & 0x7f), y - x); }); };
+    auto copy = [&] {
+        const char* from = reinterpret_cast<const char*>(src.data());
+        forThreads(threads, bytes, [&](size_t x, size_t y) { std::memcpy(out + x, from + x, y - x); });
+    };
+    const std::vector<double> t = bestTimesInterleaved(
+        {[&] { evaluatePatchesFast(table, coords.data(), n, p, opt); },
+         [&] { evaluatePatchesFast(table, coords.data(), n, d1, opt); }, set, copy, set, copy},
+        {coldStart, coldStart, coldStart, coldStart, set, copy}, 30, 1.0);
+    row.oursPos = double(n) / t[0];
+    row.oursD1 = double(n) / t[1];
+    row.memsetBound = double(n) / t[2];
+    row.memcpyBound = double(n) / t[3];
+    row.memsetWarm = double(n) / t[4];
+    row.memcpyWarm = double(n) / t[5];
+    // The reference is ~50-100x slower: a prefix is enough for its rate.
     const size_t m = std::min<size_t>(n, 200000);
-    row.refPos = double(m) / bestTime([&] { evaluatePatches(table, coords.data(), m, p); }, 0.2, 3);
-    row.refD1 = double(m) / bestTime([&] { evaluatePatches(table, coords.data(), m, d1); }, 0.2, 3);
+    row.refPos = double(m) / bestTime([&] { evaluatePatches(table, coords.data(), m, p); }, 0.2, 3, coldStart);
+    row.refD1 = double(m) / bestTime([&] { evaluatePatches(table, coords.data(), m, d1); }, 0.2, 3, coldStart);
+    // Agreement on this table: the same prefix through both, relative to the bounding box.
+    std::vector<double> rpos(3 * m), rdu(3 * m), rdv(3 * m);
+    EvalOutputs r;
+    r.position = rpos.data();
+    r.du = rdu.data();
+    r.dv = rdv.data();
+    evaluatePatches(table, coords.data(), m, r);
+    evaluatePatchesFast(table, coords.data(), m, d1, opt);
+    const double diag = std::max(boundingBox(table).diagonal(), 1e-300);
+    for (size_t i = 0; i < 3 * m; ++i)
+        row.maxDiff = std::max({row.maxDiff, std::abs(pos[i] - rpos[i]) / diag, std::abs(du[i] - rdu[i]) / diag,
+                                std::abs(dv[i] - rdv[i]) / diag});
 }
 
 void measureOsdEval(const TriangleMesh& mesh, int level, const std::vector<std::pair<double, double>>& samples,
@@ -383,12 +454,12 @@ void measureOsdEval(const TriangleMesh& mesh, int level, const std::vector<std::
     row.osdPos = double(n) / bestTime([&] {
         Osd::CpuEvaluator::EvalPatches(srcData, src, pos.data(), dst, n, coords.data(), cpt->GetPatchArrayBuffer(),
                                        cpt->GetPatchIndexBuffer(), cpt->GetPatchParamBuffer());
-    });
+    }, 1.0, 10, coldStart);
     row.osdD1 = double(n) / bestTime([&] {
         Osd::CpuEvaluator::EvalPatches(srcData, src, pos.data(), dst, du.data(), dst, dv.data(), dst, n, coords.data(),
                                        cpt->GetPatchArrayBuffer(), cpt->GetPatchIndexBuffer(),
                                        cpt->GetPatchParamBuffer());
-    });
+    }, 1.0, 10, coldStart);
     delete cpt;
     delete vb;
     delete st;
@@ -574,7 +645,6 @@ int main(int argc, char** argv) {
         say("evaluate " + row.name + ": " + std::to_string(row.points) + " points ...\n");
         measureOurs(t, evalCoords, args.threads, row);
         measureOsdEval(mesh, args.osdLevel, samples, row);
-        measureBandwidth(row.points, args.threads, row);
         evals.push_back(row);
         evalTable = &t;
     }
@@ -611,7 +681,6 @@ int main(int argc, char** argv) {
                 for (size_t i = 0; i < k; ++i) coords.push_back({p, d(r2), d(r2)});
             row.points = coords.size();
             measureOurs(t, coords, args.threads, row);
-            measureBandwidth(row.points, args.threads, row);
             evals.push_back(row);
         }
     }
@@ -646,6 +715,7 @@ int main(int argc, char** argv) {
     j["ours_eval_d1_mpts"] = ev ? ev->oursD1 / 1e6 : 0.0;
     j["ours_eval_pos_mpts"] = ev ? ev->oursPos / 1e6 : 0.0;
     j["bandwidth_bound_mpts"] = ev ? ev->bound() / 1e6 : 0.0;
+    j["bandwidth_bound_warm_mpts"] = ev ? ev->warmBound() / 1e6 : 0.0; // output left in cache: not the bound
     j["lavapipe_compute_mpts"] = gpu.available ? gpu.posRate / 1e6 : 0.0;
     j["faces"] = largest ? largest->faces : 0;
     size_t osdLargest = 0;
@@ -661,6 +731,9 @@ int main(int argc, char** argv) {
     j["cpu_model"] = cpuModel();
     j["cpu_threads"] = std::thread::hardware_concurrency();
     j["eval_threads"] = args.threads;
+    const SimdLevel simd = fastEvalSimdLevel();
+    j["eval_simd"] = simd == SimdLevel::Avx512 ? "avx512" : simd == SimdLevel::Avx2 ? "avx2" : "baseline";
+    j["eval_cold_caches"] = true; // every timed evaluation and bound run starts after evictCaches
     j["load_average_start"] = loadStart;
     j["load_average_end"] = loadAverage();
     j["osd_version"] = std::to_string(OPENSUBDIV_VERSION_MAJOR) + "." + std::to_string(OPENSUBDIV_VERSION_MINOR) + "." + std::to_string(OPENSUBDIV_VERSION_PATCH);
@@ -701,6 +774,9 @@ int main(int argc, char** argv) {
         r["osd_d1_mpts"] = e.osdD1 / 1e6;
         r["memset_mpts"] = e.memsetBound / 1e6;
         r["memcpy_mpts"] = e.memcpyBound / 1e6;
+        r["memset_warm_mpts"] = e.memsetWarm / 1e6;
+        r["fast_vs_reference_max_diff"] = e.maxDiff; // pos, du, dv; relative to the bbox diagonal
+        r["memcpy_warm_mpts"] = e.memcpyWarm / 1e6;
         je.push_back(r);
     }
     j["evals"] = je;
@@ -751,18 +827,23 @@ int main(int argc, char** argv) {
     if (bbPatches)
         std::printf("\nBB grid %ux%u: build %.3f s, %.2f us per patch\n", args.grid, args.grid, bbBuildSec,
                     bbBuildSec / bbPatches * 1e6);
-    std::printf("\nEvaluation (Mpoints/s; ours = evaluatePatchesFast on %u threads, double; OSD = CpuEvaluator, "
-                "1 thread, float; bound = best of memset/memcpy of 24 B/point on %u threads)\n",
-                args.threads, args.threads);
-    std::printf("%-22s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s\n", "input", "points", "ours pos", "ours d1",
-                "ref pos", "ref d1", "OSD pos", "OSD d1", "bound", "d1/OSD", "pos/bound", "fast/ref");
+    std::printf("\nEvaluation (Mpoints/s; ours = evaluatePatchesFast on %u threads, double, %s; OSD = CpuEvaluator, "
+                "1 thread, float; bound = best of memset/memcpy of 24 B/point on %u threads; every timed run\n"
+                "starts with the caches evicted; \"warm bound\": the same without eviction, for comparison)\n",
+                args.threads, j["eval_simd"].get<std::string>().c_str(), args.threads);
+    std::printf("%-22s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s\n", "input", "points", "ours pos", "ours d1",
+                "ref pos", "ref d1", "OSD pos", "OSD d1", "bound", "warm bnd", "d1/OSD", "pos/bound", "fast/ref");
     for (const EvalRow& e : evals)
-        std::printf("%-22s %9zu %9.1f %9.1f %9.1f %9.1f %9s %9s %9.1f %9s %9.3f %9.1f\n", e.name.c_str(), e.points,
-                    e.oursPos / 1e6, e.oursD1 / 1e6, e.refPos / 1e6, e.refD1 / 1e6,
+        std::printf("%-22s %9zu %9.1f %9.1f %9.1f %9.1f %9s %9s %9.1f %9.1f %9s %9.3f %9.1f\n", e.name.c_str(),
+                    e.points, e.oursPos / 1e6, e.oursD1 / 1e6, e.refPos / 1e6, e.refD1 / 1e6,
                     e.osdPos ? fmt("%.1f", e.osdPos / 1e6).c_str() : "-",
-                    e.osdD1 ? fmt("%.1f", e.osdD1 / 1e6).c_str() : "-", e.bound() / 1e6,
+                    e.osdD1 ? fmt("%.1f", e.osdD1 / 1e6).c_str() : "-", e.bound() / 1e6, e.warmBound() / 1e6,
                     e.osdD1 ? fmt("%.2f", e.oursD1 / e.osdD1).c_str() : "-", e.oursPos / e.bound(),
                     e.oursD1 / e.refD1);
+    for (const EvalRow& e : evals)
+        std::printf("  %s bound detail: memset %.1f, memcpy %.1f (warm: %.1f, %.1f); fast vs reference: max "
+                    "difference %.2g of the bbox diagonal\n", e.name.c_str(), e.memsetBound / 1e6,
+                    e.memcpyBound / 1e6, e.memsetWarm / 1e6, e.memcpyWarm / 1e6, e.maxDiff);
     std::printf("\nlavapipe: ");
     if (gpu.available)
         std::printf("%s (%s): compute %.2f Mpts/s positions, %.2f Mpts/s with d1 (%.2fx our CPU positions), "

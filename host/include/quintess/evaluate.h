@@ -98,20 +98,37 @@ struct EvalOutputs {
 void evaluatePatches(const PatchTable& table, const PatchCoord* coords, size_t count,
                      const EvalOutputs& outputs);
 
+/// Instruction sets of evaluatePatchesFast's kernels (x86-64 with GCC; elsewhere only Baseline).
+enum class SimdLevel : uint32_t {
+    Auto = 0,     ///< the best level this CPU supports
+    Baseline = 1, ///< portable: 2 doubles per vector (SSE2 on x86-64)
+    Avx2 = 2,     ///< x86-64-v3 (AVX2 + FMA): 4 doubles per vector
+    Avx512 = 3,   ///< x86-64-v4 (AVX-512): 8 doubles per vector
+};
+
 /// Options of evaluatePatchesFast.
 struct FastEvalOptions {
     /// Worker threads (the calling thread is one of them); 0 = std::thread::hardware_concurrency().
     unsigned threads = 0;
     /// Fewer coordinates than this per thread: use fewer threads (thread start-up is ~10-50 us).
     size_t minPointsPerThread = 16384;
+    /// Kernel instruction set; a level the CPU lacks falls back to the best one below it
+    /// (fastEvalSimdLevel). For tests and benchmarks: Auto is always the fastest.
+    SimdLevel simd = SimdLevel::Auto;
 };
 
-/// The throughput version of evaluatePatches: the same outputs, equal to rounding (about 1e-15
-/// relative to the size of the control net; tests/common/evaluate_fast_test.cpp checks 1e-12),
-/// for every patch type and derivative order. Coordinates are processed in blocks of 8 with the
-/// basis weights precomputed per coordinate in structure-of-arrays form (vectorised: AVX-512 or
-/// AVX2 where the CPU has them), split into contiguous ranges over `options.threads` threads.
-/// Fastest when consecutive coordinates share a patch (blocks of one patch skip the gather).
+/// The SIMD level evaluatePatchesFast uses on this CPU when asked for `requested`.
+SimdLevel fastEvalSimdLevel(SimdLevel requested = SimdLevel::Auto);
+
+/// The throughput version of evaluatePatches: the same outputs, equal to rounding, for every
+/// patch type and derivative order (about 1e-15 relative to the size of the control net for
+/// smooth nets, at most ~1e-13 for wild ones; tests/common/evaluate_fast_test.cpp checks 1e-12).
+/// Coordinates may come in any order; consecutive coordinates on the same patch (a run) share
+/// one load of its control points, so patch-by-patch order is fastest. Quintic triangles are
+/// evaluated from their power form (converted once per run) by a 2D Horner scheme, BB patches
+/// from the basis by Horner's rule; both on 8, 4 or 2 coordinates per instruction (SimdLevel),
+/// with the derivative order and the rational/polynomial case fixed at compile time. Work is
+/// shared by `options.threads` threads in chunks of the coordinate array.
 /// Same preconditions as evaluatePatches; the output ranges must not overlap the inputs.
 void evaluatePatchesFast(const PatchTable& table, const PatchCoord* coords, size_t count,
                          const EvalOutputs& outputs, const FastEvalOptions& options = {});

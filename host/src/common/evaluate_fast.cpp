@@ -1,513 +1,897 @@
-// Fast CPU evaluator: the same mathematics as evaluate.cpp (the reference), reorganised for
-// throughput. Layout after OpenSubdiv's Osd::CpuEvaluator (per-coordinate basis weights, then a
-// weighted sum of the patch's control points), with the data in structure-of-arrays blocks so
-// that every inner loop runs over kLanes coordinates and the compiler vectorises it:
+// Fast CPU evaluator: the same surfaces as evaluate.cpp (the reference), computed for throughput.
 //
-//   1. basis:    for each of the kLanes coordinates of a block, the weight of every control point
-//                (weight[point][lane]); multinomial coefficients from compile-time tables.
-//   2. gather:   a block is either a run of one patch (its points are loaded once and broadcast:
-//                the usual case, tessellating patch by patch) or kLanes mixed coordinates whose
-//                points are gathered as point[k][xyzw][lane].
-//   3. contract: h[out][xyzw][lane] = sum_k weight[k][lane] * point[k][xyzw], point loop outside
-//                so each weight is loaded once for all channels; the w channel is skipped when
-//                every point of the block has w = 1. Quintic triangles at first order contract
-//                the degree-4 basis with the two hodograph nets 5 (b_{j+1,k} - b_jk), like the
-//                reference; second order folds the derivatives into per-point weights instead.
-//   4. quotient rule and normal per lane, strided stores.
-//
+//   1. Runs. Consecutive coordinates with the same patch index form a run (a tessellator emits
+//      its points patch after patch; random order gives runs of 1, which still work). The
+//      patch's control points are loaded once per run. Run ends are found while loading each
+//      block: the W patch indices are compared in registers, no separate pass. After short
+//      runs (random order) the next patches' indices and points are prefetched.
+//   2. Per-run preparation. Quintic triangles are converted to the power (Taylor) form
+//      H(u, v) = sum_{j+k<=5} a_jk u^j v^k with a_jk = 5!/((5-j-k)! j! k!) Du^j Dv^k b_00
+//      (forward differences of the net: 70 subtractions and 21 products, done on the four
+//      channels x, y, z, w at once). BB patches keep their control points.
+//   3. Kernels over W points at once (one SIMD register of doubles: W = 8 for AVX-512, 4 for
+//      AVX2, 2 for the SSE2 / portable baseline). Triangles: a 2D Horner scheme, 20 FMAs per
+//      channel for the position, with the derivatives from the derivative Horner recurrence
+//      (no Bernstein basis at all). BB surfaces: the Fang & Zhu basis by Horner's rule in u and
+//      v (compile-time coefficients), then the tensor contraction with the broadcast points.
+//      The prepared coefficients are read as broadcast memory operands of the FMAs. The
+//      derivative order and whether the patch is rational (a w != 1 in the run) are template
+//      parameters: no per-point branches. Polynomial patches (every quintic triangle the
+//      builder makes) skip the w channel and the quotient rule.
+//   4. Coordinates are read and results written with in-register (de)interleaving shuffles
+//      when the layout is the packed default (PatchCoord is 24 bytes; outputs with stride 3);
+//      other strides use scalar lane loops. The last points of a run (fewer than W) still get
+//      a full-width block: one that overlaps the run's previous block, or one whose extra
+//      lanes write ahead into outputs that later runs of the same thread overwrite (evalRun);
+//      only the last points of a thread's range may need a partial block.
+//   5. Threads take chunks of the coordinate array from an atomic counter (dynamic balance:
+//      on a loaded machine one thread may be descheduled for a while).
+
 // Deviations from the reference, and why:
-// - Quintic triangle second derivatives are sum_k w_k b_k with folded weights instead of the
-//   reference's differences of the net: one contraction per output. The results differ by
-//   rounding only (~1e-15 relative to the net's size).
+// - The power form differs from the reference's Bernstein sums by rounding only. Its
+//   coefficients are at most ~1000x the net's size (multinomial <= 30 times a fifth difference
+//   <= 32x), so the error is ~1e-13 relative to the net's size in the worst case and ~1e-16 for
+//   smooth nets (the coefficients are then small); tests/common/evaluate_fast_test.cpp checks
+//   1e-12 relative to each output's magnitude on random nets.
 // - The reference always computes second derivatives when a normal is requested, only for the
 //   fallback at degenerate points (cross(du, dv) ~ 0). Here such lanes are detected after the
 //   vectorised pass and re-evaluated with the reference, so the common case stays first order.
 //
-// The block kernels are compiled for x86-64-v4 (AVX-512), x86-64-v3 (AVX2 + FMA) and the
-// baseline, chosen at load time (GCC target_clones; other compilers get the plain build), because
-// the library itself is built for the baseline ISA so that it runs everywhere.
+// The kernels are compiled three times on x86-64 with GCC (function target attributes:
+// x86-64-v4, x86-64-v3, baseline) and the best one the CPU supports is chosen at run time
+// (FastEvalOptions::simd can ask for a lower one: the tests run every level the CPU has).
+// Everything below the entry points (one per level, patch type and derivative order) is
+// always_inline, so no code compiled for one ISA is called from another. Other compilers, and
+// builds with QUINTESS_PORTABLE_SIMD defined, get the baseline only (GCC/Clang vector
+// extensions, or a plain struct without them).
+#if defined(__GNUC__)
+// Vector arguments of always_inline helpers never cross an ABI boundary.
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
 #include <algorithm>
-#include <array>
+#include <atomic>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <thread>
 #include <vector>
 
 #include "bernstein.h"
 #include "quintess/evaluate.h"
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
-#define QUINTESS_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(QUINTESS_PORTABLE_SIMD)
+#define QT_X86_LEVELS 1
 #else
-#define QUINTESS_CLONES
+#define QT_X86_LEVELS 0
 #endif
 #if defined(__GNUC__)
-#define QUINTESS_INLINE inline __attribute__((always_inline))
+#define QT_INLINE inline __attribute__((always_inline))
+#define QT_INLINE_LAMBDA __attribute__((always_inline))
 #else
-#define QUINTESS_INLINE inline
+#define QT_INLINE inline
+#define QT_INLINE_LAMBDA
+#endif
+#if defined(__GNUC__) && !defined(QUINTESS_PORTABLE_SIMD)
+#define QT_VECTOR_EXT 1
+#if defined(__has_builtin)
+#if __has_builtin(__builtin_shufflevector)
+#define QT_SHUFFLE 1
+#endif
+#endif
+#endif
+#ifndef QT_VECTOR_EXT
+#define QT_VECTOR_EXT 0
+#endif
+#ifndef QT_SHUFFLE
+#define QT_SHUFFLE 0
 #endif
 
 namespace quintess {
 namespace {
 
-constexpr int kLanes = 8;       // coordinates per block: one AVX-512 register of doubles
-constexpr int kMaxPoints = 21;  // quintic triangle
-constexpr int kMaxOutputs = 6;  // h, hu, hv, huu, huv, hvv
+// ---- SIMD vectors of W doubles ---------------------------------------------------------------
 
-// Which outputs a call needs; derived once from EvalOutputs like the reference does.
+#if QT_VECTOR_EXT
+template <int W> struct VecOf {
+    using type [[gnu::vector_size(8 * W)]] = double;
+};
+template <int W> using Vec = typename VecOf<W>::type;
+template <int W> struct BitsOf {
+    using type [[gnu::vector_size(8 * W)]] = uint64_t;
+};
+#else
+// Portable stand-in with the same operators (the compiler may still vectorise the lane loops).
+template <int W> struct Vec {
+    double a[W];
+    double& operator[](int l) { return a[l]; }
+    double operator[](int l) const { return a[l]; }
+#define QT_VEC_OP(op)                                                                             \
+    friend Vec operator op(const Vec& x, const Vec& y) {                                          \
+        Vec r;                                                                                    \
+        for (int l = 0; l < W; ++l) r.a[l] = x.a[l] op y.a[l];                                    \
+        return r;                                                                                 \
+    }                                                                                             \
+    friend Vec operator op(const Vec& x, double y) {                                              \
+        Vec r;                                                                                    \
+        for (int l = 0; l < W; ++l) r.a[l] = x.a[l] op y;                                         \
+        return r;                                                                                 \
+    }                                                                                             \
+    friend Vec operator op(double x, const Vec& y) {                                              \
+        Vec r;                                                                                    \
+        for (int l = 0; l < W; ++l) r.a[l] = x op y.a[l];                                         \
+        return r;                                                                                 \
+    }
+    QT_VEC_OP(+)
+    QT_VEC_OP(-)
+    QT_VEC_OP(*)
+    QT_VEC_OP(/)
+#undef QT_VEC_OP
+};
+#endif
+
+// Broadcast. Written as (-0.0, ...) + s, which folds to a plain broadcast (x + -0.0 == x for
+// every x); a lane-by-lane loop makes GCC emit masked inserts.
+template <int W> QT_INLINE Vec<W> splat(double s) {
+    Vec<W> r;
+    for (int l = 0; l < W; ++l) r[l] = -0.0;
+    return r + s;
+}
+template <int W> QT_INLINE Vec<W> zero() { return Vec<W>{}; }
+template <int W> QT_INLINE Vec<W> loadu(const void* p) {
+    Vec<W> r;
+    std::memcpy(&r, p, sizeof r);
+    return r;
+}
+template <int W> QT_INLINE void storeu(void* p, const Vec<W>& x) { std::memcpy(p, &x, sizeof x); }
+
+// Coordinates: u and v of W consecutive PatchCoords. The packed layout (patch, 4 bytes of
+// padding, u, v: 24 bytes) is read as 3W doubles and de-interleaved in registers.
+constexpr bool kPackedCoords =
+    sizeof(PatchCoord) == 24 && offsetof(PatchCoord, u) == 8 && offsetof(PatchCoord, v) == 16;
+
+template <int W>
+QT_INLINE void loadUV(const PatchCoord* c, int lanes, Vec<W>& u, Vec<W>& v) {
+#if QT_SHUFFLE
+    if constexpr (kPackedCoords && (W == 2 || W == 4 || W == 8)) {
+        if (lanes == W) {
+            const char* p = reinterpret_cast<const char*>(c);
+            const Vec<W> a = loadu<W>(p), b = loadu<W>(p + 8 * W), d = loadu<W>(p + 16 * W);
+            if constexpr (W == 8) {
+                const Vec<W> tu = __builtin_shufflevector(a, b, 1, 4, 7, 10, 13, 0, 0, 0);
+                const Vec<W> tv = __builtin_shufflevector(a, b, 2, 5, 8, 11, 14, 0, 0, 0);
+                u = __builtin_shufflevector(tu, d, 0, 1, 2, 3, 4, 8, 11, 14);
+                v = __builtin_shufflevector(tv, d, 0, 1, 2, 3, 4, 9, 12, 15);
+            } else if constexpr (W == 4) {
+                const Vec<W> tu = __builtin_shufflevector(a, b, 1, 4, 7, 0);
+                const Vec<W> tv = __builtin_shufflevector(a, b, 2, 5, 0, 0);
+                u = __builtin_shufflevector(tu, d, 0, 1, 2, 6);
+                v = __builtin_shufflevector(tv, d, 0, 1, 4, 7);
+            } else {
+                u = __builtin_shufflevector(a, d, 1, 2);
+                v = __builtin_shufflevector(b, d, 0, 3);
+            }
+            return;
+        }
+    }
+#endif
+    // Partial block: the missing lanes repeat lane 0 (computed, never stored).
+    Vec<W> uu = zero<W>(), vv = zero<W>();
+    for (int l = 0; l < W; ++l) {
+        const PatchCoord& pc = c[l < lanes ? l : 0];
+        uu[l] = pc.u;
+        vv[l] = pc.v;
+    }
+    u = uu;
+    v = vv;
+}
+
+// One output: element i goes to p[i*stride .. +3) (p = buffer + offset; null: not requested).
+struct Out {
+    double* p = nullptr;
+    size_t stride = 3;
+};
+
+template <int W>
+QT_INLINE void store3(const Out& o, size_t first, int lanes, const Vec<W>& x, const Vec<W>& y,
+                      const Vec<W>& z) {
+    if (!o.p) return;
+    double* dst = o.p + first * o.stride;
+#if QT_SHUFFLE
+    if constexpr (W == 2 || W == 4 || W == 8) {
+        if (o.stride == 3) {
+            // x0 y0 z0 x1 y1 z1 ... in three registers.
+            Vec<W> r0, r1, r2;
+            if constexpr (W == 8) {
+                const Vec<W> t0 = __builtin_shufflevector(x, y, 0, 8, 0, 1, 9, 0, 2, 10);
+                const Vec<W> t1 = __builtin_shufflevector(x, y, 0, 3, 11, 0, 4, 12, 0, 5);
+                const Vec<W> t2 = __builtin_shufflevector(x, y, 13, 0, 6, 14, 0, 7, 15, 0);
+                r0 = __builtin_shufflevector(t0, z, 0, 1, 8, 3, 4, 9, 6, 7);
+                r1 = __builtin_shufflevector(t1, z, 10, 1, 2, 11, 4, 5, 12, 7);
+                r2 = __builtin_shufflevector(t2, z, 0, 13, 2, 3, 14, 5, 6, 15);
+            } else if constexpr (W == 4) {
+                const Vec<W> t0 = __builtin_shufflevector(x, y, 0, 4, 0, 1);
+                const Vec<W> t1 = __builtin_shufflevector(x, y, 5, 0, 2, 6);
+                const Vec<W> t2 = __builtin_shufflevector(x, y, 0, 3, 7, 0);
+                r0 = __builtin_shufflevector(t0, z, 0, 1, 4, 3);
+                r1 = __builtin_shufflevector(t1, z, 0, 5, 2, 3);
+                r2 = __builtin_shufflevector(t2, z, 6, 1, 2, 7);
+            } else {
+                r0 = __builtin_shufflevector(x, y, 0, 2);
+                r1 = __builtin_shufflevector(z, x, 0, 3);
+                r2 = __builtin_shufflevector(y, z, 1, 3);
+            }
+            if (lanes == W) {
+                storeu<W>(dst, r0);
+                storeu<W>(dst + W, r1);
+                storeu<W>(dst + 2 * W, r2);
+            } else {
+                double tmp[3 * W];
+                storeu<W>(tmp, r0);
+                storeu<W>(tmp + W, r1);
+                storeu<W>(tmp + 2 * W, r2);
+                std::memcpy(dst, tmp, sizeof(double) * 3 * size_t(lanes));
+            }
+            return;
+        }
+    }
+#endif
+    for (int l = 0; l < lanes; ++l) {
+        double* d = dst + size_t(l) * o.stride;
+        d[0] = x[l];
+        d[1] = y[l];
+        d[2] = z[l];
+    }
+}
+
 struct Job {
     const PatchTable* table = nullptr;
     const PatchCoord* coords = nullptr;
-    EvalOutputs out;
-    int order = 0;       // 0, 1 or 2
-    bool normal = false;
+    size_t count = 0; // of the whole call (a thread's range ends earlier)
+    Out pos, du, dv, duu, duv, dvv, nrm;
+    int order = 0; // 0, 1 or 2: the highest derivative some output needs
 };
 
-struct alignas(64) Block {
-    double u[kLanes], v[kLanes];
-    double weight[kMaxOutputs][kMaxPoints][kLanes];
-    double point[kMaxPoints][4][kLanes];   // gathered (non-uniform block)
-    double shared[kMaxPoints][4];          // uniform block: one patch for all lanes
-    // Triangles, first order: the hodograph nets 5 (b_{j+1,k} - b_jk) and 5 (b_{j,k+1} - b_jk)
-    // (15 points each), contracted with the degree-4 basis like the reference does.
-    double diffShared[2][15][4];
-    double diffPoint[2][15][4][kLanes];
-    double h[kMaxOutputs][4][kLanes];
+// Homogeneous results of one block: value and partial derivatives, channels x, y, z, w.
+template <int W> struct Homog {
+    Vec<W> h[4], hu[4], hv[4], huu[4], huv[4], hvv[4];
 };
 
-// ---- 1. basis weights -------------------------------------------------------------------------
+// ---- quintic triangles: power form and 2D Horner ----------------------------------------------
 
-constexpr int tri(int n, int j, int k) { return detail::triangleIndex(n, j, k); }
+constexpr int tri(int j, int k) { return detail::triangleIndex(5, j, k); }
 
-// Triangle Bernstein polynomials of degree n at the block's coordinates: out[idx(n,j,k)][lane].
-// The multinomial coefficients come from a compile-time table (no divisions at run time).
-struct TriTerm {
-    int i, j, k;
-    double c;
-};
-template <int N>
-constexpr std::array<TriTerm, (N + 1) * (N + 2) / 2> triTerms() {
-    constexpr double kFactorial[6] = {1, 1, 2, 6, 24, 120};
-    std::array<TriTerm, (N + 1) * (N + 2) / 2> t{};
-    int e = 0;
-    for (int k = 0; k <= N; ++k)
-        for (int j = 0; j + k <= N; ++j, ++e) {
-            const int i = N - j - k;
-            t[size_t(e)] = {i, j, k, kFactorial[N] / (kFactorial[i] * kFactorial[j] * kFactorial[k])};
+constexpr double multinomial5(int j, int k) {
+    constexpr double f[6] = {1, 1, 2, 6, 24, 120};
+    return 120.0 / (f[5 - j - k] * f[j] * f[k]);
+}
+
+// The power coefficients a (net order) of the patch whose 21 control points are
+// points[index[0..20]] (homogeneous, net order).
+QT_INLINE void trianglePowerForm(const glm::dvec4* points, const uint32_t* index, double (*a)[4]) {
+    using V4 = Vec<4>;
+    V4 c[6][6]; // c[j][k] = Du^j b_{0k}
+#pragma GCC unroll 6
+    for (int k = 0; k <= 5; ++k) {
+        const int n = 5 - k;
+        V4 t[6];
+#pragma GCC unroll 6
+        for (int j = 0; j <= n; ++j) t[j] = loadu<4>(&points[index[tri(j, k)]]);
+        c[0][k] = t[0];
+#pragma GCC unroll 5
+        for (int m = 1; m <= n; ++m) {
+#pragma GCC unroll 5
+            for (int j = 0; j <= n - m; ++j) t[j] = t[j + 1] - t[j];
+            c[m][k] = t[0];
         }
-    return t;
-}
-
-template <int N>
-QUINTESS_INLINE void triangleBasis(const Block& b, double (*out)[kLanes]) {
-    static constexpr auto kTerms = triTerms<N>();
-    double pw[N + 1][kLanes], pu[N + 1][kLanes], pv[N + 1][kLanes];
-    for (int l = 0; l < kLanes; ++l) {
-        pw[0][l] = pu[0][l] = pv[0][l] = 1.0;
     }
-    for (int e = 1; e <= N; ++e)
-        for (int l = 0; l < kLanes; ++l) {
-            const double w = 1.0 - b.u[l] - b.v[l];
-            pw[e][l] = pw[e - 1][l] * w;
-            pu[e][l] = pu[e - 1][l] * b.u[l];
-            pv[e][l] = pv[e - 1][l] * b.v[l];
+#pragma GCC unroll 6
+    for (int j = 0; j <= 5; ++j) {
+        const int n = 5 - j;
+        V4 t[6];
+#pragma GCC unroll 6
+        for (int k = 0; k <= n; ++k) t[k] = c[j][k];
+        storeu<4>(a[tri(j, 0)], t[0] * multinomial5(j, 0));
+#pragma GCC unroll 5
+        for (int m = 1; m <= n; ++m) {
+#pragma GCC unroll 5
+            for (int k = 0; k <= n - m; ++k) t[k] = t[k + 1] - t[k];
+            storeu<4>(a[tri(j, m)], t[0] * multinomial5(j, m));
         }
-#pragma GCC unroll 21
-    for (int e = 0; e < int(kTerms.size()); ++e) {
-        const TriTerm t = kTerms[size_t(e)];
-        for (int l = 0; l < kLanes; ++l) out[e][l] = t.c * pw[t.i][l] * pu[t.j][l] * pv[t.k][l];
     }
 }
 
-// Derivative weights by scattering each lower-degree basis function onto the control points
-// whose differences it multiplies (no index conditionals in the lane loops):
-//   hu = 5 sum_{j+k<=4} B4_jk (b_{j+1,k} - b_jk),   hv likewise with b_{j,k+1};
-//   huu = 20 sum_{j+k<=3} B3_jk (b_{j+2,k} - 2 b_{j+1,k} + b_jk), huv, hvv likewise.
-QUINTESS_INLINE void triangleWeights(Block& b, int order) {
-    triangleBasis<5>(b, b.weight[0]);
-    if (order == 1) {
-        // First order only: the degree-4 basis, applied to the hodograph nets (contractHodograph).
-        triangleBasis<4>(b, b.weight[1]);
-        return;
-    }
-    if (order >= 2) {
-        double b4[15][kLanes];
-        triangleBasis<4>(b, b4);
-        for (int s = 1; s <= 2; ++s)
-            for (int p = 0; p < 21; ++p)
-                for (int l = 0; l < kLanes; ++l) b.weight[s][p][l] = 0.0;
-        for (int k = 0; k <= 4; ++k)
-            for (int j = 0; j + k <= 4; ++j) {
-                const double* B = b4[tri(4, j, k)];
-                double* self_u = b.weight[1][tri(5, j, k)];
-                double* next_u = b.weight[1][tri(5, j + 1, k)];
-                double* self_v = b.weight[2][tri(5, j, k)];
-                double* next_v = b.weight[2][tri(5, j, k + 1)];
-                for (int l = 0; l < kLanes; ++l) {
-                    const double w = 5.0 * B[l];
-                    next_u[l] += w;
-                    self_u[l] -= w;
-                    next_v[l] += w;
-                    self_v[l] -= w;
+// H = sum_k v^k R_k(u), R_k(u) = sum_j a_jk u^j. Horner in u for every row (with the row's
+// derivatives by the derivative recurrence), then in v. C channels (3: polynomial, w = 1).
+template <int W, int Order, int C>
+QT_INLINE void triangleKernel(const double (*a)[4], const Vec<W>& u, const Vec<W>& v, Homog<W>& r) {
+    using V = Vec<W>;
+#pragma GCC unroll 4
+    for (int c = 0; c < C; ++c) {
+        V R0[6], R1[5], R2[4];
+#pragma GCC unroll 6
+        for (int k = 0; k <= 5; ++k) {
+            const int n = 5 - k;
+            V p = splat<W>(a[tri(n, k)][c]), d1 = zero<W>(), d2 = zero<W>();
+#pragma GCC unroll 5
+            for (int j = n - 1, s = 0; j >= 0; --j, ++s) {
+                if constexpr (Order >= 2) {
+                    if (s == 1) d2 = d1;
+                    else if (s > 1) d2 = d2 * u + d1;
                 }
-            }
-    }
-    if (order >= 2) {
-        double b3[10][kLanes];
-        triangleBasis<3>(b, b3);
-        for (int s = 3; s <= 5; ++s)
-            for (int p = 0; p < 21; ++p)
-                for (int l = 0; l < kLanes; ++l) b.weight[s][p][l] = 0.0;
-        for (int k = 0; k <= 3; ++k)
-            for (int j = 0; j + k <= 3; ++j) {
-                const double* B = b3[tri(3, j, k)];
-                double* uu0 = b.weight[3][tri(5, j, k)];
-                double* uu1 = b.weight[3][tri(5, j + 1, k)];
-                double* uu2 = b.weight[3][tri(5, j + 2, k)];
-                double* uv00 = b.weight[4][tri(5, j, k)];
-                double* uv10 = b.weight[4][tri(5, j + 1, k)];
-                double* uv01 = b.weight[4][tri(5, j, k + 1)];
-                double* uv11 = b.weight[4][tri(5, j + 1, k + 1)];
-                double* vv0 = b.weight[5][tri(5, j, k)];
-                double* vv1 = b.weight[5][tri(5, j, k + 1)];
-                double* vv2 = b.weight[5][tri(5, j, k + 2)];
-                for (int l = 0; l < kLanes; ++l) {
-                    const double w = 20.0 * B[l];
-                    uu0[l] += w;
-                    uu1[l] -= 2.0 * w;
-                    uu2[l] += w;
-                    uv00[l] += w;
-                    uv10[l] -= w;
-                    uv01[l] -= w;
-                    uv11[l] += w;
-                    vv0[l] += w;
-                    vv1[l] -= 2.0 * w;
-                    vv2[l] += w;
+                if constexpr (Order >= 1) {
+                    if (s == 0) d1 = p;
+                    else d1 = d1 * u + p;
                 }
+                p = p * u + a[tri(j, k)][c];
             }
+            R0[k] = p;
+            if constexpr (Order >= 1)
+                if (n >= 1) R1[k] = d1;
+            if constexpr (Order >= 2)
+                if (n >= 2) R2[k] = 2.0 * d2;
+        }
+        V p = R0[5], d1 = zero<W>(), d2 = zero<W>();
+#pragma GCC unroll 5
+        for (int k = 4, s = 0; k >= 0; --k, ++s) {
+            if constexpr (Order >= 2) {
+                if (s == 1) d2 = d1;
+                else if (s > 1) d2 = d2 * v + d1;
+            }
+            if constexpr (Order >= 1) {
+                if (s == 0) d1 = p;
+                else d1 = d1 * v + p;
+            }
+            p = p * v + R0[k];
+        }
+        r.h[c] = p;
+        if constexpr (Order >= 1) {
+            r.hv[c] = d1;
+            V q = R1[4], e = zero<W>();
+#pragma GCC unroll 4
+            for (int k = 3, s = 0; k >= 0; --k, ++s) {
+                if constexpr (Order >= 2) {
+                    if (s == 0) e = q;
+                    else e = e * v + q;
+                }
+                q = q * v + R1[k];
+            }
+            r.hu[c] = q;
+            if constexpr (Order >= 2) r.huv[c] = e;
+        }
+        if constexpr (Order >= 2) {
+            r.hvv[c] = 2.0 * d2;
+            V t = R2[3];
+#pragma GCC unroll 3
+            for (int k = 2; k >= 0; --k) t = t * v + R2[k];
+            r.huu[c] = t;
+        }
     }
 }
 
-// Fang & Zhu's basis and its derivatives (bernstein.h's bbBasis, lane-parallel Horner).
-QUINTESS_INLINE void bbBasisLanes(const double* t, double (*value)[kLanes], double (*d1)[kLanes],
-                                  double (*d2)[kLanes]) {
+// ---- BB surfaces and curves: basis by Horner, contraction with broadcast points --------------
+
+// BB_i(t), BB_i'(t), BB_i''(t) (bernstein.h's kBBMatrix, compile-time coefficients).
+template <int W, int Order>
+QT_INLINE void bbBasis(const Vec<W>& t, Vec<W> (&b0)[4], Vec<W> (&b1)[4], Vec<W> (&b2)[4]) {
+    using V = Vec<W>;
+#pragma GCC unroll 4
     for (int i = 0; i < 4; ++i) {
         const double* m = detail::kBBMatrix[i];
-        for (int l = 0; l < kLanes; ++l) {
-            double p = m[5], d = 5.0 * m[5], dd = 20.0 * m[5];
-            for (int k = 4; k >= 0; --k) p = p * t[l] + m[k];
-            for (int k = 4; k >= 1; --k) d = d * t[l] + k * m[k];
-            for (int k = 4; k >= 2; --k) dd = dd * t[l] + k * (k - 1) * m[k];
-            value[i][l] = p;
-            d1[i][l] = d;
-            d2[i][l] = dd;
-        }
-    }
-}
-
-QUINTESS_INLINE void bbSurfaceWeights(Block& b, int order) {
-    double bu[3][4][kLanes], bv[3][4][kLanes];
-    bbBasisLanes(b.u, bu[0], bu[1], bu[2]);
-    bbBasisLanes(b.v, bv[0], bv[1], bv[2]);
-    // (weight set, derivative order in u, in v)
-    constexpr int kSets[6][2] = {{0, 0}, {1, 0}, {0, 1}, {2, 0}, {1, 1}, {0, 2}};
-    const int sets = order == 0 ? 1 : order == 1 ? 3 : 6;
-    for (int s = 0; s < sets; ++s)
-        for (int row = 0; row < 4; ++row)
-            for (int col = 0; col < 4; ++col)
-                for (int l = 0; l < kLanes; ++l)
-                    b.weight[s][4 * row + col][l] = bu[kSets[s][0]][col][l] * bv[kSets[s][1]][row][l];
-}
-
-QUINTESS_INLINE void bbCurveWeights(Block& b, int order) {
-    double value[4][kLanes], d1[4][kLanes], d2[4][kLanes];
-    bbBasisLanes(b.u, value, d1, d2);
-    for (int i = 0; i < 4; ++i)
-        for (int l = 0; l < kLanes; ++l) {
-            b.weight[0][i][l] = value[i][l];
-            if (order >= 1) {
-                b.weight[1][i][l] = d1[i][l];
-                b.weight[2][i][l] = 0.0;
+        V p = splat<W>(m[5]), d1 = zero<W>(), d2 = zero<W>();
+#pragma GCC unroll 5
+        for (int e = 4, s = 0; e >= 0; --e, ++s) {
+            if constexpr (Order >= 2) {
+                if (s == 1) d2 = d1;
+                else if (s > 1) d2 = d2 * t + d1;
             }
-            if (order >= 2) {
-                b.weight[3][i][l] = d2[i][l];
-                b.weight[4][i][l] = 0.0;
-                b.weight[5][i][l] = 0.0;
+            if constexpr (Order >= 1) {
+                if (s == 0) d1 = p;
+                else d1 = d1 * t + p;
             }
+            p = m[e] == 0.0 ? p * t : p * t + m[e];
         }
-}
-
-// ---- 3. contraction ---------------------------------------------------------------------------
-
-// h[c][lane] = sum_k w[k][lane] * p_k[c] with the point loop outside, so each weight is loaded
-// once for all channels. `Rational`: also the w channel (otherwise every point has w = 1, as the
-// table invariant says for quintic triangles — checked per block so rational input stays exact —
-// and w is known: 1 for the value, 0 for derivatives).
-template <int Np, bool Rational>
-QUINTESS_INLINE void contractShared(const double (*w)[kLanes], const double (*p)[4], double (*h)[kLanes],
-                                    double w0) {
-    double a0[kLanes] = {}, a1[kLanes] = {}, a2[kLanes] = {}, a3[kLanes] = {};
-#pragma GCC unroll 21
-    for (int k = 0; k < Np; ++k) {
-        const double p0 = p[k][0], p1 = p[k][1], p2 = p[k][2], p3 = p[k][3];
-        for (int l = 0; l < kLanes; ++l) {
-            const double x = w[k][l];
-            a0[l] += x * p0;
-            a1[l] += x * p1;
-            a2[l] += x * p2;
-            if constexpr (Rational) a3[l] += x * p3;
-        }
-    }
-    for (int l = 0; l < kLanes; ++l) {
-        h[0][l] = a0[l];
-        h[1][l] = a1[l];
-        h[2][l] = a2[l];
-        h[3][l] = Rational ? a3[l] : w0;
+        b0[i] = p;
+        if constexpr (Order >= 1) b1[i] = d1;
+        if constexpr (Order >= 2) b2[i] = 2.0 * d2;
     }
 }
 
-template <int Np, bool Rational>
-QUINTESS_INLINE void contractGathered(const double (*w)[kLanes], const double (*p)[4][kLanes],
-                                      double (*h)[kLanes], double w0) {
-    double a0[kLanes] = {}, a1[kLanes] = {}, a2[kLanes] = {}, a3[kLanes] = {};
-#pragma GCC unroll 21
-    for (int k = 0; k < Np; ++k)
-        for (int l = 0; l < kLanes; ++l) {
-            const double x = w[k][l];
-            a0[l] += x * p[k][0][l];
-            a1[l] += x * p[k][1][l];
-            a2[l] += x * p[k][2][l];
-            if constexpr (Rational) a3[l] += x * p[k][3][l];
-        }
-    for (int l = 0; l < kLanes; ++l) {
-        h[0][l] = a0[l];
-        h[1][l] = a1[l];
-        h[2][l] = a2[l];
-        h[3][l] = Rational ? a3[l] : w0;
-    }
+// The control points of a block: one patch's, broadcast (a run), or one per lane (gathered).
+struct Broadcast {
+    const double (*p)[4];
+    QT_INLINE double operator()(int k, int c) const { return p[k][c]; }
+};
+template <int W> struct Gathered {
+    const double (*g)[4][W]; // [point][channel][lane]
+    QT_INLINE Vec<W> operator()(int k, int c) const { return loadu<W>(g[k][c]); }
+};
+
+template <int W, class Points>
+QT_INLINE Vec<W> dot4(const Vec<W> (&w)[4], const Points& p, int first, int step, int c) {
+    return w[0] * p(first, c) + w[1] * p(first + step, c) + w[2] * p(first + 2 * step, c) +
+           w[3] * p(first + 3 * step, c);
+}
+template <int W>
+QT_INLINE Vec<W> dot4(const Vec<W> (&w)[4], const Vec<W> (&s)[4]) {
+    return w[0] * s[0] + w[1] * s[1] + w[2] * s[2] + w[3] * s[3];
 }
 
-template <int Np, bool Rational>
-QUINTESS_INLINE void contractSet(Block& b, const double (*w)[kLanes], bool uniform, double (*h)[kLanes], double w0) {
-    if (uniform) contractShared<Np, Rational>(w, b.shared, h, w0);
-    else contractGathered<Np, Rational>(w, b.point, h, w0);
-}
-
-template <int N>
-QUINTESS_INLINE void contract(Block& b, int sets, bool uniform, bool polynomial) {
-    for (int s = 0; s < sets; ++s) {
-        const double w0 = s == 0 ? 1.0 : 0.0;
-        if (polynomial) contractSet<N, false>(b, b.weight[s], uniform, b.h[s], w0);
-        else contractSet<N, true>(b, b.weight[s], uniform, b.h[s], w0);
-    }
-}
-
-// Quintic triangles, first order: hu = sum_{15} B4 * 5 (b_{j+1,k} - b_jk) (and hv), the
-// reference's formula, with the difference nets formed once per block (or per lane).
-QUINTESS_INLINE void contractHodograph(Block& b, bool uniform, bool polynomial) {
-    static constexpr auto kTerms = triTerms<4>();
-    if (uniform) {
-        for (int e = 0; e < 15; ++e) {
-            const int j = kTerms[size_t(e)].j, k = kTerms[size_t(e)].k;
-            const double* b0 = b.shared[tri(5, j, k)];
-            const double* bu = b.shared[tri(5, j + 1, k)];
-            const double* bv = b.shared[tri(5, j, k + 1)];
-            for (int c = 0; c < 4; ++c) {
-                b.diffShared[0][e][c] = 5.0 * (bu[c] - b0[c]);
-                b.diffShared[1][e][c] = 5.0 * (bv[c] - b0[c]);
-            }
+template <int W, int Order, int C, class Points>
+QT_INLINE void bbSurfaceKernel(const Points& p, const Vec<W>& u, const Vec<W>& v, Homog<W>& r) {
+    using V = Vec<W>;
+    V bu[3][4], bv[3][4];
+    bbBasis<W, Order>(u, bu[0], bu[1], bu[2]);
+    bbBasis<W, Order>(v, bv[0], bv[1], bv[2]);
+#pragma GCC unroll 4
+    for (int c = 0; c < C; ++c) {
+        V s[4], su[4], suu[4];
+#pragma GCC unroll 4
+        for (int row = 0; row < 4; ++row) {
+            s[row] = dot4<W>(bu[0], p, 4 * row, 1, c);
+            if constexpr (Order >= 1) su[row] = dot4<W>(bu[1], p, 4 * row, 1, c);
+            if constexpr (Order >= 2) suu[row] = dot4<W>(bu[2], p, 4 * row, 1, c);
         }
-    } else {
-#pragma GCC unroll 15
-        for (int e = 0; e < 15; ++e) {
-            const int j = kTerms[size_t(e)].j, k = kTerms[size_t(e)].k;
-            for (int c = 0; c < 4; ++c)
-                for (int l = 0; l < kLanes; ++l) {
-                    const double b0 = b.point[tri(5, j, k)][c][l];
-                    b.diffPoint[0][e][c][l] = 5.0 * (b.point[tri(5, j + 1, k)][c][l] - b0);
-                    b.diffPoint[1][e][c][l] = 5.0 * (b.point[tri(5, j, k + 1)][c][l] - b0);
-                }
+        r.h[c] = dot4<W>(bv[0], s);
+        if constexpr (Order >= 1) {
+            r.hu[c] = dot4<W>(bv[0], su);
+            r.hv[c] = dot4<W>(bv[1], s);
         }
-    }
-    for (int d = 0; d < 2; ++d) {
-        double (*h)[kLanes] = b.h[1 + d];
-        if (uniform) {
-            if (polynomial) contractShared<15, false>(b.weight[1], b.diffShared[d], h, 0.0);
-            else contractShared<15, true>(b.weight[1], b.diffShared[d], h, 0.0);
-        } else {
-            if (polynomial) contractGathered<15, false>(b.weight[1], b.diffPoint[d], h, 0.0);
-            else contractGathered<15, true>(b.weight[1], b.diffPoint[d], h, 0.0);
+        if constexpr (Order >= 2) {
+            r.huu[c] = dot4<W>(bv[0], suu);
+            r.huv[c] = dot4<W>(bv[1], su);
+            r.hvv[c] = dot4<W>(bv[2], s);
         }
     }
 }
 
-// ---- 4. quotient rule, normals, stores --------------------------------------------------------
-
-QUINTESS_INLINE void store(double* buffer, const BufferDescriptor& d, size_t i, double x, double y,
-                           double z) {
-    if (!buffer) return;
-    double* dst = buffer + d.offset + i * d.stride;
-    dst[0] = x;
-    dst[1] = y;
-    dst[2] = z;
-}
-
-template <int N>
-QUINTESS_INLINE void finish(const Job& job, Block& b, size_t first, int lanes) {
-    const EvalOutputs& o = job.out;
-    double pos[3][kLanes], du[3][kLanes], dv[3][kLanes], nrm[3][kLanes];
-    double iw[kLanes];
-    double nn[kLanes] = {}, scale2[kLanes] = {};
-    for (int l = 0; l < kLanes; ++l) iw[l] = 1.0 / b.h[0][3][l];
-    for (int c = 0; c < 3; ++c)
-        for (int l = 0; l < kLanes; ++l) pos[c][l] = b.h[0][c][l] * iw[l];
-    if (job.order >= 1) {
-        for (int c = 0; c < 3; ++c)
-            for (int l = 0; l < kLanes; ++l) {
-                du[c][l] = (b.h[1][c][l] - pos[c][l] * b.h[1][3][l]) * iw[l];
-                dv[c][l] = (b.h[2][c][l] - pos[c][l] * b.h[2][3][l]) * iw[l];
-            }
-        if (job.normal) {
-            for (int l = 0; l < kLanes; ++l) {
-                const double nx = du[1][l] * dv[2][l] - du[2][l] * dv[1][l];
-                const double ny = du[2][l] * dv[0][l] - du[0][l] * dv[2][l];
-                const double nz = du[0][l] * dv[1][l] - du[1][l] * dv[0][l];
-                nn[l] = nx * nx + ny * ny + nz * nz;
-                const double scale = du[0][l] * du[0][l] + du[1][l] * du[1][l] + du[2][l] * du[2][l] +
-                                     dv[0][l] * dv[0][l] + dv[1][l] * dv[1][l] + dv[2][l] * dv[2][l];
-                scale2[l] = scale * scale;
-                const double inv = 1.0 / std::sqrt(std::max(nn[l], 1e-300));
-                nrm[0][l] = nx * inv;
-                nrm[1][l] = ny * inv;
-                nrm[2][l] = nz * inv;
-            }
+template <int W, int Order, int C, class Points>
+QT_INLINE void bbCurveKernel(const Points& p, const Vec<W>& u, Homog<W>& r) {
+    Vec<W> b[3][4];
+    bbBasis<W, Order>(u, b[0], b[1], b[2]);
+#pragma GCC unroll 4
+    for (int c = 0; c < C; ++c) {
+        r.h[c] = dot4<W>(b[0], p, 0, 1, c);
+        if constexpr (Order >= 1) {
+            r.hu[c] = dot4<W>(b[1], p, 0, 1, c);
+            r.hv[c] = zero<W>();
+        }
+        if constexpr (Order >= 2) {
+            r.huu[c] = dot4<W>(b[2], p, 0, 1, c);
+            r.huv[c] = r.hvv[c] = zero<W>();
         }
     }
-    for (int l = 0; l < lanes; ++l) {
-        const size_t i = first + size_t(l);
-        store(o.position, o.positionDesc, i, pos[0][l], pos[1][l], pos[2][l]);
-        if (job.order < 1) continue;
-        store(o.du, o.duDesc, i, du[0][l], du[1][l], du[2][l]);
-        store(o.dv, o.dvDesc, i, dv[0][l], dv[1][l], dv[2][l]);
-        if (job.normal) {
-            if (job.table->type == PatchType::BBCurve) {
-                store(o.normal, o.normalDesc, i, 0.0, 0.0, 0.0);
-            } else if (nn[l] <= 1e-28 * scale2[l]) {
-                // Rare: collapsed corner or pole. The reference owns the fallback rule.
-                glm::dvec4 pts[kMaxPoints];
-                const PatchCoord& pc = job.coords[i];
-                for (int k = 0; k < N; ++k) pts[k] = job.table->point(pc.patch, uint32_t(k));
-                const PatchSample s = evaluateControlPoints(job.table->type, pts, pc.u, pc.v, 1);
-                store(o.normal, o.normalDesc, i, s.normal.x, s.normal.y, s.normal.z);
-            } else {
-                store(o.normal, o.normalDesc, i, nrm[0][l], nrm[1][l], nrm[2][l]);
-            }
-        }
-        if (job.order < 2) continue;
-        // Second derivatives of P = X / w (the reference's formulas).
-        double d2[3][3];
+}
+
+// ---- quotient rule, normals, stores -----------------------------------------------------------
+
+template <PatchType T, int W, int Order, bool Rational>
+QT_INLINE void finish(const Job& job, const Homog<W>& r, size_t first, int lanes) {
+    using V = Vec<W>;
+    V P[3], Du[3], Dv[3];
+    V iw = splat<W>(1.0);
+    if constexpr (Rational) iw = 1.0 / r.h[3];
+#pragma GCC unroll 3
+    for (int c = 0; c < 3; ++c) P[c] = Rational ? r.h[c] * iw : r.h[c];
+    store3<W>(job.pos, first, lanes, P[0], P[1], P[2]);
+    if constexpr (Order >= 1) {
+#pragma GCC unroll 3
         for (int c = 0; c < 3; ++c) {
-            const double w = iw[l];
-            d2[0][c] = (b.h[3][c][l] - 2.0 * du[c][l] * b.h[1][3][l] - pos[c][l] * b.h[3][3][l]) * w;
-            d2[1][c] = (b.h[4][c][l] - du[c][l] * b.h[2][3][l] - dv[c][l] * b.h[1][3][l] -
-                        pos[c][l] * b.h[4][3][l]) * w;
-            d2[2][c] = (b.h[5][c][l] - 2.0 * dv[c][l] * b.h[2][3][l] - pos[c][l] * b.h[5][3][l]) * w;
+            if constexpr (Rational) {
+                Du[c] = (r.hu[c] - P[c] * r.hu[3]) * iw;
+                Dv[c] = (r.hv[c] - P[c] * r.hv[3]) * iw;
+            } else {
+                Du[c] = r.hu[c];
+                Dv[c] = r.hv[c];
+            }
         }
-        store(o.duu, o.duuDesc, i, d2[0][0], d2[0][1], d2[0][2]);
-        store(o.duv, o.duvDesc, i, d2[1][0], d2[1][1], d2[1][2]);
-        store(o.dvv, o.dvvDesc, i, d2[2][0], d2[2][1], d2[2][2]);
+        store3<W>(job.du, first, lanes, Du[0], Du[1], Du[2]);
+        store3<W>(job.dv, first, lanes, Dv[0], Dv[1], Dv[2]);
+        if (job.nrm.p) {
+            if constexpr (T == PatchType::BBCurve) {
+                const V z = zero<W>();
+                store3<W>(job.nrm, first, lanes, z, z, z);
+            } else {
+                const V nx = Du[1] * Dv[2] - Du[2] * Dv[1];
+                const V ny = Du[2] * Dv[0] - Du[0] * Dv[2];
+                const V nz = Du[0] * Dv[1] - Du[1] * Dv[0];
+                const V nn = nx * nx + ny * ny + nz * nz;
+                const V scale = Du[0] * Du[0] + Du[1] * Du[1] + Du[2] * Du[2] + Dv[0] * Dv[0] +
+                                Dv[1] * Dv[1] + Dv[2] * Dv[2];
+                V inv = zero<W>();
+                for (int l = 0; l < W; ++l) inv[l] = 1.0 / std::sqrt(std::max(nn[l], 1e-300));
+                store3<W>(job.nrm, first, lanes, nx * inv, ny * inv, nz * inv);
+                for (int l = 0; l < lanes; ++l) {
+                    if (nn[l] > 1e-28 * scale[l] * scale[l]) continue;
+                    // Rare: collapsed corner or pole. The reference owns the fallback rule.
+                    const size_t i = first + size_t(l);
+                    const glm::dvec3 n = evaluatePatch(*job.table, job.coords[i], 1).normal;
+                    double* d = job.nrm.p + i * job.nrm.stride;
+                    d[0] = n.x;
+                    d[1] = n.y;
+                    d[2] = n.z;
+                }
+            }
+        }
+    }
+    if constexpr (Order >= 2) {
+        V Duu[3], Duv[3], Dvv[3];
+#pragma GCC unroll 3
+        for (int c = 0; c < 3; ++c) {
+            if constexpr (Rational) {
+                // Second derivatives of P = X / w (the reference's formulas).
+                Duu[c] = (r.huu[c] - 2.0 * Du[c] * r.hu[3] - P[c] * r.huu[3]) * iw;
+                Duv[c] = (r.huv[c] - Du[c] * r.hv[3] - Dv[c] * r.hu[3] - P[c] * r.huv[3]) * iw;
+                Dvv[c] = (r.hvv[c] - 2.0 * Dv[c] * r.hv[3] - P[c] * r.hvv[3]) * iw;
+            } else {
+                Duu[c] = r.huu[c];
+                Duv[c] = r.huv[c];
+                Dvv[c] = r.hvv[c];
+            }
+        }
+        store3<W>(job.duu, first, lanes, Duu[0], Duu[1], Duu[2]);
+        store3<W>(job.duv, first, lanes, Duv[0], Duv[1], Duv[2]);
+        store3<W>(job.dvv, first, lanes, Dvv[0], Dvv[1], Dvv[2]);
     }
 }
 
-// ---- the block loop ---------------------------------------------------------------------------
+// ---- runs and blocks --------------------------------------------------------------------------
 
-template <PatchType T>
-QUINTESS_INLINE void evalRange(const Job& job, size_t begin, size_t end) {
+// Loads W full coordinates at c: u and v, and how many leading ones have patch index `patch`
+// (W when all do). The packed layout's patch fields are compared in registers, so the run
+// boundaries cost no separate pass over the coordinates.
+template <int W>
+QT_INLINE int loadBlock(const PatchCoord* c, uint32_t patch, Vec<W>& u, Vec<W>& v) {
+#if QT_SHUFFLE && defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    if constexpr (kPackedCoords && (W == 2 || W == 4 || W == 8)) {
+        using U = typename BitsOf<W>::type;
+        const char* p = reinterpret_cast<const char*>(c);
+        const Vec<W> a = loadu<W>(p), b = loadu<W>(p + 8 * W), d = loadu<W>(p + 16 * W);
+        Vec<W> ids;
+        if constexpr (W == 8) {
+            const Vec<W> tu = __builtin_shufflevector(a, b, 1, 4, 7, 10, 13, 0, 0, 0);
+            const Vec<W> tv = __builtin_shufflevector(a, b, 2, 5, 8, 11, 14, 0, 0, 0);
+            const Vec<W> ti = __builtin_shufflevector(a, b, 0, 3, 6, 9, 12, 15, 0, 0);
+            u = __builtin_shufflevector(tu, d, 0, 1, 2, 3, 4, 8, 11, 14);
+            v = __builtin_shufflevector(tv, d, 0, 1, 2, 3, 4, 9, 12, 15);
+            ids = __builtin_shufflevector(ti, d, 0, 1, 2, 3, 4, 5, 10, 13);
+        } else if constexpr (W == 4) {
+            const Vec<W> tu = __builtin_shufflevector(a, b, 1, 4, 7, 0);
+            const Vec<W> tv = __builtin_shufflevector(a, b, 2, 5, 0, 0);
+            const Vec<W> ti = __builtin_shufflevector(a, b, 0, 3, 6, 0);
+            u = __builtin_shufflevector(tu, d, 0, 1, 2, 6);
+            v = __builtin_shufflevector(tv, d, 0, 1, 4, 7);
+            ids = __builtin_shufflevector(ti, d, 0, 1, 2, 5);
+        } else {
+            u = __builtin_shufflevector(a, d, 1, 2);
+            v = __builtin_shufflevector(b, d, 0, 3);
+            ids = __builtin_shufflevector(a, b, 0, 3);
+        }
+        // The patch index is the low half of its 8 bytes; the high half is padding.
+        const U diff = ((U)ids ^ uint64_t(patch)) & uint64_t(0xffffffffu);
+        U any = diff;
+        if constexpr (W == 8) {
+            any |= __builtin_shufflevector(any, any, 4, 5, 6, 7, 0, 1, 2, 3);
+            any |= __builtin_shufflevector(any, any, 2, 3, 0, 1, 2, 3, 0, 1);
+            any |= __builtin_shufflevector(any, any, 1, 0, 1, 0, 1, 0, 1, 0);
+        } else if constexpr (W == 4) {
+            any |= __builtin_shufflevector(any, any, 2, 3, 0, 1);
+            any |= __builtin_shufflevector(any, any, 1, 0, 1, 0);
+        } else {
+            any |= __builtin_shufflevector(any, any, 1, 0);
+        }
+        if (any[0] == 0) return W;
+        int same = 0;
+        while (same < W && diff[same] == 0) ++same;
+        return same;
+    }
+#endif
+    int same = 0;
+    while (same < W && c[same].patch == patch) ++same;
+    loadUV<W>(c, W, u, v);
+    return same;
+}
+
+// The same pointer, but the compiler no longer knows what it points to: the kernels then read
+// the prepared coefficients from memory as broadcast operands of their FMAs, instead of
+// keeping them in (too few) registers as 4-wide vectors and shuffling lanes out every block.
+template <class P> QT_INLINE P* opaque(P* p) {
+#if defined(__GNUC__)
+    asm("" : "+r"(p));
+#endif
+    return p;
+}
+
+// One block: coordinates [first, first + lanes) of one patch, prepared data `a` (triangle power
+// form or BB points), u and v already loaded.
+template <PatchType T, int W, int Order, bool Rational>
+QT_INLINE void evalBlock(const Job& job, const double (*a)[4], size_t first, int lanes,
+                         const Vec<W>& u, const Vec<W>& v) {
+    constexpr int C = Rational ? 4 : 3;
+    Homog<W> r;
+    if constexpr (T == PatchType::QuinticTriangle) triangleKernel<W, Order, C>(a, u, v, r);
+    else if constexpr (T == PatchType::BBSurface) bbSurfaceKernel<W, Order, C>(Broadcast{a}, u, v, r);
+    else bbCurveKernel<W, Order, C>(Broadcast{a}, u, r);
+    finish<T, W, Order, Rational>(job, r, first, lanes);
+}
+
+// The run of `patch` that starts at `start` (coords[start].patch == patch), in a range that
+// ends at `end`; returns where the run ends. Full blocks of W coordinates, then the last
+// coordinates [i, j) of the run (fewer than W) in one block with full-width loads and stores
+// whenever possible:
+// - the run has W or more points: the block ends at j and overlaps points already done (they
+//   are computed again from the same data and stored again with the same values);
+// - otherwise, if the range has W points from i on: the block starts at i, and its lanes past j
+//   write this patch's values into the outputs of the next points of the range. Those are
+//   overwritten when their own runs are evaluated, later in this same thread's range, before
+//   evaluatePatchesFast returns;
+// - otherwise (the last points of the range) a partial block: scalar loads and stores, the
+//   missing lanes repeat the first point.
+// `Narrow`: a last block of at most W/2 coordinates uses W/2 lanes (cheaper where the CPU
+// splits wide vectors). One kernel call site per width keeps the code (and compile time) small.
+template <PatchType T, int W, int Order, bool Rational, bool Narrow>
+QT_INLINE size_t evalRun(const Job& job, const double (*a)[4], uint32_t patch, size_t start,
+                         size_t end) {
+    const PatchCoord* coords = job.coords;
+    size_t i = start, j = 0;
+    for (;;) {
+        Vec<W> u = zero<W>(), v = zero<W>();
+        size_t first = i;
+        int lanes = W;
+        bool last = false;
+        if (i + W <= end) {
+            const int same = loadBlock<W>(coords + i, patch, u, v);
+            if (same < W) {
+                j = i + size_t(same);
+                last = true;
+            }
+        } else {
+            j = i;
+            while (j < end && coords[j].patch == patch) ++j;
+            last = true;
+        }
+        if (last) {
+            if (j == i) return j;
+            if constexpr (Narrow && W >= 4) {
+                if (j - i <= size_t(W / 2)) {
+                    evalRun<T, W / 2, Order, Rational, false>(job, a, patch, i, j);
+                    return j;
+                }
+            }
+            if (j - start >= size_t(W)) {
+                first = j - W;
+                loadUV<W>(coords + first, W, u, v);
+            } else if (i + W > end) {
+                lanes = int(j - i);
+                loadUV<W>(coords + i, lanes, u, v);
+            } // else: write ahead, u and v are loaded
+        }
+        evalBlock<T, W, Order, Rational>(job, opaque(a), first, lanes, u, v);
+        if (last) return j;
+        i += W;
+    }
+}
+
+// BB patches, coordinates [first, first + lanes) whatever their patches: the control points are
+// gathered per lane (the missing lanes of a partial block repeat the first coordinate). For
+// short runs, where a broadcast block would leave most lanes idle.
+template <PatchType T, int W, int Order>
+QT_INLINE void evalGathered(const Job& job, size_t first, int lanes) {
     constexpr int N = int(pointsPerPatch(T));
-    const int sets = job.order == 0 ? 1 : job.order == 1 ? 3 : 6;
+    constexpr uint64_t kOne = 0x3ff0000000000000ull; // bits of 1.0
     const glm::dvec4* cp = job.table->controlPoints.data();
     const uint32_t* idx = job.table->controlIndices.data();
-    Block b;
-    size_t first = begin;
-    while (first < end) {
-        // A block is either one patch (a run of up to kLanes equal patch indices: the points are
-        // loaded once and broadcast) or, when the run is shorter than kMinRun, kLanes mixed
-        // coordinates with gathered points. Runs of a tessellation rarely align with multiples
-        // of kLanes, so fixed blocks would straddle patch boundaries most of the time.
-        constexpr int kMinRun = 4;
-        const size_t left = end - first;
-        const uint32_t p0 = job.coords[first].patch;
-        int run = 1;
-        while (run < kLanes && size_t(run) < left && job.coords[first + size_t(run)].patch == p0) ++run;
-        const bool uniform = run == kLanes || size_t(run) == left || run >= kMinRun;
-        const int lanes = uniform ? run : int(std::min<size_t>(kLanes, left));
-        // Pad a short block with copies of its first coordinate (computed, never stored).
-        for (int l = 0; l < kLanes; ++l) {
-            const PatchCoord& pc = job.coords[first + size_t(l < lanes ? l : 0)];
-            b.u[l] = pc.u;
-            b.v[l] = pc.v;
+    alignas(64) double g[N][4][W];
+#if defined(__GNUC__)
+    // As after short runs in evalRange: the indices of the block after next, the points of the
+    // next block (random order is bound by the latency of these fetches).
+    if (first + 3 * size_t(W) <= job.count) {
+        for (int l = 0; l < W; ++l) {
+            __builtin_prefetch(idx + size_t(job.coords[first + 2 * W + size_t(l)].patch) * N);
+            const uint32_t* ahead = idx + size_t(job.coords[first + W + size_t(l)].patch) * N;
+            for (int k = 0; k < N; ++k) __builtin_prefetch(&cp[ahead[k]]);
         }
-        bool polynomial = true;
-        if (uniform) {
-            const uint32_t* pi = idx + size_t(p0) * N;
-            for (int k = 0; k < N; ++k) {
-                const glm::dvec4& q = cp[pi[k]];
-                b.shared[k][0] = q.x;
-                b.shared[k][1] = q.y;
-                b.shared[k][2] = q.z;
-                b.shared[k][3] = q.w;
-                polynomial = polynomial && q.w == 1.0;
+    }
+#endif
+    const uint32_t* pi[W];
+    for (int l = 0; l < W; ++l) pi[l] = idx + size_t(job.coords[first + size_t(l < lanes ? l : 0)].patch) * N;
+    uint64_t notOne = 0;
+#if QT_SHUFFLE
+    if constexpr (W == 4 || W == 8) {
+        // Point k of the W lanes, (x, y, z, w) each, transposed in registers to x, y, z and w
+        // vectors over the lanes (a 4x4 transpose per half for W = 8).
+        using U = typename BitsOf<W>::type;
+        U wbits = {};
+        for (int k = 0; k < N; ++k) {
+            Vec<W> a, b, c, d;
+            if constexpr (W == 8) {
+                Vec<W> q[4]; // lanes l and l + 4
+                for (int l = 0; l < 4; ++l) {
+                    const Vec<4> lo = loadu<4>(&cp[pi[l][k]]), hi = loadu<4>(&cp[pi[l + 4][k]]);
+                    q[l] = __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7);
+                }
+                a = q[0];
+                b = q[1];
+                c = q[2];
+                d = q[3];
+                const Vec<W> t0 = __builtin_shufflevector(a, b, 0, 8, 2, 10, 4, 12, 6, 14);
+                const Vec<W> t1 = __builtin_shufflevector(a, b, 1, 9, 3, 11, 5, 13, 7, 15);
+                const Vec<W> t2 = __builtin_shufflevector(c, d, 0, 8, 2, 10, 4, 12, 6, 14);
+                const Vec<W> t3 = __builtin_shufflevector(c, d, 1, 9, 3, 11, 5, 13, 7, 15);
+                a = __builtin_shufflevector(t0, t2, 0, 1, 8, 9, 4, 5, 12, 13);  // x
+                c = __builtin_shufflevector(t0, t2, 2, 3, 10, 11, 6, 7, 14, 15); // z
+                b = __builtin_shufflevector(t1, t3, 0, 1, 8, 9, 4, 5, 12, 13);  // y
+                d = __builtin_shufflevector(t1, t3, 2, 3, 10, 11, 6, 7, 14, 15); // w
+            } else {
+                a = loadu<4>(&cp[pi[0][k]]);
+                b = loadu<4>(&cp[pi[1][k]]);
+                c = loadu<4>(&cp[pi[2][k]]);
+                d = loadu<4>(&cp[pi[3][k]]);
+                const Vec<W> t0 = __builtin_shufflevector(a, b, 0, 4, 2, 6);
+                const Vec<W> t1 = __builtin_shufflevector(a, b, 1, 5, 3, 7);
+                const Vec<W> t2 = __builtin_shufflevector(c, d, 0, 4, 2, 6);
+                const Vec<W> t3 = __builtin_shufflevector(c, d, 1, 5, 3, 7);
+                a = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+                c = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+                b = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+                d = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
             }
-        } else {
-            for (int l = 0; l < kLanes; ++l) {
-                const uint32_t* pi = idx + size_t(job.coords[first + size_t(l < lanes ? l : 0)].patch) * N;
-                for (int k = 0; k < N; ++k) {
-                    const glm::dvec4& q = cp[pi[k]];
-                    b.point[k][0][l] = q.x;
-                    b.point[k][1][l] = q.y;
-                    b.point[k][2][l] = q.z;
-                    b.point[k][3][l] = q.w;
-                    polynomial = polynomial && q.w == 1.0;
+            storeu<W>(g[k][0], a);
+            storeu<W>(g[k][1], b);
+            storeu<W>(g[k][2], c);
+            storeu<W>(g[k][3], d);
+            wbits |= (U)d ^ kOne;
+        }
+        for (int l = 0; l < W; ++l) notOne |= wbits[l];
+    } else
+#endif
+    {
+        for (int l = 0; l < W; ++l)
+            for (int k = 0; k < N; ++k) {
+                const glm::dvec4& q = cp[pi[l][k]];
+                g[k][0][l] = q.x;
+                g[k][1][l] = q.y;
+                g[k][2][l] = q.z;
+                g[k][3][l] = q.w;
+                uint64_t w;
+                std::memcpy(&w, &q.w, sizeof w);
+                notOne |= w ^ kOne;
+            }
+    }
+    Vec<W> u = zero<W>(), v = zero<W>();
+    loadUV<W>(job.coords + first, lanes, u, v);
+    Homog<W> r;
+    const Gathered<W> pts{g};
+    if (notOne) {
+        if constexpr (T == PatchType::BBSurface) bbSurfaceKernel<W, Order, 4>(pts, u, v, r);
+        else bbCurveKernel<W, Order, 4>(pts, u, r);
+        finish<T, W, Order, true>(job, r, first, lanes);
+    } else {
+        if constexpr (T == PatchType::BBSurface) bbSurfaceKernel<W, Order, 3>(pts, u, v, r);
+        else bbCurveKernel<W, Order, 3>(pts, u, r);
+        finish<T, W, Order, false>(job, r, first, lanes);
+    }
+}
+
+template <PatchType T, int W, int Order>
+QT_INLINE void evalRange(const Job& job, size_t begin, size_t end) {
+    constexpr int N = int(pointsPerPatch(T));
+    static_assert(sizeof(glm::dvec4) == 4 * sizeof(double), "dvec4 is 4 packed doubles");
+    const glm::dvec4* cp = job.table->controlPoints.data();
+    const uint32_t* idx = job.table->controlIndices.data();
+    constexpr uint64_t kOne = 0x3ff0000000000000ull; // bits of 1.0
+    alignas(64) double prepared[T == PatchType::QuinticTriangle ? 21 : N][4];
+    size_t i = begin;
+    bool shortRuns = true;
+    while (i < end) {
+        const uint32_t patch = job.coords[i].patch;
+        if constexpr (T != PatchType::QuinticTriangle) {
+            // BB: a run shorter than W/2 ahead (the grid benchmark has 2 to 5 points per patch)
+            // goes into a gathered block of the next W coordinates, whatever their patches.
+            if (shortRuns) {
+                int run = 1;
+                while (run < W / 2 && i + size_t(run) < end && job.coords[i + size_t(run)].patch == patch) ++run;
+                if (run < W / 2) {
+                    const int lanes = end - i < size_t(W) ? int(end - i) : W;
+                    evalGathered<T, W, Order>(job, i, lanes);
+                    i += size_t(lanes);
+                    continue;
                 }
             }
         }
-        if constexpr (T == PatchType::QuinticTriangle) triangleWeights(b, job.order);
-        else if constexpr (T == PatchType::BBSurface) bbSurfaceWeights(b, job.order);
-        else bbCurveWeights(b, job.order);
-        if constexpr (T == PatchType::QuinticTriangle) {
-            if (job.order == 1) {
-                contract<N>(b, 1, uniform, polynomial);
-                contractHodograph(b, uniform, polynomial);
-            } else {
-                contract<N>(b, sets, uniform, polynomial);
-            }
-        } else {
-            contract<N>(b, sets, uniform, polynomial);
+        const uint32_t* pi = idx + size_t(patch) * N;
+#if defined(__GNUC__)
+        // Random order (runs of one or a few points) is bound by the latency of fetching each
+        // patch's indices and points. Prefetch them some runs ahead, in two stages: the indices
+        // of the patch 16 coordinates ahead, the points of the one 8 ahead (its indices were
+        // prefetched 8 coordinates ago). Only after a short run: long runs do not need it.
+        if (shortRuns && i + 16 < job.count) {
+            __builtin_prefetch(idx + size_t(job.coords[i + 16].patch) * N);
+            const uint32_t* ahead = idx + size_t(job.coords[i + 8].patch) * N;
+            for (int k = 0; k < N; ++k) __builtin_prefetch(&cp[ahead[k]]);
         }
-        finish<N>(job, b, first, lanes);
-        first += size_t(lanes);
+#endif
+        // Rational unless every w is exactly 1 (bit test: no floating-point compare chain).
+        uint64_t notOne = 0;
+        for (int k = 0; k < N; ++k) {
+            uint64_t w;
+            std::memcpy(&w, &cp[pi[k]].w, sizeof w);
+            notOne |= w ^ kOne;
+        }
+        if constexpr (T == PatchType::QuinticTriangle) {
+            trianglePowerForm(cp, pi, prepared);
+        } else {
+            // A local copy: the compiler may then keep the points in registers across the
+            // output stores (they could alias the table otherwise).
+            for (int k = 0; k < N; ++k) std::memcpy(prepared[k], &cp[pi[k]], sizeof prepared[k]);
+        }
+        const size_t j = notOne ? evalRun<T, W, Order, true, true>(job, prepared, patch, i, end)
+                                : evalRun<T, W, Order, false, true>(job, prepared, patch, i, end);
+        shortRuns = j - i < size_t(W);
+        i = j;
     }
 }
 
-// One entry point per patch type, each compiled for several ISAs (see the file comment).
-QUINTESS_CLONES void evalRangeTriangle(const Job& job, size_t begin, size_t end) {
-    evalRange<PatchType::QuinticTriangle>(job, begin, end);
-}
-QUINTESS_CLONES void evalRangeBBSurface(const Job& job, size_t begin, size_t end) {
-    evalRange<PatchType::BBSurface>(job, begin, end);
-}
-QUINTESS_CLONES void evalRangeBBCurve(const Job& job, size_t begin, size_t end) {
-    evalRange<PatchType::BBCurve>(job, begin, end);
+// The entry points: one function per instruction set, patch type and derivative order (see
+// the file comment), each small enough to compile quickly.
+using RangeFn = void (*)(const Job&, size_t, size_t);
+struct RangeFns {
+    RangeFn f[3][3]; // [type - 1][order]
+};
+#define QT_RANGE_FNS(ATTR, NAME, W)                                                                \
+    ATTR void NAME##T0(const Job& j, size_t b, size_t e) { evalRange<PatchType::QuinticTriangle, W, 0>(j, b, e); } \
+    ATTR void NAME##T1(const Job& j, size_t b, size_t e) { evalRange<PatchType::QuinticTriangle, W, 1>(j, b, e); } \
+    ATTR void NAME##T2(const Job& j, size_t b, size_t e) { evalRange<PatchType::QuinticTriangle, W, 2>(j, b, e); } \
+    ATTR void NAME##S0(const Job& j, size_t b, size_t e) { evalRange<PatchType::BBSurface, W, 0>(j, b, e); }       \
+    ATTR void NAME##S1(const Job& j, size_t b, size_t e) { evalRange<PatchType::BBSurface, W, 1>(j, b, e); }       \
+    ATTR void NAME##S2(const Job& j, size_t b, size_t e) { evalRange<PatchType::BBSurface, W, 2>(j, b, e); }       \
+    ATTR void NAME##C0(const Job& j, size_t b, size_t e) { evalRange<PatchType::BBCurve, W, 0>(j, b, e); }         \
+    ATTR void NAME##C1(const Job& j, size_t b, size_t e) { evalRange<PatchType::BBCurve, W, 1>(j, b, e); }         \
+    ATTR void NAME##C2(const Job& j, size_t b, size_t e) { evalRange<PatchType::BBCurve, W, 2>(j, b, e); }         \
+    constexpr RangeFns NAME = {{{NAME##T0, NAME##T1, NAME##T2}, {NAME##S0, NAME##S1, NAME##S2}, {NAME##C0, NAME##C1, NAME##C2}}};
+
+QT_RANGE_FNS(, kBaseline, 2)
+#if QT_X86_LEVELS
+QT_RANGE_FNS(__attribute__((target("arch=x86-64-v3"))), kAvx2, 4)
+QT_RANGE_FNS(__attribute__((target("arch=x86-64-v4"))), kAvx512, 8)
+#endif
+#undef QT_RANGE_FNS
+
+SimdLevel bestSimdLevel() {
+#if QT_X86_LEVELS
+    if (__builtin_cpu_supports("x86-64-v4")) return SimdLevel::Avx512;
+    if (__builtin_cpu_supports("x86-64-v3")) return SimdLevel::Avx2;
+#endif
+    return SimdLevel::Baseline;
 }
 
-void evalRangeAny(const Job& job, size_t begin, size_t end) {
-    switch (job.table->type) {
-    case PatchType::QuinticTriangle: evalRangeTriangle(job, begin, end); break;
-    case PatchType::BBSurface: evalRangeBBSurface(job, begin, end); break;
-    case PatchType::BBCurve: evalRangeBBCurve(job, begin, end); break;
+RangeFn rangeFunction(SimdLevel level, PatchType type, int order) {
+    const RangeFns* fns = &kBaseline;
+#if QT_X86_LEVELS
+    if (level == SimdLevel::Avx512) fns = &kAvx512;
+    else if (level == SimdLevel::Avx2) fns = &kAvx2;
+#else
+    (void)level;
+#endif
+    return fns->f[uint32_t(type) - 1][order];
+}
+
+Out output(double* buffer, const BufferDescriptor& d) {
+    Out o;
+    if (buffer) {
+        o.p = buffer + d.offset;
+        o.stride = d.stride;
     }
+    return o;
 }
 
 } // namespace
+
+SimdLevel fastEvalSimdLevel(SimdLevel requested) {
+    static const SimdLevel best = bestSimdLevel();
+    if (requested == SimdLevel::Auto) return best;
+    return uint32_t(requested) < uint32_t(best) ? requested : best;
+}
 
 void evaluatePatchesFast(const PatchTable& table, const PatchCoord* coords, size_t count,
                          const EvalOutputs& outputs, const FastEvalOptions& options) {
@@ -515,33 +899,46 @@ void evaluatePatchesFast(const PatchTable& table, const PatchCoord* coords, size
     Job job;
     job.table = &table;
     job.coords = coords;
-    job.out = outputs;
+    job.count = count;
+    job.pos = output(outputs.position, outputs.positionDesc);
+    job.du = output(outputs.du, outputs.duDesc);
+    job.dv = output(outputs.dv, outputs.dvDesc);
+    job.duu = output(outputs.duu, outputs.duuDesc);
+    job.duv = output(outputs.duv, outputs.duvDesc);
+    job.dvv = output(outputs.dvv, outputs.dvvDesc);
+    job.nrm = output(outputs.normal, outputs.normalDesc);
     if (outputs.du || outputs.dv || outputs.normal) job.order = 1;
     if (outputs.duu || outputs.duv || outputs.dvv) job.order = 2;
-    job.normal = outputs.normal != nullptr;
+    const RangeFn fn = rangeFunction(fastEvalSimdLevel(options.simd), table.type, job.order);
 
     unsigned threads = options.threads ? options.threads : std::thread::hardware_concurrency();
     threads = std::max(1u, threads);
-    const size_t perThread = std::max<size_t>(options.minPointsPerThread, kLanes);
+    const size_t perThread = std::max<size_t>(options.minPointsPerThread, 1);
     threads = unsigned(std::min<size_t>(threads, (count + perThread - 1) / perThread));
     if (threads <= 1) {
-        evalRangeAny(job, 0, count);
+        fn(job, 0, count);
         return;
     }
-    // Contiguous ranges, rounded to whole blocks so that uniform runs are not split.
-    const size_t blocks = (count + kLanes - 1) / kLanes;
+    // Chunks from a shared counter: about 32 per thread, at least 2048 coordinates each.
+    const size_t chunk = std::max<size_t>(2048, count / (size_t(threads) * 32));
+    std::atomic<size_t> next{0};
+    auto work = [&] {
+        for (;;) {
+            const size_t b = next.fetch_add(chunk, std::memory_order_relaxed);
+            if (b >= count) return;
+            fn(job, b, std::min(count, b + chunk));
+        }
+    };
     std::vector<std::thread> pool;
     pool.reserve(threads - 1);
-    auto range = [&](unsigned t) {
-        const size_t b0 = blocks * t / threads, b1 = blocks * (t + 1) / threads;
-        return std::pair<size_t, size_t>(std::min(count, b0 * kLanes), std::min(count, b1 * kLanes));
-    };
     for (unsigned t = 1; t < threads; ++t) {
-        const auto [begin, end] = range(t);
-        pool.emplace_back([&job, begin = begin, end = end] { evalRangeAny(job, begin, end); });
+        try {
+            pool.emplace_back(work);
+        } catch (...) {
+            break; // no more threads: the calling thread does the rest
+        }
     }
-    const auto [begin, end] = range(0);
-    evalRangeAny(job, begin, end);
+    work();
     for (auto& th : pool) th.join();
 }
 
