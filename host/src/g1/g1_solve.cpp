@@ -15,7 +15,7 @@
 // consistent (X vertex compatibility is arranged in g1_scalars.cpp). Method: iterative
 // refinement of the exact KKT system [H A^T; A 0] [delta; y] = [0; r], using the regularised
 // quasi-definite system [H A^T; A -eps I] as approximate inverse, applied through the SPD matrix
-// K = H + A^T A / eps (sparse LDL^T; LU of the KKT matrix as fallback). This is the method of
+// K = H + A^T A / eps (sparse Cholesky; LU of the KKT matrix as fallback). This is the method of
 // multipliers (Hestenes 1969, Powell 1969) written as refinement, so it converges to the exact
 // constrained minimiser even when A is rank deficient and absorbs factorisation error. Each step
 // is one pair of triangular solves for the three coordinates. Nearly dependent equations (edges
@@ -114,20 +114,25 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     double meanDiag = 0.0;
     for (int i = 0; i < n; ++i) meanDiag += H.coeff(i, i);
     meanDiag = n ? meanDiag / n : 1.0;
-    // exact KKT matrix [H A^T; A 0], for the residuals of the refinement
-    std::vector<Eigen::Triplet<double>> kTriplets;
-    kTriplets.reserve(size_t(H.nonZeros() + 2 * A.nonZeros()));
-    for (int k = 0; k < H.outerSize(); ++k)
-        for (Eigen::SparseMatrix<double>::InnerIterator itH(H, k); itH; ++itH)
-            kTriplets.emplace_back(int(itH.row()), int(itH.col()), itH.value());
-    for (int k = 0; k < A.outerSize(); ++k)
-        for (Eigen::SparseMatrix<double>::InnerIterator itA(A, k); itA; ++itA) {
-            kTriplets.emplace_back(n + int(itA.row()), int(itA.col()), itA.value());
-            kTriplets.emplace_back(int(itA.col()), n + int(itA.row()), itA.value());
-        }
-    Eigen::SparseMatrix<double> KKT(n + m, n + m);
-    KKT.setFromTriplets(kTriplets.begin(), kTriplets.end());
-    kTriplets = {};
+    // The exact KKT matrix [H A^T; A 0] is assembled only for the LU fallback below; the
+    // refinement's residuals are computed from H, A and A^T (assembling it cost about 15% of a
+    // 20k-face build).
+    auto assembleKKT = [&](double eps) {
+        std::vector<Eigen::Triplet<double>> kTriplets;
+        kTriplets.reserve(size_t(H.nonZeros() + 2 * A.nonZeros() + m));
+        for (int k = 0; k < H.outerSize(); ++k)
+            for (Eigen::SparseMatrix<double>::InnerIterator itH(H, k); itH; ++itH)
+                kTriplets.emplace_back(int(itH.row()), int(itH.col()), itH.value());
+        for (int k = 0; k < A.outerSize(); ++k)
+            for (Eigen::SparseMatrix<double>::InnerIterator itA(A, k); itA; ++itA) {
+                kTriplets.emplace_back(n + int(itA.row()), int(itA.col()), itA.value());
+                kTriplets.emplace_back(int(itA.col()), n + int(itA.row()), itA.value());
+            }
+        for (int row = 0; row < m; ++row) kTriplets.emplace_back(n + row, n + row, -eps);
+        Eigen::SparseMatrix<double> kkt(n + m, n + m);
+        kkt.setFromTriplets(kTriplets.begin(), kTriplets.end());
+        return kkt;
+    };
     if (options.progress) options.progress("factorising", 0.0);
 
     auto residual = [&](const Eigen::MatrixXd& res, uint32_t& worst) {
@@ -157,6 +162,11 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
 #ifdef QUINTESS_HAVE_CHOLMOD
     // supernodal Cholesky (SuiteSparse CHOLMOD, METIS/AMD ordering, BLAS kernels)
     Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> ldlt;
+    // AMD ordering only: CHOLMOD's default also tries METIS and keeps the better one, which took
+    // longer than it saved (the factorising stage of icosphere(5) and (6) is about 30% shorter
+    // with AMD alone; METIS alone was slower still)
+    ldlt.cholmod().nmethods = 1;
+    ldlt.cholmod().method[0].ordering = CHOLMOD_AMD;
 #else
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
 #endif
@@ -170,17 +180,17 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
         const bool useLU = !analysed || ldlt.info() != Eigen::Success;
         Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
         if (useLU) {
-            Eigen::SparseMatrix<double> regularised = KKT;
-            for (int row = 0; row < m; ++row) regularised.coeffRef(n + row, n + row) = -eps;
+            const Eigen::SparseMatrix<double> regularised = assembleKKT(eps);
             lu.analyzePattern(regularised);
             lu.factorize(regularised);
             if (lu.info() != Eigen::Success) return;
         }
-        auto applyInverse = [&](const Eigen::VectorXd& b) -> Eigen::VectorXd {
+        // all three coordinates at once (one multi-column triangular solve)
+        auto applyInverse = [&](const Eigen::MatrixXd& b) -> Eigen::MatrixXd {
             if (useLU) return lu.solve(b);
-            Eigen::VectorXd d(n + m);
-            d.head(n) = ldlt.solve(b.head(n) + (1.0 / eps) * (At * b.tail(m)));
-            d.tail(m) = (1.0 / eps) * (A * d.head(n) - b.tail(m));
+            Eigen::MatrixXd d(n + m, b.cols());
+            d.topRows(n) = ldlt.solve(b.topRows(n) + (1.0 / eps) * (At * b.bottomRows(m)));
+            d.bottomRows(m) = (1.0 / eps) * (A * d.topRows(n) - b.bottomRows(m));
             return d;
         };
         // iterative refinement on the exact KKT system [H A^T; A 0] [delta; y] = [0; r]
@@ -188,8 +198,9 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
         Eigen::MatrixXd xi = Eigen::MatrixXd::Zero(n + m, 3), res = rhs;
         double best = HUGE_VAL, previous = HUGE_VAL;
         for (int it = 0; it < kMaxIterations; ++it) {
-            for (int c = 0; c < 3; ++c) xi.col(c) += applyInverse(res.col(c));
-            res = rhs - KKT * xi;
+            xi += applyInverse(res);
+            res.topRows(n) = -(H * xi.topRows(n) + At * xi.bottomRows(m));
+            res.bottomRows(m) = r - A * xi.topRows(n);
             uint32_t worst = 0;
             const double rel = residual(res.bottomRows(m), worst);
             if (options.progress) options.progress("solving", std::min(1.0, it / 20.0));
