@@ -13,7 +13,8 @@ if(e)
 endif()
 foreach(key build_time_ratio_vs_osd eval_d1_speedup_vs_osd eval_pos_fraction_of_bandwidth
             lavapipe_compute_vs_cpu osd_build_us_per_face ours_build_us_per_face osd_eval_d1_mpts
-            ours_eval_d1_mpts ours_eval_pos_mpts bandwidth_bound_mpts lavapipe_compute_mpts faces)
+            ours_eval_d1_mpts ours_eval_pos_mpts bandwidth_bound_mpts lavapipe_compute_mpts faces
+            lavapipe_copy_bound_mpts lavapipe_compute_fraction_of_copy_bound)
   string(JSON value ERROR_VARIABLE e GET "${out}" ${key})
   if(e)
     message(FATAL_ERROR "key ${key} missing: ${e}")

@@ -54,7 +54,9 @@
 #include "quintess/mesh_topology.h"
 
 #if QUINTESS_BENCH_GPU
+#include "quintess/glsl_compiler.h"
 #include "quintess/gpu_evaluator.h"
+#include "quintess/vk_resources.h"
 #include "quintess/vulkan_context.h"
 #endif
 
@@ -474,11 +476,66 @@ struct GpuRow {
     std::string why;            // when not available
     std::string device, driver;
     double posRate = 0, d1Rate = 0; // points / s, evaluation only (coordinates already uploaded)
+    double copyRate = 0;            // points / s of a kernel that only reads the coordinates and
+                                    // writes 3 floats per point: lavapipe's ceiling for any evaluator
     double trianglesPerSec = 0;     // uniform tessellation evaluated by the compute evaluator
     uint32_t tessLevel = 0;
 };
 
 #if QUINTESS_BENCH_GPU
+// The same memory traffic as the position-only evaluation (one 16-byte coordinate read, three
+// floats written per point, the same workgroup size), with no evaluation: what lavapipe can do
+// at best for any evaluator. 0 if anything fails.
+double copyBoundRate(VulkanContext& ctx, const GpuPatchTable& gt, const std::vector<PatchCoord>& coords) {
+    static const char* kSource = R"(#version 450
+layout(local_size_x = 64) in;
+layout(push_constant) uniform Push { uint count; } push;
+layout(std430, set = 0, binding = 0) readonly buffer Coords { uvec4 coords[]; };
+layout(std430, set = 0, binding = 1) writeonly buffer Out { float outputs[]; };
+void main() {
+    uint k = gl_GlobalInvocationID.x;
+    if (k >= push.count) return;
+    uvec4 c = coords[k];
+    outputs[3 * k] = uintBitsToFloat(c.y);
+    outputs[3 * k + 1] = uintBitsToFloat(c.z);
+    outputs[3 * k + 2] = float(c.x);
+}
+)";
+    Result<std::vector<uint32_t>> spirv = compileGlsl(ShaderStage::Compute, kSource, "bench_copy_bound.comp");
+    if (!spirv) return 0.0;
+    const uint32_t count = uint32_t(coords.size());
+    Result<GpuBuffer> cb = uploadPatchCoords(ctx, gt, coords.data(), coords.size());
+    Result<GpuBuffer> out = createBuffer(ctx, VkDeviceSize(count) * 3 * sizeof(float),
+                                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal);
+    Result<StorageLayout> layout = createStorageLayout(ctx, 2, VK_SHADER_STAGE_COMPUTE_BIT, sizeof(uint32_t));
+    double rate = 0.0;
+    if (cb && out && layout) {
+        const VkBuffer buffers[2] = {cb->buffer, out->buffer};
+        Result<StorageSet> set = createStorageSet(ctx, *layout, buffers);
+        Result<VkPipeline> pipeline = createComputePipeline(ctx, layout->layout, std::span<const uint32_t>(*spirv));
+        if (set && pipeline) {
+            bool failed = false;
+            const double t = bestTime([&] {
+                Status s = submitOneShot(ctx, [&](VkCommandBuffer cmd) {
+                    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, *pipeline);
+                    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout->layout, 0, 1,
+                                            &set->set, 0, nullptr);
+                    vkCmdPushConstants(cmd, layout->layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(count), &count);
+                    vkCmdDispatch(cmd, (count + 63) / 64, 1, 1);
+                });
+                if (!s) failed = true;
+            }, 0.5, 5);
+            if (!failed) rate = double(count) / t;
+        }
+        if (pipeline) vkDestroyPipeline(ctx.device, *pipeline, nullptr);
+        if (set) destroyStorageSet(ctx, *set);
+    }
+    if (layout) destroyStorageLayout(ctx, *layout);
+    if (out) destroyBuffer(ctx, *out);
+    if (cb) destroyBuffer(ctx, *cb);
+    return rate;
+}
+
 GpuRow measureGpu(const PatchTable& table, const std::vector<PatchCoord>& coords, uint32_t tessLevel) {
     GpuRow g;
     VulkanContextOptions vo;
@@ -535,6 +592,7 @@ GpuRow measureGpu(const PatchTable& table, const std::vector<PatchCoord>& coords
     };
     g.posRate = rate(coords, false);
     g.d1Rate = rate(coords, true);
+    g.copyRate = copyBoundRate(ctx, gt, coords);
     // Uniform tessellation at level L: (L+1)(L+2)/2 vertices and L^2 triangles per triangle patch.
     g.tessLevel = tessLevel;
     std::vector<PatchCoord> tess;
@@ -623,11 +681,17 @@ int main(int argc, char** argv) {
         builds.push_back(std::move(row));
     }
 
-    // ---- evaluation: on the largest icosphere that we built, evalPoints / faces samples per
-    // face, face after face (a tessellator's order); the same samples for OpenSubdiv ----
+    // ---- evaluation: on the largest icosphere that we built with at least kMinSamplesPerFace
+    // of the evalPoints per face (else the smallest one), evalPoints / faces samples per face,
+    // face after face (a tessellator's order); the same samples for OpenSubdiv. The floor keeps
+    // the input the same when --max-g1-faces grows: 2M points on icosphere(5), 97 per face ----
+    constexpr size_t kMinSamplesPerFace = 91;  // a uniform level-12 tessellation of a triangle
     size_t evalMesh = SIZE_MAX;
-    for (size_t i = 0; i < meshes.size(); ++i)
-        if (meshes[i].first.rfind("icosphere", 0) == 0 && builds[i].oursOk) evalMesh = i;
+    for (size_t i = 0; i < meshes.size(); ++i) {
+        if (meshes[i].first.rfind("icosphere", 0) != 0 || !builds[i].oursOk) continue;
+        const size_t faces = meshes[i].second.triangles.size();
+        if (evalMesh == SIZE_MAX || faces * kMinSamplesPerFace <= args.evalPoints) evalMesh = i;
+    }
     std::vector<EvalRow> evals;
     const PatchTable* evalTable = nullptr;
     std::vector<PatchCoord> evalCoords;
@@ -725,6 +789,8 @@ int main(int argc, char** argv) {
     j["lavapipe_available"] = gpu.available;
     if (!gpu.available) j["lavapipe_unavailable_reason"] = gpu.why;
     j["lavapipe_compute_d1_mpts"] = gpu.d1Rate / 1e6;
+    j["lavapipe_copy_bound_mpts"] = gpu.copyRate / 1e6;
+    j["lavapipe_compute_fraction_of_copy_bound"] = gpu.copyRate > 0.0 ? gpu.posRate / gpu.copyRate : 0.0;
     j["lavapipe_tessellated_mtris"] = gpu.trianglesPerSec / 1e6;
     j["lavapipe_device"] = gpu.device;
     j["lavapipe_driver"] = gpu.driver;
@@ -850,6 +916,11 @@ int main(int argc, char** argv) {
                     "%.2f M tessellated triangles/s (compute, uniform level %u)\n",
                     gpu.device.c_str(), gpu.driver.c_str(), gpu.posRate / 1e6, gpu.d1Rate / 1e6,
                     ev ? gpu.posRate / ev->oursPos : 0.0, gpu.trianglesPerSec / 1e6, gpu.tessLevel);
+    if (gpu.available)
+        std::printf("  lavapipe copy bound (read the coordinates, write 3 floats, no evaluation): %.2f Mpts/s; "
+                    "compute positions at %.2f of it; the bound is %.2fx our CPU positions\n",
+                    gpu.copyRate / 1e6, gpu.copyRate > 0.0 ? gpu.posRate / gpu.copyRate : 0.0,
+                    ev && ev->oursPos > 0.0 ? gpu.copyRate / ev->oursPos : 0.0);
     else
         std::printf("unavailable: %s\n", gpu.why.c_str());
     std::printf("\nload average %.2f at start, %.2f at end (2 cores shared: compare ratios, not times)\n", loadStart,

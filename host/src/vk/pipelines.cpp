@@ -71,7 +71,14 @@ void destroyStorageSet(VulkanContext& ctx, StorageSet& s) {
 
 Result<VkPipeline> createComputePipeline(VulkanContext& ctx, VkPipelineLayout layout,
                                          std::string_view shaderName) {
-    Result<VkShaderModule> module = createEmbeddedShaderModule(ctx, shaderName);
+    const std::span<const uint32_t> spirv = findEmbeddedSpirv(shaderName);
+    if (spirv.empty()) return Error{"no embedded shader named '" + std::string(shaderName) + "'"};
+    return createComputePipeline(ctx, layout, spirv);
+}
+
+Result<VkPipeline> createComputePipeline(VulkanContext& ctx, VkPipelineLayout layout,
+                                         std::span<const uint32_t> spirv) {
+    Result<VkShaderModule> module = createShaderModule(ctx, spirv);
     if (!module) return module.error();
     VkComputePipelineCreateInfo info = detail::vkStruct<VkComputePipelineCreateInfo>(VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO);
     info.stage = detail::vkStruct<VkPipelineShaderStageCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO);
