@@ -155,11 +155,12 @@ Result<StorageSet> createStorageSet(VulkanContext& ctx, const StorageLayout& lay
 void destroyStorageSet(VulkanContext& ctx, StorageSet& set);
 
 /// A compute pipeline of an embedded shader (findEmbeddedSpirv), or of caller-given SPIR-V
-/// (e.g. from compileGlsl); entry point "main".
+/// (e.g. from compileGlsl) with optional specialization constants; entry point "main".
 Result<VkPipeline> createComputePipeline(VulkanContext& ctx, VkPipelineLayout layout,
                                          std::string_view shaderName);
 Result<VkPipeline> createComputePipeline(VulkanContext& ctx, VkPipelineLayout layout,
-                                         std::span<const uint32_t> spirv);
+                                         std::span<const uint32_t> spirv,
+                                         const VkSpecializationInfo* specialization = nullptr);
 
 /// Everything a tessellation pipeline varies in. Shader names refer to embedded SPIR-V, or give
 /// modules directly (a module wins over a name). Viewport and scissor are dynamic state.

@@ -84,24 +84,13 @@ Result<StorageLayout> createTexelLayout(VulkanContext& ctx) {
 // evaluate.comp or evaluate_texel.comp with QT_SPEC_PATCH_TYPE and QT_SPEC_OUTPUT_MASK set.
 Result<VkPipeline> createSpecializedPipeline(VulkanContext& ctx, VkPipelineLayout layout, std::string_view shader,
                                              uint32_t patchType, uint32_t outputMask) {
-    Result<VkShaderModule> module = createEmbeddedShaderModule(ctx, shader);
-    if (!module) return module.error();
+    const std::span<const uint32_t> spirv = findEmbeddedSpirv(shader);
+    if (spirv.empty()) return Error{"no embedded shader named '" + std::string(shader) + "'"};
     const uint32_t values[2] = {patchType, outputMask};
     const VkSpecializationMapEntry entries[2] = {{QT_SPEC_PATCH_TYPE, 0, sizeof(uint32_t)},
                                                  {QT_SPEC_OUTPUT_MASK, sizeof(uint32_t), sizeof(uint32_t)}};
     const VkSpecializationInfo spec{2, entries, sizeof(values), values};
-    VkComputePipelineCreateInfo info = detail::vkStruct<VkComputePipelineCreateInfo>(VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO);
-    info.stage = detail::vkStruct<VkPipelineShaderStageCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO);
-    info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-    info.stage.module = *module;
-    info.stage.pName = "main";
-    info.stage.pSpecializationInfo = &spec;
-    info.layout = layout;
-    VkPipeline pipeline = VK_NULL_HANDLE;
-    const VkResult r = vkCreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
-    vkDestroyShaderModule(ctx.device, *module, nullptr);
-    QT_VK_CHECK(r);
-    return pipeline;
+    return createComputePipeline(ctx, layout, spirv, &spec);
 }
 
 // The evaluator's pipeline for (type, outputMask, texel), created on first use.

@@ -77,7 +77,8 @@ Result<VkPipeline> createComputePipeline(VulkanContext& ctx, VkPipelineLayout la
 }
 
 Result<VkPipeline> createComputePipeline(VulkanContext& ctx, VkPipelineLayout layout,
-                                         std::span<const uint32_t> spirv) {
+                                         std::span<const uint32_t> spirv,
+                                         const VkSpecializationInfo* specialization) {
     Result<VkShaderModule> module = createShaderModule(ctx, spirv);
     if (!module) return module.error();
     VkComputePipelineCreateInfo info = detail::vkStruct<VkComputePipelineCreateInfo>(VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO);
@@ -85,6 +86,7 @@ Result<VkPipeline> createComputePipeline(VulkanContext& ctx, VkPipelineLayout la
     info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
     info.stage.module = *module;
     info.stage.pName = "main";
+    info.stage.pSpecializationInfo = specialization;
     info.layout = layout;
     VkPipeline pipeline = VK_NULL_HANDLE;
     const VkResult r = vkCreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
