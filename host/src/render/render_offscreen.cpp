@@ -6,6 +6,7 @@
 
 #include "render_internal.h"
 #include "vk/vk_check.h"
+#include "vk/vk_internal.h"
 
 namespace quintess {
 namespace {
@@ -18,33 +19,10 @@ struct Attachment {
 
 Status createAttachment(VulkanContext& ctx, VkFormat format, VkExtent2D extent, VkSampleCountFlagBits samples,
                         VkImageUsageFlags usage, VkImageAspectFlags aspect, Attachment& a, const char* what) {
-    VkImageCreateInfo info = detail::vkStruct<VkImageCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO);
-    info.imageType = VK_IMAGE_TYPE_2D;
-    info.format = format;
-    info.extent = {extent.width, extent.height, 1};
-    info.mipLevels = 1;
-    info.arrayLayers = 1;
-    info.samples = samples;
-    info.tiling = VK_IMAGE_TILING_OPTIMAL;
-    info.usage = usage;
-    info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    QT_VK_CHECK(vkCreateImage(ctx.device, &info, nullptr, &a.image));
-    VkMemoryRequirements req;
-    vkGetImageMemoryRequirements(ctx.device, a.image, &req);
-    Result<DeviceAllocation> alloc = allocateDeviceMemory(
-        ctx, req, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
-        std::string("render target ") + what + " (" + std::to_string(extent.width) + "x" +
-            std::to_string(extent.height) + ", " + std::to_string(int(samples)) + " samples)");
-    if (!alloc) return alloc.error(); // the caller destroys the image
-    a.memory = alloc->memory;
-    QT_VK_CHECK(vkBindImageMemory(ctx.device, a.image, a.memory, 0));
-    VkImageViewCreateInfo view = detail::vkStruct<VkImageViewCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO);
-    view.image = a.image;
-    view.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    view.format = format;
-    view.subresourceRange = {aspect, 0, 1, 0, 1};
-    QT_VK_CHECK(vkCreateImageView(ctx.device, &view, nullptr, &a.view));
-    return {};
+    return detail::createImage(ctx, format, extent, samples, usage, aspect, a.image, a.memory, a.view,
+                               std::string("render target ") + what + " (" + std::to_string(extent.width) +
+                                   "x" + std::to_string(extent.height) + ", " +
+                                   std::to_string(int(samples)) + " samples)");
 }
 
 void destroyAttachment(VulkanContext& ctx, Attachment& a) {
@@ -52,19 +30,6 @@ void destroyAttachment(VulkanContext& ctx, Attachment& a) {
     if (a.image) vkDestroyImage(ctx.device, a.image, nullptr);
     freeDeviceMemory(ctx, a.memory);
     a = {};
-}
-
-void barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
-             VkPipelineStageFlags srcStage, VkAccessFlags srcAccess, VkPipelineStageFlags dstStage, VkAccessFlags dstAccess) {
-    VkImageMemoryBarrier b = detail::vkStruct<VkImageMemoryBarrier>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER);
-    b.srcAccessMask = srcAccess;
-    b.dstAccessMask = dstAccess;
-    b.oldLayout = from;
-    b.newLayout = to;
-    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.image = image;
-    b.subresourceRange = {aspect, 0, 1, 0, 1};
-    vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 0, nullptr, 1, &b);
 }
 
 Status checkOptions(const VulkanContext& ctx, const RenderOptions& o) {
@@ -150,15 +115,15 @@ Result<Image> renderPatchesToImage(VulkanContext& ctx, const PatchTable& table, 
 
     s = submitOneShot(ctx, [&](VkCommandBuffer cmd) {
         const VkImage target = msaa ? colorMS.image : resolved.image;
-        barrier(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+        detail::imageBarrier(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                 VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
                 VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT);
         if (msaa)
-            barrier(cmd, resolved.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+            detail::imageBarrier(cmd, resolved.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0,
                     VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
                     VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT);
-        barrier(cmd, depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+        detail::imageBarrier(cmd, depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                 VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0,
                 VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
                 VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
@@ -194,7 +159,7 @@ Result<Image> renderPatchesToImage(VulkanContext& ctx, const PatchTable& table, 
         recordPatchDraw(**renderer, cmd, draw);
         vkCmdEndRendering(cmd);
 
-        barrier(cmd, resolved.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+        detail::imageBarrier(cmd, resolved.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                 VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
                 VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
         VkBufferImageCopy copy{};

@@ -4,20 +4,21 @@
 
 #include "quintess/vk_resources.h"
 #include "vk_check.h"
+#include "vk_internal.h"
 
 namespace quintess {
-namespace {
+namespace detail {
 
-Status createImage(VulkanContext& ctx, VkFormat format, VkExtent2D extent, VkImageUsageFlags usage,
-                   VkImageAspectFlags aspect, VkImage& image, VkDeviceMemory& memory,
-                   VkImageView& view, const std::string& what) {
+Status createImage(VulkanContext& ctx, VkFormat format, VkExtent2D extent, VkSampleCountFlagBits samples,
+                   VkImageUsageFlags usage, VkImageAspectFlags aspect, VkImage& image,
+                   VkDeviceMemory& memory, VkImageView& view, const std::string& what) {
     VkImageCreateInfo info = detail::vkStruct<VkImageCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO);
     info.imageType = VK_IMAGE_TYPE_2D;
     info.format = format;
     info.extent = {extent.width, extent.height, 1};
     info.mipLevels = 1;
     info.arrayLayers = 1;
-    info.samples = VK_SAMPLE_COUNT_1_BIT;
+    info.samples = samples;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = usage;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
@@ -51,7 +52,7 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
     vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 0, nullptr, 1, &b);
 }
 
-} // namespace
+} // namespace detail
 
 Result<OffscreenTarget> createOffscreenTarget(VulkanContext& ctx, uint32_t width, uint32_t height) {
     const uint32_t maxSize = ctx.info.limits.maxImageDimension2D;
@@ -62,20 +63,21 @@ Result<OffscreenTarget> createOffscreenTarget(VulkanContext& ctx, uint32_t width
     OffscreenTarget t;
     t.extent = {width, height};
     const std::string size = " (" + std::to_string(width) + "x" + std::to_string(height) + ")";
-    Status s = createImage(ctx, t.colorFormat, t.extent,
+    Status s = detail::createImage(ctx, t.colorFormat, t.extent, VK_SAMPLE_COUNT_1_BIT,
                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                                VK_IMAGE_USAGE_SAMPLED_BIT,
                            VK_IMAGE_ASPECT_COLOR_BIT, t.color, t.colorMemory, t.colorView,
                            "offscreen colour image" + size);
-    if (s) s = createImage(ctx, t.depthFormat, t.extent, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+    if (s) s = detail::createImage(ctx, t.depthFormat, t.extent, VK_SAMPLE_COUNT_1_BIT,
+                                   VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                            VK_IMAGE_ASPECT_DEPTH_BIT, t.depth, t.depthMemory, t.depthView,
                            "offscreen depth image" + size);
     if (s) s = submitOneShot(ctx, [&](VkCommandBuffer cmd) {
-        imageBarrier(cmd, t.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+        detail::imageBarrier(cmd, t.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0,
                      VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
                      VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT);
-        imageBarrier(cmd, t.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+        detail::imageBarrier(cmd, t.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                      VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0,
                      VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
                      VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
@@ -130,7 +132,7 @@ Result<std::vector<uint8_t>> readbackColor(VulkanContext& ctx, const OffscreenTa
                                                  std::to_string(t.extent.height) + " colour image");
     if (!staging) return staging.error();
     Status s = submitOneShot(ctx, [&](VkCommandBuffer cmd) {
-        imageBarrier(cmd, t.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+        detail::imageBarrier(cmd, t.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
                      VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
                      VK_ACCESS_TRANSFER_READ_BIT);
@@ -138,7 +140,7 @@ Result<std::vector<uint8_t>> readbackColor(VulkanContext& ctx, const OffscreenTa
         copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
         copy.imageExtent = {t.extent.width, t.extent.height, 1};
         vkCmdCopyImageToBuffer(cmd, t.color, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging->buffer, 1, &copy);
-        imageBarrier(cmd, t.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+        detail::imageBarrier(cmd, t.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
                      VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
                      VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT);
