@@ -180,10 +180,17 @@ struct TessellationPipelineDesc {
     ///@}
     /// Control points per input patch (VkPipelineTessellationStateCreateInfo).
     uint32_t patchControlPoints = 1;
+    /// PATCH_LIST (tessellation: control and evaluation shaders required) or, for helper
+    /// geometry such as a control net, any other topology without tessellation stages.
+    VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_PATCH_LIST;
     /// Fill or line (LINE needs fillModeNonSolid).
     VkPolygonMode polygonMode = VK_POLYGON_MODE_FILL;
     /// Face culling.
     VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
+    /// Winding of front faces on screen.
+    VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    /// Rasterization samples (must match the attachments).
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     /// Depth test (LESS_OR_EQUAL) and depth write when true.
     bool depthTest = true;
     /// Colour attachment format for dynamic rendering.

@@ -1,9 +1,8 @@
 // PatchRenderer: the patch table's GPU buffers, the render pipelines (shaders/render_* with the
 // runtime's tess.vert / tess.tesc), and recording a draw into a caller's command buffer.
 //
-// Pipelines are made here rather than with createTessellationPipeline (host/src/vk) because
-// the renderer needs what that helper does not offer: multisampling, LINE_LIST pipelines
-// without tessellation for the control net, and one push-constant range for two blocks.
+// Pipelines come from createTessellationPipeline (host/src/vk) with multisampling, clockwise
+// front faces, and a LINE_LIST pipeline without tessellation for the control net.
 #include <cstring>
 
 #include "quintess/evaluate.h"
@@ -29,85 +28,29 @@ struct PipelineSpec {
 
 Result<VkPipeline> createPipeline(VulkanContext& ctx, VkPipelineLayout layout, const PatchRendererDesc& d,
                                   const PipelineSpec& spec) {
-    const char* names[4] = {spec.vertex, spec.control, spec.evaluation, "render_surface.frag"};
-    const VkShaderStageFlagBits bits[4] = {VK_SHADER_STAGE_VERTEX_BIT, VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT,
-                                           VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT, VK_SHADER_STAGE_FRAGMENT_BIT};
-    std::vector<VkShaderModule> modules;
-    std::vector<VkPipelineShaderStageCreateInfo> stages;
-    auto cleanup = [&] { for (VkShaderModule m : modules) vkDestroyShaderModule(ctx.device, m, nullptr); };
-    for (int i = 0; i < 4; ++i) {
-        if (!names[i]) continue;
-        Result<VkShaderModule> m = createEmbeddedShaderModule(ctx, names[i]);
-        if (!m) {
-            cleanup();
-            return m.error();
-        }
-        modules.push_back(*m);
-        VkPipelineShaderStageCreateInfo s = detail::vkStruct<VkPipelineShaderStageCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO);
-        s.stage = bits[i];
-        s.module = *m;
-        s.pName = "main";
-        stages.push_back(s);
-    }
     const bool tess = spec.control != nullptr;
-    VkPipelineVertexInputStateCreateInfo vertexInput = detail::vkStruct<VkPipelineVertexInputStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO);
-    VkPipelineInputAssemblyStateCreateInfo assembly = detail::vkStruct<VkPipelineInputAssemblyStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO);
-    assembly.topology = tess ? VK_PRIMITIVE_TOPOLOGY_PATCH_LIST : VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+    TessellationPipelineDesc p;
+    p.layout = layout;
+    p.vertexShader = spec.vertex;
+    if (tess) p.controlShader = spec.control, p.evaluationShader = spec.evaluation;
+    p.fragmentShader = "render_surface.frag";
     // One "vertex" per patch: control points come from storage buffers by gl_PrimitiveID
     // (lavapipe's maxTessellationPatchSize is 32).
-    VkPipelineTessellationStateCreateInfo tessState = detail::vkStruct<VkPipelineTessellationStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_TESSELLATION_STATE_CREATE_INFO);
-    tessState.patchControlPoints = 1;
-    VkPipelineViewportStateCreateInfo viewport = detail::vkStruct<VkPipelineViewportStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO);
-    viewport.viewportCount = 1;
-    viewport.scissorCount = 1;
-    VkPipelineRasterizationStateCreateInfo raster = detail::vkStruct<VkPipelineRasterizationStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO);
-    raster.polygonMode = spec.polygonMode;
+    p.patchControlPoints = 1;
+    p.topology = tess ? VK_PRIMITIVE_TOPOLOGY_PATCH_LIST : VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+    p.polygonMode = spec.polygonMode;
     // Two-sided by default: open meshes and BB sheets show both sides.
-    raster.cullMode = d.cullBackFaces && tess ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
+    p.cullMode = d.cullBackFaces && tess ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
     // The tessellator emits triangles that appear clockwise on screen for an outward
     // cross(du, dv) (checked by Render.CullingBackFacesKeepsTheVisibleSide).
-    raster.frontFace = VK_FRONT_FACE_CLOCKWISE;
-    raster.lineWidth = 1.0f;
-    VkPipelineMultisampleStateCreateInfo multisample = detail::vkStruct<VkPipelineMultisampleStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO);
-    multisample.rasterizationSamples = d.samples;
-    VkPipelineDepthStencilStateCreateInfo depth = detail::vkStruct<VkPipelineDepthStencilStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO);
-    depth.depthTestEnable = VK_TRUE;
-    depth.depthWriteEnable = VK_TRUE;
-    depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
-    VkPipelineColorBlendAttachmentState blendAttachment{};
-    blendAttachment.colorWriteMask = 0xF;
-    VkPipelineColorBlendStateCreateInfo blend = detail::vkStruct<VkPipelineColorBlendStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO);
-    blend.attachmentCount = 1;
-    blend.pAttachments = &blendAttachment;
-    const VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-    VkPipelineDynamicStateCreateInfo dynamic = detail::vkStruct<VkPipelineDynamicStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO);
-    dynamic.dynamicStateCount = 2;
-    dynamic.pDynamicStates = dynamicStates;
-    VkPipelineRenderingCreateInfo rendering = detail::vkStruct<VkPipelineRenderingCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO);
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachmentFormats = &d.colorFormat;
-    rendering.depthAttachmentFormat = d.depthFormat;
-    VkGraphicsPipelineCreateInfo info = detail::vkStruct<VkGraphicsPipelineCreateInfo>(VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO);
-    info.pNext = d.renderPass ? nullptr : &rendering;
-    info.stageCount = uint32_t(stages.size());
-    info.pStages = stages.data();
-    info.pVertexInputState = &vertexInput;
-    info.pInputAssemblyState = &assembly;
-    info.pTessellationState = tess ? &tessState : nullptr;
-    info.pViewportState = &viewport;
-    info.pRasterizationState = &raster;
-    info.pMultisampleState = &multisample;
-    info.pDepthStencilState = &depth;
-    info.pColorBlendState = &blend;
-    info.pDynamicState = &dynamic;
-    info.layout = layout;
-    info.renderPass = d.renderPass;
-    info.subpass = d.subpass;
-    VkPipeline pipeline = VK_NULL_HANDLE;
-    const VkResult r = vkCreateGraphicsPipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
-    cleanup();
-    QT_VK_CHECK(r);
-    return pipeline;
+    p.frontFace = VK_FRONT_FACE_CLOCKWISE;
+    p.samples = d.samples;
+    p.depthTest = true;
+    p.colorFormat = d.colorFormat;
+    p.depthFormat = d.depthFormat;
+    p.renderPass = d.renderPass;
+    p.subpass = d.subpass;
+    return createTessellationPipeline(ctx, p);
 }
 
 template <class T>

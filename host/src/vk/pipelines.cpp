@@ -105,14 +105,20 @@ Result<VkPipeline> createTessellationPipeline(VulkanContext& ctx, const Tessella
     std::vector<VkPipelineShaderStageCreateInfo> infos;
     std::vector<VkShaderModule> owned;
     auto cleanup = [&] { for (VkShaderModule m : owned) vkDestroyShaderModule(ctx.device, m, nullptr); };
+    const bool tessellated = d.topology == VK_PRIMITIVE_TOPOLOGY_PATCH_LIST;
     for (const Stage& s : stages) {
+        const bool tessStage = s.bit == VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT ||
+                               s.bit == VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT;
+        if (!tessellated && tessStage) continue;  // no tessellation without a patch list
         VkShaderModule m = s.given;
         if (!m) {
             if (s.name.empty()) {
                 if (s.bit == VK_SHADER_STAGE_FRAGMENT_BIT || s.bit == VK_SHADER_STAGE_GEOMETRY_BIT)
                     continue; // optional stages
                 cleanup();
-                return Error{"createTessellationPipeline: a vertex, control and evaluation shader are required"};
+                return Error{tessellated
+                                 ? "createTessellationPipeline: a vertex, control and evaluation shader are required"
+                                 : "createTessellationPipeline: a vertex shader is required"};
             }
             Result<VkShaderModule> made = createEmbeddedShaderModule(ctx, s.name);
             if (!made) {
@@ -132,7 +138,7 @@ Result<VkPipeline> createTessellationPipeline(VulkanContext& ctx, const Tessella
     // from a storage buffer (patch size limit 32 on lavapipe, 21 points would fit but 36 not).
     VkPipelineVertexInputStateCreateInfo vertexInput = detail::vkStruct<VkPipelineVertexInputStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO);
     VkPipelineInputAssemblyStateCreateInfo assembly = detail::vkStruct<VkPipelineInputAssemblyStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO);
-    assembly.topology = VK_PRIMITIVE_TOPOLOGY_PATCH_LIST;
+    assembly.topology = d.topology;
     VkPipelineTessellationStateCreateInfo tess = detail::vkStruct<VkPipelineTessellationStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_TESSELLATION_STATE_CREATE_INFO);
     tess.patchControlPoints = d.patchControlPoints;
     VkPipelineViewportStateCreateInfo viewport = detail::vkStruct<VkPipelineViewportStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO);
@@ -141,10 +147,10 @@ Result<VkPipeline> createTessellationPipeline(VulkanContext& ctx, const Tessella
     VkPipelineRasterizationStateCreateInfo raster = detail::vkStruct<VkPipelineRasterizationStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO);
     raster.polygonMode = d.polygonMode;
     raster.cullMode = d.cullMode;
-    raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    raster.frontFace = d.frontFace;
     raster.lineWidth = 1.0f;
     VkPipelineMultisampleStateCreateInfo multisample = detail::vkStruct<VkPipelineMultisampleStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO);
-    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    multisample.rasterizationSamples = d.samples;
     VkPipelineDepthStencilStateCreateInfo depth = detail::vkStruct<VkPipelineDepthStencilStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO);
     depth.depthTestEnable = d.depthTest;
     depth.depthWriteEnable = d.depthTest;
@@ -169,7 +175,7 @@ Result<VkPipeline> createTessellationPipeline(VulkanContext& ctx, const Tessella
     info.pStages = infos.data();
     info.pVertexInputState = &vertexInput;
     info.pInputAssemblyState = &assembly;
-    info.pTessellationState = &tess;
+    info.pTessellationState = tessellated ? &tess : nullptr;
     info.pViewportState = &viewport;
     info.pRasterizationState = &raster;
     info.pMultisampleState = &multisample;
