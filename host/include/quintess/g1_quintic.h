@@ -56,6 +56,12 @@ struct G1Options {
     /// patches' interior points: on cgal_sphere966, 100 gives radial 7.0e-5 R / normal 0.40 deg
     /// against 7.6e-5 R / 0.53 deg with 1.
     double curvePullFactor = 100.0;
+    /// Threads of the BLAS inside the sparse factorisation (OpenBLAS under CHOLMOD; the
+    /// process-wide OpenBLAS setting is changed for the solve only and restored). 0: leave the
+    /// BLAS as the environment configured it (e.g. OPENBLAS_NUM_THREADS). The default, 1, is
+    /// the fastest on shared or busy machines: OpenBLAS's spinning threads made a 20k-face build
+    /// 3x slower when other processes held the cores. Not used without CHOLMOD.
+    int solverThreads = 1;
     /// Called with (stage name, fraction done in [0, 1]) during the build (may be empty).
     std::function<void(const char* stage, double fraction)> progress;
 };

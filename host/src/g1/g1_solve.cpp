@@ -29,6 +29,7 @@
 #include <Eigen/Sparse>
 #ifdef QUINTESS_HAVE_CHOLMOD
 #include <Eigen/CholmodSupport>
+#include <dlfcn.h>
 #endif
 
 #include "g1_internal.h"
@@ -47,6 +48,35 @@ constexpr int kMaxIterations = 100;
 // Largest |H delta + A^T y| / |H delta| of an accepted solution.
 constexpr double kStationarity = 1e-6;
 constexpr double kTolerance = 1e-15;
+#ifdef QUINTESS_HAVE_CHOLMOD
+// CHOLMOD's supernodal kernels call BLAS. OpenBLAS's thread count is process-wide, so it is set
+// for the duration of the solve only and restored afterwards (found at run time: the BLAS may
+// be another implementation, then nothing is changed).
+class ScopedBlasThreads {
+  public:
+    explicit ScopedBlasThreads(int threads) {
+        if (threads <= 0) return;
+        auto get = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+        set_ = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+        if (!get || !set_) {
+            set_ = nullptr;
+            return;
+        }
+        saved_ = get();
+        if (saved_ == threads) set_ = nullptr;
+        else set_(threads);
+    }
+    ~ScopedBlasThreads() {
+        if (set_) set_(saved_);
+    }
+    ScopedBlasThreads(const ScopedBlasThreads&) = delete;
+    ScopedBlasThreads& operator=(const ScopedBlasThreads&) = delete;
+
+  private:
+    void (*set_)(int) = nullptr;
+    int saved_ = 0;
+};
+#endif
 } // namespace
 
 SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const G1Options& options) {
@@ -161,6 +191,7 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     const Eigen::SparseMatrix<double> AtA = At * A;
 #ifdef QUINTESS_HAVE_CHOLMOD
     // supernodal Cholesky (SuiteSparse CHOLMOD, METIS/AMD ordering, BLAS kernels)
+    const ScopedBlasThreads blasThreads(options.solverThreads);
     Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> ldlt;
     // AMD ordering only: CHOLMOD's default also tries METIS and keeps the better one, which took
     // longer than it saved (the factorising stage of icosphere(5) and (6) is about 30% shorter
