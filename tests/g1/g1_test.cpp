@@ -1,6 +1,7 @@
 // G1 quintic construction: exact G1 on every mesh kind the paper's construction fails on, and
 // shape on sphere data. Every test builds, then measures with checkG1Table (which re-derives
 // everything from the patches).
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -118,6 +119,33 @@ TEST(G1Build, Icosphere2) {
     const SphereError e = sphereError(b.table, glm::dvec3(0.0), 1.0);
     std::printf("    icosphere(2): radial %.3e R, normal %.3f deg\n", e.radial, e.normal * 180 / M_PI);
     EXPECT_LE(e.radial, 1.5e-3);
+}
+
+// solverThreads changes only how the factorisation runs: the same patches (to rounding), and
+// OpenBLAS's process-wide thread count is what it was before the build. Without OpenBLAS (or
+// without CHOLMOD) only the first half applies.
+TEST(G1Build, SolverThreadsKeepTheResultAndRestoreTheBlasSetting) {
+    const auto get = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+    const auto set = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+    if (get && set) set(2);
+    const TriangleMesh mesh = makeIcosphere(2);
+    G1Options one, environment;
+    one.solverThreads = 1;
+    environment.solverThreads = 0;
+    const Result<PatchTable> a = buildG1Patches(mesh, one);
+    if (get && set) {
+        EXPECT_EQ(get(), 2);
+    }
+    const Result<PatchTable> b = buildG1Patches(mesh, environment);
+    ASSERT_TRUE(a.ok() && b.ok());
+    ASSERT_EQ(a->controlPoints.size(), b->controlPoints.size());
+    double diff = 0.0;
+    for (size_t i = 0; i < a->controlPoints.size(); ++i)
+        diff = std::max(diff, glm::length(a->controlPoints[i] - b->controlPoints[i]));
+    EXPECT_LE(diff, 1e-12);  // the icosphere has radius 1
+    if (get && set) {
+        EXPECT_EQ(get(), 2);
+    }
 }
 
 TEST(G1Build, OctahedronHasSixXVertices) {
