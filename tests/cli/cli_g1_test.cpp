@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -152,5 +153,51 @@ TEST(G1Cli, EvalFormatAndCornerParameterization) {
         for (const auto& l : lines) EXPECT_EQ(l.size(), width);
         for (int k = 0; k < 3; ++k)
             for (int c = 0; c < 3; ++c) EXPECT_NEAR(lines[size_t(k)][size_t(c)], v[size_t(face[size_t(k)])][size_t(c)], 1e-14);
+    }
+}
+
+// `check --max KEY=VALUE` / `--min KEY=VALUE`: exit 0 within the limits, 1 (with the metric on
+// stderr) beyond one, 2 for a limit that is malformed or names no metric of the patch family.
+// The limits are placed around the values the same check measured.
+TEST(G1Cli, CheckLimitsGateTheExitStatus) {
+    const fs::path out = tmpFile("tet_limits.qtp");
+    ASSERT_EQ(runQuintess("g1 '" + data("meshes/loop_toroidal_tet.obj") + "' -o '" + out.string() + "'").exitCode, 0);
+    const nlohmann::json j = checkJson(out);
+    ASSERT_TRUE(j.is_object());
+    const double angle = j["g1_max_angle_rad"].get<double>();
+    const double excursion = j["max_excursion"].get<double>();
+    const std::string check = "check '" + out.string() + "' ";
+    char limits[256];
+    std::snprintf(limits, sizeof limits, "--max g1_max_angle_rad=%.17g --max max_excursion=%.17g --min x_vertices=0",
+                  angle * 2 + 1e-300, excursion * 1.01);
+    CliResult r = runQuintess(check + limits);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("g1_max_angle_rad"), std::string::npos);  // the report is printed
+    std::snprintf(limits, sizeof limits, "--json --max max_excursion=%.17g", excursion * 0.99);
+    r = runQuintess(check + limits);
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_NE(r.err.find("max_excursion"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("above the --max"), std::string::npos) << r.err;
+    EXPECT_TRUE(nlohmann::json::parse(r.out, nullptr, false).is_object());  // still the whole report
+    r = runQuintess(check + "--min x_vertices=1000000");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("x_vertices"), std::string::npos) << r.err;
+    r = runQuintess(check + "--max c2_max_jump=1");  // a BB metric
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("no such metric"), std::string::npos) << r.err;
+    // BB patches have their own metrics
+    const fs::path bb = tmpFile("torus_limits.qtp");
+    ASSERT_EQ(runQuintess("bb '" + data("bb/torus.json") + "' -o '" + bb.string() + "'").exitCode, 0);
+    r = runQuintess("check '" + bb.string() + "' --max c2_max_jump=1e-12 --min min_denominator=0.5");
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    r = runQuintess("check '" + bb.string() + "' --min min_denominator=2");
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    r = runQuintess("check '" + bb.string() + "' --max g1_max_angle_rad=1");
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    for (const char* bad : {"--max g1_max_angle_rad", "--max g1_max_angle_rad=", "--max =1", "--min x_vertices=abc",
+                            "--max g1_max_angle_rad=inf"}) {
+        r = runQuintess(check + bad);
+        EXPECT_EQ(r.exitCode, 2) << bad;
+        EXPECT_NE(r.err.find("quintess check:"), std::string::npos) << bad << ": " << r.err;
     }
 }

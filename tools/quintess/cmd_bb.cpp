@@ -61,16 +61,17 @@ void addBBCommand(CLI::App& app, int& exitCode) {
     cmd->callback([args, &exitCode] { exitCode = runBB(*args); });
 }
 
-int checkBBPatches(const PatchTable& table, bool json) {
+int checkBBPatches(const PatchTable& table, bool json, nlohmann::ordered_json& j) {
     Result<BBCheckReport> r = checkBBSpline(table);
     if (!r) return fail("check", r.error().message);
-    if (json) {
-        nlohmann::ordered_json j;
+    {
         j["interp_max_error"] = r->interpMaxError;
         j["c0_max_jump"] = r->c0MaxJump;
         j["c1_max_jump"] = r->c1MaxJump;
         j["c2_max_jump"] = r->c2MaxJump;
         j["min_denominator"] = r->minDenominator;
+    }
+    if (json) {
         std::printf("%s\n", j.dump(2).c_str());
         return 0;
     }

@@ -68,10 +68,9 @@ void addG1Command(CLI::App& app, int& exitCode) {
     });
 }
 
-int checkG1Patches(const PatchTable& table, bool json) {
+int checkG1Patches(const PatchTable& table, bool json, nlohmann::ordered_json& j) {
     const G1CheckReport r = checkG1Table(table);
-    if (json) {
-        nlohmann::ordered_json j;
+    {
         j["g1_max_angle_rad"] = r.g1_max_angle_rad;
         j["c0_max_gap"] = r.c0_max_gap;
         j["interp_max_error"] = r.interp_max_error;
@@ -79,6 +78,8 @@ int checkG1Patches(const PatchTable& table, bool json) {
         j["g1_residual"] = r.g1_residual;
         j["x_vertices"] = r.x_vertices;
         j["max_excursion"] = r.max_excursion;
+    }
+    if (json) {
         std::cout << j.dump(2) << "\n";
         return 0;
     }

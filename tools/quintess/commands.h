@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "quintess/patch_table.h"
 
@@ -17,9 +18,10 @@ void addDiffCommand(CLI::App& app, int& exitCode);
 void addRenderCommand(CLI::App& app, int& exitCode);
 void addTessellateCommand(CLI::App& app, int& exitCode);
 
-/// `quintess check` for each patch family (cmd_bb.cpp, cmd_g1.cpp); returns the exit code.
-int checkBBPatches(const PatchTable& table, bool json);
-int checkG1Patches(const PatchTable& table, bool json);
+/// `quintess check` for each patch family (cmd_bb.cpp, cmd_g1.cpp): prints the report and
+/// stores its metrics (the JSON keys) in `metrics`; returns the exit code (0, or 2 on error).
+int checkBBPatches(const PatchTable& table, bool json, nlohmann::ordered_json& metrics);
+int checkG1Patches(const PatchTable& table, bool json, nlohmann::ordered_json& metrics);
 
 /// Prints "quintess <command>: <message>" to stderr and returns 2 (bad input / usage) .
 int fail(const std::string& command, const std::string& message);
