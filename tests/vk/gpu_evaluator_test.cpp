@@ -13,19 +13,8 @@ struct Figures {
     double position = 0, du = 0, dv = 0, normalAngle = 0;
 };
 
-class GpuEvaluatorTest : public test::VulkanTest {
+class GpuEvaluatorTest : public test::EvaluatorTest {
 protected:
-    void SetUp() override {
-        test::VulkanTest::SetUp();
-        ASSERT_NE(ctx, nullptr);
-        Result<GpuEvaluator> e = createGpuEvaluator(*ctx);
-        ASSERT_TRUE(e.ok()) << e.error().message;
-        evaluator = *e;
-    }
-    void TearDown() override {
-        if (ctx) destroyGpuEvaluator(*ctx, evaluator);
-        test::VulkanTest::TearDown();
-    }
 
     /// Evaluates on both sides; returns the largest differences (position relative to the
     /// bounding-box diagonal, derivatives relative to the largest CPU derivative).
@@ -75,8 +64,6 @@ protected:
         destroyGpuPatchTable(*ctx, *g);
         return f;
     }
-
-    GpuEvaluator evaluator;
 };
 
 TEST_F(GpuEvaluatorTest, RandomQuinticNetsMatchCpu) {

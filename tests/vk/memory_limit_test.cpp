@@ -237,14 +237,11 @@ TEST_F(LimitedMemoryTest, OffscreenTargetOverTheBudgetIsAClearError) {
 }
 
 /// A validated context whose reported limits a test lowers to those of a smaller device.
-class SmallDeviceTest : public test::VulkanTest {
+class SmallDeviceTest : public test::EvaluatorTest {
 protected:
     void SetUp() override {
-        test::VulkanTest::SetUp();
+        test::EvaluatorTest::SetUp();
         ASSERT_NE(ctx, nullptr);
-        Result<GpuEvaluator> e = createGpuEvaluator(*ctx);
-        ASSERT_TRUE(e.ok()) << e.error().message;
-        evaluator = *e;
         real = ctx->info;
         realMemory = ctx->memoryProperties;
         baseline = deviceMemoryInUse(*ctx);
@@ -253,12 +250,10 @@ protected:
         if (ctx) {
             ctx->info = real;
             ctx->memoryProperties = realMemory;
-            destroyGpuEvaluator(*ctx, evaluator);
-            EXPECT_EQ(deviceMemoryInUse(*ctx), 0u);
         }
-        test::VulkanTest::TearDown();
+        test::EvaluatorTest::TearDown();  // destroys the evaluator
+        if (ctx) EXPECT_EQ(deviceMemoryInUse(*ctx), 0u);
     }
-    GpuEvaluator evaluator;
     VulkanDeviceInfo real;
     VkPhysicalDeviceMemoryProperties realMemory{};
     VkDeviceSize baseline = 0;

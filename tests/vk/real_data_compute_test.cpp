@@ -66,20 +66,8 @@ void expectWithinTolerance(const Figures& f, bool curve, const std::string& what
     }
 }
 
-class RealDataComputeTest : public test::VulkanTest {
+class RealDataComputeTest : public test::EvaluatorTest {
 protected:
-    void SetUp() override {
-        test::VulkanTest::SetUp();
-        ASSERT_NE(ctx, nullptr);
-        Result<GpuEvaluator> e = createGpuEvaluator(*ctx);
-        ASSERT_TRUE(e.ok()) << e.error().message;
-        evaluator = *e;
-        haveEvaluator = true;
-    }
-    void TearDown() override {
-        if (ctx && haveEvaluator) destroyGpuEvaluator(*ctx, evaluator);
-        test::VulkanTest::TearDown();
-    }
 
     /// Evaluates `coords` on the GPU and the CPU (every output, second derivatives included) and
     /// returns the largest differences; prints one figures line.
@@ -127,9 +115,6 @@ protected:
                     1e3 * std::chrono::duration<double>(t1 - t0).count());
         return f;
     }
-
-    GpuEvaluator evaluator;
-    bool haveEvaluator = false;
 };
 
 const std::string kData = QUINTESS_TEST_DATA_DIR;

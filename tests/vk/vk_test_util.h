@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "quintess/evaluate.h"
+#include "quintess/gpu_evaluator.h"
 #include "quintess/vk_resources.h"
 #include "quintess/vulkan_context.h"
 
@@ -39,6 +40,26 @@ protected:
         EXPECT_EQ(validationIssueCount(*ctx), 0u) << validationReport(*ctx);
     }
     std::unique_ptr<VulkanContext> ctx;
+};
+
+/// Fixture: VulkanTest plus a compute evaluator, created in SetUp and destroyed in TearDown.
+class EvaluatorTest : public VulkanTest {
+protected:
+    void SetUp() override {
+        VulkanTest::SetUp();
+        ASSERT_NE(ctx, nullptr);
+        Result<GpuEvaluator> e = createGpuEvaluator(*ctx);
+        ASSERT_TRUE(e.ok()) << e.error().message;
+        evaluator = *e;
+        haveEvaluator = true;
+    }
+    void TearDown() override {
+        if (ctx && haveEvaluator) destroyGpuEvaluator(*ctx, evaluator);
+        haveEvaluator = false;
+        VulkanTest::TearDown();
+    }
+    GpuEvaluator evaluator;
+    bool haveEvaluator = false;
 };
 
 /// `patches` random quintic triangle patches: every control point in [-1,1]^3, w = 1, no

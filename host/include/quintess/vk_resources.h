@@ -157,7 +157,8 @@ void destroyStorageSet(VulkanContext& ctx, StorageSet& set);
 /// A compute pipeline of an embedded shader (findEmbeddedSpirv), or of caller-given SPIR-V
 /// (e.g. from compileGlsl) with optional specialization constants; entry point "main".
 Result<VkPipeline> createComputePipeline(VulkanContext& ctx, VkPipelineLayout layout,
-                                         std::string_view shaderName);
+                                         std::string_view shaderName,
+                                         const VkSpecializationInfo* specialization = nullptr);
 Result<VkPipeline> createComputePipeline(VulkanContext& ctx, VkPipelineLayout layout,
                                          std::span<const uint32_t> spirv,
                                          const VkSpecializationInfo* specialization = nullptr);

@@ -84,13 +84,11 @@ Result<StorageLayout> createTexelLayout(VulkanContext& ctx) {
 // evaluate.comp or evaluate_texel.comp with QT_SPEC_PATCH_TYPE and QT_SPEC_OUTPUT_MASK set.
 Result<VkPipeline> createSpecializedPipeline(VulkanContext& ctx, VkPipelineLayout layout, std::string_view shader,
                                              uint32_t patchType, uint32_t outputMask) {
-    const std::span<const uint32_t> spirv = findEmbeddedSpirv(shader);
-    if (spirv.empty()) return Error{"no embedded shader named '" + std::string(shader) + "'"};
     const uint32_t values[2] = {patchType, outputMask};
     const VkSpecializationMapEntry entries[2] = {{QT_SPEC_PATCH_TYPE, 0, sizeof(uint32_t)},
                                                  {QT_SPEC_OUTPUT_MASK, sizeof(uint32_t), sizeof(uint32_t)}};
     const VkSpecializationInfo spec{2, entries, sizeof(values), values};
-    return createComputePipeline(ctx, layout, spirv, &spec);
+    return createComputePipeline(ctx, layout, shader, &spec);
 }
 
 // The evaluator's pipeline for (type, outputMask, texel), created on first use.

@@ -70,10 +70,11 @@ void destroyStorageSet(VulkanContext& ctx, StorageSet& s) {
 }
 
 Result<VkPipeline> createComputePipeline(VulkanContext& ctx, VkPipelineLayout layout,
-                                         std::string_view shaderName) {
+                                         std::string_view shaderName,
+                                         const VkSpecializationInfo* specialization) {
     const std::span<const uint32_t> spirv = findEmbeddedSpirv(shaderName);
     if (spirv.empty()) return Error{"no embedded shader named '" + std::string(shaderName) + "'"};
-    return createComputePipeline(ctx, layout, spirv);
+    return createComputePipeline(ctx, layout, spirv, specialization);
 }
 
 Result<VkPipeline> createComputePipeline(VulkanContext& ctx, VkPipelineLayout layout,
