@@ -63,7 +63,7 @@ std::vector<std::vector<double>> evalLines(const std::string& out) {
 TEST(G1Cli, EveryNormalModeIsExactlyG1AndTheModesDiffer) {
     const std::string mesh = data("meshes/loop_toroidal_tet.obj");
     std::vector<std::string> files;
-    for (const char* mode : {"auto", "angle", "area", "loop"}) {
+    for (const char* mode : {"auto", "angle", "area", "loop", "sphere"}) {
         SCOPED_TRACE(mode);
         const fs::path out = tmpFile(std::string("tet_") + mode + ".qtp");
         const CliResult r = runQuintess("g1 '" + mesh + "' -o '" + out.string() + "' --normals " + mode);
@@ -75,6 +75,29 @@ TEST(G1Cli, EveryNormalModeIsExactlyG1AndTheModesDiffer) {
     EXPECT_NE(files[1], files[2]);  // angle- and area-weighted normals differ on this mesh
     EXPECT_NE(files[1], files[3]);  // and so do Loop limit normals
     EXPECT_NE(files[2], files[3]);
+    EXPECT_NE(files[1], files[4]);  // Max's sphere weights differ from all of them
+    EXPECT_NE(files[3], files[4]);
+}
+
+TEST(G1Cli, TangentLengthsOption) {
+    // cgal_sphere966 has no vn: auto = fitted for its angle-weighted normals, and arc differs
+    const std::string mesh = data("meshes/cgal_sphere966.obj");
+    std::vector<std::string> files;
+    for (const char* rule : {"auto", "fitted", "arc"}) {
+        SCOPED_TRACE(rule);
+        const fs::path out = tmpFile(std::string("sphere_") + rule + ".qtp");
+        const CliResult r = runQuintess("g1 '" + mesh + "' -o '" + out.string() + "' --tangent-lengths " + rule);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        expectExactG1(checkJson(out));
+        files.push_back(readTextFile(out.string()));
+    }
+    EXPECT_EQ(files[0], files[1]);
+    EXPECT_NE(files[1], files[2]);
+    const fs::path none = tmpFile("sphere_bad.qtp");
+    const CliResult bad = runQuintess("g1 '" + mesh + "' -o '" + none.string() + "' --tangent-lengths longer");
+    EXPECT_NE(bad.exitCode, 0);
+    EXPECT_NE(bad.err.find("longer"), std::string::npos) << bad.err;
+    EXPECT_FALSE(fs::exists(none));
 }
 
 TEST(G1Cli, FileNormalsAreReproducedAndRequired) {

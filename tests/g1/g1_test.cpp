@@ -23,8 +23,10 @@ namespace {
 // no control point further than 0.75 of its triangle's longest edge from the flat triangle.
 constexpr double kG1Angle = 1e-9, kC0Gap = 1e-12, kInterp = 1e-12, kNormal = 1e-9;
 constexpr double kExcursion = 0.75;
-// What the construction achieves on cgal_sphere966 (angle-weighted normals), with a margin.
-constexpr double kSphere966Radial = 7.2e-5, kSphere966NormalDeg = 0.45;
+// The yardstick on cgal_sphere966 (angle-weighted normals): no worse than PN triangles'
+// 6.0e-5 R, normal error no worse than 0.52 deg. Measured 5.46e-5 R and 0.23 deg; the Arc
+// length rule alone reaches 6.99e-5 R and 0.40 deg.
+constexpr double kSphere966Radial = 6.0e-5, kSphere966NormalDeg = 0.30;
 
 struct Built {
     PatchTable table;
@@ -118,7 +120,7 @@ TEST(G1Build, Icosphere2) {
     expectExactG1(b);
     const SphereError e = sphereError(b.table, glm::dvec3(0.0), 1.0);
     std::printf("    icosphere(2): radial %.3e R, normal %.3f deg\n", e.radial, e.normal * 180 / M_PI);
-    EXPECT_LE(e.radial, 1.5e-3);
+    EXPECT_LE(e.radial, 3e-4);  // measured 2.2e-4 (9.6e-4 with the Arc rule)
 }
 
 // solverThreads changes only how the factorisation runs: the same patches (to rounding), and
@@ -290,6 +292,62 @@ TEST(G1Build, Sphere966Shape) {
                 e.radial, e.normal * 180 / M_PI);
     EXPECT_LE(e.radial, kSphere966Radial);
     EXPECT_LE(e.normal * 180 / M_PI, kSphere966NormalDeg);
+}
+
+// The Fitted length rule (the default for estimated normals) against the Arc rule: it removes
+// most of the bulge that the leaning angle-weighted normals of sphere data cause, is a no-op
+// where the reference agrees with the normals (exact normals) and where no vertex is
+// near-umbilic (a torus grid), and Auto means Arc for file normals.
+TEST(G1Build, FittedTangentLengths) {
+    Result<TriangleMesh> sphere = readMesh(sharedMesh("cgal_sphere966.obj"));
+    ASSERT_TRUE(sphere.ok()) << sphere.error().message;
+    glm::dvec3 centre;
+    const double R = sphereRadius(*sphere, centre);
+    G1Options arc, fitted;
+    arc.normals = fitted.normals = NormalMode::Angle;
+    arc.tangentLengths = TangentLengths::Arc;
+    fitted.tangentLengths = TangentLengths::Fitted;
+    const Built a = buildOrDie(*sphere, arc), f = buildOrDie(*sphere, fitted);
+    expectExactG1(a);
+    expectExactG1(f);
+    const SphereError ea = sphereError(a.table, centre, R), ef = sphereError(f.table, centre, R);
+    std::printf("    sphere966 arc: radial %.3e R, normal %.3f deg; fitted: %.3e R, %.3f deg\n", ea.radial,
+                ea.normal * 180 / M_PI, ef.radial, ef.normal * 180 / M_PI);
+    EXPECT_LT(ef.radial, 0.85 * ea.radial);  // measured 0.78
+    EXPECT_LT(ef.normal, 0.7 * ea.normal);   // measured 0.57
+
+    // exact (radial) normals: the reference agrees, the factors are 1 to rounding
+    TriangleMesh exact = makeIcosphere(2);
+    exact.cornerNormals.resize(3 * exact.triangles.size());
+    for (size_t c = 0; c < exact.cornerNormals.size(); ++c)
+        exact.cornerNormals[c] = glm::normalize(exact.positions[exact.triangles[c / 3][c % 3]]);
+    G1Options fileArc, fileFitted, fileAuto;
+    fileArc.tangentLengths = TangentLengths::Arc;
+    fileFitted.tangentLengths = TangentLengths::Fitted;
+    const Built xa = buildOrDie(exact, fileArc), xf = buildOrDie(exact, fileFitted);
+    double diff = 0.0;
+    for (size_t i = 0; i < xa.table.controlPoints.size(); ++i)
+        diff = std::max(diff, glm::length(xa.table.controlPoints[i] - xf.table.controlPoints[i]));
+    EXPECT_LE(diff, 1e-9);
+
+    // file normals: Auto is Arc, bit for bit; Fitted changes them where they differ from Max's
+    Result<TriangleMesh> skew = readMesh(QUINTESS_TEST_DATA_DIR "/g1/skew_octahedron.obj");
+    ASSERT_TRUE(skew.ok()) << skew.error().message;
+    G1Options skewOptions;
+    skewOptions.xVertexTolerance = 0.6;
+    G1Options skewArc = skewOptions, skewFitted = skewOptions;
+    skewArc.tangentLengths = TangentLengths::Arc;
+    skewFitted.tangentLengths = TangentLengths::Fitted;
+    const Built sAuto = buildOrDie(*skew, skewOptions), sArc = buildOrDie(*skew, skewArc);
+    const Built sFitted = buildOrDie(*skew, skewFitted);
+    EXPECT_EQ(sAuto.table.controlPoints, sArc.table.controlPoints);
+    EXPECT_NE(sFitted.table.controlPoints, sArc.table.controlPoints);
+
+    // a torus grid has no near-umbilic vertex (normal curvatures 1/r and 1/(R + r) or of both
+    // signs): Fitted is Arc bit for bit
+    const TriangleMesh torus = makeTorus(24, 12, 1.0, 0.4);
+    const Built ta = buildOrDie(torus, arc), tf = buildOrDie(torus, fitted);
+    EXPECT_EQ(ta.table.controlPoints, tf.table.controlPoints);
 }
 
 TEST(G1Build, BadInputIsAnError) {

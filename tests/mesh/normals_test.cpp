@@ -1,4 +1,4 @@
-// Crease marking, sectors and corner normals (file, angle, area, Loop via OpenSubdiv).
+// Crease marking, sectors and corner normals (file, angle, area, Loop via OpenSubdiv, sphere).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -88,6 +88,37 @@ TEST(Normals, CgalSphereAngleNormalsAreRadialToHalfADegree) {
     std::printf("cgal_sphere966 max radial error: angle %.3g deg, loop %.3g deg\n", err * 180 / M_PI, loopErr * 180 / M_PI);
     EXPECT_LT(err, 0.5 * M_PI / 180);
     EXPECT_LT(loopErr, 5.0 * M_PI / 180);
+}
+
+TEST(Normals, SphereWeightsAreExactOnSphereData) {
+    // Max's weights are exact when a vertex's neighbours lie on a sphere through it, whatever
+    // the triangle shapes; angle weighting is not (icosphere(3): 5.2e-3 rad above).
+    const TriangleMesh ico = makeIcosphere(3);
+    const MeshTopology icoTopo = topologyOf(ico);
+    EXPECT_LT(maxRadialError(ico, normalsOf(ico, icoTopo, NormalMode::Sphere)), 1e-13);
+    auto m = readMesh(QUINTESS_TEST_DATA_DIR "/meshes/cgal_sphere966.obj");
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    glm::dvec3 centre(0.0);
+    for (const auto& p : m->positions) centre += p;
+    centre /= double(m->positions.size());
+    const MeshTopology topo = topologyOf(*m);
+    const double sphereErr = maxRadialError(*m, normalsOf(*m, topo, NormalMode::Sphere), centre);
+    const double angleErr = maxRadialError(*m, normalsOf(*m, topo, NormalMode::Angle), centre);
+    std::printf("cgal_sphere966 max radial error: sphere %.3g deg, angle %.3g deg\n", sphereErr * 180 / M_PI,
+                angleErr * 180 / M_PI);
+    // measured 2e-4 deg (the file's coordinates have 6 digits) against 0.18 deg
+    EXPECT_LT(sphereErr, 1e-3 * M_PI / 180);
+    EXPECT_GT(angleErr, 100 * sphereErr);
+    // a torus grid is not sphere data, but by symmetry Max's weights are exact there too
+    const TriangleMesh torus = makeTorus(24, 12, 1.0, 0.4);
+    const auto tn = normalsOf(torus, topologyOf(torus), NormalMode::Sphere);
+    double torusErr = 0.0;
+    for (size_t c = 0; c < tn.size(); ++c) {
+        const glm::dvec3 p = torus.positions[torus.triangles[c / 3][c % 3]];
+        const glm::dvec3 onAxis = glm::normalize(glm::dvec3(p.x, p.y, 0.0));
+        torusErr = std::max(torusErr, angle(tn[c], p - onAxis));
+    }
+    EXPECT_LT(torusErr, 1e-12);
 }
 
 TEST(Normals, LoopOnFlatGridIsExactlyUpIncludingBoundary) {
@@ -266,14 +297,15 @@ TEST(Normals, LoopOnPole64IsOutwardAndPerpendicularToTheBoundaryCurve) {
 }
 
 TEST(Normals, ModeNamesRoundTrip) {
-    for (NormalMode m : {NormalMode::Auto, NormalMode::File, NormalMode::Angle, NormalMode::Area, NormalMode::Loop}) {
+    for (NormalMode m : {NormalMode::Auto, NormalMode::File, NormalMode::Angle, NormalMode::Area, NormalMode::Loop,
+                         NormalMode::Sphere}) {
         auto parsed = parseNormalMode(normalModeName(m));
         ASSERT_TRUE(parsed.ok());
         EXPECT_EQ(*parsed, m);
     }
     auto bad = parseNormalMode("phong");
     ASSERT_FALSE(bad.ok());
-    EXPECT_EQ(bad.error().message, "unknown normal mode 'phong' (expected auto, file, angle, area or loop)");
+    EXPECT_EQ(bad.error().message, "unknown normal mode 'phong' (expected auto, file, angle, area, loop or sphere)");
 }
 
 TEST(Normals, LoopWithACreaseLineEndingInsideTheMesh) {

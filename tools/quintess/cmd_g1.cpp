@@ -1,5 +1,5 @@
-// quintess g1 MESH -o PATCHES [--normals auto|file|angle|area|loop] [--crease-angle DEG]
-//                             [--x-tolerance RAD]
+// quintess g1 MESH -o PATCHES [--normals auto|file|angle|area|loop|sphere] [--crease-angle DEG]
+//                             [--x-tolerance RAD] [--tangent-lengths auto|arc|fitted]
 //   builds G1 quintic triangle patches (host/include/quintess/g1_quintic.h); patch p is the
 //   p-th triangle after triangulation of MESH.
 // quintess check PATCHES [--json] for QuinticTriangle tables: checkG1Patches below. The JSON keys
@@ -21,7 +21,7 @@ namespace quintess::cli {
 
 void addG1Command(CLI::App& app, int& exitCode) {
     struct Args {
-        std::string mesh, output, normals = "auto";
+        std::string mesh, output, normals = "auto", tangentLengths = "auto";
         double creaseAngle = -1.0;
         double xTolerance = G1Options{}.xVertexTolerance;
     };
@@ -30,24 +30,32 @@ void addG1Command(CLI::App& app, int& exitCode) {
     cmd->add_option("MESH", args->mesh, "Mesh file (OBJ, OFF, PLY)")->required();
     cmd->add_option("-o,--output", args->output, "Patch file to write")->required();
     cmd->add_option("--normals", args->normals,
-                    "Vertex normals: auto (file if present, else angle), file, angle, area, loop")
-        ->check(CLI::IsMember({"auto", "file", "angle", "area", "loop"}));
+                    "Vertex normals: auto (file if present, else angle), file, angle, area, loop, sphere")
+        ->check(CLI::IsMember({"auto", "file", "angle", "area", "loop", "sphere"}));
     cmd->add_option("--crease-angle", args->creaseAngle,
                     "Dihedral angle (degrees) above which an edge is a C0 crease; default: none");
     cmd->add_option("--x-tolerance", args->xTolerance,
                     "Snap edge-end cross tangents within this angle (radians) of opposite to "
                     "exactly opposite (nearly-X vertices); default 0.2")
         ->check(CLI::Range(0.0, 1.5));
+    cmd->add_option("--tangent-lengths", args->tangentLengths,
+                    "Tangent point lengths: auto (fitted for estimated normals, arc for file and "
+                    "sphere normals), arc (reproduce circular arcs), fitted (arc, corrected towards "
+                    "sphere-exact normals at near-umbilic vertices)")
+        ->check(CLI::IsMember({"auto", "arc", "fitted"}));
     cmd->callback([args, &exitCode] {
         Result<TriangleMesh> mesh = readMesh(args->mesh);
         if (!mesh) { exitCode = fail("g1", mesh.error().message); return; }
         static const std::map<std::string, NormalMode> modes = {
             {"auto", NormalMode::Auto}, {"file", NormalMode::File}, {"angle", NormalMode::Angle},
-            {"area", NormalMode::Area}, {"loop", NormalMode::Loop}};
+            {"area", NormalMode::Area}, {"loop", NormalMode::Loop}, {"sphere", NormalMode::Sphere}};
         G1Options options;
         options.normals = modes.at(args->normals);
         options.creaseAngleDegrees = args->creaseAngle;
         options.xVertexTolerance = args->xTolerance;
+        static const std::map<std::string, TangentLengths> lengths = {
+            {"auto", TangentLengths::Auto}, {"arc", TangentLengths::Arc}, {"fitted", TangentLengths::Fitted}};
+        options.tangentLengths = lengths.at(args->tangentLengths);
         if (isatty(STDERR_FILENO)) {
             options.progress = [](const char* stage, double fraction) {
                 std::fprintf(stderr, "\rquintess g1: %-12s %3d%%", stage, int(100.0 * fraction));

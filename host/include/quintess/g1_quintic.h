@@ -31,6 +31,19 @@
 
 namespace quintess {
 
+/// Length rule of the tangent points (g1_tangents.cpp; the direction is always the chord
+/// projected onto the corner's tangent plane).
+enum class TangentLengths {
+    Auto,    ///< Fitted when the normals are estimated from the mesh (angle, area, loop), Arc for
+             ///< file and sphere normals.
+    Arc,     ///< The cubic Hermite length that reproduces a circular arc through both edge ends
+             ///< with the corner normals.
+    Fitted,  ///< The Arc length times the ratio of the chord's elevation over the tangent plane
+             ///< of the sphere-exact normal (NormalMode::Sphere) to its elevation over the corner
+             ///< normal's plane, on interior non-crease edges: where an estimated normal leans,
+             ///< its boundary curves would bulge by 4/27 of the lean times the edge length.
+};
+
 /// Options of buildG1Patches.
 struct G1Options {
     /// Where vertex normals come from (mesh_topology.h). Auto = file normals if present, else
@@ -44,6 +57,8 @@ struct G1Options {
     /// nearly-X vertices are as ill-conditioned as exact ones. No direction turns by more than a
     /// quarter of an adjacent corner angle.
     double xVertexTolerance = 0.2;
+    /// Length rule of the tangent points (see TangentLengths).
+    TangentLengths tangentLengths = TangentLengths::Auto;
     /// Objective of the G1 solve, per patch: thinPlateWeight * (thin-plate energy of the change
     /// from the default patch, times the triangle area) + pullWeight * (sum of squared changes
     /// of the inner points). Both are scale-free; see g1_solve.cpp.
@@ -53,8 +68,9 @@ struct G1Options {
     /// Extra factor on the pull of the two middle points of every boundary curve with a G1
     /// condition. Moving a curve moves both patches and the edge itself, where the defaults are
     /// most accurate (our tangent rule reproduces circular arcs), so the solve should prefer the
-    /// patches' interior points: on cgal_sphere966, 100 gives radial 7.0e-5 R / normal 0.40 deg
-    /// against 7.6e-5 R / 0.53 deg with 1.
+    /// patches' interior points: on cgal_sphere966 with the Arc length rule, 100 gives radial
+    /// 7.0e-5 R / normal 0.40 deg against 7.6e-5 R / 0.53 deg with 1. With the Fitted rule 1 is
+    /// a little better there (5.25e-5 R against 5.46e-5 R) but 8.8x worse on the icosahedron.
     double curvePullFactor = 100.0;
     /// Threads of the BLAS inside the sparse factorisation (OpenBLAS under CHOLMOD; the
     /// process-wide OpenBLAS setting is changed for the solve only and restored). 0: leave the

@@ -89,12 +89,15 @@ enum class NormalMode {
     Angle,  ///< Face normals weighted by the corner angle (Thuermer & Wuethrich 1998).
     Area,   ///< Face normals weighted by the triangle area (cross products summed).
     Loop,   ///< The tangent plane of OpenSubdiv's Loop limit surface (see computeCornerNormals).
+    Sphere, ///< Max's weights (N. Max, "Weights for computing vertex normals from facet
+            ///< normals", JGT 4(2), 1999): cross products over the squared edge lengths. Exact
+            ///< when the vertex and its neighbours lie on a sphere.
 };
 
-/// Parses the CLI spelling of a mode: "auto", "file", "angle", "area" or "loop"; the error
-/// lists the valid names.
+/// Parses the CLI spelling of a mode: "auto", "file", "angle", "area", "loop" or "sphere"; the
+/// error lists the valid names.
 Result<NormalMode> parseNormalMode(std::string_view name);
-/// The CLI spelling of a mode ("auto", "file", "angle", "area", "loop").
+/// The CLI spelling of a mode ("auto", "file", "angle", "area", "loop", "sphere").
 const char* normalModeName(NormalMode mode);
 
 /// Per half-edge crease flags (1 = crease) from a dihedral-angle threshold in degrees: an

@@ -36,7 +36,19 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
 
     if (options.progress) options.progress("tangents", 0.0);
     const Layout layout = makeLayout(mesh, topo);
-    const Tangents tangents = computeTangents(mesh, topo, layout, normals, creases, options);
+    // the Fitted length rule's reference: sphere-exact normals, for normals estimated otherwise
+    NormalMode resolved = options.normals;
+    if (resolved == NormalMode::Auto) resolved = mesh.cornerNormals.empty() ? NormalMode::Angle : NormalMode::File;
+    const bool fitted = options.tangentLengths == TangentLengths::Fitted ||
+                        (options.tangentLengths == TangentLengths::Auto && resolved != NormalMode::File &&
+                         resolved != NormalMode::Sphere);
+    std::vector<glm::dvec3> referenceNormals;
+    if (fitted) {
+        Result<std::vector<glm::dvec3>> reference = computeCornerNormals(mesh, topo, NormalMode::Sphere, creases);
+        if (!reference) return reference.error();
+        referenceNormals = std::move(*reference);
+    }
+    const Tangents tangents = computeTangents(mesh, topo, layout, normals, referenceNormals, creases, options);
     std::vector<glm::dvec3> points = defaultPoints(mesh, topo, layout, tangents);
 
     Result<ScalarResult> scalars = computeScalars(mesh, topo, layout, creases, tangents, points);

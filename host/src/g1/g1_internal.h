@@ -57,8 +57,11 @@ struct Tangents {
     std::vector<uint8_t> isX;            ///< per vertex: interior, valence 4, mu = 0 on all edges
     uint32_t xCount = 0;
 };
+/// `referenceNormals`: per corner, the sphere-exact normals of the Fitted length rule; empty for
+/// the Arc rule.
 Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, const Layout& layout,
                          const std::vector<glm::dvec3>& cornerNormals,
+                         const std::vector<glm::dvec3>& referenceNormals,
                          const std::vector<uint8_t>& creases, const G1Options& options);
 
 /// Default positions of every control point (g1_defaults.cpp): the degree-elevated cubic

@@ -4,12 +4,30 @@
 // rule, per edge end at vertex a with chord d = b - a and unit normal n:
 //   direction  t = the chord projected onto the tangent plane, normalised; on a crease edge the
 //              tangent must lie in both sectors' planes, so t = n1 x n2 (sign towards b);
-//   length     |c1 - c0| = (2/5) |d| / (1 + cos phi), phi = angle between t and d.
+//   length     |c1 - c0| = (2/5) |d| / (1 + cos phi), phi = angle between t and d  (Arc rule).
 // The length is the cubic Hermite length that reproduces a circular arc exactly at its ends
 // ((4/3) R tan(theta/4) = (2/3)|d| / (1 + cos(theta/2))), times 3/5 for the degree-elevated
-// quintic; on sphere data the boundary curves are then within ~1e-10 R of the sphere.
-// (Deviation from the paper, which leaves tangents free; shared/MATH.md: the chord/5 rule flings
-// points away on curved meshes.)
+// quintic; with exact normals the boundary curves of sphere data are within ~1e-10 R of the
+// sphere. (Deviation from the paper, which leaves tangents free; shared/MATH.md: the chord/5
+// rule flings points away on curved meshes.)
+//
+// Fitted rule (the default for normals estimated from the mesh): estimated normals lean. On
+// cgal_sphere966 the angle-weighted normals next to its valence-44 poles lean 0.18 deg, and an
+// arc-reproducing curve whose end tangent leans by theta bulges by about 4/27 theta |d| (a cubic's
+// B1 weight): 6.8e-5 R there. The bulge comes from the tangent point's height over the chord,
+// |c1 - c0| sin(elevation of d over the tangent plane), so the Fitted rule keeps the direction
+// (the surface must still interpolate the normal) and scales the length by
+//   k = 1 + w (clamp((s_ref s + eps^2) / (s^2 + eps^2), 1/1.25, 1.25) - 1),
+// with s, s_ref the chord's elevation sin over the plane of the corner normal and of the
+// sphere-exact normal (Max 1999, NormalMode::Sphere), so that the height is the one the
+// reference normal predicts. eps = 0.1 x the vertex's mean |s| keeps near-flat and asymptotic
+// directions (s ~ 0, where the ratio is noise) at k ~ 1. w is the vertex's umbilic weight
+// (FittedLengths below): matching the height is right where normal sections are circles of one
+// radius, and not elsewhere: on a 48 x 24 torus grid, whose Max normals are exact too, the
+// unweighted factor made the surface 1.6x worse (2.7e-4 r against 1.67e-4 r). Only interior
+// non-crease edges are scaled. Measured (cgal_sphere966, angle normals): radial 6.99e-5 ->
+// 5.46e-5 R, normal error 0.40 -> 0.23 deg; icosphere(2) 9.6e-4 -> 2.2e-4 R; exact normals:
+// k = 1 to rounding; the torus grid: w = 0 everywhere, so Fitted is Arc bit for bit.
 //
 // Zero-mu edge ends and X vertices: where the two cross tangents of an edge end (the fan
 // neighbours of the edge) are within options.xVertexTolerance of opposite, they are snapped to
@@ -50,10 +68,74 @@ double tangentLength(const glm::dvec3& chord, const glm::dvec3& dir) {
     return 0.4 * len / (1.0 + cosPhi);
 }
 
+// Sine of the elevation of a chord below the tangent plane of `normal` (> 0 on convex data).
+double elevation(const glm::dvec3& chord, const glm::dvec3& normal) {
+    return -glm::dot(chord, normal) / glm::length(chord);
+}
+
+// The Fitted rule's factor on the Arc length (see the top of the file). Per vertex: eps (a tenth
+// of the mean |s| of its edges) and the umbilic weight w in [0, 1], from the spread of the
+// normal curvature estimates 2 s_ref / |d| of its edges: w = 1 - spread / 0.25 with spread =
+// (max - min) / (|max| + |min|), 0 when the estimates change sign and at boundary and crease
+// vertices. Empty reference normals: every factor is 1.
+class FittedLengths {
+  public:
+    FittedLengths(const TriangleMesh& mesh, const MeshTopology& topo,
+                  const std::vector<uint8_t>& creases, const std::vector<glm::dvec3>& normals,
+                  const std::vector<glm::dvec3>& reference) {
+        if (reference.empty()) return;
+        const size_t vertexCount = mesh.positions.size();
+        std::vector<double> sumAbs(vertexCount, 0.0), kMin(vertexCount, HUGE_VAL),
+            kMax(vertexCount, -HUGE_VAL);
+        std::vector<uint32_t> count(vertexCount, 0);
+        std::vector<uint8_t> excluded(vertexCount, 0);
+        for (uint32_t h = 0; h < topo.twin.size(); ++h) {  // each end of every half-edge
+            const uint32_t end[2] = {halfedgeOrigin(mesh, h), halfedgeTarget(mesh, h)};
+            const uint32_t corner[2] = {h, MeshTopology::next(h)};
+            const glm::dvec3 d = mesh.positions[end[1]] - mesh.positions[end[0]];
+            for (int i = 0; i < 2; ++i) {
+                const uint32_t v = end[i];
+                const glm::dvec3 chord = i == 0 ? d : -d;
+                sumAbs[v] += std::abs(elevation(chord, normals[corner[i]]));
+                ++count[v];
+                const double k = 2.0 * elevation(chord, reference[corner[i]]) / glm::length(chord);
+                kMin[v] = std::min(kMin[v], k), kMax[v] = std::max(kMax[v], k);
+                if (creases[h]) excluded[v] = 1;
+            }
+        }
+        eps_.assign(vertexCount, 0.0);
+        umbilic_.assign(vertexCount, 0.0);
+        for (uint32_t v = 0; v < vertexCount; ++v) {
+            if (count[v] == 0 || excluded[v] || topo.isBoundaryVertex[v]) continue;
+            eps_[v] = kEpsFraction * sumAbs[v] / count[v];
+            if (!(kMin[v] * kMax[v] > 0.0)) continue;
+            const double spread = (kMax[v] - kMin[v]) / (std::abs(kMax[v]) + std::abs(kMin[v]));
+            umbilic_[v] = std::max(0.0, 1.0 - spread / kSpreadLimit);
+        }
+    }
+
+    /// Factor on the Arc length at the end `v` of `chord`, for that corner's two normals.
+    double factor(uint32_t v, const glm::dvec3& chord, const glm::dvec3& normal,
+                  const glm::dvec3& reference) const {
+        if (umbilic_.empty() || umbilic_[v] == 0.0) return 1.0;
+        const double s = elevation(chord, normal), sRef = elevation(chord, reference);
+        const double eps2 = eps_[v] * eps_[v];
+        const double den = s * s + eps2;
+        if (!(den > 0.0)) return 1.0;
+        const double ratio = std::clamp((sRef * s + eps2) / den, 1.0 / kMaxFactor, kMaxFactor);
+        return 1.0 + umbilic_[v] * (ratio - 1.0);
+    }
+
+  private:
+    static constexpr double kEpsFraction = 0.1, kSpreadLimit = 0.25, kMaxFactor = 1.25;
+    std::vector<double> eps_, umbilic_;
+};
+
 } // namespace
 
 Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, const Layout& layout,
                          const std::vector<glm::dvec3>& cornerNormals,
+                         const std::vector<glm::dvec3>& referenceNormals,
                          const std::vector<uint8_t>& creases, const G1Options& options) {
     Tangents tg;
     std::vector<glm::dvec3> dir(2 * layout.edgeCount);
@@ -154,13 +236,20 @@ Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, con
         }
     }
 
+    const FittedLengths fitted(mesh, topo, creases, cornerNormals, referenceNormals);
     tg.atEnd.resize(2 * layout.edgeCount);
     for (uint32_t e = 0; e < layout.edgeCount; ++e) {
         const uint32_t h = layout.canonical[e];
-        const glm::dvec3 a = mesh.positions[halfedgeOrigin(mesh, h)];
-        const glm::dvec3 b = mesh.positions[halfedgeTarget(mesh, h)];
-        tg.atEnd[2 * e] = tangentLength(b - a, dir[2 * e]) * dir[2 * e];
-        tg.atEnd[2 * e + 1] = tangentLength(a - b, dir[2 * e + 1]) * dir[2 * e + 1];
+        const uint32_t va = halfedgeOrigin(mesh, h), vb = halfedgeTarget(mesh, h);
+        const glm::dvec3 a = mesh.positions[va], b = mesh.positions[vb];
+        double ka = 1.0, kb = 1.0;
+        if (!referenceNormals.empty() && isG1(h)) {
+            ka = fitted.factor(va, b - a, cornerNormals[h], referenceNormals[h]);
+            kb = fitted.factor(vb, a - b, cornerNormals[MeshTopology::next(h)],
+                               referenceNormals[MeshTopology::next(h)]);
+        }
+        tg.atEnd[2 * e] = ka * tangentLength(b - a, dir[2 * e]) * dir[2 * e];
+        tg.atEnd[2 * e + 1] = kb * tangentLength(a - b, dir[2 * e + 1]) * dir[2 * e + 1];
     }
     return tg;
 }

@@ -1,8 +1,13 @@
-// Per-corner normals, split into sectors at creases: file, angle-weighted, area-weighted, Loop.
+// Per-corner normals, split into sectors at creases: file, angle-weighted, area-weighted, Loop,
+// sphere-exact.
 //
 // Angle weighting: G. Thuermer, C. A. Wuethrich, "Computing vertex normals from polygonal
 // facets", JGT 3(1), 1998. Area weighting: the sum of the unnormalized face normals (cross
 // products), i.e. weights proportional to the triangle areas. Loop: mesh_normals_loop.cpp.
+// Sphere: N. Max, "Weights for computing vertex normals from facet normals", JGT 4(2), 1999:
+// the cross product of the corner's edges e1, e2 over |e1|^2 |e2|^2, which is exact when the
+// vertex and its fan neighbours lie on a common sphere (the G1 tangent rule uses it as a
+// curvature-consistent reference, g1_tangents.cpp).
 #include <cmath>
 #include <string>
 #include <utility>
@@ -16,13 +21,13 @@ namespace quintess {
 namespace {
 constexpr std::pair<NormalMode, const char*> kModeNames[] = {
     {NormalMode::Auto, "auto"}, {NormalMode::File, "file"}, {NormalMode::Angle, "angle"},
-    {NormalMode::Area, "area"}, {NormalMode::Loop, "loop"}};
+    {NormalMode::Area, "area"}, {NormalMode::Loop, "loop"}, {NormalMode::Sphere, "sphere"}};
 } // namespace
 
 Result<NormalMode> parseNormalMode(std::string_view name) {
     for (const auto& [mode, text] : kModeNames)
         if (name == text) return mode;
-    return Error{"unknown normal mode '" + std::string(name) + "' (expected auto, file, angle, area or loop)"};
+    return Error{"unknown normal mode '" + std::string(name) + "' (expected auto, file, angle, area, loop or sphere)"};
 }
 
 const char* normalModeName(NormalMode mode) {
@@ -59,6 +64,11 @@ Result<std::vector<glm::dvec3>> computeCornerNormals(const TriangleMesh& mesh, c
             switch (mode) {
             case NormalMode::File: sum[sector[corner]] += mesh.cornerNormals[corner]; break;
             case NormalMode::Area: sum[sector[corner]] += cross; break;
+            case NormalMode::Sphere: {
+                const glm::dvec3 e1 = p[(c + 1) % 3] - p[c], e2 = p[(c + 2) % 3] - p[c];
+                sum[sector[corner]] += cross / (glm::dot(e1, e1) * glm::dot(e2, e2));
+                break;
+            }
             default: {
                 const glm::dvec3 e1 = p[(c + 1) % 3] - p[c], e2 = p[(c + 2) % 3] - p[c];
                 const double angle = std::atan2(glm::length(glm::cross(e1, e2)), glm::dot(e1, e2));
