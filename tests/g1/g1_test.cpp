@@ -350,6 +350,34 @@ TEST(G1Build, FittedTangentLengths) {
     EXPECT_EQ(ta.table.controlPoints, tf.table.controlPoints);
 }
 
+// A fold: grid vertex 24 pushed past its right neighbour, so that triangles of the fans around
+// it face away from their vertices' angle-weighted normals (up to 104 deg). Interpolating those
+// normals would turn the patches over at those corners (normal and G1 angles of pi in the
+// check, as on four corners of CGAL's armadillo); the estimated normals are tilted instead, and
+// file normals that fold are an error naming the vertex and the triangle.
+TEST(G1Build, FoldedFansTiltEstimatedNormalsAndRejectFileNormals) {
+    TriangleMesh fold = makeGrid(6, 6, GridDiagonals::Regular);
+    fold.positions[3 * 7 + 3] += glm::dvec3(0.45, 0.0, 0.3);
+    const Built b = buildOrDie(fold);
+    expectExactG1(b);
+    EXPECT_EQ(b.build.tiltedNormals, 2u);
+    EXPECT_EQ(buildOrDie(makeGrid(6, 6, GridDiagonals::Regular)).build.tiltedNormals, 0u);
+
+    const Result<MeshTopology> topo = buildTopology(fold);
+    ASSERT_TRUE(topo.ok());
+    Result<std::vector<glm::dvec3>> angle = computeCornerNormals(fold, *topo, NormalMode::Angle, {});
+    ASSERT_TRUE(angle.ok());
+    fold.cornerNormals = *angle;
+    const Result<PatchTable> file = buildG1Patches(fold);  // auto = file normals
+    ASSERT_FALSE(file.ok());
+    EXPECT_NE(file.error().message.find("the file normal of vertex 17: the normal of triangle 31"),
+              std::string::npos) << file.error().message;
+    EXPECT_NE(file.error().message.find("fold"), std::string::npos) << file.error().message;
+    G1Options estimated;
+    estimated.normals = NormalMode::Angle;
+    expectExactG1(buildOrDie(fold, estimated));
+}
+
 TEST(G1Build, BadInputIsAnError) {
     TriangleMesh mesh = makeTetrahedron();
     mesh.triangles[0][1] = 99;

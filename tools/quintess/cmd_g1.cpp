@@ -69,9 +69,14 @@ void addG1Command(CLI::App& app, int& exitCode) {
         Status written = writePatchFile(*table, args->output);
         if (!written) { exitCode = fail("g1", written.error().message); return; }
         std::printf("wrote %u patches to %s: %u unknowns, %u equations, %u X vertices, "
-                    "G1 residual %.2e, max excursion %.3f\n",
+                    "G1 residual %.2e, max excursion %.3f",
                     table->patchCount(), args->output.c_str(), report.unknowns, report.equations,
                     report.xVertices, report.g1Residual, report.maxExcursion);
+        // (only when it happened: the line above is what scripts have parsed so far)
+        if (report.tiltedNormals)
+            std::printf(", %u vertex normals tilted so that no triangle faces away from them",
+                        report.tiltedNormals);
+        std::printf("\n");
         exitCode = 0;
     });
 }

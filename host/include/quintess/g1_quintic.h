@@ -87,6 +87,8 @@ struct G1BuildReport {
     uint32_t unknowns = 0;          ///< inner points solved for
     uint32_t equations = 0;         ///< scalar-coefficient G1 equations (each applies to x, y, z)
     uint32_t xVertices = 0;         ///< exact or snapped X vertices
+    uint32_t tiltedNormals = 0;     ///< estimated vertex (sector) normals tilted so that no
+                                    ///< triangle faces away from them (its patch would fold)
     uint32_t quadraticEdges = 0;    ///< edges with quadratic scalar functions
     uint32_t iterations = 0;        ///< augmented-Lagrangian iterations of the solve
     double g1Residual = 0.0;        ///< max |equation| / (longest edge length), after the solve

@@ -1,6 +1,7 @@
 // buildG1Patches: the stages of the G1 quintic construction (Jiang, section 3, as reworked in
 // shared/MATH.md), in order:
 //   1. topology, crease edges, corner normals                    (host/src/mesh)
+//      made fold-free: no triangle faces away from its corners    (g1_unfold.cpp)
 //   2. tangent points and X vertices                             (g1_tangents.cpp)
 //   3. default control points: elevated cubic (PN-like) patches  (g1_defaults.cpp)
 //   4. scalar functions nu, mu, lambda per interior edge         (g1_scalars.cpp)
@@ -32,13 +33,15 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
     Result<std::vector<glm::dvec3>> normalsResult =
         computeCornerNormals(mesh, topo, options.normals, creases);
     if (!normalsResult) return normalsResult.error();
-    const std::vector<glm::dvec3>& normals = *normalsResult;
+    std::vector<glm::dvec3>& normals = *normalsResult;
+    NormalMode resolved = options.normals;
+    if (resolved == NormalMode::Auto) resolved = mesh.cornerNormals.empty() ? NormalMode::Angle : NormalMode::File;
+    const Result<uint32_t> tilted = unfoldCornerNormals(mesh, topo, creases, resolved != NormalMode::File, normals);
+    if (!tilted) return tilted.error();
 
     if (options.progress) options.progress("tangents", 0.0);
     const Layout layout = makeLayout(mesh, topo);
     // the Fitted length rule's reference: sphere-exact normals, for normals estimated otherwise
-    NormalMode resolved = options.normals;
-    if (resolved == NormalMode::Auto) resolved = mesh.cornerNormals.empty() ? NormalMode::Angle : NormalMode::File;
     const bool fitted = options.tangentLengths == TangentLengths::Fitted ||
                         (options.tangentLengths == TangentLengths::Auto && resolved != NormalMode::File &&
                          resolved != NormalMode::Sphere);
@@ -144,6 +147,7 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
         for (uint8_t u : in.isUnknown) report->unknowns += u;
         report->equations = uint32_t(equations.size());
         report->xVertices = tangents.xCount;
+        report->tiltedNormals = *tilted;
         report->quadraticEdges = scalars->quadraticEdges;
         report->iterations = solved.iterations;
         report->g1Residual = solved.residual;

@@ -57,6 +57,13 @@ struct Tangents {
     std::vector<uint8_t> isX;            ///< per vertex: interior, valence 4, mu = 0 on all edges
     uint32_t xCount = 0;
 };
+/// Fold-free corner normals (g1_unfold.cpp): tilts, per sector, a normal that a triangle of the
+/// sector faces by less than 2 deg to the nearest one all its triangles face (mayTilt; else an
+/// error naming the vertex and triangle). Returns the number of sectors tilted.
+Result<uint32_t> unfoldCornerNormals(const TriangleMesh& mesh, const MeshTopology& topo,
+                                     const std::vector<uint8_t>& creases, bool mayTilt,
+                                     std::vector<glm::dvec3>& normals);
+
 /// `referenceNormals`: per corner, the sphere-exact normals of the Fitted length rule; empty for
 /// the Arc rule.
 Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, const Layout& layout,

@@ -2,6 +2,7 @@
 # file (g1_build.cpp runs them in order), and the check.
 set(AREA_SOURCES
   g1_build.cpp
+  g1_unfold.cpp
   g1_tangents.cpp
   g1_defaults.cpp
   g1_scalars.cpp
