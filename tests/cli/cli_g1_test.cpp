@@ -126,6 +126,24 @@ TEST(G1Cli, FileNormalsAreReproducedAndRequired) {
     EXPECT_NE(bad.err.find("sideways"), std::string::npos) << bad.err;
 }
 
+TEST(G1Cli, FoldingFileNormalsAreRejectedAndEstimatedOnesTilted) {
+    // folded_normals.obj: a grid folded over at one vertex, with its angle-weighted normals as vn
+    const std::string mesh = data("g1/folded_normals.obj");
+    const fs::path out = tmpFile("folded.qtp");
+    fs::remove(out);
+    const CliResult file = runQuintess("g1 '" + mesh + "' -o '" + out.string() + "'");
+    EXPECT_EQ(file.exitCode, 2);
+    EXPECT_NE(file.err.find("folded_normals.obj: G1 construction: the file normal of vertex 17: the normal of "
+                            "triangle 31 (face 31, line 134) is 89.2 deg from the vertex normal"),
+              std::string::npos) << file.err;
+    EXPECT_FALSE(fs::exists(out));
+    const CliResult angle = runQuintess("g1 '" + mesh + "' -o '" + out.string() + "' --normals angle");
+    ASSERT_EQ(angle.exitCode, 0) << angle.err;
+    EXPECT_NE(angle.out.find(", 2 vertex normals tilted so that no triangle faces away from them"), std::string::npos)
+        << angle.out;
+    expectExactG1(checkJson(out));
+}
+
 TEST(G1Cli, CreaseAngleSplitsNormalsAndKeepsC0) {
     // loop_pole64 is a cone-like fan: at 20 degrees some edges become creases
     const fs::path smooth = tmpFile("pole.qtp"), creased = tmpFile("pole_crease.qtp");
