@@ -123,7 +123,8 @@ TEST(G1Build, Icosphere2) {
     EXPECT_LE(e.radial, 3e-4);  // measured 2.2e-4 (9.6e-4 with the Arc rule)
 }
 
-// solverThreads changes only how the factorisation runs: the same patches (to rounding), and
+// solverThreads changes only how the factorisation runs: the same patches (to the solve's
+// stationarity tolerance, 1e-9: measured 7e-16 apart; 1.3e-7 before it was tightened), and
 // OpenBLAS's process-wide thread count is what it was before the build. Without OpenBLAS (or
 // without CHOLMOD) only the first half applies.
 TEST(G1Build, SolverThreadsKeepTheResultAndRestoreTheBlasSetting) {
@@ -144,7 +145,8 @@ TEST(G1Build, SolverThreadsKeepTheResultAndRestoreTheBlasSetting) {
     double diff = 0.0;
     for (size_t i = 0; i < a->controlPoints.size(); ++i)
         diff = std::max(diff, glm::length(a->controlPoints[i] - b->controlPoints[i]));
-    EXPECT_LE(diff, 1e-12);  // the icosphere has radius 1
+    std::printf("    solverThreads 1 vs 2: patches %.2e apart\n", diff);
+    EXPECT_LE(diff, 1e-9);  // the icosphere has radius 1
     if (get && set) {
         EXPECT_EQ(get(), 2);
     }

@@ -49,10 +49,11 @@ constexpr int kMaxIterations = 100;
 constexpr double kStationarity = 1e-6;
 constexpr double kTolerance = 1e-15;
 // Stationarity at which a solution that meets kTolerance ends the refinement. Each step gains
-// a factor of about 50 on it once the constraints are met; stopping at kStationarity left the
+// a factor of 15 to 50 on it once the constraints are met; stopping at kStationarity left the
 // minimiser accurate to only ~1e-7 (two factorisations differing in rounding gave points 1.3e-7
-// apart on icosphere(2)), so refinement goes on until this.
-constexpr double kStationarityDone = 1e-11;
+// apart on icosphere(2), 7e-16 now). The extra steps are cheap next to the factorisation:
+// icosphere(5) takes 7 instead of 4, about 5% of the build (1e-11 took 8).
+constexpr double kStationarityDone = 1e-9;
 #ifdef QUINTESS_HAVE_CHOLMOD
 // CHOLMOD's supernodal kernels call BLAS. OpenBLAS's thread count is process-wide, so it is set
 // for the duration of the solve only and restored afterwards (found at run time: the BLAS may
