@@ -123,8 +123,10 @@ TEST(G1Build, Icosphere2) {
     EXPECT_LE(e.radial, 3e-4);  // measured 2.2e-4 (9.6e-4 with the Arc rule)
 }
 
-// solverThreads changes only how the factorisation runs: the same patches (to the solve's
-// stationarity tolerance, 1e-9: measured 7e-16 apart; 1.3e-7 before it was tightened), and
+// solverThreads changes only how the factorisation runs: the same patches to the accuracy of the
+// minimiser (the refinement stops at stationarity 1e-6, so two factorisations that differ only
+// in rounding may give points 1e-7 apart: 1.3e-7 measured on icosphere(2); refining to 1e-9
+// made them 7e-16 apart but cost 12% of an 82k-face build), and
 // OpenBLAS's process-wide thread count is what it was before the build. Without OpenBLAS (or
 // without CHOLMOD) only the first half applies.
 TEST(G1Build, SolverThreadsKeepTheResultAndRestoreTheBlasSetting) {
@@ -146,7 +148,7 @@ TEST(G1Build, SolverThreadsKeepTheResultAndRestoreTheBlasSetting) {
     for (size_t i = 0; i < a->controlPoints.size(); ++i)
         diff = std::max(diff, glm::length(a->controlPoints[i] - b->controlPoints[i]));
     std::printf("    solverThreads 1 vs 2: patches %.2e apart\n", diff);
-    EXPECT_LE(diff, 1e-9);  // the icosphere has radius 1
+    EXPECT_LE(diff, 1e-6);  // the icosphere has radius 1
     if (get && set) {
         EXPECT_EQ(get(), 2);
     }
@@ -330,7 +332,8 @@ TEST(G1Build, FittedTangentLengths) {
     double diff = 0.0;
     for (size_t i = 0; i < xa.table.controlPoints.size(); ++i)
         diff = std::max(diff, glm::length(xa.table.controlPoints[i] - xf.table.controlPoints[i]));
-    EXPECT_LE(diff, 1e-9);
+    std::printf("    exact normals: arc and fitted patches %.2e apart\n", diff);
+    EXPECT_LE(diff, 1e-6);  // the solve's accuracy (see SolverThreadsKeepTheResult...)
 
     // file normals: Auto is Arc, bit for bit; Fitted changes them where they differ from Max's
     Result<TriangleMesh> skew = readMesh(QUINTESS_TEST_DATA_DIR "/g1/skew_octahedron.obj");

@@ -48,12 +48,6 @@ constexpr int kMaxIterations = 100;
 // Largest |H delta + A^T y| / |H delta| of an accepted solution.
 constexpr double kStationarity = 1e-6;
 constexpr double kTolerance = 1e-15;
-// Stationarity at which a solution that meets kTolerance ends the refinement. Each step gains
-// a factor of 15 to 50 on it once the constraints are met; stopping at kStationarity left the
-// minimiser accurate to only ~1e-7 (two factorisations differing in rounding gave points 1.3e-7
-// apart on icosphere(2), 7e-16 now). The extra steps are cheap next to the factorisation:
-// icosphere(5) takes 7 instead of 4, about 5% of the build (1e-11 took 8).
-constexpr double kStationarityDone = 1e-9;
 #ifdef QUINTESS_HAVE_CHOLMOD
 // CHOLMOD's supernodal kernels call BLAS. OpenBLAS's thread count is process-wide, so it is set
 // for the duration of the solve only and restored afterwards (found at run time: the BLAS may
@@ -210,9 +204,6 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     if (m > 0) ldlt.analyzePattern(H + AtA);
     // (CHOLMOD's factorize dereferences the factor of a failed analysis: never call it then)
     const bool analysed = m > 0 && ldlt.info() == Eigen::Success;
-    // the best solution so far: smallest residual (below kTolerance all count as equal), then
-    // smallest stationarity
-    double bestStationarity = HUGE_VAL;
     auto attempt = [&](double relativeEps, Eigen::MatrixXd& xOut, double& residualOut,
                        uint32_t& worstOut, uint32_t& iterationsOut) {
         const double eps = relativeEps / meanDiag;
@@ -248,17 +239,13 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
             // stationarity H delta + A^T y = 0, relative to |H delta|: a factorisation that is
             // too inaccurate meets the constraints but not the minimum
             const double scale = (H * xi.topRows(n)).cwiseAbs().maxCoeff();
-            const double dual = res.topRows(n).cwiseAbs().maxCoeff();
-            const double stationarity = dual == 0.0 ? 0.0 : scale > 0.0 ? dual / scale : HUGE_VAL;
-            const bool stationary = stationarity <= kStationarity;
+            const bool stationary = res.topRows(n).cwiseAbs().maxCoeff() <= kStationarity * scale;
             if (rel < best) best = rel;
-            const double key = std::max(rel, kTolerance), bestKey = std::max(residualOut, kTolerance);
-            if (stationary && (key < bestKey || (key == bestKey && stationarity < bestStationarity))) {
+            if (stationary && rel < residualOut) {
                 residualOut = rel, worstOut = worst, iterationsOut = uint32_t(it + 1);
-                bestStationarity = stationarity;
                 xOut = xi;
             }
-            if (rel <= kTolerance && stationarity <= kStationarityDone) break;
+            if (stationary && rel <= kTolerance) break;
             if (rel > 1e3 * best) break;  // diverging: the factorisation is too inaccurate
             // stop when refinement no longer gains (nearly dependent equations converge slowly)
             if (it % 10 == 9) {
