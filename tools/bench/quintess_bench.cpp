@@ -92,7 +92,7 @@ double bestTime(const std::function<void()>& f, double budget = 0.3, int maxRuns
 struct Args {
     bool quick = false, json = false, gpu = true;
     uint64_t maxFaces = 0;        // 0: 1.3M (full) or 100k (quick)
-    uint64_t maxG1Faces = 0;      // 0: 90k (full) or 5.2k (quick): the G1 build is superlinear
+    uint64_t maxG1Faces = 0;      // 0: 330k (full) or 5.2k (quick): the G1 build is superlinear
     std::string meshPath;         // a scan, e.g. CGAL's armadillo.off
     std::string plotPath;
     std::string jsonPath;         // also write the JSON object here (table and JSON of one run)
@@ -109,7 +109,8 @@ void usage() {
         "               [--grid N] [--eval-points N] [--osd-level L] [--threads T] [--no-gpu]\n"
         "  --quick        meshes up to ~100k faces, 300x300 BB grid, 500k evaluation points\n"
         "  --max-faces N  skip icospheres above N faces (the smoke test uses a few thousand)\n"
-        "  --max-g1-faces N  build our G1 patches only up to N faces (default 90k, quick 5.2k;\n"
+        "  --max-g1-faces N  build our G1 patches only up to N faces (default 330k: icosphere(7),\n"
+        "                 about 100 s and 10 GB of heap; quick 5.2k;\n"
         "                 OpenSubdiv still runs on every mesh)\n"
         "  --mesh FILE    also build a scanned mesh (OBJ/OFF/PLY), e.g. CGAL's armadillo.off\n"
         "                 (docs/PERFORMANCE.md: how to get it from Debian's libcgal-demo)\n"
@@ -152,7 +153,7 @@ std::optional<Args> parseArgs(int argc, char** argv) {
         }
     }
     if (!a.maxFaces) a.maxFaces = a.quick ? 100000 : 1400000;
-    if (!a.maxG1Faces) a.maxG1Faces = a.quick ? 5200 : 90000;
+    if (!a.maxG1Faces) a.maxG1Faces = a.quick ? 5200 : 330000;
     if (!a.grid) a.grid = a.quick ? 300 : 1000;
     if (!a.evalPoints) a.evalPoints = a.quick ? 500000 : 2000000;
     if (a.osdLevel < 1 || a.osdLevel > 10) a.osdLevel = 2;
