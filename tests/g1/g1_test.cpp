@@ -24,7 +24,7 @@ namespace {
 constexpr double kG1Angle = 1e-9, kC0Gap = 1e-12, kInterp = 1e-12, kNormal = 1e-9;
 constexpr double kExcursion = 0.75;
 // The yardstick on cgal_sphere966 (angle-weighted normals): no worse than PN triangles'
-// 6.0e-5 R, normal error no worse than 0.52 deg. Measured 5.46e-5 R and 0.23 deg; the Arc
+// 6.0e-5 R, normal error no worse than 0.52 deg. Measured 5.47e-5 R and 0.23 deg; the Arc
 // length rule alone reaches 6.99e-5 R and 0.40 deg.
 constexpr double kSphere966Radial = 6.0e-5, kSphere966NormalDeg = 0.30;
 

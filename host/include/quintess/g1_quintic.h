@@ -70,7 +70,7 @@ struct G1Options {
     /// most accurate (our tangent rule reproduces circular arcs), so the solve should prefer the
     /// patches' interior points: on cgal_sphere966 with the Arc length rule, 100 gives radial
     /// 7.0e-5 R / normal 0.40 deg against 7.6e-5 R / 0.53 deg with 1. With the Fitted rule 1 is
-    /// a little better there (5.25e-5 R against 5.46e-5 R) but 8.8x worse on the icosahedron.
+    /// a little better there (5.27e-5 R against 5.47e-5 R) but 8.8x worse on the icosahedron.
     double curvePullFactor = 100.0;
     /// Threads of the BLAS inside the sparse factorisation (OpenBLAS under CHOLMOD; the
     /// process-wide OpenBLAS setting is changed for the solve only and restored). 0: leave the

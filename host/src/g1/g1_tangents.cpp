@@ -20,13 +20,14 @@
 //   k = 1 + w (clamp((s_ref s + eps^2) / (s^2 + eps^2), 1/1.25, 1.25) - 1),
 // with s, s_ref the chord's elevation sin over the plane of the corner normal and of the
 // sphere-exact normal (Max 1999, NormalMode::Sphere), so that the height is the one the
-// reference normal predicts. eps = 0.1 x the vertex's mean |s| keeps near-flat and asymptotic
-// directions (s ~ 0, where the ratio is noise) at k ~ 1. w is the vertex's umbilic weight
+// reference normal predicts. eps (0.1 x the vertex's mean |s|, at least twice the angle between
+// its two normals) keeps near-flat and asymptotic directions (s ~ 0, where the ratio is noise)
+// at k ~ 1. w is the vertex's umbilic weight
 // (FittedLengths below): matching the height is right where normal sections are circles of one
 // radius, and not elsewhere: on a 48 x 24 torus grid, whose Max normals are exact too, the
 // unweighted factor made the surface 1.6x worse (2.7e-4 r against 1.67e-4 r). Only interior
 // non-crease edges are scaled. Measured (cgal_sphere966, angle normals): radial 6.99e-5 ->
-// 5.46e-5 R, normal error 0.40 -> 0.23 deg; icosphere(2) 9.6e-4 -> 2.2e-4 R; exact normals:
+// 5.47e-5 R, normal error 0.40 -> 0.23 deg; icosphere(2) 9.6e-4 -> 2.2e-4 R; exact normals:
 // k = 1 to rounding; the torus grid: w = 0 everywhere, so Fitted is Arc bit for bit.
 //
 // Zero-mu edge ends and X vertices: where the two cross tangents of an edge end (the fan
@@ -74,7 +75,11 @@ double elevation(const glm::dvec3& chord, const glm::dvec3& normal) {
 }
 
 // The Fitted rule's factor on the Arc length (see the top of the file). Per vertex: eps (a tenth
-// of the mean |s| of its edges) and the umbilic weight w in [0, 1], from the spread of the
+// of the mean |s| of its edges, and at least twice the angle between the vertex's two normals:
+// the elevations are only known to about that angle, so a ratio of two elevations smaller than
+// it is noise; cgal_mushroom's valence-3 vertices, nearly flat, with normals 0.63 deg apart,
+// otherwise got factors of 0.8 from elevations of 0.1 and 0.7 deg) and the umbilic weight w in
+// [0, 1], from the spread of the
 // normal curvature estimates 2 s_ref / |d| of its edges: w = 1 - spread / 0.25 with spread =
 // (max - min) / (|max| + |min|), 0 when the estimates change sign and at boundary and crease
 // vertices. Empty reference normals: every factor is 1.
@@ -86,7 +91,7 @@ class FittedLengths {
         if (reference.empty()) return;
         const size_t vertexCount = mesh.positions.size();
         std::vector<double> sumAbs(vertexCount, 0.0), kMin(vertexCount, HUGE_VAL),
-            kMax(vertexCount, -HUGE_VAL);
+            kMax(vertexCount, -HUGE_VAL), disagreement(vertexCount, 0.0);
         std::vector<uint32_t> count(vertexCount, 0);
         std::vector<uint8_t> excluded(vertexCount, 0);
         for (uint32_t h = 0; h < topo.twin.size(); ++h) {  // each end of every half-edge
@@ -100,6 +105,10 @@ class FittedLengths {
                 ++count[v];
                 const double k = 2.0 * elevation(chord, reference[corner[i]]) / glm::length(chord);
                 kMin[v] = std::min(kMin[v], k), kMax[v] = std::max(kMax[v], k);
+                const glm::dvec3& a = normals[corner[i]];
+                const glm::dvec3& b = reference[corner[i]];
+                disagreement[v] = std::max(disagreement[v],
+                                           std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
                 if (creases[h]) excluded[v] = 1;
             }
         }
@@ -107,7 +116,7 @@ class FittedLengths {
         umbilic_.assign(vertexCount, 0.0);
         for (uint32_t v = 0; v < vertexCount; ++v) {
             if (count[v] == 0 || excluded[v] || topo.isBoundaryVertex[v]) continue;
-            eps_[v] = kEpsFraction * sumAbs[v] / count[v];
+            eps_[v] = std::max(kEpsFraction * sumAbs[v] / count[v], kEpsDisagreement * disagreement[v]);
             if (!(kMin[v] * kMax[v] > 0.0)) continue;
             const double spread = (kMax[v] - kMin[v]) / (std::abs(kMax[v]) + std::abs(kMin[v]));
             umbilic_[v] = std::max(0.0, 1.0 - spread / kSpreadLimit);
@@ -127,7 +136,8 @@ class FittedLengths {
     }
 
   private:
-    static constexpr double kEpsFraction = 0.1, kSpreadLimit = 0.25, kMaxFactor = 1.25;
+    static constexpr double kEpsFraction = 0.1, kEpsDisagreement = 2.0, kSpreadLimit = 0.25,
+                            kMaxFactor = 1.25;
     std::vector<double> eps_, umbilic_;
 };
 
