@@ -381,6 +381,22 @@ TEST(G1Build, FoldedFansTiltEstimatedNormalsAndRejectFileNormals) {
     G1Options estimated;
     estimated.normals = NormalMode::Angle;
     expectExactG1(buildOrDie(fold, estimated));
+
+    // pushed further (0.9 cells), a fan folds over itself: no normal faces all its triangles
+    // (one is 173 deg from the estimate). The build keeps that estimate and reports it.
+    TriangleMesh overFolded = makeGrid(6, 6, GridDiagonals::Regular);
+    overFolded.positions[3 * 7 + 3] += glm::dvec3(0.9, 0.0, 0.05);
+    const Built o = buildOrDie(overFolded);
+    EXPECT_EQ(o.build.foldedVertices, 1u);
+    EXPECT_LE(o.build.g1Residual, kG1Angle);
+    EXPECT_EQ(b.build.foldedVertices, 0u);
+    // folded flat (no lift), the angle-weighted normals of vertex 24 cancel: an error that says so
+    TriangleMesh flat = makeGrid(6, 6, GridDiagonals::Regular);
+    flat.positions[3 * 7 + 3] += glm::dvec3(0.6, 0.0, 0.0);
+    const Result<PatchTable> flatResult = buildG1Patches(flat);
+    ASSERT_FALSE(flatResult.ok());
+    EXPECT_NE(flatResult.error().message.find("triangle normals around vertex 24 cancel out"), std::string::npos)
+            << flatResult.error().message;
 }
 
 TEST(G1Build, BadInputIsAnError) {

@@ -89,6 +89,10 @@ struct G1BuildReport {
     uint32_t xVertices = 0;         ///< exact or snapped X vertices
     uint32_t tiltedNormals = 0;     ///< estimated vertex (sector) normals tilted so that no
                                     ///< triangle faces away from them (its patch would fold)
+    uint32_t foldedVertices = 0;    ///< vertices whose fan folds over itself (no normal faces all
+                                    ///< its triangles): their estimated normals are kept and the
+                                    ///< patches fold there (quintess check shows normal angles ~pi)
+    uint32_t firstFoldedVertex = 0; ///< the first of them (when foldedVertices > 0)
     uint32_t quadraticEdges = 0;    ///< edges with quadratic scalar functions
     uint32_t iterations = 0;        ///< augmented-Lagrangian iterations of the solve
     double g1Residual = 0.0;        ///< max |equation| / (longest edge length), after the solve

@@ -36,7 +36,11 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
     std::vector<glm::dvec3>& normals = *normalsResult;
     NormalMode resolved = options.normals;
     if (resolved == NormalMode::Auto) resolved = mesh.cornerNormals.empty() ? NormalMode::Angle : NormalMode::File;
-    const Result<uint32_t> tilted = unfoldCornerNormals(mesh, topo, creases, resolved != NormalMode::File, normals);
+    const bool estimated = resolved != NormalMode::File;
+    // estimated normals of fans folded over themselves stay as they are (reported)
+    std::vector<uint32_t> folded;
+    const Result<uint32_t> tilted =
+        unfoldCornerNormals(mesh, topo, creases, estimated, normals, estimated ? &folded : nullptr);
     if (!tilted) return tilted.error();
 
     if (options.progress) options.progress("tangents", 0.0);
@@ -148,6 +152,8 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
         report->equations = uint32_t(equations.size());
         report->xVertices = tangents.xCount;
         report->tiltedNormals = *tilted;
+        report->foldedVertices = uint32_t(folded.size());
+        report->firstFoldedVertex = folded.empty() ? 0u : folded.front();
         report->quadraticEdges = scalars->quadraticEdges;
         report->iterations = solved.iterations;
         report->g1Residual = solved.residual;

@@ -59,10 +59,12 @@ struct Tangents {
 };
 /// Fold-free corner normals (g1_unfold.cpp): tilts, per sector, a normal that a triangle of the
 /// sector faces by less than 2 deg to the nearest one all its triangles face (mayTilt; else an
-/// error naming the vertex and triangle). Returns the number of sectors tilted.
+/// error naming the vertex and triangle). Returns the number of sectors tilted. A sector that
+/// no direction works for is an error, or, with `foldedVertices`, its vertex is appended there.
 Result<uint32_t> unfoldCornerNormals(const TriangleMesh& mesh, const MeshTopology& topo,
                                      const std::vector<uint8_t>& creases, bool mayTilt,
-                                     std::vector<glm::dvec3>& normals);
+                                     std::vector<glm::dvec3>& normals,
+                                     std::vector<uint32_t>* foldedVertices = nullptr);
 
 /// `referenceNormals`: per corner, the sphere-exact normals of the Fitted length rule; empty for
 /// the Arc rule.

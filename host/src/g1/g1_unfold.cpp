@@ -12,7 +12,11 @@
 // onto the caps f . n >= sin(target) of the offending triangles, each step the geodesically
 // nearest point of one cap) that every triangle of the sector faces. Normals from the file are the user's
 // data and are not changed: an error names the vertex and the triangle. A sector whose
-// triangles face no common direction (a fan folded over itself) is an error either way.
+// triangles face no common direction (a fan folded over itself: 15 of the CGAL demo meshes we
+// tried have one) keeps its estimate and is reported (G1BuildReport::foldedVertices): its patches fold
+// there, and `quintess check` shows it. Splitting such fans with creases at their sharpest edges
+// was tried: the crease tangents (the intersection of two planes more than 90 deg apart) then
+// run sideways and fold the corners anyway.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -38,7 +42,8 @@ double degrees(double cosine) { return std::acos(std::max(-1.0, std::min(1.0, co
 
 Result<uint32_t> unfoldCornerNormals(const TriangleMesh& mesh, const MeshTopology& topo,
                                      const std::vector<uint8_t>& creases, bool mayTilt,
-                                     std::vector<glm::dvec3>& normals) {
+                                     std::vector<glm::dvec3>& normals,
+                                     std::vector<uint32_t>* foldedVertices) {
     uint32_t sectorCount = 0;
     const std::vector<uint32_t> sector = computeCornerSectors(mesh, topo, creases, &sectorCount);
     std::vector<uint32_t> first(sectorCount, UINT32_MAX);  // a corner of every sector
@@ -102,9 +107,15 @@ Result<uint32_t> unfoldCornerNormals(const TriangleMesh& mesh, const MeshTopolog
                 break;
             }
         }
-        if (!unfolded)
+        if (!unfolded) {
+            if (foldedVertices) {
+                foldedVertices->push_back(mesh.triangles[originalCorner / 3][originalCorner % 3]);
+                continue;
+            }
             return Error{detail::meshPrefix(mesh) + "G1 construction: at " + where(originalCorner, original) +
-                         ", and no normal direction is within 88 deg of all the triangles around it"};
+                         ", and no normal direction is within 88 deg of all the triangles around it (a fan "
+                         "folded over itself)"};
+        }
         for (const uint32_t* c = begin; c != end; ++c) normals[*c] = n;
         ++tilted;
     }

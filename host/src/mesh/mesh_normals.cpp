@@ -82,10 +82,14 @@ Result<std::vector<glm::dvec3>> computeCornerNormals(const TriangleMesh& mesh, c
         const glm::dvec3 n = sum[sector[corner]];
         const double len = glm::length(n);
         if (!(len > 0.0)) {
-            // Only file normals can cancel: geometric sums over a manifold fan are never zero.
-            return Error{detail::meshPrefix(mesh) + "the file normals around vertex " +
+            // File normals can cancel, and so can the triangles of a fan folded flat onto itself
+            // (a grid vertex pushed past its neighbour within the plane).
+            const std::string what = mode == NormalMode::File ? "the file normals around vertex "
+                                                              : "the triangle normals around vertex ";
+            return Error{detail::meshPrefix(mesh) + what +
                          std::to_string(mesh.triangles[corner / 3][corner % 3]) + " cancel out (at " +
-                         detail::describeTriangle(mesh, corner / 3) + ")"};
+                         detail::describeTriangle(mesh, corner / 3) +
+                         (mode == NormalMode::File ? std::string(")") : std::string("; is the fan folded flat onto itself?)"))};
         }
         normals[corner] = n / len;
     }
