@@ -10,6 +10,7 @@
 // and fills the patch table: shared control points (boundary curves stored once), adjacency and
 // the source data `quintess check` needs.
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "g1_internal.h"
@@ -98,11 +99,13 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
     if (!(solved.residual <= kMaxResidual)) {
         const Equation& worst = equations[solved.worstEquation];
         const uint32_t h = layout.canonical[worst.edge];
+        char residual[32];  // %.2e: std::to_string printed residuals of 1e-8 as "0.000000"
+        std::snprintf(residual, sizeof residual, "%.2e", solved.residual);
         return Error{"G1 construction: the G1 equations of the edge between vertices " +
                      std::to_string(halfedgeOrigin(mesh, h)) + " and " +
                      std::to_string(halfedgeTarget(mesh, h)) + " could not be satisfied (relative " +
-                     "residual " + std::to_string(solved.residual) + " after " +
-                     std::to_string(solved.iterations) + " iterations)"};
+                     "residual " + residual + " after " + std::to_string(solved.iterations) +
+                     " iterations, 1e-09 needed)"};
     }
 
     PatchTable table;
