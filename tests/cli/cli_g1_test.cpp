@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <vector>
 
@@ -58,19 +59,30 @@ std::vector<std::vector<double>> evalLines(const std::string& out) {
     return lines;
 }
 
+// `quintess g1 MESH --OPTION value` for each value: every result exactly G1; returns the patch
+// files' texts in order (fewer when a build failed, which is then a test failure already).
+std::vector<std::string> buildEach(const std::string& mesh, const std::string& prefix,
+                                   const std::string& option, std::initializer_list<const char*> values) {
+    std::vector<std::string> files;
+    for (const char* value : values) {
+        SCOPED_TRACE(value);
+        const fs::path out = tmpFile(prefix + value + ".qtp");
+        const CliResult r = runQuintess("g1 '" + mesh + "' -o '" + out.string() + "' " + option + " " + value);
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        if (r.exitCode != 0) break;
+        expectExactG1(checkJson(out));
+        files.push_back(readTextFile(out.string()));
+    }
+    return files;
+}
+
 } // namespace
 
 TEST(G1Cli, EveryNormalModeIsExactlyG1AndTheModesDiffer) {
     const std::string mesh = data("meshes/loop_toroidal_tet.obj");
-    std::vector<std::string> files;
-    for (const char* mode : {"auto", "angle", "area", "loop", "sphere"}) {
-        SCOPED_TRACE(mode);
-        const fs::path out = tmpFile(std::string("tet_") + mode + ".qtp");
-        const CliResult r = runQuintess("g1 '" + mesh + "' -o '" + out.string() + "' --normals " + mode);
-        ASSERT_EQ(r.exitCode, 0) << r.err;
-        expectExactG1(checkJson(out));
-        files.push_back(readTextFile(out.string()));
-    }
+    const std::vector<std::string> files =
+        buildEach(mesh, "tet_", "--normals", {"auto", "angle", "area", "loop", "sphere"});
+    ASSERT_EQ(files.size(), 5u);
     EXPECT_EQ(files[0], files[1]);  // auto = angle for a mesh without vn
     EXPECT_NE(files[1], files[2]);  // angle- and area-weighted normals differ on this mesh
     EXPECT_NE(files[1], files[3]);  // and so do Loop limit normals
@@ -82,15 +94,9 @@ TEST(G1Cli, EveryNormalModeIsExactlyG1AndTheModesDiffer) {
 TEST(G1Cli, TangentLengthsOption) {
     // cgal_sphere966 has no vn: auto = fitted for its angle-weighted normals, and arc differs
     const std::string mesh = data("meshes/cgal_sphere966.obj");
-    std::vector<std::string> files;
-    for (const char* rule : {"auto", "fitted", "arc"}) {
-        SCOPED_TRACE(rule);
-        const fs::path out = tmpFile(std::string("sphere_") + rule + ".qtp");
-        const CliResult r = runQuintess("g1 '" + mesh + "' -o '" + out.string() + "' --tangent-lengths " + rule);
-        ASSERT_EQ(r.exitCode, 0) << r.err;
-        expectExactG1(checkJson(out));
-        files.push_back(readTextFile(out.string()));
-    }
+    const std::vector<std::string> files =
+        buildEach(mesh, "sphere_", "--tangent-lengths", {"auto", "fitted", "arc"});
+    ASSERT_EQ(files.size(), 3u);
     EXPECT_EQ(files[0], files[1]);
     EXPECT_NE(files[1], files[2]);
     const fs::path none = tmpFile("sphere_bad.qtp");

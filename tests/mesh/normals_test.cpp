@@ -36,6 +36,13 @@ double maxRadialError(const TriangleMesh& m, const std::vector<glm::dvec3>& norm
     return worst;
 }
 
+// Mean of the vertices (the centre of a mesh sampled from a sphere).
+glm::dvec3 centroid(const TriangleMesh& m) {
+    glm::dvec3 c(0.0);
+    for (const auto& p : m.positions) c += p;
+    return c / double(m.positions.size());
+}
+
 // Corners of vertex v.
 std::vector<uint32_t> cornersOf(const TriangleMesh& m, uint32_t v) {
     std::vector<uint32_t> out;
@@ -79,9 +86,7 @@ TEST(Normals, AngleAndAreaWeightedOnSpheresAreNearlyRadial) {
 TEST(Normals, CgalSphereAngleNormalsAreRadialToHalfADegree) {
     auto m = readMesh(QUINTESS_TEST_DATA_DIR "/meshes/cgal_sphere966.obj");
     ASSERT_TRUE(m.ok()) << m.error().message;
-    glm::dvec3 centre(0.0);
-    for (const auto& p : m->positions) centre += p;
-    centre /= double(m->positions.size());
+    const glm::dvec3 centre = centroid(*m);
     const MeshTopology topo = topologyOf(*m);
     const double err = maxRadialError(*m, normalsOf(*m, topo, NormalMode::Angle), centre);
     const double loopErr = maxRadialError(*m, normalsOf(*m, topo, NormalMode::Loop), centre);
@@ -98,9 +103,7 @@ TEST(Normals, SphereWeightsAreExactOnSphereData) {
     EXPECT_LT(maxRadialError(ico, normalsOf(ico, icoTopo, NormalMode::Sphere)), 1e-13);
     auto m = readMesh(QUINTESS_TEST_DATA_DIR "/meshes/cgal_sphere966.obj");
     ASSERT_TRUE(m.ok()) << m.error().message;
-    glm::dvec3 centre(0.0);
-    for (const auto& p : m->positions) centre += p;
-    centre /= double(m->positions.size());
+    const glm::dvec3 centre = centroid(*m);
     const MeshTopology topo = topologyOf(*m);
     const double sphereErr = maxRadialError(*m, normalsOf(*m, topo, NormalMode::Sphere), centre);
     const double angleErr = maxRadialError(*m, normalsOf(*m, topo, NormalMode::Angle), centre);
