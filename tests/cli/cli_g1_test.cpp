@@ -150,6 +150,29 @@ TEST(G1Cli, FoldingFileNormalsAreRejectedAndEstimatedOnesTilted) {
     expectExactG1(checkJson(out));
 }
 
+TEST(G1Cli, FoldedFansAreSpreadAndWarned) {
+    // CGAL's corner_poly.off: four vertices whose fans fold over themselves
+    const fs::path out = tmpFile("corner_poly.qtp");
+    fs::remove(out);
+    const CliResult r = runQuintess("g1 '" + data("meshes/cgal_corner_poly.off") + "' -o '" + out.string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find(", 4 vertex fans with tangents spread out"), std::string::npos) << r.out;
+    EXPECT_NE(r.err.find("quintess g1: warning: 4 vertices (the first: vertex 8) have fans folded over themselves"),
+              std::string::npos) << r.err;
+    expectExactG1(checkJson(out));
+}
+
+TEST(G1Cli, FactorisationFallbackIsQuiet) {
+    // mpi_triang.off's first factorisation is not positive definite (the LU fallback takes over);
+    // CHOLMOD printed a warning line per attempt (on stdout, before the one line quintess g1 prints)
+    const fs::path out = tmpFile("mpi_triang.qtp");
+    const CliResult r = runQuintess("g1 '" + data("meshes/cgal_mpi_triang.off") + "' -o '" + out.string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    EXPECT_EQ(r.out.find("CHOLMOD"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.rfind("wrote 180 patches", 0), 0u) << r.out;
+}
+
 TEST(G1Cli, CreaseAngleSplitsNormalsAndKeepsC0) {
     // loop_pole64 is a cone-like fan: at 20 degrees some edges become creases
     const fs::path smooth = tmpFile("pole.qtp"), creased = tmpFile("pole_crease.qtp");

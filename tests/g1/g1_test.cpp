@@ -382,13 +382,23 @@ TEST(G1Build, FoldedFansTiltEstimatedNormalsAndRejectFileNormals) {
     estimated.normals = NormalMode::Angle;
     expectExactG1(buildOrDie(fold, estimated));
 
-    // pushed further (0.9 cells), a fan folds over itself: no normal faces all its triangles
-    // (one is 173 deg from the estimate). The build keeps that estimate and reports it.
+    // pushed further (0.9 cells), no normal faces all the triangles of vertex 24's fan by 2 deg:
+    // the build keeps the estimate (which they all face, by 1.2 deg) and reports it
     TriangleMesh overFolded = makeGrid(6, 6, GridDiagonals::Regular);
     overFolded.positions[3 * 7 + 3] += glm::dvec3(0.9, 0.0, 0.05);
     const Built o = buildOrDie(overFolded);
     EXPECT_EQ(o.build.foldedVertices, 1u);
-    EXPECT_LE(o.build.g1Residual, kG1Angle);
+    expectExactG1(o, 1.0);
+    // past its neighbour (1.3 cells, nearly flat), fans fold over themselves: triangles face
+    // away from every normal, and projected tangents would turn those patch corners over. Their
+    // tangent directions are spread out around the normal instead, and the surface is exactly
+    // G1 with its normals interpolated.
+    TriangleMesh past = makeGrid(6, 6, GridDiagonals::Regular);
+    past.positions[3 * 7 + 3] += glm::dvec3(1.3, 0.0, 0.05);
+    const Built p = buildOrDie(past);
+    EXPECT_EQ(p.build.foldedVertices, 4u);
+    EXPECT_EQ(p.build.spreadFans, 2u);
+    expectExactG1(p, 1.25);
     EXPECT_EQ(b.build.foldedVertices, 0u);
     // folded flat (no lift), the angle-weighted normals of vertex 24 cancel: an error that says so
     TriangleMesh flat = makeGrid(6, 6, GridDiagonals::Regular);
@@ -397,6 +407,56 @@ TEST(G1Build, FoldedFansTiltEstimatedNormalsAndRejectFileNormals) {
     ASSERT_FALSE(flatResult.ok());
     EXPECT_NE(flatResult.error().message.find("triangle normals around vertex 24 cancel out"), std::string::npos)
             << flatResult.error().message;
+}
+
+// A valence-3 vertex with a 170 deg corner: the two cross tangents of its third edge are 10 deg
+// from opposite, within the X snapping tolerance. Snapping them (as at valence-4 X vertices)
+// would make that corner flat, a patch corner with du x dv = 0 and a flipped normal (found on
+// CGAL's helmet.off: G1 angle 3.1 rad); at valence 3 they are left as they are.
+TEST(G1Build, Valence3WithANearlyFlatCornerIsNotSnapped) {
+    TriangleMesh mesh;
+    mesh.positions = {{0, 0, 0}, {2, 0, 0}, {1, 1.7, 0}, {1, 0.09, 0.05}};
+    mesh.triangles = {{0, 1, 3}, {1, 2, 3}, {2, 0, 3}};
+    const Built b = buildOrDie(mesh);
+    expectExactG1(b);
+    EXPECT_EQ(b.build.xVertices, 0u);
+}
+
+// The check counts a singular patch corner (du x dv = 0) as a normal error of pi, not as the
+// atan2(0, 0) = 0 of a perfect one: a flat-snapped corner passed as exact before.
+TEST(G1Check, SingularCornerIsAWrongNormal) {
+    Built b = buildOrDie(makeIcosahedron());
+    ASSERT_LE(b.check.normal_max_angle_rad, kNormal);
+    PatchTable& t = b.table;
+    t.controlPoints[t.controlIndices[quinticIndex(1, 0)]] = t.controlPoints[t.controlIndices[quinticIndex(0, 0)]];
+    const G1CheckReport r = checkG1Table(t);
+    EXPECT_NEAR(r.normal_max_angle_rad, M_PI, 1e-12);
+    EXPECT_NEAR(r.g1_max_angle_rad, M_PI, 1e-12);
+}
+
+// Fans with no good projection: projected corners of exactly 180 deg (mpi_triang: the solve got
+// infinities), folded fans (corner_poly, cow), a 360-edge-length excursion (u). Each of these
+// CGAL demo meshes failed or was not G1 before (see tests/data/meshes/README.md); now all are
+// exactly G1. The excursion bound is per mesh: mpi_triang's cap and needle triangles (corners
+// of 179.93 and 0.07 deg at one vertex) need large twists.
+TEST(G1Build, CgalMeshesWithDegenerateFans) {
+    struct Case {
+        const char* name;
+        double excursion;
+        bool spread;  // some fan's tangents must have been spread out
+    };
+    for (const Case& c : {Case{"cgal_corner_poly.off", 0.75, true}, Case{"cgal_helmet.off", 1.0, false},
+                          Case{"cgal_u.off", 1.0, true}, Case{"cgal_mpi_triang.off", 40.0, true},
+                          Case{"cgal_cow.off", 3.5, true}}) {
+        Result<TriangleMesh> mesh = readMesh(std::string(QUINTESS_TEST_DATA_DIR "/meshes/") + c.name);
+        ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+        std::printf("    %s (%zu triangles):\n", c.name, mesh->triangles.size());
+        const Built b = buildOrDie(*mesh);
+        expectExactG1(b, c.excursion);
+        if (c.spread) {
+            EXPECT_GT(b.build.spreadFans, 0u) << c.name;
+        }
+    }
 }
 
 TEST(G1Build, BadInputIsAnError) {

@@ -76,10 +76,13 @@ void addG1Command(CLI::App& app, int& exitCode) {
         if (report.tiltedNormals)
             std::printf(", %u vertex normals tilted so that no triangle faces away from them",
                         report.tiltedNormals);
+        if (report.spreadFans)
+            std::printf(", %u vertex fans with tangents spread out", report.spreadFans);
         if (report.foldedVertices)
             std::fprintf(stderr,
                          "quintess g1: warning: %u vertices (the first: vertex %u) have fans folded over "
-                         "themselves, which no normal faces: the patches fold there (see quintess check)\n",
+                         "themselves, which no normal faces: their tangents are spread out around the "
+                         "estimated normal, so the patches twist there (see quintess check)\n",
                          report.foldedVertices, report.firstFoldedVertex);
         std::printf("\n");
         exitCode = 0;

@@ -90,9 +90,12 @@ struct G1BuildReport {
     uint32_t tiltedNormals = 0;     ///< estimated vertex (sector) normals tilted so that no
                                     ///< triangle faces away from them (its patch would fold)
     uint32_t foldedVertices = 0;    ///< vertices whose fan folds over itself (no normal faces all
-                                    ///< its triangles): their estimated normals are kept and the
-                                    ///< patches fold there (quintess check shows normal angles ~pi)
+                                    ///< its triangles): their estimated normals are kept and their
+                                    ///< tangent directions spread out (counted in spreadFans too)
     uint32_t firstFoldedVertex = 0; ///< the first of them (when foldedVertices > 0)
+    uint32_t spreadFans = 0;        ///< vertices whose tangent directions are spread out around
+                                    ///< the normal instead of projected from the edges: folded
+                                    ///< fans and fans with a projected corner of ~0 or ~180 deg
     uint32_t quadraticEdges = 0;    ///< edges with quadratic scalar functions
     uint32_t iterations = 0;        ///< augmented-Lagrangian iterations of the solve
     double g1Residual = 0.0;        ///< max |equation| / (longest edge length), after the solve

@@ -157,6 +157,7 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
         report->tiltedNormals = *tilted;
         report->foldedVertices = uint32_t(folded.size());
         report->firstFoldedVertex = folded.empty() ? 0u : folded.front();
+        report->spreadFans = tangents.spreadFans;
         report->quadraticEdges = scalars->quadraticEdges;
         report->iterations = solved.iterations;
         report->g1Residual = solved.residual;

@@ -31,6 +31,19 @@ double angleBetween(const glm::dvec3& a, const glm::dvec3& b) {
     return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
 }
 
+// The geometric normal cross(du, dv) of a sample; zero where the patch is singular (du and dv
+// parallel to rounding), which the angles below count as pi: atan2(0, 0) = 0 would pass a
+// degenerate patch corner as a perfect one.
+glm::dvec3 geometricNormal(const PatchSample& s) {
+    const glm::dvec3 n = glm::cross(s.du, s.dv);
+    return glm::length(n) > 1e-12 * glm::length(s.du) * glm::length(s.dv) ? n : glm::dvec3(0.0);
+}
+
+double normalAngle(const glm::dvec3& a, const glm::dvec3& b) {
+    if (a == glm::dvec3(0.0) || b == glm::dvec3(0.0)) return M_PI;
+    return angleBetween(a, b);
+}
+
 glm::dvec2 cornerParam(uint32_t c) {
     return c == 0 ? glm::dvec2(0, 0) : c == 1 ? glm::dvec2(1, 0) : glm::dvec2(0, 1);
 }
@@ -96,8 +109,7 @@ G1CheckReport checkG1Table(const PatchTable& table) {
             if (table.source.cornerNormals.size() == size_t(patches) * 3)
                 r.normal_max_angle_rad =
                     std::max(r.normal_max_angle_rad,
-                             angleBetween(glm::cross(s.du, s.dv),
-                                          table.source.cornerNormals[size_t(t) * 3 + k]));
+                             normalAngle(geometricNormal(s), table.source.cornerNormals[size_t(t) * 3 + k]));
         }
     }
     if (!hasEdges) return r;
@@ -120,7 +132,7 @@ G1CheckReport checkG1Table(const PatchTable& table) {
                 if (g1)
                     r.g1_max_angle_rad = std::max(
                         r.g1_max_angle_rad,
-                        angleBetween(glm::cross(sp.du, sp.dv), glm::cross(sq.du, sq.dv)));
+                        normalAngle(geometricNormal(sp), geometricNormal(sq)));
             }
             if (g1) r.g1_residual = std::max(r.g1_residual, edgeResidual(table, t, e, tq, eq));
         }

@@ -56,6 +56,9 @@ struct Tangents {
     std::vector<uint8_t> muZero;
     std::vector<uint8_t> isX;            ///< per vertex: interior, valence 4, mu = 0 on all edges
     uint32_t xCount = 0;
+    /// Vertices whose tangent directions are spread out instead of projected (a fan folded
+    /// over itself, or with a projected corner of 0 or 180 deg).
+    uint32_t spreadFans = 0;
 };
 /// Fold-free corner normals (g1_unfold.cpp): tilts, per sector, a normal that a triangle of the
 /// sector faces by less than 2 deg to the nearest one all its triangles face (mayTilt; else an

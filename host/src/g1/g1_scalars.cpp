@@ -213,22 +213,54 @@ Result<ScalarResult> computeScalars(const TriangleMesh& mesh, const MeshTopology
     const int rows = int(g.size()), cols = int(3 * out.quadraticEdges);
     Eigen::SparseMatrix<double> C(rows, cols);
     C.setFromTriplets(cTriplets.begin(), cTriplets.end());
-    Eigen::SparseMatrix<double> CCt = C * C.transpose();
-    double maxDiag = 0.0;
-    for (int i = 0; i < rows; ++i) maxDiag = std::max(maxDiag, CCt.coeff(i, i));
-    Eigen::SparseMatrix<double> reg(rows, rows);
-    reg.setIdentity();
-    CCt += (1e-14 * maxDiag) * reg;
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(CCt);
-    if (ldlt.info() != Eigen::Success)
-        return Error{"G1 construction: the X vertex compatibility system could not be factorised"};
-    Eigen::VectorXd rhs = -Eigen::Map<Eigen::VectorXd>(g.data(), rows);
-    Eigen::VectorXd delta = C.transpose() * ldlt.solve(rhs);
-    for (int it = 0; it < 3; ++it)  // iterative refinement against the regularisation
-        delta += C.transpose() * ldlt.solve(rhs - C * delta);
-    Eigen::VectorXd res = C * delta - rhs;
-    for (uint32_t e = 0; e < layout.edgeCount; ++e) {
-        if (quadIndex[e] < 0) continue;
+    // nu and lambda must stay positive along the edge (a sign change turns one patch over
+    // against the other: CGAL's cow.off got lambda_1 = -0.84 between end values 0.82 and 0.62,
+    // and normals pi apart mid-edge). Their middle coefficients are therefore kept at or above
+    // kMinMiddle x the smaller end value: a bound the least-norm change crosses fixes that
+    // unknown at the bound, and the rest is solved again (an active set; mu is free).
+    constexpr double kMinMiddle = 0.25;
+    Eigen::VectorXd fixedDelta = Eigen::VectorXd::Zero(cols);
+    Eigen::VectorXd freeMask = Eigen::VectorXd::Ones(cols);
+    Eigen::VectorXd delta = Eigen::VectorXd::Zero(cols);
+    Eigen::VectorXd res;
+    const Eigen::VectorXd rhs = -Eigen::Map<Eigen::VectorXd>(g.data(), rows);
+    std::vector<uint32_t> quadEdges;
+    for (uint32_t e = 0; e < layout.edgeCount; ++e)
+        if (quadIndex[e] >= 0) quadEdges.push_back(e);
+    for (int pass = 0; pass < 20; ++pass) {
+        const Eigen::SparseMatrix<double> CD = C * freeMask.asDiagonal();
+        Eigen::SparseMatrix<double> CCt = CD * CD.transpose();
+        double maxDiag = 0.0;
+        for (int i = 0; i < rows; ++i) maxDiag = std::max(maxDiag, CCt.coeff(i, i));
+        Eigen::SparseMatrix<double> reg(rows, rows);
+        reg.setIdentity();
+        CCt += (1e-14 * maxDiag) * reg;
+        Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(CCt);
+        if (ldlt.info() != Eigen::Success)
+            return Error{"G1 construction: the X vertex compatibility system could not be factorised"};
+        const Eigen::VectorXd target = rhs - C * fixedDelta;
+        Eigen::VectorXd freeDelta = CD.transpose() * ldlt.solve(target);
+        for (int it = 0; it < 3; ++it)  // iterative refinement against the regularisation
+            freeDelta += CD.transpose() * ldlt.solve(target - CD * freeDelta);
+        delta = fixedDelta + freeMask.cwiseProduct(freeDelta);
+        res = C * delta - rhs;
+        bool clamped = false;
+        for (uint32_t e : quadEdges) {
+            const EdgeScalars& s = out.edges[e];
+            const int q = quadIndex[e];
+            const double* ends[2] = {s.nu, s.la};
+            for (int c = 0; c < 2; ++c) {
+                const int col = 3 * q + 2 * c;  // nu_1 or lambda_1
+                const double bound = kMinMiddle * std::min(ends[c][0], ends[c][2]);
+                if (freeMask[col] == 0.0 || ends[c][1] + delta[col] >= bound) continue;
+                freeMask[col] = 0.0;
+                fixedDelta[col] = bound - ends[c][1];
+                clamped = true;
+            }
+        }
+        if (!clamped) break;
+    }
+    for (uint32_t e : quadEdges) {
         EdgeScalars& s = out.edges[e];
         s.nu[1] += delta[3 * quadIndex[e] + 0];
         s.mu[1] += delta[3 * quadIndex[e] + 1];

@@ -45,6 +45,9 @@ constexpr double kRegularisations[] = {1e-13, 1e-11, 1e-9};
 // A relative residual below which a larger regularisation is not tried.
 constexpr double kGoodEnough = 1e-11;
 constexpr int kMaxIterations = 100;
+// Slow but steady convergence may go on to this many steps, if it will reach kSlowTarget.
+constexpr int kMaxSlowIterations = 400;
+constexpr double kSlowTarget = 1e-10;
 // Largest |H delta + A^T y| / |H delta| of an accepted solution.
 constexpr double kStationarity = 1e-6;
 constexpr double kTolerance = 1e-15;
@@ -197,6 +200,9 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     // longer than it saved (the factorising stage of icosphere(5) and (6) is about 30% shorter
     // with AMD alone; METIS alone was slower still)
     ldlt.cholmod().nmethods = 1;
+    // silent: "matrix not positive definite" is a status the LU fallback below handles, and
+    // CHOLMOD printed it (on stdout) for every such mesh; failures show in ldlt.info()
+    ldlt.cholmod().print = 0;
     ldlt.cholmod().method[0].ordering = CHOLMOD_AMD;
 #else
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
@@ -228,7 +234,7 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
         // (tried: restarted GMRES with the same preconditioner; it was no faster here)
         Eigen::MatrixXd xi = Eigen::MatrixXd::Zero(n + m, 3), res = rhs;
         double best = HUGE_VAL, previous = HUGE_VAL;
-        for (int it = 0; it < kMaxIterations; ++it) {
+        for (int it = 0; it < kMaxSlowIterations; ++it) {
             xi += applyInverse(res);
             res.topRows(n) = -(H * xi.topRows(n) + At * xi.bottomRows(m));
             res.bottomRows(m) = r - A * xi.topRows(n);
@@ -250,6 +256,15 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
             // stop when refinement no longer gains (nearly dependent equations converge slowly)
             if (it % 10 == 9) {
                 if (best > 0.99 * previous) break;
+                // past kMaxIterations, go on only while the rate of the last 10 steps reaches
+                // kSlowTarget within kMaxSlowIterations (CGAL's cheese.off crawls at 0.983 per
+                // step and stood at 2.3e-9 after 100, above the builder's 1e-9; it goes on to
+                // 3.6e-10, where the rate slows further and the projection stops it)
+                if (it + 1 >= kMaxIterations) {
+                    const double rate = best / previous;
+                    const double needed = best <= kSlowTarget ? 0.0 : 10.0 * std::log(kSlowTarget / best) / std::log(rate);
+                    if (best <= kSlowTarget || it + 1 + needed > kMaxSlowIterations) break;
+                }
                 previous = best;
             }
         }

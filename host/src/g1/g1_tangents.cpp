@@ -30,6 +30,11 @@
 // 5.47e-5 R, normal error 0.40 -> 0.23 deg; icosphere(2) 9.6e-4 -> 2.2e-4 R; exact normals:
 // k = 1 to rounding; the torus grid: w = 0 everywhere, so Fitted is Arc bit for bit.
 //
+// Spread fans: where the projected directions of a vertex's fan are turned over (a fan folded
+// over itself, which no normal faces) or make a corner of ~0 or ~180 deg, they are replaced by
+// directions spread out around the normal in proportion to the triangles' corner angles
+// (spreadDegenerateFans below).
+//
 // Zero-mu edge ends and X vertices: where the two cross tangents of an edge end (the fan
 // neighbours of the edge) are within options.xVertexTolerance of opposite, they are snapped to
 // exactly opposite (never rotating a direction by more than a quarter of an adjacent corner
@@ -141,6 +146,179 @@ class FittedLengths {
     std::vector<double> eps_, umbilic_;
 };
 
+// A vertex's fan in walk order: the outgoing half-edges from vertexHalfedge, and at a boundary
+// vertex the incoming boundary edge last. slots: the edge-end index (2e or 2e+1) of each.
+struct Fan {
+    std::vector<uint32_t> slots, halfedges;
+    bool closed = false;
+};
+
+void walkFan(const MeshTopology& topo, const Layout& layout, uint32_t v, Fan& fan) {
+    auto slotOf = [&](uint32_t h, bool atOrigin) {
+        const uint32_t e = layout.edgeOf[h];
+        return 2 * e + ((layout.canonical[e] == h) == atOrigin ? 0 : 1);
+    };
+    fan.slots.clear();
+    fan.halfedges.clear();
+    fan.closed = false;
+    const uint32_t h0 = topo.vertexHalfedge[v];
+    if (h0 == kNoHalfedge) return;
+    for (uint32_t h = h0;;) {
+        fan.slots.push_back(slotOf(h, true));
+        fan.halfedges.push_back(h);
+        const uint32_t nh = topo.nextAroundOrigin(h);
+        if (nh == h0) {
+            fan.closed = true;
+            return;
+        }
+        if (nh == kNoHalfedge) {  // the incoming boundary edge closes the fan
+            const uint32_t in = MeshTopology::prev(h);
+            fan.slots.push_back(slotOf(in, false));
+            fan.halfedges.push_back(in);
+            return;
+        }
+        h = nh;
+    }
+}
+
+// Projected corners, in the vertex's tangent plane, whose sine is below this (turned over,
+// or within 0.06 deg of flat or of closed) make the fan's directions be spread out (below):
+// their alpha = 0 equation t + mu r + lambda s = 0 has r and s (nearly) parallel, so mu and
+// lambda are ~1 / sin (the CGAL demo meshes mpi_triang, ALSTOM_TEST4, hand and anchor_dense
+// have corners at exactly 180 deg and the solve got infinities).
+constexpr double kMinCornerSine = 1e-3;
+// Smallest and largest corner of a spread fan.
+const double kSpreadMinCorner = 1.0 * M_PI / 180.0, kSpreadMaxCorner = 179.0 * M_PI / 180.0;
+
+// Spreads the tangent directions of sectors whose projected corners are turned over or
+// degenerate. Projection is the right tangent rule wherever the triangles face the vertex
+// normal, and unfoldCornerNormals arranges that where it can; a fan folded over itself (no
+// direction faces all its triangles), or one with a corner of 0 or 180 deg, has no good
+// projection. There the sector's free directions (all, or those between its two fixed ones:
+// boundary edges and creases) are laid out around the normal like an exponential map: corner
+// angles proportional to the triangles' own corner angles (clamped to [1, 179] deg), filling
+// 2 pi or the angle between the fixed directions, rotated to best match the projections. Every
+// patch corner then has its interpolated normal, and the G1 equations keep the two sides of
+// every edge on the same side. Returns the number of vertices changed.
+uint32_t spreadDegenerateFans(const TriangleMesh& mesh, const MeshTopology& topo, const Layout& layout,
+                              const std::vector<glm::dvec3>& cornerNormals, std::vector<glm::dvec3>& dir) {
+    uint32_t changed = 0;
+    Fan fan;
+    std::vector<glm::dvec3> chord;
+    std::vector<uint8_t> fixed;
+    std::vector<double> alpha, beta, theta;
+    std::vector<uint8_t> clamped;
+    for (uint32_t v = 0; v < layout.vertexCount; ++v) {
+        walkFan(topo, layout, v, fan);
+        const size_t k = fan.slots.size();
+        if (k < 2) continue;
+        const size_t corners = fan.closed ? k : k - 1;
+        const glm::dvec3 p = mesh.positions[v];
+        chord.resize(k);
+        for (size_t i = 0; i < k; ++i) {
+            const uint32_t h = fan.halfedges[i];
+            const bool incoming = !fan.closed && i + 1 == k;
+            chord[i] = mesh.positions[incoming ? halfedgeOrigin(mesh, h) : halfedgeTarget(mesh, h)] - p;
+        }
+        // corner i (triangle halfedges[i] / 3) spans directions i and i + 1; a direction is fixed
+        // where the fan is open or the normal changes (a crease between two sectors)
+        fixed.assign(k, 0);
+        if (!fan.closed) fixed[0] = fixed[k - 1] = 1;
+        for (size_t i = fan.closed ? 0 : 1; i < (fan.closed ? k : k - 1); ++i)
+            if (cornerNormals[fan.halfedges[(i + k - 1) % k]] != cornerNormals[fan.halfedges[i]]) fixed[i] = 1;
+        size_t first = 0;
+        while (first < k && !fixed[first]) ++first;
+        const bool cyclic = first == k;  // one sector all round, no fixed direction
+        if (cyclic) first = 0;
+        bool vertexChanged = false;
+        for (size_t s = first;;) {
+            // the sector starting at direction s: corners s .. s + m - 1 (mod k)
+            size_t m = 0;
+            if (cyclic) m = k;
+            else {
+                do ++m;
+                while (!fixed[(s + m) % k] && m < corners);
+            }
+            const glm::dvec3 n = cornerNormals[fan.halfedges[s]];
+            glm::dvec3 e1 = dir[fan.slots[s]] - glm::dot(dir[fan.slots[s]], n) * n;
+            if (!(glm::length(e1) > 1e-12)) break;
+            e1 = glm::normalize(e1);
+            const glm::dvec3 e2 = glm::cross(n, e1);
+            auto angleOf = [&](const glm::dvec3& t) { return std::atan2(glm::dot(t, e2), glm::dot(t, e1)); };
+            theta.resize(m + 1);
+            for (size_t j = 0; j <= m; ++j) theta[j] = angleOf(dir[fan.slots[(s + j) % k]]);
+            bool degenerate = false;
+            double sum = 0.0;
+            for (size_t j = 0; j < m; ++j) {
+                const glm::dvec3 a = dir[fan.slots[(s + j) % k]], b = dir[fan.slots[(s + j + 1) % k]];
+                const double delta = std::atan2(glm::dot(glm::cross(a, b), n), glm::dot(a, b));
+                sum += delta;
+                if (!(delta > 0.0) || std::sin(delta) < kMinCornerSine) degenerate = true;
+            }
+            if (cyclic ? std::abs(sum - 2.0 * M_PI) > 1e-6 : sum >= 2.0 * M_PI) degenerate = true;
+            if (degenerate) {
+                // the angle to fill: all round, or from the first fixed direction to the last
+                double total = 2.0 * M_PI;
+                if (!cyclic) {
+                    total = theta[m] - theta[0];
+                    while (total <= 0.0) total += 2.0 * M_PI;
+                }
+                alpha.resize(m);
+                double alphaSum = 0.0;
+                for (size_t j = 0; j < m; ++j) {
+                    const glm::dvec3 a = chord[(s + j) % k], b = chord[(s + j + 1) % k];
+                    alpha[j] = std::max(1e-9, std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
+                    alphaSum += alpha[j];
+                }
+                // proportional corners, clamped (water filling: clamped corners keep their bound,
+                // the others share the rest in proportion)
+                beta.resize(m);
+                clamped.assign(m, 0);
+                const bool feasible = total >= m * kSpreadMinCorner && total <= m * kSpreadMaxCorner;
+                for (size_t pass = 0; pass <= m; ++pass) {
+                    double fixedSum = 0.0, freeAlpha = 0.0;
+                    for (size_t j = 0; j < m; ++j)
+                        if (clamped[j]) fixedSum += beta[j];
+                        else freeAlpha += alpha[j];
+                    bool more = false;
+                    for (size_t j = 0; j < m; ++j) {
+                        if (clamped[j]) continue;
+                        beta[j] = (total - fixedSum) * alpha[j] / freeAlpha;
+                        if (!feasible) continue;
+                        if (beta[j] < kSpreadMinCorner) beta[j] = kSpreadMinCorner, clamped[j] = more = true;
+                        else if (beta[j] > kSpreadMaxCorner) beta[j] = kSpreadMaxCorner, clamped[j] = more = true;
+                    }
+                    if (!more) break;
+                }
+                // rotation: a fixed first direction stays; all round, the best fit to the
+                // projections, weighted by how far each chord is from the normal
+                double phi0 = theta[0];
+                if (cyclic) {
+                    double c = 0.0, sn = 0.0, cumulative = 0.0;
+                    for (size_t j = 0; j < m; ++j) {
+                        const glm::dvec3 d = chord[(s + j) % k];
+                        const double w = glm::length(d - glm::dot(d, n) * n) / glm::length(d) + 1e-3;
+                        c += w * std::cos(theta[j] - cumulative), sn += w * std::sin(theta[j] - cumulative);
+                        cumulative += beta[j];
+                    }
+                    phi0 = std::atan2(sn, c);
+                }
+                double phi = phi0;
+                for (size_t j = 0; j < m; ++j) {
+                    if (cyclic || j > 0) dir[fan.slots[(s + j) % k]] = std::cos(phi) * e1 + std::sin(phi) * e2;
+                    phi += beta[j];
+                }
+                vertexChanged = true;
+            }
+            if (cyclic) break;
+            s = (s + m) % k;
+            if (s == first || (!fan.closed && s == k - 1)) break;
+        }
+        changed += vertexChanged;
+    }
+    return changed;
+}
+
 } // namespace
 
 Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, const Layout& layout,
@@ -171,32 +349,16 @@ Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, con
     tg.muZero.assign(2 * layout.edgeCount, 0);
     tg.isX.assign(layout.vertexCount, 0);
     const double cosTol = std::cos(options.xVertexTolerance);
-    auto slotOf = [&](uint32_t h, bool atOrigin) {
-        const uint32_t e = layout.edgeOf[h];
-        return 2 * e + ((layout.canonical[e] == h) == atOrigin ? 0 : 1);
-    };
     auto isG1 = [&](uint32_t h) { return topo.twin[h] != kNoHalfedge && !creases[h]; };
-    std::vector<uint32_t> slots, halfedges;
+    tg.spreadFans = spreadDegenerateFans(mesh, topo, layout, cornerNormals, dir);
+    Fan fan;
     std::vector<uint8_t> snapped;
     for (uint32_t v = 0; v < layout.vertexCount; ++v) {
-        const uint32_t h0 = topo.vertexHalfedge[v];
-        if (h0 == kNoHalfedge) continue;
-        slots.clear();
-        halfedges.clear();
-        bool closed = false;
-        for (uint32_t h = h0;;) {
-            slots.push_back(slotOf(h, true));
-            halfedges.push_back(h);
-            const uint32_t nh = topo.nextAroundOrigin(h);
-            if (nh == h0) { closed = true; break; }
-            if (nh == kNoHalfedge) {  // the incoming boundary edge closes the fan
-                const uint32_t in = MeshTopology::prev(h);
-                slots.push_back(slotOf(in, false));
-                halfedges.push_back(in);
-                break;
-            }
-            h = nh;
-        }
+        walkFan(topo, layout, v, fan);
+        const std::vector<uint32_t>& slots = fan.slots;
+        const std::vector<uint32_t>& halfedges = fan.halfedges;
+        const bool closed = fan.closed;
+        if (slots.empty()) continue;
         const size_t k = slots.size();
         snapped.assign(k, 0);
         int zeroCount = 0;
@@ -208,6 +370,10 @@ Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, con
             glm::dvec3& dp = dir[slots[ip]];
             const double c = -glm::dot(dm, dp);
             if (c < cosTol) continue;
+            // at a valence-3 vertex the two cross tangents bound the third corner: opposite
+            // ones would make it flat (a degenerate patch corner; the 170.5 deg corner of
+            // CGAL's helmet.off got snapped to 180 and its patch normal flipped)
+            if (closed && k == 3) continue;
             // a neighbour that is a boundary or crease edge has a fixed direction
             const bool freeM = (closed || im != 0) && isG1(halfedges[im]) && !snapped[im];
             const bool freeP = (closed || ip + 1 != k) && isG1(halfedges[ip]) && !snapped[ip];

@@ -13,8 +13,9 @@
 // nearest point of one cap) that every triangle of the sector faces. Normals from the file are the user's
 // data and are not changed: an error names the vertex and the triangle. A sector whose
 // triangles face no common direction (a fan folded over itself: 15 of the CGAL demo meshes we
-// tried have one) keeps its estimate and is reported (G1BuildReport::foldedVertices): its patches fold
-// there, and `quintess check` shows it. Splitting such fans with creases at their sharpest edges
+// tried have one) keeps its estimate and is reported (G1BuildReport::foldedVertices); the tangent
+// rule spreads its directions out around that normal (g1_tangents.cpp), so the patches twist
+// but do not turn over. Splitting such fans with creases at their sharpest edges
 // was tried: the crease tangents (the intersection of two planes more than 90 deg apart) then
 // run sideways and fold the corners anyway.
 #include <cmath>
