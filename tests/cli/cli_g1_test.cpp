@@ -162,15 +162,19 @@ TEST(G1Cli, FoldedFansAreSpreadAndWarned) {
     expectExactG1(checkJson(out));
 }
 
-TEST(G1Cli, FactorisationFallbackIsQuiet) {
+TEST(G1Cli, FactorisationFallbackIsQuietAndFarPointsAreWarned) {
     // mpi_triang.off's first factorisation is not positive definite (the LU fallback takes over);
     // CHOLMOD printed a warning line per attempt (on stdout, before the one line quintess g1 prints)
     const fs::path out = tmpFile("mpi_triang.qtp");
     const CliResult r = runQuintess("g1 '" + data("meshes/cgal_mpi_triang.off") + "' -o '" + out.string() + "'");
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_EQ(r.err, "");
+    EXPECT_EQ(r.err.find("CHOLMOD"), std::string::npos) << r.err;
     EXPECT_EQ(r.out.find("CHOLMOD"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.rfind("wrote 180 patches", 0), 0u) << r.out;
+    // its cap and needle triangles fling a control point 38 edge lengths away: a warning that
+    // names the patch (the one line on stderr)
+    EXPECT_EQ(r.err, "quintess g1: warning: patch 166 (vertices 87 83 86) has a control point 38.1 edge lengths "
+                     "from its triangle (needle or cap triangles, or a fold, nearby)\n");
 }
 
 TEST(G1Cli, CreaseAngleSplitsNormalsAndKeepsC0) {

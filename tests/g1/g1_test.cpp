@@ -456,6 +456,10 @@ TEST(G1Build, CgalMeshesWithDegenerateFans) {
         if (c.spread) {
             EXPECT_GT(b.build.spreadFans, 0u) << c.name;
         }
+        EXPECT_NEAR(b.build.maxExcursion, b.check.max_excursion, 1e-9) << c.name;
+        if (std::string(c.name) == "cgal_mpi_triang.off") {
+            EXPECT_EQ(b.build.maxExcursionPatch, 166u);  // next to the 179.93 and 0.07 deg corners
+        }
     }
 }
 

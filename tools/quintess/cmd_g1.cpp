@@ -19,6 +19,11 @@
 
 namespace quintess::cli {
 
+namespace {
+// quintess g1 warns above this max excursion (edge lengths); the test meshes stay below 0.75
+constexpr double kExcursionWarning = 2.0;
+} // namespace
+
 void addG1Command(CLI::App& app, int& exitCode) {
     struct Args {
         std::string mesh, output, normals = "auto", tangentLengths = "auto";
@@ -85,6 +90,15 @@ void addG1Command(CLI::App& app, int& exitCode) {
                          "estimated normal, so the patches twist there (see quintess check)\n",
                          report.foldedVertices, report.firstFoldedVertex);
         std::printf("\n");
+        // Far-flung control points are legal (the surface is still G1) but rarely what the user
+        // wants; they come from needle and cap triangles and folds (docs/CONCEPTS.md)
+        if (report.maxExcursion > kExcursionWarning) {
+            const auto& tri = mesh->triangles[report.maxExcursionPatch];
+            std::fprintf(stderr,
+                         "quintess g1: warning: patch %u (vertices %u %u %u) has a control point %.1f edge "
+                         "lengths from its triangle (needle or cap triangles, or a fold, nearby)\n",
+                         report.maxExcursionPatch, tri[0], tri[1], tri[2], report.maxExcursion);
+        }
         exitCode = 0;
     });
 }

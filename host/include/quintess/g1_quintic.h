@@ -100,6 +100,7 @@ struct G1BuildReport {
     uint32_t iterations = 0;        ///< augmented-Lagrangian iterations of the solve
     double g1Residual = 0.0;        ///< max |equation| / (longest edge length), after the solve
     double maxExcursion = 0.0;      ///< see the vocabulary above
+    uint32_t maxExcursionPatch = 0; ///< the patch (triangle) where it is reached
     double maxCorrection = 0.0;     ///< max |inner point - default| / longest edge of its patch
     double thinPlateEnergy = 0.0;   ///< sum over patches of the integral of |Hessian|^2 (x, y, z)
 };

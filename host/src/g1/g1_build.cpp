@@ -120,6 +120,7 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
     table.source.cornerNormals = normals;
     table.source.cornerVertices.resize(size_t(layout.faceCount) * 3);
     double maxCorrection = 0.0, maxExcursion = 0.0, energy = 0.0;
+    uint32_t maxExcursionPatch = 0;
     for (uint32_t t = 0; t < layout.faceCount; ++t) {
         const auto& tri = mesh.triangles[t];
         const glm::dvec3 c[3] = {mesh.positions[tri[0]], mesh.positions[tri[1]],
@@ -134,7 +135,8 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
             table.controlIndices[size_t(t) * 21 + l] = g;
             local[l] = solved.points[g];
             const glm::dvec3 flat = (double(b.n[0]) * c[0] + double(b.n[1]) * c[1] + double(b.n[2]) * c[2]) / 5.0;
-            maxExcursion = std::max(maxExcursion, glm::length(local[l] - flat) / longest);
+            const double excursion = glm::length(local[l] - flat) / longest;
+            if (excursion > maxExcursion) maxExcursion = excursion, maxExcursionPatch = t;
             maxCorrection = std::max(maxCorrection, glm::length(local[l] - points[g]) / longest);
         }
         for (int a = 0; a < 21; ++a)
@@ -162,6 +164,7 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
         report->iterations = solved.iterations;
         report->g1Residual = solved.residual;
         report->maxExcursion = maxExcursion;
+        report->maxExcursionPatch = maxExcursionPatch;
         report->maxCorrection = maxCorrection;
         report->thinPlateEnergy = energy;
     }
