@@ -266,6 +266,7 @@ TEST(G1Build, CreasedCube) {
     uint32_t creaseEdges = 0;
     for (const PatchEdge& e : b.table.edges) creaseEdges += (e.flags & kEdgeCrease) ? 1 : 0;
     EXPECT_EQ(creaseEdges, 24u);  // 12 cube edges, seen from both sides
+    EXPECT_EQ(b.build.creaseKinks, 0u);  // three creases meet at each corner, 90 deg apart
     // the face diagonals are G1 and the faces stay flat
     for (const glm::dvec4& p : b.table.controlPoints)
         EXPECT_NEAR(std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}), 1.0, 1e-12);
@@ -460,6 +461,27 @@ TEST(G1Build, CgalMeshesWithDegenerateFans) {
         if (std::string(c.name) == "cgal_mpi_triang.off") {
             EXPECT_EQ(b.build.maxExcursionPatch, 166u);  // next to the 179.93 and 0.07 deg corners
         }
+    }
+}
+
+// Creases at 50 deg on CGAL's tripod and cactus: at some vertices a crease passes through with a
+// kink (two sectors, so collinear crease tangents n1 x n2) around a one-triangle sector with a
+// 94 deg corner, or both chords on one side of the crease line (the sectors wound round twice).
+// The corner turned singular and its normal flipped (normal and G1 angles of pi); such vertices
+// now get one normal, and the surface is exactly G1 off the creases and C0 along them.
+TEST(G1Build, KinkedCreases) {
+    for (const char* name : {"cgal_tripod.off", "cgal_cactus.off"}) {
+        Result<TriangleMesh> mesh = readMesh(std::string(QUINTESS_TEST_DATA_DIR "/meshes/") + name);
+        ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+        G1Options options;
+        options.creaseAngleDegrees = 50.0;
+        std::printf("    %s (%zu triangles):\n", name, mesh->triangles.size());
+        const Built b = buildOrDie(*mesh, options);
+        expectExactG1(b);
+        EXPECT_GT(b.build.creaseKinks, 0u) << name;
+        uint32_t creaseEdges = 0;
+        for (const PatchEdge& e : b.table.edges) creaseEdges += (e.flags & kEdgeCrease) ? 1 : 0;
+        EXPECT_GT(creaseEdges, 0u) << name;
     }
 }
 

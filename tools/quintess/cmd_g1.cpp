@@ -81,6 +81,8 @@ void addG1Command(CLI::App& app, int& exitCode) {
         if (report.tiltedNormals)
             std::printf(", %u vertex normals tilted so that no triangle faces away from them",
                         report.tiltedNormals);
+        if (report.creaseKinks)
+            std::printf(", %u crease vertices given one normal (kinked creases)", report.creaseKinks);
         if (report.spreadFans)
             std::printf(", %u vertex fans with tangents spread out", report.spreadFans);
         if (report.foldedVertices)

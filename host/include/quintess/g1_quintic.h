@@ -96,6 +96,9 @@ struct G1BuildReport {
     uint32_t spreadFans = 0;        ///< vertices whose tangent directions are spread out around
                                     ///< the normal instead of projected from the edges: folded
                                     ///< fans and fans with a projected corner of ~0 or ~180 deg
+    uint32_t creaseKinks = 0;       ///< crease vertices given one normal on all their corners:
+                                    ///< some sector's crease tangents were out of its reach (a
+                                    ///< kink: collinear tangents around a 94 deg corner)
     uint32_t quadraticEdges = 0;    ///< edges with quadratic scalar functions
     uint32_t iterations = 0;        ///< augmented-Lagrangian iterations of the solve
     double g1Residual = 0.0;        ///< max |equation| / (longest edge length), after the solve

@@ -2,6 +2,7 @@
 // shared/MATH.md), in order:
 //   1. topology, crease edges, corner normals                    (host/src/mesh)
 //      made fold-free: no triangle faces away from its corners    (g1_unfold.cpp)
+//      one normal at crease vertices whose sectors cannot hold a fan (g1_kinks.cpp)
 //   2. tangent points and X vertices                             (g1_tangents.cpp)
 //   3. default control points: elevated cubic (PN-like) patches  (g1_defaults.cpp)
 //   4. scalar functions nu, mu, lambda per interior edge         (g1_scalars.cpp)
@@ -43,6 +44,7 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
     const Result<uint32_t> tilted =
         unfoldCornerNormals(mesh, topo, creases, estimated, normals, estimated ? &folded : nullptr);
     if (!tilted) return tilted.error();
+    const uint32_t kinks = estimated ? mergeKinkedCreaseSectors(mesh, topo, normals) : 0u;
 
     if (options.progress) options.progress("tangents", 0.0);
     const Layout layout = makeLayout(mesh, topo);
@@ -160,6 +162,7 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
         report->foldedVertices = uint32_t(folded.size());
         report->firstFoldedVertex = folded.empty() ? 0u : folded.front();
         report->spreadFans = tangents.spreadFans;
+        report->creaseKinks = kinks;
         report->quadraticEdges = scalars->quadraticEdges;
         report->iterations = solved.iterations;
         report->g1Residual = solved.residual;

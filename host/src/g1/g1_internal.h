@@ -69,6 +69,12 @@ Result<uint32_t> unfoldCornerNormals(const TriangleMesh& mesh, const MeshTopolog
                                      std::vector<glm::dvec3>& normals,
                                      std::vector<uint32_t>* foldedVertices = nullptr);
 
+/// Kinked creases (g1_kinks.cpp): a crease vertex where some sector's two crease tangents
+/// (n1 x n2) are not 1 to 179 deg per corner apart gets one normal, the angle-weighted normal
+/// of its whole fan, on all its corners. Returns the number of such vertices.
+uint32_t mergeKinkedCreaseSectors(const TriangleMesh& mesh, const MeshTopology& topo,
+                                  std::vector<glm::dvec3>& normals);
+
 /// `referenceNormals`: per corner, the sphere-exact normals of the Fitted length rule; empty for
 /// the Arc rule.
 Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, const Layout& layout,
