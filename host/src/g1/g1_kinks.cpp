@@ -75,7 +75,7 @@ uint32_t mergeKinkedCreaseSectors(const TriangleMesh& mesh, const MeshTopology& 
                 t = glm::cross(normals[halfedges[(i + k - 1) % k]], normals[halfedges[i]]);
                 if (glm::dot(t, chord[i]) < 0.0) t = -t;
             } else {
-                t = chord[i] - glm::dot(chord[i], sectorNormal) * sectorNormal;
+                t = (chord[i] - glm::dot(chord[i], sectorNormal) * sectorNormal) / glm::length(chord[i]);
             }
             return t;
         };
@@ -107,7 +107,7 @@ uint32_t mergeKinkedCreaseSectors(const TriangleMesh& mesh, const MeshTopology& 
             const double len = glm::length(f);
             if (len > 0.0) sum += std::atan2(len, glm::dot(a, b)) * f / len;
         }
-        if (!(glm::length(sum) > 1e-12 * glm::length(chord[0]) * glm::length(chord[0]))) continue;
+        if (!(glm::length(sum) > 1e-12)) continue;  // (a sum of unit normals times angles)
         const glm::dvec3 n = glm::normalize(sum);
         for (size_t i = 0; i < corners; ++i) normals[halfedges[i]] = n;
         ++merged;
