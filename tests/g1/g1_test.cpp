@@ -230,6 +230,39 @@ TEST(G1Build, PerturbedSphere) {
     expectExactG1(b);
 }
 
+// Heavy noise on a unit icosphere(2) (edges ~0.27 long; offsets up to 0.1 and 0.2 per
+// coordinate) folds fans over themselves and makes cap and needle corners and kinked creases:
+// every seed must still be exactly G1, with and without creases at 40 deg. Measured: G1 <= 3e-12
+// rad, excursion up to 5.1 edge lengths at 0.2.
+TEST(G1Build, HeavilyPerturbedSpheres) {
+    int built = 0;
+    for (uint32_t seed = 1; seed <= 12; ++seed)
+        for (double amount : {0.1, 0.2})
+            for (double crease : {-1.0, 40.0}) {
+                TriangleMesh mesh = makeIcosphere(2);
+                perturbVertices(mesh, amount, seed);
+                G1Options options;
+                options.creaseAngleDegrees = crease;
+                G1BuildReport report;
+                Result<PatchTable> r = buildG1Patches(mesh, options, &report);
+                if (!r.ok()) {
+                    ADD_FAILURE() << "seed " << seed << " amount " << amount << " crease " << crease << ": "
+                                  << r.error().message;
+                    continue;
+                }
+                const G1CheckReport c = checkG1Table(*r);
+                EXPECT_LE(c.g1_max_angle_rad, kG1Angle) << seed << " " << amount << " " << crease;
+                EXPECT_LE(c.normal_max_angle_rad, kNormal) << seed << " " << amount << " " << crease;
+                EXPECT_LE(c.c0_max_gap, kC0Gap);
+                std::printf("    seed %2u amount %.1f crease %4.0f: g1 %.1e normal %.1e excursion %.2f spread %u "
+                            "kinks %u folded %u\n", seed, amount, crease, c.g1_max_angle_rad,
+                            c.normal_max_angle_rad, c.max_excursion, report.spreadFans, report.creaseKinks,
+                            report.foldedVertices);
+                ++built;
+            }
+    EXPECT_EQ(built, 48);
+}
+
 TEST(G1Build, Valence3And64And360Fans) {
     for (uint32_t valence : {3u, 64u, 360u}) {
         Built b = buildOrDie(makeFan(valence, 2, 0.3));
