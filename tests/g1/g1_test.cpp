@@ -263,6 +263,28 @@ TEST(G1Build, HeavilyPerturbedSpheres) {
     EXPECT_EQ(built, 48);
 }
 
+// Two of 2880 fuzzed meshes (grids, tori, fans, icospheres; offsets up to 4 cells; three normal
+// modes; creases at 20 and 60 deg) that were not G1: a boundary fan folded over itself, whose two
+// boundary edges projected onto nearly one direction (the boundary directions may now turn), and
+// a valence-4 vertex with only one pair of cross tangents snapped opposite (a singular twist
+// system without the X treatment: snapping is now all four or none).
+TEST(G1Build, HeavilyPerturbedGrids) {
+    struct Case {
+        uint32_t seed;
+        double amount;
+        NormalMode normals;
+    };
+    for (const Case& c : {Case{2, 1.0, NormalMode::Area}, Case{2, 1.0, NormalMode::Loop},
+                          Case{9, 0.6, NormalMode::Angle}}) {
+        TriangleMesh mesh = makeGrid(6, 6, GridDiagonals::Alternating);
+        perturbVertices(mesh, c.amount, c.seed);
+        G1Options options;
+        options.normals = c.normals;
+        std::printf("    seed %u amount %.1f:\n", c.seed, c.amount);
+        expectExactG1(buildOrDie(mesh, options), 3.0);  // measured 1.97, 1.65, 2.80
+    }
+}
+
 TEST(G1Build, Valence3And64And360Fans) {
     for (uint32_t valence : {3u, 64u, 360u}) {
         Built b = buildOrDie(makeFan(valence, 2, 0.3));

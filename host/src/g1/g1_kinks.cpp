@@ -86,14 +86,17 @@ uint32_t mergeKinkedCreaseSectors(const TriangleMesh& mesh, const MeshTopology& 
             size_t m = 0;
             do ++m;
             while (!fixed[(s + m) % k] && m < corners);
+            // (a sector that ends at a boundary edge can always hold its fan: the tangent
+            // rule may turn that edge's direction, g1_tangents.cpp)
+            const bool boundaryEnd = !closed && (s == 0 || s + m == k - 1);
             const glm::dvec3 n = normals[halfedges[s]];
             const glm::dvec3 a = tangentAt(s, n), b = tangentAt((s + m) % k, n);
             double angle = std::atan2(glm::dot(glm::cross(a, b), n), glm::dot(a, b));
             if (angle <= 0.0) angle += 2.0 * M_PI;
             // (a sector never spans a full turn: two sectors whose crease tangents coincide, both
             // chords on one side of the crease line, each did: cactus.off)
-            if (!(glm::length(a) > 1e-12 && glm::length(b) > 1e-12) || angle < double(m) * kMinCorner ||
-                angle > std::min(double(m) * kMaxCorner, 2.0 * M_PI - kMinCorner))
+            if (!boundaryEnd && (!(glm::length(a) > 1e-12 && glm::length(b) > 1e-12) || angle < double(m) * kMinCorner ||
+                                 angle > std::min(double(m) * kMaxCorner, 2.0 * M_PI - kMinCorner)))
                 kinked = true;
             s = (s + m) % k;
             if (kinked || s == first || (!closed && s == k - 1)) break;

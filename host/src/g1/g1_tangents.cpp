@@ -270,6 +270,18 @@ uint32_t spreadDegenerateFans(const TriangleMesh& mesh, const MeshTopology& topo
                     alpha[j] = std::max(1e-9, std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
                     alphaSum += alpha[j];
                 }
+                // A boundary edge's direction is fixed only by its projection (it has no G1
+                // condition, and its curve belongs to one patch): where the projected angle
+                // between the sector's ends is out of its corners' reach (a boundary fan folded
+                // over itself, both boundary edges projected onto nearly one direction), such an
+                // end moves, and the sector spans its triangles' own angle instead.
+                const bool startFree = !fan.closed && s == 0, endFree = !fan.closed && s + m == k - 1;
+                const double maxTotal = std::min(m * kSpreadMaxCorner, 2.0 * M_PI - kSpreadMinCorner);
+                const bool reachable = total >= m * kSpreadMinCorner && total <= maxTotal;
+                if (!cyclic && !reachable && (startFree || endFree))
+                    total = std::clamp(alphaSum, m * kSpreadMinCorner, maxTotal);
+                const bool moveStart = !cyclic && !reachable && startFree;
+                const bool moveEnd = !cyclic && !reachable && endFree;
                 // proportional corners, clamped (water filling: clamped corners keep their bound,
                 // the others share the rest in proportion)
                 beta.resize(m);
@@ -293,20 +305,23 @@ uint32_t spreadDegenerateFans(const TriangleMesh& mesh, const MeshTopology& topo
                 // rotation: a fixed first direction stays; all round, the best fit to the
                 // projections, weighted by how far each chord is from the normal
                 double phi0 = theta[0];
-                if (cyclic) {
+                if (moveStart && !moveEnd) {  // the end stays
+                    phi0 = theta[m] - total;
+                } else if (cyclic || moveStart) {
                     double c = 0.0, sn = 0.0, cumulative = 0.0;
-                    for (size_t j = 0; j < m; ++j) {
+                    for (size_t j = 0; j < (cyclic ? m : m + 1); ++j) {
                         const glm::dvec3 d = chord[(s + j) % k];
                         const double w = glm::length(d - glm::dot(d, n) * n) / glm::length(d) + 1e-3;
                         c += w * std::cos(theta[j] - cumulative), sn += w * std::sin(theta[j] - cumulative);
-                        cumulative += beta[j];
+                        if (j < m) cumulative += beta[j];
                     }
                     phi0 = std::atan2(sn, c);
                 }
                 double phi = phi0;
-                for (size_t j = 0; j < m; ++j) {
-                    if (cyclic || j > 0) dir[fan.slots[(s + j) % k]] = std::cos(phi) * e1 + std::sin(phi) * e2;
-                    phi += beta[j];
+                for (size_t j = 0; j <= m; ++j) {
+                    const bool free = cyclic ? j < m : (j > 0 && j < m) || (j == 0 && moveStart) || (j == m && moveEnd);
+                    if (free) dir[fan.slots[(s + j) % k]] = std::cos(phi) * e1 + std::sin(phi) * e2;
+                    if (j < m) phi += beta[j];
                 }
                 vertexChanged = true;
             }
@@ -361,6 +376,9 @@ Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, con
         if (slots.empty()) continue;
         const size_t k = slots.size();
         snapped.assign(k, 0);
+        glm::dvec3 before[4];
+        if (closed && k == 4)
+            for (size_t i = 0; i < 4; ++i) before[i] = dir[slots[i]];
         int zeroCount = 0;
         for (size_t i = 0; i < k; ++i) {
             if (!closed && (i == 0 || i + 1 == k)) continue;  // boundary edges: no G1 condition
@@ -409,6 +427,15 @@ Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, con
         if (closed && k == 4 && zeroCount == 4) {
             tg.isX[v] = 1;
             ++tg.xCount;
+        } else if (closed && k == 4 && zeroCount > 0) {
+            // Half an X: one pair of cross tangents snapped opposite makes the product of the
+            // four lambdas 1, so the vertex's twist system is singular like an X vertex's, but
+            // without the X compatibility treatment; the G1 equations were then inconsistent
+            // (a heavily perturbed grid, 1 of 2880 fuzzed meshes). All four or none: undone.
+            for (size_t i = 0; i < 4; ++i) {
+                dir[slots[i]] = before[i];
+                tg.muZero[slots[i]] = 0;
+            }
         }
     }
 
