@@ -299,6 +299,31 @@ TEST(Normals, LoopOnPole64IsOutwardAndPerpendicularToTheBoundaryCurve) {
     EXPECT_LT(worstDeviation, 8 * M_PI / 180);  // measured 6.0 degrees
 }
 
+// At vertex 0 of CGAL's corner_with_sharp_edge.off OpenSubdiv's two Loop limit tangents are
+// parallel (no tangent plane from the masks); that was an error, and now the corner takes the
+// angle-weighted normal of its sector. Elsewhere the Loop normals are untouched.
+TEST(Normals, LoopFallsBackToAngleWeightedWhereTheLimitTangentsAreParallel) {
+    auto m = readMesh(QUINTESS_TEST_DATA_DIR "/meshes/cgal_corner_with_sharp_edge.off");
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    auto topo = buildTopology(*m);
+    ASSERT_TRUE(topo.ok());
+    auto loop = computeCornerNormals(*m, *topo, NormalMode::Loop, {});
+    ASSERT_TRUE(loop.ok()) << loop.error().message;
+    auto angle = computeCornerNormals(*m, *topo, NormalMode::Angle, {});
+    ASSERT_TRUE(angle.ok());
+    int atZero = 0, differ = 0;
+    for (size_t c = 0; c < loop->size(); ++c) {
+        if (m->triangles[c / 3][c % 3] == 0) {
+            ++atZero;
+            EXPECT_LT(glm::length((*loop)[c] - (*angle)[c]), 1e-12) << c;
+        } else if (glm::length((*loop)[c] - (*angle)[c]) > 1e-6) {
+            ++differ;
+        }
+    }
+    EXPECT_GT(atZero, 0);
+    EXPECT_GT(differ, 0);  // the other vertices keep their Loop normals
+}
+
 TEST(Normals, ModeNamesRoundTrip) {
     for (NormalMode m : {NormalMode::Auto, NormalMode::File, NormalMode::Angle, NormalMode::Area, NormalMode::Loop,
                          NormalMode::Sphere}) {

@@ -112,15 +112,37 @@ Result<std::vector<glm::dvec3>> loopCornerNormals(const TriangleMesh& mesh, cons
         if (sectorNormal.empty()) return Error{meshPrefix(mesh) + "OpenSubdiv could not build the creased Loop topology"};
     }
 
+    // Where the two limit tangents are parallel (their cross product vanishes: the apex of
+    // CGAL's mask_cone.off, vertex 0 of corner_with_sharp_edge.off) the limit surface has no
+    // tangent plane from these masks; the sector's angle-weighted normal stands in.
     std::vector<glm::dvec3> normals(cornerCount);
+    std::vector<glm::dvec3> fallback;  // per sector, summed on first use
     for (size_t corner = 0; corner < cornerCount; ++corner) {
         const uint32_t v = mesh.triangles[corner / 3][corner % 3];
         const glm::dvec3 n = sectorsOfVertex[v] > 1 ? sectorNormal[sector[corner]] : vertexNormal[densePoint[v]];
         const double len = glm::length(n);
-        if (!(len > 0.0) || !std::isfinite(len))
+        if (len > 0.0 && std::isfinite(len)) {
+            normals[corner] = n / len;
+            continue;
+        }
+        if (fallback.empty()) {
+            fallback.assign(sectorCount, glm::dvec3(0.0));
+            for (size_t c = 0; c < cornerCount; ++c) {
+                const auto& tri = mesh.triangles[c / 3];
+                const glm::dvec3 p = mesh.positions[tri[c % 3]];
+                const glm::dvec3 a = mesh.positions[tri[(c + 1) % 3]] - p, b = mesh.positions[tri[(c + 2) % 3]] - p;
+                const glm::dvec3 f = glm::cross(a, b);
+                const double fl = glm::length(f);
+                if (fl > 0.0) fallback[sector[c]] += std::atan2(fl, glm::dot(a, b)) * f / fl;
+            }
+        }
+        const glm::dvec3 m = fallback[sector[corner]];
+        const double ml = glm::length(m);
+        if (!(ml > 0.0) || !std::isfinite(ml))
             return Error{meshPrefix(mesh) + "the Loop limit tangents at vertex " + std::to_string(v) +
-                         " are parallel (at " + describeTriangle(mesh, uint32_t(corner / 3)) + ")"};
-        normals[corner] = n / len;
+                         " are parallel and its triangle normals cancel out (at " +
+                         describeTriangle(mesh, uint32_t(corner / 3)) + ")"};
+        normals[corner] = m / ml;
     }
     return normals;
 }
