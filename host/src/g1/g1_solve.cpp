@@ -40,8 +40,11 @@ namespace {
 // Regularisations eps of the KKT system, relative to the mean diagonal of H, in the order they
 // are tried (see `attempt` below). With 1e-10 alone, sphere966 hit the 100-step cap at G1 angle
 // 3e-10 rad; 1e-13 reaches 4e-12 rad. 1e-15 factorises too inaccurately: the constraints are met
-// but the minimum is not (the stationarity check below catches that).
-constexpr double kRegularisations[] = {1e-13, 1e-11, 1e-9};
+// but the minimum is not (the stationarity check below catches that). 1e-10 sits between 1e-11
+// and 1e-9 for ill-conditioned systems where 1e-11 factorises too inaccurately and 1e-9
+// converges too slowly (CGAL's anchor_dense.off with Loop normals: 1.3e-9 after 100 steps at
+// 1e-9, 9.6e-11 after 220 at 1e-10).
+constexpr double kRegularisations[] = {1e-13, 1e-11, 1e-10, 1e-9};
 // A relative residual below which a larger regularisation is not tried.
 constexpr double kGoodEnough = 1e-11;
 constexpr int kMaxIterations = 100;
