@@ -6,7 +6,7 @@
 // per side: fine where the crease runs straight on, but at a kink each sector's corners must
 // fill a half turn between them. A one-triangle sector with a 94 deg corner (CGAL's tripod.off
 // at --crease-angle 50) got a corner of 180 deg, a singular patch corner with a flipped
-// normal; 28 of the CGAL demo meshes had such vertices at 50 deg. More crease edges have the
+// normal; about 30 of the CGAL demo meshes had such vertices at 50 deg. More crease edges have the
 // same problem wherever the angle between a sector's two crease tangents is out of reach of its
 // corners, and so do crease tangents that make the sectors wind round twice.
 //
