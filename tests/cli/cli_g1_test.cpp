@@ -177,6 +177,16 @@ TEST(G1Cli, FactorisationFallbackIsQuietAndFarPointsAreWarned) {
                      "from its triangle (needle or cap triangles, or a fold, nearby)\n");
 }
 
+TEST(G1Cli, KinkedCreasesAreReported) {
+    // CGAL's tripod.off at 50 deg: three crease vertices whose sectors cannot hold a fan
+    const fs::path out = tmpFile("tripod.qtp");
+    const CliResult r = runQuintess("g1 '" + data("meshes/cgal_tripod.off") + "' -o '" + out.string() +
+                                    "' --crease-angle 50");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find(", 3 crease vertices given one normal (kinked creases)"), std::string::npos) << r.out;
+    expectExactG1(checkJson(out));
+}
+
 TEST(G1Cli, CreaseAngleSplitsNormalsAndKeepsC0) {
     // loop_pole64 is a cone-like fan: at 20 degrees some edges become creases
     const fs::path smooth = tmpFile("pole.qtp"), creased = tmpFile("pole_crease.qtp");
