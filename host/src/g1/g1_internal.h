@@ -69,6 +69,27 @@ Result<uint32_t> unfoldCornerNormals(const TriangleMesh& mesh, const MeshTopolog
                                      std::vector<glm::dvec3>& normals,
                                      std::vector<uint32_t>* foldedVertices = nullptr);
 
+/// A vertex's fan in walk order from vertexHalfedge (g1_fan.cpp): the outgoing half-edges and,
+/// at a boundary vertex, the incoming boundary edge last; chords[i] runs from the vertex to the
+/// other end of edge i. Corner i (triangle halfedges[i] / 3, corner normal
+/// normals[halfedges[i]]) lies between directions i and i + 1 (mod size() when closed).
+/// Empty for an unreferenced vertex.
+struct VertexFan {
+    std::vector<uint32_t> halfedges;
+    std::vector<glm::dvec3> chords;
+    bool closed = false;
+    size_t size() const { return halfedges.size(); }
+    size_t corners() const { return closed ? size() : size() - 1; }
+    /// Direction i is the incoming boundary edge (halfedges[i] ends at the vertex).
+    bool incoming(size_t i) const { return !closed && i + 1 == size(); }
+};
+void walkFan(const TriangleMesh& mesh, const MeshTopology& topo, uint32_t v, VertexFan& fan);
+/// fixed[i] = 1 where a sector of the fan ends at direction i: a boundary edge, or a crease
+/// between two sectors (the corner normals on its two sides differ). Returns the number of
+/// crease directions.
+size_t fanSectorEnds(const VertexFan& fan, const std::vector<glm::dvec3>& cornerNormals,
+                     std::vector<uint8_t>& fixed);
+
 /// Kinked creases (g1_kinks.cpp): a crease vertex where some sector's two crease tangents
 /// (n1 x n2) are not 1 to 179 deg per corner apart gets one normal, the angle-weighted normal
 /// of its whole fan, on all its corners. Returns the number of such vertices.

@@ -30,44 +30,15 @@ const double kMinCorner = 1.0 * M_PI / 180.0, kMaxCorner = 179.0 * M_PI / 180.0;
 uint32_t mergeKinkedCreaseSectors(const TriangleMesh& mesh, const MeshTopology& topo,
                                   std::vector<glm::dvec3>& normals) {
     uint32_t merged = 0;
-    std::vector<uint32_t> halfedges;
-    std::vector<glm::dvec3> chord;
+    VertexFan fan;
     std::vector<uint8_t> fixed;
     for (uint32_t v = 0; v < mesh.positions.size(); ++v) {
-        const uint32_t h0 = topo.vertexHalfedge[v];
-        if (h0 == kNoHalfedge) continue;
-        // the fan in walk order; at a boundary vertex the incoming boundary edge last
-        halfedges.clear();
-        bool closed = false;
-        for (uint32_t h = h0;;) {
-            halfedges.push_back(h);
-            const uint32_t nh = topo.nextAroundOrigin(h);
-            if (nh == h0) {
-                closed = true;
-                break;
-            }
-            if (nh == kNoHalfedge) {
-                halfedges.push_back(MeshTopology::prev(h));
-                break;
-            }
-            h = nh;
-        }
-        const size_t k = halfedges.size(), corners = closed ? k : k - 1;
-        const glm::dvec3 p = mesh.positions[v];
-        chord.resize(k);
-        for (size_t i = 0; i < k; ++i) {
-            const uint32_t h = halfedges[i];
-            const bool incoming = !closed && i + 1 == k;
-            chord[i] = mesh.positions[incoming ? halfedgeOrigin(mesh, h) : halfedgeTarget(mesh, h)] - p;
-        }
-        // corner i lies between directions i and i + 1; direction i is a crease between two
-        // sectors where the corner normals on its two sides differ
-        fixed.assign(k, 0);
-        size_t creaseCount = 0;
-        for (size_t i = closed ? 0 : 1; i < (closed ? k : k - 1); ++i)
-            if (normals[halfedges[(i + k - 1) % k]] != normals[halfedges[i]]) fixed[i] = 1, ++creaseCount;
-        if (creaseCount == 0) continue;
-        if (!closed) fixed[0] = fixed[k - 1] = 1;
+        walkFan(mesh, topo, v, fan);
+        if (fan.size() == 0 || fanSectorEnds(fan, normals, fixed) == 0) continue;
+        const std::vector<uint32_t>& halfedges = fan.halfedges;
+        const std::vector<glm::dvec3>& chord = fan.chords;
+        const bool closed = fan.closed;
+        const size_t k = fan.size(), corners = fan.corners();
         // each fixed direction: the crease tangent, or a boundary edge projected on its sector
         auto tangentAt = [&](size_t i, const glm::dvec3& sectorNormal) {
             glm::dvec3 t;

@@ -146,38 +146,13 @@ class FittedLengths {
     std::vector<double> eps_, umbilic_;
 };
 
-// A vertex's fan in walk order: the outgoing half-edges from vertexHalfedge, and at a boundary
-// vertex the incoming boundary edge last. slots: the edge-end index (2e or 2e+1) of each.
-struct Fan {
-    std::vector<uint32_t> slots, halfedges;
-    bool closed = false;
-};
-
-void walkFan(const MeshTopology& topo, const Layout& layout, uint32_t v, Fan& fan) {
-    auto slotOf = [&](uint32_t h, bool atOrigin) {
-        const uint32_t e = layout.edgeOf[h];
-        return 2 * e + ((layout.canonical[e] == h) == atOrigin ? 0 : 1);
-    };
-    fan.slots.clear();
-    fan.halfedges.clear();
-    fan.closed = false;
-    const uint32_t h0 = topo.vertexHalfedge[v];
-    if (h0 == kNoHalfedge) return;
-    for (uint32_t h = h0;;) {
-        fan.slots.push_back(slotOf(h, true));
-        fan.halfedges.push_back(h);
-        const uint32_t nh = topo.nextAroundOrigin(h);
-        if (nh == h0) {
-            fan.closed = true;
-            return;
-        }
-        if (nh == kNoHalfedge) {  // the incoming boundary edge closes the fan
-            const uint32_t in = MeshTopology::prev(h);
-            fan.slots.push_back(slotOf(in, false));
-            fan.halfedges.push_back(in);
-            return;
-        }
-        h = nh;
+// The edge-end index (2e or 2e + 1, as in Tangents::atEnd) of each direction of a fan.
+void fanSlots(const Layout& layout, const VertexFan& fan, std::vector<uint32_t>& slots) {
+    slots.resize(fan.size());
+    for (size_t i = 0; i < fan.size(); ++i) {
+        const uint32_t h = fan.halfedges[i], e = layout.edgeOf[h];
+        const bool atOrigin = !fan.incoming(i);
+        slots[i] = 2 * e + ((layout.canonical[e] == h) == atOrigin ? 0 : 1);
     }
 }
 
@@ -203,29 +178,20 @@ const double kSpreadMinCorner = 1.0 * M_PI / 180.0, kSpreadMaxCorner = 179.0 * M
 uint32_t spreadDegenerateFans(const TriangleMesh& mesh, const MeshTopology& topo, const Layout& layout,
                               const std::vector<glm::dvec3>& cornerNormals, std::vector<glm::dvec3>& dir) {
     uint32_t changed = 0;
-    Fan fan;
-    std::vector<glm::dvec3> chord;
+    VertexFan fan;
+    std::vector<uint32_t> slots;
     std::vector<uint8_t> fixed;
     std::vector<double> alpha, beta, theta;
     std::vector<uint8_t> clamped;
     for (uint32_t v = 0; v < layout.vertexCount; ++v) {
-        walkFan(topo, layout, v, fan);
-        const size_t k = fan.slots.size();
+        walkFan(mesh, topo, v, fan);
+        const size_t k = fan.size();
         if (k < 2) continue;
-        const size_t corners = fan.closed ? k : k - 1;
-        const glm::dvec3 p = mesh.positions[v];
-        chord.resize(k);
-        for (size_t i = 0; i < k; ++i) {
-            const uint32_t h = fan.halfedges[i];
-            const bool incoming = !fan.closed && i + 1 == k;
-            chord[i] = mesh.positions[incoming ? halfedgeOrigin(mesh, h) : halfedgeTarget(mesh, h)] - p;
-        }
-        // corner i (triangle halfedges[i] / 3) spans directions i and i + 1; a direction is fixed
-        // where the fan is open or the normal changes (a crease between two sectors)
-        fixed.assign(k, 0);
-        if (!fan.closed) fixed[0] = fixed[k - 1] = 1;
-        for (size_t i = fan.closed ? 0 : 1; i < (fan.closed ? k : k - 1); ++i)
-            if (cornerNormals[fan.halfedges[(i + k - 1) % k]] != cornerNormals[fan.halfedges[i]]) fixed[i] = 1;
+        fanSlots(layout, fan, slots);
+        const std::vector<glm::dvec3>& chord = fan.chords;
+        const size_t corners = fan.corners();
+        // sectors end where the fan is open or the normal changes (a crease between two sectors)
+        fanSectorEnds(fan, cornerNormals, fixed);
         size_t first = 0;
         while (first < k && !fixed[first]) ++first;
         const bool cyclic = first == k;  // one sector all round, no fixed direction
@@ -240,17 +206,17 @@ uint32_t spreadDegenerateFans(const TriangleMesh& mesh, const MeshTopology& topo
                 while (!fixed[(s + m) % k] && m < corners);
             }
             const glm::dvec3 n = cornerNormals[fan.halfedges[s]];
-            glm::dvec3 e1 = dir[fan.slots[s]] - glm::dot(dir[fan.slots[s]], n) * n;
+            glm::dvec3 e1 = dir[slots[s]] - glm::dot(dir[slots[s]], n) * n;
             if (!(glm::length(e1) > 1e-12)) break;
             e1 = glm::normalize(e1);
             const glm::dvec3 e2 = glm::cross(n, e1);
             auto angleOf = [&](const glm::dvec3& t) { return std::atan2(glm::dot(t, e2), glm::dot(t, e1)); };
             theta.resize(m + 1);
-            for (size_t j = 0; j <= m; ++j) theta[j] = angleOf(dir[fan.slots[(s + j) % k]]);
+            for (size_t j = 0; j <= m; ++j) theta[j] = angleOf(dir[slots[(s + j) % k]]);
             bool degenerate = false;
             double sum = 0.0;
             for (size_t j = 0; j < m; ++j) {
-                const glm::dvec3 a = dir[fan.slots[(s + j) % k]], b = dir[fan.slots[(s + j + 1) % k]];
+                const glm::dvec3 a = dir[slots[(s + j) % k]], b = dir[slots[(s + j + 1) % k]];
                 const double delta = std::atan2(glm::dot(glm::cross(a, b), n), glm::dot(a, b));
                 sum += delta;
                 if (!(delta > 0.0) || std::sin(delta) < kMinCornerSine) degenerate = true;
@@ -320,7 +286,7 @@ uint32_t spreadDegenerateFans(const TriangleMesh& mesh, const MeshTopology& topo
                 double phi = phi0;
                 for (size_t j = 0; j <= m; ++j) {
                     const bool free = cyclic ? j < m : (j > 0 && j < m) || (j == 0 && moveStart) || (j == m && moveEnd);
-                    if (free) dir[fan.slots[(s + j) % k]] = std::cos(phi) * e1 + std::sin(phi) * e2;
+                    if (free) dir[slots[(s + j) % k]] = std::cos(phi) * e1 + std::sin(phi) * e2;
                     if (j < m) phi += beta[j];
                 }
                 vertexChanged = true;
@@ -366,11 +332,12 @@ Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, con
     const double cosTol = std::cos(options.xVertexTolerance);
     auto isG1 = [&](uint32_t h) { return topo.twin[h] != kNoHalfedge && !creases[h]; };
     tg.spreadFans = spreadDegenerateFans(mesh, topo, layout, cornerNormals, dir);
-    Fan fan;
+    VertexFan fan;
+    std::vector<uint32_t> slots;
     std::vector<uint8_t> snapped;
     for (uint32_t v = 0; v < layout.vertexCount; ++v) {
-        walkFan(topo, layout, v, fan);
-        const std::vector<uint32_t>& slots = fan.slots;
+        walkFan(mesh, topo, v, fan);
+        fanSlots(layout, fan, slots);
         const std::vector<uint32_t>& halfedges = fan.halfedges;
         const bool closed = fan.closed;
         if (slots.empty()) continue;

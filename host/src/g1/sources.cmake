@@ -3,6 +3,7 @@
 set(AREA_SOURCES
   g1_build.cpp
   g1_unfold.cpp
+  g1_fan.cpp
   g1_kinks.cpp
   g1_tangents.cpp
   g1_defaults.cpp
