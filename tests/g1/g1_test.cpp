@@ -24,8 +24,8 @@ namespace {
 constexpr double kG1Angle = 1e-9, kC0Gap = 1e-12, kInterp = 1e-12, kNormal = 1e-9;
 constexpr double kExcursion = 0.75;
 // The yardstick on cgal_sphere966 (angle-weighted normals): no worse than PN triangles'
-// 6.0e-5 R, normal error no worse than 0.52 deg. Measured 5.47e-5 R and 0.23 deg; the Arc
-// length rule alone reaches 6.99e-5 R and 0.40 deg.
+// 6.0e-5 R, normal error no worse than 0.52 deg. Measured 5.23e-5 R and 0.225 deg; the Arc
+// length rule alone reaches 7.0e-5 R and 0.40 deg.
 constexpr double kSphere966Radial = 6.0e-5, kSphere966NormalDeg = 0.30;
 
 struct Built {
@@ -233,7 +233,7 @@ TEST(G1Build, PerturbedSphere) {
 // Heavy noise on a unit icosphere(2) (edges ~0.27 long; offsets up to 0.1 and 0.2 per
 // coordinate) folds fans over themselves and makes cap and needle corners and kinked creases:
 // every seed must still be exactly G1, with and without creases at 40 deg. Measured: G1 <= 3e-12
-// rad, excursion up to 5.1 edge lengths at 0.2.
+// rad, excursion up to 1.41 edge lengths at 0.2 (5.1 with nu = 1 in the scalar functions).
 TEST(G1Build, HeavilyPerturbedSpheres) {
     int built = 0;
     for (uint32_t seed = 1; seed <= 12; ++seed)
@@ -254,6 +254,7 @@ TEST(G1Build, HeavilyPerturbedSpheres) {
                 EXPECT_LE(c.g1_max_angle_rad, kG1Angle) << seed << " " << amount << " " << crease;
                 EXPECT_LE(c.normal_max_angle_rad, kNormal) << seed << " " << amount << " " << crease;
                 EXPECT_LE(c.c0_max_gap, kC0Gap);
+                EXPECT_LE(c.max_excursion, 2.0) << seed << " " << amount << " " << crease;
                 std::printf("    seed %2u amount %.1f crease %4.0f: g1 %.1e normal %.1e excursion %.2f spread %u "
                             "kinks %u folded %u\n", seed, amount, crease, c.g1_max_angle_rad,
                             c.normal_max_angle_rad, c.max_excursion, report.spreadFans, report.creaseKinks,
@@ -281,7 +282,7 @@ TEST(G1Build, HeavilyPerturbedGrids) {
         G1Options options;
         options.normals = c.normals;
         std::printf("    seed %u amount %.1f:\n", c.seed, c.amount);
-        expectExactG1(buildOrDie(mesh, options), 3.0);  // measured 1.97, 1.65, 2.80
+        expectExactG1(buildOrDie(mesh, options), 3.0);  // measured 1.72, 1.78, 2.05
     }
 }
 
@@ -503,7 +504,7 @@ TEST(G1Build, CgalMeshesWithDegenerateFans) {
     };
     for (const Case& c : {Case{"cgal_corner_poly.off", 0.75, true}, Case{"cgal_helmet.off", 1.0, false},
                           Case{"cgal_u.off", 1.0, true}, Case{"cgal_mpi_triang.off", 40.0, true},
-                          Case{"cgal_cow.off", 3.5, true}}) {
+                          Case{"cgal_cow.off", 3.5, true}, Case{"cgal_hand.off", 1.0, true}}) {
         Result<TriangleMesh> mesh = readMesh(std::string(QUINTESS_TEST_DATA_DIR "/meshes/") + c.name);
         ASSERT_TRUE(mesh.ok()) << mesh.error().message;
         std::printf("    %s (%zu triangles):\n", c.name, mesh->triangles.size());
@@ -514,8 +515,49 @@ TEST(G1Build, CgalMeshesWithDegenerateFans) {
         }
         EXPECT_NEAR(b.build.maxExcursion, b.check.max_excursion, 1e-9) << c.name;
         if (std::string(c.name) == "cgal_mpi_triang.off") {
-            EXPECT_EQ(b.build.maxExcursionPatch, 166u);  // next to the 179.93 and 0.07 deg corners
+            // next to vertex 17, whose fan has corners of 0.07 and 0.21 deg
+            EXPECT_EQ(b.build.maxExcursionPatch, 28u);
         }
+    }
+}
+
+// The surface must not depend on the order of the triangles (only the patch numbering may).
+// Reversing the triangle list swaps the two patches of every edge in the G1 equations (the
+// canonical half-edge is the one with the smaller index) and starts every fan walk elsewhere.
+// Before nu + lambda = 2 (g1_scalars.cpp) a perturbed icosphere(3) moved by 0.13 of its
+// bounding-box diagonal; before the orientation-free compatibility norm sphere966 (X vertices)
+// moved by 8e-5 and cow by 7.6e-4; before snaps were sorted, helmet (a valence-6 fan with a
+// 171 deg corner) by 7e-4. Measured now: 1e-7 or less. 1e-6 is the solve's own accuracy (its
+// stationarity test is relative 1e-6).
+TEST(G1Build, TriangleOrderDoesNotChangeTheSurface) {
+    std::vector<std::pair<std::string, TriangleMesh>> meshes;
+    TriangleMesh noisy = makeIcosphere(3);
+    perturbVertices(noisy, 0.1, 3);
+    meshes.emplace_back("perturbed icosphere(3)", noisy);
+    for (const char* name : {"cgal_sphere966.obj", "cgal_helmet.off", "cgal_cow.off", "cgal_tripod.off"}) {
+        Result<TriangleMesh> mesh = readMesh(std::string(QUINTESS_TEST_DATA_DIR "/meshes/") + name);
+        ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+        meshes.emplace_back(name, std::move(*mesh));
+    }
+    for (const auto& [name, mesh] : meshes) {
+        TriangleMesh reversed = mesh;
+        const size_t F = mesh.triangles.size();
+        for (size_t t = 0; t < F; ++t) reversed.triangles[F - 1 - t] = mesh.triangles[t];
+        const Built a = buildOrDie(mesh), b = buildOrDie(reversed);
+        if (a.table.patchCount() != F || b.table.patchCount() != F) continue;
+        glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
+        for (const glm::dvec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+        double worst = 0.0;
+        for (uint32_t p = 0; p < F; ++p)
+            for (int i = 0; i <= 6; ++i)
+                for (int j = 0; i + j <= 6; ++j) {
+                    const glm::dvec3 x = evaluatePatch(a.table, {p, i / 6.0, j / 6.0}, 0).position;
+                    const glm::dvec3 y = evaluatePatch(b.table, {uint32_t(F - 1 - p), i / 6.0, j / 6.0}, 0).position;
+                    worst = std::max(worst, glm::length(x - y));
+                }
+        worst /= glm::length(hi - lo);
+        std::printf("    %s: triangles reversed, surface moved by %.2e of the diagonal\n", name.c_str(), worst);
+        EXPECT_LE(worst, 1e-6) << name;
     }
 }
 

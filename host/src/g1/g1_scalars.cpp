@@ -1,10 +1,22 @@
 // Scalar functions nu, mu, lambda of every interior edge (Jiang, section 3, equation (3-2),
 // alpha = 0 and alpha = 5; quadratic functions at X vertices after shared/MATH.md).
 //
-// End values: with nu = 1 at both ends, the alpha = 0 equation a_0 + mu_0 e_0 + lambda_0 c_0 = 0
-// lies in the tangent plane at a and fixes (mu_0, lambda_0); the same at b. At an X vertex the
-// two cross tangents are collinear and the edge tangent drops out: mu = 0 exactly (relative to
-// the vertex), lambda = the length ratio.
+// End values: the alpha = 0 equation nu_0 a_0 + mu_0 e_0 + lambda_0 c_0 = 0 lies in the tangent
+// plane at a and fixes (nu_0 : mu_0 : lambda_0); the same at b. At an X vertex the two cross
+// tangents are collinear and the edge tangent drops out: mu = 0 exactly (relative to the
+// vertex), lambda / nu = the length ratio.
+// Each end's scale is free (the end equations are homogeneous), and the ratio of the two scales
+// picks which linear functions the edge gets. We take nu + lambda = 2 at each end. The paper's
+// nu = 1 has two faults. (1) It is not symmetric in the two patches: the edge's G1 equations,
+// and so the surface, depended on which of the two half-edges has the smaller index, i.e. on
+// the order of the triangles (a perturbed icosphere(3) moved by 0.13 of its bounding-box
+// diagonal when the triangle list was reversed; with nu + lambda = 2, swapping the patches maps
+// (nu, mu, lambda) to (lambda, -(nu + mu + lambda), nu) and the equations to themselves).
+// (2) Where one end's projected corner is nearly 0 or 180 deg, lambda is huge there relative to
+// nu (169 at a vertex of CGAL's hand.off, 6.4 at the other end), and a linear function carries
+// that value halfway along the edge, where the equations then forced a middle point 130 edge
+// lengths out; normalised, the same edge has lambda = 1 at both ends and hand.off's largest
+// excursion is 0.94.
 //
 // Deviation from the paper (which uses linear functions everywhere): at an X vertex the four
 // alpha = 1 equations (the vertex's twists) form a singular cyclic system (det = 1 - (-1)^4 = 0,
@@ -14,7 +26,10 @@
 // vertices therefore get quadratic functions (degree-6 identity, alpha = 0..6), and their
 // middle coefficients (nu_1, mu_1, lambda_1), which enter f linearly, are the smallest change
 // from degree elevation that meets every X vertex's condition: one sparse least-norm problem
-// min |delta|^2 s.t. C delta = -g, solved as (C C^T) y = -g, delta = C^T y.
+// min |z|^2 s.t. C z = -g, solved as (C C^T) y = -g, z = C^T y, in the unknowns
+// z = (d nu_1, d mu_1 + (d nu_1 + d lambda_1) / 2, d lambda_1), whose norm, unlike that of
+// (d nu_1, d mu_1, d lambda_1), does not change when the edge is seen from its other patch
+// (the map above turns z into (z_2, -z_1, z_0)): the change is the same for any triangle order.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -84,9 +99,12 @@ Result<ScalarResult> computeScalars(const TriangleMesh& mesh, const MeshTopology
         (void)xa, (void)xb;
         {
             s.degree = 1;
-            s.nu[0] = 1.0, s.nu[1] = 1.0;
-            s.mu[0] = mu0, s.mu[1] = mu1;
-            s.la[0] = la0, s.la[1] = la1;
+            // nu + lambda = 2 at each end (see the header comment; lambda > 0 on a fold-free
+            // fan, |lambda| keeps the scale finite and positive on any other)
+            const double k0 = 2.0 / (1.0 + std::abs(la0)), k1 = 2.0 / (1.0 + std::abs(la1));
+            s.nu[0] = k0, s.nu[1] = k1;
+            s.mu[0] = k0 * mu0, s.mu[1] = k1 * mu1;
+            s.la[0] = k0 * la0, s.la[1] = k1 * la1;
         }
     }
     // ---- X and nearly-X vertices ----
@@ -203,8 +221,12 @@ Result<ScalarResult> computeScalars(const TriangleMesh& mesh, const MeshTopology
             const int row = int(g.size());
             for (int i = 0; i < 4; ++i) {
                 const int q = quadIndex[layout.edgeOf[outH[i]]];
+                // unknowns z = (d nu_1, d mu_1 + (d nu_1 + d lambda_1) / 2, d lambda_1): see below
+                const glm::dvec3 dz[3] = {grad[i][0] - 0.5 * grad[i][1], grad[i][1],
+                                          grad[i][2] - 0.5 * grad[i][1]};
                 for (int c = 0; c < 3; ++c)
-                    cTriplets.emplace_back(row, 3 * q + c, sv[i] * glm::dot(grad[i][c], axis));
+                    cTriplets.emplace_back(row, 3 * q + c,
+                                           sv[i] * glm::dot(dz[c], axis));
             }
             g.push_back(glm::dot(g0, axis));
             rowVertex.push_back(v);
@@ -262,9 +284,10 @@ Result<ScalarResult> computeScalars(const TriangleMesh& mesh, const MeshTopology
     }
     for (uint32_t e : quadEdges) {
         EdgeScalars& s = out.edges[e];
-        s.nu[1] += delta[3 * quadIndex[e] + 0];
-        s.mu[1] += delta[3 * quadIndex[e] + 1];
-        s.la[1] += delta[3 * quadIndex[e] + 2];
+        const double* z = &delta[3 * quadIndex[e]];
+        s.nu[1] += z[0];
+        s.mu[1] += z[1] - 0.5 * (z[0] + z[2]);
+        s.la[1] += z[2];
     }
     int worst = 0;
     for (int i = 0; i < rows; ++i)

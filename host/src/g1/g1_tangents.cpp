@@ -335,6 +335,12 @@ Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, con
     VertexFan fan;
     std::vector<uint32_t> slots;
     std::vector<uint8_t> snapped;
+    struct SnapCandidate {
+        double negCos;
+        uint32_t farVertex;
+        size_t slot;
+    };
+    std::vector<SnapCandidate> candidates;
     for (uint32_t v = 0; v < layout.vertexCount; ++v) {
         walkFan(mesh, topo, v, fan);
         fanSlots(layout, fan, slots);
@@ -347,9 +353,21 @@ Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, con
         if (closed && k == 4)
             for (size_t i = 0; i < 4; ++i) before[i] = dir[slots[i]];
         int zeroCount = 0;
+        // Candidates, most nearly opposite first (ties: by the far vertex), so that where
+        // snaps share a direction (valence 5 and up) the result does not depend on where the
+        // fan walk starts, i.e. on the order of the triangles.
+        candidates.clear();
         for (size_t i = 0; i < k; ++i) {
             if (!closed && (i == 0 || i + 1 == k)) continue;  // boundary edges: no G1 condition
             if (!isG1(halfedges[i])) continue;
+            const double c = -glm::dot(dir[slots[(i + k - 1) % k]], dir[slots[(i + 1) % k]]);
+            if (c >= cosTol) candidates.push_back({-c, halfedgeTarget(mesh, halfedges[i]), i});
+        }
+        std::sort(candidates.begin(), candidates.end(), [](const SnapCandidate& x, const SnapCandidate& y) {
+            return x.negCos != y.negCos ? x.negCos < y.negCos : x.farVertex < y.farVertex;
+        });
+        for (const SnapCandidate& candidate : candidates) {
+            const size_t i = candidate.slot;
             const size_t im = (i + k - 1) % k, ip = (i + 1) % k;
             glm::dvec3& dm = dir[slots[im]];
             glm::dvec3& dp = dir[slots[ip]];
