@@ -521,15 +521,17 @@ TEST(G1Build, CgalMeshesWithDegenerateFans) {
     }
 }
 
-// The surface must not depend on the order of the triangles (only the patch numbering may).
-// Reversing the triangle list swaps the two patches of every edge in the G1 equations (the
-// canonical half-edge is the one with the smaller index) and starts every fan walk elsewhere.
+// The surface must not depend on the order of the triangles or of their corners (only the patch
+// numbering and parameterisation may). Reversing the triangle list swaps the two patches of
+// every edge in the G1 equations (the canonical half-edge is the one with the smaller index) and
+// starts every fan walk elsewhere; each triangle's corners are also rotated by one, so the point
+// (u, v) of a patch is (v, 1 - u - v) of its counterpart.
 // Before nu + lambda = 2 (g1_scalars.cpp) a perturbed icosphere(3) moved by 0.13 of its
 // bounding-box diagonal; before the orientation-free compatibility norm sphere966 (X vertices)
 // moved by 8e-5 and cow by 7.6e-4; before snaps were sorted, helmet (a valence-6 fan with a
 // 171 deg corner) by 7e-4. Measured now: 1e-7 or less. 1e-6 is the solve's own accuracy (its
 // stationarity test is relative 1e-6).
-TEST(G1Build, TriangleOrderDoesNotChangeTheSurface) {
+TEST(G1Build, TriangleAndCornerOrderDoNotChangeTheSurface) {
     std::vector<std::pair<std::string, TriangleMesh>> meshes;
     TriangleMesh noisy = makeIcosphere(3);
     perturbVertices(noisy, 0.1, 3);
@@ -542,7 +544,10 @@ TEST(G1Build, TriangleOrderDoesNotChangeTheSurface) {
     for (const auto& [name, mesh] : meshes) {
         TriangleMesh reversed = mesh;
         const size_t F = mesh.triangles.size();
-        for (size_t t = 0; t < F; ++t) reversed.triangles[F - 1 - t] = mesh.triangles[t];
+        for (size_t t = 0; t < F; ++t) {
+            const auto& tri = mesh.triangles[t];
+            reversed.triangles[F - 1 - t] = {tri[1], tri[2], tri[0]};
+        }
         const Built a = buildOrDie(mesh), b = buildOrDie(reversed);
         if (a.table.patchCount() != F || b.table.patchCount() != F) continue;
         glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
@@ -552,11 +557,12 @@ TEST(G1Build, TriangleOrderDoesNotChangeTheSurface) {
             for (int i = 0; i <= 6; ++i)
                 for (int j = 0; i + j <= 6; ++j) {
                     const glm::dvec3 x = evaluatePatch(a.table, {p, i / 6.0, j / 6.0}, 0).position;
-                    const glm::dvec3 y = evaluatePatch(b.table, {uint32_t(F - 1 - p), i / 6.0, j / 6.0}, 0).position;
+                    const glm::dvec3 y =
+                        evaluatePatch(b.table, {uint32_t(F - 1 - p), j / 6.0, 1.0 - (i + j) / 6.0}, 0).position;
                     worst = std::max(worst, glm::length(x - y));
                 }
         worst /= glm::length(hi - lo);
-        std::printf("    %s: triangles reversed, surface moved by %.2e of the diagonal\n", name.c_str(), worst);
+        std::printf("    %s: triangles reversed and rotated, surface moved by %.2e of the diagonal\n", name.c_str(), worst);
         EXPECT_LE(worst, 1e-6) << name;
     }
 }

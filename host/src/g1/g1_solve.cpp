@@ -22,7 +22,9 @@
 // with lambda_0 ~ lambda_1 and mu_0 ~ mu_1, common on sphere-like meshes, and many snapped X
 // vertices) converge slowly, at about eps / (eps + sigma^2) per step, hence the small eps; the
 // loop stops when refinement no longer gains and the builder rejects a relative residual above
-// 1e-9. Known weakness: the global factorisation makes the build superlinear (about n^1.5).
+// 1e-9. Where it crawls (a few slow modes), restarted GMRES on the same preconditioner takes over
+// (gmresRefine). Known weakness: the global factorisation makes the build superlinear (about
+// n^1.5).
 #include <algorithm>
 #include <cmath>
 
@@ -54,6 +56,12 @@ constexpr double kSlowTarget = 1e-10;
 // Largest |H delta + A^T y| / |H delta| of an accepted solution.
 constexpr double kStationarity = 1e-6;
 constexpr double kTolerance = 1e-15;
+// GMRES after a stalled refinement (see gmresRefine): restart length, restarts, and the largest
+// relative residual it starts from (above, the factorisation is not worth refining).
+constexpr int kGmresSteps = 40;
+constexpr int kGmresRestarts = 4;
+constexpr double kGmresFrom = 1e-4;
+constexpr double kKrylovGoodEnough = 2.5e-10;
 #ifdef QUINTESS_HAVE_CHOLMOD
 // CHOLMOD's supernodal kernels call BLAS. OpenBLAS's thread count is process-wide, so it is set
 // for the duration of the solve only and restored afterwards (found at run time: the BLAS may
@@ -213,6 +221,81 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     if (m > 0) ldlt.analyzePattern(H + AtA);
     // (CHOLMOD's factorize dereferences the factor of a failed analysis: never call it then)
     const bool analysed = m > 0 && ldlt.info() == Eigen::Success;
+    // The refinement above is Richardson's iteration on the preconditioned KKT system; where a
+    // few nearly dependent equations make it crawl (CGAL's cheese.off: 0.994 per step, 4.5e-9
+    // after 100 steps), restarted GMRES on the same preconditioner (right-preconditioned, one
+    // column at a time) takes over from its last iterate: Krylov methods remove a handful of slow
+    // modes in a handful of steps, where Richardson needs thousands. It keeps the best
+    // stationary iterate by the same measures.
+    auto kktProduct = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+        Eigen::VectorXd product(n + m);
+        product.head(n) = H * v.head(n) + At * v.tail(m);
+        product.tail(m) = A * v.head(n);
+        return product;
+    };
+    auto gmresRefine = [&](const auto& applyInverse, Eigen::MatrixXd xi, double& residualOut,
+                           uint32_t& worstOut, uint32_t& iterationsOut, Eigen::MatrixXd& xOut) {
+        for (int restart = 0; restart < kGmresRestarts; ++restart) {
+            for (int c = 0; c < 3; ++c) {
+                const Eigen::VectorXd b = rhs.col(c);
+                Eigen::VectorXd x0 = xi.col(c);
+                const Eigen::VectorXd r0 = b - kktProduct(x0);
+                const double beta = r0.norm();
+                if (!(beta > 0.0) || !std::isfinite(beta)) continue;
+                std::vector<Eigen::VectorXd> V;
+                V.reserve(kGmresSteps + 1);
+                V.push_back(r0 / beta);
+                Eigen::MatrixXd Hm = Eigen::MatrixXd::Zero(kGmresSteps + 1, kGmresSteps);
+                Eigen::VectorXd g = Eigen::VectorXd::Zero(kGmresSteps + 1), cs(kGmresSteps), sn(kGmresSteps);
+                g(0) = beta;
+                int steps = 0;
+                for (int j = 0; j < kGmresSteps; ++j) {
+                    const Eigen::VectorXd z = applyInverse(Eigen::MatrixXd(V[size_t(j)])).col(0);
+                    Eigen::VectorXd w = kktProduct(z);
+                    for (int i = 0; i <= j; ++i) {  // modified Gram-Schmidt
+                        Hm(i, j) = w.dot(V[size_t(i)]);
+                        w -= Hm(i, j) * V[size_t(i)];
+                    }
+                    Hm(j + 1, j) = w.norm();
+                    for (int i = 0; i < j; ++i) {  // earlier Givens rotations
+                        const double t = cs(i) * Hm(i, j) + sn(i) * Hm(i + 1, j);
+                        Hm(i + 1, j) = -sn(i) * Hm(i, j) + cs(i) * Hm(i + 1, j);
+                        Hm(i, j) = t;
+                    }
+                    const double d = std::hypot(Hm(j, j), Hm(j + 1, j));
+                    steps = j + 1;
+                    if (!(d > 0.0) || !std::isfinite(d)) { steps = j; break; }
+                    cs(j) = Hm(j, j) / d, sn(j) = Hm(j + 1, j) / d;
+                    const double wn = Hm(j + 1, j);
+                    Hm(j, j) = d, Hm(j + 1, j) = 0.0;
+                    g(j + 1) = -sn(j) * g(j), g(j) = cs(j) * g(j);
+                    if (!(wn > 1e-300)) break;  // exact solution in the Krylov space
+                    V.push_back(w / wn);
+                    if (std::abs(g(j + 1)) <= 1e-14 * beta) break;
+                }
+                if (steps == 0) continue;
+                const Eigen::VectorXd y = Hm.topLeftCorner(steps, steps).triangularView<Eigen::Upper>().solve(g.head(steps));
+                Eigen::VectorXd u = Eigen::VectorXd::Zero(n + m);
+                for (int i = 0; i < steps; ++i) u += y(i) * V[size_t(i)];
+                xi.col(c) = x0 + applyInverse(Eigen::MatrixXd(u)).col(0);
+            }
+            Eigen::MatrixXd res(n + m, 3);
+            res.topRows(n) = -(H * xi.topRows(n) + At * xi.bottomRows(m));
+            res.bottomRows(m) = r - A * xi.topRows(n);
+            uint32_t worst = 0;
+            const double rel = residual(res.bottomRows(m), worst);
+            if (!std::isfinite(rel)) return;
+            const double scale = (H * xi.topRows(n)).cwiseAbs().maxCoeff();
+            const bool stationary = res.topRows(n).cwiseAbs().maxCoeff() <= kStationarity * scale;
+            if (stationary && rel < residualOut) {
+                residualOut = rel, worstOut = worst;
+                iterationsOut += uint32_t(kGmresSteps);
+                xOut = xi;
+            }
+            if (stationary && rel <= kGoodEnough) return;
+        }
+    };
+    bool usedKrylov = false;
     auto attempt = [&](double relativeEps, Eigen::MatrixXd& xOut, double& residualOut,
                        uint32_t& worstOut, uint32_t& iterationsOut) {
         const double eps = relativeEps / meanDiag;
@@ -234,9 +317,11 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
             return d;
         };
         // iterative refinement on the exact KKT system [H A^T; A 0] [delta; y] = [0; r]
-        // (tried: restarted GMRES with the same preconditioner; it was no faster here)
+        // (restarted GMRES from the start was no faster where this converges; gmresRefine takes
+        // over where it crawls)
         Eigen::MatrixXd xi = Eigen::MatrixXd::Zero(n + m, 3), res = rhs;
         double best = HUGE_VAL, previous = HUGE_VAL;
+        Eigen::MatrixXd xBest;  // the iterate with the smallest residual, where GMRES starts
         for (int it = 0; it < kMaxSlowIterations; ++it) {
             xi += applyInverse(res);
             res.topRows(n) = -(H * xi.topRows(n) + At * xi.bottomRows(m));
@@ -249,7 +334,7 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
             // too inaccurate meets the constraints but not the minimum
             const double scale = (H * xi.topRows(n)).cwiseAbs().maxCoeff();
             const bool stationary = res.topRows(n).cwiseAbs().maxCoeff() <= kStationarity * scale;
-            if (rel < best) best = rel;
+            if (rel < best) best = rel, xBest = xi;
             if (stationary && rel < residualOut) {
                 residualOut = rel, worstOut = worst, iterationsOut = uint32_t(it + 1);
                 xOut = xi;
@@ -271,12 +356,19 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
                 previous = best;
             }
         }
+        if (residualOut > kGoodEnough && std::isfinite(best) && best < kGmresFrom) {
+            usedKrylov = true;
+            gmresRefine(applyInverse, xBest, residualOut, worstOut, iterationsOut, xOut);
+        }
     };
     if (m > 0) {
         double bestResidual = HUGE_VAL;
         for (double relativeEps : kRegularisations) {
             attempt(relativeEps, x, bestResidual, out.worstEquation, out.iterations);
-            if (bestResidual <= kGoodEnough) break;
+            // after GMRES, a residual well inside the builder's 1e-9 is final: GMRES stalls
+            // where the factorisation's accuracy ends, and the larger regularisations only
+            // repeat the crawl (cheese.off: 2.0e-10 after the first, 90 s for all four)
+            if (bestResidual <= kGoodEnough || (usedKrylov && bestResidual <= kKrylovGoodEnough)) break;
         }
         if (bestResidual < HUGE_VAL) out.residual = bestResidual;
     }
