@@ -221,7 +221,7 @@ Result<ScalarResult> computeScalars(const TriangleMesh& mesh, const MeshTopology
             const int row = int(g.size());
             for (int i = 0; i < 4; ++i) {
                 const int q = quadIndex[layout.edgeOf[outH[i]]];
-                // unknowns z = (d nu_1, d mu_1 + (d nu_1 + d lambda_1) / 2, d lambda_1): see below
+                // unknowns z = (d nu_1, d mu_1 + (d nu_1 + d lambda_1) / 2, d lambda_1): see the header
                 const glm::dvec3 dz[3] = {grad[i][0] - 0.5 * grad[i][1], grad[i][1],
                                           grad[i][2] - 0.5 * grad[i][1]};
                 for (int c = 0; c < 3; ++c)

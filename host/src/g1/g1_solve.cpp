@@ -221,10 +221,30 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     if (m > 0) ldlt.analyzePattern(H + AtA);
     // (CHOLMOD's factorize dereferences the factor of a failed analysis: never call it then)
     const bool analysed = m > 0 && ldlt.info() == Eigen::Success;
-    // The refinement above is Richardson's iteration on the preconditioned KKT system; where a
-    // few nearly dependent equations make it crawl (CGAL's cheese.off: 0.994 per step, 4.5e-9
-    // after 100 steps), restarted GMRES on the same preconditioner (right-preconditioned, one
-    // column at a time) takes over from its last iterate: Krylov methods remove a handful of slow
+    // res = [0; r] - [H A^T; A 0] x, for the three coordinates at once
+    auto kktResidual = [&](const Eigen::MatrixXd& xk, Eigen::MatrixXd& res) {
+        res.topRows(n) = -(H * xk.topRows(n) + At * xk.bottomRows(m));
+        res.bottomRows(m) = r - A * xk.topRows(n);
+    };
+    // The builder's measures of an iterate: the worst relative equation residual, and
+    // stationarity H delta + A^T y = 0 relative to |H delta| (a factorisation that is too
+    // inaccurate meets the constraints but not the minimum).
+    struct Assessment {
+        double residual = HUGE_VAL;
+        uint32_t worst = 0;
+        bool stationary = false;
+    };
+    auto assess = [&](const Eigen::MatrixXd& xk, const Eigen::MatrixXd& res) {
+        Assessment a;
+        a.residual = residual(res.bottomRows(m), a.worst);
+        const double scale = (H * xk.topRows(n)).cwiseAbs().maxCoeff();
+        a.stationary = res.topRows(n).cwiseAbs().maxCoeff() <= kStationarity * scale;
+        return a;
+    };
+    // The refinement in `attempt` below is Richardson's iteration on the preconditioned KKT
+    // system; where a few nearly dependent equations make it crawl (CGAL's cheese.off: 0.994 per
+    // step, 4.5e-9 after 100 steps), restarted GMRES on the same preconditioner
+    // (right-preconditioned, one column at a time) takes over from its best iterate: Krylov methods remove a handful of slow
     // modes in a handful of steps, where Richardson needs thousands. It keeps the best
     // stationary iterate by the same measures.
     auto kktProduct = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
@@ -235,11 +255,12 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     };
     auto gmresRefine = [&](const auto& applyInverse, Eigen::MatrixXd xi, double& residualOut,
                            uint32_t& worstOut, uint32_t& iterationsOut, Eigen::MatrixXd& xOut) {
+        Eigen::MatrixXd res(n + m, 3);
         for (int restart = 0; restart < kGmresRestarts; ++restart) {
-            for (int c = 0; c < 3; ++c) {
-                const Eigen::VectorXd b = rhs.col(c);
-                Eigen::VectorXd x0 = xi.col(c);
-                const Eigen::VectorXd r0 = b - kktProduct(x0);
+            for (int c = 0; c < 3; ++c) {  // the coordinates are independent systems
+                // (one column's product, not kktResidual's three: the rounding differs, and
+                // nearly singular systems such as mpi_triang.off's amplify it)
+                const Eigen::VectorXd r0 = rhs.col(c) - kktProduct(xi.col(c));
                 const double beta = r0.norm();
                 if (!(beta > 0.0) || !std::isfinite(beta)) continue;
                 std::vector<Eigen::VectorXd> V;
@@ -277,22 +298,17 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
                 const Eigen::VectorXd y = Hm.topLeftCorner(steps, steps).triangularView<Eigen::Upper>().solve(g.head(steps));
                 Eigen::VectorXd u = Eigen::VectorXd::Zero(n + m);
                 for (int i = 0; i < steps; ++i) u += y(i) * V[size_t(i)];
-                xi.col(c) = x0 + applyInverse(Eigen::MatrixXd(u)).col(0);
+                xi.col(c) += applyInverse(Eigen::MatrixXd(u)).col(0);
             }
-            Eigen::MatrixXd res(n + m, 3);
-            res.topRows(n) = -(H * xi.topRows(n) + At * xi.bottomRows(m));
-            res.bottomRows(m) = r - A * xi.topRows(n);
-            uint32_t worst = 0;
-            const double rel = residual(res.bottomRows(m), worst);
-            if (!std::isfinite(rel)) return;
-            const double scale = (H * xi.topRows(n)).cwiseAbs().maxCoeff();
-            const bool stationary = res.topRows(n).cwiseAbs().maxCoeff() <= kStationarity * scale;
-            if (stationary && rel < residualOut) {
-                residualOut = rel, worstOut = worst;
+            kktResidual(xi, res);
+            const Assessment a = assess(xi, res);
+            if (!std::isfinite(a.residual)) return;
+            if (a.stationary && a.residual < residualOut) {
+                residualOut = a.residual, worstOut = a.worst;
                 iterationsOut += uint32_t(kGmresSteps);
                 xOut = xi;
             }
-            if (stationary && rel <= kGoodEnough) return;
+            if (a.stationary && a.residual <= kGoodEnough) return;
         }
     };
     bool usedKrylov = false;
@@ -324,16 +340,13 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
         Eigen::MatrixXd xBest;  // the iterate with the smallest residual, where GMRES starts
         for (int it = 0; it < kMaxSlowIterations; ++it) {
             xi += applyInverse(res);
-            res.topRows(n) = -(H * xi.topRows(n) + At * xi.bottomRows(m));
-            res.bottomRows(m) = r - A * xi.topRows(n);
-            uint32_t worst = 0;
-            const double rel = residual(res.bottomRows(m), worst);
+            kktResidual(xi, res);
+            const Assessment a = assess(xi, res);
+            const double rel = a.residual;
+            const bool stationary = a.stationary;
+            const uint32_t worst = a.worst;
             if (options.progress) options.progress("solving", std::min(1.0, it / 20.0));
             if (!std::isfinite(rel)) break;
-            // stationarity H delta + A^T y = 0, relative to |H delta|: a factorisation that is
-            // too inaccurate meets the constraints but not the minimum
-            const double scale = (H * xi.topRows(n)).cwiseAbs().maxCoeff();
-            const bool stationary = res.topRows(n).cwiseAbs().maxCoeff() <= kStationarity * scale;
             if (rel < best) best = rel, xBest = xi;
             if (stationary && rel < residualOut) {
                 residualOut = rel, worstOut = worst, iterationsOut = uint32_t(it + 1);

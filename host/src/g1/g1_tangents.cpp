@@ -338,7 +338,7 @@ Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, con
     struct SnapCandidate {
         double negCos;
         uint32_t farVertex;
-        size_t slot;
+        size_t fanIndex;  ///< the edge between the two directions to snap
     };
     std::vector<SnapCandidate> candidates;
     for (uint32_t v = 0; v < layout.vertexCount; ++v) {
@@ -367,7 +367,7 @@ Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, con
             return x.negCos != y.negCos ? x.negCos < y.negCos : x.farVertex < y.farVertex;
         });
         for (const SnapCandidate& candidate : candidates) {
-            const size_t i = candidate.slot;
+            const size_t i = candidate.fanIndex;
             const size_t im = (i + k - 1) % k, ip = (i + 1) % k;
             glm::dvec3& dm = dir[slots[im]];
             glm::dvec3& dp = dir[slots[ip]];
