@@ -106,6 +106,27 @@ TEST(G1Cli, TangentLengthsOption) {
     EXPECT_FALSE(fs::exists(none));
 }
 
+// --part-faces and --threads: the solve in parts (docs/CONCEPTS.md), reported on the output line;
+// the thread count does not change the file; the default solves this mesh at once.
+TEST(G1Cli, PartFacesAndThreadsOptions) {
+    const std::string mesh = data("meshes/cgal_sphere966.obj");  // 1928 triangles
+    const fs::path one = tmpFile("parts_t1.qtp"), two = tmpFile("parts_t2.qtp"), whole = tmpFile("whole.qtp");
+    const CliResult a = runQuintess("g1 '" + mesh + "' -o '" + one.string() + "' --part-faces 400 --threads 1");
+    ASSERT_EQ(a.exitCode, 0) << a.err;
+    EXPECT_NE(a.out.find(", solved in 5 parts"), std::string::npos) << a.out;
+    expectExactG1(checkJson(one));
+    const CliResult b = runQuintess("g1 '" + mesh + "' -o '" + two.string() + "' --part-faces 400 --threads 2");
+    ASSERT_EQ(b.exitCode, 0) << b.err;
+    EXPECT_EQ(readTextFile(one.string()), readTextFile(two.string()));
+    const CliResult c = runQuintess("g1 '" + mesh + "' -o '" + whole.string() + "'");
+    ASSERT_EQ(c.exitCode, 0) << c.err;
+    EXPECT_EQ(c.out.find("solved in"), std::string::npos) << c.out;
+    EXPECT_NE(readTextFile(one.string()), readTextFile(whole.string()));
+    const CliResult bad = runQuintess("g1 '" + mesh + "' -o '" + tmpFile("bad.qtp").string() + "' --part-faces -3");
+    EXPECT_NE(bad.exitCode, 0);
+    EXPECT_NE(bad.err.find("part-faces"), std::string::npos) << bad.err;
+}
+
 TEST(G1Cli, FileNormalsAreReproducedAndRequired) {
     const fs::path out = tmpFile("skew.qtp");
     const CliResult r = runQuintess("g1 '" + data("g1/skew_octahedron.obj") + "' -o '" + out.string() +

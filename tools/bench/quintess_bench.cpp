@@ -92,7 +92,7 @@ double bestTime(const std::function<void()>& f, double budget = 0.3, int maxRuns
 struct Args {
     bool quick = false, json = false, gpu = true;
     uint64_t maxFaces = 0;        // 0: 1.3M (full) or 100k (quick)
-    uint64_t maxG1Faces = 0;      // 0: 330k (full) or 5.2k (quick): the G1 build is superlinear
+    uint64_t maxG1Faces = 0;      // 0: 1.4M (full) or 5.2k (quick)
     std::string meshPath;         // a scan, e.g. CGAL's armadillo.off
     std::string plotPath;
     std::string jsonPath;         // also write the JSON object here (table and JSON of one run)
@@ -109,15 +109,16 @@ void usage() {
         "               [--grid N] [--eval-points N] [--osd-level L] [--threads T] [--no-gpu]\n"
         "  --quick        meshes up to ~100k faces, 300x300 BB grid, 500k evaluation points\n"
         "  --max-faces N  skip icospheres above N faces (the smoke test uses a few thousand)\n"
-        "  --max-g1-faces N  build our G1 patches only up to N faces (default 330k: icosphere(7),\n"
-        "                 about 100 s and 10 GB of heap; quick 5.2k;\n"
+        "  --max-g1-faces N  build our G1 patches only up to N faces (default 1.4M: icosphere(8),\n"
+        "                 about 100 s and 6 GB of heap; quick 5.2k;\n"
         "                 OpenSubdiv still runs on every mesh)\n"
         "  --mesh FILE    also build a scanned mesh (OBJ/OFF/PLY), e.g. CGAL's armadillo.off\n"
         "                 (docs/PERFORMANCE.md: how to get it from Debian's libcgal-demo)\n"
         "  --plot FILE    PNG of construction time per face against mesh size, ours and OSD\n"
         "  --json-file F  also write the JSON object to F (with the table on stdout)\n"
         "  --osd-level L  OpenSubdiv adaptive isolation level (default 2)\n"
-        "  --threads T    threads of evaluatePatchesFast and of the bandwidth bound (default: all)");
+        "  --threads T    threads of evaluatePatchesFast, of the bandwidth bound and of our G1\n"
+        "                 solve in parts (default: all)");
 }
 
 std::optional<Args> parseArgs(int argc, char** argv) {
@@ -153,7 +154,7 @@ std::optional<Args> parseArgs(int argc, char** argv) {
         }
     }
     if (!a.maxFaces) a.maxFaces = a.quick ? 100000 : 1400000;
-    if (!a.maxG1Faces) a.maxG1Faces = a.quick ? 5200 : 330000;
+    if (!a.maxG1Faces) a.maxG1Faces = a.quick ? 5200 : 1400000;
     if (!a.grid) a.grid = a.quick ? 300 : 1000;
     if (!a.evalPoints) a.evalPoints = a.quick ? 500000 : 2000000;
     if (a.osdLevel < 1 || a.osdLevel > 10) a.osdLevel = 2;
@@ -257,8 +258,9 @@ void measureOsdBuild(const TriangleMesh& mesh, int level, BuildRow& row, bool re
 
 // One run measures time, heap and phases together (the counting allocator costs a few atomics
 // per allocation); fast builds are then timed again for the best of several.
-void measureOursBuild(const TriangleMesh& mesh, BuildRow& row, bool repeat) {
+void measureOursBuild(const TriangleMesh& mesh, BuildRow& row, bool repeat, unsigned threads) {
     G1Options opt;
+    opt.threads = int(threads);  // the solve in parts (meshes above 12k faces)
     std::string stage;
     Clock::time_point stageStart;
     opt.progress = [&](const char* s, double) {
@@ -675,7 +677,7 @@ int main(int argc, char** argv) {
         say("build " + name + " (" + std::to_string(row.faces) + " faces) ...");
         const bool repeat = row.faces <= 100000;
         measureOsdBuild(mesh, args.osdLevel, row, repeat);
-        if (row.faces <= args.maxG1Faces) measureOursBuild(mesh, row, repeat);
+        if (row.faces <= args.maxG1Faces) measureOursBuild(mesh, row, repeat, args.threads);
         else row.oursError = "skipped (above --max-g1-faces)";
         say(" OSD " + fmt("%.3f", row.osdSec) + " s, ours " +
             (row.oursOk ? fmt("%.3f", row.oursSec) + " s\n" : row.oursError + "\n"));

@@ -1,5 +1,6 @@
 // quintess g1 MESH -o PATCHES [--normals auto|file|angle|area|loop|sphere] [--crease-angle DEG]
 //                             [--x-tolerance RAD] [--tangent-lengths auto|arc|fitted]
+//                             [--part-faces N] [--threads N]
 //   builds G1 quintic triangle patches (host/include/quintess/g1_quintic.h); patch p is the
 //   p-th triangle after triangulation of MESH.
 // quintess check PATCHES [--json] for QuinticTriangle tables: checkG1Patches below. The JSON keys
@@ -29,6 +30,8 @@ void addG1Command(CLI::App& app, int& exitCode) {
         std::string mesh, output, normals = "auto", tangentLengths = "auto";
         double creaseAngle = -1.0;
         double xTolerance = G1Options{}.xVertexTolerance;
+        uint32_t partFaces = G1Options{}.partFaces;
+        int threads = 0;
     };
     auto args = std::make_shared<Args>();
     CLI::App* cmd = app.add_subcommand("g1", "Build G1 quintic triangle patches from a triangle mesh");
@@ -48,6 +51,13 @@ void addG1Command(CLI::App& app, int& exitCode) {
                     "sphere normals), arc (reproduce circular arcs), fitted (arc, corrected towards "
                     "sphere-exact normals at near-umbilic vertices)")
         ->check(CLI::IsMember({"auto", "arc", "fitted"}));
+    cmd->add_option("--part-faces", args->partFaces,
+                    "Solve meshes of more than 3 times this many triangles in parts of about this "
+                    "many (linear time; 0: always one solve); default " +
+                        std::to_string(G1Options{}.partFaces))
+        ->check(CLI::Range(0u, 1u << 30));
+    cmd->add_option("--threads", args->threads, "Threads solving the parts (0: all cores); default 0")
+        ->check(CLI::Range(0, 1024));
     cmd->callback([args, &exitCode] {
         Result<TriangleMesh> mesh = readMesh(args->mesh);
         if (!mesh) { exitCode = fail("g1", mesh.error().message); return; }
@@ -61,6 +71,8 @@ void addG1Command(CLI::App& app, int& exitCode) {
         static const std::map<std::string, TangentLengths> lengths = {
             {"auto", TangentLengths::Auto}, {"arc", TangentLengths::Arc}, {"fitted", TangentLengths::Fitted}};
         options.tangentLengths = lengths.at(args->tangentLengths);
+        options.partFaces = args->partFaces;
+        options.threads = args->threads;
         if (isatty(STDERR_FILENO)) {
             options.progress = [](const char* stage, double fraction) {
                 std::fprintf(stderr, "\rquintess g1: %-12s %3d%%", stage, int(100.0 * fraction));
@@ -78,6 +90,7 @@ void addG1Command(CLI::App& app, int& exitCode) {
                     table->patchCount(), args->output.c_str(), report.unknowns, report.equations,
                     report.xVertices, report.g1Residual, report.maxExcursion);
         // (only when it happened: the line above is what scripts have parsed so far)
+        if (report.solveParts > 1) std::printf(", solved in %u parts", report.solveParts);
         if (report.tiltedNormals)
             std::printf(", %u vertex normals tilted so that no triangle faces away from them",
                         report.tiltedNormals);

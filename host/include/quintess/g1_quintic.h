@@ -78,6 +78,15 @@ struct G1Options {
     /// the fastest on shared or busy machines: OpenBLAS's spinning threads made a 20k-face build
     /// 3x slower when other processes held the cores. Not used without CHOLMOD.
     int solverThreads = 1;
+    /// Meshes with more than 3 times this many triangles are solved in parts of about this
+    /// many (see docs/CONCEPTS.md, "The solve in parts"): first the patches along the parts'
+    /// borders, then every part on its own, concurrently. One factorisation of the whole mesh
+    /// grows faster than the mesh (about n^1.3 here); the parts keep the build linear. The
+    /// surface differs from the one-solve surface by (measured) below 1e-3 of the edge length
+    /// near the borders, and is exactly G1 all the same. 0: always one solve.
+    uint32_t partFaces = 4096;
+    /// Threads solving the parts concurrently (0: one per hardware thread).
+    int threads = 0;
     /// Called with (stage name, fraction done in [0, 1]) during the build (may be empty).
     std::function<void(const char* stage, double fraction)> progress;
 };
@@ -100,7 +109,10 @@ struct G1BuildReport {
                                     ///< some sector's crease tangents were out of its reach (a
                                     ///< kink: collinear tangents around a 94 deg corner)
     uint32_t quadraticEdges = 0;    ///< edges with quadratic scalar functions
-    uint32_t iterations = 0;        ///< augmented-Lagrangian iterations of the solve
+    uint32_t iterations = 0;        ///< augmented-Lagrangian iterations of the solve (in parts:
+                                    ///< the border solve's plus the most any part took)
+    uint32_t solveParts = 1;        ///< parts the mesh was solved in (G1Options::partFaces);
+                                    ///< 1: one solve of the whole mesh
     double g1Residual = 0.0;        ///< max |equation| / (longest edge length), after the solve
     double maxExcursion = 0.0;      ///< see the vocabulary above
     uint32_t maxExcursionPatch = 0; ///< the patch (triangle) where it is reached

@@ -7,7 +7,8 @@
 //   3. default control points: elevated cubic (PN-like) patches  (g1_defaults.cpp)
 //   4. scalar functions nu, mu, lambda per interior edge         (g1_scalars.cpp)
 //   5. the G1 equations alpha = 1..3+d                           (g1_equations.cpp)
-//   6. one constrained least-squares solve for the inner points  (g1_solve.cpp)
+//   6. one constrained least-squares solve for the inner points  (g1_solve.cpp),
+//      in parts for big meshes                                   (g1_parts.cpp)
 // and fills the patch table: shared control points (boundary curves stored once), adjacency and
 // the source data `quintess check` needs.
 #include <cmath>
@@ -66,6 +67,7 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
 
     SolveInput in;
     in.mesh = &mesh;
+    in.topo = &topo;
     in.layout = &layout;
     std::vector<Equation> equations;
     in.isUnknown.assign(layout.pointCount(), 0);
@@ -165,6 +167,7 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
         report->creaseKinks = kinks;
         report->quadraticEdges = scalars->quadraticEdges;
         report->iterations = solved.iterations;
+        report->solveParts = solved.parts;
         report->g1Residual = solved.residual;
         report->maxExcursion = maxExcursion;
         report->maxExcursionPatch = maxExcursionPatch;

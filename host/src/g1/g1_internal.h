@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -162,6 +163,7 @@ std::array<double, 441> thinPlateMatrix(const glm::dvec3& p0, const glm::dvec3& 
 /// their defaults so that every equation holds; returns the final points.
 struct SolveInput {
     const TriangleMesh* mesh = nullptr;
+    const MeshTopology* topo = nullptr;
     const Layout* layout = nullptr;
     const std::vector<Equation>* equations = nullptr;
     std::vector<uint8_t> isUnknown;     ///< per control point
@@ -174,7 +176,52 @@ struct SolveOutput {
     uint32_t iterations = 0;
     double residual = 0.0;              ///< max |equation| / its length scale
     uint32_t worstEquation = 0;
+    uint32_t parts = 1;
 };
+/// The whole mesh at once, or in parts (solveInParts) when it has more than kPartsFrom times
+/// G1Options::partFaces triangles.
 SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const G1Options& options);
+
+/// One part of the solve: the patches whose energy counts, the equations to meet, and the
+/// control points that are unknown in it. Every other point keeps its value in `points`; where
+/// that differs from its default (a point fixed by an earlier part), the energy of the part's
+/// patches sees the change.
+struct SolvePart {
+    std::vector<uint32_t> faces;        ///< ascending
+    std::vector<uint32_t> equations;    ///< ascending indices into SolveInput::equations
+    std::vector<uint32_t> unknowns;     ///< ascending control point indices
+};
+struct PartOutput {
+    uint32_t iterations = 0;
+    double residual = 0.0;              ///< of the part's equations
+    uint32_t worstEquation = 0;         ///< index into SolveInput::equations
+};
+/// Moves the part's unknowns in `points` (the other points are read only). `column`: per
+/// control point, -1 (scratch, restored on return). The caller sets the BLAS threads (parts may
+/// run concurrently).
+PartOutput solvePart(const SolveInput& in, const SolvePart& part, const std::vector<glm::dvec3>& defaults,
+                     std::vector<glm::dvec3>& points, std::vector<int32_t>& column,
+                     const G1Options& options);
+
+/// OpenBLAS's process-wide thread count (the BLAS under CHOLMOD) for the object's lifetime;
+/// threads <= 0 or another BLAS: nothing changes.
+class ScopedBlasThreads {
+  public:
+    explicit ScopedBlasThreads(int threads);
+    ~ScopedBlasThreads();
+    ScopedBlasThreads(const ScopedBlasThreads&) = delete;
+    ScopedBlasThreads& operator=(const ScopedBlasThreads&) = delete;
+
+  private:
+    void (*set_)(int) = nullptr;
+    int saved_ = 0;
+};
+
+constexpr uint64_t kPartsFrom = 3;
+/// The solve in parts (g1_parts.cpp): linear in the mesh size where one factorisation is not.
+/// Empty when the parts' result does not meet every equation (the caller then solves the
+/// whole mesh at once).
+std::optional<SolveOutput> solveInParts(const SolveInput& in, std::vector<glm::dvec3> points,
+                                        const G1Options& options);
 
 } // namespace quintess::g1

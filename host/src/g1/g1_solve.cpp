@@ -23,8 +23,8 @@
 // vertices) converge slowly, at about eps / (eps + sigma^2) per step, hence the small eps; the
 // loop stops when refinement no longer gains and the builder rejects a relative residual above
 // 1e-9. Where it crawls (a few slow modes), restarted GMRES on the same preconditioner takes over
-// (gmresRefine). Known weakness: the global factorisation makes the build superlinear (about
-// n^1.5).
+// (gmresRefine). One factorisation of a whole big mesh grows faster than the mesh (about n^1.3):
+// big meshes are solved in parts (g1_parts.cpp), each part by solvePart below.
 #include <algorithm>
 #include <cmath>
 
@@ -62,66 +62,69 @@ constexpr int kGmresSteps = 40;
 constexpr int kGmresRestarts = 4;
 constexpr double kGmresFrom = 1e-4;
 constexpr double kKrylovGoodEnough = 2.5e-10;
-#ifdef QUINTESS_HAVE_CHOLMOD
+} // namespace
+
 // CHOLMOD's supernodal kernels call BLAS. OpenBLAS's thread count is process-wide, so it is set
 // for the duration of the solve only and restored afterwards (found at run time: the BLAS may
 // be another implementation, then nothing is changed).
-class ScopedBlasThreads {
-  public:
-    explicit ScopedBlasThreads(int threads) {
-        if (threads <= 0) return;
-        auto get = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
-        set_ = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
-        if (!get || !set_) {
-            set_ = nullptr;
-            return;
-        }
-        saved_ = get();
-        if (saved_ == threads) set_ = nullptr;
-        else set_(threads);
+ScopedBlasThreads::ScopedBlasThreads(int threads) {
+#ifdef QUINTESS_HAVE_CHOLMOD
+    if (threads <= 0) return;
+    auto get = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+    set_ = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+    if (!get || !set_) {
+        set_ = nullptr;
+        return;
     }
-    ~ScopedBlasThreads() {
-        if (set_) set_(saved_);
-    }
-    ScopedBlasThreads(const ScopedBlasThreads&) = delete;
-    ScopedBlasThreads& operator=(const ScopedBlasThreads&) = delete;
-
-  private:
-    void (*set_)(int) = nullptr;
-    int saved_ = 0;
-};
+    saved_ = get();
+    if (saved_ == threads) set_ = nullptr;
+    else set_(threads);
+#else
+    (void)threads;
 #endif
-} // namespace
+}
+ScopedBlasThreads::~ScopedBlasThreads() {
+    if (set_) set_(saved_);
+}
 
-SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const G1Options& options) {
+PartOutput solvePart(const SolveInput& in, const SolvePart& part, const std::vector<glm::dvec3>& defaults,
+                     std::vector<glm::dvec3>& points, std::vector<int32_t>& column, const G1Options& options) {
     const TriangleMesh& mesh = *in.mesh;
     const Layout& layout = *in.layout;
-    const std::vector<Equation>& equations = *in.equations;
-    SolveOutput out;
+    const std::vector<Equation>& allEquations = *in.equations;
+    PartOutput out;
 
-    std::vector<int32_t> column(points.size(), -1);
-    int n = 0;
-    for (size_t i = 0; i < points.size(); ++i)
-        if (in.isUnknown[i]) column[i] = n++;
+    const int n = int(part.unknowns.size());
+    for (int c = 0; c < n; ++c) column[part.unknowns[size_t(c)]] = c;
 
     // ---- objective (the same n x n matrix for x, y and z) ----
-    std::vector<uint32_t> globalOf(static_cast<size_t>(n));
-    for (size_t i = 0; i < points.size(); ++i) if (column[i] >= 0) globalOf[size_t(column[i])] = uint32_t(i);
+    const std::vector<uint32_t>& globalOf = part.unknowns;
     std::vector<Eigen::Triplet<double>> hTriplets;
-    hTriplets.reserve(size_t(layout.faceCount) * 36 + size_t(n));
+    hTriplets.reserve(part.faces.size() * 36 + size_t(n));
     const auto& bary = patchBary();
-    for (uint32_t t = 0; t < layout.faceCount; ++t) {
+    // linear: the energy's linear term, from fixed points that the parts solved before moved away
+    // from their defaults (zero in a whole-mesh solve)
+    Eigen::MatrixXd linear = Eigen::MatrixXd::Zero(n, 3);
+    bool hasLinearTerm = false;
+    for (const uint32_t t : part.faces) {
         const auto& tri = mesh.triangles[t];
         const glm::dvec3 p0 = mesh.positions[tri[0]], p1 = mesh.positions[tri[1]],
                          p2 = mesh.positions[tri[2]];
         const std::array<double, 441> K = thinPlateMatrix(p0, p1, p2);
         const double area = 0.5 * glm::length(glm::cross(p1 - p0, p2 - p0));
-        int local[21], col[21], count = 0;
+        int local[21], col[21], count = 0, moved[21], movedCount = 0;
+        glm::dvec3 change[21];
         for (int l = 0; l < 21; ++l) {
-            const uint32_t g = layout.patchPoint(mesh, t, bary[l].n[0], bary[l].n[1], bary[l].n[2]);
-            if (column[g] >= 0) local[count] = l, col[count] = column[g], ++count;
+            const uint32_t i = layout.patchPoint(mesh, t, bary[l].n[0], bary[l].n[1], bary[l].n[2]);
+            if (column[i] >= 0) local[count] = l, col[count] = column[i], ++count;
+            else if (points[i] != defaults[i]) change[movedCount] = points[i] - defaults[i], moved[movedCount++] = l;
         }
         for (int a = 0; a < count; ++a) {
+            for (int b = 0; b < movedCount; ++b) {
+                const double w = options.thinPlateWeight * area * K[local[a] * 21 + moved[b]];
+                linear(col[a], 0) += w * change[b].x, linear(col[a], 1) += w * change[b].y, linear(col[a], 2) += w * change[b].z;
+                hasLinearTerm = true;
+            }
             for (int b = 0; b < count; ++b)
                 hTriplets.emplace_back(col[a], col[b],
                                        options.thinPlateWeight * area * K[local[a] * 21 + local[b]]);
@@ -136,11 +139,11 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     hTriplets = {};
 
     // ---- constraints A delta = r, rows scaled to unit norm ----
-    const int m = int(equations.size());
+    const int m = int(part.equations.size());
     std::vector<Eigen::Triplet<double>> aTriplets;
     Eigen::MatrixXd r(m, 3);
     for (int row = 0; row < m; ++row) {
-        const Equation& eq = equations[size_t(row)];
+        const Equation& eq = allEquations[part.equations[size_t(row)]];
         double norm2 = 0.0;
         for (const auto& term : eq.terms) norm2 += term.second * term.second;
         const double inv = 1.0 / std::sqrt(norm2);
@@ -182,13 +185,14 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     auto residual = [&](const Eigen::MatrixXd& res, uint32_t& worst) {
         double maxRel = 0.0;
         for (int row = 0; row < m; ++row) {
-            const double rel = res.row(row).cwiseAbs().maxCoeff() / in.rowScale[size_t(row)];
-            if (rel > maxRel) maxRel = rel, worst = uint32_t(row);
+            const uint32_t global = part.equations[size_t(row)];
+            const double rel = res.row(row).cwiseAbs().maxCoeff() / in.rowScale[global];
+            if (rel > maxRel) maxRel = rel, worst = global;
         }
         return maxRel;
     };
     Eigen::MatrixXd rhs(n + m, 3);
-    rhs.topRows(n).setZero();
+    rhs.topRows(n) = -linear;
     rhs.bottomRows(m) = r;
     Eigen::MatrixXd x = Eigen::MatrixXd::Zero(n + m, 3);
     out.residual = m ? residual(r, out.worstEquation) : 0.0;
@@ -205,7 +209,6 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     const Eigen::SparseMatrix<double> AtA = At * A;
 #ifdef QUINTESS_HAVE_CHOLMOD
     // supernodal Cholesky (SuiteSparse CHOLMOD, METIS/AMD ordering, BLAS kernels)
-    const ScopedBlasThreads blasThreads(options.solverThreads);
     Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> ldlt;
     // AMD ordering only: CHOLMOD's default also tries METIS and keeps the better one, which took
     // longer than it saved (the factorising stage of icosphere(5) and (6) is about 30% shorter
@@ -224,6 +227,7 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     // res = [0; r] - [H A^T; A 0] x, for the three coordinates at once
     auto kktResidual = [&](const Eigen::MatrixXd& xk, Eigen::MatrixXd& res) {
         res.topRows(n) = -(H * xk.topRows(n) + At * xk.bottomRows(m));
+        if (hasLinearTerm) res.topRows(n) -= linear;
         res.bottomRows(m) = r - A * xk.topRows(n);
     };
     // The builder's measures of an iterate: the worst relative equation residual, and
@@ -237,7 +241,8 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     auto assess = [&](const Eigen::MatrixXd& xk, const Eigen::MatrixXd& res) {
         Assessment a;
         a.residual = residual(res.bottomRows(m), a.worst);
-        const double scale = (H * xk.topRows(n)).cwiseAbs().maxCoeff();
+        double scale = (H * xk.topRows(n)).cwiseAbs().maxCoeff();
+        if (hasLinearTerm) scale = std::max(scale, linear.cwiseAbs().maxCoeff());
         a.stationary = res.topRows(n).cwiseAbs().maxCoeff() <= kStationarity * scale;
         return a;
     };
@@ -384,14 +389,42 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
             if (bestResidual <= kGoodEnough || (usedKrylov && bestResidual <= kKrylovGoodEnough)) break;
         }
         if (bestResidual < HUGE_VAL) out.residual = bestResidual;
+    } else if (hasLinearTerm && n > 0) {
+        // no equations: the energy's minimum, H delta = -linear
+        Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt(H);
+        if (llt.info() == Eigen::Success) x.topRows(n) = llt.solve(-linear);
     }
     const Eigen::MatrixXd delta = x.topRows(n);
-    for (size_t i = 0; i < points.size(); ++i)
-        if (column[i] >= 0) {
-            const int c = column[i];
-            points[i] += glm::dvec3(delta(c, 0), delta(c, 1), delta(c, 2));
-        }
+    for (int c = 0; c < n; ++c) {
+        const uint32_t i = part.unknowns[size_t(c)];
+        points[i] += glm::dvec3(delta(c, 0), delta(c, 1), delta(c, 2));
+        column[i] = -1;
+    }
+    return out;
+}
+
+SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const G1Options& options) {
+    const uint32_t faceCount = in.layout->faceCount;
+    const uint32_t partFaces = options.partFaces;
+    SolveOutput out;
+    if (partFaces > 0 && faceCount > kPartsFrom * uint64_t(partFaces)) {
+        if (std::optional<SolveOutput> parts = solveInParts(in, points, options)) return std::move(*parts);
+    }
+    SolvePart whole;
+    whole.faces.resize(faceCount);
+    for (uint32_t t = 0; t < faceCount; ++t) whole.faces[t] = t;
+    whole.equations.resize(in.equations->size());
+    for (size_t i = 0; i < whole.equations.size(); ++i) whole.equations[i] = uint32_t(i);
+    for (uint32_t i = 0; i < in.isUnknown.size(); ++i)
+        if (in.isUnknown[i]) whole.unknowns.push_back(i);
+    std::vector<int32_t> column(points.size(), -1);
+    const ScopedBlasThreads blasThreads(options.solverThreads);
+    const std::vector<glm::dvec3> defaults = points;
+    const PartOutput part = solvePart(in, whole, defaults, points, column, options);
     out.points = std::move(points);
+    out.iterations = part.iterations;
+    out.residual = part.residual;
+    out.worstEquation = part.worstEquation;
     return out;
 }
 

@@ -11,5 +11,6 @@ set(AREA_SOURCES
   g1_equations.cpp
   g1_energy.cpp
   g1_solve.cpp
+  g1_parts.cpp
   g1_check.cpp)
 set(AREA_DEPS qt_common qt_mesh Eigen3::Eigen quintess_cholmod)
