@@ -11,25 +11,11 @@
 #include "quintess/mesh.h"
 #include "quintess/mesh_generators.h"
 
+#include "g1_built.h"
+
 using namespace quintess;
 
 namespace {
-
-struct Built {
-    PatchTable table;
-    G1BuildReport build;
-    G1CheckReport check;
-};
-
-Built build(const TriangleMesh& mesh, G1Options options) {
-    Built b;
-    Result<PatchTable> r = buildG1Patches(mesh, options, &b.build);
-    EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message);
-    if (!r.ok()) return b;
-    b.table = std::move(r).value();
-    b.check = checkG1Table(b.table);
-    return b;
-}
 
 // Largest distance between the two tables' control points, per patch relative to the patch's
 // longest edge.
@@ -89,9 +75,9 @@ TEST(G1Parts, ExactlyG1AndCloseToTheOneSolve) {
         G1Options options;
         options.creaseAngleDegrees = c.creaseAngle;
         options.partFaces = c.partFaces;
-        const Built parts = build(c.mesh, options);
+        const Built parts = buildOrDie(c.mesh, options);
         options.partFaces = 0;
-        const Built whole = build(c.mesh, options);
+        const Built whole = buildOrDie(c.mesh, options);
         ASSERT_EQ(parts.table.patchCount(), c.mesh.triangles.size()) << c.name;
         ASSERT_EQ(whole.table.patchCount(), c.mesh.triangles.size()) << c.name;
         const uint32_t expectedParts = uint32_t((c.mesh.triangles.size() + c.partFaces - 1) / c.partFaces);
@@ -122,9 +108,9 @@ TEST(G1Parts, ThreadCountDoesNotChangeTheResult) {
     G1Options options;
     options.partFaces = 1024;
     options.threads = 1;
-    const Built one = build(*cow, options);
+    const Built one = buildOrDie(*cow, options);
     options.threads = 2;
-    const Built two = build(*cow, options);
+    const Built two = buildOrDie(*cow, options);
     ASSERT_EQ(one.table.controlPoints.size(), two.table.controlPoints.size());
     EXPECT_GT(one.build.solveParts, 1u);
     size_t different = 0;
@@ -138,9 +124,9 @@ TEST(G1Parts, SmallMeshesAreSolvedAtOnce) {
     const TriangleMesh mesh = makeIcosphere(3);  // 1280 triangles
     G1Options options;
     options.partFaces = 427;
-    EXPECT_EQ(build(mesh, options).build.solveParts, 1u);
+    EXPECT_EQ(buildOrDie(mesh, options).build.solveParts, 1u);
     options.partFaces = 426;
-    EXPECT_EQ(build(mesh, options).build.solveParts, 4u);
+    EXPECT_EQ(buildOrDie(mesh, options).build.solveParts, 4u);
     options.partFaces = 0;
-    EXPECT_EQ(build(mesh, options).build.solveParts, 1u);
+    EXPECT_EQ(buildOrDie(mesh, options).build.solveParts, 1u);
 }

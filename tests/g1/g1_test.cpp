@@ -15,6 +15,8 @@
 #include "quintess/mesh.h"
 #include "quintess/mesh_generators.h"
 
+#include "g1_built.h"
+
 using namespace quintess;
 
 namespace {
@@ -28,21 +30,6 @@ constexpr double kExcursion = 0.75;
 // length rule alone reaches 7.0e-5 R and 0.40 deg.
 constexpr double kSphere966Radial = 6.0e-5, kSphere966NormalDeg = 0.30;
 
-struct Built {
-    PatchTable table;
-    G1BuildReport build;
-    G1CheckReport check;
-};
-
-Built buildOrDie(const TriangleMesh& mesh, const G1Options& options = {}) {
-    Built b;
-    Result<PatchTable> r = buildG1Patches(mesh, options, &b.build);
-    EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message);
-    if (!r.ok()) return b;
-    b.table = std::move(r).value();
-    b.check = checkG1Table(b.table);
-    return b;
-}
 
 void expectExactG1(const Built& b, double excursion = kExcursion) {
     EXPECT_LE(b.check.g1_max_angle_rad, kG1Angle);
