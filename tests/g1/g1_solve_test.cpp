@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "g1/g1_internal.h"
+#include "quintess/mesh_generators.h"
 #include "quintess/mesh_topology.h"
 
 using namespace quintess;
@@ -47,4 +48,92 @@ TEST(G1Solve, NearlyDependentEquationsConverge) {
         EXPECT_LE(glm::length(out.points[t0] - (2.0 * mesh.positions[0] - mesh.positions[1])), 1e-8) << "d = " << d;
         std::printf("    d = %.0e: residual %.1e after %u iterations\n", d, out.residual, out.iterations);
     }
+}
+
+// The solve in parts (g1_parts.cpp) accepts its result only when every equation holds on the
+// final points; otherwise the whole mesh is solved at once. Two equations on a grid in parts of
+// 128 triangles, consistent together:
+//   x + z - 2 c0 = 0  (edge E1, between two parts: x, z are twists of its two triangles)
+//   x - c1 = 0        (edge E2, inside x's part and outside the border domain)
+// so x = c1, z = 2 c0 - c1. The border solve sees only the first, fixes x and z near their
+// defaults, and x's part cannot meet the second: solveInParts must say so, and solveG1 must
+// fall back to one solve that meets both.
+TEST(G1Solve, PartsThatMissAnEquationFallBackToOneSolve) {
+    const TriangleMesh mesh = makeGrid(24, 24, GridDiagonals::Alternating);  // 1152 triangles
+    Result<MeshTopology> topo = buildTopology(mesh);
+    ASSERT_TRUE(topo.ok()) << topo.error().message;
+    const Layout layout = makeLayout(mesh, *topo);
+    const uint32_t F = layout.faceCount;
+    ASSERT_EQ(F, 1152u);
+    std::vector<uint32_t> all(F);
+    for (uint32_t t = 0; t < F; ++t) all[t] = t;
+    const uint32_t partFaces = 128;
+    const std::vector<uint32_t> partOf = partitionFaces(mesh, all, (F + partFaces - 1) / partFaces);
+    // cut edges, and the border: their triangles and one ring of triangles around them
+    auto facesOf = [&](uint32_t e) {
+        const uint32_t h = layout.canonical[e];
+        return std::pair<uint32_t, uint32_t>(h / 3, topo->twin[h] / 3);
+    };
+    std::vector<uint8_t> border(F, 0), vertexMark(mesh.positions.size(), 0);
+    uint32_t cutEdge = UINT32_MAX;
+    for (uint32_t e = 0; e < layout.edgeCount; ++e) {
+        if (topo->twin[layout.canonical[e]] == kNoHalfedge) continue;
+        const auto [a, b] = facesOf(e);
+        if (partOf[a] == partOf[b]) continue;
+        border[a] = border[b] = 1;
+        if (cutEdge == UINT32_MAX) cutEdge = e;
+    }
+    ASSERT_NE(cutEdge, UINT32_MAX);
+    for (uint32_t t = 0; t < F; ++t)
+        if (border[t])
+            for (uint32_t v : mesh.triangles[t]) vertexMark[v] = 1;
+    for (uint32_t t = 0; t < F; ++t)
+        for (uint32_t v : mesh.triangles[t]) border[t] |= vertexMark[v];
+    const auto [faceA, faceB] = facesOf(cutEdge);
+    uint32_t innerEdge = UINT32_MAX;
+    for (uint32_t e = 0; e < layout.edgeCount && innerEdge == UINT32_MAX; ++e) {
+        if (topo->twin[layout.canonical[e]] == kNoHalfedge) continue;
+        const auto [a, b] = facesOf(e);
+        if (partOf[a] == partOf[faceA] && partOf[b] == partOf[faceA] && !border[a] && !border[b]) innerEdge = e;
+    }
+    ASSERT_NE(innerEdge, UINT32_MAX) << "no edge inside part " << partOf[faceA] << " outside the border";
+
+    std::vector<glm::dvec3> points(layout.pointCount());
+    for (uint32_t t = 0; t < F; ++t)
+        for (const Bary& b : patchBary()) {
+            const auto& tri = mesh.triangles[t];
+            points[layout.patchPoint(mesh, t, b.n[0], b.n[1], b.n[2])] =
+                (double(b.n[0]) * mesh.positions[tri[0]] + double(b.n[1]) * mesh.positions[tri[1]] +
+                 double(b.n[2]) * mesh.positions[tri[2]]) / 5.0;
+        }
+    const uint32_t x = layout.faceBase(faceA), z = layout.faceBase(faceB);
+    const uint32_t c0 = 0, c1 = uint32_t(mesh.positions.size() - 1);  // two grid corners
+    std::vector<Equation> equations(2);
+    equations[0].terms = {{c0, -2.0}, {x, 1.0}, {z, 1.0}};
+    equations[0].edge = cutEdge;
+    equations[1].terms = {{c1, -1.0}, {x, 1.0}};
+    equations[1].edge = innerEdge;
+    SolveInput in;
+    in.mesh = &mesh;
+    in.topo = &*topo;
+    in.layout = &layout;
+    in.equations = &equations;
+    in.isUnknown.assign(layout.pointCount(), 0);
+    for (uint32_t t = 0; t < F; ++t)
+        for (int s = 0; s < 6; ++s) in.isUnknown[layout.faceBase(t) + s] = 1;
+    in.rowScale = {1.0, 1.0};
+    G1Options options;
+    options.partFaces = partFaces;
+    EXPECT_FALSE(solveInParts(in, points, options).has_value());
+    const SolveOutput out = solveG1(in, points, options);
+    EXPECT_EQ(out.parts, 1u);
+    EXPECT_LE(out.residual, 1e-11);
+    EXPECT_LE(glm::length(out.points[x] - mesh.positions[c1]), 1e-9);
+    EXPECT_LE(glm::length(out.points[z] - (2.0 * mesh.positions[c0] - mesh.positions[c1])), 1e-9);
+    // with the second equation moved to the cut edge, the parts meet both
+    equations[1].edge = cutEdge;
+    const std::optional<SolveOutput> parts = solveInParts(in, points, options);
+    ASSERT_TRUE(parts.has_value());
+    EXPECT_EQ(parts->parts, 9u);
+    EXPECT_LE(glm::length(parts->points[x] - mesh.positions[c1]), 1e-9);
 }

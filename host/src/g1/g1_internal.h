@@ -221,6 +221,10 @@ constexpr uint64_t kPartsFrom = 3;
 /// The solve in parts (g1_parts.cpp): linear in the mesh size where one factorisation is not.
 /// Empty when the parts' result does not meet every equation (the caller then solves the
 /// whole mesh at once).
+/// The part (0 .. partCount-1) of each of `faces`, in equal runs along a Morton curve of the
+/// triangles' centroids (g1_parts.cpp).
+std::vector<uint32_t> partitionFaces(const TriangleMesh& mesh, const std::vector<uint32_t>& faces,
+                                     uint32_t partCount);
 std::optional<SolveOutput> solveInParts(const SolveInput& in, std::vector<glm::dvec3> points,
                                         const G1Options& options);
 

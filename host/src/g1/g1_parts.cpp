@@ -47,7 +47,8 @@ uint64_t spreadBits(uint64_t x) {  // 21 bits to every third of 63
     return x;
 }
 
-/// Part of each of `faces`: ranks along the Morton curve of the centroids, cut into equal runs.
+} // namespace
+
 std::vector<uint32_t> partitionFaces(const TriangleMesh& mesh, const std::vector<uint32_t>& faces,
                                      uint32_t partCount) {
     glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
@@ -69,6 +70,7 @@ std::vector<uint32_t> partitionFaces(const TriangleMesh& mesh, const std::vector
     return partOf;
 }
 
+namespace {
 struct Solver {
     const SolveInput& in;
     const G1Options& options;       // progress: nullptr
