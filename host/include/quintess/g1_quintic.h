@@ -82,8 +82,8 @@ struct G1Options {
     /// many (see docs/CONCEPTS.md, "The solve in parts"): first the patches along the parts'
     /// borders, then every part on its own, concurrently. One factorisation of the whole mesh
     /// grows faster than the mesh (about n^1.3 here); the parts keep the build linear. The
-    /// surface differs from the one-solve surface by (measured) below 1e-3 of the edge length
-    /// near the borders, and is exactly G1 all the same. 0: always one solve.
+    /// surface differs from the one-solve surface near the borders (measured on the test meshes:
+    /// 2e-4 to 2e-2 of the edge length) and is exactly G1 all the same. 0: always one solve.
     uint32_t partFaces = 4096;
     /// Threads solving the parts concurrently (0: one per hardware thread).
     int threads = 0;
@@ -110,7 +110,7 @@ struct G1BuildReport {
                                     ///< kink: collinear tangents around a 94 deg corner)
     uint32_t quadraticEdges = 0;    ///< edges with quadratic scalar functions
     uint32_t iterations = 0;        ///< augmented-Lagrangian iterations of the solve (in parts:
-                                    ///< the border solve's plus the most any part took)
+                                    ///< the most any one solve took)
     uint32_t solveParts = 1;        ///< parts the mesh was solved in (G1Options::partFaces);
                                     ///< 1: one solve of the whole mesh
     double g1Residual = 0.0;        ///< max |equation| / (longest edge length), after the solve

@@ -191,6 +191,8 @@ struct SolvePart {
     std::vector<uint32_t> equations;    ///< ascending indices into SolveInput::equations
     std::vector<uint32_t> unknowns;     ///< ascending control point indices
 };
+/// Every face, equation and unknown of the input.
+SolvePart wholeMesh(const SolveInput& in);
 struct PartOutput {
     uint32_t iterations = 0;
     double residual = 0.0;              ///< of the part's equations

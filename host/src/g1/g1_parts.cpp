@@ -102,11 +102,11 @@ void Solver::solve(SolvePart& domain, bool top) {
     const Layout& layout = *in.layout;
     const std::vector<Equation>& equations = *in.equations;
     const uint32_t partFaces = options.partFaces;
-    if (domain.faces.size() <= kPartsFrom * uint64_t(partFaces)) {
+    auto solveAtOnce = [&] {
         const PartOutput out = solvePart(in, domain, defaults, points, column, options);
         iterations = std::max(iterations, out.iterations);
-        return;
-    }
+    };
+    if (domain.faces.size() <= kPartsFrom * uint64_t(partFaces)) return solveAtOnce();
     const uint32_t partCount = uint32_t((domain.faces.size() + partFaces - 1) / partFaces);
     const std::vector<uint32_t> partOf = partitionFaces(mesh, domain.faces, partCount);
     for (uint32_t k = 0; k < domain.faces.size(); ++k) faceSlot[domain.faces[k]] = int32_t(k);
@@ -142,9 +142,7 @@ void Solver::solve(SolvePart& domain, bool top) {
     const size_t borderFaces = size_t(std::count(inBorder.begin(), inBorder.end(), uint8_t(1)));
     if (4 * borderFaces > 3 * domain.faces.size()) {
         for (uint32_t t : domain.faces) faceSlot[t] = -1;
-        const PartOutput out = solvePart(in, domain, defaults, points, column, options);
-        iterations = std::max(iterations, out.iterations);
-        return;
+        return solveAtOnce();
     }
     if (top) parts = partCount;
     SolvePart border;
@@ -226,13 +224,7 @@ std::optional<SolveOutput> solveInParts(const SolveInput& in, std::vector<glm::d
                                         const G1Options& options) {
     const std::vector<Equation>& equations = *in.equations;
     const uint32_t faceCount = in.layout->faceCount;
-    SolvePart whole;
-    whole.faces.resize(faceCount);
-    for (uint32_t t = 0; t < faceCount; ++t) whole.faces[t] = t;
-    whole.equations.resize(equations.size());
-    for (uint32_t i = 0; i < equations.size(); ++i) whole.equations[i] = i;
-    for (uint32_t i = 0; i < in.isUnknown.size(); ++i)
-        if (in.isUnknown[i]) whole.unknowns.push_back(i);
+    SolvePart whole = wholeMesh(in);
 
     const std::vector<glm::dvec3> defaults = points;
     const ScopedBlasThreads blasThreads(options.solverThreads);

@@ -403,6 +403,17 @@ PartOutput solvePart(const SolveInput& in, const SolvePart& part, const std::vec
     return out;
 }
 
+SolvePart wholeMesh(const SolveInput& in) {
+    SolvePart whole;
+    whole.faces.resize(in.layout->faceCount);
+    for (uint32_t t = 0; t < whole.faces.size(); ++t) whole.faces[t] = t;
+    whole.equations.resize(in.equations->size());
+    for (uint32_t i = 0; i < whole.equations.size(); ++i) whole.equations[i] = i;
+    for (uint32_t i = 0; i < in.isUnknown.size(); ++i)
+        if (in.isUnknown[i]) whole.unknowns.push_back(i);
+    return whole;
+}
+
 SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const G1Options& options) {
     const uint32_t faceCount = in.layout->faceCount;
     const uint32_t partFaces = options.partFaces;
@@ -410,13 +421,7 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     if (partFaces > 0 && faceCount > kPartsFrom * uint64_t(partFaces)) {
         if (std::optional<SolveOutput> parts = solveInParts(in, points, options)) return std::move(*parts);
     }
-    SolvePart whole;
-    whole.faces.resize(faceCount);
-    for (uint32_t t = 0; t < faceCount; ++t) whole.faces[t] = t;
-    whole.equations.resize(in.equations->size());
-    for (size_t i = 0; i < whole.equations.size(); ++i) whole.equations[i] = uint32_t(i);
-    for (uint32_t i = 0; i < in.isUnknown.size(); ++i)
-        if (in.isUnknown[i]) whole.unknowns.push_back(i);
+    const SolvePart whole = wholeMesh(in);
     std::vector<int32_t> column(points.size(), -1);
     const ScopedBlasThreads blasThreads(options.solverThreads);
     const std::vector<glm::dvec3> defaults = points;
