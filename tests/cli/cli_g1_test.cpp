@@ -192,9 +192,9 @@ TEST(G1Cli, FactorisationFallbackIsQuietAndFarPointsAreWarned) {
     EXPECT_EQ(r.err.find("CHOLMOD"), std::string::npos) << r.err;
     EXPECT_EQ(r.out.find("CHOLMOD"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.rfind("wrote 180 patches", 0), 0u) << r.out;
-    // its cap and needle triangles fling a control point 39 edge lengths away: a warning that
-    // names the patch (the one line on stderr)
-    EXPECT_EQ(r.err, "quintess g1: warning: patch 28 (vertices 31 45 17) has a control point 38.7 edge lengths "
+    // its needles (h/L down to 1e-3) still take a control point 3 edge lengths away (38.7, next to
+    // them, before fairingTriangle): a warning that names the patch (the one line on stderr)
+    EXPECT_EQ(r.err, "quintess g1: warning: patch 50 (vertices 32 17 39) has a control point 3.0 edge lengths "
                      "from its triangle (needle or cap triangles, or a fold, nearby)\n");
 }
 

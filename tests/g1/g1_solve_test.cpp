@@ -1,6 +1,7 @@
 // The G1 solve (host/src/g1/g1_solve.cpp) on a system small enough to know its answer.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "g1/g1_internal.h"
@@ -136,4 +137,52 @@ TEST(G1Solve, PartsThatMissAnEquationFallBackToOneSolve) {
     ASSERT_TRUE(parts.has_value());
     EXPECT_EQ(parts->parts, 9u);
     EXPECT_LE(glm::length(parts->points[x] - mesh.positions[c1]), 1e-9);
+}
+
+// fairingTriangle: triangles at least kMinFairingHeight high (height over the longest edge) come
+// back as they are, bit for bit; thinner ones keep their longest edge and the foot of the apex
+// on it, and get their apex moved out to exactly that height, in the plane of the triangle.
+TEST(G1Fairing, ThinTrianglesAreMeasuredAtTheMinimumHeight) {
+    ASSERT_EQ(kMinFairingHeight, 0.05);
+    auto expectSame = [](const std::array<glm::dvec3, 3>& got, const glm::dvec3& a, const glm::dvec3& b,
+                         const glm::dvec3& c) {
+        EXPECT_EQ(got[0], a);
+        EXPECT_EQ(got[1], b);
+        EXPECT_EQ(got[2], c);
+    };
+    const glm::dvec3 o(0.0), x(4.0, 0.0, 0.0);
+    const glm::dvec3 regular(2.0, 3.4, 0.1), justAbove(2.0, 0.2001, 0.0);
+    expectSame(fairingTriangle(o, x, regular), o, x, regular);
+    expectSame(fairingTriangle(x, justAbove, o), x, justAbove, o);
+    // a needle (apex over the middle) and a cap (apex near one end, off the xy plane), in every
+    // corner order
+    const glm::dvec3 needle(2.0, 0.004, 0.0), cap(1.0, 0.001, 0.001);
+    const glm::dvec3 needleApex(2.0, 0.2, 0.0), capApex = glm::dvec3(1.0, 0.0, 0.0) + 0.2 * glm::normalize(glm::dvec3(0, 1, 1));
+    for (int r = 0; r < 3; ++r) {
+        std::array<glm::dvec3, 3> in = {o, x, needle}, want = {o, x, needleApex};
+        std::rotate(in.begin(), in.begin() + r, in.end());
+        std::rotate(want.begin(), want.begin() + r, want.end());
+        const std::array<glm::dvec3, 3> got = fairingTriangle(in[0], in[1], in[2]);
+        for (int i = 0; i < 3; ++i) EXPECT_LT(glm::length(got[i] - want[i]), 1e-15) << r << " " << i;
+        in = {cap, o, x}, want = {capApex, o, x};
+        std::rotate(in.begin(), in.begin() + r, in.end());
+        std::rotate(want.begin(), want.begin() + r, want.end());
+        const std::array<glm::dvec3, 3> gotCap = fairingTriangle(in[0], in[1], in[2]);
+        for (int i = 0; i < 3; ++i) EXPECT_LT(glm::length(gotCap[i] - want[i]), 1e-15) << r << " " << i;
+    }
+    // collinear corners (which the mesh checks reject) still give a triangle of that height
+    const std::array<glm::dvec3, 3> flat = fairingTriangle(o, x, glm::dvec3(1.0, 0.0, 0.0));
+    EXPECT_EQ(flat[0], o);
+    EXPECT_EQ(flat[1], x);
+    EXPECT_NEAR(flat[2].x, 1.0, 1e-15);
+    EXPECT_NEAR(std::hypot(flat[2].y, flat[2].z), 0.2, 1e-15);
+    // the energy of moving a corner point: about (0.2 / 0.004)^3 = 1.25e5 times larger over the
+    // needle itself than over its fairing triangle (area times the metric's 1 / h^4)
+    const std::array<double, 441> thin = thinPlateMatrix(o, x, needle);
+    const std::array<glm::dvec3, 3> f = fairingTriangle(o, x, needle);
+    const std::array<double, 441> fair = thinPlateMatrix(f[0], f[1], f[2]);
+    const double ratio = thin[0] / fair[0];
+    std::printf("    needle / fairing triangle energy: %.4g\n", ratio);
+    EXPECT_GT(ratio, 0.8 * 1.25e5);
+    EXPECT_LT(ratio, 1.25e5);
 }

@@ -481,8 +481,9 @@ TEST(G1Check, SingularCornerIsAWrongNormal) {
 // Fans with no good projection: projected corners of exactly 180 deg (mpi_triang: the solve got
 // infinities), folded fans (corner_poly, cow), a 360-edge-length excursion (u). Each of these
 // CGAL demo meshes failed or was not G1 before (see tests/data/meshes/README.md); now all are
-// exactly G1. The excursion bound is per mesh: mpi_triang's cap and needle triangles (corners
-// of 179.93 and 0.07 deg at one vertex) need large twists.
+// exactly G1. The excursion bound is per mesh: mpi_triang's needles (h/L down to 1e-3, around
+// edges of 0.005 between edges of 4) had 38.7 edge lengths next to vertex 17 before the solve
+// measured their fairness over less thin triangles (fairingTriangle); 2.96 now, on a needle.
 TEST(G1Build, CgalMeshesWithDegenerateFans) {
     struct Case {
         const char* name;
@@ -490,7 +491,7 @@ TEST(G1Build, CgalMeshesWithDegenerateFans) {
         bool spread;  // some fan's tangents must have been spread out
     };
     for (const Case& c : {Case{"cgal_corner_poly.off", 0.75, true}, Case{"cgal_helmet.off", 1.0, false},
-                          Case{"cgal_u.off", 1.0, true}, Case{"cgal_mpi_triang.off", 40.0, true},
+                          Case{"cgal_u.off", 1.0, true}, Case{"cgal_mpi_triang.off", 3.5, true},
                           Case{"cgal_cow.off", 3.5, true}, Case{"cgal_hand.off", 1.0, true}}) {
         Result<TriangleMesh> mesh = readMesh(std::string(QUINTESS_TEST_DATA_DIR "/meshes/") + c.name);
         ASSERT_TRUE(mesh.ok()) << mesh.error().message;
@@ -501,10 +502,34 @@ TEST(G1Build, CgalMeshesWithDegenerateFans) {
             EXPECT_GT(b.build.spreadFans, 0u) << c.name;
         }
         EXPECT_NEAR(b.build.maxExcursion, b.check.max_excursion, 1e-9) << c.name;
-        if (std::string(c.name) == "cgal_mpi_triang.off") {
-            // next to vertex 17, whose fan has corners of 0.07 and 0.21 deg
-            EXPECT_EQ(b.build.maxExcursionPatch, 28u);
-        }
+    }
+}
+
+// Two needles around a short edge, mpi_triang's pattern in miniature: one triangle (a, b, c) of
+// icosphere(2) is split at c', eps edge lengths from c, into (a, b, c') and the needles (b, c, c')
+// and (c, a, c') (h/L = eps sin 60 deg). c' gets the split triangle's flat normal, 7 deg from
+// c's, so the needles must turn the tangent plane across their width. With the thin-plate
+// energy over the needles themselves they stayed rigid and the split triangle took the turn:
+// excursion 1.7 to 2.5 and the sphere dented by 0.15 to 0.24 R (measured for eps = 1e-2 ... 1e-4).
+// Measured now: excursion 0.17 (icosphere(2) alone: 0.066) and radial 0.013 R, which is the
+// flat normal at c' (the unsplit icosphere: 2.3e-4 R).
+TEST(G1Build, NeedlesAroundAShortEdgeStayFair) {
+    for (const double eps : {1e-2, 1e-3, 1e-4}) {
+        TriangleMesh mesh = makeIcosphere(2);
+        const auto t = mesh.triangles[0];
+        const glm::dvec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
+        const glm::dvec3 inward = glm::normalize((a + b + c) / 3.0 - c);
+        const uint32_t split = uint32_t(mesh.positions.size());
+        mesh.positions.push_back(c + eps * glm::length(b - a) * inward);
+        mesh.triangles[0] = {t[0], t[1], split};
+        mesh.triangles.push_back({t[1], t[2], split});
+        mesh.triangles.push_back({t[2], t[0], split});
+        std::printf("    eps %.0e:\n", eps);
+        const Built built = buildOrDie(mesh);
+        expectExactG1(built, 0.25);
+        const SphereError e = sphereError(built.table, glm::dvec3(0.0), 1.0);
+        std::printf("    radial %.3e R, max excursion at patch %u\n", e.radial, built.build.maxExcursionPatch);
+        EXPECT_LE(e.radial, 0.02) << eps;
     }
 }
 

@@ -9,6 +9,18 @@
 // vectors p1 - p0, p2 - p0. The second derivatives are cubic: x_uu = 20 sum_a B3_a (D1 - D0)^2 b,
 // x_uv = 20 sum_a B3_a (D1 - D0)(D2 - D0) b, x_vv = 20 sum_a B3_a (D2 - D0)^2 b (Di: shift in
 // barycentric index i), and integral_T B3_a B3_b = area * C3(a) C3(b) / (C6(a+b) * 28).
+//
+// fairingTriangle: the solve measures a patch's thin-plate energy over its triangle, but never
+// over one thinner than kMinFairingHeight (height over the longest edge; g1_internal.h). Over a
+// needle or cap of height h and length L the energy of a change that varies across the triangle
+// grows like L^3 / h^3 relative to its neighbours', so such a patch stayed all but rigid and its
+// neighbours made up for it: on CGAL's mpi_triang.off (needles of h/L = 0.001 around two
+// 0.005-long edges) a regular neighbour got control points 38.7 edge lengths from its triangle
+// and the surface bulged out by 1.9 bounding-box diagonals. The energy over the same triangle
+// with its apex moved out to h = 0.05 L keeps the needle about as stiff as a 20:1 triangle:
+// mpi_triang 38.7 -> 3.0 edge lengths, ChineseDragon-10kv 4.65 -> 1.9, anchor_dense 2.2 -> 0.7.
+// The G1 equations and the interpolation are those of the real triangle; only the measure of
+// fairness changes, and only on triangles thinner than the bound.
 #include <cmath>
 
 #include "g1_internal.h"
@@ -115,6 +127,33 @@ std::array<double, 441> thinPlateMatrix(const glm::dvec3& p0, const glm::dvec3& 
             for (int i = 0; i < 441; ++i) K[i] += w * base.K[p][q][i];
         }
     return K;
+}
+
+std::array<glm::dvec3, 3> fairingTriangle(const glm::dvec3& p0, const glm::dvec3& p1,
+                                          const glm::dvec3& p2) {
+    std::array<glm::dvec3, 3> q = {p0, p1, p2};
+    int longest = 0;
+    double longest2 = 0.0;
+    for (int e = 0; e < 3; ++e) {
+        const glm::dvec3 d = q[(e + 1) % 3] - q[e];
+        if (glm::dot(d, d) > longest2) longest2 = glm::dot(d, d), longest = e;
+    }
+    if (!(longest2 > 0.0)) return q;
+    const glm::dvec3 a = q[longest], along = q[(longest + 1) % 3] - a;
+    glm::dvec3& apex = q[(longest + 2) % 3];
+    // the apex's foot lies on the longest edge (both angles there are below 90 deg)
+    const glm::dvec3 foot = a + along * (glm::dot(apex - a, along) / longest2);
+    glm::dvec3 up = apex - foot;
+    const double height = glm::length(up), wanted = kMinFairingHeight * std::sqrt(longest2);
+    if (height >= wanted) return q;
+    if (height > 0.0) {
+        up /= height;
+    } else {  // collinear corners (the mesh checks reject them): any direction across the edge
+        const glm::dvec3 axis = std::abs(along.x) < std::abs(along.y) ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+        up = glm::normalize(glm::cross(along, axis));
+    }
+    apex = foot + wanted * up;
+    return q;
 }
 
 } // namespace quintess::g1

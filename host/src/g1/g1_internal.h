@@ -159,6 +159,13 @@ Equation edgeEquation(const EdgeFrame& frame, const EdgeScalars& s, int alpha);
 std::array<double, 441> thinPlateMatrix(const glm::dvec3& p0, const glm::dvec3& p1,
                                         const glm::dvec3& p2);
 
+/// The triangle over which the solve measures a patch's thin-plate energy (g1_energy.cpp): the
+/// mesh triangle, or, where its height over its longest edge is below kMinFairingHeight times
+/// that edge, the triangle with its apex moved out across the edge to that height.
+constexpr double kMinFairingHeight = 0.05;
+std::array<glm::dvec3, 3> fairingTriangle(const glm::dvec3& p0, const glm::dvec3& p1,
+                                          const glm::dvec3& p2);
+
 /// The equality-constrained least-squares solve (g1_solve.cpp). Moves the unknown points from
 /// their defaults so that every equation holds; returns the final points.
 struct SolveInput {

@@ -3,7 +3,8 @@
 // Unknowns: the two middle points of every interior non-crease boundary curve and the six
 // interior points of every patch, as displacements delta from their defaults (g1_defaults.cpp).
 // Objective, summed over patches: thinPlateWeight * area * E_tp(delta) + pullWeight * |delta|^2,
-// with E_tp the exact thin-plate energy (g1_energy.cpp) of the patch's change; both terms are
+// with E_tp the exact thin-plate energy (g1_energy.cpp) of the patch's change, over the triangle
+// or, for needles and caps, over a less thin one (fairingTriangle); both terms are
 // scale-free (E_tp ~ |delta|^2 / h^2). Fixed points (corners, tangent points, boundary and crease
 // curves) have delta = 0, so there is no linear term.
 // Constraints: every alpha = 1..3+d equation of every G1 edge (g1_equations.cpp), one scalar row
@@ -110,8 +111,10 @@ PartOutput solvePart(const SolveInput& in, const SolvePart& part, const std::vec
         const auto& tri = mesh.triangles[t];
         const glm::dvec3 p0 = mesh.positions[tri[0]], p1 = mesh.positions[tri[1]],
                          p2 = mesh.positions[tri[2]];
-        const std::array<double, 441> K = thinPlateMatrix(p0, p1, p2);
-        const double area = 0.5 * glm::length(glm::cross(p1 - p0, p2 - p0));
+        // fairness over the triangle, or over a less thin one for needles and caps
+        const std::array<glm::dvec3, 3> q = fairingTriangle(p0, p1, p2);
+        const std::array<double, 441> K = thinPlateMatrix(q[0], q[1], q[2]);
+        const double area = 0.5 * glm::length(glm::cross(q[1] - q[0], q[2] - q[0]));
         int local[21], col[21], count = 0, moved[21], movedCount = 0;
         glm::dvec3 change[21];
         for (int l = 0; l < 21; ++l) {
