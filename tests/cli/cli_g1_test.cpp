@@ -36,13 +36,15 @@ nlohmann::json checkJson(const fs::path& patches) {
 void expectExactG1(const nlohmann::json& j) {
     ASSERT_TRUE(j.is_object());
     for (const char* key : {"g1_max_angle_rad", "c0_max_gap", "interp_max_error", "normal_max_angle_rad",
-                            "g1_residual", "x_vertices", "max_excursion"})
+                            "g1_residual", "x_vertices", "max_excursion", "surface_excursion"})
         EXPECT_TRUE(j.contains(key)) << key;
     EXPECT_LE(j["g1_max_angle_rad"].get<double>(), 1e-9);
     EXPECT_LE(j["c0_max_gap"].get<double>(), 1e-12);
     EXPECT_LE(j["interp_max_error"].get<double>(), 1e-12);
     EXPECT_LE(j["normal_max_angle_rad"].get<double>(), 1e-9);
     EXPECT_LE(j["max_excursion"].get<double>(), 0.75);
+    // the surface lies within its control points' excursion (to rounding, on flat meshes)
+    EXPECT_LE(j["surface_excursion"].get<double>(), j["max_excursion"].get<double>() + 1e-12);
 }
 
 std::vector<std::vector<double>> evalLines(const std::string& out) {
@@ -195,7 +197,7 @@ TEST(G1Cli, FactorisationFallbackIsQuietAndFarPointsAreWarned) {
     // its needles (h/L down to 1e-3) still take a control point 3 edge lengths away (38.7, next to
     // them, before fairingTriangle): a warning that names the patch (the one line on stderr)
     EXPECT_EQ(r.err, "quintess g1: warning: patch 50 (vertices 32 17 39) has a control point 3.0 edge lengths "
-                     "from its triangle (needle or cap triangles, or a fold, nearby)\n");
+                     "from its triangle (a fold, a cone tip, or needle or cap triangles nearby)\n");
 }
 
 TEST(G1Cli, KinkedCreasesAreReported) {

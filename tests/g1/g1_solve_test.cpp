@@ -157,7 +157,8 @@ TEST(G1Fairing, ThinTrianglesAreMeasuredAtTheMinimumHeight) {
     // a needle (apex over the middle) and a cap (apex near one end, off the xy plane), in every
     // corner order
     const glm::dvec3 needle(2.0, 0.004, 0.0), cap(1.0, 0.001, 0.001);
-    const glm::dvec3 needleApex(2.0, 0.2, 0.0), capApex = glm::dvec3(1.0, 0.0, 0.0) + 0.2 * glm::normalize(glm::dvec3(0, 1, 1));
+    const glm::dvec3 needleApex(2.0, 0.2, 0.0);
+    const glm::dvec3 capApex = glm::dvec3(1.0, 0.0, 0.0) + 0.2 * glm::normalize(glm::dvec3(0, 1, 1));
     for (int r = 0; r < 3; ++r) {
         std::array<glm::dvec3, 3> in = {o, x, needle}, want = {o, x, needleApex};
         std::rotate(in.begin(), in.begin() + r, in.end());

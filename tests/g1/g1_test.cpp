@@ -39,12 +39,15 @@ void expectExactG1(const Built& b, double excursion = kExcursion) {
     EXPECT_LE(b.check.g1_residual, 1e-9);
     EXPECT_LE(b.build.g1Residual, 1e-9);
     EXPECT_LE(b.check.max_excursion, excursion);
+    // the surface lies in the convex hull of its control points' changes (to rounding, on flat
+    // meshes)
+    EXPECT_LE(b.check.surface_excursion, b.check.max_excursion + 1e-12);
     std::printf("    g1 %.2e rad  c0 %.1e  interp %.1e  normal %.1e  residual %.1e/%.1e  "
-                "excursion %.3f  X %u  quad %u  iters %u\n",
+                "excursion %.3f (surface %.3f)  X %u  quad %u  iters %u\n",
                 b.check.g1_max_angle_rad, b.check.c0_max_gap, b.check.interp_max_error,
                 b.check.normal_max_angle_rad, b.check.g1_residual, b.build.g1Residual,
-                b.check.max_excursion, b.check.x_vertices, b.build.quadraticEdges,
-                b.build.iterations);
+                b.check.max_excursion, b.check.surface_excursion, b.check.x_vertices,
+                b.build.quadraticEdges, b.build.iterations);
 }
 
 // Max radial deviation / R and max normal error (rad) against the sphere, sampled at the 136
@@ -502,6 +505,8 @@ TEST(G1Build, CgalMeshesWithDegenerateFans) {
             EXPECT_GT(b.build.spreadFans, 0u) << c.name;
         }
         EXPECT_NEAR(b.build.maxExcursion, b.check.max_excursion, 1e-9) << c.name;
+        // far control points, but the surface stays within an edge length of its triangles
+        EXPECT_LE(b.check.surface_excursion, 1.0) << c.name;
     }
 }
 

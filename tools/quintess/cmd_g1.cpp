@@ -5,7 +5,8 @@
 //   p-th triangle after triangulation of MESH.
 // quintess check PATCHES [--json] for QuinticTriangle tables: checkG1Patches below. The JSON keys
 // are an interchange contract: g1_max_angle_rad, c0_max_gap, interp_max_error,
-// normal_max_angle_rad, g1_residual, x_vertices, max_excursion.
+// normal_max_angle_rad, g1_residual, x_vertices, max_excursion (the keys), then
+// surface_excursion (an extension).
 #include <unistd.h>
 
 #include <cstdio>
@@ -111,7 +112,7 @@ void addG1Command(CLI::App& app, int& exitCode) {
             const auto& tri = mesh->triangles[report.maxExcursionPatch];
             std::fprintf(stderr,
                          "quintess g1: warning: patch %u (vertices %u %u %u) has a control point %.1f edge "
-                         "lengths from its triangle (needle or cap triangles, or a fold, nearby)\n",
+                         "lengths from its triangle (a fold, a cone tip, or needle or cap triangles nearby)\n",
                          report.maxExcursionPatch, tri[0], tri[1], tri[2], report.maxExcursion);
         }
         exitCode = 0;
@@ -128,6 +129,7 @@ int checkG1Patches(const PatchTable& table, bool json, nlohmann::ordered_json& j
         j["g1_residual"] = r.g1_residual;
         j["x_vertices"] = r.x_vertices;
         j["max_excursion"] = r.max_excursion;
+        j["surface_excursion"] = r.surface_excursion;
     }
     if (json) {
         std::cout << j.dump(2) << "\n";
@@ -145,6 +147,8 @@ int checkG1Patches(const PatchTable& table, bool json, nlohmann::ordered_json& j
     std::printf("  %-22s %u\n", "x_vertices", r.x_vertices);
     std::printf("  %-22s %.3f       (control points from the flat triangle / longest edge)\n",
                 "max_excursion", r.max_excursion);
+    std::printf("  %-22s %.3f       (the surface from the flat triangle / longest edge)\n",
+                "surface_excursion", r.surface_excursion);
     return 0;
 }
 

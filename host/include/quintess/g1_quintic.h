@@ -18,6 +18,9 @@
 //                   the builder uses quadratic scalar functions on its edges (see g1_scalars.cpp).
 //   excursion       largest distance of a patch's control point from its flat position on the
 //                   triangle (b_ijk vs (i P0 + j P1 + k P2)/5), relative to the longest edge.
+//   surface excursion  the same for the surface: the patch at (u, v) = (j, k) / 5 against the
+//                   flat triangle there, at those 21 points. At most the excursion (the patch
+//                   lies in the convex hull of its control points' changes), usually far less.
 #pragma once
 
 #include <cstdint>
@@ -140,6 +143,7 @@ struct G1CheckReport {
     uint32_t x_vertices = 0;           ///< interior valence-4 vertices with collinear opposite
                                        ///< tangents (within 1e-8 rad)
     double max_excursion = 0.0;        ///< see the vocabulary above
+    double surface_excursion = 0.0;    ///< see the vocabulary above
 };
 
 /// Precondition: table.type == QuinticTriangle and validatePatchTable(table) succeeded; edges

@@ -97,6 +97,9 @@ G1CheckReport checkG1Table(const PatchTable& table) {
         for (const g1::Bary& b : g1::patchBary()) {
             const glm::dvec3 flat = (double(b.n[0]) * c[0] + double(b.n[1]) * c[1] + double(b.n[2]) * c[2]) / 5.0;
             r.max_excursion = std::max(r.max_excursion, glm::length(pointAt(table, t, b.n) - flat) / longest);
+            // the surface at the point's own parameters (n1, n2) / 5, where the flat triangle is `flat`
+            const PatchSample s = evaluatePatch(table, {t, b.n[1] / 5.0, b.n[2] / 5.0}, 0);
+            r.surface_excursion = std::max(r.surface_excursion, glm::length(s.position - flat) / longest);
         }
         if (!hasSource) continue;
         for (uint32_t k = 0; k < 3; ++k) {

@@ -149,7 +149,8 @@ std::array<glm::dvec3, 3> fairingTriangle(const glm::dvec3& p0, const glm::dvec3
     if (height > 0.0) {
         up /= height;
     } else {  // collinear corners (the mesh checks reject them): any direction across the edge
-        const glm::dvec3 axis = std::abs(along.x) < std::abs(along.y) ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+        const glm::dvec3 axis =
+            std::abs(along.x) < std::abs(along.y) ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
         up = glm::normalize(glm::cross(along, axis));
     }
     apex = foot + wanted * up;
