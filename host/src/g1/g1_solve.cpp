@@ -46,9 +46,9 @@ namespace {
 // but the minimum is not (the stationarity check below catches that). 1e-10 sits between 1e-11
 // and 1e-9 for ill-conditioned systems where 1e-11 factorises too inaccurately and 1e-9
 // converges too slowly (CGAL's anchor_dense.off with Loop normals: 1.3e-9 after 100 steps at
-// 1e-9, 9.6e-11 after 220 at 1e-10). 1e-12: cheese.off with Loop normals, once its needles'
-// fairness no longer dominated the stationarity test's scale (fairingTriangle), was not
-// stationary at 1e-13 and stalled at 5.0e-9 from 1e-11 on; at 1e-12 GMRES reaches 8.3e-10.
+// 1e-9, 9.6e-11 after 220 at 1e-10). 1e-12: cheese.off with Loop normals, since its needles'
+// fairness is measured over fairingTriangle, was not stationary at 1e-13 (it was before) and
+// stalled at 5.0e-9 from 1e-11 on; at 1e-12 GMRES reaches 8.3e-10.
 constexpr double kRegularisations[] = {1e-13, 1e-12, 1e-11, 1e-10, 1e-9};
 // A relative residual below which a larger regularisation is not tried.
 constexpr double kGoodEnough = 1e-11;
