@@ -6,10 +6,10 @@
 #include <cmath>
 
 #include "bb/bb_basis.h"
-#include "common/bernstein.h"
+#include "eval/bernstein.h"
 
-using quintess::detail::bbBasis;
-using quintess::detail::kBBBernstein;
+using quintess::eval::bbBasis;
+using quintess::bb::kBBBernstein;
 
 TEST(BBBasis, EndValuesAndDerivatives) {
     const auto b0 = bbBasis(0.0), b1 = bbBasis(1.0);
@@ -58,7 +58,7 @@ TEST(BBBasis, BernsteinFormEqualsPowerForm) {
         for (int i = 0; i < 4; ++i) {
             double s = 0.0;
             for (int j = 0; j < 6; ++j)
-                s += kBBBernstein[i][j] * quintess::detail::binomial(5, j) * std::pow(t, j) * std::pow(1 - t, 5 - j);
+                s += kBBBernstein[i][j] * quintess::bb::binomial(5, j) * std::pow(t, j) * std::pow(1 - t, 5 - j);
             EXPECT_NEAR(s, b.value[i], 1e-15) << "BB" << i << " at t = " << t;
         }
     }
@@ -71,7 +71,7 @@ TEST(BBBasis, NotC3AtTheJoin) {
     // The basis is C2 across joins (BB''(1) of one segment = BB''(0) of the next, shifted), but
     // the third derivatives differ: BB'''(1) shifted != BB'''(0). Third derivative from the matrix.
     auto d3 = [](int i, double t) {
-        const double* m = quintess::detail::kBBMatrix[i];
+        const double* m = quintess::eval::kBBMatrix[i];
         return 6 * m[3] + 24 * m[4] * t + 60 * m[5] * t * t;
     };
     // Segment s uses points s..s+3; point s+1 is BB_0 of segment s+1 and BB_1 of segment s.

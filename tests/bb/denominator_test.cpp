@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "common/bernstein.h"
+#include "eval/bernstein.h"
 #include "quintess/bb_spline.h"
 
 using namespace quintess;
@@ -41,7 +41,7 @@ double sampledMinimum(PatchType type, const double* w, int n) {
     double m = 1e300;
     for (int a = 0; a <= n; ++a)
         for (int b = 0; b <= (type == PatchType::BBCurve ? 0 : n); ++b) {
-            const auto bu = detail::bbBasis(double(a) / n), bv = detail::bbBasis(double(b) / n);
+            const auto bu = eval::bbBasis(double(a) / n), bv = eval::bbBasis(double(b) / n);
             double d = 0.0;
             if (type == PatchType::BBCurve)
                 for (int i = 0; i < 4; ++i) d += w[i] * bu.value[i];

@@ -1,3 +1,3 @@
 quintess_add_gtest(NAME test_g1
   SOURCES g1/g1_test.cpp g1/g1_solve_test.cpp g1/g1_parts_test.cpp
-  LIBS qt_g1 qt_mesh qt_common Eigen3::Eigen)
+  LIBS qt_g1 qt_mesh qt_eval qt_patch qt_io Eigen3::Eigen)

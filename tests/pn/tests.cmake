@@ -1,3 +1,3 @@
 quintess_add_gtest(NAME test_pn
   SOURCES pn/pn_test.cpp
-  LIBS qt_pn qt_mesh qt_common)
+  LIBS qt_pn qt_mesh qt_eval qt_patch qt_io)

@@ -3,14 +3,14 @@
 quintess_add_gtest(NAME test_vk TIMEOUT 600
   SOURCES vk/context_test.cpp vk/compute_test.cpp vk/tess_runtime_test.cpp vk/gpu_evaluator_test.cpp vk/tessellation_test.cpp vk/glsl_compiler_test.cpp
           vk/memory_limit_test.cpp
-  LIBS qt_vk qt_shaders qt_common)
+  LIBS qt_vk qt_shaders qt_eval qt_patch qt_io)
 # The same binary in a process that starts with a nonexistent ICD: a clear error, no crash.
 add_test(NAME vk_no_driver COMMAND test_vk --gtest_filter=NoDriver.*)
 set_tests_properties(vk_no_driver PROPERTIES TIMEOUT 60 ENVIRONMENT
   "${QUINTESS_TEST_ENV};VK_DRIVER_FILES=/nonexistent/quintess_no_icd.json;VK_ICD_FILENAMES=/nonexistent/quintess_no_icd.json")
 # The CLI's Vulkan paths (eval --device vulkan, tessellate) as subprocesses; needs the whole
 # library (quintess_cli), so it is its own executable.
-quintess_add_gtest(NAME test_vk_cli TIMEOUT 300 SOURCES vk/cli_test.cpp LIBS qt_common)
+quintess_add_gtest(NAME test_vk_cli TIMEOUT 300 SOURCES vk/cli_test.cpp LIBS qt_patch qt_io)
 target_compile_definitions(test_vk_cli PRIVATE QUINTESS_CLI="$<TARGET_FILE:quintess_cli>")
 add_dependencies(test_vk_cli quintess_cli)
 # Compute evaluator vs CPU on real data (G1 patches of every mesh, BB grids with every end

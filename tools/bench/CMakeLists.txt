@@ -6,13 +6,13 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/host/src/vk/gpu_evaluator.cpp AND EXISTS ${PROJE
 endif()
 option(QUINTESS_BENCH_GPU "quintess-bench measures the Vulkan compute evaluator" ${_qb_gpu_default})
 add_executable(quintess-bench quintess_bench.cpp bench_memory.cpp bench_plot.cpp)
-target_link_libraries(quintess-bench PRIVATE qt_g1 qt_mesh qt_bb qt_image qt_common quintess_opensubdiv
+target_link_libraries(quintess-bench PRIVATE qt_g1 qt_mesh qt_bb qt_image qt_eval qt_patch qt_io quintess_opensubdiv
   nlohmann_json::nlohmann_json Eigen3::Eigen Threads::Threads quintess_build_flags)
 if(QUINTESS_BENCH_GPU)
   target_link_libraries(quintess-bench PRIVATE qt_vk qt_shaders Vulkan::Vulkan)
   target_compile_definitions(quintess-bench PRIVATE QUINTESS_BENCH_GPU=1)
 endif()
-# Its smoke test (ctest quintess_bench_smoke) is registered in tests/common/tests.cmake.
+# Its smoke test (ctest quintess_bench_smoke) is registered in tests/bench/tests.cmake.
 
 # Benchmarks (Google Benchmark, Debian libbenchmark-dev). Each links only the areas it measures,
 # so it builds while other areas are mid-edit.
@@ -23,4 +23,4 @@ if(NOT benchmark_FOUND)
 endif()
 
 add_executable(quintess-bench-bb bench_bb.cpp)
-target_link_libraries(quintess-bench-bb PRIVATE qt_bb qt_common benchmark::benchmark quintess_build_flags)
+target_link_libraries(quintess-bench-bb PRIVATE qt_bb qt_eval qt_patch qt_io benchmark::benchmark quintess_build_flags)

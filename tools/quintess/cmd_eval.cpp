@@ -15,7 +15,7 @@
 #include "commands.h"
 #include "quintess/evaluate.h"
 #include "quintess/gpu_evaluator.h"
-#include "../../host/src/common/atomic_file.h"
+#include "../../host/src/io/file_io.h"
 
 namespace quintess::cli {
 namespace {
@@ -26,7 +26,7 @@ struct EvalArgs {
 };
 
 Result<std::vector<PatchCoord>> readCoords(const std::string& path, const PatchTable& table) {
-    Result<std::string> text = detail::readWholeFile(path);
+    Result<std::string> text = io::readWholeFile(path);
     if (!text) return text.error();
     std::vector<PatchCoord> coords;
     std::istringstream in(*text);

@@ -14,7 +14,7 @@
 
 #include "commands.h"
 #include "quintess/gpu_tessellation.h"
-#include "../../host/src/common/atomic_file.h"
+#include "../../host/src/io/file_io.h"
 
 namespace quintess::cli {
 namespace {
@@ -126,7 +126,7 @@ int runTessellate(const TessellateArgs& a) {
     else what << "adaptive " << a.adaptive << " px";
     what << ", " << mesh->positions.size() << " vertices, " << prims << (mesh->lines ? " segments" : " triangles")
          << ", device '" << (*ctx)->info.name << "'";
-    Status written = detail::writeFileAtomically(a.output, obj ? toObj(*mesh, what.str()) : toPly(*mesh, what.str()));
+    Status written = io::writeFileAtomically(a.output, obj ? toObj(*mesh, what.str()) : toPly(*mesh, what.str()));
     if (!written) return fail("tessellate", written.error().message);
     std::printf("wrote %s: %s\n", a.output.c_str(), what.str().c_str());
     return std::fflush(stdout) == 0 ? 0 : fail("tessellate", "cannot write to standard output");

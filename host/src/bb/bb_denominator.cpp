@@ -105,7 +105,7 @@ DenominatorBounds minimise(const std::array<double, NV * 6>& root, double maxWei
 } // namespace
 
 DenominatorBounds bbDenominatorBounds(PatchType type, const double* w, double tolerance, double cutoff) {
-    using detail::kBBBernstein;
+    using bb::kBBBernstein;
     assert(type == PatchType::BBSurface || type == PatchType::BBCurve);
     if (type == PatchType::BBCurve) {
         std::array<double, 6> c{};

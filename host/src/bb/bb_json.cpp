@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/atomic_file.h"
+#include "io/file_io.h"
 #include "quintess/bb_spline.h"
 
 namespace quintess {
@@ -119,7 +119,7 @@ Result<BBSplineInput> parseBBSplineJson(std::string_view text, const std::string
 }
 
 Result<BBSplineInput> readBBSplineJson(const std::string& path) {
-    Result<std::string> text = detail::readWholeFile(path, size_t(1) << 32);
+    Result<std::string> text = io::readWholeFile(path, size_t(1) << 32);
     if (!text) return text.error();
     return parseDocument(*text, path);
 }

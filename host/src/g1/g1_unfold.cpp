@@ -64,7 +64,7 @@ Result<uint32_t> unfoldCornerNormals(const TriangleMesh& mesh, const MeshTopolog
         char angle[32];
         std::snprintf(angle, sizeof angle, "%.1f", degrees(cosine));
         return "vertex " + std::to_string(mesh.triangles[corner / 3][corner % 3]) + ": the normal of " +
-               detail::describeTriangle(mesh, corner / 3) + " is " + angle + " deg from the vertex normal";
+               mesh::describeTriangle(mesh, corner / 3) + " is " + angle + " deg from the vertex normal";
     };
     uint32_t tilted = 0;
     for (uint32_t s = 0; s < sectorCount; ++s) {
@@ -84,7 +84,7 @@ Result<uint32_t> unfoldCornerNormals(const TriangleMesh& mesh, const MeshTopolog
         uint32_t w = worst(facing);
         if (facing >= kFoldTrigger) continue;
         if (!mayTilt)
-            return Error{detail::meshPrefix(mesh) + "G1 construction: the file normal of " + where(w, facing) +
+            return Error{mesh::meshPrefix(mesh) + "G1 construction: the file normal of " + where(w, facing) +
                          " (more than 88), so its patch would fold over at that corner; fix the normal or use --normals angle"};
         const double original = facing;
         const uint32_t originalCorner = w;
@@ -113,7 +113,7 @@ Result<uint32_t> unfoldCornerNormals(const TriangleMesh& mesh, const MeshTopolog
                 foldedVertices->push_back(mesh.triangles[originalCorner / 3][originalCorner % 3]);
                 continue;
             }
-            return Error{detail::meshPrefix(mesh) + "G1 construction: at " + where(originalCorner, original) +
+            return Error{mesh::meshPrefix(mesh) + "G1 construction: at " + where(originalCorner, original) +
                          ", and no normal direction is within 88 deg of all the triangles around it (a fan "
                          "folded over itself)"};
         }

@@ -13,4 +13,4 @@ set(AREA_SOURCES
   g1_solve.cpp
   g1_parts.cpp
   g1_check.cpp)
-set(AREA_DEPS qt_common qt_mesh Eigen3::Eigen quintess_cholmod)
+set(AREA_DEPS qt_eval qt_patch qt_mesh Eigen3::Eigen quintess_cholmod)

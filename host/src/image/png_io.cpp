@@ -2,13 +2,13 @@
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
-#include "common/atomic_file.h"
+#include "io/file_io.h"
 #include "quintess/image.h"
 
 namespace quintess {
 
 Result<Image> readPng(const std::string& path) {
-    Result<std::string> bytes = detail::readWholeFile(path, size_t(1) << 30);
+    Result<std::string> bytes = io::readWholeFile(path, size_t(1) << 30);
     if (!bytes) return bytes.error();
     int w = 0, h = 0, channels = 0;
     stbi_uc* data = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes->data()),
@@ -32,7 +32,7 @@ Status writePng(const Image& image, const std::string& path) {
     if (!stbi_write_png_to_func(sink, &encoded, int(image.width), int(image.height), 4,
                                 image.rgba.data(), int(image.width) * 4))
         return Error{"cannot write '" + path + "': PNG encoding failed"};
-    return detail::writeFileAtomically(path, encoded);
+    return io::writeFileAtomically(path, encoded);
 }
 
 } // namespace quintess

@@ -1,2 +1,2 @@
 set(AREA_SOURCES png_io.cpp image_diff.cpp)
-set(AREA_DEPS qt_common ${STB_LIBRARY})
+set(AREA_DEPS qt_io ${STB_LIBRARY})

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "quintess/mesh_normals.h"
 #include "quintess/mesh_topology.h"
 
 namespace quintess {

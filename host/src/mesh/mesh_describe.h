@@ -6,7 +6,7 @@
 
 #include "quintess/mesh.h"
 
-namespace quintess::detail {
+namespace quintess::mesh {
 
 /// "name: " or "" for a mesh without a source name.
 inline std::string meshPrefix(const TriangleMesh& mesh) {
@@ -29,4 +29,4 @@ inline std::string describeTriangle(const TriangleMesh& mesh, uint32_t t) {
     return s;
 }
 
-} // namespace quintess::detail
+} // namespace quintess::mesh

@@ -14,6 +14,7 @@
 
 #include "mesh_describe.h"
 #include "mesh_normals_loop.h"
+#include "quintess/mesh_normals.h"
 #include "quintess/mesh_topology.h"
 
 namespace quintess {
@@ -40,18 +41,18 @@ Result<std::vector<glm::dvec3>> computeCornerNormals(const TriangleMesh& mesh, c
                                                      NormalMode mode, const std::vector<uint8_t>& creases) {
     const size_t cornerCount = 3 * mesh.triangles.size();
     if (topo.twin.size() != cornerCount || topo.vertexHalfedge.size() != mesh.positions.size())
-        return Error{detail::meshPrefix(mesh) + "the topology does not belong to this mesh"};
+        return Error{mesh::meshPrefix(mesh) + "the topology does not belong to this mesh"};
     if (!creases.empty() && creases.size() != cornerCount)
-        return Error{detail::meshPrefix(mesh) + "crease flags must be given per half-edge (" +
+        return Error{mesh::meshPrefix(mesh) + "crease flags must be given per half-edge (" +
                      std::to_string(cornerCount) + "), got " + std::to_string(creases.size())};
     if (mode == NormalMode::Auto) mode = mesh.cornerNormals.empty() ? NormalMode::Angle : NormalMode::File;
     if (mode == NormalMode::File && mesh.cornerNormals.size() != cornerCount)
-        return Error{detail::meshPrefix(mesh) + "normals from the file were requested, but the file has none "
+        return Error{mesh::meshPrefix(mesh) + "normals from the file were requested, but the file has none "
                                                 "(OBJ: vn with v//vn or v/vt/vn corners; PLY: nx ny nz; OFF: NOFF)"};
 
     uint32_t sectorCount = 0;
     const std::vector<uint32_t> sector = computeCornerSectors(mesh, topo, creases, &sectorCount);
-    if (mode == NormalMode::Loop) return detail::loopCornerNormals(mesh, sector, sectorCount);
+    if (mode == NormalMode::Loop) return mesh::loopCornerNormals(mesh, sector, sectorCount);
 
     std::vector<glm::dvec3> sum(sectorCount, glm::dvec3(0.0));
     for (uint32_t t = 0; t < mesh.triangles.size(); ++t) {
@@ -86,9 +87,9 @@ Result<std::vector<glm::dvec3>> computeCornerNormals(const TriangleMesh& mesh, c
             // (a grid vertex pushed past its neighbour within the plane).
             const std::string what = mode == NormalMode::File ? "the file normals around vertex "
                                                               : "the triangle normals around vertex ";
-            return Error{detail::meshPrefix(mesh) + what +
+            return Error{mesh::meshPrefix(mesh) + what +
                          std::to_string(mesh.triangles[corner / 3][corner % 3]) + " cancel out (at " +
-                         detail::describeTriangle(mesh, corner / 3) +
+                         mesh::describeTriangle(mesh, corner / 3) +
                          (mode == NormalMode::File ? std::string(")") : std::string("; is the fan folded flat onto itself?)"))};
         }
         normals[corner] = n / len;

@@ -21,7 +21,7 @@
 #include "mesh_describe.h"
 #include "mesh_normals_loop.h"
 
-namespace quintess::detail {
+namespace quintess::mesh {
 namespace {
 
 using namespace OpenSubdiv;
@@ -147,4 +147,4 @@ Result<std::vector<glm::dvec3>> loopCornerNormals(const TriangleMesh& mesh, cons
     return normals;
 }
 
-} // namespace quintess::detail
+} // namespace quintess::mesh

@@ -6,10 +6,10 @@
 
 #include "quintess/mesh.h"
 
-namespace quintess::detail {
+namespace quintess::mesh {
 
 Result<TriangleMesh> parseObj(std::string_view bytes, const std::string& name);
 Result<TriangleMesh> parseOff(std::string_view bytes, const std::string& name);
 Result<TriangleMesh> parsePly(std::string_view bytes, const std::string& name);
 
-} // namespace quintess::detail
+} // namespace quintess::mesh

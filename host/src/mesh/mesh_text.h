@@ -11,7 +11,7 @@
 
 #include "quintess/mesh.h"
 
-namespace quintess::detail {
+namespace quintess::mesh {
 
 /// Largest accepted coordinate magnitude (see readMesh in quintess/mesh.h).
 constexpr double kMaxCoordinate = 1e30;
@@ -158,4 +158,4 @@ inline void appendPolygon(TriangleMesh& mesh, const uint32_t* corners, size_t n,
     }
 }
 
-} // namespace quintess::detail
+} // namespace quintess::mesh

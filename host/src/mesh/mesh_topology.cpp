@@ -34,13 +34,13 @@ bool sameVertexSet(const TriangleMesh& mesh, uint32_t h0, uint32_t h1) {
 }
 
 Error topologyError(const TriangleMesh& mesh, const std::string& what) {
-    return Error{detail::meshPrefix(mesh) + what};
+    return Error{mesh::meshPrefix(mesh) + what};
 }
 
 } // namespace
 
 Result<MeshTopology> buildTopology(const TriangleMesh& mesh, const TopologyOptions& options) {
-    using detail::describeTriangle;
+    using mesh::describeTriangle;
     const size_t vertexCount = mesh.positions.size();
     const size_t triangleCount = mesh.triangles.size();
     if (vertexCount >= kNoHalfedge)

@@ -2,16 +2,16 @@
 #include <algorithm>
 #include <cctype>
 
-#include "common/atomic_file.h"
+#include "io/file_io.h"
 #include "mesh_readers.h"
 
 namespace quintess {
 
 Result<TriangleMesh> parseMesh(std::string_view bytes, MeshFormat format, const std::string& name) {
     switch (format) {
-    case MeshFormat::Obj: return detail::parseObj(bytes, name);
-    case MeshFormat::Off: return detail::parseOff(bytes, name);
-    case MeshFormat::Ply: return detail::parsePly(bytes, name);
+    case MeshFormat::Obj: return mesh::parseObj(bytes, name);
+    case MeshFormat::Off: return mesh::parseOff(bytes, name);
+    case MeshFormat::Ply: return mesh::parsePly(bytes, name);
     }
     return Error{name + ": unknown mesh format"};
 }
@@ -26,7 +26,7 @@ Result<TriangleMesh> readMesh(const std::string& path) {
     else if (ext == "off") format = MeshFormat::Off;
     else if (ext == "ply") format = MeshFormat::Ply;
     else return Error{path + ": unknown mesh file extension '." + ext + "' (expected .obj, .off or .ply)"};
-    Result<std::string> bytes = detail::readWholeFile(path);
+    Result<std::string> bytes = io::readWholeFile(path);
     if (!bytes.ok()) return bytes.error();
     return parseMesh(*bytes, format, path);
 }

@@ -11,7 +11,7 @@
 #include "mesh_readers.h"
 #include "mesh_text.h"
 
-namespace quintess::detail {
+namespace quintess::mesh {
 namespace {
 
 constexpr uint32_t kNone = UINT32_MAX;
@@ -194,4 +194,4 @@ Result<TriangleMesh> parseObj(std::string_view bytes, const std::string& name) {
     return mesh;
 }
 
-} // namespace quintess::detail
+} // namespace quintess::mesh

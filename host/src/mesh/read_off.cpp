@@ -9,7 +9,7 @@
 #include "mesh_readers.h"
 #include "mesh_text.h"
 
-namespace quintess::detail {
+namespace quintess::mesh {
 namespace {
 
 // Smallest possible vertex line "0 0 0\n" and face line (a count and a line break; a face that
@@ -125,4 +125,4 @@ Result<TriangleMesh> parseOff(std::string_view bytes, const std::string& name) {
     return mesh;
 }
 
-} // namespace quintess::detail
+} // namespace quintess::mesh

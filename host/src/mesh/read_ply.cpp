@@ -12,7 +12,7 @@
 #include "mesh_readers.h"
 #include "mesh_text.h"
 
-namespace quintess::detail {
+namespace quintess::mesh {
 namespace {
 
 enum class Type : uint8_t { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
@@ -345,4 +345,4 @@ Result<TriangleMesh> parsePly(std::string_view bytes, const std::string& name) {
     return mesh;
 }
 
-} // namespace quintess::detail
+} // namespace quintess::mesh

@@ -9,4 +9,4 @@ set(AREA_SOURCES
   read_obj.cpp
   read_off.cpp
   read_ply.cpp)
-set(AREA_DEPS qt_common quintess_opensubdiv)
+set(AREA_DEPS qt_io quintess_opensubdiv)

@@ -17,7 +17,7 @@ glm::dvec3 edgePoint(const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3&
     return (2.0 * p + q - w * n) / 3.0;
 }
 
-// Degree elevation n -> n+1 of a triangular net indexed by detail::triangleIndex-style rows.
+// Degree elevation n -> n+1 of a triangular net indexed by eval::triangleIndex-style rows.
 // The boundary terms are sums of two products whose order does not matter (IEEE addition is
 // commutative), so shared edges stay bit-identical.
 template <int N>

@@ -6,4 +6,4 @@ set(AREA_SOURCES
   render_legend.cpp
   patch_renderer.cpp
   render_offscreen.cpp)
-set(AREA_DEPS qt_vk qt_common qt_image qt_mesh Vulkan::Vulkan)
+set(AREA_DEPS qt_vk qt_eval qt_patch qt_image qt_mesh Vulkan::Vulkan)

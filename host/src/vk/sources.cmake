@@ -11,4 +11,4 @@ set(AREA_SOURCES
   gpu_evaluator.cpp
   tessellation.cpp
   glsl_compiler.cpp)
-set(AREA_DEPS qt_common Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
+set(AREA_DEPS qt_eval qt_patch Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)

@@ -1,4 +1,4 @@
-# ctest quintess_bench_smoke (registered in tests/common/tests.cmake): runs quintess-bench
+# ctest quintess_bench_smoke (registered in tests/bench/tests.cmake): runs quintess-bench
 # --quick --json on tiny inputs and checks the interchange keys (docs/PERFORMANCE.md): present, numbers, finite and > 0. The lavapipe keys
 # may be 0 only when the bench reports the GPU evaluator as unavailable. No timing assertions.
 execute_process(

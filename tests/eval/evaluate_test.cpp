@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "common/bernstein.h"
+#include "eval/bernstein.h"
 #include "quintess/evaluate.h"
 
 using namespace quintess;
@@ -84,7 +84,7 @@ TEST(QuinticTriangle, DerivativesMatchFiniteDifferences) {
 }
 
 TEST(BBBasis, PropertiesDerivedFromTheMatrix) {
-    using detail::bbBasis;
+    using eval::bbBasis;
     const auto b0 = bbBasis(0.0), b1 = bbBasis(1.0);
     const double v0[4] = {0, 1, 0, 0}, v1[4] = {0, 0, 1, 0};
     const double d0[4] = {-0.5, 0, 0.5, 0}, d1[4] = {0, -0.5, 0, 0.5};

@@ -2,10 +2,9 @@
 // ("QUINTESS", u32 version, u32 section count), then tagged sections, each
 // (char tag[4], u32 zero, u64 byte length, payload padded to 8 bytes). Readers skip sections
 // they do not know, so later versions can add sections without breaking older readers.
-#include <cmath>
 #include <cstring>
 
-#include "atomic_file.h"
+#include "io/file_io.h"
 #include "quintess/patch_table.h"
 
 namespace quintess {
@@ -39,60 +38,6 @@ public:
 
 } // namespace
 
-Status validatePatchTable(const PatchTable& t) {
-    const uint32_t ppp = pointsPerPatch(t.type);
-    if (t.type != PatchType::QuinticTriangle && t.type != PatchType::BBSurface &&
-        t.type != PatchType::BBCurve)
-        return Error{"unknown patch type " + std::to_string(uint32_t(t.type))};
-    if (t.controlIndices.size() % ppp != 0)
-        return Error{"control index count " + std::to_string(t.controlIndices.size()) +
-                     " is not a multiple of " + std::to_string(ppp)};
-    const uint32_t patches = t.patchCount();
-    for (size_t i = 0; i < t.controlIndices.size(); ++i)
-        if (t.controlIndices[i] >= t.controlPoints.size())
-            return Error{"patch " + std::to_string(i / ppp) + ": control index " +
-                         std::to_string(t.controlIndices[i]) + " out of range (" +
-                         std::to_string(t.controlPoints.size()) + " control points)"};
-    for (size_t i = 0; i < t.controlPoints.size(); ++i) {
-        const glm::dvec4& p = t.controlPoints[i];
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(p.w))
-            return Error{"control point " + std::to_string(i) + " is not finite"};
-    }
-    if (!t.edges.empty()) {
-        if (t.type != PatchType::QuinticTriangle)
-            return Error{"edge adjacency is only defined for quintic triangle patches"};
-        if (t.edges.size() != size_t(patches) * 3)
-            return Error{"edge table has " + std::to_string(t.edges.size()) + " entries, expected " +
-                         std::to_string(size_t(patches) * 3)};
-        for (size_t i = 0; i < t.edges.size(); ++i) {
-            const PatchEdge& e = t.edges[i];
-            if (e.flags & kEdgeBoundary) continue;
-            if (e.neighbourPatch >= patches || e.neighbourEdge > 2)
-                return Error{"patch " + std::to_string(i / 3) + " edge " + std::to_string(i % 3) +
-                             ": neighbour out of range"};
-            const PatchEdge& back = t.edges[size_t(e.neighbourPatch) * 3 + e.neighbourEdge];
-            if (back.neighbourPatch != i / 3 || back.neighbourEdge != i % 3)
-                return Error{"patch " + std::to_string(i / 3) + " edge " + std::to_string(i % 3) +
-                             ": adjacency is not symmetric"};
-        }
-    }
-    const PatchSource& s = t.source;
-    if (!s.weights.empty() && s.weights.size() != s.points.size())
-        return Error{"source has " + std::to_string(s.weights.size()) + " weights for " +
-                     std::to_string(s.points.size()) + " points"};
-    if (!s.cornerNormals.empty() && s.cornerNormals.size() != size_t(patches) * 3)
-        return Error{"source corner normals: expected 3 per patch"};
-    if (!s.cornerVertices.empty()) {
-        if (s.cornerVertices.size() != size_t(patches) * 3)
-            return Error{"source corner vertices: expected 3 per patch"};
-        for (size_t i = 0; i < s.cornerVertices.size(); ++i)
-            if (s.cornerVertices[i] >= s.points.size())
-                return Error{"patch " + std::to_string(i / 3) + " corner " + std::to_string(i % 3) +
-                             ": source vertex out of range"};
-    }
-    return {};
-}
-
 Status writePatchFile(const PatchTable& t, const std::string& path) {
     if (Status st = validatePatchTable(t); !st) return Error{"cannot write '" + path + "': " + st.error().message};
     Writer w;
@@ -111,11 +56,11 @@ Status writePatchFile(const PatchTable& t, const std::string& path) {
     w.vec("SNRM", t.source.cornerNormals);
     w.vec("SCVX", t.source.cornerVertices);
     std::memcpy(w.bytes.data() + 12, &w.sections, 4);
-    return detail::writeFileAtomically(path, w.bytes);
+    return io::writeFileAtomically(path, w.bytes);
 }
 
 Result<PatchTable> readPatchFile(const std::string& path) {
-    Result<std::string> data = detail::readWholeFile(path);
+    Result<std::string> data = io::readWholeFile(path);
     if (!data) return data.error();
     return parsePatchFile(*data, path);
 }
@@ -184,21 +129,6 @@ Result<PatchTable> parsePatchFile(std::string_view b, const std::string& path) {
                     std::to_string(head.patchCount) + " patches");
     if (Status st = validatePatchTable(t); !st) return fail(st.error().message);
     return t;
-}
-
-BoundingBox boundingBox(const PatchTable& t) {
-    BoundingBox box;
-    bool first = true;
-    auto add = [&](const glm::dvec3& p) {
-        if (first) { box.min = box.max = p; first = false; }
-        box.min = glm::min(box.min, p);
-        box.max = glm::max(box.max, p);
-    };
-    if (!t.source.points.empty())
-        for (const glm::dvec3& p : t.source.points) add(p);
-    else
-        for (const glm::dvec4& p : t.controlPoints) add(glm::dvec3(p) / p.w);
-    return box;
 }
 
 } // namespace quintess

@@ -18,8 +18,8 @@ struct Homogeneous {
 };
 
 Homogeneous evalQuinticTriangle(const glm::dvec4* b, double u, double v, int order) {
-    using detail::triangleBernstein;
-    using detail::triangleIndex;
+    using eval::triangleBernstein;
+    using eval::triangleIndex;
     Homogeneous r;
     const double w = 1.0 - u - v;
     double basis[21];
@@ -58,7 +58,7 @@ Homogeneous evalQuinticTriangle(const glm::dvec4* b, double u, double v, int ord
 }
 
 Homogeneous evalBBSurface(const glm::dvec4* p, double u, double v, int order) {
-    const detail::BBBasis bu = detail::bbBasis(u), bv = detail::bbBasis(v);
+    const eval::BBBasis bu = eval::bbBasis(u), bv = eval::bbBasis(v);
     Homogeneous r;
     for (int row = 0; row < 4; ++row) {
         glm::dvec4 s{0.0}, su{0.0}, suu{0.0};
@@ -83,7 +83,7 @@ Homogeneous evalBBSurface(const glm::dvec4* p, double u, double v, int order) {
 }
 
 Homogeneous evalBBCurve(const glm::dvec4* p, double t, int order) {
-    const detail::BBBasis b = detail::bbBasis(t);
+    const eval::BBBasis b = eval::bbBasis(t);
     Homogeneous r;
     for (int i = 0; i < 4; ++i) {
         r.h += b.value[i] * p[i];

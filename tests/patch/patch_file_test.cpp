@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "common/atomic_file.h"
+#include "io/file_io.h"
 #include "quintess/patch_table.h"
 
 using namespace quintess;
@@ -55,11 +55,11 @@ TEST(PatchFile, RoundTripsEveryField) {
 TEST(PatchFile, RejectsDamagedFiles) {
     const std::string path = tempPath("damaged.qtp");
     ASSERT_TRUE(writePatchFile(twoTriangles(), path).ok());
-    Result<std::string> bytes = detail::readWholeFile(path);
+    Result<std::string> bytes = io::readWholeFile(path);
     ASSERT_TRUE(bytes.ok());
     // Every truncation is rejected with a message naming the file.
     for (size_t len : {size_t(0), size_t(7), size_t(16), size_t(40), bytes->size() / 2, bytes->size() - 8}) {
-        ASSERT_TRUE(detail::writeFileAtomically(path, std::string_view(*bytes).substr(0, len)).ok());
+        ASSERT_TRUE(io::writeFileAtomically(path, std::string_view(*bytes).substr(0, len)).ok());
         Result<PatchTable> r = readPatchFile(path);
         EXPECT_FALSE(r.ok()) << "truncated to " << len;
         if (!r.ok()) {
@@ -72,7 +72,7 @@ TEST(PatchFile, RejectsDamagedFiles) {
     ASSERT_NE(cidx, std::string::npos);
     const uint32_t huge = 1000000;
     std::memcpy(corrupt.data() + cidx + 16, &huge, 4);
-    ASSERT_TRUE(detail::writeFileAtomically(path, corrupt).ok());
+    ASSERT_TRUE(io::writeFileAtomically(path, corrupt).ok());
     Result<PatchTable> r = readPatchFile(path);
     ASSERT_FALSE(r.ok());
     EXPECT_NE(r.error().message.find("out of range"), std::string::npos) << r.error().message;

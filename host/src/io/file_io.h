@@ -1,4 +1,4 @@
-// Internal: write an output file so that it either appears whole or not at all.
+// Internal: whole-file reads, and writes that leave either the whole new file or none.
 #pragma once
 
 #include <string>
@@ -6,7 +6,7 @@
 
 #include "quintess/status.h"
 
-namespace quintess::detail {
+namespace quintess::io {
 
 /// Writes `bytes` to a temporary file next to `path`, flushes it, and renames it over `path`.
 /// On any failure the temporary is removed and the error names `path` and the reason.
@@ -16,4 +16,4 @@ Status writeFileAtomically(const std::string& path, std::string_view bytes);
 /// Files larger than `maxBytes` are rejected rather than loaded.
 Result<std::string> readWholeFile(const std::string& path, size_t maxBytes = size_t(1) << 34);
 
-} // namespace quintess::detail
+} // namespace quintess::io

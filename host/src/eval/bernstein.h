@@ -3,7 +3,7 @@
 
 #include <array>
 
-namespace quintess::detail {
+namespace quintess::eval {
 
 /// Fang & Zhu's BB spline basis (001 paper, section 1): BB(t) = M * [1, t, ..., t^5]^T.
 /// Row i is BB_i. Verified in shared/MATH.md: BB(0) = (0,1,0,0), BB(1) = (0,0,1,0),
@@ -58,4 +58,4 @@ inline void triangleBernstein(int n, double w, double u, double v, double* out) 
 
 constexpr int triangleIndex(int n, int j, int k) { return k * (2 * n + 3 - k) / 2 + j; }
 
-} // namespace quintess::detail
+} // namespace quintess::eval

@@ -259,7 +259,7 @@ template <int W> struct Homog {
 
 // ---- quintic triangles: power form and 2D Horner ----------------------------------------------
 
-constexpr int tri(int j, int k) { return detail::triangleIndex(5, j, k); }
+constexpr int tri(int j, int k) { return eval::triangleIndex(5, j, k); }
 
 constexpr double multinomial5(int j, int k) {
     constexpr double f[6] = {1, 1, 2, 6, 24, 120};
@@ -377,7 +377,7 @@ QT_INLINE void bbBasis(const Vec<W>& t, Vec<W> (&b0)[4], Vec<W> (&b1)[4], Vec<W>
     using V = Vec<W>;
 #pragma GCC unroll 4
     for (int i = 0; i < 4; ++i) {
-        const double* m = detail::kBBMatrix[i];
+        const double* m = eval::kBBMatrix[i];
         V p = splat<W>(m[5]), d1 = zero<W>(), d2 = zero<W>();
 #pragma GCC unroll 5
         for (int e = 4, s = 0; e >= 0; --e, ++s) {

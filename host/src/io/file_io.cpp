@@ -1,4 +1,4 @@
-#include "atomic_file.h"
+#include "file_io.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -7,7 +7,7 @@
 #include <fstream>
 #include <unistd.h>
 
-namespace quintess::detail {
+namespace quintess::io {
 
 Status writeFileAtomically(const std::string& path, std::string_view bytes) {
     namespace fs = std::filesystem;
@@ -56,4 +56,4 @@ Result<std::string> readWholeFile(const std::string& path, size_t maxBytes) {
     return data;
 }
 
-} // namespace quintess::detail
+} // namespace quintess::io

@@ -1,0 +1,62 @@
+// validatePatchTable: the structural invariants of a patch table (patch_table.h).
+#include <cmath>
+
+#include "quintess/patch_table.h"
+
+namespace quintess {
+
+Status validatePatchTable(const PatchTable& t) {
+    const uint32_t ppp = pointsPerPatch(t.type);
+    if (t.type != PatchType::QuinticTriangle && t.type != PatchType::BBSurface &&
+        t.type != PatchType::BBCurve)
+        return Error{"unknown patch type " + std::to_string(uint32_t(t.type))};
+    if (t.controlIndices.size() % ppp != 0)
+        return Error{"control index count " + std::to_string(t.controlIndices.size()) +
+                     " is not a multiple of " + std::to_string(ppp)};
+    const uint32_t patches = t.patchCount();
+    for (size_t i = 0; i < t.controlIndices.size(); ++i)
+        if (t.controlIndices[i] >= t.controlPoints.size())
+            return Error{"patch " + std::to_string(i / ppp) + ": control index " +
+                         std::to_string(t.controlIndices[i]) + " out of range (" +
+                         std::to_string(t.controlPoints.size()) + " control points)"};
+    for (size_t i = 0; i < t.controlPoints.size(); ++i) {
+        const glm::dvec4& p = t.controlPoints[i];
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(p.w))
+            return Error{"control point " + std::to_string(i) + " is not finite"};
+    }
+    if (!t.edges.empty()) {
+        if (t.type != PatchType::QuinticTriangle)
+            return Error{"edge adjacency is only defined for quintic triangle patches"};
+        if (t.edges.size() != size_t(patches) * 3)
+            return Error{"edge table has " + std::to_string(t.edges.size()) + " entries, expected " +
+                         std::to_string(size_t(patches) * 3)};
+        for (size_t i = 0; i < t.edges.size(); ++i) {
+            const PatchEdge& e = t.edges[i];
+            if (e.flags & kEdgeBoundary) continue;
+            if (e.neighbourPatch >= patches || e.neighbourEdge > 2)
+                return Error{"patch " + std::to_string(i / 3) + " edge " + std::to_string(i % 3) +
+                             ": neighbour out of range"};
+            const PatchEdge& back = t.edges[size_t(e.neighbourPatch) * 3 + e.neighbourEdge];
+            if (back.neighbourPatch != i / 3 || back.neighbourEdge != i % 3)
+                return Error{"patch " + std::to_string(i / 3) + " edge " + std::to_string(i % 3) +
+                             ": adjacency is not symmetric"};
+        }
+    }
+    const PatchSource& s = t.source;
+    if (!s.weights.empty() && s.weights.size() != s.points.size())
+        return Error{"source has " + std::to_string(s.weights.size()) + " weights for " +
+                     std::to_string(s.points.size()) + " points"};
+    if (!s.cornerNormals.empty() && s.cornerNormals.size() != size_t(patches) * 3)
+        return Error{"source corner normals: expected 3 per patch"};
+    if (!s.cornerVertices.empty()) {
+        if (s.cornerVertices.size() != size_t(patches) * 3)
+            return Error{"source corner vertices: expected 3 per patch"};
+        for (size_t i = 0; i < s.cornerVertices.size(); ++i)
+            if (s.cornerVertices[i] >= s.points.size())
+                return Error{"patch " + std::to_string(i / 3) + " corner " + std::to_string(i % 3) +
+                             ": source vertex out of range"};
+    }
+    return {};
+}
+
+} // namespace quintess
