@@ -60,12 +60,11 @@ private:
     std::vector<uint32_t> index_;
 };
 
-Result<BBSpline> build(PatchType type, uint32_t rows, uint32_t cols, std::span<const glm::dvec3> points,
-                       std::span<const double> weights, EndCondition endU, EndCondition endV,
-                       const BBSplineOptions& options) {
-    const bool curve = type == PatchType::BBCurve;
+// Bad data is reported, never asserted: counts for the end conditions, index range, finite
+// points, weights finite and > 0.
+Status checkInput(bool curve, uint32_t rows, uint32_t cols, std::span<const glm::dvec3> points,
+                  std::span<const double> weights, EndCondition endU, EndCondition endV) {
     const char* what = curve ? "curve" : "surface";
-    // ---- validation: bad data is reported, never asserted ----
     if (!curve) {
         if (cols < bbMinPoints(endU))
             return Error{std::string("surface: ") + std::to_string(cols) + " columns are too few for u = " +
@@ -100,24 +99,15 @@ Result<BBSpline> build(PatchType type, uint32_t rows, uint32_t cols, std::span<c
         if (!std::isfinite(weights[i]) || !(weights[i] > 0.0))
             return Error{std::string(what) + ": weight of " + where(i) + " is " + fmt(weights[i]) +
                          "; weights must be finite and > 0"};
+    return {};
+}
 
-    BBSpline out;
-    PatchTable& t = out.table;
-    t.type = type;
-    t.source.points.assign(points.begin(), points.end());
-    if (weights.empty()) t.source.weights.assign(points.size(), 1.0);
-    else t.source.weights.assign(weights.begin(), weights.end());
-    t.source.rows = rows;
-    t.source.cols = cols;
-    t.source.endU = endU;
-    t.source.endV = curve ? EndCondition::Natural : endV;
+// The phantom control points of natural ends (after the grid points in t.controlPoints), entered
+// into `grid`: rows -1 and R, columns -1 and C, then the corners.
+void addNaturalPhantoms(PatchTable& t, ExtendedGrid& grid, bool curve) {
+    const uint32_t rows = t.source.rows, cols = t.source.cols;
+    const std::vector<glm::dvec3>& points = t.source.points;
     const std::vector<double>& w = t.source.weights;
-
-    t.controlPoints.reserve(size_t(count) + 2 * (size_t(rows) + cols) + 4);
-    for (size_t i = 0; i < count; ++i) t.controlPoints.push_back(glm::dvec4(w[i] * points[i], w[i]));
-
-    // ---- phantom control points of natural ends ----
-    ExtendedGrid grid(rows, cols, endU, curve ? EndCondition::Given : endV);
     auto Q = [&](uint32_t r, uint32_t c) { return points[size_t(r) * cols + c]; };
     auto W = [&](uint32_t r, uint32_t c) { return w[size_t(r) * cols + c]; };
     auto addPhantom = [&](int r, int c, const glm::dvec3& p, double weight) {
@@ -126,8 +116,8 @@ Result<BBSpline> build(PatchType type, uint32_t rows, uint32_t cols, std::span<c
     };
     // Euclidean phantom point (row-wise or column-wise), kept for the corners.
     std::vector<glm::dvec3> rowPhantom[2], colPhantom[2];
-    const bool naturalV = !curve && endV == EndCondition::Natural;
-    const bool naturalU = endU == EndCondition::Natural;
+    const bool naturalV = !curve && t.source.endV == EndCondition::Natural;
+    const bool naturalU = t.source.endU == EndCondition::Natural;
     if (naturalV)
         for (int side = 0; side < 2; ++side) {
             const uint32_t r0 = side ? rows - 1 : 0, r1 = side ? rows - 2 : 1;
@@ -158,14 +148,14 @@ Result<BBSpline> build(PatchType type, uint32_t rows, uint32_t cols, std::span<c
                                                                   colPhantom[sc][r1], W(r1, c0));
                 addPhantom(sr ? int(rows) : -1, sc ? int(cols) : -1, 0.5 * (alongRow + alongCol), W(r0, c0));
             }
+}
 
-    // ---- patches ----
-    const uint32_t patchesU = bbPatchCount(cols, endU);
-    const uint32_t patchesV = curve ? 1 : bbPatchCount(rows, endV);
+// The control indices of every patch, row of patches after row.
+void addPatchIndices(PatchTable& t, ExtendedGrid& grid, bool curve, uint32_t patchesU, uint32_t patchesV) {
+    const EndCondition endU = t.source.endU, endV = t.source.endV;
     // Extended index of the first control point of patch p: the patch maps 0 to its start point.
     auto first = [](uint32_t p, EndCondition end) { return int(bbPatchStartPoint(p, 0, end)) - 1; };
-    const uint32_t ppp = pointsPerPatch(type);
-    t.controlIndices.reserve(size_t(patchesU) * patchesV * ppp);
+    t.controlIndices.reserve(size_t(patchesU) * patchesV * pointsPerPatch(t.type));
     for (uint32_t pv = 0; pv < patchesV; ++pv)
         for (uint32_t pu = 0; pu < patchesU; ++pu) {
             const int c0 = first(pu, endU);
@@ -177,14 +167,43 @@ Result<BBSpline> build(PatchType type, uint32_t rows, uint32_t cols, std::span<c
             for (int i = 0; i < 4; ++i)
                 for (int j = 0; j < 4; ++j) t.controlIndices.push_back(grid.lookup(r0 + i, c0 + j));
         }
+}
 
-    // ---- denominator positivity, patch by patch ----
+// The error of a patch whose denominator is not safely positive: where its minimum is, and its
+// weights.
+Error denominatorError(bool curve, uint32_t p, uint32_t patchesU, const DenominatorBounds& b, const double* pw) {
+    std::ostringstream msg;
+    msg << (curve ? "curve" : "surface") << ": " << (curve ? "segment " : "patch ") << p;
+    if (!curve) msg << " (patch row " << p / patchesU << ", column " << p % patchesU << ")";
+    msg << ": the denominator is " << (b.upper <= 0.0 ? "not positive" : "not safely positive")
+        << ": its minimum is " << fmt(b.upper) << " at " << (curve ? "t = " : "(u, v) = (") << fmt(b.u);
+    if (!curve) msg << ", " << fmt(b.v) << ")";
+    msg << "; the patch weights are ";
+    if (curve) {
+        msg << "[" << fmt(pw[0]) << ", " << fmt(pw[1]) << ", " << fmt(pw[2]) << ", " << fmt(pw[3]) << "]";
+    } else {
+        msg << "[";
+        for (int i = 0; i < 4; ++i)
+            msg << (i ? ", " : "") << "[" << fmt(pw[4 * i]) << ", " << fmt(pw[4 * i + 1]) << ", "
+                << fmt(pw[4 * i + 2]) << ", " << fmt(pw[4 * i + 3]) << "]";
+        msg << "] (rows along v, columns along u)";
+    }
+    msg << ". Neighbouring weights within a ratio of 2*sqrt(2) are always safe; "
+           "BBSplineOptions::allowNonPositiveDenominator (quintess bb "
+           "--allow-nonpositive-denominator) builds it anyway";
+    return Error{msg.str()};
+}
+
+// Denominator positivity, patch by patch; records the minimum in `out`.
+Status checkDenominators(BBSpline& out, uint32_t patchesU, const BBSplineOptions& options) {
+    const PatchTable& t = out.table;
+    const bool curve = t.type == PatchType::BBCurve;
     out.minDenominator = std::numeric_limits<double>::infinity();
     for (uint32_t p = 0; p < t.patchCount(); ++p) {
         double pw[16];
-        for (uint32_t i = 0; i < ppp; ++i) pw[i] = t.point(p, i).w;
+        for (uint32_t i = 0; i < pointsPerPatch(t.type); ++i) pw[i] = t.point(p, i).w;
         // Patches that cannot beat the minimum found so far are only proven positive, not refined.
-        const DenominatorBounds b = bbDenominatorBounds(type, pw, options.denominatorTolerance, out.minDenominator);
+        const DenominatorBounds b = bbDenominatorBounds(t.type, pw, options.denominatorTolerance, out.minDenominator);
         if (b.upper < out.minDenominator) {
             out.minDenominator = b.upper;
             out.minDenominatorPatch = p;
@@ -192,27 +211,39 @@ Result<BBSpline> build(PatchType type, uint32_t rows, uint32_t cols, std::span<c
         if (b.provenPositive) continue;
         ++out.unprovenPatches;
         if (options.allowNonPositiveDenominator) continue;
-        std::ostringstream msg;
-        msg << what << ": " << (curve ? "segment " : "patch ") << p;
-        if (!curve) msg << " (patch row " << p / patchesU << ", column " << p % patchesU << ")";
-        msg << ": the denominator is " << (b.upper <= 0.0 ? "not positive" : "not safely positive")
-            << ": its minimum is " << fmt(b.upper) << " at " << (curve ? "t = " : "(u, v) = (") << fmt(b.u);
-        if (!curve) msg << ", " << fmt(b.v) << ")";
-        msg << "; the patch weights are ";
-        if (curve) {
-            msg << "[" << fmt(pw[0]) << ", " << fmt(pw[1]) << ", " << fmt(pw[2]) << ", " << fmt(pw[3]) << "]";
-        } else {
-            msg << "[";
-            for (int i = 0; i < 4; ++i)
-                msg << (i ? ", " : "") << "[" << fmt(pw[4 * i]) << ", " << fmt(pw[4 * i + 1]) << ", "
-                    << fmt(pw[4 * i + 2]) << ", " << fmt(pw[4 * i + 3]) << "]";
-            msg << "] (rows along v, columns along u)";
-        }
-        msg << ". Neighbouring weights within a ratio of 2*sqrt(2) are always safe; "
-               "BBSplineOptions::allowNonPositiveDenominator (quintess bb "
-               "--allow-nonpositive-denominator) builds it anyway";
-        return Error{msg.str()};
+        return denominatorError(curve, p, patchesU, b, pw);
     }
+    return {};
+}
+
+Result<BBSpline> build(PatchType type, uint32_t rows, uint32_t cols, std::span<const glm::dvec3> points,
+                       std::span<const double> weights, EndCondition endU, EndCondition endV,
+                       const BBSplineOptions& options) {
+    const bool curve = type == PatchType::BBCurve;
+    const char* what = curve ? "curve" : "surface";
+    if (Status st = checkInput(curve, rows, cols, points, weights, endU, endV); !st) return st.error();
+
+    BBSpline out;
+    PatchTable& t = out.table;
+    t.type = type;
+    t.source.points.assign(points.begin(), points.end());
+    if (weights.empty()) t.source.weights.assign(points.size(), 1.0);
+    else t.source.weights.assign(weights.begin(), weights.end());
+    t.source.rows = rows;
+    t.source.cols = cols;
+    t.source.endU = endU;
+    t.source.endV = curve ? EndCondition::Natural : endV;
+    const std::vector<double>& w = t.source.weights;
+    const size_t count = size_t(rows) * cols;
+    t.controlPoints.reserve(count + 2 * (size_t(rows) + cols) + 4);
+    for (size_t i = 0; i < count; ++i) t.controlPoints.push_back(glm::dvec4(w[i] * points[i], w[i]));
+
+    ExtendedGrid grid(rows, cols, endU, curve ? EndCondition::Given : endV);
+    addNaturalPhantoms(t, grid, curve);
+    const uint32_t patchesU = bbPatchCount(cols, endU);
+    const uint32_t patchesV = curve ? 1 : bbPatchCount(rows, endV);
+    addPatchIndices(t, grid, curve, patchesU, patchesV);
+    if (Status st = checkDenominators(out, patchesU, options); !st) return st.error();
     if (Status st = validatePatchTable(t); !st) return Error{std::string(what) + ": " + st.error().message};
     return out;
 }

@@ -133,16 +133,42 @@ private:
     std::string_view line_;
 };
 
-} // namespace
+// The header: format and the declared elements with their properties.
+struct Header {
+    bool binary = false;
+    std::vector<Element> elements;
+    size_t bodyStart = 0;     ///< byte offset of the first element
+    uint32_t lineCount = 0;   ///< lines up to and including end_header
+};
 
-Result<TriangleMesh> parsePly(std::string_view bytes, const std::string& name) {
-    if (bytes.empty()) return Error{name + ": empty file"};
+// "property TYPE NAME" or "property list COUNT_TYPE ITEM_TYPE NAME" after the keyword.
+Result<Property> parseProperty(std::string_view rest, const std::string& name, uint32_t line) {
+    Property p;
+    std::string_view type, propertyName;
+    if (!nextToken(rest, type)) return lineError(name, line, "expected 'property TYPE NAME'");
+    if (type == "list") {
+        std::string_view countType, itemType;
+        if (!nextToken(rest, countType) || !nextToken(rest, itemType))
+            return lineError(name, line, "expected 'property list COUNT_TYPE ITEM_TYPE NAME'");
+        if (!parseType(countType, p.countType) || !isInteger(p.countType))
+            return lineError(name, line, "list count type must be an integer type, found " + quoted(countType));
+        if (!parseType(itemType, p.type)) return lineError(name, line, "unknown property type " + quoted(itemType));
+        p.isList = true;
+    } else if (!parseType(type, p.type)) {
+        return lineError(name, line, "unknown property type " + quoted(type));
+    }
+    if (!nextToken(rest, propertyName)) return lineError(name, line, "property has no name");
+    p.name = std::string(propertyName);
+    return p;
+}
+
+Result<Header> parseHeader(std::string_view bytes, const std::string& name) {
     LineReader header(bytes);
     std::string_view raw, token;
     if (!header.next(raw) || raw != "ply") return lineError(name, 1, "not a PLY file (the first line is not 'ply')");
 
-    bool binary = false, haveFormat = false, ended = false;
-    std::vector<Element> elements;
+    Header h;
+    bool haveFormat = false, ended = false;
     while (!ended && header.next(raw)) {
         const uint32_t line = header.lineNumber();
         if (raw.find('\0') != std::string_view::npos) return lineError(name, line, "binary data (a NUL byte) in the PLY header");
@@ -159,7 +185,7 @@ Result<TriangleMesh> parsePly(std::string_view bytes, const std::string& name) {
                 return lineError(name, line, "binary big-endian PLY is not supported (convert it to binary_little_endian or ascii)");
             if (fmt != "ascii" && fmt != "binary_little_endian") return lineError(name, line, "unknown PLY format " + quoted(fmt));
             if (version != "1.0") return lineError(name, line, "unsupported PLY version " + quoted(version) + " (expected 1.0)");
-            binary = fmt == "binary_little_endian";
+            h.binary = fmt == "binary_little_endian";
             haveFormat = true;
         } else if (token == "element") {
             Element e;
@@ -171,47 +197,46 @@ Result<TriangleMesh> parsePly(std::string_view bytes, const std::string& name) {
             e.name = std::string(elementName);
             e.count = uint64_t(c);
             e.line = line;
-            elements.push_back(std::move(e));
+            h.elements.push_back(std::move(e));
         } else if (token == "property") {
-            if (elements.empty()) return lineError(name, line, "property before any element");
-            Property p;
-            std::string_view type, propertyName;
-            if (!nextToken(rest, type)) return lineError(name, line, "expected 'property TYPE NAME'");
-            if (type == "list") {
-                std::string_view countType, itemType;
-                if (!nextToken(rest, countType) || !nextToken(rest, itemType))
-                    return lineError(name, line, "expected 'property list COUNT_TYPE ITEM_TYPE NAME'");
-                if (!parseType(countType, p.countType) || !isInteger(p.countType))
-                    return lineError(name, line, "list count type must be an integer type, found " + quoted(countType));
-                if (!parseType(itemType, p.type)) return lineError(name, line, "unknown property type " + quoted(itemType));
-                p.isList = true;
-            } else if (!parseType(type, p.type)) {
-                return lineError(name, line, "unknown property type " + quoted(type));
-            }
-            if (!nextToken(rest, propertyName)) return lineError(name, line, "property has no name");
-            p.name = std::string(propertyName);
-            elements.back().properties.push_back(std::move(p));
+            if (h.elements.empty()) return lineError(name, line, "property before any element");
+            Result<Property> p = parseProperty(rest, name, line);
+            if (!p) return p.error();
+            h.elements.back().properties.push_back(std::move(*p));
         } else {
             return lineError(name, line, "unknown PLY header keyword " + quoted(token));
         }
     }
     if (!ended) return Error{name + ": PLY header has no 'end_header' line (truncated?)"};
     if (!haveFormat) return Error{name + ": PLY header has no 'format' line"};
+    h.bodyStart = header.offset();
+    h.lineCount = header.lineNumber();
+    return h;
+}
 
-    // Locate what we need, and reject counts the rest of the file cannot hold.
-    const size_t bodyStart = header.offset();
-    const uint64_t bodyBytes = bytes.size() - bodyStart;
+// Where the mesh is in the elements: element and property indices (-1: absent).
+struct Layout {
     int vertexElement = -1, faceElement = -1;
-    int px[3] = {-1, -1, -1}, pn[3] = {-1, -1, -1}, pIndices = -1;
+    int position[3] = {-1, -1, -1}, normal[3] = {-1, -1, -1}, indices = -1;
+    bool hasNormals() const { return normal[0] >= 0 && normal[1] >= 0 && normal[2] >= 0; }
+};
+
+bool isIndexList(const Element& e, const Property& p) {
+    return p.isList && e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index");
+}
+
+// Locates the vertex and face properties, and rejects counts the rest of the file cannot hold.
+Result<Layout> locateMesh(const Header& h, uint64_t bodyBytes, const std::string& name) {
+    Layout l;
     uint64_t minBytes = 0;
-    for (size_t ei = 0; ei < elements.size(); ++ei) {
-        const Element& e = elements[ei];
+    for (size_t ei = 0; ei < h.elements.size(); ++ei) {
+        const Element& e = h.elements[ei];
         uint64_t perInstance = 0;
         for (const Property& p : e.properties) {
             // A face's index list needs at least 3 items; other lists may be empty.
-            const bool indexList = p.isList && e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index");
-            perInstance += binary ? sizeOf(p.isList ? p.countType : p.type) + (indexList ? 3 * sizeOf(p.type) : 0)
-                                  : (indexList ? 8 : 2);
+            const bool indexList = isIndexList(e, p);
+            perInstance += h.binary ? sizeOf(p.isList ? p.countType : p.type) + (indexList ? 3 * sizeOf(p.type) : 0)
+                                    : (indexList ? 8 : 2);
         }
         if (perInstance == 0 && e.count > 0)
             return lineError(name, e.line, "element '" + e.name + "' has no properties");
@@ -221,126 +246,163 @@ Result<TriangleMesh> parsePly(std::string_view bytes, const std::string& name) {
                                                " bytes after the header (wrong count or truncated file)");
         minBytes += e.count * perInstance;
         if (e.name == "vertex") {
-            vertexElement = int(ei);
+            l.vertexElement = int(ei);
             for (size_t pi = 0; pi < e.properties.size(); ++pi) {
                 const Property& p = e.properties[pi];
                 static constexpr const char* kXyz[] = {"x", "y", "z"};
                 static constexpr const char* kNxyz[] = {"nx", "ny", "nz"};
                 for (int k = 0; k < 3; ++k) {
-                    if (p.name == kXyz[k] && !p.isList) px[k] = int(pi);
-                    if (p.name == kNxyz[k] && !p.isList) pn[k] = int(pi);
+                    if (p.name == kXyz[k] && !p.isList) l.position[k] = int(pi);
+                    if (p.name == kNxyz[k] && !p.isList) l.normal[k] = int(pi);
                 }
             }
         } else if (e.name == "face") {
-            faceElement = int(ei);
+            l.faceElement = int(ei);
             for (size_t pi = 0; pi < e.properties.size(); ++pi) {
                 const Property& p = e.properties[pi];
-                if ((p.name == "vertex_indices" || p.name == "vertex_index") && pIndices < 0) {
+                if ((p.name == "vertex_indices" || p.name == "vertex_index") && l.indices < 0) {
                     if (!p.isList) return lineError(name, e.line, "face property '" + p.name + "' must be a list");
                     if (!isInteger(p.type)) return lineError(name, e.line, "face vertex indices must have an integer type");
-                    pIndices = int(pi);
+                    l.indices = int(pi);
                 }
             }
         }
     }
-    if (vertexElement < 0) return Error{name + ": PLY header declares no 'vertex' element"};
-    if (px[0] < 0 || px[1] < 0 || px[2] < 0)
-        return lineError(name, elements[vertexElement].line, "vertex element lacks an x, y or z property");
-    if (faceElement < 0 || elements[faceElement].count == 0) return Error{name + ": PLY file has no faces"};
-    if (pIndices < 0) return lineError(name, elements[faceElement].line, "face element has no 'vertex_indices' list");
-    const bool hasNormals = pn[0] >= 0 && pn[1] >= 0 && pn[2] >= 0;
-    const uint64_t vertexCount = elements[vertexElement].count;
-    if (vertexCount >= UINT32_MAX) return lineError(name, elements[vertexElement].line, "too many vertices");
+    if (l.vertexElement < 0) return Error{name + ": PLY header declares no 'vertex' element"};
+    const Element& vertices = h.elements[l.vertexElement];
+    if (l.position[0] < 0 || l.position[1] < 0 || l.position[2] < 0)
+        return lineError(name, vertices.line, "vertex element lacks an x, y or z property");
+    if (l.faceElement < 0 || h.elements[l.faceElement].count == 0) return Error{name + ": PLY file has no faces"};
+    if (l.indices < 0) return lineError(name, h.elements[l.faceElement].line, "face element has no 'vertex_indices' list");
+    if (vertices.count >= UINT32_MAX) return lineError(name, vertices.line, "too many vertices");
+    return l;
+}
 
-    TriangleMesh mesh;
-    mesh.sourceName = name;
-    mesh.positions.reserve(vertexCount);
-    std::vector<glm::dvec3> vertexNormals;
+// The body as read: vertices, and the faces as polygons (triangulated afterwards, once every
+// index is known to be in range).
+struct Body {
+    std::vector<glm::dvec3> positions, vertexNormals;
     struct Face { uint32_t first, count, line; size_t offset; };
     std::vector<Face> faces;
     std::vector<uint32_t> corners;
-    std::vector<int64_t> faceIndices;
-    // Counts were checked against the file size above, so these reservations are bounded by it.
-    faces.reserve(elements[faceElement].count);
-    corners.reserve(3 * elements[faceElement].count);
-    if (hasNormals) vertexNormals.reserve(vertexCount);
+};
 
-    ValueReader in(bytes, bodyStart, header.lineNumber(), binary, name);
-    for (size_t ei = 0; ei < elements.size(); ++ei) {
-        const Element& e = elements[ei];
-        const bool isVertex = int(ei) == vertexElement, isFace = int(ei) == faceElement;
+// One element instance's properties; fills xyz / nxyz (vertex) or faceIndices (face).
+std::optional<Error> readInstance(ValueReader& in, const Element& e, bool isVertex, bool isFace, const Layout& l,
+                                  double xyz[3], double nxyz[3], std::vector<int64_t>& faceIndices) {
+    for (size_t pi = 0; pi < e.properties.size(); ++pi) {
+        const Property& p = e.properties[pi];
+        if (p.isList) {
+            double count = 0;
+            if (auto err = in.read(p.countType, count)) return *err;
+            if (count < 0) return in.here("negative list length in element '" + e.name + "'");
+            const size_t itemBytes = in.binary() ? sizeOf(p.type) : 2;
+            if (count > double(in.remaining() / itemBytes + 1))
+                return in.here("list of " + std::to_string(int64_t(count)) + " items in element '" + e.name +
+                               "' runs past the end of the " + (in.binary() ? "file" : "line"));
+            for (int64_t k = 0; k < int64_t(count); ++k) {
+                double item = 0;
+                if (auto err = in.read(p.type, item)) return *err;
+                if (isFace && int(pi) == l.indices) faceIndices.push_back(int64_t(item));
+            }
+            continue;
+        }
+        double value = 0;
+        if (auto err = in.read(p.type, value)) return *err;
+        if (isVertex)
+            for (int k = 0; k < 3; ++k) {
+                if (int(pi) == l.position[k]) xyz[k] = value;
+                if (int(pi) == l.normal[k]) nxyz[k] = value;
+            }
+    }
+    return std::nullopt;
+}
+
+// Reads every element; keeps the vertices and faces. A face index is checked here when the
+// vertex element came first, else after the body (the range is known only then).
+Result<Body> readBody(std::string_view bytes, const Header& h, const Layout& l, const std::string& name) {
+    const uint64_t vertexCount = h.elements[l.vertexElement].count;
+    const bool hasNormals = l.hasNormals();
+    Body body;
+    body.positions.reserve(vertexCount);
+    // Counts were checked against the file size, so these reservations are bounded by it.
+    body.faces.reserve(h.elements[l.faceElement].count);
+    body.corners.reserve(3 * h.elements[l.faceElement].count);
+    if (hasNormals) body.vertexNormals.reserve(vertexCount);
+    std::vector<int64_t> faceIndices;
+
+    ValueReader in(bytes, h.bodyStart, h.lineCount, h.binary, name);
+    for (size_t ei = 0; ei < h.elements.size(); ++ei) {
+        const Element& e = h.elements[ei];
+        const bool isVertex = int(ei) == l.vertexElement, isFace = int(ei) == l.faceElement;
         for (uint64_t i = 0; i < e.count; ++i) {
             if (auto err = in.beginInstance(e.name, i, e.count)) return *err;
             double xyz[3] = {0, 0, 0}, nxyz[3] = {0, 0, 0};
             faceIndices.clear();
-            for (size_t pi = 0; pi < e.properties.size(); ++pi) {
-                const Property& p = e.properties[pi];
-                if (p.isList) {
-                    double count = 0;
-                    if (auto err = in.read(p.countType, count)) return *err;
-                    if (count < 0) return in.here("negative list length in element '" + e.name + "'");
-                    const size_t itemBytes = binary ? sizeOf(p.type) : 2;
-                    if (count > double(in.remaining() / itemBytes + 1))
-                        return in.here("list of " + std::to_string(int64_t(count)) + " items in element '" + e.name +
-                                       "' runs past the end of the " + (binary ? "file" : "line"));
-                    for (int64_t k = 0; k < int64_t(count); ++k) {
-                        double item = 0;
-                        if (auto err = in.read(p.type, item)) return *err;
-                        if (isFace && int(pi) == pIndices) faceIndices.push_back(int64_t(item));
-                    }
-                    continue;
-                }
-                double value = 0;
-                if (auto err = in.read(p.type, value)) return *err;
-                if (isVertex)
-                    for (int k = 0; k < 3; ++k) {
-                        if (int(pi) == px[k]) xyz[k] = value;
-                        if (int(pi) == pn[k]) nxyz[k] = value;
-                    }
-            }
+            if (auto err = readInstance(in, e, isVertex, isFace, l, xyz, nxyz, faceIndices)) return *err;
             if (isVertex) {
                 for (int k = 0; k < 3; ++k)
                     if (auto err = checkCoordinate(xyz[k], "coordinate")) return in.here("vertex " + std::to_string(i) + ": " + *err);
-                mesh.positions.push_back({xyz[0], xyz[1], xyz[2]});
+                body.positions.push_back({xyz[0], xyz[1], xyz[2]});
                 if (hasNormals) {
                     glm::dvec3 n(nxyz[0], nxyz[1], nxyz[2]);
                     if (auto err = checkNormal(n)) return in.here("vertex " + std::to_string(i) + ": " + *err);
-                    vertexNormals.push_back(n);
+                    body.vertexNormals.push_back(n);
                 }
             } else if (isFace) {
                 if (faceIndices.size() < 3)
                     return in.here("face " + std::to_string(i) + " has " + std::to_string(faceIndices.size()) +
                                    " vertices (at least 3 needed)");
-                if (faces.size() >= UINT32_MAX - 1) return in.here("too many faces");
-                faces.push_back({uint32_t(corners.size()), uint32_t(faceIndices.size()), binary ? 0u : in.lineNumber(),
-                                 in.instanceOffset()});
+                if (body.faces.size() >= UINT32_MAX - 1) return in.here("too many faces");
+                body.faces.push_back({uint32_t(body.corners.size()), uint32_t(faceIndices.size()),
+                                      h.binary ? 0u : in.lineNumber(), in.instanceOffset()});
                 for (int64_t v : faceIndices) {
                     if (v < 0 || uint64_t(v) >= vertexCount) {
                         // Range is known only once the vertex element is read; it may come later.
-                        if (int(ei) > vertexElement)
+                        if (int(ei) > l.vertexElement)
                             return in.here("face " + std::to_string(i) + ": vertex index " + std::to_string(v) +
                                            " out of range (the file has " + std::to_string(vertexCount) + " vertices)");
                         if (v < 0) return in.here("face " + std::to_string(i) + ": negative vertex index " + std::to_string(v));
                     }
-                    corners.push_back(uint32_t(v));
+                    body.corners.push_back(uint32_t(v));
                 }
             }
         }
     }
-    reserveTriangles(mesh, corners.size() - 2 * faces.size(), hasNormals);
-    for (uint32_t f = 0; f < faces.size(); ++f) {
-        const Face& face = faces[f];
+    return body;
+}
+
+} // namespace
+
+Result<TriangleMesh> parsePly(std::string_view bytes, const std::string& name) {
+    if (bytes.empty()) return Error{name + ": empty file"};
+    Result<Header> header = parseHeader(bytes, name);
+    if (!header) return header.error();
+    Result<Layout> layout = locateMesh(*header, bytes.size() - header->bodyStart, name);
+    if (!layout) return layout.error();
+    Result<Body> body = readBody(bytes, *header, *layout, name);
+    if (!body) return body.error();
+
+    const uint64_t vertexCount = header->elements[layout->vertexElement].count;
+    const bool hasNormals = layout->hasNormals();
+    TriangleMesh mesh;
+    mesh.sourceName = name;
+    mesh.positions = std::move(body->positions);
+    reserveTriangles(mesh, body->corners.size() - 2 * body->faces.size(), hasNormals);
+    for (uint32_t f = 0; f < body->faces.size(); ++f) {
+        const Body::Face& face = body->faces[f];
+        const uint32_t* corners = &body->corners[face.first];
         for (uint32_t k = 0; k < face.count; ++k)
-            if (corners[face.first + k] >= vertexCount) {
-                const std::string what = "face " + std::to_string(f) + ": vertex index " + std::to_string(corners[face.first + k]) +
+            if (corners[k] >= vertexCount) {
+                const std::string what = "face " + std::to_string(f) + ": vertex index " + std::to_string(corners[k]) +
                                          " out of range (the file has " + std::to_string(vertexCount) + " vertices)";
-                return binary ? byteError(name, face.offset, what) : lineError(name, face.line, what);
+                return header->binary ? byteError(name, face.offset, what) : lineError(name, face.line, what);
             }
         const size_t first = mesh.triangles.size();
-        appendPolygon(mesh, &corners[face.first], face.count, f, face.line);
+        appendPolygon(mesh, corners, face.count, f, face.line);
         if (hasNormals)
             for (size_t t = first; t < mesh.triangles.size(); ++t)
-                for (uint32_t v : mesh.triangles[t]) mesh.cornerNormals.push_back(vertexNormals[v]);
+                for (uint32_t v : mesh.triangles[t]) mesh.cornerNormals.push_back(body->vertexNormals[v]);
     }
     return mesh;
 }
