@@ -93,10 +93,8 @@ int run(const Args& a) {
         return fail("--size '" + a.size + "': expected WxH with 1 <= W, H <= 16384, e.g. 800x600");
     if (!a.resizeTo.empty() && !parseSize(a.resizeTo, resizeW, resizeH))
         return fail("--resize-to '" + a.resizeTo + "': expected WxH with 1 <= W, H <= 16384");
-    const std::optional<quintess::RenderShading> shading = quintess::parseRenderShading(a.shading);
-    if (!shading)
-        return fail("--shading '" + a.shading + "': expected lit, normals, zebra, isophotes, mean-curvature, "
-                    "gaussian-curvature, g1-error or patch-id");
+    const quintess::Result<quintess::RenderShading> shading = quintess::parseRenderShading(a.shading);
+    if (!shading) return fail("--shading '" + a.shading + "': " + shading.error().message);
     if (!(a.fov > 0.0 && a.fov < 180.0)) return fail("--fov must be in (0, 180) degrees");
     if (!a.screenshot.empty() && quintess::tools::fileExtension(a.screenshot) != ".png")
         return fail("--screenshot '" + a.screenshot + "': the output must be a .png file");

@@ -83,20 +83,20 @@ TEST(G1Parts, ExactlyG1AndCloseToTheOneSolve) {
         const uint32_t expectedParts = uint32_t((c.mesh.triangles.size() + c.partFaces - 1) / c.partFaces);
         EXPECT_EQ(parts.build.solveParts, expectedParts) << c.name;
         EXPECT_EQ(whole.build.solveParts, 1u) << c.name;
-        EXPECT_LE(parts.check.g1_max_angle_rad, 1e-9) << c.name;
-        EXPECT_LE(parts.check.c0_max_gap, 1e-12) << c.name;
-        EXPECT_LE(parts.check.interp_max_error, 1e-12) << c.name;
-        EXPECT_LE(parts.check.normal_max_angle_rad, 1e-9) << c.name;
+        EXPECT_LE(parts.check.g1MaxAngleRad, 1e-9) << c.name;
+        EXPECT_LE(parts.check.c0MaxGap, 1e-12) << c.name;
+        EXPECT_LE(parts.check.interpMaxError, 1e-12) << c.name;
+        EXPECT_LE(parts.check.normalMaxAngleRad, 1e-9) << c.name;
         EXPECT_LE(parts.build.g1Residual, 1e-10) << c.name;
-        EXPECT_LE(parts.check.g1_residual, 1e-9) << c.name;
+        EXPECT_LE(parts.check.g1Residual, 1e-9) << c.name;
         const double difference = controlPointDifference(c.mesh, parts.table, whole.table);
         EXPECT_LE(difference, c.difference) << c.name;
-        EXPECT_LE(parts.check.max_excursion, 1.05 * whole.check.max_excursion + 0.01) << c.name;
+        EXPECT_LE(parts.check.maxExcursion, 1.05 * whole.check.maxExcursion + 0.01) << c.name;
         EXPECT_LE(parts.build.thinPlateEnergy, 1.05 * whole.build.thinPlateEnergy) << c.name;
         std::printf("    %s: %u parts, g1 %.1e rad, residual %.1e, control points %.1e edge lengths from the "
                     "one solve, excursion %.3f (one solve %.3f), energy %.5g (%.5g)\n",
-                    c.name.c_str(), parts.build.solveParts, parts.check.g1_max_angle_rad, parts.build.g1Residual,
-                    difference, parts.check.max_excursion, whole.check.max_excursion, parts.build.thinPlateEnergy,
+                    c.name.c_str(), parts.build.solveParts, parts.check.g1MaxAngleRad, parts.build.g1Residual,
+                    difference, parts.check.maxExcursion, whole.check.maxExcursion, parts.build.thinPlateEnergy,
                     whole.build.thinPlateEnergy);
     }
 }

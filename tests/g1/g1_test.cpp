@@ -32,21 +32,21 @@ constexpr double kSphere966Radial = 6.0e-5, kSphere966NormalDeg = 0.30;
 
 
 void expectExactG1(const Built& b, double excursion = kExcursion) {
-    EXPECT_LE(b.check.g1_max_angle_rad, kG1Angle);
-    EXPECT_LE(b.check.c0_max_gap, kC0Gap);
-    EXPECT_LE(b.check.interp_max_error, kInterp);
-    EXPECT_LE(b.check.normal_max_angle_rad, kNormal);
-    EXPECT_LE(b.check.g1_residual, 1e-9);
+    EXPECT_LE(b.check.g1MaxAngleRad, kG1Angle);
+    EXPECT_LE(b.check.c0MaxGap, kC0Gap);
+    EXPECT_LE(b.check.interpMaxError, kInterp);
+    EXPECT_LE(b.check.normalMaxAngleRad, kNormal);
+    EXPECT_LE(b.check.g1Residual, 1e-9);
     EXPECT_LE(b.build.g1Residual, 1e-9);
-    EXPECT_LE(b.check.max_excursion, excursion);
+    EXPECT_LE(b.check.maxExcursion, excursion);
     // the surface lies in the convex hull of its control points' changes (to rounding, on flat
     // meshes)
-    EXPECT_LE(b.check.surface_excursion, b.check.max_excursion + 1e-12);
+    EXPECT_LE(b.check.surfaceExcursion, b.check.maxExcursion + 1e-12);
     std::printf("    g1 %.2e rad  c0 %.1e  interp %.1e  normal %.1e  residual %.1e/%.1e  "
                 "excursion %.3f (surface %.3f)  X %u  quad %u  iters %u\n",
-                b.check.g1_max_angle_rad, b.check.c0_max_gap, b.check.interp_max_error,
-                b.check.normal_max_angle_rad, b.check.g1_residual, b.build.g1Residual,
-                b.check.max_excursion, b.check.surface_excursion, b.check.x_vertices,
+                b.check.g1MaxAngleRad, b.check.c0MaxGap, b.check.interpMaxError,
+                b.check.normalMaxAngleRad, b.check.g1Residual, b.build.g1Residual,
+                b.check.maxExcursion, b.check.surfaceExcursion, b.check.xVertices,
                 b.build.quadraticEdges, b.build.iterations);
 }
 
@@ -99,7 +99,7 @@ TriangleMesh heightGrid() {
 TEST(G1Build, Icosahedron) {
     Built b = buildOrDie(makeIcosahedron());
     expectExactG1(b);
-    EXPECT_EQ(b.check.x_vertices, 0u);
+    EXPECT_EQ(b.check.xVertices, 0u);
     const SphereError e = sphereError(b.table, glm::dvec3(0.0), 1.0);
     std::printf("    icosahedron: radial %.3e R, normal %.3f deg\n", e.radial, e.normal * 180 / M_PI);
     EXPECT_LE(e.radial, 0.02);
@@ -148,7 +148,7 @@ TEST(G1Build, OctahedronHasSixXVertices) {
     Built b = buildOrDie(makeOctahedron());
     expectExactG1(b);
     EXPECT_EQ(b.build.xVertices, 6u);
-    EXPECT_EQ(b.check.x_vertices, 6u);
+    EXPECT_EQ(b.check.xVertices, 6u);
 }
 
 TEST(G1Build, SkewOctahedronWithFileNormals) {
@@ -161,7 +161,7 @@ TEST(G1Build, SkewOctahedronWithFileNormals) {
     options.xVertexTolerance = 0.6;
     Built b = buildOrDie(*mesh, options);
     expectExactG1(b);
-    EXPECT_EQ(b.check.x_vertices, 6u);
+    EXPECT_EQ(b.check.xVertices, 6u);
     // the given normals, not face-derived ones, are reproduced
     for (size_t c = 0; c < mesh->cornerNormals.size(); ++c)
         EXPECT_LE(glm::length(b.table.source.cornerNormals[c] - glm::normalize(mesh->cornerNormals[c])), 1e-12);
@@ -185,13 +185,13 @@ TEST(G1Build, TorusGrid) {
 TEST(G1Build, TorusAlternatingDiagonals) {  // valence 4 (X) and 8
     Built b = buildOrDie(makeTorus(12, 8, 1.0, 0.4, GridDiagonals::Alternating));
     expectExactG1(b);
-    EXPECT_GT(b.check.x_vertices, 0u);
+    EXPECT_GT(b.check.xVertices, 0u);
 }
 
 TEST(G1Build, FlatGridAlternatingDiagonals) {
     Built b = buildOrDie(makeGrid(6, 6, GridDiagonals::Alternating));
     expectExactG1(b);
-    EXPECT_GT(b.check.x_vertices, 0u);
+    EXPECT_GT(b.check.xVertices, 0u);
     // a plane stays a plane
     for (const glm::dvec4& p : b.table.controlPoints) EXPECT_NEAR(p.z, 0.0, 1e-12);
 }
@@ -241,13 +241,13 @@ TEST(G1Build, HeavilyPerturbedSpheres) {
                     continue;
                 }
                 const G1CheckReport c = checkG1Table(*r);
-                EXPECT_LE(c.g1_max_angle_rad, kG1Angle) << seed << " " << amount << " " << crease;
-                EXPECT_LE(c.normal_max_angle_rad, kNormal) << seed << " " << amount << " " << crease;
-                EXPECT_LE(c.c0_max_gap, kC0Gap);
-                EXPECT_LE(c.max_excursion, 2.0) << seed << " " << amount << " " << crease;
+                EXPECT_LE(c.g1MaxAngleRad, kG1Angle) << seed << " " << amount << " " << crease;
+                EXPECT_LE(c.normalMaxAngleRad, kNormal) << seed << " " << amount << " " << crease;
+                EXPECT_LE(c.c0MaxGap, kC0Gap);
+                EXPECT_LE(c.maxExcursion, 2.0) << seed << " " << amount << " " << crease;
                 std::printf("    seed %2u amount %.1f crease %4.0f: g1 %.1e normal %.1e excursion %.2f spread %u "
-                            "kinks %u folded %u\n", seed, amount, crease, c.g1_max_angle_rad,
-                            c.normal_max_angle_rad, c.max_excursion, report.spreadFans, report.creaseKinks,
+                            "kinks %u folded %u\n", seed, amount, crease, c.g1MaxAngleRad,
+                            c.normalMaxAngleRad, c.maxExcursion, report.spreadFans, report.creaseKinks,
                             report.foldedVertices);
                 ++built;
             }
@@ -473,12 +473,12 @@ TEST(G1Build, Valence3WithANearlyFlatCornerIsNotSnapped) {
 // atan2(0, 0) = 0 of a perfect one: a flat-snapped corner passed as exact before.
 TEST(G1Check, SingularCornerIsAWrongNormal) {
     Built b = buildOrDie(makeIcosahedron());
-    ASSERT_LE(b.check.normal_max_angle_rad, kNormal);
+    ASSERT_LE(b.check.normalMaxAngleRad, kNormal);
     PatchTable& t = b.table;
     t.controlPoints[t.controlIndices[quinticIndex(1, 0)]] = t.controlPoints[t.controlIndices[quinticIndex(0, 0)]];
     const G1CheckReport r = checkG1Table(t);
-    EXPECT_NEAR(r.normal_max_angle_rad, M_PI, 1e-12);
-    EXPECT_NEAR(r.g1_max_angle_rad, M_PI, 1e-12);
+    EXPECT_NEAR(r.normalMaxAngleRad, M_PI, 1e-12);
+    EXPECT_NEAR(r.g1MaxAngleRad, M_PI, 1e-12);
 }
 
 // Fans with no good projection: projected corners of exactly 180 deg (mpi_triang: the solve got
@@ -504,9 +504,9 @@ TEST(G1Build, CgalMeshesWithDegenerateFans) {
         if (c.spread) {
             EXPECT_GT(b.build.spreadFans, 0u) << c.name;
         }
-        EXPECT_NEAR(b.build.maxExcursion, b.check.max_excursion, 1e-9) << c.name;
+        EXPECT_NEAR(b.build.maxExcursion, b.check.maxExcursion, 1e-9) << c.name;
         // far control points, but the surface stays within an edge length of its triangles
-        EXPECT_LE(b.check.surface_excursion, 1.0) << c.name;
+        EXPECT_LE(b.check.surfaceExcursion, 1.0) << c.name;
     }
 }
 

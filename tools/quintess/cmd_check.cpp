@@ -20,21 +20,22 @@ struct Limit {
     bool isMax = true;
 };
 
-// "KEY=VALUE" -> Limit; error message on failure.
-std::string parseLimit(const std::string& text, bool isMax, Limit& out) {
+// "KEY=VALUE" of --max (isMax) or --min.
+Result<Limit> parseLimit(const std::string& text, bool isMax) {
     const std::string flag = isMax ? "--max" : "--min";
     const size_t eq = text.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-        return flag + " '" + text + "': expected KEY=VALUE, e.g. " + flag + " g1_max_angle_rad=1e-9";
-    out.key = text.substr(0, eq);
+        return Error{flag + " '" + text + "': expected KEY=VALUE, e.g. " + flag + " g1_max_angle_rad=1e-9"};
+    Limit limit;
+    limit.key = text.substr(0, eq);
     const std::string number = text.substr(eq + 1);
     char* end = nullptr;
     errno = 0;
-    out.value = std::strtod(number.c_str(), &end);
-    if (end != number.c_str() + number.size() || errno == ERANGE || !std::isfinite(out.value))
-        return flag + " '" + text + "': '" + number + "' is not a finite number";
-    out.isMax = isMax;
-    return {};
+    limit.value = std::strtod(number.c_str(), &end);
+    if (end != number.c_str() + number.size() || errno == ERANGE || !std::isfinite(limit.value))
+        return Error{flag + " '" + text + "': '" + number + "' is not a finite number"};
+    limit.isMax = isMax;
+    return limit;
 }
 
 std::string keysOf(const nlohmann::ordered_json& metrics) {
@@ -60,10 +61,9 @@ void addCheckCommand(CLI::App& app, int& exitCode) {
         std::vector<Limit> limits;
         for (int pass = 0; pass < 2; ++pass)
             for (const std::string& text : pass == 0 ? *maxima : *minima) {
-                Limit l;
-                const std::string error = parseLimit(text, pass == 0, l);
-                if (!error.empty()) { exitCode = fail("check", error); return; }
-                limits.push_back(l);
+                Result<Limit> limit = parseLimit(text, pass == 0);
+                if (!limit) { exitCode = fail("check", limit.error().message); return; }
+                limits.push_back(*limit);
             }
         Result<PatchTable> table = readPatchFile(*path);
         if (!table) { exitCode = fail("check", table.error().message); return; }

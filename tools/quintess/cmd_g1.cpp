@@ -11,7 +11,7 @@
 
 #include <cstdio>
 #include <iostream>
-#include <map>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -24,6 +24,14 @@ namespace quintess::cli {
 namespace {
 // quintess g1 warns above this max excursion (edge lengths); the test meshes stay below 0.75
 constexpr double kExcursionWarning = 2.0;
+
+// The spellings of --tangent-lengths.
+Result<TangentLengths> parseTangentLengths(std::string_view name) {
+    if (name == "auto") return TangentLengths::Auto;
+    if (name == "arc") return TangentLengths::Arc;
+    if (name == "fitted") return TangentLengths::Fitted;
+    return Error{"unknown tangent length rule '" + std::string(name) + "' (expected auto, arc or fitted)"};
+}
 } // namespace
 
 void addG1Command(CLI::App& app, int& exitCode) {
@@ -39,8 +47,7 @@ void addG1Command(CLI::App& app, int& exitCode) {
     cmd->add_option("MESH", args->mesh, "Mesh file (OBJ, OFF, PLY)")->required();
     cmd->add_option("-o,--output", args->output, "Patch file to write")->required();
     cmd->add_option("--normals", args->normals,
-                    "Vertex normals: auto (file if present, else angle), file, angle, area, loop, sphere")
-        ->check(CLI::IsMember({"auto", "file", "angle", "area", "loop", "sphere"}));
+                    "Vertex normals: auto (file if present, else angle), file, angle, area, loop, sphere");
     cmd->add_option("--crease-angle", args->creaseAngle,
                     "Dihedral angle (degrees) above which an edge is a C0 crease; default: none");
     cmd->add_option("--x-tolerance", args->xTolerance,
@@ -50,8 +57,7 @@ void addG1Command(CLI::App& app, int& exitCode) {
     cmd->add_option("--tangent-lengths", args->tangentLengths,
                     "Tangent point lengths: auto (fitted for estimated normals, arc for file and "
                     "sphere normals), arc (reproduce circular arcs), fitted (arc, corrected towards "
-                    "sphere-exact normals at near-umbilic vertices)")
-        ->check(CLI::IsMember({"auto", "arc", "fitted"}));
+                    "sphere-exact normals at near-umbilic vertices)");
     cmd->add_option("--part-faces", args->partFaces,
                     "Solve meshes of more than 3 times this many triangles in parts of about this "
                     "many (linear time; 0: always one solve); default " +
@@ -60,18 +66,17 @@ void addG1Command(CLI::App& app, int& exitCode) {
     cmd->add_option("--threads", args->threads, "Threads solving the parts (0: all cores); default 0")
         ->check(CLI::Range(0, 1024));
     cmd->callback([args, &exitCode] {
+        Result<NormalMode> normals = parseOption(parseNormalMode, "--normals", args->normals);
+        if (!normals) { exitCode = fail("g1", normals.error().message); return; }
+        Result<TangentLengths> lengths = parseOption(parseTangentLengths, "--tangent-lengths", args->tangentLengths);
+        if (!lengths) { exitCode = fail("g1", lengths.error().message); return; }
         Result<TriangleMesh> mesh = readMesh(args->mesh);
         if (!mesh) { exitCode = fail("g1", mesh.error().message); return; }
-        static const std::map<std::string, NormalMode> modes = {
-            {"auto", NormalMode::Auto}, {"file", NormalMode::File}, {"angle", NormalMode::Angle},
-            {"area", NormalMode::Area}, {"loop", NormalMode::Loop}, {"sphere", NormalMode::Sphere}};
         G1Options options;
-        options.normals = modes.at(args->normals);
+        options.normals = *normals;
         options.creaseAngleDegrees = args->creaseAngle;
         options.xVertexTolerance = args->xTolerance;
-        static const std::map<std::string, TangentLengths> lengths = {
-            {"auto", TangentLengths::Auto}, {"arc", TangentLengths::Arc}, {"fitted", TangentLengths::Fitted}};
-        options.tangentLengths = lengths.at(args->tangentLengths);
+        options.tangentLengths = *lengths;
         options.partFaces = args->partFaces;
         options.threads = args->threads;
         if (isatty(STDERR_FILENO)) {
@@ -122,14 +127,14 @@ void addG1Command(CLI::App& app, int& exitCode) {
 int checkG1Patches(const PatchTable& table, bool json, nlohmann::ordered_json& j) {
     const G1CheckReport r = checkG1Table(table);
     {
-        j["g1_max_angle_rad"] = r.g1_max_angle_rad;
-        j["c0_max_gap"] = r.c0_max_gap;
-        j["interp_max_error"] = r.interp_max_error;
-        j["normal_max_angle_rad"] = r.normal_max_angle_rad;
-        j["g1_residual"] = r.g1_residual;
-        j["x_vertices"] = r.x_vertices;
-        j["max_excursion"] = r.max_excursion;
-        j["surface_excursion"] = r.surface_excursion;
+        j["g1_max_angle_rad"] = r.g1MaxAngleRad;
+        j["c0_max_gap"] = r.c0MaxGap;
+        j["interp_max_error"] = r.interpMaxError;
+        j["normal_max_angle_rad"] = r.normalMaxAngleRad;
+        j["g1_residual"] = r.g1Residual;
+        j["x_vertices"] = r.xVertices;
+        j["max_excursion"] = r.maxExcursion;
+        j["surface_excursion"] = r.surfaceExcursion;
     }
     if (json) {
         std::cout << j.dump(2) << "\n";
@@ -137,18 +142,18 @@ int checkG1Patches(const PatchTable& table, bool json, nlohmann::ordered_json& j
     }
     std::printf("G1 quintic triangle patches: %u\n", table.patchCount());
     std::printf("  %-22s %.3e   (max angle between normals across interior edges)\n",
-                "g1_max_angle_rad", r.g1_max_angle_rad);
-    std::printf("  %-22s %.3e   (relative to the bounding box diagonal)\n", "c0_max_gap", r.c0_max_gap);
+                "g1_max_angle_rad", r.g1MaxAngleRad);
+    std::printf("  %-22s %.3e   (relative to the bounding box diagonal)\n", "c0_max_gap", r.c0MaxGap);
     std::printf("  %-22s %.3e   (relative to the bounding box diagonal)\n", "interp_max_error",
-                r.interp_max_error);
+                r.interpMaxError);
     std::printf("  %-22s %.3e   (corner normals vs the given normals)\n", "normal_max_angle_rad",
-                r.normal_max_angle_rad);
-    std::printf("  %-22s %.3e   (relative residual of the G1 equations)\n", "g1_residual", r.g1_residual);
-    std::printf("  %-22s %u\n", "x_vertices", r.x_vertices);
+                r.normalMaxAngleRad);
+    std::printf("  %-22s %.3e   (relative residual of the G1 equations)\n", "g1_residual", r.g1Residual);
+    std::printf("  %-22s %u\n", "x_vertices", r.xVertices);
     std::printf("  %-22s %.3f       (control points from the flat triangle / longest edge)\n",
-                "max_excursion", r.max_excursion);
+                "max_excursion", r.maxExcursion);
     std::printf("  %-22s %.3f       (the surface from the flat triangle / longest edge)\n",
-                "surface_excursion", r.surface_excursion);
+                "surface_excursion", r.surfaceExcursion);
     return 0;
 }
 

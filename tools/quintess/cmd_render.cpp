@@ -78,10 +78,8 @@ int runRender(const RenderArgs& a, bool patchesGiven) {
         return fail("render", "--size '" + a.size + "': expected WxH with 1 <= W, H <= 16384, e.g. 800x600");
     o.width = w;
     o.height = h;
-    std::optional<RenderShading> shading = parseRenderShading(a.shading);
-    if (!shading)
-        return fail("render", "--shading '" + a.shading + "': expected lit, normals, zebra, isophotes, "
-                              "mean-curvature, gaussian-curvature, g1-error or patch-id");
+    Result<RenderShading> shading = parseOption(parseRenderShading, "--shading", a.shading);
+    if (!shading) return fail("render", shading.error().message);
     o.shading = *shading;
     if (!a.background.empty()) {
         Result<glm::vec3> bg = parseBackground(a.background);

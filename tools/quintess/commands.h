@@ -1,6 +1,9 @@
 // The `quintess` command-line tool: one binary, one file per subcommand.
 #pragma once
 
+#include <string>
+#include <string_view>
+
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -25,5 +28,14 @@ int checkG1Patches(const PatchTable& table, bool json, nlohmann::ordered_json& m
 
 /// Prints "quintess <command>: <message>" to stderr and returns 2 (bad input / usage) .
 int fail(const std::string& command, const std::string& message);
+
+/// An option's value read by the library's parser of that option, the one list of the values it
+/// accepts; the error is "--flag 'value': " and the parser's message.
+template <class T>
+Result<T> parseOption(Result<T> (*parse)(std::string_view), const std::string& flag, const std::string& value) {
+    Result<T> parsed = parse(value);
+    if (!parsed) return Error{flag + " '" + value + "': " + parsed.error().message};
+    return parsed;
+}
 
 } // namespace quintess::cli

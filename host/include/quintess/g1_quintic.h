@@ -130,20 +130,21 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
                                   G1BuildReport* report = nullptr);
 
 /// Continuity and interpolation of a QuinticTriangle patch table, measured from the patches and
-/// table.source only (what `quintess check` prints; the JSON keys are the member names).
+/// table.source only (what `quintess check` prints; its JSON keys are the member names in
+/// snake_case: g1MaxAngleRad is "g1_max_angle_rad").
 struct G1CheckReport {
-    double g1_max_angle_rad = 0.0;     ///< max angle between the two patches' normals cross(du,dv)
-                                       ///< at 17 points along every interior non-crease edge
-    double c0_max_gap = 0.0;           ///< max position gap along interior edges / bbox diagonal
-    double interp_max_error = 0.0;     ///< max |corner - vertex| / bbox diagonal
-    double normal_max_angle_rad = 0.0; ///< max angle between corner normals and source normals
-    double g1_residual = 0.0;          ///< max over edges of the least-squares residual of
-                                       ///< nu a + mu e + lambda c = 0 with quadratic scalars,
-                                       ///< relative (smallest / largest singular value)
-    uint32_t x_vertices = 0;           ///< interior valence-4 vertices with collinear opposite
-                                       ///< tangents (within 1e-8 rad)
-    double max_excursion = 0.0;        ///< see the vocabulary above
-    double surface_excursion = 0.0;    ///< see the vocabulary above
+    double g1MaxAngleRad = 0.0;     ///< max angle between the two patches' normals cross(du,dv)
+                                    ///< at 17 points along every interior non-crease edge
+    double c0MaxGap = 0.0;          ///< max position gap along interior edges / bbox diagonal
+    double interpMaxError = 0.0;    ///< max |corner - vertex| / bbox diagonal
+    double normalMaxAngleRad = 0.0; ///< max angle between corner normals and source normals
+    double g1Residual = 0.0;        ///< max over edges of the least-squares residual of
+                                    ///< nu a + mu e + lambda c = 0 with quadratic scalars,
+                                    ///< relative (smallest / largest singular value)
+    uint32_t xVertices = 0;         ///< interior valence-4 vertices with collinear opposite
+                                    ///< tangents (within 1e-8 rad)
+    double maxExcursion = 0.0;      ///< see the vocabulary above
+    double surfaceExcursion = 0.0;  ///< see the vocabulary above
 };
 
 /// Precondition: table.type == QuinticTriangle and validatePatchTable(table) succeeded; edges

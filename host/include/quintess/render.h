@@ -49,8 +49,8 @@ enum class RenderShading : uint32_t {
 /// The CLI spelling: "lit", "normals", "zebra", "isophotes", "mean-curvature",
 /// "gaussian-curvature", "g1-error", "patch-id".
 const char* renderShadingName(RenderShading shading);
-/// The mode of a CLI spelling; nullopt for anything else.
-std::optional<RenderShading> parseRenderShading(std::string_view name);
+/// The mode of a CLI spelling; the error names the spelling and lists the valid ones.
+Result<RenderShading> parseRenderShading(std::string_view name);
 
 /// A perspective camera in world units.
 struct RenderCamera {

@@ -96,10 +96,10 @@ G1CheckReport checkG1Table(const PatchTable& table) {
                                          glm::length(c[0] - c[2])});
         for (const g1::Bary& b : g1::patchBary()) {
             const glm::dvec3 flat = (double(b.n[0]) * c[0] + double(b.n[1]) * c[1] + double(b.n[2]) * c[2]) / 5.0;
-            r.max_excursion = std::max(r.max_excursion, glm::length(pointAt(table, t, b.n) - flat) / longest);
+            r.maxExcursion = std::max(r.maxExcursion, glm::length(pointAt(table, t, b.n) - flat) / longest);
             // the surface at the point's own parameters (n1, n2) / 5, where the flat triangle is `flat`
             const PatchSample s = evaluatePatch(table, {t, b.n[1] / 5.0, b.n[2] / 5.0}, 0);
-            r.surface_excursion = std::max(r.surface_excursion, glm::length(s.position - flat) / longest);
+            r.surfaceExcursion = std::max(r.surfaceExcursion, glm::length(s.position - flat) / longest);
         }
         if (!hasSource) continue;
         for (uint32_t k = 0; k < 3; ++k) {
@@ -107,11 +107,11 @@ G1CheckReport checkG1Table(const PatchTable& table) {
             const PatchSample s = evaluatePatch(table, {t, uv.x, uv.y}, 1);
             const uint32_t v = table.source.cornerVertices[size_t(t) * 3 + k];
             if (v < table.source.points.size())
-                r.interp_max_error = std::max(
-                    r.interp_max_error, glm::length(s.position - table.source.points[v]) / diag);
+                r.interpMaxError = std::max(
+                    r.interpMaxError, glm::length(s.position - table.source.points[v]) / diag);
             if (table.source.cornerNormals.size() == size_t(patches) * 3)
-                r.normal_max_angle_rad =
-                    std::max(r.normal_max_angle_rad,
+                r.normalMaxAngleRad =
+                    std::max(r.normalMaxAngleRad,
                              normalAngle(geometricNormal(s), table.source.cornerNormals[size_t(t) * 3 + k]));
         }
     }
@@ -131,13 +131,13 @@ G1CheckReport checkG1Table(const PatchTable& table) {
                 const glm::dvec2 b = s * cornerParam(eq) + (1 - s) * cornerParam((eq + 1) % 3);
                 const PatchSample sp = evaluatePatch(table, {t, a.x, a.y}, 1);
                 const PatchSample sq = evaluatePatch(table, {tq, b.x, b.y}, 1);
-                r.c0_max_gap = std::max(r.c0_max_gap, glm::length(sp.position - sq.position) / diag);
+                r.c0MaxGap = std::max(r.c0MaxGap, glm::length(sp.position - sq.position) / diag);
                 if (g1)
-                    r.g1_max_angle_rad = std::max(
-                        r.g1_max_angle_rad,
+                    r.g1MaxAngleRad = std::max(
+                        r.g1MaxAngleRad,
                         normalAngle(geometricNormal(sp), geometricNormal(sq)));
             }
-            if (g1) r.g1_residual = std::max(r.g1_residual, edgeResidual(table, t, e, tq, eq));
+            if (g1) r.g1Residual = std::max(r.g1Residual, edgeResidual(table, t, e, tq, eq));
         }
 
     // X vertices: group corners by vertex; interior G1 valence 4 with collinear opposite tangents
@@ -171,7 +171,7 @@ G1CheckReport checkG1Table(const PatchTable& table) {
                 const glm::dvec3 a = glm::normalize(tangents[i]), b = glm::normalize(tangents[j]);
                 if (i != j && glm::dot(a, b) < 0.0 && glm::length(glm::cross(a, b)) < 1e-8) ++paired;
             }
-        if (paired == 4) ++r.x_vertices;
+        if (paired == 4) ++r.xVertices;
     }
     return r;
 }

@@ -9,6 +9,9 @@
 namespace quintess {
 namespace {
 
+// A corner not yet given a sector (every referenced vertex's fan gives all its corners one).
+constexpr uint32_t kNoSector = UINT32_MAX;
+
 glm::dvec3 faceNormal(const TriangleMesh& mesh, uint32_t t) {
     const auto& tri = mesh.triangles[t];
     const glm::dvec3 a = mesh.positions[tri[0]];
@@ -55,7 +58,7 @@ std::vector<uint32_t> computeCornerSectors(const TriangleMesh& mesh, const MeshT
                                            const std::vector<uint8_t>& creases, uint32_t* sectorCount) {
     assert(creases.empty() || creases.size() == topo.twin.size());
     const auto isCrease = [&](uint32_t h) { return !creases.empty() && creases[h]; };
-    std::vector<uint32_t> sector(topo.twin.size(), kNoHalfedge);
+    std::vector<uint32_t> sector(topo.twin.size(), kNoSector);
     uint32_t count = 0;
     for (uint32_t v = 0; v < mesh.positions.size(); ++v) {
         uint32_t start = topo.vertexHalfedge[v];

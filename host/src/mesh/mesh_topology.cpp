@@ -30,6 +30,9 @@ using mesh::describeTriangle;
 // accepting slivers with aspect ratio up to 1e12.
 constexpr double kZeroAreaRelative = 1e-12;
 
+// The new index of a vertex that no triangle references (removeUnreferencedVertices).
+constexpr uint32_t kUnreferencedVertex = UINT32_MAX;
+
 // Two triangles on one edge have the same vertex set iff their vertices opposite it agree.
 bool sameVertexSet(const TriangleMesh& mesh, uint32_t h0, uint32_t h1) {
     return mesh.triangles[h0 / 3][(h0 % 3 + 2) % 3] == mesh.triangles[h1 / 3][(h1 % 3 + 2) % 3];
@@ -269,7 +272,7 @@ Status checkVertexFans(const TriangleMesh& mesh, const MeshTopology& topo, const
 Result<MeshTopology> buildTopology(const TriangleMesh& mesh, const TopologyOptions& options) {
     const size_t vertexCount = mesh.positions.size();
     const size_t triangleCount = mesh.triangles.size();
-    if (vertexCount >= kNoHalfedge)
+    if (vertexCount >= UINT32_MAX)
         return topologyError(mesh, "too many vertices (" + std::to_string(vertexCount) + ")");
     if (triangleCount >= kNoHalfedge / 3)
         return topologyError(mesh, "too many triangles (" + std::to_string(triangleCount) + ")");
@@ -284,7 +287,7 @@ Result<MeshTopology> buildTopology(const TriangleMesh& mesh, const TopologyOptio
 }
 
 uint32_t removeUnreferencedVertices(TriangleMesh& mesh) {
-    std::vector<uint32_t> newIndex(mesh.positions.size(), kNoHalfedge);
+    std::vector<uint32_t> newIndex(mesh.positions.size(), kUnreferencedVertex);
     for (const auto& tri : mesh.triangles)
         for (uint32_t v : tri) {
             assert(v < mesh.positions.size());
@@ -292,7 +295,7 @@ uint32_t removeUnreferencedVertices(TriangleMesh& mesh) {
         }
     uint32_t kept = 0;
     for (size_t v = 0; v < mesh.positions.size(); ++v) {
-        if (newIndex[v] == kNoHalfedge) continue;
+        if (newIndex[v] == kUnreferencedVertex) continue;
         newIndex[v] = kept;
         mesh.positions[kept++] = mesh.positions[v];
     }

@@ -2,8 +2,18 @@
 #include <cmath>
 
 #include "quintess/patch_table.h"
+#include "quintess_shared.h"
 
 namespace quintess {
+
+// Patch types and their sizes are numbers the shaders share (quintess_shared.h).
+static_assert(uint32_t(PatchType::QuinticTriangle) == QT_PATCH_QUINTIC_TRIANGLE &&
+              uint32_t(PatchType::BBSurface) == QT_PATCH_BB_SURFACE &&
+              uint32_t(PatchType::BBCurve) == QT_PATCH_BB_CURVE);
+static_assert(pointsPerPatch(PatchType::QuinticTriangle) == QT_POINTS_QUINTIC_TRIANGLE &&
+              pointsPerPatch(PatchType::BBSurface) == QT_POINTS_BB_SURFACE &&
+              pointsPerPatch(PatchType::BBCurve) == QT_POINTS_BB_CURVE &&
+              QT_MAX_POINTS_PER_PATCH == QT_POINTS_QUINTIC_TRIANGLE);
 
 Status validatePatchTable(const PatchTable& t) {
     const uint32_t ppp = pointsPerPatch(t.type);

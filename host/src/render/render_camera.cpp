@@ -18,10 +18,13 @@ const char* renderShadingName(RenderShading shading) {
     return i < std::size(kShadingNames) ? kShadingNames[i] : "unknown";
 }
 
-std::optional<RenderShading> parseRenderShading(std::string_view name) {
-    for (uint32_t i = 0; i < std::size(kShadingNames); ++i)
+Result<RenderShading> parseRenderShading(std::string_view name) {
+    std::string expected;
+    for (uint32_t i = 0; i < std::size(kShadingNames); ++i) {
         if (name == kShadingNames[i]) return RenderShading(i);
-    return std::nullopt;
+        expected += std::string(i == 0 ? "" : i + 1 == std::size(kShadingNames) ? " or " : ", ") + kShadingNames[i];
+    }
+    return Error{"unknown shading mode '" + std::string(name) + "' (expected " + expected + ")"};
 }
 
 glm::dmat4 viewProjection(const RenderCamera& c, double aspect) {
