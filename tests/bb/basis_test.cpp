@@ -8,6 +8,8 @@
 #include "bb/bb_basis.h"
 #include "eval/bernstein.h"
 
+namespace quintess::test {
+
 using quintess::eval::bbBasis;
 using quintess::bb::kBBBernstein;
 
@@ -89,3 +91,5 @@ TEST(BBBasis, NotC3AtTheJoin) {
     }
     EXPECT_GT(jump, 1.0);
 }
+
+} // namespace quintess::test

@@ -7,7 +7,7 @@
 
 #include <glm/glm.hpp>
 
-namespace bbtest {
+namespace quintess::test {
 
 /// A wavy height field on a rows x cols grid with jitter, so no two patches look alike.
 inline std::vector<glm::dvec3> wavyGrid(uint32_t rows, uint32_t cols, std::mt19937& rng) {
@@ -34,4 +34,4 @@ inline std::vector<glm::dvec3> randomCurvePoints(size_t n, std::mt19937& rng) {
     return p;
 }
 
-} // namespace bbtest
+} // namespace quintess::test

@@ -11,7 +11,7 @@
 #include "quintess/bb_spline.h"
 #include "quintess/evaluate.h"
 
-using namespace quintess;
+namespace quintess::test {
 
 namespace {
 
@@ -44,8 +44,8 @@ TEST(BBNumbering, PatchCountsAndStartPoints) {
 TEST(BBNumbering, SurfaceCornersMapToTheIssuesGridPoints) {
     std::mt19937 rng(7);
     const uint32_t R = 5, C = 6;
-    const auto p = bbtest::wavyGrid(R, C, rng);
-    const auto w = bbtest::randomWeights(p.size(), rng);
+    const auto p = wavyGrid(R, C, rng);
+    const auto w = randomWeights(p.size(), rng);
     for (EndCondition eu : kModes)
         for (EndCondition ev : kModes) {
             const BBSpline s = buildOk(R, C, p, w, eu, ev);
@@ -76,8 +76,8 @@ TEST(BBNumbering, SurfaceCornersMapToTheIssuesGridPoints) {
 
 TEST(BBNumbering, CurveSegmentsStartAtTheirPoint) {
     std::mt19937 rng(3);
-    const auto p = bbtest::randomCurvePoints(7, rng);
-    const auto w = bbtest::randomWeights(7, rng);
+    const auto p = randomCurvePoints(7, rng);
+    const auto w = randomWeights(7, rng);
     for (EndCondition e : kModes) {
         Result<BBSpline> s = buildBBSplineCurve(p, w, e);
         ASSERT_TRUE(s.ok()) << s.error().message;
@@ -101,8 +101,8 @@ TEST(BBContinuity, RandomRationalSurfacesAreC2AndInterpolate) {
         for (EndCondition eu : kModes)
             for (EndCondition ev : kModes) {
                 const uint32_t R = 5 + trial, C = 4 + 2 * trial;
-                const auto p = bbtest::wavyGrid(R, C, rng);
-                const auto w = bbtest::randomWeights(p.size(), rng);
+                const auto p = wavyGrid(R, C, rng);
+                const auto w = randomWeights(p.size(), rng);
                 const BBSpline s = buildOk(R, C, p, w, eu, ev);
                 Result<BBCheckReport> rep = checkBBSpline(s.table);
                 ASSERT_TRUE(rep.ok()) << rep.error().message;
@@ -134,8 +134,8 @@ TEST(BBContinuity, RandomRationalSurfacesAreC2AndInterpolate) {
 // both sides sum the same products); this shows the measurement does see a broken join.
 TEST(BBContinuity, CheckSeesABrokenJoin) {
     std::mt19937 rng(12);
-    const auto p = bbtest::wavyGrid(4, 5, rng);
-    BBSpline s = buildOk(4, 5, p, bbtest::randomWeights(p.size(), rng), EndCondition::Natural, EndCondition::Natural);
+    const auto p = wavyGrid(4, 5, rng);
+    BBSpline s = buildOk(4, 5, p, randomWeights(p.size(), rng), EndCondition::Natural, EndCondition::Natural);
     // Give patch 1 its own copy of its control point (row 1, column 3), moved slightly: the join
     // with patch 0 (which uses it with BB_3(u) = 0 at u = 1, but BB_3'(1) != 0) loses C1 and C2.
     PatchTable& t = s.table;
@@ -156,8 +156,8 @@ TEST(BBContinuity, RandomRationalCurvesAreC2AndInterpolate) {
     for (int trial = 0; trial < 10; ++trial)
         for (EndCondition e : kModes) {
             const size_t n = 4 + trial;
-            const auto p = bbtest::randomCurvePoints(n, rng);
-            const auto w = bbtest::randomWeights(n, rng, 0.4, 1.1);
+            const auto p = randomCurvePoints(n, rng);
+            const auto w = randomWeights(n, rng, 0.4, 1.1);
             Result<BBSpline> s = buildBBSplineCurve(p, w, e);
             ASSERT_TRUE(s.ok()) << s.error().message;
             Result<BBCheckReport> rep = checkBBSpline(s->table);
@@ -216,8 +216,8 @@ TEST(BBNaturalEnd, SecondDerivativeVanishesWithUnequalWeights) {
 
 TEST(BBNaturalEnd, SurfaceSecondDerivativesVanishAtEveryBoundaryGridPoint) {
     std::mt19937 rng(21);
-    const auto p = bbtest::wavyGrid(5, 6, rng);
-    const auto w = bbtest::randomWeights(p.size(), rng, 0.5, 1.4);
+    const auto p = wavyGrid(5, 6, rng);
+    const auto w = randomWeights(p.size(), rng, 0.5, 1.4);
     const BBSpline nn = buildOk(5, 6, p, w, EndCondition::Natural, EndCondition::Natural);
     Result<BBCheckReport> rep = checkBBSpline(nn.table);
     ASSERT_TRUE(rep.ok());
@@ -236,8 +236,8 @@ TEST(BBNaturalEnd, SurfaceSecondDerivativesVanishAtEveryBoundaryGridPoint) {
 TEST(BBNaturalEnd, CornerPhantomIsSymmetricUnderTransposition) {
     std::mt19937 rng(4);
     const uint32_t R = 4, C = 5;
-    const auto p = bbtest::wavyGrid(R, C, rng);
-    const auto w = bbtest::randomWeights(p.size(), rng);
+    const auto p = wavyGrid(R, C, rng);
+    const auto w = randomWeights(p.size(), rng);
     std::vector<glm::dvec3> pt(p.size());
     std::vector<double> wt(p.size());
     for (uint32_t r = 0; r < R; ++r)
@@ -260,8 +260,8 @@ TEST(BBNaturalEnd, CornerPhantomIsSymmetricUnderTransposition) {
 
 TEST(BBPatchFile, CheckFromTheFileAloneMatchesInMemory) {
     std::mt19937 rng(9);
-    const auto p = bbtest::wavyGrid(6, 5, rng);
-    const auto w = bbtest::randomWeights(p.size(), rng);
+    const auto p = wavyGrid(6, 5, rng);
+    const auto w = randomWeights(p.size(), rng);
     const BBSpline s = buildOk(6, 5, p, w, EndCondition::Closed, EndCondition::Natural);
     const std::string path = (std::filesystem::temp_directory_path() / "quintess_bb_roundtrip.qtp").string();
     ASSERT_TRUE(writePatchFile(s.table, path).ok());
@@ -278,7 +278,7 @@ TEST(BBPatchFile, CheckFromTheFileAloneMatchesInMemory) {
 
 TEST(BBPatchFile, CheckRejectsATableThatDoesNotMatchItsSource) {
     std::mt19937 rng(10);
-    const auto p = bbtest::wavyGrid(4, 4, rng);
+    const auto p = wavyGrid(4, 4, rng);
     BBSpline s = buildOk(4, 4, p, {}, EndCondition::Natural, EndCondition::Natural);
     PatchTable t = s.table;
     t.source.endU = EndCondition::Given; // 1 x 3 patches expected, 3 x 3 present
@@ -298,7 +298,7 @@ TEST(BBPatchFile, CheckRejectsATableThatDoesNotMatchItsSource) {
 
 TEST(BBBadInput, TooFewPointsForTheMode) {
     std::mt19937 rng(1);
-    auto p = bbtest::randomCurvePoints(3, rng);
+    auto p = randomCurvePoints(3, rng);
     Result<BBSpline> s = buildBBSplineCurve(p, {}, EndCondition::Given);
     ASSERT_FALSE(s.ok());
     EXPECT_NE(s.error().message.find("too few"), std::string::npos) << s.error().message;
@@ -310,7 +310,7 @@ TEST(BBBadInput, TooFewPointsForTheMode) {
     EXPECT_FALSE(buildBBSplineCurve(p, {}, EndCondition::Natural).ok());
     EXPECT_FALSE(buildBBSplineCurve({}, {}, EndCondition::Natural).ok());
 
-    const auto g = bbtest::wavyGrid(3, 5, rng);
+    const auto g = wavyGrid(3, 5, rng);
     Result<BBSpline> t = buildBBSplineSurface(3, 5, g, {}, EndCondition::Natural, EndCondition::Given);
     ASSERT_FALSE(t.ok());
     EXPECT_NE(t.error().message.find("rows"), std::string::npos) << t.error().message;
@@ -320,7 +320,7 @@ TEST(BBBadInput, TooFewPointsForTheMode) {
 
 TEST(BBBadInput, NonFinitePointsAndBadWeights) {
     std::mt19937 rng(2);
-    auto g = bbtest::wavyGrid(4, 4, rng);
+    auto g = wavyGrid(4, 4, rng);
     std::vector<double> w(16, 1.0);
     g[6].y = std::numeric_limits<double>::quiet_NaN();
     Result<BBSpline> s = buildBBSplineSurface(4, 4, g, w, EndCondition::Natural, EndCondition::Natural);
@@ -342,7 +342,7 @@ TEST(BBBadInput, NonFinitePointsAndBadWeights) {
 
 TEST(BBBadInput, CountsThatDoNotMatch) {
     std::mt19937 rng(3);
-    const auto g = bbtest::wavyGrid(4, 5, rng);
+    const auto g = wavyGrid(4, 5, rng);
     Result<BBSpline> s = buildBBSplineSurface(5, 5, g, {}, EndCondition::Natural, EndCondition::Natural);
     ASSERT_FALSE(s.ok());
     EXPECT_NE(s.error().message.find("20 points given"), std::string::npos) << s.error().message;
@@ -351,3 +351,5 @@ TEST(BBBadInput, CountsThatDoNotMatch) {
     ASSERT_FALSE(s.ok());
     EXPECT_NE(s.error().message.find("19 weights for 20 points"), std::string::npos) << s.error().message;
 }
+
+} // namespace quintess::test

@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+namespace quintess::test {
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -168,3 +170,5 @@ TEST(BBCli, DenominatorMessageNamesWeightsAndTheOptionBuildsAnyway) {
     ASSERT_EQ(c.code, 0) << c.err;
     EXPECT_LT(nlohmann::json::parse(c.out)["min_denominator"].get<double>(), 0.0);
 }
+
+} // namespace quintess::test

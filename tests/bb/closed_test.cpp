@@ -11,7 +11,7 @@
 #include "quintess/bb_spline.h"
 #include "quintess/evaluate.h"
 
-using namespace quintess;
+namespace quintess::test {
 
 namespace {
 
@@ -85,7 +85,7 @@ TEST(BBClosed, TorusFromCatmarkQuadsIsC2Everywhere) {
     // Vertex 4k + j is point j of cross-section k: rows = 8 sections (v), columns = 4 (u).
     std::mt19937 rng(8);
     for (const bool rational : {false, true}) {
-        const std::vector<double> w = rational ? bbtest::randomWeights(32, rng) : std::vector<double>(32, 1.0);
+        const std::vector<double> w = rational ? randomWeights(32, rng) : std::vector<double>(32, 1.0);
         Result<BBSpline> s = buildBBSplineSurface(8, 4, v, w, EndCondition::Closed, EndCondition::Closed);
         ASSERT_TRUE(s.ok()) << s.error().message;
         ASSERT_EQ(s->table.patchCount(), 32u);
@@ -129,3 +129,5 @@ TEST(BBClosed, CylinderClosedInUNaturalInV) {
     for (double v : {0.0, 0.5, 1.0})
         EXPECT_LT(jump(evaluatePatch(s->table, {1 * C + C - 1, 1.0, v}, 2), evaluatePatch(s->table, {1 * C, 0.0, v}, 2)), 1e-12);
 }
+
+} // namespace quintess::test

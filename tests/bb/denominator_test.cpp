@@ -9,7 +9,7 @@
 #include "eval/bernstein.h"
 #include "quintess/bb_spline.h"
 
-using namespace quintess;
+namespace quintess::test {
 
 namespace {
 
@@ -145,3 +145,5 @@ TEST(BBDenominator, EqualWeightsGiveTheWeight) {
     EXPECT_NEAR(b.upper, 2.5, 1e-14);
     EXPECT_TRUE(b.provenPositive);
 }
+
+} // namespace quintess::test

@@ -4,7 +4,7 @@
 #include "cli/cli_runner.h"
 #include "quintess/image.h"
 
-using namespace quintess;
+namespace quintess::test {
 namespace fs = std::filesystem;
 
 namespace {
@@ -59,3 +59,5 @@ TEST(CliDiff, SameDifferentAndError) {
     CliResult badArg = runQuintess("diff " + f.a + " " + f.b + " --threshold 300");
     EXPECT_EQ(badArg.exitCode, 2);
 }
+
+} // namespace quintess::test

@@ -15,6 +15,8 @@
 
 #include "cli_runner.h"
 
+namespace quintess::test {
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -308,3 +310,5 @@ TEST(G1Cli, CheckLimitsGateTheExitStatus) {
         EXPECT_NE(r.err.find("quintess check:"), std::string::npos) << bad << ": " << r.err;
     }
 }
+
+} // namespace quintess::test

@@ -9,6 +9,8 @@
 #include <string>
 #include <sys/wait.h>
 
+namespace quintess::test {
+
 struct CliResult {
     int exitCode = -1;
     std::string out, err;
@@ -39,3 +41,5 @@ inline CliResult runQuintess(const std::string& args) {
     fs::remove(errPath);
     return r;
 }
+
+} // namespace quintess::test

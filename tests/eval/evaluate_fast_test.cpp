@@ -19,7 +19,7 @@
 
 #include "quintess/evaluate.h"
 
-using namespace quintess;
+namespace quintess::test {
 
 namespace {
 
@@ -363,3 +363,5 @@ TEST(EvaluateFast, ZeroCoordinatesWriteNothing) {
     evaluatePatchesFast(table, nullptr, 0, o);
     EXPECT_EQ(out[0], 5.0);
 }
+
+} // namespace quintess::test

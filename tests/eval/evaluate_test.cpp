@@ -6,7 +6,7 @@
 #include "eval/bernstein.h"
 #include "quintess/evaluate.h"
 
-using namespace quintess;
+namespace quintess::test {
 
 namespace {
 
@@ -154,3 +154,5 @@ TEST(EvaluatePatches, WritesStridedOutputs) {
     EXPECT_DOUBLE_EQ(buffer[7], 0.5);
     EXPECT_DOUBLE_EQ(buffer[12], 1.0);
 }
+
+} // namespace quintess::test

@@ -5,7 +5,7 @@
 
 #include "quintess/g1_quintic.h"
 
-namespace quintess {
+namespace quintess::test {
 
 struct Built {
     PatchTable table;
@@ -24,4 +24,4 @@ inline Built buildOrDie(const TriangleMesh& mesh, const G1Options& options = {})
     return b;
 }
 
-} // namespace quintess
+} // namespace quintess::test

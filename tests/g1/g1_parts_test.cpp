@@ -13,7 +13,7 @@
 
 #include "g1_built.h"
 
-using namespace quintess;
+namespace quintess::test {
 
 namespace {
 
@@ -130,3 +130,5 @@ TEST(G1Parts, SmallMeshesAreSolvedAtOnce) {
     options.partFaces = 0;
     EXPECT_EQ(buildOrDie(mesh, options).build.solveParts, 1u);
 }
+
+} // namespace quintess::test

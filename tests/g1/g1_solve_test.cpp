@@ -8,7 +8,7 @@
 #include "quintess/mesh_generators.h"
 #include "quintess/mesh_topology.h"
 
-using namespace quintess;
+namespace quintess::test {
 using namespace quintess::g1;
 
 // Two nearly dependent equations on two interior points of one patch (t = the twists at corners
@@ -187,3 +187,5 @@ TEST(G1Fairing, ThinTrianglesAreMeasuredAtTheMinimumHeight) {
     EXPECT_GT(ratio, 0.8 * 1.25e5);
     EXPECT_LT(ratio, 1.25e5);
 }
+
+} // namespace quintess::test

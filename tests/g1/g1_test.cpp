@@ -17,7 +17,7 @@
 
 #include "g1_built.h"
 
-using namespace quintess;
+namespace quintess::test {
 
 namespace {
 
@@ -615,3 +615,5 @@ TEST(G1Build, BadInputIsAnError) {
     options.normals = NormalMode::File;  // the generator has no normals
     EXPECT_FALSE(buildG1Patches(makeTetrahedron(), options).ok());
 }
+
+} // namespace quintess::test

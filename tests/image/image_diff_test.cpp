@@ -6,7 +6,7 @@
 
 #include "quintess/image.h"
 
-using namespace quintess;
+namespace quintess::test {
 
 namespace {
 
@@ -81,3 +81,5 @@ TEST(Png, RoundTripsAndRejectsGarbage) {
     std::filesystem::remove(path);
     std::filesystem::remove(garbage);
 }
+
+} // namespace quintess::test

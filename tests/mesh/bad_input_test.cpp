@@ -8,7 +8,7 @@
 #include "quintess/mesh.h"
 #include "quintess/mesh_topology.h"
 
-using namespace quintess;
+namespace quintess::test {
 
 namespace {
 
@@ -121,3 +121,5 @@ TEST(BadMeshCorpus, TruncationsAndByteFlipsGiveErrorsNotCrashes) {
     EXPECT_GT(parsed, 100);
     EXPECT_GT(rejected, 1000);
 }
+
+} // namespace quintess::test

@@ -7,7 +7,7 @@
 #include "quintess/mesh_topology.h"
 #include "topology_checks.h"
 
-using namespace quintess;
+namespace quintess::test {
 
 namespace {
 
@@ -88,3 +88,5 @@ TEST(Generators, PerturbIsDeterministicAndBounded) {
     EXPECT_LE(maxOffset, 0.01);
     EXPECT_GT(maxOffset, 0.005);
 }
+
+} // namespace quintess::test

@@ -7,7 +7,7 @@
 #include "quintess/mesh_generators.h"
 #include "quintess/mesh_topology.h"
 
-using namespace quintess;
+namespace quintess::test {
 
 namespace {
 
@@ -360,3 +360,5 @@ TEST(Normals, LoopWithACreaseLineEndingInsideTheMesh) {
     for (uint32_t c : cornersOf(cap, 1)) atVertex1.insert({creased[c].x, creased[c].y, creased[c].z});
     EXPECT_EQ(atVertex1.size(), 2u);
 }
+
+} // namespace quintess::test

@@ -12,7 +12,7 @@
 #include "quintess/mesh_topology.h"
 #include "topology_checks.h"
 
-using namespace quintess;
+namespace quintess::test {
 
 namespace {
 
@@ -227,3 +227,5 @@ TEST(ReadMesh, Pole64CentreHasValence64) {
     EXPECT_EQ(maxValence, 64u);
     EXPECT_FALSE(topo->isBoundaryVertex[at]);
 }
+
+} // namespace quintess::test

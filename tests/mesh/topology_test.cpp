@@ -8,7 +8,7 @@
 #include "quintess/mesh_topology.h"
 #include "topology_checks.h"
 
-using namespace quintess;
+namespace quintess::test {
 
 namespace {
 
@@ -211,3 +211,5 @@ TEST(TopologyErrors, RemoveUnreferencedVerticesRenumbers) {
 TEST(TopologyErrors, EmptyMesh) {
     EXPECT_EQ(errorOf(TriangleMesh{}), "the mesh has no triangles");
 }
+
+} // namespace quintess::test

@@ -9,7 +9,7 @@
 #include "io/file_io.h"
 #include "quintess/patch_table.h"
 
-using namespace quintess;
+namespace quintess::test {
 namespace fs = std::filesystem;
 
 namespace {
@@ -113,3 +113,5 @@ TEST(PatchFile, EmptySectionsAreHandled) {
     ASSERT_TRUE(r.ok()) << r.error().message;
     EXPECT_EQ(r->patchCount(), 0u);
 }
+
+} // namespace quintess::test

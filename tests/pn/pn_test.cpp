@@ -7,7 +7,7 @@
 #include "quintess/mesh_generators.h"
 #include "quintess/pn_triangles.h"
 
-using namespace quintess;
+namespace quintess::test {
 
 namespace {
 
@@ -88,3 +88,5 @@ TEST(PNTriangles, SphereYardstickMatchesMathNotes) {
     EXPECT_LT(worst, 8e-5);
     RecordProperty("pn_sphere966_radial_deviation", std::to_string(worst));
 }
+
+} // namespace quintess::test

@@ -7,6 +7,8 @@
 #include "cli/cli_runner.h"
 #include "quintess/image.h"
 
+namespace quintess::test {
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -111,3 +113,5 @@ TEST_F(CliRender, UnreadableMeshIsAnError) {
 }
 
 } // namespace
+
+} // namespace quintess::test

@@ -7,7 +7,7 @@
 #include "quintess/bb_spline.h"
 #include "quintess/mesh_generators.h"
 
-namespace quintess {
+namespace quintess::test {
 namespace {
 
 class Golden : public test::VulkanTest {
@@ -104,4 +104,4 @@ TEST_F(Golden, ToroidalTetPnNormalsAdaptive) {
 }
 
 } // namespace
-} // namespace quintess
+} // namespace quintess::test

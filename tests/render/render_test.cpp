@@ -5,7 +5,7 @@
 #include "quintess/mesh_generators.h"
 #include "render/render_internal.h"
 
-namespace quintess {
+namespace quintess::test {
 namespace {
 
 class Render : public test::VulkanTest {};
@@ -178,4 +178,4 @@ TEST(RenderCpu, FramingPutsTheBoundingSphereInView) {
 }
 
 } // namespace
-} // namespace quintess
+} // namespace quintess::test

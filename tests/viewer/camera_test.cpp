@@ -6,6 +6,8 @@
 
 #include "camera.h"
 
+namespace quintess::test {
+
 namespace {
 
 quintess::BoundingBox unitBox() {
@@ -77,3 +79,5 @@ TEST(ViewerCamera, OrbitTurnsThreeTenthsOfADegreePerPixelAndClampsPitch) {
 }
 
 } // namespace
+
+} // namespace quintess::test

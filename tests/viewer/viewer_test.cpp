@@ -15,6 +15,8 @@
 #include "cli/cli_runner.h"
 #include "quintess/image.h"
 
+namespace quintess::test {
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -237,3 +239,5 @@ TEST_F(Viewer, ScreenshotMustBePng) {
 }
 
 } // namespace
+
+} // namespace quintess::test

@@ -14,7 +14,7 @@
 #include "cli/cli_runner.h"
 #include "vk_test_util.h"
 
-namespace quintess {
+namespace quintess::test {
 namespace {
 
 std::string run(const std::string& args, int& rc) {
@@ -163,4 +163,4 @@ TEST(VulkanCliTest, EvalOverTheDeviceMemoryLimitExitsNonzeroWithTheMessage) {
 }
 
 } // namespace
-} // namespace quintess
+} // namespace quintess::test

@@ -5,7 +5,7 @@
 #include "quintess_shared.h"
 #include "vk_test_util.h"
 
-namespace quintess {
+namespace quintess::test {
 namespace {
 
 class ComputeRuntimeTest : public test::VulkanTest {};
@@ -84,4 +84,4 @@ TEST_F(ComputeRuntimeTest, QuinticTrianglePositionsMatchCpu) {
 }
 
 } // namespace
-} // namespace quintess
+} // namespace quintess::test

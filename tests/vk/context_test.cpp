@@ -5,7 +5,7 @@
 #include "quintess_shared.h"
 #include "vk_test_util.h"
 
-namespace quintess {
+namespace quintess::test {
 namespace {
 
 // Restores an environment variable when the test ends.
@@ -147,4 +147,4 @@ TEST_F(VulkanBufferTest, DeviceLocalRoundTripThroughStaging) {
 }
 
 } // namespace
-} // namespace quintess
+} // namespace quintess::test

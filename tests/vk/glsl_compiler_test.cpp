@@ -5,7 +5,7 @@
 #include "quintess/gpu_tessellation.h"
 #include "vk_test_util.h"
 
-namespace quintess {
+namespace quintess::test {
 namespace {
 
 TEST(GlslCompilerTest, EmbeddedStagesCompileAtRunTime) {
@@ -162,4 +162,4 @@ void main() { color = vec4(MY_RED, 0.0, float(QT_PATCH_QUINTIC_TRIANGLE), 1.0); 
 }
 
 } // namespace
-} // namespace quintess
+} // namespace quintess::test

@@ -6,7 +6,7 @@
 #include "quintess/gpu_evaluator.h"
 #include "vk_test_util.h"
 
-namespace quintess {
+namespace quintess::test {
 namespace {
 
 struct Figures {
@@ -239,4 +239,4 @@ TEST_F(GpuEvaluatorTest, ThroughputAgainstCpu) {
 }
 
 } // namespace
-} // namespace quintess
+} // namespace quintess::test

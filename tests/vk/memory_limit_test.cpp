@@ -16,7 +16,7 @@
 #include "quintess/gpu_tessellation.h"
 #include "vk_test_util.h"
 
-namespace quintess {
+namespace quintess::test {
 namespace {
 
 constexpr VkDeviceSize kLimit = 1u << 20; // 1 MiB
@@ -383,4 +383,4 @@ TEST_F(SmallDeviceTest, CaptureBufferOverMaxStorageBufferRangeIsAClearError) {
 }
 
 } // namespace
-} // namespace quintess
+} // namespace quintess::test

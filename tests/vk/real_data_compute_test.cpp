@@ -20,7 +20,7 @@
 #include "quintess/mesh.h"
 #include "vk_test_util.h"
 
-namespace quintess {
+namespace quintess::test {
 namespace {
 
 /// Largest GPU-vs-CPU differences over a batch (see the file comment for the normalisation).
@@ -157,8 +157,8 @@ TEST_F(RealDataComputeTest, RandomRationalBBSurfacesEveryEndConditionMatchCpu) {
         for (EndCondition eu : kModes)
             for (EndCondition ev : kModes) {
                 const uint32_t rows = 5 + trial, cols = 4 + 2 * trial;
-                const auto p = bbtest::wavyGrid(rows, cols, rng);
-                const auto w = bbtest::randomWeights(p.size(), rng);
+                const auto p = wavyGrid(rows, cols, rng);
+                const auto w = randomWeights(p.size(), rng);
                 Result<BBSpline> s = buildBBSplineSurface(rows, cols, p, w, eu, ev);
                 const std::string what = std::string("BB surface ") + std::to_string(rows) + "x" +
                                          std::to_string(cols) + " u " + endConditionName(eu) + ", v " +
@@ -177,8 +177,8 @@ TEST_F(RealDataComputeTest, RandomRationalBBCurvesEveryEndConditionMatchCpu) {
     Figures all;
     for (EndCondition end : kModes)
         for (uint32_t n : {5u, 9u}) {
-            const auto p = bbtest::randomCurvePoints(n, rng);
-            const auto w = bbtest::randomWeights(n, rng, 0.4, 1.1);
+            const auto p = randomCurvePoints(n, rng);
+            const auto w = randomWeights(n, rng, 0.4, 1.1);
             Result<BBSpline> s = buildBBSplineCurve(p, w, end);
             const std::string what = std::string("BB curve ") + std::to_string(n) + " points, " + endConditionName(end);
             ASSERT_TRUE(s.ok()) << what << ": " << s.error().message;
@@ -205,4 +205,4 @@ TEST_F(RealDataComputeTest, ShippedBBDocumentsMatchCpu) {
 }
 
 } // namespace
-} // namespace quintess
+} // namespace quintess::test

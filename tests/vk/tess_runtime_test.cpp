@@ -6,7 +6,7 @@
 #include "quintess_shared.h"
 #include "vk_test_util.h"
 
-namespace quintess {
+namespace quintess::test {
 namespace {
 
 class TessRuntimeTest : public test::VulkanTest {};
@@ -107,4 +107,4 @@ TEST_F(TessRuntimeTest, OneQuinticPatchCapturedVerticesMatchCpu) {
 }
 
 } // namespace
-} // namespace quintess
+} // namespace quintess::test

@@ -9,7 +9,7 @@
 #include "quintess/gpu_tessellation.h"
 #include "vk_test_util.h"
 
-namespace quintess {
+namespace quintess::test {
 namespace {
 
 struct TessFigures {
@@ -296,9 +296,9 @@ TEST_F(TessellationTest, AdaptiveQuinticSharedEdgeIsWatertight) {
 }
 
 } // namespace
-} // namespace quintess
+} // namespace quintess::test
 
-namespace quintess {
+namespace quintess::test {
 namespace {
 
 /// A closed (periodic in u and v) rational BB torus: R x C control points, R*C patches.
@@ -430,4 +430,4 @@ TEST_F(TessellatedMeshTest, ClosedQuinticTetrahedronWeldsToClosedMesh) {
 }
 
 } // namespace
-} // namespace quintess
+} // namespace quintess::test
