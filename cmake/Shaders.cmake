@@ -54,8 +54,9 @@ const size_t kEmbeddedSpirvCount = sizeof(kEmbeddedSpirv) / sizeof(kEmbeddedSpir
   target_include_directories(${ARG_TARGET} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
-# quintess_embed_text(OUTPUT <cpp> NAMESPACE_VAR <prefix> SOURCES <files>...)
-# Embeds GLSL sources as string literals so a renderer can compose them with its own code.
+# quintess_embed_glsl_sources(OUTPUT <cpp> SOURCES <files>...)
+# Writes <cpp>, the GLSL sources as string literals (kGlslSources, by file name; see
+# EmbedText.cmake), so that a renderer can compose them with its own code.
 function(quintess_embed_glsl_sources)
   cmake_parse_arguments(ARG "" "OUTPUT" "SOURCES" ${ARGN})
   set(script ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/EmbedText.cmake)

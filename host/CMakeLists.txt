@@ -27,15 +27,9 @@ endif()
 
 add_library(quintess SHARED)
 add_library(quintess::quintess ALIAS quintess)
-foreach(t ${QUINTESS_AREA_TARGETS})
-  target_sources(quintess PRIVATE $<TARGET_OBJECTS:${t}>)
-  get_target_property(deps ${t} LINK_LIBRARIES)
-  foreach(d ${deps})
-    if(NOT d MATCHES "quintess_build_flags|glm::glm|^qt_")
-      target_link_libraries(quintess PRIVATE ${d})
-    endif()
-  endforeach()
-endforeach()
+# Linked directly, an object library adds its objects and its usage requirements (the external
+# libraries its area needs) to the library.
+target_link_libraries(quintess PRIVATE ${QUINTESS_AREA_TARGETS})
 target_include_directories(quintess PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/shaders>

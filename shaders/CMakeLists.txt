@@ -36,8 +36,7 @@ set(QUINTESS_GLSL_INCLUDES
 if(QUINTESS_SHADER_STAGES)
   quintess_add_shaders(TARGET qt_shaders INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}
     SOURCES ${QUINTESS_SHADER_STAGES})
-  # Gives host/CMakeLists.txt a LINK_LIBRARIES entry it filters out (it reads that property of
-  # every object target that goes into libquintess).
+  # Warnings and sanitizers, as for every other object library of libquintess.
   target_link_libraries(qt_shaders PRIVATE quintess_build_flags)
   # The same files as text (glsl_compiler.h: embeddedGlslSources), for renderers that compose
   # their own stages and compile them at run time.
