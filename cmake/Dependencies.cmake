@@ -8,8 +8,8 @@ find_package(Threads REQUIRED)
 find_package(glslang REQUIRED CONFIG)
 find_program(SPIRV_VAL spirv-val REQUIRED)
 
-# Debian's OpenSubdiv CMake config names libosdCPU.a, which the package does not ship
-# (see shared/MATH.md): find the shared library and headers directly.
+# Debian's OpenSubdiv CMake config names libosdCPU.a, which the package does not ship: find the
+# shared library and headers directly.
 find_path(OPENSUBDIV_INCLUDE_DIR opensubdiv/far/topologyRefiner.h REQUIRED)
 find_library(OPENSUBDIV_CPU_LIBRARY osdCPU REQUIRED)
 add_library(quintess_opensubdiv INTERFACE)

@@ -2,8 +2,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Every test sees the lavapipe ICD and a private runtime dir (shared/NOTES-vulkan.md); the
-# runtime's own device choice still applies, QUINTESS_DEVICE overrides it.
+# Every test sees the test data and a private runtime dir (without one every Vulkan run warns that
+# XDG_RUNTIME_DIR is invalid); the runtime's own device choice applies, QUINTESS_DEVICE overrides it.
 set(QUINTESS_TEST_ENV
   "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime"
   "QUINTESS_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -1,4 +1,4 @@
-// The BB basis (Fang & Zhu, section 1) against the properties shared/MATH.md derives from its
+// The BB basis (Fang & Zhu, section 1) against the properties docs/PAPERS.md derives from its
 // matrix: end values and derivatives, partition of unity, symmetry, closed forms, the sums used
 // by the paper's positivity argument, and the Bernstein form used by the positivity proof.
 #include <gtest/gtest.h>

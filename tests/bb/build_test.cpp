@@ -92,7 +92,7 @@ TEST(BBNumbering, CurveSegmentsStartAtTheirPoint) {
 }
 
 // Every mode combination, random weights: every point that should be interpolated is, and value,
-// first and second partials agree across every join to round-off (MATH.md: C2 is exact).
+// first and second partials agree across every join to round-off (docs/PAPERS.md: C2 is exact).
 TEST(BBContinuity, RandomRationalSurfacesAreC2AndInterpolate) {
     std::mt19937 rng(11);
     BBCheckReport worst;

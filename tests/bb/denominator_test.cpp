@@ -1,4 +1,4 @@
-// Denominator positivity: the exact critical weight ratios of shared/MATH.md (curves 8.982,
+// Denominator positivity: the exact critical weight ratios of docs/PAPERS.md (curves 8.982,
 // surfaces 4.5497) on their worst-case weight patterns, and the subdivision bounds against dense
 // sampling.
 #include <gtest/gtest.h>
@@ -16,7 +16,7 @@ namespace {
 // Worst case for surfaces: weights K^e with these exponents (rows along v, columns along u).
 // Found by enumerating the integer patterns with neighbour exponents differing by at most one
 // (the extreme rays of the cone of admissible weights); its denominator first touches zero at
-// K = 4.54967 near (u, v) = (0.481, 0.481), as MATH.md states.
+// K = 4.54967 near (u, v) = (0.481, 0.481), as docs/PAPERS.md states.
 constexpr int kWorstSurface[16] = {2, 3, 2, 1, //
                                    3, 2, 1, 2, //
                                    2, 1, 0, 1, //
@@ -97,7 +97,7 @@ TEST(BBDenominator, CriticalSurfaceRatioIs4_5497) {
 TEST(BBDenominator, CurveCriticalRatioIs8_982) {
     auto curve = [](double K) {
         const std::vector<glm::dvec3> p = {{0, 0, 0}, {1, 0.5, 0}, {2, 0, 0}, {3, 1, 0}};
-        const std::vector<double> w = {K * K, K, 1.0, K}; // MATH.md's worst case
+        const std::vector<double> w = {K * K, K, 1.0, K}; // docs/PAPERS.md's worst case
         return buildBBSplineCurve(p, w, EndCondition::Given);
     };
     Result<BBSpline> bad = curve(8.99);

@@ -101,7 +101,7 @@ TEST(BBBasis, PropertiesDerivedFromTheMatrix) {
         const auto b = bbBasis(t), m = bbBasis(1.0 - t);
         EXPECT_NEAR(b.value[0] + b.value[1] + b.value[2] + b.value[3], 1.0, 1e-15);
         for (int i = 0; i < 4; ++i) EXPECT_NEAR(b.value[i], m.value[3 - i], 1e-15); // symmetry
-        // Closed forms from shared/MATH.md.
+        // Closed forms (docs/PAPERS.md).
         EXPECT_NEAR(b.value[0], -0.5 * t * std::pow(1 - t, 3) * (1 + 2 * t), 1e-15);
         EXPECT_NEAR(b.value[3], -0.5 * t * t * t * (1 - t) * (3 - 2 * t), 1e-15);
         EXPECT_GE(b.value[1] + b.value[2], 1.0 - 1e-15);

@@ -51,7 +51,7 @@ void expectExactG1(const Built& b, double excursion = kExcursion) {
 }
 
 // Max radial deviation / R and max normal error (rad) against the sphere, sampled at the 136
-// points (i, j)/15 of every patch (the MATH.md yardstick).
+// points (i, j)/15 of every patch (the yardstick of docs/CONCEPTS.md).
 struct SphereError {
     double radial = 0.0, normal = 0.0;
 };

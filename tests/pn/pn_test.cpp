@@ -1,4 +1,4 @@
-// PN triangles: interpolation, exact C0, and the sphere yardstick of shared/MATH.md.
+// PN triangles: interpolation, exact C0, and the sphere yardstick of docs/CONCEPTS.md.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -63,7 +63,7 @@ TEST(PNTriangles, SharedEdgesAreBitIdenticalButNotG1) {
             maxKink = std::max(maxKink, std::acos(std::min(1.0, glm::dot(pa.normal, pc.normal))));
         }
     }
-    // PN is only C0: the normal jumps across edges (MATH.md: kinks of a fraction of a degree).
+    // PN is only C0: the normal jumps across edges (kinks of a fraction of a degree on sphere data).
     EXPECT_GT(maxKink, 1e-3);
 }
 
@@ -76,14 +76,14 @@ TEST(PNTriangles, SphereYardstickMatchesMathNotes) {
     centre /= double(b.mesh.positions.size());
     const double R = 10.0;
     double worst = 0.0;
-    // 136 points per face: the degree-15 barycentric lattice (as in MATH.md's yardstick).
+    // 136 points per face: the degree-15 barycentric lattice (as in the yardstick of docs/CONCEPTS.md).
     for (uint32_t t = 0; t < b.mesh.triangles.size(); ++t)
         for (int k = 0; k <= 15; ++k)
             for (int j = 0; j + k <= 15; ++j) {
                 const PatchSample s = evaluatePatch(b.table, {t, j / 15.0, k / 15.0}, 0);
                 worst = std::max(worst, std::abs(glm::length(s.position - centre) - R) / R);
             }
-    // MATH.md measured 6.0e-5 R for PN with angle-weighted normals.
+    // docs/CONCEPTS.md: 6.0e-5 R for PN with angle-weighted normals.
     EXPECT_GT(worst, 4e-5);
     EXPECT_LT(worst, 8e-5);
     RecordProperty("pn_sphere966_radial_deviation", std::to_string(worst));

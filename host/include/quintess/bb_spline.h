@@ -1,5 +1,5 @@
 // quintess — C2 rational interpolating BB spline curves and surfaces (Fang & Zhu, "C2 rational
-// interpolating spline curves and surfaces", shared/papers/001_47249833e6260f75.txt).
+// interpolating spline curves and surfaces"; docs/PAPERS.md).
 //
 // Vocabulary:
 //   grid point     a given point Q (with weight w): rows x cols of them, row-major; curves have
@@ -21,7 +21,7 @@
 // Denominator: every patch is the quotient of two polynomials of degree 5 in each variable; the
 // basis is not positive (BB0, BB3 <= 0), so weights > 0 do not by themselves keep the
 // denominator positive. The builder proves positivity of each patch by Bernstein subdivision
-// (bb_denominator.cpp) and rejects patches it cannot prove safely positive.
+// (bbDenominatorBounds) and rejects patches it cannot prove safely positive.
 #pragma once
 
 #include <cstdint>
@@ -113,7 +113,7 @@ Result<BBSpline> buildBBSpline(const BBSplineInput& input, const BBSplineOptions
 
 /// The phantom point and weight beyond the end point Q0 (with neighbour Q1) that make the rational
 /// curve's second derivative vanish at Q0: w_-1 = w0, P_-1 = Q0 + c (Q0 - Q1),
-/// c = w1 (3 w0 - w1) / (w0 (w0 + w1)). Derivation in bb_end_conditions.cpp.
+/// c = w1 (3 w0 - w1) / (w0 (w0 + w1)) (docs/PAPERS.md, "End conditions").
 glm::dvec3 bbNaturalPhantomPoint(const glm::dvec3& q0, double w0, const glm::dvec3& q1, double w1);
 
 /// Where and how far the denominator of one patch was bounded.

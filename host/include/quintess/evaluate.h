@@ -110,7 +110,8 @@ enum class SimdLevel : uint32_t {
 struct FastEvalOptions {
     /// Worker threads (the calling thread is one of them); 0 = std::thread::hardware_concurrency().
     unsigned threads = 0;
-    /// Fewer coordinates than this per thread: use fewer threads (thread start-up is ~10-50 us).
+    /// Fewer coordinates than this per thread: use fewer threads (starting one costs more than it
+    /// saves on fewer).
     size_t minPointsPerThread = 16384;
     /// Kernel instruction set; a level the CPU lacks falls back to the best one below it
     /// (fastEvalSimdLevel). For tests and benchmarks: Auto is always the fastest.
@@ -121,8 +122,7 @@ struct FastEvalOptions {
 SimdLevel fastEvalSimdLevel(SimdLevel requested = SimdLevel::Auto);
 
 /// The throughput version of evaluatePatches: the same outputs, equal to rounding, for every
-/// patch type and derivative order (about 1e-15 relative to the size of the control net for
-/// smooth nets, at most ~1e-13 for wild ones; tests/common/evaluate_fast_test.cpp checks 1e-12).
+/// patch type and derivative order (within 1e-12 of each output's magnitude).
 /// Coordinates may come in any order; consecutive coordinates on the same patch (a run) share
 /// one load of its control points, so patch-by-patch order is fastest. Quintic triangles are
 /// evaluated from their power form (converted once per run) by a 2D Horner scheme, BB patches

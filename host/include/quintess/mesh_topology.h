@@ -76,7 +76,7 @@ struct TopologyOptions {
 /// direction), unreferenced vertices (see TopologyOptions). The first problem in that order is
 /// reported; errors name the file, the triangle/face/line and the vertex. Time: linear in the
 /// triangles (a counting sort of the half-edges by lower vertex, then a sort within each vertex's
-/// bucket: O(k log k) at a vertex of valence k); about 0.3-0.6 us per triangle at 1M triangles.
+/// bucket: O(k log k) at a vertex of valence k).
 Result<MeshTopology> buildTopology(const TriangleMesh& mesh, const TopologyOptions& options = {});
 
 /// Removes vertices that no triangle references, renumbering triangles; returns the number

@@ -1,4 +1,4 @@
-// Internal: the BB spline basis (shared/papers/001_47249833e6260f75.txt, section 1) in the
+// Internal: Fang & Zhu's BB spline basis (docs/PAPERS.md; the paper's section 1) in the
 // Bernstein basis of degree 5, for the denominator positivity proof (bb_denominator.cpp).
 //
 // BB_i(t) = sum_k M[i][k] t^k (eval/bernstein.h: kBBMatrix). The power-to-Bernstein change of

@@ -1,10 +1,11 @@
 // Builder of rational BB spline curves and surfaces: grid + weights + end conditions -> patch
 // table of homogeneous control points.
 //
-// Paper: Fang & Zhu (shared/papers/001_47249833e6260f75.txt), sections 2 and 3: the rational
-// patch RP_kl = BB(u)^T (w P)_kl BB(v) / BB(u)^T W_kl BB(v) is the polynomial BB spline of the
-// homogeneous points (w P, w), so patches share homogeneous control points and C2 across joins is
-// inherited from the polynomial basis (BB, BB', BB'' agree at the ends).
+// Paper: Fang & Zhu, "C2 rational interpolating spline curves and surfaces", sections 2 and 3
+// (docs/PAPERS.md): the rational patch RP_kl = BB(u)^T (w P)_kl BB(v) / BB(u)^T W_kl BB(v) is the
+// polynomial BB spline of the homogeneous points (w P, w), so patches share homogeneous control
+// points and C2 across joins is inherited from the polynomial basis (BB, BB', BB'' agree at the
+// ends).
 // Deviations:
 //  - Patch (k, l) of the paper uses rows k..k+3, columns l..l+3 (the `given` mode). `natural`
 //    adds phantom control points outside the grid (bb_end_conditions.cpp) so that every grid

@@ -1,4 +1,4 @@
-// Measurements of a built rational BB spline (Fang & Zhu, shared/papers/001_47249833e6260f75.txt):
+// Measurements of a built rational BB spline (Fang & Zhu; docs/PAPERS.md):
 // interpolation (section 3, property (1)), C2 continuity across joins (property (2)), the
 // natural end condition (bb_end_conditions.cpp) and the denominator minimum (bb_denominator.cpp).
 // Everything is recomputed from the patch table and its PatchSource, so `quintess check` needs

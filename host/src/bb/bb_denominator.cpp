@@ -1,9 +1,9 @@
 // Denominator positivity of rational BB spline patches, proven per patch.
 //
-// Paper: Fang & Zhu (shared/papers/001_47249833e6260f75.txt), section 4, argues that
-// max(w_i/w_j, w_j/w_i) < K between neighbours keeps the denominator S = sum w_i BB_i positive,
-// with K = 2*sqrt(2) and, in the text, "within 8 times". Deviation: shared/MATH.md shows the exact
-// critical ratios are 8.982 for curves and 4.5497 for surfaces (so "8 times" is false for
+// Paper: Fang & Zhu, "C2 rational interpolating spline curves and surfaces", section 4, argues
+// that max(w_i/w_j, w_j/w_i) < K between neighbours keeps the denominator S = sum w_i BB_i
+// positive, with K = 2*sqrt(2) and, in the text, "within 8 times". Deviation: the exact critical
+// ratios are 8.982 for curves and 4.5497 for surfaces (docs/PAPERS.md; so "8 times" is false for
 // surfaces), and the ratio rule is only sufficient. So instead of a ratio test we bound the
 // denominator of each patch directly: it is a polynomial of degree 5 in u (and in v); in
 // Bernstein form over a box its values lie between the smallest coefficient and the smallest

@@ -1,10 +1,10 @@
 // End conditions of the rational BB spline: patch counts, numbering, and the phantom point of a
 // natural end.
 //
-// Paper: Fang & Zhu (shared/papers/001_47249833e6260f75.txt), section 2: segment i of a curve
-// uses points i..i+3 and runs from point i+1 to point i+2, so the first and last points are
-// never interpolated. That is the `given` mode here. The paper has no other end condition;
-// `natural` and `closed` are ours (shared/MATH.md, re-derived below).
+// Paper: Fang & Zhu, "C2 rational interpolating spline curves and surfaces", section 2: segment i
+// of a curve uses points i..i+3 and runs from point i+1 to point i+2, so the first and last
+// points are never interpolated. That is the `given` mode here. The paper has no other end
+// condition; `natural` and `closed` are ours (docs/PAPERS.md, derived below).
 //
 // Natural end, derivation. In homogeneous space h_i = (w_i Q_i, w_i) the segment starting at
 // Q0 (phantom h_-1 = (a P, a) before it) has, from BB(0), BB'(0), BB''(0):

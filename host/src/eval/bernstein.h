@@ -5,8 +5,8 @@
 
 namespace quintess::eval {
 
-/// Fang & Zhu's BB spline basis (001 paper, section 1): BB(t) = M * [1, t, ..., t^5]^T.
-/// Row i is BB_i. Verified in shared/MATH.md: BB(0) = (0,1,0,0), BB(1) = (0,0,1,0),
+/// Fang & Zhu's BB spline basis (their section 1): BB(t) = M * [1, t, ..., t^5]^T.
+/// Row i is BB_i. Verified (docs/PAPERS.md): BB(0) = (0,1,0,0), BB(1) = (0,0,1,0),
 /// BB'(0) = (-1/2, 0, 1/2, 0) (the paper's body prints +1/2: a typo), BB''(0) = (1,-2,1,0).
 inline constexpr double kBBMatrix[4][6] = {
     {0.0, -0.5, 0.5, 1.5, -2.5, 1.0},

@@ -1,49 +1,31 @@
-// Fast CPU evaluator: the same surfaces as evaluate.cpp (the reference), computed for throughput.
+// Fast CPU evaluator: the same surfaces as evaluate.cpp (the reference), computed for throughput
+// (docs/PERFORMANCE.md, "Evaluation", has the design and its measurements).
 //
-//   1. Runs. Consecutive coordinates with the same patch index form a run (a tessellator emits
-//      its points patch after patch; random order gives runs of 1, which still work). The
-//      patch's control points are loaded once per run. Run ends are found while loading each
-//      block: the W patch indices are compared in registers, no separate pass. After short
-//      runs (random order) the next patches' indices and points are prefetched.
-//   2. Per-run preparation. Quintic triangles are converted to the power (Taylor) form
-//      H(u, v) = sum_{j+k<=5} a_jk u^j v^k with a_jk = 5!/((5-j-k)! j! k!) Du^j Dv^k b_00
-//      (forward differences of the net: 70 subtractions and 21 products, done on the four
-//      channels x, y, z, w at once). BB patches keep their control points.
-//   3. Kernels over W points at once (one SIMD register of doubles: W = 8 for AVX-512, 4 for
-//      AVX2, 2 for the SSE2 / portable baseline). Triangles: a 2D Horner scheme, 20 FMAs per
-//      channel for the position, with the derivatives from the derivative Horner recurrence
-//      (no Bernstein basis at all). BB surfaces: the Fang & Zhu basis by Horner's rule in u and
-//      v (compile-time coefficients), then the tensor contraction with the broadcast points.
-//      The prepared coefficients are read as broadcast memory operands of the FMAs. The
-//      derivative order and whether the patch is rational (a w != 1 in the run) are template
-//      parameters: no per-point branches. Polynomial patches (every quintic triangle the
-//      builder makes) skip the w channel and the quotient rule.
-//   4. Coordinates are read and results written with in-register (de)interleaving shuffles
-//      when the layout is the packed default (PatchCoord is 24 bytes; outputs with stride 3);
-//      other strides use scalar lane loops. The last points of a run (fewer than W) still get
-//      a full-width block: one that overlaps the run's previous block, or one whose extra
-//      lanes write ahead into outputs that later runs of the same thread overwrite (evalRun);
-//      only the last points of a thread's range may need a partial block.
-//   5. Threads take chunks of the coordinate array from an atomic counter (dynamic balance:
-//      on a loaded machine one thread may be descheduled for a while).
-
+//   1. Runs: consecutive coordinates on one patch share one load of its control points; run
+//      ends are found in registers while loading each block, and after short runs the next
+//      patches are prefetched.
+//   2. Per run, quintic triangles are converted to the power form
+//      H(u, v) = sum_{j+k<=5} a_jk u^j v^k, a_jk = 5!/((5-j-k)! j! k!) Du^j Dv^k b_00; BB patches
+//      keep their control points.
+//   3. Kernels over W points at once (W = 8, 4 or 2 doubles: AVX-512, AVX2, SSE2 / portable):
+//      a 2D Horner scheme for triangles, the Fang & Zhu basis by Horner's rule for BB patches.
+//      Derivative order and rational or not are template parameters: no per-point branches.
+//   4. Packed coordinates and outputs are (de)interleaved in registers; a run's last points
+//      still get a full-width block, which overlaps the run's previous block or writes ahead
+//      into outputs that later runs of the same thread overwrite.
+//   5. Threads take chunks of the coordinate array from an atomic counter (dynamic balance).
+//
 // Deviations from the reference, and why:
-// - The power form differs from the reference's Bernstein sums by rounding only. Its
-//   coefficients are at most ~1000x the net's size (multinomial <= 30 times a fifth difference
-//   <= 32x), so the error is ~1e-13 relative to the net's size in the worst case and ~1e-16 for
-//   smooth nets (the coefficients are then small); tests/common/evaluate_fast_test.cpp checks
-//   1e-12 relative to each output's magnitude on random nets.
-// - The reference always computes second derivatives when a normal is requested, only for the
+// - The power form differs from the Bernstein sums by rounding only: its coefficients are at
+//   most ~1000x the net's size, well within the 1e-12 relative tolerance the tests check.
+// - The reference computes second derivatives whenever a normal is requested, only for the
 //   fallback at degenerate points (cross(du, dv) ~ 0). Here such lanes are detected after the
 //   vectorised pass and re-evaluated with the reference, so the common case stays first order.
 //
-// The kernels are compiled three times on x86-64 with GCC (function target attributes:
-// x86-64-v4, x86-64-v3, baseline) and the best one the CPU supports is chosen at run time
-// (FastEvalOptions::simd can ask for a lower one: the tests run every level the CPU has).
-// Everything below the entry points (one per level, patch type and derivative order) is
-// always_inline, so no code compiled for one ISA is called from another. Other compilers, and
-// builds with QUINTESS_PORTABLE_SIMD defined, get the baseline only (GCC/Clang vector
-// extensions, or a plain struct without them).
+// On x86-64 with GCC the kernels are compiled for x86-64-v4, x86-64-v3 and the baseline
+// (function target attributes) and the best the CPU supports is chosen at run time; everything
+// below the entry points is always_inline, so no code compiled for one ISA calls another. Other
+// compilers, and QUINTESS_PORTABLE_SIMD builds, get the baseline only.
 #if defined(__GNUC__)
 // Vector arguments of always_inline helpers never cross an ABI boundary.
 #pragma GCC diagnostic ignored "-Wpsabi"

@@ -10,9 +10,9 @@
 // Bowties are found by walking each vertex fan once and comparing its length with the number of
 // corners at that vertex.
 // Cost: linear, plus sorting each vertex's bucket (O(k log k) for k edges whose lower vertex it
-// is; a fan centre of valence k costs k log k, not k^2). A hash table of edges was 2-3x slower at
-// 1M triangles: its probes miss the cache on every half-edge, while the counting sort touches
-// memory in vertex order, which follows the file's locality.
+// is; a fan centre of valence k costs k log k, not k^2). The counting sort touches memory in
+// vertex order, which follows the file's locality; a hash table of edges misses the cache on
+// every probe (docs/PERFORMANCE.md).
 #include <algorithm>
 #include <cmath>
 #include <string>
