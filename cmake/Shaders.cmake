@@ -39,7 +39,7 @@ function(quintess_add_shaders)
 #include <cstdint>
 #include <string_view>
 ${registry_includes}
-namespace quintess::detail {
+namespace quintess::vk {
 struct EmbeddedSpirv { std::string_view name; const uint32_t* words; size_t wordCount; };
 extern const EmbeddedSpirv kEmbeddedSpirv[];
 extern const size_t kEmbeddedSpirvCount;

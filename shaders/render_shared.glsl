@@ -27,7 +27,7 @@ namespace quintess::gpu {
 // from corner e to corner (e+1)%3, patch_table.h numbering).
 #define QT_RENDER_EDGE_SAMPLES 17
 
-// Shading modes (RenderShading in render.h has the same numbers).
+// Shading modes (RenderShading in render.h has the same numbers, checked by static_asserts).
 #define QT_SHADE_LIT 0
 #define QT_SHADE_NORMALS 1
 #define QT_SHADE_ZEBRA 2

@@ -141,7 +141,7 @@ TEST(RenderCpu, EdgeJumpsAreSmallForG1AndLargeForPn) {
     const TriangleMesh sphere = makeIcosphere(1);
     auto maxJump = [](const PatchTable& t) {
         double m = 0.0;
-        for (float j : render_detail::computeEdgeJumps(t)) m = std::max(m, double(j));
+        for (float j : render::computeEdgeJumps(t)) m = std::max(m, double(j));
         return m;
     };
     const double g1 = maxJump(test::g1Table(sphere)), pn = maxJump(test::pnTable(sphere));
@@ -155,7 +155,7 @@ TEST(RenderCpu, EdgeJumpsAreSmallForG1AndLargeForPn) {
 TEST(RenderCpu, CurvatureRangeOfAUnitSphereContainsOne) {
     const PatchTable table = test::g1Table(makeIcosphere(3));
     double lo = 0, hi = 0;
-    render_detail::curvaturePercentiles(table, false, &lo, &hi);
+    render::curvaturePercentiles(table, false, &lo, &hi);
     EXPECT_LT(lo, 1.0);
     EXPECT_GT(hi, 1.0);
     EXPECT_GT(lo, 0.8);

@@ -1,8 +1,8 @@
 // Renderer integration: quintess's GLSL as composable text, compiled at run time through
 // glslang's library (errors with line numbers), and a renderer's own fragment stage drawing
 // the patches inside the renderer's own render pass and command buffer.
-#include "quintess/glsl_compiler.h"
-#include "quintess/gpu_tessellation.h"
+#include "quintess/vk_glsl_compiler.h"
+#include "quintess/vk_tessellation.h"
 #include "vk_test_util.h"
 
 namespace quintess {

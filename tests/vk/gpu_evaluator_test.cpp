@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
-#include "quintess/gpu_evaluator.h"
+#include "quintess/vk_evaluator.h"
 #include "vk_test_util.h"
 
 namespace quintess {

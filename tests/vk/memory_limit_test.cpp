@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "quintess/gpu_evaluator.h"
-#include "quintess/gpu_tessellation.h"
+#include "quintess/vk_evaluator.h"
+#include "quintess/vk_tessellation.h"
 #include "vk_test_util.h"
 
 namespace quintess {

@@ -16,7 +16,7 @@
 #include "bb/bb_test_util.h"
 #include "quintess/bb_spline.h"
 #include "quintess/g1_quintic.h"
-#include "quintess/gpu_evaluator.h"
+#include "quintess/vk_evaluator.h"
 #include "quintess/mesh.h"
 #include "vk_test_util.h"
 

@@ -6,7 +6,7 @@
 #include <set>
 #include <array>
 
-#include "quintess/gpu_tessellation.h"
+#include "quintess/vk_tessellation.h"
 #include "vk_test_util.h"
 
 namespace quintess {

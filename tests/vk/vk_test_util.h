@@ -9,9 +9,9 @@
 #include <gtest/gtest.h>
 
 #include "quintess/evaluate.h"
-#include "quintess/gpu_evaluator.h"
+#include "quintess/vk_evaluator.h"
 #include "quintess/vk_resources.h"
-#include "quintess/vulkan_context.h"
+#include "quintess/vk_context.h"
 
 namespace quintess::test {
 

@@ -3,7 +3,7 @@
 // COORDS: text, one "patch u v" per line (curves: "segment t 0"); blank lines and lines starting
 // with '#' are skipped. Output: one line per coordinate, x y z [du dv [duu duv dvv]], every
 // number printed with %.17g so that it round-trips to the same double. --device vulkan evaluates
-// with the compute evaluator (float; gpu_evaluator.h) on the device QUINTESS_DEVICE selects and
+// with the compute evaluator (float; vk_evaluator.h) on the device QUINTESS_DEVICE selects and
 // prints its float results widened to double, in the same format.
 #include <cmath>
 #include <cstddef>
@@ -14,7 +14,7 @@
 
 #include "commands.h"
 #include "quintess/evaluate.h"
-#include "quintess/gpu_evaluator.h"
+#include "quintess/vk_evaluator.h"
 #include "../../host/src/common/atomic_file.h"
 
 namespace quintess::cli {

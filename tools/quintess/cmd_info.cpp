@@ -7,7 +7,7 @@
 #include <string>
 
 #include "commands.h"
-#include "quintess/vulkan_context.h"
+#include "quintess/vk_context.h"
 #include "../../shaders/quintess_shared.h"
 
 namespace quintess::cli {

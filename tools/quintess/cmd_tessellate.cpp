@@ -1,6 +1,6 @@
 // quintess tessellate PATCHES (--level N | --adaptive PIXELS [--camera ...]) -o OUT.obj|OUT.ply
 //
-// Tessellates the patches on the GPU (gpu_tessellation.h: the same pipelines a renderer draws
+// Tessellates the patches on the GPU (vk_tessellation.h: the same pipelines a renderer draws
 // with, plus a geometry stage that captures the triangles) and writes the mesh with positions
 // and normals. Vertices closer than 1e-6 of the bounding-box diagonal are welded, which joins
 // the patches along shared edges (their edge levels agree, so both sides produce the same
@@ -13,7 +13,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "commands.h"
-#include "quintess/gpu_tessellation.h"
+#include "quintess/vk_tessellation.h"
 #include "../../host/src/common/atomic_file.h"
 
 namespace quintess::cli {

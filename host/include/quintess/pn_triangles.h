@@ -1,10 +1,13 @@
-// quintess — PN triangles, the C0 baseline the G1 construction is compared against.
+// quintess — patch tables built directly from a mesh, without a solve: PN triangles (the C0
+// baseline the G1 construction is compared against) and the flat mesh.
 #pragma once
 
 #include <vector>
 
+#include "quintess/mesh.h"
 #include "quintess/mesh_topology.h"
 #include "quintess/patch_table.h"
+#include "quintess/status.h"
 
 namespace quintess {
 
@@ -16,5 +19,10 @@ namespace quintess {
 /// `cornerNormals`: 3 unit normals per triangle (computeCornerNormals).
 PatchTable buildPNTriangles(const TriangleMesh& mesh, const MeshTopology& topology,
                             const std::vector<glm::dvec3>& cornerNormals);
+
+/// The flat input mesh as patches: each triangle a linear quintic (b_ijk = (i P0 + j P1 +
+/// k P2) / 5), with edge adjacency when the topology is valid (for the g1-error mode). Errors:
+/// those of buildTopology.
+Result<PatchTable> buildFlatPatches(const TriangleMesh& mesh);
 
 } // namespace quintess

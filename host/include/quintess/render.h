@@ -27,14 +27,15 @@
 #include <vulkan/vulkan.h>
 
 #include "quintess/image.h"
-#include "quintess/mesh.h"
 #include "quintess/patch_table.h"
+#include "quintess/pn_triangles.h" // buildFlatPatches: the flat mesh, a render input of its own
 #include "quintess/status.h"
-#include "quintess/vulkan_context.h"
+#include "quintess/vk_context.h"
 
 namespace quintess {
 
-/// Shading modes; the numbers are QT_SHADE_* of shaders/render_shared.glsl.
+/// Shading modes; the numbers are QT_SHADE_* of shaders/render_shared.glsl (checked at compile
+/// time).
 enum class RenderShading : uint32_t {
     Lit = 0,               ///< key + fill light, Blinn-Phong, two-sided
     Normals = 1,           ///< unit geometric normal as colour (n * 0.5 + 0.5)
@@ -104,7 +105,7 @@ RenderCamera frameCamera(const BoundingBox& box, const RenderOptions& options);
 
 /// What a render measured.
 struct RenderStats {
-    double setupSeconds = 0.0;  ///< pipelines (first lavapipe compile: ~20 s), buffers, CPU data
+    double setupSeconds = 0.0;  ///< pipelines (slow the first time: docs/LAVAPIPE.md), buffers, CPU data
     double drawSeconds = 0.0;   ///< submission to readback done
     uint32_t patches = 0;       ///< patches drawn
     double mapMin = 0.0;        ///< low end of the curvature range used (curvature modes)
@@ -185,9 +186,5 @@ constexpr double kG1ErrorLog10Max = -1.0; ///< see kG1ErrorLog10Min
 /// into the right edge of `image`; text in black or white, whichever contrasts `background`.
 /// Other modes: nothing.
 void drawLegend(Image& image, RenderShading shading, double lo, double hi, glm::vec3 background);
-
-/// The flat input mesh as patches: each triangle a linear quintic (b_ijk = (i P0 + j P1 +
-/// k P2) / 5), with edge adjacency when the topology is valid (for the g1-error mode).
-Result<PatchTable> buildFlatPatches(const TriangleMesh& mesh);
 
 } // namespace quintess

@@ -1,10 +1,12 @@
 // PN triangles (Vlachos et al. 2001, "Curved PN Triangles", section 3.1: the geometry
 // component), degree-elevated from cubic to quintic. The paper's quadratic normal field is not
 // used: quintess shades with the true geometric normal of the surface, which is what makes the
-// C0 kinks of PN visible next to the G1 surface.
+// C0 kinks of PN visible next to the G1 surface. Also the flat mesh as linear quintics.
 #include "quintess/pn_triangles.h"
 
+#include <algorithm>
 #include <array>
+#include <map>
 
 namespace quintess {
 namespace {
@@ -84,6 +86,48 @@ PatchTable buildPNTriangles(const TriangleMesh& mesh, const MeshTopology& topolo
     table.source.cornerVertices.reserve(triangles * 3);
     for (const auto& tri : mesh.triangles) table.source.cornerVertices.insert(table.source.cornerVertices.end(), tri.begin(), tri.end());
     return table;
+}
+
+Result<PatchTable> buildFlatPatches(const TriangleMesh& mesh) {
+    Result<MeshTopology> topo = buildTopology(mesh);
+    if (!topo) return topo.error();
+    PatchTable t;
+    t.type = PatchType::QuinticTriangle;
+    // Points are keyed by (vertex, weight) pairs sorted by vertex, and summed in that order, so
+    // the two patches of an edge share the point bit for bit (crack-free adaptive levels).
+    std::map<std::array<uint32_t, 6>, uint32_t> pointIndex;
+    for (uint32_t tri = 0; tri < mesh.triangles.size(); ++tri) {
+        const auto& v = mesh.triangles[tri];
+        for (uint32_t k = 0; k <= 5; ++k)
+            for (uint32_t j = 0; j + k <= 5; ++j) {
+                std::array<std::pair<uint32_t, uint32_t>, 3> terms = {
+                    std::pair{v[0], 5 - j - k}, std::pair{v[1], j}, std::pair{v[2], k}};
+                std::sort(terms.begin(), terms.end());
+                std::array<uint32_t, 6> key{};
+                glm::dvec3 p(0.0);
+                uint32_t n = 0;
+                for (const auto& [vertex, weight] : terms)
+                    if (weight) {
+                        key[2 * n] = vertex;
+                        key[2 * n + 1] = weight;
+                        ++n;
+                        p += double(weight) * mesh.positions[vertex];
+                    }
+                auto [it, inserted] = pointIndex.emplace(key, uint32_t(t.controlPoints.size()));
+                if (inserted) t.controlPoints.push_back(glm::dvec4(p / 5.0, 1.0));
+                t.controlIndices.push_back(it->second);
+            }
+    }
+    t.edges.resize(mesh.triangles.size() * 3);
+    for (uint32_t h = 0; h < t.edges.size(); ++h) {
+        const uint32_t twin = topo->twin[h];
+        if (twin == kNoHalfedge) continue;
+        t.edges[h] = {twin / 3, twin % 3, 0u};
+    }
+    t.source.points = mesh.positions;
+    for (const auto& tri : mesh.triangles)
+        for (uint32_t c = 0; c < 3; ++c) t.source.cornerVertices.push_back(tri[c]);
+    return t;
 }
 
 } // namespace quintess

@@ -1,3 +1,3 @@
 set(AREA_SOURCES pn_triangles.cpp)
-# Only the mesh headers are used here; tests link qt_mesh themselves.
-set(AREA_DEPS qt_common)
+# buildFlatPatches needs buildTopology (qt_mesh).
+set(AREA_DEPS qt_common qt_mesh)

@@ -1,18 +1,14 @@
 // CPU-side data of the renderer, all from the double-precision reference evaluator
-// (evaluate.h): normal jumps along edges (g1-error mode), curvature ranges, the control net,
-// and the flat input mesh as patches.
+// (evaluate.h): normal jumps along edges (g1-error mode), curvature ranges, the control net.
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <map>
 
 #include "quintess/evaluate.h"
-#include "quintess/mesh_topology.h"
 #include "quintess_shared.h"
 #include "render_shared.glsl"
 #include "render_internal.h"
 
-namespace quintess::render_detail {
+namespace quintess::render {
 namespace {
 
 // (u, v) of edge parameter t on edge e of a triangle patch, t from corner e to corner (e+1)%3.
@@ -119,50 +115,4 @@ void curvaturePercentiles(const PatchTable& table, bool gaussian, double* lo, do
     *hi = b;
 }
 
-} // namespace quintess::render_detail
-
-namespace quintess {
-
-Result<PatchTable> buildFlatPatches(const TriangleMesh& mesh) {
-    Result<MeshTopology> topo = buildTopology(mesh);
-    if (!topo) return topo.error();
-    PatchTable t;
-    t.type = PatchType::QuinticTriangle;
-    // Points are keyed by (vertex, weight) pairs sorted by vertex, and summed in that order, so
-    // the two patches of an edge share the point bit for bit (crack-free adaptive levels).
-    std::map<std::array<uint32_t, 6>, uint32_t> pointIndex;
-    for (uint32_t tri = 0; tri < mesh.triangles.size(); ++tri) {
-        const auto& v = mesh.triangles[tri];
-        for (uint32_t k = 0; k <= 5; ++k)
-            for (uint32_t j = 0; j + k <= 5; ++j) {
-                std::array<std::pair<uint32_t, uint32_t>, 3> terms = {
-                    std::pair{v[0], 5 - j - k}, std::pair{v[1], j}, std::pair{v[2], k}};
-                std::sort(terms.begin(), terms.end());
-                std::array<uint32_t, 6> key{};
-                glm::dvec3 p(0.0);
-                uint32_t n = 0;
-                for (const auto& [vertex, weight] : terms)
-                    if (weight) {
-                        key[2 * n] = vertex;
-                        key[2 * n + 1] = weight;
-                        ++n;
-                        p += double(weight) * mesh.positions[vertex];
-                    }
-                auto [it, inserted] = pointIndex.emplace(key, uint32_t(t.controlPoints.size()));
-                if (inserted) t.controlPoints.push_back(glm::dvec4(p / 5.0, 1.0));
-                t.controlIndices.push_back(it->second);
-            }
-    }
-    t.edges.resize(mesh.triangles.size() * 3);
-    for (uint32_t h = 0; h < t.edges.size(); ++h) {
-        const uint32_t twin = topo->twin[h];
-        if (twin == kNoHalfedge) continue;
-        t.edges[h] = {twin / 3, twin % 3, 0u};
-    }
-    t.source.points = mesh.positions;
-    for (const auto& tri : mesh.triangles)
-        for (uint32_t c = 0; c < 3; ++c) t.source.cornerVertices.push_back(tri[c]);
-    return t;
-}
-
-} // namespace quintess
+} // namespace quintess::render

@@ -4,17 +4,19 @@
 #include <vector>
 
 #include "quintess/render.h"
-#include "quintess/vk_resources.h"
+#include "quintess/vk_buffers.h"
+#include "quintess/vk_patch_table.h"
+#include "quintess/vk_pipelines.h"
 
 namespace quintess {
 
 struct PatchRenderer {
     VulkanContext* ctx = nullptr;
-    PatchType type = PatchType::QuinticTriangle;
-    uint32_t patchCount = 0;
-    uint32_t netVertexCount = 0;
     BoundingBox box;
-    GpuBuffer controlPoints, controlIndices, edgeJump, netLines;
+    /// Bindings QT_BINDING_CONTROL_POINTS and QT_BINDING_CONTROL_INDICES of the render set.
+    GpuPatchTable patches;
+    uint32_t netVertexCount = 0;
+    GpuBuffer edgeJump, netLines;
     StorageLayout layout;
     StorageSet set;
     VkPipeline surface = VK_NULL_HANDLE;   ///< fill (isolines for curves)
@@ -24,7 +26,7 @@ struct PatchRenderer {
     double meanLo = 0, meanHi = 0, gaussLo = 0, gaussHi = 0;
 };
 
-namespace render_detail {
+namespace render {
 
 /// Angle between the two patches' normals at QT_RENDER_EDGE_SAMPLES points along every edge of
 /// every triangle patch ([patch][edge][sample]); -1 where there is no G1 neighbour.
@@ -39,5 +41,5 @@ void curvaturePercentiles(const PatchTable& table, bool gaussian, double* lo, do
 /// Turbo colour map (the same polynomial as shaders/render_colormap.glsl).
 glm::vec3 turbo(double t);
 
-} // namespace render_detail
+} // namespace render
 } // namespace quintess

@@ -8,7 +8,7 @@
 #include "render_internal.h"
 
 namespace quintess {
-namespace render_detail {
+namespace render {
 
 glm::vec3 turbo(double t) {
     const double x = std::clamp(t, 0.0, 1.0);
@@ -21,7 +21,7 @@ glm::vec3 turbo(double t) {
             poly(0.10667330, 12.64194608, -60.58204836, 110.36276771, -89.90310912, 27.34824973)};
 }
 
-} // namespace render_detail
+} // namespace render
 
 namespace {
 
@@ -81,7 +81,7 @@ void drawLegend(Image& img, RenderShading shading, double lo, double hi, glm::ve
     for (int y = -1; y <= barH; ++y)
         for (int x = -1; x <= barW; ++x) {
             const bool border = y < 0 || y == barH || x < 0 || x == barW;
-            putPixel(img, x0 + x, y0 + y, border ? ink : render_detail::turbo(1.0 - double(y) / double(barH - 1)));
+            putPixel(img, x0 + x, y0 + y, border ? ink : render::turbo(1.0 - double(y) / double(barH - 1)));
         }
     // Labels left of the bar: top = high end, bottom = low end (and the middle for the log map).
     // (snprintf rather than string concatenation: GCC 12 reports a false -Wrestrict there.)

@@ -1,9 +1,10 @@
-# Source files of host/src/render (owned by that area): the renderer on top of the Vulkan
-# runtime (pipelines from shaders/render_*), CPU-side analysis data, headless rendering.
+# Source files of host/src/render (owned by that area): the renderer on top of the public Vulkan
+# API (pipelines from shaders/render_*), CPU-side analysis data, headless rendering. render.h is
+# implemented by render_*.cpp.
 set(AREA_SOURCES
   render_camera.cpp
   render_analysis.cpp
   render_legend.cpp
-  patch_renderer.cpp
+  render_patch_renderer.cpp
   render_offscreen.cpp)
-set(AREA_DEPS qt_vk qt_common qt_image qt_mesh Vulkan::Vulkan)
+set(AREA_DEPS qt_vk qt_common qt_image qt_mesh qt_pn Vulkan::Vulkan)

@@ -1,14 +1,16 @@
-# Source files of host/src/vk (owned by that area): the Vulkan runtime and GPU evaluators.
+# Source files of host/src/vk (owned by that area): the Vulkan runtime and GPU evaluators. Each
+# public header quintess/vk_<topic>.h is implemented by vk_<topic>.cpp (and vk_<topic>_*.cpp).
 set(AREA_SOURCES
-  names.cpp
-  debug_messenger.cpp
-  context.cpp
-  buffers.cpp
-  submit.cpp
-  targets.cpp
-  shader_modules.cpp
-  pipelines.cpp
-  gpu_evaluator.cpp
-  tessellation.cpp
-  glsl_compiler.cpp)
+  vk_context.cpp
+  vk_context_names.cpp
+  vk_context_validation.cpp
+  vk_buffers.cpp
+  vk_commands.cpp
+  vk_targets.cpp
+  vk_shaders.cpp
+  vk_pipelines.cpp
+  vk_patch_table.cpp
+  vk_evaluator.cpp
+  vk_tessellation.cpp
+  vk_glsl_compiler.cpp)
 set(AREA_DEPS qt_common Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)

@@ -1,35 +1,34 @@
-// Internal: functions shared between the files of host/src/vk (one concern per file).
+// Internal: what the files of host/src/vk share beyond the public headers.
 #pragma once
 
 #include <string>
 #include <string_view>
 
-#include "quintess/vulkan_context.h"
+#include "quintess/vk_check.h"
+#include "quintess/vk_context.h"
 
-namespace quintess::detail {
+namespace quintess::vk {
 
-// debug_messenger.cpp
+// vk_context_validation.cpp
 /// Create-info whose callback records validation-layer warnings and errors into `ctx`.
 VkDebugUtilsMessengerCreateInfoEXT debugMessengerCreateInfo(VulkanContext* ctx);
 Status createDebugMessenger(VulkanContext& ctx);
 void destroyDebugMessenger(VulkanContext& ctx);
 
-// buffers.cpp
+// vk_buffers.cpp
 /// "6720000 bytes (6.41 MiB)"; plain "N bytes" below 1 KiB.
 std::string byteCount(VkDeviceSize bytes);
 /// Error unless `bytes` fit in one storage-buffer binding (maxStorageBufferRange): quintess binds
 /// its storage buffers whole, and a larger range is invalid usage. The error names `what`.
 Status checkStorageBufferRange(const VulkanContext& ctx, VkDeviceSize bytes, std::string_view what);
+/// "uploading <what>: <message>": an upload's error, naming the buffer.
+Error uploadError(std::string_view what, const Error& error);
 
-// targets.cpp
+// vk_targets.cpp
 /// A 2D image (one mip level, one layer, optimal tiling) in device-local memory, and a view of
 /// `aspect`. The allocation error names `what`. On failure the caller destroys what was made.
 Status createImage(VulkanContext& ctx, VkFormat format, VkExtent2D extent, VkSampleCountFlagBits samples,
                    VkImageUsageFlags usage, VkImageAspectFlags aspect, VkImage& image,
                    VkDeviceMemory& memory, VkImageView& view, const std::string& what);
-/// One image layout transition (mip 0, layer 0).
-void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
-                  VkImageLayout to, VkPipelineStageFlags srcStage, VkAccessFlags srcAccess,
-                  VkPipelineStageFlags dstStage, VkAccessFlags dstAccess);
 
-} // namespace quintess::detail
+} // namespace quintess::vk

@@ -1,12 +1,12 @@
-// Tessellation pipelines for every patch type (gpu_tessellation.h); shaders: tess.vert,
+// Tessellation pipelines for every patch type (vk_tessellation.h); shaders: tess.vert,
 // tess.tesc, tess_{triangle,quad,isoline}.tese, tess.frag.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <unordered_map>
 
-#include "quintess/gpu_tessellation.h"
-#include "vk_check.h"
+#include "quintess/vk_tessellation.h"
+#include "quintess/vk_commands.h"
 #include "vk_internal.h"
 
 namespace quintess {
@@ -140,7 +140,7 @@ Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx,
         const VkDeviceSize bytes = kCaptureHeader + VkDeviceSize(params.captureCapacity) * sizeof(gpu::GpuTessVertex);
         const std::string what = "tessellateAndCapture: vertex capture buffer (" +
                                  std::to_string(params.captureCapacity) + " vertices)";
-        QT_TRY(detail::checkStorageBufferRange(ctx, bytes, what));
+        QT_TRY(vk::checkStorageBufferRange(ctx, bytes, what));
         Result<GpuBuffer> capture = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible,
                                                  what);
         if (!capture) return capture.error();
@@ -156,7 +156,7 @@ Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx,
         const float clear[4] = {0, 0, 0, 1};
         Status s = submitOneShot(ctx, [&](VkCommandBuffer cmd) {
             vkCmdFillBuffer(cmd, capture->buffer, 0, kCaptureHeader, 0);
-            VkMemoryBarrier b = detail::vkStruct<VkMemoryBarrier>(VK_STRUCTURE_TYPE_MEMORY_BARRIER);
+            VkMemoryBarrier b = vkStruct<VkMemoryBarrier>(VK_STRUCTURE_TYPE_MEMORY_BARRIER);
             b.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
             b.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
             vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TESSELLATION_EVALUATION_SHADER_BIT,
@@ -221,22 +221,18 @@ private:
     std::unordered_map<uint64_t, std::vector<uint32_t>> grid_;
 };
 
-} // namespace
-
-Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellator& t, const PatchTable& table,
-                                         TessellationParams params, double weldTolerance) {
-    if (!t.capturePrimitives) return Error{"tessellateToMesh needs a tessellator created with capturePrimitives"};
-    if (table.type != t.type) return Error{"tessellateToMesh: the patch table's type differs from the pipeline's"};
+// Every primitive the geometry stage captured while drawing `table` in batches (tessellateToMesh).
+Result<std::vector<gpu::GpuTessPrimitive>> drawAndCapturePrimitives(VulkanContext& ctx, const GpuTessellator& t,
+                                                                    const PatchTable& table,
+                                                                    TessellationParams params) {
     Result<GpuPatchTable> full = uploadPatchTable(ctx, table);
     if (!full) return full.error();
     params.captureCapacity = 0; // no per-vertex capture
     const float level = params.adaptivePixels > 0 ? float(QT_TESS_MAX_LEVEL) : std::clamp(params.uniformLevel, 1.0f, 64.0f);
     const uint32_t verticesPerPatch = uint32_t((level + 3) * (level + 3));
-    // Draw in batches of at most ~60k tessellated vertices. Measured on lavapipe (Mesa 22.3.6):
-    // past 65536 tessellated vertices in one draw, the vertices the geometry stage receives
-    // alias earlier ones (16-bit vertex indices between the tessellator and the geometry stage,
-    // it seems), while the evaluation stage's own values are right. Each batch is its own draw
-    // with its own control-index buffer, so gl_PrimitiveID is the patch index within the batch.
+    // Batches of at most ~60k tessellated vertices: lavapipe's geometry stage sees wrong vertices
+    // past 65536 in one draw (docs/LAVAPIPE.md). Each batch is its own draw with its own
+    // control-index buffer, so gl_PrimitiveID is the patch index within the batch.
     const uint32_t batch = std::max(1u, 60000u / verticesPerPatch);
     const uint32_t patches = table.patchCount();
     const uint32_t ppp = pointsPerPatch(table.type);
@@ -275,7 +271,7 @@ Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellato
         const VkDeviceSize bytes = kHeader + VkDeviceSize(capacity) * sizeof(gpu::GpuTessPrimitive);
         const std::string what = "tessellateToMesh: primitive capture buffer (" + std::to_string(capacity) +
                                  " primitives)";
-        s = detail::checkStorageBufferRange(ctx, bytes, what);
+        s = vk::checkStorageBufferRange(ctx, bytes, what);
         if (!s) break;
         Result<GpuBuffer> buf = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible, what);
         if (!buf) {
@@ -315,13 +311,18 @@ Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellato
     destroyGpuPatchTable(ctx, *full);
     destroyOffscreenTarget(ctx, *target);
     if (!s) return s.error();
+    return prims;
+}
 
+// The primitive soup welded into an indexed mesh (tessellateToMesh).
+TessellatedMesh weldPrimitives(const std::vector<gpu::GpuTessPrimitive>& prims, PatchType type,
+                               double weldTolerance) {
     TessellatedMesh mesh;
-    mesh.lines = table.type == PatchType::BBCurve;
+    mesh.lines = type == PatchType::BBCurve;
     const int corners = mesh.lines ? 2 : 3;
     Welder welder(weldTolerance, mesh);
     // The pipeline may hand a primitive to the geometry stage more than once (lavapipe does at
-    // high adaptive levels: the same triangles arrive several times), so keep each vertex set once.
+    // high adaptive levels: docs/LAVAPIPE.md), so keep each vertex set once.
     std::unordered_map<uint64_t, std::vector<std::array<uint32_t, 3>>> seen;
     size_t duplicates = 0;
     for (const gpu::GpuTessPrimitive& p : prims) {
@@ -344,6 +345,17 @@ Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellato
     mesh.duplicatePrimitives = duplicates;
     mesh.capturedPrimitives = prims.size();
     return mesh;
+}
+
+} // namespace
+
+Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellator& t, const PatchTable& table,
+                                         TessellationParams params, double weldTolerance) {
+    if (!t.capturePrimitives) return Error{"tessellateToMesh needs a tessellator created with capturePrimitives"};
+    if (table.type != t.type) return Error{"tessellateToMesh: the patch table's type differs from the pipeline's"};
+    Result<std::vector<gpu::GpuTessPrimitive>> prims = drawAndCapturePrimitives(ctx, t, table, params);
+    if (!prims) return prims.error();
+    return weldPrimitives(*prims, table.type, weldTolerance);
 }
 
 } // namespace quintess

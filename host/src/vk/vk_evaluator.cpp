@@ -1,4 +1,4 @@
-// The Vulkan compute evaluator (gpu_evaluator.h); shaders: shaders/evaluate_texel.comp (control
+// The Vulkan compute evaluator (vk_evaluator.h); shaders: shaders/evaluate_texel.comp (control
 // points through texel views) and evaluate.comp (through the storage buffers), one pipeline of
 // either specialized per patch type and output mask; quintess_compute_main.glsl is their body,
 // quintess_eval.glsl (shared with the tessellation stages) their evaluation code.
@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "quintess/gpu_evaluator.h"
+#include "quintess/vk_evaluator.h"
+#include "quintess/vk_commands.h"
 #include "quintess_shared.h"
-#include "vk_check.h"
 #include "vk_internal.h"
 
 namespace quintess {
@@ -30,29 +30,6 @@ Status toGpuCoords(const GpuPatchTable& table, const PatchCoord* coords, size_t 
     return {};
 }
 
-Error uploadError(const std::string& what, const Error& e) { return Error{"uploading " + what + ": " + e.message}; }
-
-// Formats of the texel views of GpuPatchTable (quintess_shared.h, evaluate_texel.comp).
-constexpr VkFormat kPointTexelFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-constexpr VkFormat kIndexTexelFormat = VK_FORMAT_R32G32B32A32_UINT;
-
-bool hasUniformTexelFormat(const VulkanContext& ctx, VkFormat format) {
-    VkFormatProperties p{};
-    vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice, format, &p);
-    return (p.bufferFeatures & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT) != 0;
-}
-
-Result<VkBufferView> createTexelView(VulkanContext& ctx, VkBuffer buffer, VkFormat format) {
-    VkBufferViewCreateInfo info = detail::vkStruct<VkBufferViewCreateInfo>(VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO);
-    info.buffer = buffer;
-    info.format = format;
-    info.offset = 0;
-    info.range = VK_WHOLE_SIZE;
-    VkBufferView view = VK_NULL_HANDLE;
-    QT_VK_CHECK(vkCreateBufferView(ctx.device, &info, nullptr, &view));
-    return view;
-}
-
 // Descriptor types of evaluate_texel.comp's set 0.
 VkDescriptorType texelBindingType(uint32_t binding) {
     return binding == QT_BINDING_CONTROL_POINTS || binding == QT_BINDING_CONTROL_INDICES
@@ -65,12 +42,12 @@ Result<StorageLayout> createTexelLayout(VulkanContext& ctx) {
     for (uint32_t i = 0; i < QT_BINDING_COUNT_COMPUTE; ++i)
         bindings[i] = {i, texelBindingType(i), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
     StorageLayout l;
-    VkDescriptorSetLayoutCreateInfo setInfo = detail::vkStruct<VkDescriptorSetLayoutCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
+    VkDescriptorSetLayoutCreateInfo setInfo = vkStruct<VkDescriptorSetLayoutCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
     setInfo.bindingCount = QT_BINDING_COUNT_COMPUTE;
     setInfo.pBindings = bindings;
     QT_VK_CHECK(vkCreateDescriptorSetLayout(ctx.device, &setInfo, nullptr, &l.setLayout));
     const VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::GpuEvalParams)};
-    VkPipelineLayoutCreateInfo info = detail::vkStruct<VkPipelineLayoutCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO);
+    VkPipelineLayoutCreateInfo info = vkStruct<VkPipelineLayoutCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO);
     info.setLayoutCount = 1;
     info.pSetLayouts = &l.setLayout;
     info.pushConstantRangeCount = 1;
@@ -106,85 +83,12 @@ Result<VkPipeline> specializedPipeline(VulkanContext& ctx, GpuEvaluator& e, Patc
 
 } // namespace
 
-Result<GpuPatchTable> uploadPatchTable(VulkanContext& ctx, const PatchTable& table) {
-    QT_TRY(validatePatchTable(table));
-    GpuPatchTable g;
-    g.type = table.type;
-    g.patchCount = table.patchCount();
-    // Zero-sized buffers are invalid: keep at least one element.
-    const VkDeviceSize pointBytes = std::max<size_t>(1, table.controlPoints.size()) * sizeof(glm::vec4);
-    // Indices padded for the texel view (quintess_shared.h), whole texels of four.
-    const size_t indexCount = (table.controlIndices.size() + QT_INDEX_TEXEL_PADDING + 3) / 4 * 4;
-    const VkDeviceSize indexBytes = indexCount * sizeof(uint32_t);
-    // The compute evaluator reads through texel views where the device allows them.
-    const uint64_t maxTexels = ctx.info.limits.maxTexelBufferElements;
-    const bool texel = pointBytes / sizeof(glm::vec4) <= maxTexels && indexCount / 4 <= maxTexels &&
-                       hasUniformTexelFormat(ctx, kPointTexelFormat) && hasUniformTexelFormat(ctx, kIndexTexelFormat);
-    const VkBufferUsageFlags usage =
-        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | (texel ? VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT : 0);
-    const std::string pointsWhat = "patch table control points (" + std::to_string(table.controlPoints.size()) +
-                                   " points of " + std::to_string(g.patchCount) + " patches)";
-    const std::string indicesWhat = "patch table control indices (" + std::to_string(table.controlIndices.size()) +
-                                    " indices of " + std::to_string(g.patchCount) + " patches)";
-    // Up front, before any conversion or allocation: each is bound whole as one storage buffer.
-    QT_TRY(detail::checkStorageBufferRange(ctx, pointBytes, pointsWhat));
-    QT_TRY(detail::checkStorageBufferRange(ctx, indexBytes, indicesWhat));
-    Result<GpuBuffer> cp = createBuffer(ctx, pointBytes, usage, MemoryUsage::DeviceLocal, pointsWhat);
-    if (!cp) return cp.error();
-    g.controlPoints = *cp;
-    Result<GpuBuffer> idx = createBuffer(ctx, indexBytes, usage, MemoryUsage::DeviceLocal, indicesWhat);
-    if (!idx) {
-        destroyGpuPatchTable(ctx, g);
-        return idx.error();
-    }
-    g.controlIndices = *idx;
-    std::vector<glm::vec4> points(table.controlPoints.size());
-    for (size_t i = 0; i < points.size(); ++i) points[i] = glm::vec4(table.controlPoints[i]);
-    Status s = uploadBuffer(ctx, g.controlPoints, points.data(), points.size() * sizeof(glm::vec4));
-    if (!s) s = uploadError(pointsWhat, s.error());
-    if (s) {
-        std::vector<uint32_t> indices(indexCount, 0u);
-        std::copy(table.controlIndices.begin(), table.controlIndices.end(), indices.begin());
-        s = uploadBuffer(ctx, g.controlIndices, indices.data(), indexBytes);
-        if (!s) s = uploadError(indicesWhat, s.error());
-    }
-    if (s && texel) {
-        Result<VkBufferView> pv = createTexelView(ctx, g.controlPoints.buffer, kPointTexelFormat);
-        if (pv) g.controlPointTexels = *pv;
-        Result<VkBufferView> iv = pv ? createTexelView(ctx, g.controlIndices.buffer, kIndexTexelFormat) : pv;
-        if (iv) g.controlIndexTexels = *iv;
-        if (!iv) s = iv.error();
-    }
-    if (!s) {
-        destroyGpuPatchTable(ctx, g);
-        return s.error();
-    }
-    return g;
-}
-
-void destroyGpuPatchTable(VulkanContext& ctx, GpuPatchTable& t) {
-    if (t.controlPointTexels) vkDestroyBufferView(ctx.device, t.controlPointTexels, nullptr);
-    if (t.controlIndexTexels) vkDestroyBufferView(ctx.device, t.controlIndexTexels, nullptr);
-    destroyBuffer(ctx, t.controlPoints);
-    destroyBuffer(ctx, t.controlIndices);
-    t = GpuPatchTable{};
-}
-
 Result<GpuBuffer> uploadPatchCoords(VulkanContext& ctx, const GpuPatchTable& table,
                                     const PatchCoord* coords, size_t count) {
-    const std::string what = "patch coordinates (" + std::to_string(count) + ")";
-    const VkDeviceSize bytes = VkDeviceSize(std::max<size_t>(1, count)) * sizeof(gpu::GpuPatchCoord);
-    QT_TRY(detail::checkStorageBufferRange(ctx, bytes, what));
     std::vector<gpu::GpuPatchCoord> g;
     QT_TRY(toGpuCoords(table, coords, 0, count, g));
-    Result<GpuBuffer> b = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal, what);
-    if (!b) return b.error();
-    Status s = uploadBuffer(ctx, *b, g.data(), bytes);
-    if (!s) {
-        destroyBuffer(ctx, *b);
-        return uploadError(what, s.error());
-    }
-    return b;
+    return createStorageBuffer(ctx, g.data(), g.size() * sizeof(gpu::GpuPatchCoord),
+                               "patch coordinates (" + std::to_string(count) + ")");
 }
 
 Result<GpuEvaluator> createGpuEvaluator(VulkanContext& ctx, uint32_t maxBatches) {
@@ -206,12 +110,12 @@ Result<GpuEvaluator> createGpuEvaluator(VulkanContext& ctx, uint32_t maxBatches)
     // Each set is either layout's (all storage buffers) or texelLayout's (two texel buffers).
     const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, maxBatches * QT_BINDING_COUNT_COMPUTE},
                                            {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, maxBatches * 2}};
-    VkDescriptorPoolCreateInfo poolInfo = detail::vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
+    VkDescriptorPoolCreateInfo poolInfo = vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
     poolInfo.maxSets = maxBatches;
     poolInfo.poolSizeCount = 2;
     poolInfo.pPoolSizes = sizes;
     const VkResult r = vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &e.pool);
-    if (r != VK_SUCCESS) return fail(detail::vkError(r, "vkCreateDescriptorPool", __FILE__, __LINE__));
+    if (r != VK_SUCCESS) return fail(vkError(r, "vkCreateDescriptorPool", __FILE__, __LINE__));
     Result<GpuBuffer> dummy = createBuffer(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal,
                                            "the evaluator's placeholder output buffer");
     if (!dummy) return fail(dummy.error());
@@ -274,7 +178,7 @@ Status recordEvaluatePatches(VulkanContext& ctx, GpuEvaluator& e, VkCommandBuffe
     if (!pipeline) return pipeline.error();
     const StorageLayout& layout = texel ? e.texelLayout : e.layout;
 
-    VkDescriptorSetAllocateInfo alloc = detail::vkStruct<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
+    VkDescriptorSetAllocateInfo alloc = vkStruct<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
     alloc.descriptorPool = e.pool;
     alloc.descriptorSetCount = 1;
     alloc.pSetLayouts = &layout.setLayout;
@@ -290,7 +194,7 @@ Status recordEvaluatePatches(VulkanContext& ctx, GpuEvaluator& e, VkCommandBuffe
     VkWriteDescriptorSet writes[QT_BINDING_COUNT_COMPUTE];
     for (uint32_t i = 0; i < QT_BINDING_COUNT_COMPUTE; ++i) {
         infos[i] = {buffers[i], 0, VK_WHOLE_SIZE};
-        writes[i] = detail::vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
+        writes[i] = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
         writes[i].dstSet = set;
         writes[i].dstBinding = i;
         writes[i].descriptorCount = 1;

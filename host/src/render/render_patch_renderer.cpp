@@ -1,18 +1,31 @@
-// PatchRenderer: the patch table's GPU buffers, the render pipelines (shaders/render_* with the
-// runtime's tess.vert / tess.tesc), and recording a draw into a caller's command buffer.
+// PatchRenderer (render.h): the patch table on the GPU (vk_patch_table.h) with the renderer's
+// own buffers, the render pipelines (shaders/render_*), and recording a draw into a caller's
+// command buffer.
 //
-// Pipelines come from createTessellationPipeline (host/src/vk) with multisampling, clockwise
+// Pipelines come from createTessellationPipeline (vk_pipelines.h) with multisampling, clockwise
 // front faces, and a LINE_LIST pipeline without tessellation for the control net.
+#include <algorithm>
 #include <cstring>
+#include <string>
 
 #include "quintess/evaluate.h"
+#include "quintess/vk_check.h"
 #include "quintess_shared.h"
 #include "render_shared.glsl"
 #include "render_internal.h"
-#include "vk/vk_check.h"
-#include "vk/vk_internal.h"
 
 namespace quintess {
+
+// The shaders' shading numbers are RenderShading's.
+static_assert(uint32_t(RenderShading::Lit) == QT_SHADE_LIT);
+static_assert(uint32_t(RenderShading::Normals) == QT_SHADE_NORMALS);
+static_assert(uint32_t(RenderShading::Zebra) == QT_SHADE_ZEBRA);
+static_assert(uint32_t(RenderShading::Isophotes) == QT_SHADE_ISOPHOTES);
+static_assert(uint32_t(RenderShading::MeanCurvature) == QT_SHADE_MEAN_CURVATURE);
+static_assert(uint32_t(RenderShading::GaussianCurvature) == QT_SHADE_GAUSSIAN_CURVATURE);
+static_assert(uint32_t(RenderShading::G1Error) == QT_SHADE_G1_ERROR);
+static_assert(uint32_t(RenderShading::PatchId) == QT_SHADE_PATCH_ID);
+
 namespace {
 
 constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT |
@@ -55,34 +68,33 @@ Result<VkPipeline> createPipeline(VulkanContext& ctx, VkPipelineLayout layout, c
 
 template <class T>
 Status uploadVector(VulkanContext& ctx, GpuBuffer& buffer, const std::vector<T>& data, const char* what) {
-    const VkDeviceSize bytes = std::max<VkDeviceSize>(data.size() * sizeof(T), 16);
-    const std::string name = std::string("renderer ") + what + " (" + std::to_string(data.size()) + ")";
-    QT_TRY(detail::checkStorageBufferRange(ctx, bytes, name));
-    Result<GpuBuffer> b = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal, name);
+    Result<GpuBuffer> b = createStorageBuffer(ctx, data.data(), data.size() * sizeof(T),
+                                              std::string("renderer ") + what + " (" + std::to_string(data.size()) + ")");
     if (!b) return b.error();
     buffer = *b;
-    if (data.empty()) return {};
-    return uploadBuffer(ctx, buffer, data.data(), data.size() * sizeof(T));
+    return {};
 }
 
 Status buildRenderer(VulkanContext& ctx, PatchRenderer& r, const PatchTable& table, const PatchRendererDesc& desc) {
     if (ctx.info.limits.maxPushConstantsSize < kPushBytes)
         return Error{"device '" + ctx.info.name + "' offers " + std::to_string(ctx.info.limits.maxPushConstantsSize) +
                      " bytes of push constants; the renderer needs " + std::to_string(kPushBytes)};
-    std::vector<glm::vec4> points(table.controlPoints.size());
-    for (size_t i = 0; i < points.size(); ++i) points[i] = glm::vec4(table.controlPoints[i]);
-    QT_TRY(uploadVector(ctx, r.controlPoints, points, "control points"));
-    QT_TRY(uploadVector(ctx, r.controlIndices, table.controlIndices, "control indices"));
-    QT_TRY(uploadVector(ctx, r.edgeJump, render_detail::computeEdgeJumps(table), "edge normal jumps"));
-    const std::vector<glm::vec4> net = desc.controlNet ? render_detail::controlNetLines(table) : std::vector<glm::vec4>{};
+    Result<GpuPatchTable> patches = uploadPatchTable(ctx, table);
+    if (!patches) return patches.error();
+    r.patches = *patches;
+    QT_TRY(uploadVector(ctx, r.edgeJump, render::computeEdgeJumps(table), "edge normal jumps"));
+    const std::vector<glm::vec4> net = desc.controlNet ? render::controlNetLines(table) : std::vector<glm::vec4>{};
     r.netVertexCount = uint32_t(net.size());
     QT_TRY(uploadVector(ctx, r.netLines, net, "control net lines"));
 
     Result<StorageLayout> layout = createStorageLayout(ctx, QT_RENDER_BINDING_COUNT, kStages, kPushBytes);
     if (!layout) return layout.error();
     r.layout = *layout;
-    const VkBuffer buffers[QT_RENDER_BINDING_COUNT] = {r.controlPoints.buffer, r.controlIndices.buffer,
-                                                       r.edgeJump.buffer, r.netLines.buffer};
+    VkBuffer buffers[QT_RENDER_BINDING_COUNT] = {};
+    buffers[QT_BINDING_CONTROL_POINTS] = r.patches.controlPoints.buffer;
+    buffers[QT_BINDING_CONTROL_INDICES] = r.patches.controlIndices.buffer;
+    buffers[QT_RENDER_BINDING_EDGE_JUMP] = r.edgeJump.buffer;
+    buffers[QT_RENDER_BINDING_LINES] = r.netLines.buffer;
     Result<StorageSet> set = createStorageSet(ctx, r.layout, buffers);
     if (!set) return set.error();
     r.set = *set;
@@ -103,15 +115,14 @@ Status buildRenderer(VulkanContext& ctx, PatchRenderer& r, const PatchTable& tab
         if (!net2) return net2.error();
         r.net = *net2;
     }
-    render_detail::curvaturePercentiles(table, false, &r.meanLo, &r.meanHi);
-    render_detail::curvaturePercentiles(table, true, &r.gaussLo, &r.gaussHi);
+    render::curvaturePercentiles(table, false, &r.meanLo, &r.meanHi);
+    render::curvaturePercentiles(table, true, &r.gaussLo, &r.gaussHi);
     return {};
 }
 
-// Patches per vkCmdDraw. lavapipe (Mesa 22.3) corrupts large tessellated draws (a 1848-patch G1
-// sphere at level >= 7 in one draw showed other patches' surface and holes, deterministically);
-// small draws are correct. The patch index comes from gl_VertexIndex (render_patch.vert), so a
-// draw with firstVertex = first patch needs nothing else.
+// Patches per vkCmdDraw: small enough that lavapipe draws large tables correctly
+// (docs/LAVAPIPE.md). The patch index comes from gl_VertexIndex (render_patch.vert), so a draw
+// with firstVertex = first patch needs nothing else.
 constexpr uint32_t kPatchesPerDraw = 64;
 
 void drawPatches(VkCommandBuffer cmd, uint32_t patchCount) {
@@ -130,7 +141,8 @@ void destroyPatchRenderer(PatchRenderer* r) {
         if (p) vkDestroyPipeline(ctx.device, p, nullptr);
     destroyStorageSet(ctx, r->set);
     destroyStorageLayout(ctx, r->layout);
-    for (GpuBuffer* b : {&r->controlPoints, &r->controlIndices, &r->edgeJump, &r->netLines})
+    destroyGpuPatchTable(ctx, r->patches);
+    for (GpuBuffer* b : {&r->edgeJump, &r->netLines})
         if (b->buffer) destroyBuffer(ctx, *b);
     delete r;
 }
@@ -140,8 +152,6 @@ Result<PatchRendererPtr> createPatchRenderer(VulkanContext& ctx, const PatchTabl
     if (table.patchCount() == 0) return Error{"the patch table has no patches"};
     PatchRendererPtr r(new PatchRenderer);
     r->ctx = &ctx;
-    r->type = table.type;
-    r->patchCount = table.patchCount();
     r->box = boundingBox(table);
     if (Status s = buildRenderer(ctx, *r, table, desc); !s) return s.error();
     return r;
@@ -164,7 +174,7 @@ void recordPatchDraw(const PatchRenderer& r, VkCommandBuffer cmd, const PatchDra
     tess.viewport = {float(p.viewport.width), float(p.viewport.height), 0.0f, 0.0f};
     tess.uniformLevel = std::clamp(p.level > 0.0f ? p.level : 1.0f, 1.0f, float(QT_TESS_MAX_LEVEL));
     tess.adaptivePixels = p.level > 0.0f ? 0.0f : std::max(p.adaptivePixels, 0.25f);
-    tess.patchType = uint32_t(r.type);
+    tess.patchType = uint32_t(r.patches.type);
     tess.captureCapacity = 0;
 
     // Lights and the zebra environment are fixed to the camera; the shaders derive them from
@@ -173,7 +183,7 @@ void recordPatchDraw(const PatchRenderer& r, VkCommandBuffer cmd, const PatchDra
     rp.shading = uint32_t(p.shading);
     rp.flags = p.meshEdges ? QT_RENDER_FLAG_PATCH_EDGES : 0u;
     rp.depthOffset = 0.0f;
-    rp.baseColor = r.type == PatchType::BBCurve ? 0xFF992A1Au : 0xFFB8A89Eu; // RGBA8, r low byte
+    rp.baseColor = r.patches.type == PatchType::BBCurve ? 0xFF992A1Au : 0xFFB8A89Eu; // RGBA8, r low byte
     if (p.shading == RenderShading::MeanCurvature || p.shading == RenderShading::GaussianCurvature) {
         double lo = p.curvatureMin, hi = p.curvatureMax;
         if (!(hi > lo)) autoCurvatureRange(r, p.shading, &lo, &hi);
@@ -191,14 +201,14 @@ void recordPatchDraw(const PatchRenderer& r, VkCommandBuffer cmd, const PatchDra
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout.layout, 0, 1, &r.set.set, 0, nullptr);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.surface);
     push();
-    drawPatches(cmd, r.patchCount);
+    drawPatches(cmd, r.patches.patchCount);
     if (p.wireframe && r.wireframe) {
         rp.shading = QT_SHADE_FLAT_COLOR;
         rp.value = gpu::vec4(0.1f, 0.12f, 0.3f, 1.0f);
         rp.depthOffset = 2e-4f;
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.wireframe);
         push();
-        drawPatches(cmd, r.patchCount);
+        drawPatches(cmd, r.patches.patchCount);
     }
     if (p.controlNet && r.net) {
         rp.shading = QT_SHADE_FLAT_COLOR;

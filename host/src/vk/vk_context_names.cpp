@@ -1,9 +1,10 @@
-// Name tables generated once from vulkan_core.h (VkPhysicalDeviceFeatures members, VkResult).
+// Names of vk_context.h: tables generated once from vulkan_core.h (VkPhysicalDeviceFeatures
+// members, VkResult).
 #include <cstddef>
 #include <cstdio>
 #include <string>
 
-#include "quintess/vulkan_context.h"
+#include "quintess/vk_context.h"
 
 namespace quintess {
 namespace {

@@ -1,4 +1,4 @@
-// Buffers and their memory; upload and readback (vk_resources.h).
+// Buffers and their memory; upload and readback (vk_buffers.h).
 //
 // Readback follows the order Sascha Willems' computeheadless uses: barrier (writes -> host
 // read) recorded by the producer, fence wait, then vkInvalidateMappedMemoryRanges on memory
@@ -8,8 +8,8 @@
 #include <cstring>
 #include <string>
 
-#include "quintess/vk_resources.h"
-#include "vk_check.h"
+#include "quintess/vk_buffers.h"
+#include "quintess/vk_commands.h"
 #include "vk_internal.h"
 
 namespace quintess {
@@ -22,7 +22,7 @@ const char* heapKind(VkMemoryHeapFlags flags) {
 /// "heap 0 (2147483648 bytes (2.00 GiB), device-local) of device 'llvmpipe ...'"
 std::string heapName(const VulkanContext& ctx, uint32_t heap) {
     const VkMemoryHeap& h = ctx.memoryProperties.memoryHeaps[heap];
-    return "heap " + std::to_string(heap) + " (" + detail::byteCount(h.size) + ", " + heapKind(h.flags) +
+    return "heap " + std::to_string(heap) + " (" + vk::byteCount(h.size) + ", " + heapKind(h.flags) +
            ") of device '" + ctx.info.name + "'";
 }
 
@@ -39,7 +39,7 @@ Result<uint32_t> findMemoryType(const VulkanContext& ctx, uint32_t typeBits, VkM
 }
 
 VkMappedMemoryRange wholeRange(const GpuBuffer& b) {
-    VkMappedMemoryRange r = detail::vkStruct<VkMappedMemoryRange>(VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE);
+    VkMappedMemoryRange r = vkStruct<VkMappedMemoryRange>(VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE);
     r.memory = b.memory;
     r.offset = 0;
     r.size = VK_WHOLE_SIZE;
@@ -48,7 +48,7 @@ VkMappedMemoryRange wholeRange(const GpuBuffer& b) {
 
 } // namespace
 
-namespace detail {
+namespace vk {
 
 std::string byteCount(VkDeviceSize bytes) {
     std::string s = std::to_string(bytes) + " bytes";
@@ -73,7 +73,11 @@ Status checkStorageBufferRange(const VulkanContext& ctx, VkDeviceSize bytes, std
                  "', the most one storage-buffer binding can address"};
 }
 
-} // namespace detail
+Error uploadError(std::string_view what, const Error& error) {
+    return Error{"uploading " + std::string(what) + ": " + error.message};
+}
+
+} // namespace vk
 
 Result<DeviceAllocation> allocateDeviceMemory(VulkanContext& ctx, const VkMemoryRequirements& req,
                                               VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred,
@@ -83,7 +87,7 @@ Result<DeviceAllocation> allocateDeviceMemory(VulkanContext& ctx, const VkMemory
     const uint32_t heap = ctx.memoryProperties.memoryTypes[*type].heapIndex;
     const VkDeviceSize heapSize = ctx.memoryProperties.memoryHeaps[heap].size;
     const std::string prefix = "out of device memory for " + std::string(what) + ": ";
-    using detail::byteCount;
+    using vk::byteCount;
     if (req.size > heapSize)
         return Error{prefix + byteCount(req.size) + " exceed the size of " + heapName(ctx, heap)};
     const VkDeviceSize maxAlloc = ctx.info.maxMemoryAllocationSize;
@@ -97,7 +101,7 @@ Result<DeviceAllocation> allocateDeviceMemory(VulkanContext& ctx, const VkMemory
         return Error{prefix + byteCount(req.size) + " would exceed the device memory limit of " +
                      byteCount(ctx.deviceMemoryLimit) + " (" + ctx.deviceMemoryLimitSource + "), " +
                      byteCount(inUse) + " of it in use; " + heapName(ctx, heap)};
-    VkMemoryAllocateInfo alloc = detail::vkStruct<VkMemoryAllocateInfo>(VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO);
+    VkMemoryAllocateInfo alloc = vkStruct<VkMemoryAllocateInfo>(VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO);
     alloc.allocationSize = req.size;
     alloc.memoryTypeIndex = *type;
     DeviceAllocation a;
@@ -126,16 +130,9 @@ void freeDeviceMemory(VulkanContext& ctx, VkDeviceMemory memory) {
     vkFreeMemory(ctx.device, memory, nullptr); // unmaps implicitly
 }
 
-VkDeviceSize deviceMemoryInUse(VulkanContext& ctx) {
-    std::lock_guard<std::mutex> lock(ctx.memoryMutex);
-    VkDeviceSize total = 0;
-    for (VkDeviceSize h : ctx.heapBytesInUse) total += h;
-    return total;
-}
-
 Result<GpuBuffer> createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage,
                                MemoryUsage memory, std::string_view what) {
-    using detail::byteCount;
+    using vk::byteCount;
     if (size == 0) return Error{"cannot create a buffer of 0 bytes for " + std::string(what)};
     if (ctx.info.maxBufferSize && size > ctx.info.maxBufferSize)
         return Error{"cannot create a buffer for " + std::string(what) + ": " + byteCount(size) +
@@ -143,7 +140,7 @@ Result<GpuBuffer> createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUs
                      ctx.info.name + "'"};
     GpuBuffer b;
     b.size = size;
-    VkBufferCreateInfo info = detail::vkStruct<VkBufferCreateInfo>(VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO);
+    VkBufferCreateInfo info = vkStruct<VkBufferCreateInfo>(VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO);
     info.size = size;
     info.usage = usage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
@@ -180,13 +177,17 @@ void destroyBuffer(VulkanContext& ctx, GpuBuffer& b) {
     b = GpuBuffer{};
 }
 
-void recordHostReadBarrier(VkCommandBuffer cmd) {
-    VkMemoryBarrier barrier = detail::vkStruct<VkMemoryBarrier>(VK_STRUCTURE_TYPE_MEMORY_BARRIER);
-    barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
-    barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT,
-                         VK_PIPELINE_STAGE_HOST_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 1, &barrier,
-                         0, nullptr, 0, nullptr);
+Result<GpuBuffer> createStorageBuffer(VulkanContext& ctx, const void* data, VkDeviceSize size,
+                                      std::string_view what) {
+    const VkDeviceSize bytes = std::max<VkDeviceSize>(size, 16);
+    QT_TRY(vk::checkStorageBufferRange(ctx, bytes, what));
+    Result<GpuBuffer> b = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal, what);
+    if (!b) return b.error();
+    if (Status s = uploadBuffer(ctx, *b, data, size); !s) {
+        destroyBuffer(ctx, *b);
+        return vk::uploadError(what, s.error());
+    }
+    return b;
 }
 
 Status uploadBuffer(VulkanContext& ctx, GpuBuffer& dst, const void* data, VkDeviceSize size,
@@ -203,7 +204,7 @@ Status uploadBuffer(VulkanContext& ctx, GpuBuffer& dst, const void* data, VkDevi
     }
     const VkDeviceSize chunk = std::min(size, kMaxStagingBytes);
     Result<GpuBuffer> staging = createBuffer(ctx, chunk, 0, MemoryUsage::HostVisible,
-                                             "staging buffer of an upload of " + detail::byteCount(size));
+                                             "staging buffer of an upload of " + vk::byteCount(size));
     if (!staging) return staging.error();
     Status s;
     for (VkDeviceSize done = 0; done < size && s; done += chunk) {
@@ -212,7 +213,7 @@ Status uploadBuffer(VulkanContext& ctx, GpuBuffer& dst, const void* data, VkDevi
         if (s) s = submitOneShot(ctx, [&](VkCommandBuffer cmd) {
             const VkBufferCopy copy{0, offset + done, n};
             vkCmdCopyBuffer(cmd, staging->buffer, dst.buffer, 1, &copy);
-            VkMemoryBarrier barrier = detail::vkStruct<VkMemoryBarrier>(VK_STRUCTURE_TYPE_MEMORY_BARRIER);
+            VkMemoryBarrier barrier = vkStruct<VkMemoryBarrier>(VK_STRUCTURE_TYPE_MEMORY_BARRIER);
             barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
             barrier.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
             vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT,
@@ -237,7 +238,7 @@ Status readbackBuffer(VulkanContext& ctx, const GpuBuffer& src, void* data, VkDe
     }
     const VkDeviceSize chunk = std::min(size, kMaxStagingBytes);
     Result<GpuBuffer> staging = createBuffer(ctx, chunk, 0, MemoryUsage::HostVisible,
-                                             "staging buffer of a readback of " + detail::byteCount(size));
+                                             "staging buffer of a readback of " + vk::byteCount(size));
     if (!staging) return staging.error();
     Status s;
     for (VkDeviceSize done = 0; done < size && s; done += chunk) {

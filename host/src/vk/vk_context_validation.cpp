@@ -1,17 +1,18 @@
-// The debug messenger: records what the validation layer reports so tests can assert zero.
+// Validation (vk_context.h): the debug messenger records what the validation layer reports, so
+// that tests can assert there is nothing.
 //
-// Created with vkCreateDebugUtilsMessengerEXT (a messenger chained only into
-// VkInstanceCreateInfo::pNext covers instance creation/destruction and nothing else; see
-// shared/NOTES-vulkan.md). Only the validation layer's warnings and errors count: the loader
-// reports through the same callback (pMessageIdName "Loader Message"), e.g. its WARNING when
-// layers are enabled by VK_INSTANCE_LAYERS, and that is no defect of ours.
+// Created with vkCreateDebugUtilsMessengerEXT: a messenger chained only into
+// VkInstanceCreateInfo::pNext covers instance creation and destruction, nothing else
+// (docs/LAVAPIPE.md). Only the validation layer's warnings and errors count: the loader reports
+// through the same callback (pMessageIdName "Loader Message"), e.g. its WARNING when layers are
+// enabled by VK_INSTANCE_LAYERS, and that is no defect of ours.
 #include <cstdio>
 #include <cstring>
 
-#include "vk_check.h"
+#include "quintess/vk_context.h"
 #include "vk_internal.h"
 
-namespace quintess::detail {
+namespace quintess::vk {
 namespace {
 
 VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
@@ -35,7 +36,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBit
 } // namespace
 
 VkDebugUtilsMessengerCreateInfoEXT debugMessengerCreateInfo(VulkanContext* ctx) {
-    VkDebugUtilsMessengerCreateInfoEXT info = detail::vkStruct<VkDebugUtilsMessengerCreateInfoEXT>(VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT);
+    VkDebugUtilsMessengerCreateInfoEXT info = vkStruct<VkDebugUtilsMessengerCreateInfoEXT>(VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT);
     info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
                            VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
     info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
@@ -63,7 +64,7 @@ void destroyDebugMessenger(VulkanContext& ctx) {
     ctx.messenger = VK_NULL_HANDLE;
 }
 
-} // namespace quintess::detail
+} // namespace quintess::vk
 
 namespace quintess {
 

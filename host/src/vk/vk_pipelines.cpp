@@ -1,7 +1,8 @@
-// Descriptor layouts, descriptor sets and pipelines (vk_resources.h). Every quintess shader
+// Descriptor layouts, descriptor sets and pipelines (vk_pipelines.h). Every quintess shader
 // binds only storage buffers in set 0 plus one push-constant block, so one layout shape fits all.
-#include "quintess/vk_resources.h"
-#include "vk_check.h"
+#include "quintess/vk_pipelines.h"
+#include "quintess/vk_check.h"
+#include "quintess/vk_shaders.h"
 
 namespace quintess {
 
@@ -11,12 +12,12 @@ Result<StorageLayout> createStorageLayout(VulkanContext& ctx, uint32_t count, Vk
     for (uint32_t i = 0; i < count; ++i)
         bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr};
     StorageLayout l;
-    VkDescriptorSetLayoutCreateInfo setInfo = detail::vkStruct<VkDescriptorSetLayoutCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
+    VkDescriptorSetLayoutCreateInfo setInfo = vkStruct<VkDescriptorSetLayoutCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
     setInfo.bindingCount = count;
     setInfo.pBindings = bindings.data();
     QT_VK_CHECK(vkCreateDescriptorSetLayout(ctx.device, &setInfo, nullptr, &l.setLayout));
     const VkPushConstantRange range{stages, 0, pushConstantBytes};
-    VkPipelineLayoutCreateInfo info = detail::vkStruct<VkPipelineLayoutCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO);
+    VkPipelineLayoutCreateInfo info = vkStruct<VkPipelineLayoutCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO);
     info.setLayoutCount = 1;
     info.pSetLayouts = &l.setLayout;
     info.pushConstantRangeCount = pushConstantBytes ? 1 : 0;
@@ -37,12 +38,12 @@ Result<StorageSet> createStorageSet(VulkanContext& ctx, const StorageLayout& lay
                                     std::span<const VkBuffer> buffers) {
     StorageSet s;
     const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, uint32_t(buffers.size())};
-    VkDescriptorPoolCreateInfo poolInfo = detail::vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
+    VkDescriptorPoolCreateInfo poolInfo = vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
     poolInfo.maxSets = 1;
     poolInfo.poolSizeCount = 1;
     poolInfo.pPoolSizes = &size;
     QT_VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &s.pool));
-    VkDescriptorSetAllocateInfo alloc = detail::vkStruct<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
+    VkDescriptorSetAllocateInfo alloc = vkStruct<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
     alloc.descriptorPool = s.pool;
     alloc.descriptorSetCount = 1;
     alloc.pSetLayouts = &layout.setLayout;
@@ -53,7 +54,7 @@ Result<StorageSet> createStorageSet(VulkanContext& ctx, const StorageLayout& lay
     std::vector<VkWriteDescriptorSet> writes(buffers.size());
     for (size_t i = 0; i < buffers.size(); ++i) {
         infos[i] = {buffers[i], 0, VK_WHOLE_SIZE};
-        writes[i] = detail::vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
+        writes[i] = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
         writes[i].dstSet = s.set;
         writes[i].dstBinding = uint32_t(i);
         writes[i].descriptorCount = 1;
@@ -82,8 +83,8 @@ Result<VkPipeline> createComputePipeline(VulkanContext& ctx, VkPipelineLayout la
                                          const VkSpecializationInfo* specialization) {
     Result<VkShaderModule> module = createShaderModule(ctx, spirv);
     if (!module) return module.error();
-    VkComputePipelineCreateInfo info = detail::vkStruct<VkComputePipelineCreateInfo>(VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO);
-    info.stage = detail::vkStruct<VkPipelineShaderStageCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO);
+    VkComputePipelineCreateInfo info = vkStruct<VkComputePipelineCreateInfo>(VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO);
+    info.stage = vkStruct<VkPipelineShaderStageCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO);
     info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
     info.stage.module = *module;
     info.stage.pName = "main";
@@ -129,7 +130,7 @@ Result<VkPipeline> createTessellationPipeline(VulkanContext& ctx, const Tessella
             m = *made;
             owned.push_back(m);
         }
-        VkPipelineShaderStageCreateInfo info = detail::vkStruct<VkPipelineShaderStageCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO);
+        VkPipelineShaderStageCreateInfo info = vkStruct<VkPipelineShaderStageCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO);
         info.stage = s.bit;
         info.module = m;
         info.pName = "main";
@@ -137,40 +138,40 @@ Result<VkPipeline> createTessellationPipeline(VulkanContext& ctx, const Tessella
     }
     // No vertex attributes: the vertex shader sees only gl_VertexIndex; control points are read
     // from a storage buffer (patch size limit 32 on lavapipe, 21 points would fit but 36 not).
-    VkPipelineVertexInputStateCreateInfo vertexInput = detail::vkStruct<VkPipelineVertexInputStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO);
-    VkPipelineInputAssemblyStateCreateInfo assembly = detail::vkStruct<VkPipelineInputAssemblyStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO);
+    VkPipelineVertexInputStateCreateInfo vertexInput = vkStruct<VkPipelineVertexInputStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO);
+    VkPipelineInputAssemblyStateCreateInfo assembly = vkStruct<VkPipelineInputAssemblyStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO);
     assembly.topology = d.topology;
-    VkPipelineTessellationStateCreateInfo tess = detail::vkStruct<VkPipelineTessellationStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_TESSELLATION_STATE_CREATE_INFO);
+    VkPipelineTessellationStateCreateInfo tess = vkStruct<VkPipelineTessellationStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_TESSELLATION_STATE_CREATE_INFO);
     tess.patchControlPoints = d.patchControlPoints;
-    VkPipelineViewportStateCreateInfo viewport = detail::vkStruct<VkPipelineViewportStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO);
+    VkPipelineViewportStateCreateInfo viewport = vkStruct<VkPipelineViewportStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO);
     viewport.viewportCount = 1;
     viewport.scissorCount = 1;
-    VkPipelineRasterizationStateCreateInfo raster = detail::vkStruct<VkPipelineRasterizationStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO);
+    VkPipelineRasterizationStateCreateInfo raster = vkStruct<VkPipelineRasterizationStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO);
     raster.polygonMode = d.polygonMode;
     raster.cullMode = d.cullMode;
     raster.frontFace = d.frontFace;
     raster.lineWidth = 1.0f;
-    VkPipelineMultisampleStateCreateInfo multisample = detail::vkStruct<VkPipelineMultisampleStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO);
+    VkPipelineMultisampleStateCreateInfo multisample = vkStruct<VkPipelineMultisampleStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO);
     multisample.rasterizationSamples = d.samples;
-    VkPipelineDepthStencilStateCreateInfo depth = detail::vkStruct<VkPipelineDepthStencilStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO);
+    VkPipelineDepthStencilStateCreateInfo depth = vkStruct<VkPipelineDepthStencilStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO);
     depth.depthTestEnable = d.depthTest;
     depth.depthWriteEnable = d.depthTest;
     depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
     VkPipelineColorBlendAttachmentState blendAttachment{};
     blendAttachment.colorWriteMask = 0xF;
-    VkPipelineColorBlendStateCreateInfo blend = detail::vkStruct<VkPipelineColorBlendStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO);
+    VkPipelineColorBlendStateCreateInfo blend = vkStruct<VkPipelineColorBlendStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO);
     blend.attachmentCount = 1;
     blend.pAttachments = &blendAttachment;
     const VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-    VkPipelineDynamicStateCreateInfo dynamic = detail::vkStruct<VkPipelineDynamicStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO);
+    VkPipelineDynamicStateCreateInfo dynamic = vkStruct<VkPipelineDynamicStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO);
     dynamic.dynamicStateCount = 2;
     dynamic.pDynamicStates = dynamicStates;
-    VkPipelineRenderingCreateInfo rendering = detail::vkStruct<VkPipelineRenderingCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO);
+    VkPipelineRenderingCreateInfo rendering = vkStruct<VkPipelineRenderingCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO);
     rendering.colorAttachmentCount = 1;
     rendering.pColorAttachmentFormats = &d.colorFormat;
     rendering.depthAttachmentFormat = d.depthFormat;
 
-    VkGraphicsPipelineCreateInfo info = detail::vkStruct<VkGraphicsPipelineCreateInfo>(VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO);
+    VkGraphicsPipelineCreateInfo info = vkStruct<VkGraphicsPipelineCreateInfo>(VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO);
     info.pNext = d.renderPass ? nullptr : &rendering;
     info.stageCount = uint32_t(infos.size());
     info.pStages = infos.data();

@@ -1,4 +1,4 @@
-// Instance, physical-device selection, logical device and queue (vulkan_context.h).
+// Instance, physical-device selection, logical device and queue (vk_context.h).
 //
 // Works headless: no surface extensions are requested unless the caller asks for them
 // (VulkanContextOptions::instanceExtensions / deviceExtensions / queueFamilyFilter, what a
@@ -10,7 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "vk_check.h"
+#include "quintess/vk_context.h"
 #include "vk_internal.h"
 
 namespace quintess {
@@ -32,11 +32,11 @@ std::string lower(std::string s) {
 VulkanDeviceInfo queryDevice(VkPhysicalDevice pd, uint32_t index) {
     VulkanDeviceInfo info;
     info.index = index;
-    VkPhysicalDeviceDriverProperties driver = detail::vkStruct<VkPhysicalDeviceDriverProperties>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES);
-    VkPhysicalDeviceSubgroupProperties subgroup = detail::vkStruct<VkPhysicalDeviceSubgroupProperties>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES);
-    VkPhysicalDeviceProperties2 props = detail::vkStruct<VkPhysicalDeviceProperties2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2);
-    VkPhysicalDeviceMaintenance3Properties maintenance3 = detail::vkStruct<VkPhysicalDeviceMaintenance3Properties>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES);
-    VkPhysicalDeviceMaintenance4Properties maintenance4 = detail::vkStruct<VkPhysicalDeviceMaintenance4Properties>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_4_PROPERTIES);
+    VkPhysicalDeviceDriverProperties driver = vkStruct<VkPhysicalDeviceDriverProperties>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES);
+    VkPhysicalDeviceSubgroupProperties subgroup = vkStruct<VkPhysicalDeviceSubgroupProperties>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES);
+    VkPhysicalDeviceProperties2 props = vkStruct<VkPhysicalDeviceProperties2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2);
+    VkPhysicalDeviceMaintenance3Properties maintenance3 = vkStruct<VkPhysicalDeviceMaintenance3Properties>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES);
+    VkPhysicalDeviceMaintenance4Properties maintenance4 = vkStruct<VkPhysicalDeviceMaintenance4Properties>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_4_PROPERTIES);
     VkPhysicalDeviceProperties basic{};
     vkGetPhysicalDeviceProperties(pd, &basic);
     // The *2 query with these structs needs a 1.2 device; older ones report the basics only.
@@ -176,21 +176,21 @@ Status createInstance(VulkanContext& ctx, const VulkanContextOptions& o) {
         }
     }
 
-    VkApplicationInfo app = detail::vkStruct<VkApplicationInfo>(VK_STRUCTURE_TYPE_APPLICATION_INFO);
+    VkApplicationInfo app = vkStruct<VkApplicationInfo>(VK_STRUCTURE_TYPE_APPLICATION_INFO);
     app.pApplicationName = "quintess";
     app.pEngineName = "quintess";
     app.apiVersion = kRequiredApi;
-    VkInstanceCreateInfo info = detail::vkStruct<VkInstanceCreateInfo>(VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO);
+    VkInstanceCreateInfo info = vkStruct<VkInstanceCreateInfo>(VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO);
     info.pApplicationInfo = &app;
     info.enabledLayerCount = uint32_t(layers.size());
     info.ppEnabledLayerNames = layers.data();
     info.enabledExtensionCount = uint32_t(extensions.size());
     info.ppEnabledExtensionNames = extensions.data();
     // Chained messenger: covers vkCreateInstance / vkDestroyInstance themselves.
-    VkDebugUtilsMessengerCreateInfoEXT messengerInfo = detail::debugMessengerCreateInfo(&ctx);
+    VkDebugUtilsMessengerCreateInfoEXT messengerInfo = vk::debugMessengerCreateInfo(&ctx);
     const VkValidationFeatureEnableEXT syncValidation =
         VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT;
-    VkValidationFeaturesEXT features = detail::vkStruct<VkValidationFeaturesEXT>(VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT);
+    VkValidationFeaturesEXT features = vkStruct<VkValidationFeaturesEXT>(VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT);
     if (ctx.validation) {
         info.pNext = &messengerInfo;
         if (o.synchronizationValidation) {
@@ -204,7 +204,7 @@ Status createInstance(VulkanContext& ctx, const VulkanContextOptions& o) {
         return Error{"no Vulkan driver: vkCreateInstance returned VK_ERROR_INCOMPATIBLE_DRIVER "
                      "(is an ICD installed? e.g. mesa-vulkan-drivers; check VK_DRIVER_FILES)"};
     QT_VK_CHECK(r);
-    if (ctx.validation) QT_TRY(detail::createDebugMessenger(ctx));
+    if (ctx.validation) QT_TRY(vk::createDebugMessenger(ctx));
     return {};
 }
 
@@ -283,29 +283,29 @@ Status createDevice(VulkanContext& ctx, const VulkanContextOptions& o) {
     }
     ctx.info.enabled = enabled;
 
-    VkPhysicalDeviceVulkan13Features features13 = detail::vkStruct<VkPhysicalDeviceVulkan13Features>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES);
-    VkPhysicalDeviceVulkan12Features features12 = detail::vkStruct<VkPhysicalDeviceVulkan12Features>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES);
+    VkPhysicalDeviceVulkan13Features features13 = vkStruct<VkPhysicalDeviceVulkan13Features>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES);
+    VkPhysicalDeviceVulkan12Features features12 = vkStruct<VkPhysicalDeviceVulkan12Features>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES);
     features13.pNext = &features12;
-    VkPhysicalDeviceFeatures2 query = detail::vkStruct<VkPhysicalDeviceFeatures2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2);
+    VkPhysicalDeviceFeatures2 query = vkStruct<VkPhysicalDeviceFeatures2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2);
     query.pNext = &features13;
     vkGetPhysicalDeviceFeatures2(ctx.physicalDevice, &query);
     if (!features13.dynamicRendering)
         return Error{"device '" + ctx.info.name + "' lacks the required feature dynamicRendering "
                      "(VkPhysicalDeviceVulkan13Features::dynamicRendering)"};
-    VkPhysicalDeviceVulkan13Features enable13 = detail::vkStruct<VkPhysicalDeviceVulkan13Features>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES);
+    VkPhysicalDeviceVulkan13Features enable13 = vkStruct<VkPhysicalDeviceVulkan13Features>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES);
     enable13.dynamicRendering = VK_TRUE;
     enable13.synchronization2 = features13.synchronization2;
     // Optional: lets renderers use DEPTH_ATTACHMENT_OPTIMAL layouts (core 1.2, must be enabled).
-    VkPhysicalDeviceVulkan12Features enable12 = detail::vkStruct<VkPhysicalDeviceVulkan12Features>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES);
+    VkPhysicalDeviceVulkan12Features enable12 = vkStruct<VkPhysicalDeviceVulkan12Features>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES);
     enable12.separateDepthStencilLayouts = features12.separateDepthStencilLayouts;
     enable13.pNext = &enable12;
 
     const float priority = 1.0f;
-    VkDeviceQueueCreateInfo queue = detail::vkStruct<VkDeviceQueueCreateInfo>(VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO);
+    VkDeviceQueueCreateInfo queue = vkStruct<VkDeviceQueueCreateInfo>(VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO);
     queue.queueFamilyIndex = ctx.queueFamily;
     queue.queueCount = 1;
     queue.pQueuePriorities = &priority;
-    VkDeviceCreateInfo info = detail::vkStruct<VkDeviceCreateInfo>(VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO);
+    VkDeviceCreateInfo info = vkStruct<VkDeviceCreateInfo>(VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO);
     info.pNext = &enable13;
     info.queueCreateInfoCount = 1;
     info.pQueueCreateInfos = &queue;
@@ -317,7 +317,7 @@ Status createDevice(VulkanContext& ctx, const VulkanContextOptions& o) {
     QT_VK_CHECK(vkCreateDevice(ctx.physicalDevice, &info, nullptr, &ctx.device));
     vkGetDeviceQueue(ctx.device, ctx.queueFamily, 0, &ctx.queue);
 
-    VkCommandPoolCreateInfo pool = detail::vkStruct<VkCommandPoolCreateInfo>(VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO);
+    VkCommandPoolCreateInfo pool = vkStruct<VkCommandPoolCreateInfo>(VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO);
     pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT | VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
     pool.queueFamilyIndex = ctx.queueFamily;
     QT_VK_CHECK(vkCreateCommandPool(ctx.device, &pool, nullptr, &ctx.commandPool));
@@ -348,9 +348,16 @@ VulkanContext::~VulkanContext() {
         vkDestroyDevice(device, nullptr);
     }
     if (instance) {
-        detail::destroyDebugMessenger(*this);
+        vk::destroyDebugMessenger(*this);
         vkDestroyInstance(instance, nullptr);
     }
+}
+
+VkDeviceSize deviceMemoryInUse(VulkanContext& ctx) {
+    std::lock_guard<std::mutex> lock(ctx.memoryMutex);
+    VkDeviceSize total = 0;
+    for (VkDeviceSize h : ctx.heapBytesInUse) total += h;
+    return total;
 }
 
 Result<VkDeviceSize> parseByteCount(const std::string& text) {

@@ -1,21 +1,23 @@
-// Internal: VK_CHECK for quintess. Stays on in release builds; a failing call returns an Error
-// naming the VkResult, the expression, file and line from the enclosing function (which must
-// return Status or Result<T>). Never asserts, never exits.
+// quintess — error helpers for code that calls Vulkan: QT_VK_CHECK turns a failed call into an
+// Error value, QT_TRY passes a failed Status or Result on, vkStruct makes a zeroed create-info.
+// They stay on in release builds; nothing asserts or exits.
 #pragma once
 
 #include <string>
 
+#include <vulkan/vulkan.h>
+
 #include "quintess/status.h"
-#include "quintess/vulkan_context.h"
+#include "quintess/vk_context.h"
 
-namespace quintess::detail {
+namespace quintess {
 
+/// "VK_ERROR_DEVICE_LOST from vkQueueSubmit(...) (file.cpp:42)": what QT_VK_CHECK returns;
+/// `file` is shortened to its last path component.
 inline Error vkError(VkResult result, const char* expr, const char* file, int line) {
     std::string f = file;
-    const size_t slash = f.find_last_of('/');
-    if (slash != std::string::npos) f = f.substr(slash + 1);
-    return Error{std::string(vkResultName(result)) + " from " + expr + " (" + f + ":" +
-                 std::to_string(line) + ")"};
+    if (const size_t slash = f.find_last_of('/'); slash != std::string::npos) f = f.substr(slash + 1);
+    return Error{std::string(vkResultName(result)) + " from " + expr + " (" + f + ":" + std::to_string(line) + ")"};
 }
 
 /// A zeroed Vulkan struct with its sType set (`T x{sType}` trips -Wmissing-field-initializers).
@@ -26,16 +28,18 @@ T vkStruct(VkStructureType type) {
     return value;
 }
 
-} // namespace quintess::detail
+} // namespace quintess
 
+/// Returns vkError(...) from the enclosing function (which returns Status or Result<T>) when
+/// `expr` is not VK_SUCCESS.
 #define QT_VK_CHECK(expr)                                                                          \
     do {                                                                                           \
         const VkResult qt_vk_result_ = (expr);                                                     \
         if (qt_vk_result_ != VK_SUCCESS)                                                           \
-            return ::quintess::detail::vkError(qt_vk_result_, #expr, __FILE__, __LINE__);         \
+            return ::quintess::vkError(qt_vk_result_, #expr, __FILE__, __LINE__);                 \
     } while (0)
 
-/// Propagates a failed Status / Result from the enclosing function.
+/// Returns the error of a failed Status or Result from the enclosing function.
 #define QT_TRY(expr)                                                                               \
     do {                                                                                           \
         auto&& qt_try_ = (expr);                                                                   \

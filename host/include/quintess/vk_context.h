@@ -1,0 +1,188 @@
+// quintess — the Vulkan runtime: instance, device, queue, validation.
+//
+// One VulkanContext per device. It works with no display (offscreen only) and on CPU devices
+// (Mesa lavapipe), which many samples' selection code skips. Device choice, in order:
+// VulkanContextOptions::device, else env QUINTESS_DEVICE (a device index in enumeration order,
+// or a case-insensitive substring of the device name), else the first device that has every
+// required feature, preferring discrete > integrated > virtual > CPU.
+//
+// Errors (no Vulkan driver, no matching device, a missing required feature, a failed Vulkan
+// call, device memory exhausted) come back as an Error value naming the VkResult / feature /
+// device / allocation; nothing exits.
+//
+// Device memory: every allocation quintess makes goes through allocateDeviceMemory
+// (vk_buffers.h), which checks the heap size, maxMemoryAllocationSize and an optional simulated
+// budget (VulkanContextOptions::deviceMemoryLimit, env QUINTESS_DEVICE_MEMORY_LIMIT) first and
+// names what was being allocated, how many bytes and which heap or limit when it fails.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "quintess/status.h"
+
+namespace quintess {
+
+/// "VK_ERROR_DEVICE_LOST" etc.; "VkResult(\<n\>)" for values it does not know.
+const char* vkResultName(VkResult result);
+
+/// Features quintess requires by default; their names are VkPhysicalDeviceFeatures members.
+/// tessellationShader (tessellation pipelines), vertexPipelineStoresAndAtomics (the TES writes
+/// what it evaluated into a storage buffer), fillModeNonSolid (wireframe rendering).
+inline const std::vector<std::string> kDefaultRequiredFeatures = {
+    "tessellationShader", "vertexPipelineStoresAndAtomics", "fillModeNonSolid"};
+/// Enabled when present, never required.
+inline const std::vector<std::string> kDefaultOptionalFeatures = {
+    "shaderFloat64", "geometryShader", "wideLines", "fragmentStoresAndAtomics",
+    "pipelineStatisticsQuery"};
+
+/// Options of createVulkanContext.
+struct VulkanContextOptions {
+    /// Enable VK_LAYER_KHRONOS_validation and a debug messenger that records every warning and
+    /// error of the validation layer. Also enabled by env QUINTESS_VALIDATION=1.
+    bool validation = false;
+    /// With validation: also enable synchronization validation.
+    bool synchronizationValidation = false;
+    /// Device index or name substring; empty: env QUINTESS_DEVICE, then automatic choice.
+    std::string device;
+    /// VkPhysicalDeviceFeatures member names that must be present (error otherwise).
+    std::vector<std::string> requiredFeatures = kDefaultRequiredFeatures;
+    /// VkPhysicalDeviceFeatures member names enabled when present.
+    std::vector<std::string> optionalFeatures = kDefaultOptionalFeatures;
+    /// Extra instance extensions (e.g. what glfwGetRequiredInstanceExtensions lists); a missing
+    /// one is an error naming it.
+    std::vector<std::string> instanceExtensions;
+    /// Extra device extensions (e.g. VK_KHR_swapchain); a device lacking one is unsuitable.
+    std::vector<std::string> deviceExtensions;
+    /// When set, the context's queue family must also pass this test (e.g. presentation support:
+    /// glfwGetPhysicalDevicePresentationSupport); devices with no such family are unsuitable.
+    std::function<bool(VkInstance, VkPhysicalDevice, uint32_t queueFamily)> queueFamilyFilter;
+    /// Simulated device-memory budget in bytes for everything quintess allocates through the
+    /// context (buffers, staging buffers, images; all heaps together). An allocation that would
+    /// take the total past it fails the way VK_ERROR_OUT_OF_DEVICE_MEMORY does, with an Error
+    /// naming what was being allocated, its size and the budget; the context stays usable. For
+    /// testing out-of-memory paths on a large device. 0: env QUINTESS_DEVICE_MEMORY_LIMIT (a
+    /// byte count, optionally with a K, M or G suffix for KiB, MiB, GiB), else no budget.
+    VkDeviceSize deviceMemoryLimit = 0;
+};
+
+/// What `quintess info` prints and what the evaluators need to know about the device.
+struct VulkanDeviceInfo {
+    uint32_t index = 0; ///< in vkEnumeratePhysicalDevices order (what QUINTESS_DEVICE=\<n\> picks)
+    /// VkPhysicalDeviceProperties::deviceName.
+    std::string name;
+    /// Discrete, integrated, virtual, CPU or other.
+    VkPhysicalDeviceType type = VK_PHYSICAL_DEVICE_TYPE_OTHER;
+    /// VkPhysicalDeviceProperties fields of the same names.
+    ///@{
+    uint32_t apiVersion = 0, driverVersion = 0, vendorId = 0, deviceId = 0;
+    ///@}
+    /// VkPhysicalDeviceDriverProperties driverName and driverInfo.
+    std::string driverName, driverInfo; ///< VkPhysicalDeviceDriverProperties
+    VkPhysicalDeviceFeatures supported{}; ///< everything the device offers
+    VkPhysicalDeviceFeatures enabled{};   ///< what the context enabled
+    /// VkPhysicalDeviceProperties::limits.
+    VkPhysicalDeviceLimits limits{};
+    /// VkPhysicalDeviceSubgroupProperties::subgroupSize.
+    uint32_t subgroupSize = 0;
+    /// Stages that support subgroup operations.
+    VkShaderStageFlags subgroupStages = 0;
+    bool memoryHostCoherentOnly = false; ///< every host-visible memory type is also coherent
+    /// VkPhysicalDeviceMaintenance3Properties::maxMemoryAllocationSize (0: not reported).
+    VkDeviceSize maxMemoryAllocationSize = 0;
+    /// VkPhysicalDeviceMaintenance4Properties::maxBufferSize (0: not reported).
+    VkDeviceSize maxBufferSize = 0;
+};
+
+/// One message of the validation layer (warnings and errors only).
+struct ValidationMessage {
+    /// Warning or error.
+    VkDebugUtilsMessageSeverityFlagBitsEXT severity;
+    std::string id; ///< pMessageIdName, e.g. "VUID-vkCmdDraw-None-02699"
+    /// The message text (pMessage).
+    std::string text;
+};
+
+/// The Vulkan objects quintess works with (createVulkanContext). Not copyable; the
+/// destructor waits for the device and destroys everything it created.
+struct VulkanContext {
+    /// The instance.
+    VkInstance instance = VK_NULL_HANDLE;
+    /// Debug messenger (validation only).
+    VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+    /// The chosen physical device.
+    VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
+    /// The logical device.
+    VkDevice device = VK_NULL_HANDLE;
+    uint32_t queueFamily = 0; ///< graphics + compute (+ transfer)
+    /// Queue 0 of queueFamily.
+    VkQueue queue = VK_NULL_HANDLE;
+    VkCommandPool commandPool = VK_NULL_HANDLE; ///< for one-shot submissions (submitOneShot, vk_commands.h)
+    /// The physical device's memory types and heaps.
+    VkPhysicalDeviceMemoryProperties memoryProperties{};
+    /// Properties of the chosen device and the enabled features.
+    VulkanDeviceInfo info;
+    /// Whether the validation layer is enabled.
+    bool validation = false;
+
+    /// Written by the messenger callback (any thread); read with the functions below.
+    std::mutex validationMutex;
+    /// Recorded validation messages; lock validationMutex to access.
+    std::vector<ValidationMessage> validationMessages;
+
+    /// Simulated device-memory budget in bytes (VulkanContextOptions::deviceMemoryLimit or env
+    /// QUINTESS_DEVICE_MEMORY_LIMIT); 0: none.
+    VkDeviceSize deviceMemoryLimit = 0;
+    /// Where deviceMemoryLimit came from (named in out-of-memory errors).
+    std::string deviceMemoryLimitSource;
+    /// Guards the allocation records below (allocateDeviceMemory / freeDeviceMemory).
+    std::mutex memoryMutex;
+    /// Live allocations of allocateDeviceMemory: size in bytes and memory heap index.
+    std::unordered_map<VkDeviceMemory, std::pair<VkDeviceSize, uint32_t>> memoryAllocations;
+    /// Sum of memoryAllocations per memory heap, in bytes.
+    VkDeviceSize heapBytesInUse[VK_MAX_MEMORY_HEAPS] = {};
+
+    VulkanContext() = default;
+    VulkanContext(const VulkanContext&) = delete;
+    VulkanContext& operator=(const VulkanContext&) = delete;
+    ~VulkanContext(); ///< waits for the device to be idle, then destroys everything
+};
+
+/// Creates instance, messenger, device and queue. Heap-allocated because the messenger keeps
+/// a pointer to it.
+Result<std::unique_ptr<VulkanContext>> createVulkanContext(const VulkanContextOptions& options = {});
+
+/// Every physical device the loader sees (for `quintess info --all` and error messages).
+Result<std::vector<VulkanDeviceInfo>> listVulkanDevices();
+
+/// Bytes of device memory allocated through allocateDeviceMemory on this context and not freed
+/// yet (all heaps).
+VkDeviceSize deviceMemoryInUse(VulkanContext& ctx);
+
+/// Parses a QUINTESS_DEVICE_MEMORY_LIMIT value: a byte count, optionally followed by K, M or G
+/// (KiB, MiB, GiB). Error for anything else, for 0 and for values that overflow.
+Result<VkDeviceSize> parseByteCount(const std::string& text);
+
+/// Number of validation warnings + errors recorded so far (0 when validation is off).
+size_t validationIssueCount(VulkanContext& ctx);
+/// All recorded validation messages, one per line ("" when none).
+std::string validationReport(VulkanContext& ctx);
+void clearValidationMessages(VulkanContext& ctx);
+
+/// "1.3.230" from a VK_MAKE_API_VERSION value.
+std::string apiVersionString(uint32_t version);
+const char* deviceTypeName(VkPhysicalDeviceType type);
+
+/// Looks up a VkPhysicalDeviceFeatures member by name; nullptr if there is no such feature.
+const VkBool32* findFeature(const VkPhysicalDeviceFeatures& features, const std::string& name);
+VkBool32* findFeature(VkPhysicalDeviceFeatures& features, const std::string& name);
+
+} // namespace quintess

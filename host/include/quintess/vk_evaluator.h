@@ -1,0 +1,112 @@
+// quintess — Vulkan compute evaluator for every patch type (float), OpenSubdiv EvalPatches style:
+// a patch table on the GPU (vk_patch_table.h), a coordinate buffer, and output buffer
+// descriptors (offset, length, stride, in floats) so results can go straight into a caller's
+// interleaved vertex buffer.
+//
+// Buffer layouts (std430, shaders/quintess_shared.h), besides the patch table's:
+//   coordinates      GpuPatchCoord {uint patchIndex; float u, v; uint pad;} (16 bytes)
+//   outputs          float arrays; element i at [offset + i*stride, +3)
+// Accuracy against the double CPU evaluator: positions within ~1e-7 of the bounding-box
+// diagonal, normals within ~1e-5 rad on random nets. The pipeline for a patch type and output
+// set is created by the first recordEvaluatePatches that needs it (docs/PERFORMANCE.md: rates).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "quintess/evaluate.h"
+#include "quintess/vk_patch_table.h"
+#include "quintess/vk_pipelines.h"
+
+namespace quintess {
+
+/// Uploads `count` coordinates as GpuPatchCoord (device-local). Error if a patch index is out of
+/// range for `table` (count may be 0: the buffer then holds one dummy element), or if the buffer
+/// would exceed maxStorageBufferRange or the device memory.
+Result<GpuBuffer> uploadPatchCoords(VulkanContext& ctx, const GpuPatchTable& table,
+                                    const PatchCoord* coords, size_t count);
+
+/// Where one output goes, in floats: element i is written to buffer[offset + i*stride, +length).
+/// length must be 3. A null buffer skips the output.
+struct GpuBufferDescriptor {
+    /// Destination buffer (a storage buffer); VK_NULL_HANDLE skips this output.
+    VkBuffer buffer = VK_NULL_HANDLE;
+    /// Index (in floats) of element 0.
+    uint32_t offset = 0;
+    /// Floats written per element; must be 3.
+    uint32_t length = 3;
+    /// Distance (in floats) between consecutive elements.
+    uint32_t stride = 3;
+};
+
+/// Output buffers of recordEvaluatePatches; outputs with a null buffer are skipped.
+struct GpuEvalOutputs {
+    /// Position, first partials, unit normal and second partials.
+    ///@{
+    GpuBufferDescriptor position, du, dv, normal, duu, duv, dvv;
+    ///@}
+};
+
+/// One compute pipeline specialized for a patch type and a set of outputs (GpuEvaluator).
+struct GpuEvalPipeline {
+    /// The patch type it evaluates (specialization constant QT_SPEC_PATCH_TYPE).
+    PatchType type = PatchType::QuinticTriangle;
+    /// The outputs it writes, bit i = output i of quintess_shared.h (QT_SPEC_OUTPUT_MASK).
+    uint32_t outputMask = 0;
+    /// True: evaluate_texel.comp (GpuEvaluator::texelLayout); false: evaluate.comp (layout).
+    bool texel = false;
+    /// The pipeline.
+    VkPipeline pipeline = VK_NULL_HANDLE;
+};
+
+/// The compute pipelines and a descriptor pool for the sets that recordEvaluatePatches allocates.
+struct GpuEvaluator {
+    /// Descriptor set and pipeline layout of evaluate.comp.
+    StorageLayout layout;
+    /// evaluate.comp unspecialized: the patch type and the outputs are read at run time. Not
+    /// used by recordEvaluatePatches, which binds the specialized pipelines below.
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    /// Descriptor set and pipeline layout of evaluate_texel.comp: bindings 0 and 1 uniform texel
+    /// buffers (GpuPatchTable::controlPointTexels, controlIndexTexels), the others as in layout.
+    StorageLayout texelLayout;
+    /// Pipelines specialized per patch type and output mask (CPU implementations such as
+    /// lavapipe execute every branch, so an unspecialized kernel pays for all patch types and
+    /// outputs). recordEvaluatePatches creates each on first use (lavapipe: tens of ms each).
+    std::vector<GpuEvalPipeline> specialized;
+    /// Pool of the descriptor sets of recordEvaluatePatches (maxBatches sets).
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    /// Sets allocated since the last resetGpuEvaluator.
+    uint32_t setsInUse = 0;
+    GpuBuffer dummy; ///< bound to disabled outputs (no nullDescriptor feature needed)
+};
+
+/// maxBatches: how many recordEvaluatePatches calls may be outstanding between resets.
+Result<GpuEvaluator> createGpuEvaluator(VulkanContext& ctx, uint32_t maxBatches = 64);
+void destroyGpuEvaluator(VulkanContext& ctx, GpuEvaluator& evaluator);
+
+/// Records the evaluation of `count` coordinates into `cmd` (a compute-capable command buffer
+/// in the recording state), followed by nothing: the caller adds the barrier its consumer needs
+/// (e.g. recordHostReadBarrier, or SHADER_WRITE -> VERTEX_ATTRIBUTE_READ). Allocates one
+/// descriptor set from the evaluator; free them with resetGpuEvaluator once the command
+/// buffers have completed. Reads the control points through the table's texel views where it
+/// has them, through its storage buffers otherwise; binds the pipeline specialized for the
+/// table's type and the requested outputs, creating it on first use (the evaluator is not
+/// thread-safe). No outputs or count 0: records nothing. Errors: a descriptor with length != 3,
+/// the pool exhausted, pipeline creation failing, more
+/// coordinates than one dispatch can cover (maxComputeWorkGroupCount[0] * 64).
+Status recordEvaluatePatches(VulkanContext& ctx, GpuEvaluator& evaluator, VkCommandBuffer cmd,
+                             const GpuPatchTable& table, VkBuffer coords, uint32_t count,
+                             const GpuEvalOutputs& outputs);
+Status resetGpuEvaluator(VulkanContext& ctx, GpuEvaluator& evaluator);
+
+/// Convenience (blocking): the CPU evaluator's interface on the GPU. Uploads the coordinates,
+/// evaluates, reads back and converts to double into the EvalOutputs of evaluate.h. Large counts
+/// go in batches that fit one dispatch and one storage-buffer binding; the coordinate and output
+/// buffers (16 bytes and 12 bytes per requested output per coordinate of a batch) are allocated
+/// once. Out of device memory is an Error naming the buffer and its size; the context and the
+/// evaluator stay usable. Resets the evaluator (resetGpuEvaluator) when done.
+Status evaluatePatchesGpu(VulkanContext& ctx, GpuEvaluator& evaluator, const GpuPatchTable& table,
+                          const PatchCoord* coords, size_t count, const EvalOutputs& outputs);
+
+} // namespace quintess

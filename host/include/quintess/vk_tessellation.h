@@ -1,0 +1,125 @@
+// quintess — drawing patches with the hardware tessellator: quintic triangles in the triangle
+// domain, rational BB surfaces in the quad domain, BB curves as isolines.
+//
+// The pipeline draws one "vertex" per patch (patchControlPoints = 1, vkCmdDraw(patchCount)):
+// control points are fetched from the patch table's storage buffers by gl_PrimitiveID, so the
+// 21-point quintic and 16-point BB patches never meet maxTessellationPatchSize (32 on lavapipe).
+// The evaluation stage computes position and the true geometric normal from the analytic
+// derivatives (shaders/quintess_eval.glsl, the compute evaluator's code).
+//
+// Levels: uniform, or adaptive per edge = projected length (pixels) of the edge's boundary
+// control polygon / adaptivePixels, fractional_odd_spacing, clamped to [1, 64]. Only the edge's
+// boundary control points enter an edge's level, and they are shared by the two patches of the
+// edge, so neighbours agree on the level and the surface has no cracks.
+//
+// The (u, v) <-> gl_TessCoord mapping and gl_TessLevelOuter edge order are documented in
+// shaders/quintess_tess.glsl. Descriptor set 0: binding 0 control points, 1 control indices,
+// 2 capture buffer ({uint count; uint pad[3]; GpuTessVertex v[];}); push constants
+// GpuTessParams (quintess_shared.h), stages VERTEX|TESS_CONTROL|TESS_EVALUATION|FRAGMENT.
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "quintess/vk_buffers.h"
+#include "quintess/vk_patch_table.h"
+#include "quintess/vk_pipelines.h"
+#include "quintess/vk_targets.h"
+#include "quintess_shared.h"
+
+namespace quintess {
+
+/// Options of createGpuTessellator.
+struct TessellationPipelineOptions {
+    /// Patch type the pipeline draws (one pipeline per type).
+    PatchType type = PatchType::QuinticTriangle;
+    /// Fill or wireframe (LINE needs fillModeNonSolid).
+    VkPolygonMode polygonMode = VK_POLYGON_MODE_FILL;
+    /// A renderer's own fragment stage (inputs: location 0 vec3 world position, location 1
+    /// vec3 world normal); VK_NULL_HANDLE: shaders/tess.frag (colour from the normal).
+    VkShaderModule fragmentShader = VK_NULL_HANDLE;
+    /// Dynamic rendering formats, or a caller's render pass (then the formats are ignored).
+    VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    /// Depth format for dynamic rendering.
+    VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+    /// The caller's render pass; VK_NULL_HANDLE: dynamic rendering.
+    VkRenderPass renderPass = VK_NULL_HANDLE;
+    /// Subpass of renderPass the pipeline is used in.
+    uint32_t subpass = 0;
+    /// Add the geometry capture stage (tess_capture*.geom; needs geometryShader): every
+    /// tessellated triangle / segment is appended to the primitive buffer (binding 3).
+    bool capturePrimitives = false;
+};
+
+/// A tessellation pipeline for one patch type (createGpuTessellator / destroyGpuTessellator).
+struct GpuTessellator {
+    /// Patch type it draws.
+    PatchType type = PatchType::QuinticTriangle;
+    /// Descriptor set and pipeline layout (bind sets of createTessellationSet).
+    StorageLayout layout;
+    /// The graphics pipeline.
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    /// The geometry capture stage is present.
+    bool capturePrimitives = false;
+    GpuBuffer dummyCapture; ///< bound when the caller captures nothing
+};
+
+Result<GpuTessellator> createGpuTessellator(VulkanContext& ctx, const TessellationPipelineOptions& options);
+void destroyGpuTessellator(VulkanContext& ctx, GpuTessellator& tessellator);
+
+/// Binds a patch table (and optionally a vertex capture buffer and a primitive capture buffer,
+/// each >= 16 bytes) for drawing.
+Result<StorageSet> createTessellationSet(VulkanContext& ctx, const GpuTessellator& tessellator,
+                                         const GpuPatchTable& table, VkBuffer capture = VK_NULL_HANDLE,
+                                         VkBuffer primitives = VK_NULL_HANDLE);
+
+/// Per-draw parameters of recordTessellatedDraw (sent as push constants).
+struct TessellationParams {
+    glm::mat4 viewProjection{1.0f}; ///< world -> clip (column vectors, Vulkan clip space)
+    glm::vec2 viewport{1.0f};       ///< pixels, for adaptive levels
+    float uniformLevel = 8.0f;      ///< used when adaptivePixels <= 0
+    float adaptivePixels = 0.0f;    ///< > 0: target edge length in pixels
+    uint32_t captureCapacity = 0;   ///< > 0: record up to this many TES vertices
+};
+
+/// The push constants for `params` (exposed for renderers that compose their own stages).
+gpu::GpuTessParams tessellationPushConstants(const TessellationParams& params, PatchType type);
+
+/// Records the draw into the caller's command buffer, inside its render pass / dynamic
+/// rendering, with viewport and scissor already set (dynamic state).
+void recordTessellatedDraw(VkCommandBuffer cmd, const GpuTessellator& tessellator, VkDescriptorSet set,
+                           const GpuPatchTable& table, const TessellationParams& params);
+
+/// Convenience (blocking): draws `table` into `target` and returns every vertex the evaluation
+/// stage produced (one record per TES invocation; implementations may repeat vertices).
+/// Grows the capture buffer and redraws if it overflowed. The capture buffer is bound whole, so it
+/// holds at most maxStorageBufferRange bytes: more vertices than that is an Error naming the
+/// buffer, its size and the limit, as is running out of device memory.
+Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx,
+                                                            const GpuTessellator& tessellator,
+                                                            const GpuPatchTable& table,
+                                                            const OffscreenTarget& target,
+                                                            TessellationParams params);
+
+/// A tessellated mesh: triangles (surfaces) or segments (curves), indexed, positions welded.
+struct TessellatedMesh {
+    bool lines = false;                 ///< BB curves: `indices` holds 2 per segment
+    /// Welded vertex positions.
+    std::vector<glm::dvec3> positions;
+    std::vector<glm::dvec3> normals;    ///< unit; zero for curves
+    std::vector<uint32_t> indices;      ///< 3 per triangle (or 2 per segment)
+    size_t capturedPrimitives = 0;      ///< what the geometry stage saw
+    size_t duplicatePrimitives = 0;     ///< primitives seen more than once (dropped)
+};
+
+/// Draws `table` through a capturePrimitives tessellator (blocking; uploads the table itself,
+/// drawing in batches of patches) and returns the primitive soup welded: vertices closer than
+/// `weldTolerance` (world units) become one vertex, which joins the patches along their shared
+/// edges (the levels make both sides of an edge produce the same vertices). Degenerate and
+/// repeated primitives are dropped.
+Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellator& tessellator,
+                                         const PatchTable& table, TessellationParams params,
+                                         double weldTolerance);
+
+} // namespace quintess
