@@ -39,7 +39,7 @@ if(QUINTESS_SHADER_STAGES)
   # Gives host/CMakeLists.txt a LINK_LIBRARIES entry it filters out (it reads that property of
   # every object target that goes into libquintess).
   target_link_libraries(qt_shaders PRIVATE quintess_build_flags)
-  # The same files as text (glsl_compiler.h: embeddedGlslSources), for renderers that compose
+  # The same files as text (vk_glsl_compiler.h: embeddedGlslSources), for renderers that compose
   # their own stages and compile them at run time.
   set(glsl_sources)
   foreach(f ${QUINTESS_SHADER_STAGES} ${QUINTESS_GLSL_INCLUDES})
@@ -50,6 +50,6 @@ if(QUINTESS_SHADER_STAGES)
 endif()
 
 # The GLSL sources (stages and includes) for renderers that compose their own stages offline
-# (at run time they are also available embedded: glsl_compiler.h).
+# (at run time they are also available embedded: vk_glsl_compiler.h).
 install(FILES ${QUINTESS_SHADER_STAGES} ${QUINTESS_GLSL_INCLUDES}
         DESTINATION ${CMAKE_INSTALL_DATADIR}/quintess/shaders)

@@ -1,8 +1,8 @@
 // quintess — compute evaluator, control points through the patch table's storage buffers
-// (quintess_buffers.glsl): one invocation per patch coordinate (host/src/vk/gpu_evaluator.cpp,
-// which prefers evaluate_texel.comp when the table has texel views). Specialization constants
-// QT_SPEC_PATCH_TYPE / QT_SPEC_OUTPUT_MASK (quintess_shared.h); unset, one pipeline reads the
-// patch type and the outputs from the push constants.
+// (quintess_buffers.glsl): one invocation per patch coordinate (recordEvaluatePatches,
+// vk_evaluator.h, which prefers evaluate_texel.comp when the table has texel views).
+// Specialization constants QT_SPEC_PATCH_TYPE / QT_SPEC_OUTPUT_MASK (quintess_shared.h); unset,
+// one pipeline reads the patch type and the outputs from the push constants.
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "quintess_shared.h"

@@ -2,7 +2,7 @@
 // views GpuPatchTable::controlPointTexels / controlIndexTexels; quintess_shared.h describes
 // them). The same interface and results as evaluate.comp otherwise. Why a second stage: a CPU
 // implementation fetches texels with plain vector loads, while it reads storage buffers one lane
-// at a time with bounds checks (lavapipe: about twice as fast per point with texel buffers).
+// at a time with bounds checks (docs/PERFORMANCE.md: the gain on lavapipe).
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "quintess_shared.h"

@@ -3,7 +3,7 @@
 // A stage includes quintess_shared.h and quintess_eval.glsl, defines
 //   void qtComputeFetch(uint patchType, uint patchIndex, out vec4 cp[QT_MAX_POINTS_PER_PATCH])
 // (constant indices into cp only), then includes this. One invocation per patch coordinate
-// (host/src/vk/gpu_evaluator.cpp).
+// (recordEvaluatePatches, vk_evaluator.h).
 //
 // Written for CPU implementations too (lavapipe runs an invocation per SIMD lane, both sides of
 // every branch under a mask, and every storage-buffer access as a loop over the lanes): with the

@@ -1,4 +1,5 @@
-// quintess — patch evaluation in GLSL (float): the GPU twin of host/src/common/evaluate.cpp.
+// quintess — patch evaluation in GLSL (float): the GPU twin of the CPU reference evaluator
+// (evaluate.h).
 //
 // Composable: a renderer may #include this (after quintess_shared.h) in its own stages.
 // Every patch type is evaluated as a homogeneous polynomial H(u,v) = (wx, wy, wz, w) followed by
@@ -133,24 +134,26 @@ QtHomogeneous qtEvalBBCurve(vec4 cp[QT_MAX_POINTS_PER_PATCH], float t) {
     return r;
 }
 
-// Position, derivatives (quotient rule for P = X / w) and the unit geometric normal; at a
-// degenerate point (du x dv ~ 0, e.g. a collapsed corner) the normal is the first non-zero
-// term of the expansion of du x dv along the domain diagonal, as on the CPU.
-QtSample qtEvaluate(uint patchType, vec4 cp[QT_MAX_POINTS_PER_PATCH], float u, float v) {
-    QtHomogeneous H;
-    if (patchType == QT_PATCH_QUINTIC_TRIANGLE) H = qtEvalQuinticTriangle(cp, u, v, 2);
-    else if (patchType == QT_PATCH_BB_SURFACE) H = qtEvalBBSurface(cp, u, v, 2);
-    else H = qtEvalBBCurve(cp, u);
+// Position and derivatives of P = X / w from the homogeneous H (quotient rule), up to `order`
+// (0, 1 or 2; members not computed are 0), and with `normal` (needs order 2, for the
+// degenerate-point fallback) the unit geometric normal of a surface: at a degenerate point
+// (du x dv ~ 0, e.g. a collapsed corner) the first non-zero term of the expansion of du x dv
+// along the domain diagonal, as on the CPU. Curves and normal = false: s.normal = 0.
+QtSample qtQuotient(uint patchType, QtHomogeneous H, int order, bool normal) {
     QtSample s;
+    s.du = s.dv = s.duu = s.duv = s.dvv = s.normal = vec3(0.0);
     float iw = 1.0 / H.h.w;
     s.position = H.h.xyz * iw;
-    s.du = (H.hu.xyz - s.position * H.hu.w) * iw;
-    s.dv = (H.hv.xyz - s.position * H.hv.w) * iw;
-    s.duu = (H.huu.xyz - 2.0 * s.du * H.hu.w - s.position * H.huu.w) * iw;
-    s.duv = (H.huv.xyz - s.du * H.hv.w - s.dv * H.hu.w - s.position * H.huv.w) * iw;
-    s.dvv = (H.hvv.xyz - 2.0 * s.dv * H.hv.w - s.position * H.hvv.w) * iw;
-    s.normal = vec3(0.0);
-    if (patchType != QT_PATCH_BB_CURVE) {
+    if (order >= 1) {
+        s.du = (H.hu.xyz - s.position * H.hu.w) * iw;
+        s.dv = (H.hv.xyz - s.position * H.hv.w) * iw;
+    }
+    if (order >= 2) {
+        s.duu = (H.huu.xyz - 2.0 * s.du * H.hu.w - s.position * H.huu.w) * iw;
+        s.duv = (H.huv.xyz - s.du * H.hv.w - s.dv * H.hu.w - s.position * H.huv.w) * iw;
+        s.dvv = (H.hvv.xyz - 2.0 * s.dv * H.hv.w - s.position * H.hvv.w) * iw;
+    }
+    if (normal && order >= 2 && patchType != QT_PATCH_BB_CURVE) {
         vec3 n = cross(s.du, s.dv);
         float scale = dot(s.du, s.du) + dot(s.dv, s.dv);
         if (dot(n, n) <= float(QT_DEGENERATE_NORMAL_EPS) * scale * scale)
@@ -159,6 +162,15 @@ QtSample qtEvaluate(uint patchType, vec4 cp[QT_MAX_POINTS_PER_PATCH], float u, f
         s.normal = len > 0.0 ? n / len : vec3(0.0);
     }
     return s;
+}
+
+// Position, first and second derivatives and the unit geometric normal (qtQuotient).
+QtSample qtEvaluate(uint patchType, vec4 cp[QT_MAX_POINTS_PER_PATCH], float u, float v) {
+    QtHomogeneous H;
+    if (patchType == QT_PATCH_QUINTIC_TRIANGLE) H = qtEvalQuinticTriangle(cp, u, v, 2);
+    else if (patchType == QT_PATCH_BB_SURFACE) H = qtEvalBBSurface(cp, u, v, 2);
+    else H = qtEvalBBCurve(cp, u);
+    return qtQuotient(patchType, H, 2, true);
 }
 
 // ---- Unrolled evaluation (the compute evaluator's kernels) -----------------------------------
@@ -322,36 +334,15 @@ QtHomogeneous qtEvalBBCurveUnrolled(vec4 cp[QT_MAX_POINTS_PER_PATCH], float t, i
     return r;
 }
 
-// qtEvaluate with the work chosen by `order` (as above; the normal needs order 2, for the
-// degenerate-point fallback) and `normal` (false: s.normal = 0). Members not computed are 0.
+// qtEvaluate with the work chosen by `order` (as above; the normal needs order 2) and `normal`
+// (false: s.normal = 0). Members not computed are 0.
 QtSample qtEvaluateUnrolled(uint patchType, vec4 cp[QT_MAX_POINTS_PER_PATCH], float u, float v, int order,
                             bool normal) {
     QtHomogeneous H;
     if (patchType == QT_PATCH_QUINTIC_TRIANGLE) H = qtEvalQuinticTriangleUnrolled(cp, u, v, order);
     else if (patchType == QT_PATCH_BB_SURFACE) H = qtEvalBBSurfaceUnrolled(cp, u, v, order);
     else H = qtEvalBBCurveUnrolled(cp, u, order);
-    QtSample s;
-    s.du = s.dv = s.duu = s.duv = s.dvv = s.normal = vec3(0.0);
-    float iw = 1.0 / H.h.w;
-    s.position = H.h.xyz * iw;
-    if (order >= 1) {
-        s.du = (H.hu.xyz - s.position * H.hu.w) * iw;
-        s.dv = (H.hv.xyz - s.position * H.hv.w) * iw;
-    }
-    if (order >= 2) {
-        s.duu = (H.huu.xyz - 2.0 * s.du * H.hu.w - s.position * H.huu.w) * iw;
-        s.duv = (H.huv.xyz - s.du * H.hv.w - s.dv * H.hu.w - s.position * H.huv.w) * iw;
-        s.dvv = (H.hvv.xyz - 2.0 * s.dv * H.hv.w - s.position * H.hvv.w) * iw;
-    }
-    if (normal && order >= 2 && patchType != QT_PATCH_BB_CURVE) {
-        vec3 n = cross(s.du, s.dv);
-        float scale = dot(s.du, s.du) + dot(s.dv, s.dv);
-        if (dot(n, n) <= float(QT_DEGENERATE_NORMAL_EPS) * scale * scale)
-            n = cross(s.duu, s.dv) + cross(s.du, s.duv) + cross(s.duv, s.dv) + cross(s.du, s.dvv);
-        float len = length(n);
-        s.normal = len > 0.0 ? n / len : vec3(0.0);
-    }
-    return s;
+    return qtQuotient(patchType, H, order, normal);
 }
 
 #endif // QUINTESS_EVAL_GLSL
