@@ -1,7 +1,7 @@
 # The quintess library. Each area of host/src is an object library with its own source list
 # (host/src/<area>/sources.cmake) so that its tests can be built and linked on their own; the
 # installed library `quintess` (shared) is all of them together.
-set(QUINTESS_AREAS common image bb mesh pn g1 vk render)
+set(QUINTESS_AREAS common image bb mesh pn g1 load vk render)
 set(QUINTESS_AREA_TARGETS)
 
 foreach(area ${QUINTESS_AREAS})
@@ -51,7 +51,7 @@ install(TARGETS quintess EXPORT quintessTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/quintess DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-# The GPU buffer layouts shared by C++ and GLSL (included by gpu_tessellation.h).
+# The GPU buffer layouts shared by C++ and GLSL (included by vk_tessellation.h).
 install(FILES ${PROJECT_SOURCE_DIR}/shaders/quintess_shared.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT quintessTargets NAMESPACE quintess::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quintess)

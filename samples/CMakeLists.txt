@@ -10,11 +10,7 @@ if(glfw3_FOUND)
     viewer/frame_loop.cpp
     viewer/camera.cpp
     viewer/controls.cpp
-    viewer/scene.cpp
-    viewer/vk_util.cpp
-    # Input loading shared with the CLI (mesh / BB JSON / patch file -> PatchTable).
-    ${PROJECT_SOURCE_DIR}/tools/quintess/load_patches.cpp)
-  target_include_directories(quintess-viewer PRIVATE ${PROJECT_SOURCE_DIR}/tools/quintess)
+    viewer/scene.cpp)
   target_link_libraries(quintess-viewer PRIVATE quintess glfw quintess_build_flags)
   if(TARGET CLI11::CLI11)
     target_link_libraries(quintess-viewer PRIVATE CLI11::CLI11)

@@ -4,11 +4,11 @@
 #include <algorithm>
 #include <cmath>
 
-namespace viewer {
+namespace quintess::viewer {
 namespace {
 
-quintess::RenderOptions frameOptions(const OrbitCamera& c, VkExtent2D extent) {
-    quintess::RenderOptions o;
+RenderOptions frameOptions(const OrbitCamera& c, VkExtent2D extent) {
+    RenderOptions o;
     o.width = std::max(extent.width, 1u);
     o.height = std::max(extent.height, 1u);
     o.yawDegrees = c.yawDegrees;
@@ -20,13 +20,13 @@ quintess::RenderOptions frameOptions(const OrbitCamera& c, VkExtent2D extent) {
 
 } // namespace
 
-quintess::RenderCamera cameraFor(const OrbitCamera& c, const quintess::BoundingBox& box, VkExtent2D extent) {
-    quintess::RenderOptions o = frameOptions(c, extent);
-    quintess::RenderCamera cam = quintess::frameCamera(box, o);
+RenderCamera cameraFor(const OrbitCamera& c, const BoundingBox& box, VkExtent2D extent) {
+    RenderOptions o = frameOptions(c, extent);
+    RenderCamera cam = frameCamera(box, o);
     if (c.zoom != 1.0) {
         // frameCamera's near/far planes follow the distance, so re-frame at the zoomed one.
         o.distance = glm::length(cam.eye - cam.target) * c.zoom;
-        cam = quintess::frameCamera(box, o);
+        cam = frameCamera(box, o);
     }
     cam.eye += c.pan;
     cam.target += c.pan;
@@ -38,9 +38,9 @@ void orbit(OrbitCamera& c, double dx, double dy) {
     c.pitchDegrees = std::clamp(c.pitchDegrees + 0.3 * dy, -89.0, 89.0);
 }
 
-void pan(OrbitCamera& c, const quintess::BoundingBox& box, VkExtent2D extent, double dx, double dy) {
+void pan(OrbitCamera& c, const BoundingBox& box, VkExtent2D extent, double dx, double dy) {
     if (extent.height == 0) return;
-    const quintess::RenderCamera cam = cameraFor(c, box, extent);
+    const RenderCamera cam = cameraFor(c, box, extent);
     const glm::dvec3 forward = glm::normalize(cam.target - cam.eye);
     const glm::dvec3 right = glm::normalize(glm::cross(forward, cam.up));
     const glm::dvec3 up = glm::cross(right, forward);
@@ -52,4 +52,4 @@ void pan(OrbitCamera& c, const quintess::BoundingBox& box, VkExtent2D extent, do
 
 void zoom(OrbitCamera& c, double steps) { c.zoom = std::clamp(c.zoom * std::pow(0.9, steps), 1e-3, 1e3); }
 
-} // namespace viewer
+} // namespace quintess::viewer

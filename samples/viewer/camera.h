@@ -1,5 +1,5 @@
 // The orbit camera: yaw / pitch / distance / fov about the bounding-box centre exactly as
-// `quintess render` frames its view (quintess::frameCamera, render.h), plus what only the
+// `quintess render` frames its view (frameCamera, render.h), plus what only the
 // viewer does: a zoom factor on the distance and a pan offset of eye and target in the view
 // plane. With zoom 1 and no pan the camera is frameCamera's, so a screenshot of the initial
 // view matches the headless render of the same options.
@@ -11,7 +11,7 @@
 #include "quintess/patch_table.h"
 #include "quintess/render.h"
 
-namespace viewer {
+namespace quintess::viewer {
 
 struct OrbitCamera {
     double yawDegrees = 30.0, pitchDegrees = 20.0;
@@ -22,14 +22,14 @@ struct OrbitCamera {
 };
 
 /// The render camera for a viewport of `extent` pixels.
-quintess::RenderCamera cameraFor(const OrbitCamera& camera, const quintess::BoundingBox& box, VkExtent2D extent);
+RenderCamera cameraFor(const OrbitCamera& camera, const BoundingBox& box, VkExtent2D extent);
 
 /// Mouse drag of (dx, dy) pixels: 0.3 degrees per pixel; pitch stays within +-89 degrees.
 void orbit(OrbitCamera& camera, double dx, double dy);
 /// Drag of (dx, dy) pixels: moves the view so the point under the cursor (at the target's depth)
 /// follows it.
-void pan(OrbitCamera& camera, const quintess::BoundingBox& box, VkExtent2D extent, double dx, double dy);
+void pan(OrbitCamera& camera, const BoundingBox& box, VkExtent2D extent, double dx, double dy);
 /// Wheel steps: each step towards the object brings the eye 10% closer.
 void zoom(OrbitCamera& camera, double steps);
 
-} // namespace viewer
+} // namespace quintess::viewer

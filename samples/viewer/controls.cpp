@@ -7,10 +7,9 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-namespace viewer {
+namespace quintess::viewer {
 namespace {
 
-using quintess::RenderShading;
 constexpr uint32_t kShadingCount = 8; // RenderShading::Lit .. PatchId
 
 void setShading(ViewState& s, RenderShading mode) {
@@ -86,7 +85,7 @@ std::string windowTitle(const std::string& file, uint32_t patches, const char* p
     std::string title = "quintess-viewer - ";
     if (file.empty()) return title + "drop a mesh, BB JSON or patch file - H: help";
     title += name + " - " + std::to_string(patches) + " " + patchType + " patches - " + level + " - " +
-             quintess::renderShadingName(s.shading);
+             renderShadingName(s.shading);
     if (!mapRange.empty()) title += " (" + mapRange + ")";
     if (s.wireframe) title += " + wireframe";
     if (s.controlNet) title += " + control net";
@@ -94,4 +93,4 @@ std::string windowTitle(const std::string& file, uint32_t patches, const char* p
     return title + " - " + ms + " - H: help";
 }
 
-} // namespace viewer
+} // namespace quintess::viewer

@@ -19,14 +19,14 @@
 
 #include "quintess/render.h"
 
-namespace viewer {
+namespace quintess::viewer {
 
 struct ViewState {
     float level = 0.0f;          ///< > 0: uniform level; 0: adaptive
     float lastUniform = 4.0f;    ///< what + / - / A return to from adaptive
     float adaptivePixels = 8.0f;
-    quintess::RenderShading shading = quintess::RenderShading::Lit;
-    quintess::RenderShading beforePatchId = quintess::RenderShading::Lit;
+    RenderShading shading = RenderShading::Lit;
+    RenderShading beforePatchId = RenderShading::Lit;
     bool wireframe = false, controlNet = false, meshEdges = false;
 };
 
@@ -43,4 +43,4 @@ const char* helpText();
 std::string windowTitle(const std::string& file, uint32_t patches, const char* patchType, const ViewState& state,
                         double frameMs, const std::string& mapRange = "");
 
-} // namespace viewer
+} // namespace quintess::viewer

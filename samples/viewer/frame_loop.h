@@ -17,10 +17,10 @@
 #include "quintess/image.h"
 #include "quintess/status.h"
 #include "quintess/vk_resources.h"
-#include "quintess/vulkan_context.h"
+#include "quintess/vk_context.h"
 #include "swapchain.h"
 
-namespace viewer {
+namespace quintess::viewer {
 
 constexpr uint32_t kFramesInFlight = 2;
 
@@ -34,11 +34,11 @@ struct FrameSlot {
 struct FrameLoop {
     FrameSlot slots[kFramesInFlight];
     uint32_t current = 0;
-    quintess::GpuBuffer capture; ///< host-visible copy of the last captured image
+    GpuBuffer capture; ///< host-visible copy of the last captured image
 };
 
-quintess::Status createFrameLoop(quintess::VulkanContext& ctx, FrameLoop& loop);
-void destroyFrameLoop(quintess::VulkanContext& ctx, FrameLoop& loop);
+Status createFrameLoop(VulkanContext& ctx, FrameLoop& loop);
+void destroyFrameLoop(VulkanContext& ctx, FrameLoop& loop);
 
 /// What drawFrame found out about the swapchain.
 enum class FrameOutcome {
@@ -50,9 +50,9 @@ enum class FrameOutcome {
 /// to `background`, depth cleared to 1, viewport and scissor set to the whole image). With
 /// `capture`, the finished image is also copied out and returned as RGBA8 (alpha 255) after
 /// the frame's fence: exactly the pixels handed to vkQueuePresentKHR.
-quintess::Result<FrameOutcome> drawFrame(quintess::VulkanContext& ctx, Swapchain& sc, FrameLoop& loop,
+Result<FrameOutcome> drawFrame(VulkanContext& ctx, Swapchain& sc, FrameLoop& loop,
                                          glm::vec3 background,
                                          const std::function<void(VkCommandBuffer)>& record,
-                                         quintess::Image* capture = nullptr);
+                                         Image* capture = nullptr);
 
-} // namespace viewer
+} // namespace quintess::viewer

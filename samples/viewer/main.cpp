@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,14 +24,16 @@
 #include "camera.h"
 #include "controls.h"
 #include "frame_loop.h"
-#include "load_patches.h"
 #include "quintess/image.h"
+#include "quintess/load_patches.h"
 #include "quintess/render.h"
-#include "quintess/vulkan_context.h"
+#include "quintess/vk_check.h"
+#include "quintess/vk_context.h"
 #include "scene.h"
 #include "swapchain.h"
 #include "window.h"
 
+namespace quintess::viewer {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -54,14 +57,77 @@ double median(std::vector<double> v) {
     return v[v.size() / 2];
 }
 
+bool parseSize(const std::string& text, unsigned& w, unsigned& h) {
+    char tail = 0;
+    return std::sscanf(text.c_str(), "%ux%u%c", &w, &h, &tail) == 2 && w > 0 && h > 0 && w <= 16384 && h <= 16384;
+}
+
+// ---- arguments -----------------------------------------------------------------------------
+
+/// The arguments, checked.
+struct Settings {
+    unsigned width = 0, height = 0;
+    unsigned resizeWidth = 0, resizeHeight = 0; ///< --resize-to; 0: none
+    unsigned frameLimit = 0;                    ///< 0: until the window is closed
+    ViewState view;
+    OrbitCamera initialCamera;
+};
+
+Result<Settings> checkArgs(const Args& a) {
+    Settings s;
+    if (!parseSize(a.size, s.width, s.height))
+        return Error{"--size '" + a.size + "': expected WxH with 1 <= W, H <= 16384, e.g. 800x600"};
+    if (!a.resizeTo.empty() && !parseSize(a.resizeTo, s.resizeWidth, s.resizeHeight))
+        return Error{"--resize-to '" + a.resizeTo + "': expected WxH with 1 <= W, H <= 16384"};
+    const std::optional<RenderShading> shading = parseRenderShading(a.shading);
+    if (!shading)
+        return Error{"--shading '" + a.shading + "': expected lit, normals, zebra, isophotes, mean-curvature, "
+                     "gaussian-curvature, g1-error or patch-id"};
+    if (!(a.fov > 0.0 && a.fov < 180.0)) return Error{"--fov must be in (0, 180) degrees"};
+    if (!a.screenshot.empty() && fileExtension(a.screenshot) != ".png")
+        return Error{"--screenshot '" + a.screenshot + "': the output must be a .png file"};
+    s.frameLimit = a.frames > 0 ? a.frames : (a.screenshot.empty() ? 0u : 1u);
+    s.view.shading = *shading;
+    s.view.level = a.level;
+    if (a.level > 0.0f) s.view.lastUniform = a.level;
+    s.view.adaptivePixels = a.adaptive;
+    s.view.wireframe = a.wireframe;
+    s.view.controlNet = a.controlNet;
+    s.view.meshEdges = a.meshEdges;
+    s.initialCamera.yawDegrees = a.yaw;
+    s.initialCamera.pitchDegrees = a.pitch;
+    s.initialCamera.distance = a.distance;
+    s.initialCamera.fovDegrees = a.fov;
+    return s;
+}
+
+/// --keys: scripted key presses before the first frame (letters, digits, '+', '-').
+Status queueKeys(const std::string& keys, WindowInput& in) {
+    for (char c : keys) {
+        int key = GLFW_KEY_UNKNOWN;
+        if (c >= 'a' && c <= 'z') key = GLFW_KEY_A + (c - 'a');
+        else if (c >= 'A' && c <= 'Z') key = GLFW_KEY_A + (c - 'A');
+        else if (c >= '0' && c <= '9') key = GLFW_KEY_0 + (c - '0');
+        else if (c == '+') key = GLFW_KEY_KP_ADD;
+        else if (c == '-') key = GLFW_KEY_MINUS;
+        else return Error{std::string("--keys: no key for '") + c + "' (letters, digits, + and - only)"};
+        in.keys.push_back(key);
+        in.keyMods.push_back(0);
+    }
+    return {};
+}
+
+// ---- window, device, swapchain -------------------------------------------------------------
+
 /// Everything with a Vulkan handle, destroyed in reverse order of creation by shutdown().
 struct App {
-    viewer::Window window;
-    std::unique_ptr<quintess::VulkanContext> ctx;
+    Window window;
+    std::unique_ptr<VulkanContext> ctx;
     VkSurfaceKHR surface = VK_NULL_HANDLE;
-    viewer::Swapchain swapchain;
-    viewer::FrameLoop frames;
-    viewer::Scene scene;
+    SwapchainOptions swapchainOptions;
+    Swapchain swapchain;
+    FrameLoop frames;
+    Scene scene;
 };
 
 /// Returns the number of validation messages seen before the context went away.
@@ -70,245 +136,251 @@ size_t shutdown(App& app) {
     if (app.ctx) {
         vkDeviceWaitIdle(app.ctx->device);
         app.scene.renderer.reset();
-        viewer::destroyFrameLoop(*app.ctx, app.frames);
-        viewer::destroySwapchain(*app.ctx, app.swapchain);
+        destroyFrameLoop(*app.ctx, app.frames);
+        destroySwapchain(*app.ctx, app.swapchain);
         if (app.surface) vkDestroySurfaceKHR(app.ctx->instance, app.surface, nullptr);
         app.surface = VK_NULL_HANDLE;
-        issues = quintess::validationIssueCount(*app.ctx);
-        if (issues) std::fprintf(stderr, "%s", quintess::validationReport(*app.ctx).c_str());
+        issues = validationIssueCount(*app.ctx);
+        if (issues) std::fprintf(stderr, "%s", validationReport(*app.ctx).c_str());
         app.ctx.reset(); // device idle, command pool, device, messenger, instance
     }
-    viewer::destroyWindow(app.window);
+    destroyWindow(app.window);
     return issues;
 }
 
-bool parseSize(const std::string& text, unsigned& w, unsigned& h) {
-    char tail = 0;
-    return std::sscanf(text.c_str(), "%ux%u%c", &w, &h, &tail) == 2 && w > 0 && h > 0 && w <= 16384 && h <= 16384;
+/// A context whose device can present to GLFW's windows, with the swapchain extension.
+Status createPresentingContext(App& app, bool validation) {
+    VulkanContextOptions co;
+    co.validation = validation;
+    co.instanceExtensions = requiredInstanceExtensions();
+    if (co.instanceExtensions.empty())
+        return Error{"no presentable surface: GLFW lists no Vulkan instance extensions for this platform"};
+    co.deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
+    co.queueFamilyFilter = presentationSupport;
+    Result<std::unique_ptr<VulkanContext>> ctx = createVulkanContext(co);
+    if (!ctx) return ctx.error();
+    app.ctx = std::move(*ctx);
+    return {};
 }
 
-int run(const Args& a) {
-    unsigned w = 0, h = 0, resizeW = 0, resizeH = 0;
-    if (!parseSize(a.size, w, h))
-        return fail("--size '" + a.size + "': expected WxH with 1 <= W, H <= 16384, e.g. 800x600");
-    if (!a.resizeTo.empty() && !parseSize(a.resizeTo, resizeW, resizeH))
-        return fail("--resize-to '" + a.resizeTo + "': expected WxH with 1 <= W, H <= 16384");
-    const std::optional<quintess::RenderShading> shading = quintess::parseRenderShading(a.shading);
-    if (!shading)
-        return fail("--shading '" + a.shading + "': expected lit, normals, zebra, isophotes, mean-curvature, "
-                    "gaussian-curvature, g1-error or patch-id");
-    if (!(a.fov > 0.0 && a.fov < 180.0)) return fail("--fov must be in (0, 180) degrees");
-    if (!a.screenshot.empty() && quintess::tools::fileExtension(a.screenshot) != ".png")
-        return fail("--screenshot '" + a.screenshot + "': the output must be a .png file");
-    const unsigned frameLimit = a.frames > 0 ? a.frames : (a.screenshot.empty() ? 0u : 1u);
-
-    viewer::ViewState view;
-    view.shading = *shading;
-    view.level = a.level;
-    if (a.level > 0.0f) view.lastUniform = a.level;
-    view.adaptivePixels = a.adaptive;
-    view.wireframe = a.wireframe;
-    view.controlNet = a.controlNet;
-    view.meshEdges = a.meshEdges;
-    viewer::OrbitCamera initialCamera;
-    initialCamera.yawDegrees = a.yaw;
-    initialCamera.pitchDegrees = a.pitch;
-    initialCamera.distance = a.distance;
-    initialCamera.fovDegrees = a.fov;
-    viewer::OrbitCamera camera = initialCamera;
-
-    App app;
-    if (quintess::Status s = viewer::createWindow(app.window, int(w), int(h), "quintess-viewer"); !s)
-        return fail(s.error().message);
-    auto failAndShutdown = [&](const std::string& message) {
-        shutdown(app);
-        return fail(message);
-    };
-
-    quintess::VulkanContextOptions co;
-    co.validation = a.validation;
-    co.instanceExtensions = viewer::requiredInstanceExtensions();
-    if (co.instanceExtensions.empty())
-        return failAndShutdown("no presentable surface: GLFW lists no Vulkan instance extensions for this platform");
-    co.deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
-    co.queueFamilyFilter = viewer::presentationSupport;
-    quintess::Result<std::unique_ptr<quintess::VulkanContext>> ctx = quintess::createVulkanContext(co);
-    if (!ctx) return failAndShutdown(ctx.error().message);
-    app.ctx = std::move(*ctx);
-    quintess::VulkanContext& vk = *app.ctx;
-    quintess::Result<VkSurfaceKHR> surface = viewer::createSurface(app.window, vk.instance);
-    if (!surface) return failAndShutdown(surface.error().message);
+/// Surface, swapchain and the per-frame resources of the window.
+Status createSwapchainAndFrames(App& app, const Args& a) {
+    VulkanContext& vk = *app.ctx;
+    Result<VkSurfaceKHR> surface = createSurface(app.window, vk.instance);
+    if (!surface) return surface.error();
     app.surface = *surface;
-
-    viewer::SwapchainOptions so;
-    so.extent = viewer::framebufferExtent(app.window);
-    so.vsync = !a.noVsync;
-    so.needCopy = !a.screenshot.empty();
-    if (quintess::Status s = viewer::createSwapchain(vk, app.surface, so, app.swapchain); !s)
-        return failAndShutdown(s.error().message);
-    if (quintess::Status s = viewer::createFrameLoop(vk, app.frames); !s) return failAndShutdown(s.error().message);
+    app.swapchainOptions.extent = framebufferExtent(app.window);
+    app.swapchainOptions.vsync = !a.noVsync;
+    app.swapchainOptions.needCopy = !a.screenshot.empty();
+    QT_TRY(createSwapchain(vk, app.surface, app.swapchainOptions, app.swapchain));
+    QT_TRY(createFrameLoop(vk, app.frames));
     std::printf("quintess-viewer: %s, swapchain %ux%u, %zu images, %s, format %d\n", vk.info.name.c_str(),
                 app.swapchain.extent.width, app.swapchain.extent.height, app.swapchain.images.size(),
-                viewer::presentModeName(app.swapchain.presentMode), int(app.swapchain.format));
+                presentModeName(app.swapchain.presentMode), int(app.swapchain.format));
+    return {};
+}
 
-    auto load = [&](const std::string& path) -> quintess::Status {
-        vkDeviceWaitIdle(vk.device); // the old renderer's buffers may be in flight
-        quintess::Status s = viewer::loadScene(vk, path, a.patches, app.swapchain.format, app.swapchain.depthFormat,
-                                               app.scene);
-        if (s)
-            std::printf("loaded %s: %u %s patches (%.3f s build, %.3f s renderer)\n", path.c_str(),
-                        app.scene.table.patchCount(), viewer::patchTypeName(app.scene.table.type),
-                        app.scene.loadSeconds, app.scene.rendererSeconds);
-        return s;
-    };
-    if (!a.input.empty())
-        if (quintess::Status s = load(a.input); !s) return failAndShutdown(s.error().message);
-    if (frameLimit == 0) std::printf("%s", viewer::helpText());
-    // --keys: scripted key presses before the first frame (letters, digits, '+', '-').
-    for (char c : a.keys) {
-        int key = GLFW_KEY_UNKNOWN;
-        if (c >= 'a' && c <= 'z') key = GLFW_KEY_A + (c - 'a');
-        else if (c >= 'A' && c <= 'Z') key = GLFW_KEY_A + (c - 'A');
-        else if (c >= '0' && c <= '9') key = GLFW_KEY_0 + (c - '0');
-        else if (c == '+') key = GLFW_KEY_KP_ADD;
-        else if (c == '-') key = GLFW_KEY_MINUS;
-        else return failAndShutdown(std::string("--keys: no key for '") + c + "' (letters, digits, + and - only)");
-        app.window.input.keys.push_back(key);
-        app.window.input.keyMods.push_back(0);
+/// Loads `path` into the scene, for the swapchain's formats.
+Status load(App& app, const std::string& path, const std::string& meshPatches) {
+    vkDeviceWaitIdle(app.ctx->device); // the old renderer's buffers may be in flight
+    QT_TRY(loadScene(*app.ctx, path, meshPatches, app.swapchain.format, app.swapchain.depthFormat, app.scene));
+    std::printf("loaded %s: %u %s patches (%.3f s build, %.3f s renderer)\n", path.c_str(),
+                app.scene.table.patchCount(), patchTypeName(app.scene.table.type), app.scene.loadSeconds,
+                app.scene.rendererSeconds);
+    return {};
+}
+
+/// After a resize or a stale swapchain: waits while the window is minimized, then recreates the
+/// swapchain, and the renderer too if the swapchain's format changed.
+Status recreateSwapchain(App& app, const std::string& meshPatches) {
+    VkExtent2D extent = framebufferExtent(app.window);
+    while ((extent.width == 0 || extent.height == 0) && !glfwWindowShouldClose(app.window.handle)) {
+        glfwWaitEvents(); // minimized
+        extent = framebufferExtent(app.window);
     }
+    vkDeviceWaitIdle(app.ctx->device);
+    const VkFormat rendererFormat = app.swapchain.format;
+    app.swapchainOptions.extent = extent;
+    if (Status s = createSwapchain(*app.ctx, app.surface, app.swapchainOptions, app.swapchain); !s)
+        return Error{"swapchain recreation: " + s.error().message};
+    if (app.swapchain.format != rendererFormat && app.scene.renderer) QT_TRY(load(app, app.scene.path, meshPatches));
+    return {};
+}
 
-    VkFormat rendererFormat = app.swapchain.format;
+// ---- the frame loop ------------------------------------------------------------------------
+
+/// What the loop keeps between frames.
+struct LoopState {
+    ViewState view;
+    OrbitCamera camera;
     bool stale = false;
     unsigned frameCount = 0, recreations = 0;
     std::vector<double> frameMs;
-    auto lastTitle = Clock::now() - std::chrono::seconds(1);
-    auto lastFrame = Clock::now();
-    quintess::Image shot;
+    Clock::time_point lastTitle = Clock::now() - std::chrono::seconds(1);
+    Clock::time_point lastFrame = Clock::now();
     std::string title;
+    Image shot;
+};
+
+/// Keys, mouse and dropped files since the last frame.
+void applyInput(App& app, const Settings& settings, const std::string& meshPatches, LoopState& loop) {
+    WindowInput& in = app.window.input;
+    for (size_t i = 0; i < in.keys.size(); ++i) {
+        switch (applyKey(loop.view, in.keys[i], in.keyMods[i])) {
+        case KeyAction::ResetView: loop.camera = settings.initialCamera; break;
+        case KeyAction::Help: std::printf("%s", helpText()); break;
+        case KeyAction::Quit: glfwSetWindowShouldClose(app.window.handle, GLFW_TRUE); break;
+        default: break;
+        }
+    }
+    in.keys.clear();
+    in.keyMods.clear();
+    if (in.dragX != 0.0 || in.dragY != 0.0) orbit(loop.camera, in.dragX, in.dragY);
+    if ((in.panX != 0.0 || in.panY != 0.0) && app.scene.renderer)
+        pan(loop.camera, app.scene.box, app.swapchain.extent, in.panX, in.panY);
+    if (in.scroll != 0.0) zoom(loop.camera, in.scroll);
+    in.dragX = in.dragY = in.panX = in.panY = in.scroll = 0.0;
+    for (const std::string& path : in.dropped) {
+        if (Status s = load(app, path, meshPatches); !s) std::fprintf(stderr, "quintess-viewer: %s\n", s.error().message.c_str());
+        else loop.camera = settings.initialCamera;
+    }
+    in.dropped.clear();
+}
+
+PatchDrawParams drawParams(const App& app, const LoopState& loop) {
+    PatchDrawParams draw;
+    draw.viewport = app.swapchain.extent;
+    draw.level = loop.view.level;
+    draw.adaptivePixels = loop.view.adaptivePixels;
+    draw.shading = loop.view.shading;
+    draw.wireframe = loop.view.wireframe;
+    draw.controlNet = loop.view.controlNet;
+    draw.meshEdges = loop.view.meshEdges;
+    if (app.scene.renderer) draw.camera = cameraFor(loop.camera, app.scene.box, app.swapchain.extent);
+    return draw;
+}
+
+/// "H -0.2 .. 1.5" for the curvature modes, the heat map's range for g1-error, "" otherwise.
+std::string mapRange(const Scene& scene, RenderShading shading) {
+    char text[96];
+    if (scene.renderer &&
+        (shading == RenderShading::MeanCurvature || shading == RenderShading::GaussianCurvature)) {
+        double lo = 0.0, hi = 0.0;
+        autoCurvatureRange(*scene.renderer, shading, &lo, &hi);
+        std::snprintf(text, sizeof text, "%s %.3g .. %.3g", shading == RenderShading::MeanCurvature ? "H" : "K", lo, hi);
+        return text;
+    }
+    if (shading == RenderShading::G1Error) {
+        std::snprintf(text, sizeof text, "normal jump 1e%g .. 1e%g rad", kG1ErrorLog10Min, kG1ErrorLog10Max);
+        return text;
+    }
+    return "";
+}
+
+/// Records the frame time; every 250 ms the window title shows the mean of the last 30.
+void updateTitle(App& app, LoopState& loop) {
+    const auto now = Clock::now();
+    loop.frameMs.push_back(std::chrono::duration<double, std::milli>(now - loop.lastFrame).count());
+    loop.lastFrame = now;
+    if (now - loop.lastTitle <= std::chrono::milliseconds(250)) return;
+    const size_t recent = std::min<size_t>(loop.frameMs.size(), 30);
+    double sum = 0.0;
+    for (size_t i = loop.frameMs.size() - recent; i < loop.frameMs.size(); ++i) sum += loop.frameMs[i];
+    loop.title = windowTitle(app.scene.path, app.scene.table.patchCount(), patchTypeName(app.scene.table.type),
+                             loop.view, sum / double(recent), mapRange(app.scene, loop.view.shading));
+    glfwSetWindowTitle(app.window.handle, loop.title.c_str());
+    loop.lastTitle = now;
+}
+
+/// Runs frames until the window closes or the frame limit is reached.
+Status runFrames(App& app, const Args& a, const Settings& settings, LoopState& loop) {
     while (!glfwWindowShouldClose(app.window.handle)) {
         glfwPollEvents();
-        viewer::WindowInput& in = app.window.input;
-        for (size_t i = 0; i < in.keys.size(); ++i) {
-            switch (viewer::applyKey(view, in.keys[i], in.keyMods[i])) {
-            case viewer::KeyAction::ResetView: camera = initialCamera; break;
-            case viewer::KeyAction::Help: std::printf("%s", viewer::helpText()); break;
-            case viewer::KeyAction::Quit: glfwSetWindowShouldClose(app.window.handle, GLFW_TRUE); break;
-            default: break;
-            }
-        }
-        in.keys.clear();
-        in.keyMods.clear();
-        if (in.dragX != 0.0 || in.dragY != 0.0) viewer::orbit(camera, in.dragX, in.dragY);
-        if ((in.panX != 0.0 || in.panY != 0.0) && app.scene.renderer)
-            viewer::pan(camera, app.scene.box, app.swapchain.extent, in.panX, in.panY);
-        if (in.scroll != 0.0) viewer::zoom(camera, in.scroll);
-        in.dragX = in.dragY = in.panX = in.panY = in.scroll = 0.0;
-        for (const std::string& path : in.dropped) {
-            if (quintess::Status s = load(path); !s) std::fprintf(stderr, "quintess-viewer: %s\n", s.error().message.c_str());
-            else camera = initialCamera;
-        }
-        in.dropped.clear();
-
-        if (stale || in.framebufferResized) {
-            VkExtent2D extent = viewer::framebufferExtent(app.window);
-            while ((extent.width == 0 || extent.height == 0) && !glfwWindowShouldClose(app.window.handle)) {
-                glfwWaitEvents(); // minimized
-                extent = viewer::framebufferExtent(app.window);
-            }
-            vkDeviceWaitIdle(vk.device);
-            so.extent = extent;
-            if (quintess::Status s = viewer::createSwapchain(vk, app.surface, so, app.swapchain); !s)
-                return failAndShutdown("swapchain recreation: " + s.error().message);
-            if (app.swapchain.format != rendererFormat && app.scene.renderer) {
-                if (quintess::Status s = load(app.scene.path); !s) return failAndShutdown(s.error().message);
-            }
-            rendererFormat = app.swapchain.format;
-            in.framebufferResized = false;
-            stale = false;
-            ++recreations;
+        applyInput(app, settings, a.patches, loop);
+        if (loop.stale || app.window.input.framebufferResized) {
+            QT_TRY(recreateSwapchain(app, a.patches));
+            app.window.input.framebufferResized = false;
+            loop.stale = false;
+            ++loop.recreations;
             continue;
         }
-
-        quintess::PatchDrawParams draw;
-        draw.viewport = app.swapchain.extent;
-        draw.level = view.level;
-        draw.adaptivePixels = view.adaptivePixels;
-        draw.shading = view.shading;
-        draw.wireframe = view.wireframe;
-        draw.controlNet = view.controlNet;
-        draw.meshEdges = view.meshEdges;
-        if (app.scene.renderer) draw.camera = viewer::cameraFor(camera, app.scene.box, app.swapchain.extent);
-        const bool captureThis = !a.screenshot.empty() && frameCount + 1 == frameLimit;
-        quintess::Result<viewer::FrameOutcome> outcome = viewer::drawFrame(
-            vk, app.swapchain, app.frames, glm::vec3(1.0f),
+        const PatchDrawParams draw = drawParams(app, loop);
+        const bool capture = !a.screenshot.empty() && loop.frameCount + 1 == settings.frameLimit;
+        Result<FrameOutcome> outcome = drawFrame(
+            *app.ctx, app.swapchain, app.frames, glm::vec3(1.0f),
             [&](VkCommandBuffer cmd) {
-                if (app.scene.renderer) quintess::recordPatchDraw(*app.scene.renderer, cmd, draw);
+                if (app.scene.renderer) recordPatchDraw(*app.scene.renderer, cmd, draw);
             },
-            captureThis ? &shot : nullptr);
-        if (!outcome) return failAndShutdown(outcome.error().message);
-        stale = *outcome == viewer::FrameOutcome::SwapchainStale;
-        ++frameCount;
+            capture ? &loop.shot : nullptr);
+        if (!outcome) return outcome.error();
+        loop.stale = *outcome == FrameOutcome::SwapchainStale;
+        ++loop.frameCount;
         // --resize-to: after the first frame, as a user dragging the window border would.
-        if (frameCount == 1 && resizeW) glfwSetWindowSize(app.window.handle, int(resizeW), int(resizeH));
-
-        const auto now = Clock::now();
-        frameMs.push_back(std::chrono::duration<double, std::milli>(now - lastFrame).count());
-        lastFrame = now;
-        if (now - lastTitle > std::chrono::milliseconds(250)) {
-            const size_t recent = std::min<size_t>(frameMs.size(), 30);
-            double sum = 0.0;
-            for (size_t i = frameMs.size() - recent; i < frameMs.size(); ++i) sum += frameMs[i];
-            std::string mapRange;
-            if (app.scene.renderer && (view.shading == quintess::RenderShading::MeanCurvature ||
-                                       view.shading == quintess::RenderShading::GaussianCurvature)) {
-                double lo = 0.0, hi = 0.0;
-                quintess::autoCurvatureRange(*app.scene.renderer, view.shading, &lo, &hi);
-                char text[96];
-                std::snprintf(text, sizeof text, "%s %.3g .. %.3g",
-                              view.shading == quintess::RenderShading::MeanCurvature ? "H" : "K", lo, hi);
-                mapRange = text;
-            } else if (view.shading == quintess::RenderShading::G1Error) {
-                char text[96];
-                std::snprintf(text, sizeof text, "normal jump 1e%g .. 1e%g rad", quintess::kG1ErrorLog10Min,
-                              quintess::kG1ErrorLog10Max);
-                mapRange = text;
-            }
-            title = viewer::windowTitle(app.scene.path, app.scene.table.patchCount(),
-                                        viewer::patchTypeName(app.scene.table.type), view, sum / double(recent),
-                                        mapRange);
-            glfwSetWindowTitle(app.window.handle, title.c_str());
-            lastTitle = now;
-        }
-        if (frameLimit && frameCount >= frameLimit) break;
+        if (loop.frameCount == 1 && settings.resizeWidth)
+            glfwSetWindowSize(app.window.handle, int(settings.resizeWidth), int(settings.resizeHeight));
+        updateTitle(app, loop);
+        if (settings.frameLimit && loop.frameCount >= settings.frameLimit) break;
     }
+    return {};
+}
 
-    if (!frameMs.empty()) {
+void printFrameTimes(const App& app, const LoopState& loop) {
+    if (!loop.frameMs.empty()) {
         // The first frame includes the first draw's shader work; report it apart.
-        std::vector<double> rest(frameMs.begin() + 1, frameMs.end());
+        std::vector<double> rest(loop.frameMs.begin() + 1, loop.frameMs.end());
         std::printf("%u frames: first %.2f ms, then median %.2f ms (%s); swapchain %ux%u, recreated %u times\n",
-                    frameCount, frameMs.front(), median(rest), viewer::presentModeName(app.swapchain.presentMode),
-                    app.swapchain.extent.width, app.swapchain.extent.height, recreations);
+                    loop.frameCount, loop.frameMs.front(), median(rest), presentModeName(app.swapchain.presentMode),
+                    app.swapchain.extent.width, app.swapchain.extent.height, loop.recreations);
     }
-    std::printf("title: %s\n", title.c_str());
-    const size_t issues = shutdown(app);
-    if (issues) {
+    std::printf("title: %s\n", loop.title.c_str());
+}
+
+// ---- top to bottom -------------------------------------------------------------------------
+
+int run(const Args& a) {
+    Result<Settings> settings = checkArgs(a);
+    if (!settings) return fail(settings.error().message);
+
+    App app;
+    auto failAndShutdown = [&](const Error& e) {
+        shutdown(app);
+        return fail(e.message);
+    };
+    if (Status s = createWindow(app.window, int(settings->width), int(settings->height), "quintess-viewer"); !s)
+        return failAndShutdown(s.error());
+    if (Status s = createPresentingContext(app, a.validation); !s) return failAndShutdown(s.error());
+    if (Status s = createSwapchainAndFrames(app, a); !s) return failAndShutdown(s.error());
+    if (!a.input.empty())
+        if (Status s = load(app, a.input, a.patches); !s) return failAndShutdown(s.error());
+    if (settings->frameLimit == 0) std::printf("%s", helpText());
+    if (Status s = queueKeys(a.keys, app.window.input); !s) return failAndShutdown(s.error());
+
+    LoopState loop;
+    loop.view = settings->view;
+    loop.camera = settings->initialCamera;
+    if (Status s = runFrames(app, a, *settings, loop); !s) return failAndShutdown(s.error());
+    printFrameTimes(app, loop);
+
+    if (const size_t issues = shutdown(app)) {
         std::fprintf(stderr, "quintess-viewer: the Vulkan validation layer reported %zu problem(s)%s\n", issues,
                      a.screenshot.empty() ? "" : " (no screenshot written)");
         return 3;
     }
     if (!a.screenshot.empty()) {
-        if (shot.rgba.empty()) return fail("--screenshot: the window closed before frame " + std::to_string(frameLimit));
-        if (quintess::Status s = quintess::writePng(shot, a.screenshot); !s) return fail(s.error().message);
-        std::printf("screenshot %s: %ux%u\n", a.screenshot.c_str(), shot.width, shot.height);
+        if (loop.shot.rgba.empty())
+            return fail("--screenshot: the window closed before frame " + std::to_string(settings->frameLimit));
+        if (Status s = writePng(loop.shot, a.screenshot); !s) return fail(s.error().message);
+        std::printf("screenshot %s: %ux%u\n", a.screenshot.c_str(), loop.shot.width, loop.shot.height);
     }
     std::printf("quintess-viewer: clean shutdown\n");
     return 0;
 }
 
 } // namespace
+} // namespace quintess::viewer
 
 int main(int argc, char** argv) {
-    Args a;
+    quintess::viewer::Args a;
     CLI::App app{"quintess-viewer: G1 quintic / PN / BB spline patches in a window (Vulkan tessellation)"};
     app.add_option("INPUT", a.input, "Mesh (.obj/.off/.ply, as G1 patches), BB JSON grid (.json) or patch file");
     app.add_option("--size", a.size, "Window size WxH")->capture_default_str();
@@ -339,5 +411,5 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? 0 : 2;
     }
-    return run(a);
+    return quintess::viewer::run(a);
 }

@@ -1,4 +1,4 @@
-// What the viewer shows: a patch table loaded from a file (tools/quintess/load_patches.h: mesh
+// What the viewer shows: a patch table loaded from a file (load_patches.h: mesh
 // -> G1 patches, BB JSON, patch file), its bounding box and the PatchRenderer (render.h) built
 // for the swapchain's formats.
 #pragma once
@@ -11,23 +11,23 @@
 #include "quintess/render.h"
 #include "quintess/status.h"
 
-namespace viewer {
+namespace quintess::viewer {
 
 struct Scene {
     std::string path;
-    quintess::PatchTable table;
-    quintess::BoundingBox box;
-    quintess::PatchRendererPtr renderer;
+    PatchTable table;
+    BoundingBox box;
+    PatchRendererPtr renderer;
     double loadSeconds = 0.0, rendererSeconds = 0.0;
 };
 
 /// Loads `path` (mesh patches: `meshPatches`, "g1" by default) and builds the renderer with the
 /// surface, wireframe and control-net pipelines for `colorFormat` + `depthFormat`. On error
 /// `scene` is left as it was.
-quintess::Status loadScene(quintess::VulkanContext& ctx, const std::string& path, const std::string& meshPatches,
+Status loadScene(VulkanContext& ctx, const std::string& path, const std::string& meshPatches,
                            VkFormat colorFormat, VkFormat depthFormat, Scene& scene);
 
 /// "G1 quintic triangle", "BB surface", "BB curve".
-const char* patchTypeName(quintess::PatchType type);
+const char* patchTypeName(PatchType type);
 
-} // namespace viewer
+} // namespace quintess::viewer

@@ -3,14 +3,10 @@
 
 #include <algorithm>
 
-#include "vk_util.h"
+#include "quintess/vk_check.h"
 
-namespace viewer {
+namespace quintess::viewer {
 namespace {
-
-using quintess::Error;
-using quintess::Status;
-using quintess::VulkanContext;
 
 VkSurfaceFormatKHR chooseFormat(const std::vector<VkSurfaceFormatKHR>& formats) {
     for (VkFormat want : {VK_FORMAT_B8G8R8A8_UNORM, VK_FORMAT_R8G8B8A8_UNORM})
@@ -37,7 +33,7 @@ Status createDepth(VulkanContext& ctx, Swapchain& sc) {
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    VIEWER_VK_CHECK(vkCreateImage(ctx.device, &info, nullptr, &sc.depth));
+    QT_VK_CHECK(vkCreateImage(ctx.device, &info, nullptr, &sc.depth));
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(ctx.device, sc.depth, &req);
     uint32_t type = UINT32_MAX;
@@ -49,14 +45,14 @@ Status createDepth(VulkanContext& ctx, Swapchain& sc) {
     VkMemoryAllocateInfo alloc = vkStruct<VkMemoryAllocateInfo>(VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO);
     alloc.allocationSize = req.size;
     alloc.memoryTypeIndex = type;
-    VIEWER_VK_CHECK(vkAllocateMemory(ctx.device, &alloc, nullptr, &sc.depthMemory));
-    VIEWER_VK_CHECK(vkBindImageMemory(ctx.device, sc.depth, sc.depthMemory, 0));
+    QT_VK_CHECK(vkAllocateMemory(ctx.device, &alloc, nullptr, &sc.depthMemory));
+    QT_VK_CHECK(vkBindImageMemory(ctx.device, sc.depth, sc.depthMemory, 0));
     VkImageViewCreateInfo view = vkStruct<VkImageViewCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO);
     view.image = sc.depth;
     view.viewType = VK_IMAGE_VIEW_TYPE_2D;
     view.format = sc.depthFormat;
     view.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
-    VIEWER_VK_CHECK(vkCreateImageView(ctx.device, &view, nullptr, &sc.depthView));
+    QT_VK_CHECK(vkCreateImageView(ctx.device, &view, nullptr, &sc.depthView));
     return {};
 }
 
@@ -79,20 +75,20 @@ void destroyAttachments(VulkanContext& ctx, Swapchain& sc) {
 
 Status createSwapchain(VulkanContext& ctx, VkSurfaceKHR surface, const SwapchainOptions& o, Swapchain& sc) {
     VkBool32 presentable = VK_FALSE;
-    VIEWER_VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(ctx.physicalDevice, ctx.queueFamily, surface, &presentable));
+    QT_VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(ctx.physicalDevice, ctx.queueFamily, surface, &presentable));
     if (!presentable)
         return Error{"no presentable surface: queue family " + std::to_string(ctx.queueFamily) + " of '" +
                      ctx.info.name + "' cannot present to this window"};
     VkSurfaceCapabilitiesKHR caps;
-    VIEWER_VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(ctx.physicalDevice, surface, &caps));
+    QT_VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(ctx.physicalDevice, surface, &caps));
     uint32_t n = 0;
-    VIEWER_VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(ctx.physicalDevice, surface, &n, nullptr));
+    QT_VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(ctx.physicalDevice, surface, &n, nullptr));
     std::vector<VkSurfaceFormatKHR> formats(n);
-    VIEWER_VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(ctx.physicalDevice, surface, &n, formats.data()));
+    QT_VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(ctx.physicalDevice, surface, &n, formats.data()));
     if (formats.empty()) return Error{"no presentable surface: the surface offers no formats"};
-    VIEWER_VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(ctx.physicalDevice, surface, &n, nullptr));
+    QT_VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(ctx.physicalDevice, surface, &n, nullptr));
     std::vector<VkPresentModeKHR> modes(n);
-    VIEWER_VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(ctx.physicalDevice, surface, &n, modes.data()));
+    QT_VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(ctx.physicalDevice, surface, &n, modes.data()));
 
     const VkSurfaceFormatKHR format = chooseFormat(formats);
     VkExtent2D extent = caps.currentExtent;
@@ -125,7 +121,7 @@ Status createSwapchain(VulkanContext& ctx, VkSurfaceKHR surface, const Swapchain
     info.clipped = VK_TRUE;
     info.oldSwapchain = sc.swapchain;
     VkSwapchainKHR created = VK_NULL_HANDLE;
-    VIEWER_VK_CHECK(vkCreateSwapchainKHR(ctx.device, &info, nullptr, &created));
+    QT_VK_CHECK(vkCreateSwapchainKHR(ctx.device, &info, nullptr, &created));
     // The old swapchain (retired by the create above) and its attachments go now: the caller
     // has waited for the device to be idle.
     destroySwapchain(ctx, sc);
@@ -136,9 +132,9 @@ Status createSwapchain(VulkanContext& ctx, VkSurfaceKHR surface, const Swapchain
     sc.canCopy = canCopy;
     sc.bgra = format.format == VK_FORMAT_B8G8R8A8_UNORM || format.format == VK_FORMAT_B8G8R8A8_SRGB;
 
-    VIEWER_VK_CHECK(vkGetSwapchainImagesKHR(ctx.device, sc.swapchain, &n, nullptr));
+    QT_VK_CHECK(vkGetSwapchainImagesKHR(ctx.device, sc.swapchain, &n, nullptr));
     sc.images.resize(n);
-    VIEWER_VK_CHECK(vkGetSwapchainImagesKHR(ctx.device, sc.swapchain, &n, sc.images.data()));
+    QT_VK_CHECK(vkGetSwapchainImagesKHR(ctx.device, sc.swapchain, &n, sc.images.data()));
     for (VkImage image : sc.images) {
         VkImageViewCreateInfo view = vkStruct<VkImageViewCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO);
         view.image = image;
@@ -146,11 +142,11 @@ Status createSwapchain(VulkanContext& ctx, VkSurfaceKHR surface, const Swapchain
         view.format = sc.format;
         view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
         VkImageView v = VK_NULL_HANDLE;
-        VIEWER_VK_CHECK(vkCreateImageView(ctx.device, &view, nullptr, &v));
+        QT_VK_CHECK(vkCreateImageView(ctx.device, &view, nullptr, &v));
         sc.views.push_back(v);
         VkSemaphoreCreateInfo si = vkStruct<VkSemaphoreCreateInfo>(VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO);
         VkSemaphore s = VK_NULL_HANDLE;
-        VIEWER_VK_CHECK(vkCreateSemaphore(ctx.device, &si, nullptr, &s));
+        QT_VK_CHECK(vkCreateSemaphore(ctx.device, &si, nullptr, &s));
         sc.renderFinished.push_back(s);
     }
     return createDepth(ctx, sc);
@@ -172,4 +168,4 @@ const char* presentModeName(VkPresentModeKHR mode) {
     }
 }
 
-} // namespace viewer
+} // namespace quintess::viewer

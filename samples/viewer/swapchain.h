@@ -12,9 +12,9 @@
 #include <vulkan/vulkan.h>
 
 #include "quintess/status.h"
-#include "quintess/vulkan_context.h"
+#include "quintess/vk_context.h"
 
-namespace viewer {
+namespace quintess::viewer {
 
 struct Swapchain {
     VkSwapchainKHR swapchain = VK_NULL_HANDLE;
@@ -42,10 +42,10 @@ struct SwapchainOptions {
 /// Creates `sc` for `surface`; `sc` may hold the previous swapchain, which is passed as
 /// oldSwapchain and then destroyed (with its views, semaphores and depth image). Prefers an
 /// 8-bit UNORM format (B8G8R8A8, then R8G8B8A8) so images match `quintess render` byte for byte.
-quintess::Status createSwapchain(quintess::VulkanContext& ctx, VkSurfaceKHR surface,
+Status createSwapchain(VulkanContext& ctx, VkSurfaceKHR surface,
                                  const SwapchainOptions& options, Swapchain& sc);
-void destroySwapchain(quintess::VulkanContext& ctx, Swapchain& sc);
+void destroySwapchain(VulkanContext& ctx, Swapchain& sc);
 
 const char* presentModeName(VkPresentModeKHR mode);
 
-} // namespace viewer
+} // namespace quintess::viewer

@@ -5,9 +5,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "quintess/vulkan_context.h"
+#include "quintess/vk_context.h"
 
-namespace viewer {
+namespace quintess::viewer {
 namespace {
 
 std::string g_lastGlfwError; // GLFW reports through a global callback
@@ -59,7 +59,7 @@ void onResize(GLFWwindow* w, int, int) { inputOf(w).framebufferResized = true; }
 
 } // namespace
 
-quintess::Status createWindow(Window& window, int width, int height, const std::string& title) {
+Status createWindow(Window& window, int width, int height, const std::string& title) {
     glfwSetErrorCallback(onGlfwError);
     if (!glfwInit()) {
         const char* display = std::getenv("DISPLAY");
@@ -67,18 +67,18 @@ quintess::Status createWindow(Window& window, int width, int height, const std::
         if (!display || !*display)
             why += ". There is no display (DISPLAY is unset): run on a desktop or under `xvfb-run -a`; "
                    "for images without a window use `quintess render`";
-        return quintess::Error{why};
+        return Error{why};
     }
     if (!glfwVulkanSupported()) {
         glfwTerminate();
-        return quintess::Error{"cannot open a window: GLFW found no Vulkan loader: " + g_lastGlfwError};
+        return Error{"cannot open a window: GLFW found no Vulkan loader: " + g_lastGlfwError};
     }
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
     glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
     window.handle = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
     if (!window.handle) {
         glfwTerminate();
-        return quintess::Error{"cannot open a window: glfwCreateWindow failed: " + g_lastGlfwError};
+        return Error{"cannot open a window: glfwCreateWindow failed: " + g_lastGlfwError};
     }
     glfwSetWindowUserPointer(window.handle, &window);
     glfwSetKeyCallback(window.handle, onKey);
@@ -109,12 +109,12 @@ bool presentationSupport(VkInstance instance, VkPhysicalDevice device, uint32_t 
     return glfwGetPhysicalDevicePresentationSupport(instance, device, family) == GLFW_TRUE;
 }
 
-quintess::Result<VkSurfaceKHR> createSurface(Window& window, VkInstance instance) {
+Result<VkSurfaceKHR> createSurface(Window& window, VkInstance instance) {
     VkSurfaceKHR surface = VK_NULL_HANDLE;
     const VkResult r = glfwCreateWindowSurface(instance, window.handle, nullptr, &surface);
     if (r != VK_SUCCESS)
-        return quintess::Error{std::string("no presentable surface: glfwCreateWindowSurface returned ") +
-                               quintess::vkResultName(r) + ": " + g_lastGlfwError};
+        return Error{std::string("no presentable surface: glfwCreateWindowSurface returned ") +
+                               vkResultName(r) + ": " + g_lastGlfwError};
     return surface;
 }
 
@@ -124,4 +124,4 @@ VkExtent2D framebufferExtent(const Window& window) {
     return {uint32_t(w > 0 ? w : 0), uint32_t(h > 0 ? h : 0)};
 }
 
-} // namespace viewer
+} // namespace quintess::viewer

@@ -14,7 +14,7 @@
 
 #include "quintess/status.h"
 
-namespace viewer {
+namespace quintess::viewer {
 
 /// What the callbacks saw since the frame loop last drained it.
 struct WindowInput {
@@ -37,7 +37,7 @@ struct Window {
 
 /// glfwInit + a non-OpenGL, resizable window of the given size. Errors: no display, no Vulkan
 /// loader support in GLFW, window creation failed (each with GLFW's own description).
-quintess::Status createWindow(Window& window, int width, int height, const std::string& title);
+Status createWindow(Window& window, int width, int height, const std::string& title);
 /// Destroys the window and terminates GLFW (after the surface is gone).
 void destroyWindow(Window& window);
 
@@ -46,9 +46,9 @@ std::vector<std::string> requiredInstanceExtensions();
 /// Whether `family` of `device` can present to this platform's windows (no surface needed).
 bool presentationSupport(VkInstance instance, VkPhysicalDevice device, uint32_t family);
 
-quintess::Result<VkSurfaceKHR> createSurface(Window& window, VkInstance instance);
+Result<VkSurfaceKHR> createSurface(Window& window, VkInstance instance);
 
 /// Framebuffer size in pixels (0 x 0 while minimized).
 VkExtent2D framebufferExtent(const Window& window);
 
-} // namespace viewer
+} // namespace quintess::viewer

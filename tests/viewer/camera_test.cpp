@@ -16,7 +16,7 @@ quintess::BoundingBox unitBox() {
 }
 
 TEST(ViewerCamera, InitialViewIsFrameCamera) {
-    viewer::OrbitCamera c;
+    quintess::viewer::OrbitCamera c;
     c.yawDegrees = 40.0;
     c.pitchDegrees = 25.0;
     c.fovDegrees = 50.0;
@@ -26,7 +26,7 @@ TEST(ViewerCamera, InitialViewIsFrameCamera) {
     o.yawDegrees = 40.0;
     o.pitchDegrees = 25.0;
     o.fovDegrees = 50.0;
-    const quintess::RenderCamera a = viewer::cameraFor(c, unitBox(), {320, 240});
+    const quintess::RenderCamera a = quintess::viewer::cameraFor(c, unitBox(), {320, 240});
     const quintess::RenderCamera b = quintess::frameCamera(unitBox(), o);
     EXPECT_EQ(a.eye, b.eye);
     EXPECT_EQ(a.target, b.target);
@@ -37,10 +37,10 @@ TEST(ViewerCamera, InitialViewIsFrameCamera) {
 }
 
 TEST(ViewerCamera, ZoomScalesTheEyeDistanceAndKeepsTheDepthRangeAroundTheObject) {
-    viewer::OrbitCamera c;
-    const quintess::RenderCamera before = viewer::cameraFor(c, unitBox(), {400, 300});
-    viewer::zoom(c, 2.0); // two wheel steps towards the object: 0.9^2
-    const quintess::RenderCamera after = viewer::cameraFor(c, unitBox(), {400, 300});
+    quintess::viewer::OrbitCamera c;
+    const quintess::RenderCamera before = quintess::viewer::cameraFor(c, unitBox(), {400, 300});
+    quintess::viewer::zoom(c, 2.0); // two wheel steps towards the object: 0.9^2
+    const quintess::RenderCamera after = quintess::viewer::cameraFor(c, unitBox(), {400, 300});
     EXPECT_NEAR(glm::length(after.eye - after.target), 0.81 * glm::length(before.eye - before.target), 1e-12);
     EXPECT_EQ(after.target, before.target);
     const double radius = 0.5 * unitBox().diagonal();
@@ -50,11 +50,11 @@ TEST(ViewerCamera, ZoomScalesTheEyeDistanceAndKeepsTheDepthRangeAroundTheObject)
 }
 
 TEST(ViewerCamera, PanMovesEyeAndTargetInTheViewPlaneByPixelsAtTargetDepth) {
-    viewer::OrbitCamera c;
+    quintess::viewer::OrbitCamera c;
     const VkExtent2D extent{400, 300};
-    const quintess::RenderCamera before = viewer::cameraFor(c, unitBox(), extent);
-    viewer::pan(c, unitBox(), extent, 30.0, 0.0); // drag 30 px to the right
-    const quintess::RenderCamera after = viewer::cameraFor(c, unitBox(), extent);
+    const quintess::RenderCamera before = quintess::viewer::cameraFor(c, unitBox(), extent);
+    quintess::viewer::pan(c, unitBox(), extent, 30.0, 0.0); // drag 30 px to the right
+    const quintess::RenderCamera after = quintess::viewer::cameraFor(c, unitBox(), extent);
     const glm::dvec3 shift = after.target - before.target;
     EXPECT_NEAR(glm::length((after.eye - before.eye) - shift), 0.0, 1e-12);
     const glm::dvec3 forward = glm::normalize(before.target - before.eye);
@@ -66,13 +66,13 @@ TEST(ViewerCamera, PanMovesEyeAndTargetInTheViewPlaneByPixelsAtTargetDepth) {
 }
 
 TEST(ViewerCamera, OrbitTurnsThreeTenthsOfADegreePerPixelAndClampsPitch) {
-    viewer::OrbitCamera c;
-    viewer::orbit(c, 100.0, 50.0);
+    quintess::viewer::OrbitCamera c;
+    quintess::viewer::orbit(c, 100.0, 50.0);
     EXPECT_DOUBLE_EQ(c.yawDegrees, 0.0);   // 30 - 0.3 * 100
     EXPECT_DOUBLE_EQ(c.pitchDegrees, 35.0); // 20 + 0.3 * 50
-    viewer::orbit(c, 0.0, 1000.0);
+    quintess::viewer::orbit(c, 0.0, 1000.0);
     EXPECT_DOUBLE_EQ(c.pitchDegrees, 89.0);
-    viewer::orbit(c, 0.0, -5000.0);
+    quintess::viewer::orbit(c, 0.0, -5000.0);
     EXPECT_DOUBLE_EQ(c.pitchDegrees, -89.0);
 }
 

@@ -16,7 +16,7 @@
 
 
 #include "commands.h"
-#include "load_patches.h"
+#include "quintess/load_patches.h"
 #include "quintess/render.h"
 
 namespace quintess::cli {
@@ -68,7 +68,7 @@ Result<glm::vec3> parseBackground(const std::string& text) {
     return c;
 }
 
-Result<PatchTable> loadInput(const RenderArgs& a) { return tools::loadPatches(a.input, a.patches); }
+Result<PatchTable> loadInput(const RenderArgs& a) { return loadPatches(a.input, a.patches); }
 
 int runRender(const RenderArgs& a, bool patchesGiven) {
     RenderOptions o;
@@ -106,8 +106,8 @@ int runRender(const RenderArgs& a, bool patchesGiven) {
     o.controlNet = a.controlNet;
     o.meshEdges = a.meshEdges;
     o.legend = !a.noLegend;
-    if (tools::fileExtension(a.output) != ".png") return fail("render", "-o '" + a.output + "': the output must be a .png file");
-    const std::string ext = tools::fileExtension(a.input);
+    if (fileExtension(a.output) != ".png") return fail("render", "-o '" + a.output + "': the output must be a .png file");
+    const std::string ext = fileExtension(a.input);
     if (patchesGiven && ext != ".obj" && ext != ".off" && ext != ".ply")
         return fail("render", "--patches applies to mesh inputs (.obj, .off, .ply) only");
 

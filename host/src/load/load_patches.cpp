@@ -1,5 +1,5 @@
-// See load_patches.h.
-#include "load_patches.h"
+// Loading any input as a patch table (load_patches.h).
+#include "quintess/load_patches.h"
 
 #include <cctype>
 #include <utility>
@@ -10,9 +10,8 @@
 #include "quintess/mesh.h"
 #include "quintess/mesh_topology.h"
 #include "quintess/pn_triangles.h"
-#include "quintess/render.h"
 
-namespace quintess::tools {
+namespace quintess {
 namespace {
 
 Result<PatchTable> patchesFromMesh(const std::string& path, const std::string& kind) {
@@ -61,4 +60,4 @@ Result<PatchTable> loadPatches(const std::string& path, const std::string& meshP
     return readPatchFile(path);
 }
 
-} // namespace quintess::tools
+} // namespace quintess
