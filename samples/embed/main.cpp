@@ -2,9 +2,9 @@
 // renderer, top to bottom, with nothing hidden in helpers that a real renderer would own.
 //
 //   1. load a triangle mesh and build its G1 quintic patches (CPU, once)
-//   2. upload the patch table to the GPU (storage buffers, gpu_evaluator.h)
+//   2. upload the patch table to the GPU (storage buffers, vk_patch_table.h)
 //   3. create the renderer's OWN render pass and framebuffer
-//   4. compile the renderer's OWN fragment shader from GLSL at run time (glsl_compiler.h)
+//   4. compile the renderer's OWN fragment shader from GLSL at run time (vk_glsl_compiler.h)
 //   5. create the tessellation pipeline with that fragment module, inside that render pass
 //   6. record the tessellated draw into the renderer's OWN command buffer and submit it
 //   7. read the image back and write a PNG
@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,21 +29,22 @@
 
 #include "quintess/evaluate.h"
 #include "quintess/g1_quintic.h"
-#include "quintess/glsl_compiler.h"
-#include "quintess/gpu_evaluator.h"
-#include "quintess/gpu_tessellation.h"
 #include "quintess/image.h"
 #include "quintess/mesh.h"
-#include "quintess/vk_resources.h"
-#include "quintess/vulkan_context.h"
+#include "quintess/vk_context.h"
+#include "quintess/vk_evaluator.h"
+#include "quintess/vk_glsl_compiler.h"
+#include "quintess/vk_patch_table.h"
+#include "quintess/vk_shaders.h"
+#include "quintess/vk_targets.h"
+#include "quintess/vk_tessellation.h"
 
-using namespace quintess;
-
+namespace quintess::embed {
 namespace {
 
 // The renderer's own fragment stage. The tessellation stages hand it the world-space position
 // (location 0) and the true geometric normal (location 1) computed from the patch's analytic
-// derivatives (gpu_tessellation.h). Here: two-sided Lambert shading from a light direction the
+// derivatives (vk_tessellation.h). Here: two-sided Lambert shading from a light direction the
 // host injects as a #define, so the shader is genuinely composed at run time.
 const char* kFragmentShader = R"(#version 450
 layout(location = 0) in vec3 qtWorldPosition;
@@ -59,79 +61,60 @@ void main() {
 // The clear colour; --min-pixels counts the pixels of the PNG that differ from it.
 constexpr float kClear[4] = {0.08f, 0.08f, 0.12f, 1.0f};
 
+struct Args {
+    std::string meshPath, pngPath;
+    uint32_t size = 256;
+    bool validation = false;
+    long minPixels = -1;
+};
+
 int fail(const std::string& what, const std::string& message) {
     std::fprintf(stderr, "quintess-embed-sample: %s: %s\n", what.c_str(), message.c_str());
     return 1;
 }
 
-bool check(VkResult r, const char* what) {
-    if (r == VK_SUCCESS) return true;
-    std::fprintf(stderr, "quintess-embed-sample: %s failed (VkResult %d)\n", what, int(r));
-    return false;
+// The renderer's own error check (a real renderer has one already).
+Status check(VkResult r, const char* what) {
+    if (r == VK_SUCCESS) return {};
+    return Error{std::string(what) + " failed (VkResult " + std::to_string(int(r)) + ")"};
 }
 
-} // namespace
-
-int main(int argc, char** argv) {
-    // ---- command line -------------------------------------------------------------------------
-    std::string meshPath, pngPath;
-    uint32_t size = 256;
-    bool validation = false;
-    long minPixels = -1;
+// ---- command line -------------------------------------------------------------------------------
+// Returns 0 when `args` is complete, else the exit code (2).
+int parseArgs(int argc, char** argv, Args& args) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--size" && i + 1 < argc) size = uint32_t(std::strtoul(argv[++i], nullptr, 10));
-        else if (a == "--validation") validation = true;
-        else if (a == "--min-pixels" && i + 1 < argc) minPixels = std::strtol(argv[++i], nullptr, 10);
-        else if (!a.empty() && a[0] != '-' && meshPath.empty()) meshPath = a;
-        else if (!a.empty() && a[0] != '-' && pngPath.empty()) pngPath = a;
+        if (a == "--size" && i + 1 < argc) args.size = uint32_t(std::strtoul(argv[++i], nullptr, 10));
+        else if (a == "--validation") args.validation = true;
+        else if (a == "--min-pixels" && i + 1 < argc) args.minPixels = std::strtol(argv[++i], nullptr, 10);
+        else if (!a.empty() && a[0] != '-' && args.meshPath.empty()) args.meshPath = a;
+        else if (!a.empty() && a[0] != '-' && args.pngPath.empty()) args.pngPath = a;
         else {
             std::fprintf(stderr, "quintess-embed-sample: unknown argument '%s'\n", a.c_str());
             return 2;
         }
     }
-    if (meshPath.empty() || pngPath.empty() || size < 16 || size > 4096) {
+    if (args.meshPath.empty() || args.pngPath.empty() || args.size < 16 || args.size > 4096) {
         std::fprintf(stderr, "usage: quintess-embed-sample MESH OUT.png [--size N (16..4096)] [--validation] "
                              "[--min-pixels N]\n");
         return 2;
     }
+    return 0;
+}
 
-    // ---- 1. mesh -> G1 quintic patches (CPU) ---------------------------------------------------
-    // One 21-point quintic triangle per mesh triangle, G1 across interior edges. A renderer does
-    // this once at load time (or loads a patch file written by `quintess g1`).
-    Result<TriangleMesh> mesh = readMesh(meshPath);
-    if (!mesh) return fail("reading mesh", mesh.error().message);
-    Result<PatchTable> patches = buildG1Patches(*mesh);
-    if (!patches) return fail("building G1 patches", patches.error().message);
-    std::printf("mesh %s: %zu triangles -> %u quintic patches\n", meshPath.c_str(), mesh->triangles.size(),
-                patches->patchCount());
+// ---- 3. the renderer's own render pass and framebuffer ----------------------------------------
+// The images come from a small quintess helper (colour R8G8B8A8 + depth D32, already in
+// attachment layouts); a renderer would use its swapchain or G-buffer images instead. The render
+// pass and framebuffer are ours: quintess only needs the render pass handle to build a compatible
+// pipeline.
+struct OwnPass {
+    VkRenderPass renderPass = VK_NULL_HANDLE;
+    VkFramebuffer framebuffer = VK_NULL_HANDLE;
+};
 
-    // ---- Vulkan context --------------------------------------------------------------------------
-    // A real renderer has its own instance and device; quintess only needs a VulkanContext that
-    // names them (device, queue, command pool, memory properties). Here the library creates it.
-    VulkanContextOptions contextOptions;
-    contextOptions.validation = validation;
-    contextOptions.synchronizationValidation = validation;
-    Result<std::unique_ptr<VulkanContext>> created = createVulkanContext(contextOptions);
-    if (!created) return fail("creating the Vulkan context", created.error().message);
-    VulkanContext& ctx = **created;
-    std::printf("device: %s, validation %s\n", ctx.info.name.c_str(), ctx.validation ? "on" : "off");
-
-    // ---- 2. patch table -> GPU -----------------------------------------------------------------
-    // Control points (vec4, homogeneous) and per-patch control indices in two storage buffers.
-    // The same GpuPatchTable feeds both the tessellation pipeline and the compute evaluator.
-    Result<GpuPatchTable> gpuPatches = uploadPatchTable(ctx, *patches);
-    if (!gpuPatches) return fail("uploading the patch table", gpuPatches.error().message);
-
-    // ---- 3. the renderer's own render pass and framebuffer ----------------------------------
-    // The images come from a small quintess helper (colour R8G8B8A8 + depth D32, already in
-    // attachment layouts); a renderer would use its swapchain or G-buffer images instead. The
-    // render pass and framebuffer are ours: quintess only needs the render pass handle to build
-    // a compatible pipeline.
-    Result<OffscreenTarget> target = createOffscreenTarget(ctx, size, size);
-    if (!target) return fail("creating the render target", target.error().message);
+Status createOwnPass(VulkanContext& ctx, const OffscreenTarget& target, OwnPass& pass) {
     VkAttachmentDescription attachments[2] = {};
-    attachments[0].format = target->colorFormat;
+    attachments[0].format = target.colorFormat;
     attachments[0].samples = VK_SAMPLE_COUNT_1_BIT;
     attachments[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
@@ -140,7 +123,7 @@ int main(int argc, char** argv) {
     // The target keeps its images in these layouts between passes (and readbackColor expects it).
     attachments[0].initialLayout = attachments[0].finalLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     attachments[1] = attachments[0];
-    attachments[1].format = target->depthFormat;
+    attachments[1].format = target.depthFormat;
     attachments[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
     attachments[1].initialLayout = attachments[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
     const VkAttachmentReference colorRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
@@ -156,46 +139,35 @@ int main(int argc, char** argv) {
     renderPassInfo.pAttachments = attachments;
     renderPassInfo.subpassCount = 1;
     renderPassInfo.pSubpasses = &subpass;
-    VkRenderPass renderPass = VK_NULL_HANDLE;
-    if (!check(vkCreateRenderPass(ctx.device, &renderPassInfo, nullptr, &renderPass), "vkCreateRenderPass")) return 1;
-    const VkImageView views[2] = {target->colorView, target->depthView};
+    if (Status s = check(vkCreateRenderPass(ctx.device, &renderPassInfo, nullptr, &pass.renderPass),
+                         "vkCreateRenderPass");
+        !s)
+        return s;
+    const VkImageView views[2] = {target.colorView, target.depthView};
     VkFramebufferCreateInfo framebufferInfo{};
     framebufferInfo.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
-    framebufferInfo.renderPass = renderPass;
+    framebufferInfo.renderPass = pass.renderPass;
     framebufferInfo.attachmentCount = 2;
     framebufferInfo.pAttachments = views;
-    framebufferInfo.width = framebufferInfo.height = size;
+    framebufferInfo.width = target.extent.width;
+    framebufferInfo.height = target.extent.height;
     framebufferInfo.layers = 1;
-    VkFramebuffer framebuffer = VK_NULL_HANDLE;
-    if (!check(vkCreateFramebuffer(ctx.device, &framebufferInfo, nullptr, &framebuffer), "vkCreateFramebuffer"))
-        return 1;
+    return check(vkCreateFramebuffer(ctx.device, &framebufferInfo, nullptr, &pass.framebuffer), "vkCreateFramebuffer");
+}
 
-    // ---- 4. the renderer's own fragment shader, compiled from GLSL at run time -------------------
-    // compileGlsl wraps glslang's library; errors come back as "renderer.frag:LINE: message".
+// ---- 4. the renderer's own fragment shader, compiled from GLSL at run time ---------------------
+// compileGlsl wraps glslang's library; errors come back as "renderer.frag:LINE: message".
+Result<VkShaderModule> compileOwnFragmentShader(VulkanContext& ctx) {
     GlslCompileOptions compileOptions;
     compileOptions.defines.push_back({"LIGHT_DIR", "vec3(0.4, 0.5, 0.77)"});
     Result<std::vector<uint32_t>> spirv =
         compileGlsl(ShaderStage::Fragment, kFragmentShader, "renderer.frag", compileOptions);
-    if (!spirv) return fail("compiling the fragment shader", spirv.error().message);
-    Result<VkShaderModule> fragment = createShaderModule(ctx, *spirv);
-    if (!fragment) return fail("creating the fragment module", fragment.error().message);
+    if (!spirv) return spirv.error();
+    return createShaderModule(ctx, *spirv);
+}
 
-    // ---- 5. the tessellation pipeline with our fragment stage, in our render pass -------------
-    // quintess supplies the vertex / tessellation control / evaluation stages (one "vertex" per
-    // patch; control points fetched from the storage buffers by gl_PrimitiveID).
-    TessellationPipelineOptions pipelineOptions;
-    pipelineOptions.type = PatchType::QuinticTriangle;
-    pipelineOptions.fragmentShader = *fragment;
-    pipelineOptions.renderPass = renderPass;
-    pipelineOptions.subpass = 0;
-    Result<GpuTessellator> tessellator = createGpuTessellator(ctx, pipelineOptions);
-    if (!tessellator) return fail("creating the tessellation pipeline", tessellator.error().message);
-    // Descriptor set 0: the patch table's buffers (no capture buffer: we only draw).
-    Result<StorageSet> patchSet = createTessellationSet(ctx, *tessellator, *gpuPatches);
-    if (!patchSet) return fail("creating the descriptor set", patchSet.error().message);
-
-    // Camera: look at the patches' bounding box from a fixed direction, far enough to see it all.
-    const BoundingBox box = boundingBox(*patches);
+// Camera: look at the patches' bounding box from a fixed direction, far enough to see it all.
+TessellationParams frameTheBox(const BoundingBox& box, uint32_t size) {
     const glm::dvec3 center = 0.5 * (box.min + box.max);
     const double radius = 0.5 * box.diagonal();
     const double distance = radius / std::sin(glm::radians(20.0)); // fits a 40-degree field of view
@@ -206,125 +178,222 @@ int main(int argc, char** argv) {
     params.viewProjection = glm::mat4(projection * glm::lookAtRH(eye, center, glm::dvec3(0, 0, 1)));
     params.viewport = {float(size), float(size)};
     params.adaptivePixels = 4.0f; // adaptive, crack-free levels: edges of about 4 pixels
+    return params;
+}
 
-    // ---- 6. record into our own command buffer and submit ----------------------------------------
-    // recordTessellatedDraw binds the pipeline and set, pushes the constants and draws; it needs
-    // an active render pass with viewport and scissor set (dynamic state) — the rest is ours.
+// ---- 6. record into our own command buffer and submit -----------------------------------------
+// recordTessellatedDraw binds the pipeline and set, pushes the constants and draws; it needs an
+// active render pass with viewport and scissor set (dynamic state) — the rest is ours.
+struct OwnCommands {
+    VkCommandPool pool = VK_NULL_HANDLE;
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    VkFence fence = VK_NULL_HANDLE;
+};
+
+Status createOwnCommands(VulkanContext& ctx, OwnCommands& own) {
     VkCommandPoolCreateInfo poolInfo{};
     poolInfo.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO;
     poolInfo.queueFamilyIndex = ctx.queueFamily;
-    VkCommandPool commandPool = VK_NULL_HANDLE;
-    if (!check(vkCreateCommandPool(ctx.device, &poolInfo, nullptr, &commandPool), "vkCreateCommandPool")) return 1;
+    if (Status s = check(vkCreateCommandPool(ctx.device, &poolInfo, nullptr, &own.pool), "vkCreateCommandPool"); !s)
+        return s;
     VkCommandBufferAllocateInfo allocInfo{};
     allocInfo.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
-    allocInfo.commandPool = commandPool;
+    allocInfo.commandPool = own.pool;
     allocInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
     allocInfo.commandBufferCount = 1;
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    if (!check(vkAllocateCommandBuffers(ctx.device, &allocInfo, &cmd), "vkAllocateCommandBuffers")) return 1;
+    if (Status s = check(vkAllocateCommandBuffers(ctx.device, &allocInfo, &own.cmd), "vkAllocateCommandBuffers"); !s)
+        return s;
+    VkFenceCreateInfo fenceInfo{};
+    fenceInfo.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
+    return check(vkCreateFence(ctx.device, &fenceInfo, nullptr, &own.fence), "vkCreateFence");
+}
+
+Status drawAndWait(VulkanContext& ctx, const OwnCommands& own, const OwnPass& pass, VkExtent2D extent,
+                   const GpuTessellator& tessellator, VkDescriptorSet patchSet, const GpuPatchTable& patches,
+                   const TessellationParams& params) {
     VkCommandBufferBeginInfo beginInfo{};
     beginInfo.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
     beginInfo.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    if (!check(vkBeginCommandBuffer(cmd, &beginInfo), "vkBeginCommandBuffer")) return 1;
+    if (Status s = check(vkBeginCommandBuffer(own.cmd, &beginInfo), "vkBeginCommandBuffer"); !s) return s;
     VkClearValue clears[2] = {};
     std::memcpy(clears[0].color.float32, kClear, sizeof(kClear));
     clears[1].depthStencil = {1.0f, 0};
     VkRenderPassBeginInfo passBegin{};
     passBegin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
-    passBegin.renderPass = renderPass;
-    passBegin.framebuffer = framebuffer;
-    passBegin.renderArea = {{0, 0}, {size, size}};
+    passBegin.renderPass = pass.renderPass;
+    passBegin.framebuffer = pass.framebuffer;
+    passBegin.renderArea = {{0, 0}, extent};
     passBegin.clearValueCount = 2;
     passBegin.pClearValues = clears;
-    vkCmdBeginRenderPass(cmd, &passBegin, VK_SUBPASS_CONTENTS_INLINE);
-    const VkViewport viewport{0.0f, 0.0f, float(size), float(size), 0.0f, 1.0f};
-    const VkRect2D scissor{{0, 0}, {size, size}};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    vkCmdBeginRenderPass(own.cmd, &passBegin, VK_SUBPASS_CONTENTS_INLINE);
+    const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, extent};
+    vkCmdSetViewport(own.cmd, 0, 1, &viewport);
+    vkCmdSetScissor(own.cmd, 0, 1, &scissor);
     // (A renderer would draw its other objects here, in the same pass.)
-    recordTessellatedDraw(cmd, *tessellator, patchSet->set, *gpuPatches, params);
-    vkCmdEndRenderPass(cmd);
-    if (!check(vkEndCommandBuffer(cmd), "vkEndCommandBuffer")) return 1;
-    VkFenceCreateInfo fenceInfo{};
-    fenceInfo.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
-    VkFence fence = VK_NULL_HANDLE;
-    if (!check(vkCreateFence(ctx.device, &fenceInfo, nullptr, &fence), "vkCreateFence")) return 1;
+    recordTessellatedDraw(own.cmd, tessellator, patchSet, patches, params);
+    vkCmdEndRenderPass(own.cmd);
+    if (Status s = check(vkEndCommandBuffer(own.cmd), "vkEndCommandBuffer"); !s) return s;
     VkSubmitInfo submit{};
     submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
     submit.commandBufferCount = 1;
-    submit.pCommandBuffers = &cmd;
-    if (!check(vkQueueSubmit(ctx.queue, 1, &submit, fence), "vkQueueSubmit")) return 1;
-    if (!check(vkWaitForFences(ctx.device, 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences")) return 1;
+    submit.pCommandBuffers = &own.cmd;
+    if (Status s = check(vkQueueSubmit(ctx.queue, 1, &submit, own.fence), "vkQueueSubmit"); !s) return s;
+    return check(vkWaitForFences(ctx.device, 1, &own.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+}
 
-    // ---- 7. read back and write the PNG ------------------------------------------------------
-    // readbackColor records its own layout transition + copy after our (completed) submission.
-    Result<std::vector<uint8_t>> pixels = readbackColor(ctx, *target);
-    if (!pixels) return fail("reading the image back", pixels.error().message);
+// ---- 7. read back and write the PNG -----------------------------------------------------------
+// readbackColor records its own layout transition + copy after our (completed) submission.
+Status writeImage(VulkanContext& ctx, const OffscreenTarget& target, const std::string& path) {
+    Result<std::vector<uint8_t>> pixels = readbackColor(ctx, target);
+    if (!pixels) return pixels.error();
     Image image;
-    image.width = image.height = size;
+    image.width = target.extent.width;
+    image.height = target.extent.height;
     image.rgba = std::move(*pixels);
-    if (Status s = writePng(image, pngPath); !s.ok()) return fail("writing the PNG", s.error().message);
-    std::printf("wrote %s (%ux%u)\n", pngPath.c_str(), size, size);
+    return writePng(image, path);
+}
 
-    // ---- 8. a few surface points with the compute evaluator ------------------------------------
-    // Same GpuPatchTable as the draw. The blocking convenience call uploads the coordinates,
-    // dispatches, and reads back doubles in the CPU evaluator's layout; a renderer that keeps the
-    // results on the GPU records recordEvaluatePatches into its own command buffer instead.
-    Result<GpuEvaluator> evaluator = createGpuEvaluator(ctx);
-    if (!evaluator) return fail("creating the compute evaluator", evaluator.error().message);
+// ---- 8. a few surface points with the compute evaluator ---------------------------------------
+// Same GpuPatchTable as the draw. The blocking convenience call uploads the coordinates,
+// dispatches, and reads back doubles in the CPU evaluator's layout; a renderer that keeps the
+// results on the GPU records recordEvaluatePatches into its own command buffer instead.
+Status evaluateCentres(VulkanContext& ctx, GpuEvaluator& evaluator, const GpuPatchTable& gpuPatches,
+                       const PatchTable& patches) {
     std::vector<PatchCoord> coords;
     for (uint32_t k = 0; k < 4; ++k)
-        coords.push_back({k * (patches->patchCount() - 1) / 3, 1.0 / 3.0, 1.0 / 3.0}); // patch centres
+        coords.push_back({k * (patches.patchCount() - 1) / 3, 1.0 / 3.0, 1.0 / 3.0}); // patch centres
     std::vector<double> positions(coords.size() * 3), normals(coords.size() * 3);
     EvalOutputs outputs;
     outputs.position = positions.data();
     outputs.normal = normals.data();
-    if (Status s = evaluatePatchesGpu(ctx, *evaluator, *gpuPatches, coords.data(), coords.size(), outputs); !s.ok())
-        return fail("evaluating on the GPU", s.error().message);
+    if (Status s = evaluatePatchesGpu(ctx, evaluator, gpuPatches, coords.data(), coords.size(), outputs); !s.ok())
+        return s;
+    const double diagonal = boundingBox(patches).diagonal();
     double worst = 0.0;
     for (size_t i = 0; i < coords.size(); ++i) {
         const glm::dvec3 p(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
         const glm::dvec3 n(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]);
-        const PatchSample cpu = evaluatePatch(*patches, coords[i]); // double-precision reference
-        worst = std::max(worst, glm::length(p - cpu.position) / box.diagonal());
+        const PatchSample cpu = evaluatePatch(patches, coords[i]); // double-precision reference
+        worst = std::max(worst, glm::length(p - cpu.position) / diagonal);
         std::printf("patch %u centre: position (%.5f, %.5f, %.5f) normal (%.4f, %.4f, %.4f)\n", coords[i].patch, p.x,
                     p.y, p.z, n.x, n.y, n.z);
     }
     std::printf("compute evaluator vs CPU: max position difference %.3g of the bounding-box diagonal\n", worst);
+    return {};
+}
+
+// --min-pixels: re-read the file we wrote and count the pixels that are not background, to prove
+// the PNG on disk shows the object. Returns the exit code.
+int checkObjectPixels(const Args& args) {
+    Result<Image> written = readPng(args.pngPath);
+    if (!written) return fail("re-reading the PNG", written.error().message);
+    const uint8_t bg[3] = {uint8_t(kClear[0] * 255.0f + 0.5f), uint8_t(kClear[1] * 255.0f + 0.5f),
+                           uint8_t(kClear[2] * 255.0f + 0.5f)};
+    long object = 0;
+    for (size_t i = 0; i < written->rgba.size(); i += 4) {
+        const uint8_t* px = &written->rgba[i];
+        if (std::abs(px[0] - bg[0]) > 2 || std::abs(px[1] - bg[1]) > 2 || std::abs(px[2] - bg[2]) > 2) ++object;
+    }
+    std::printf("object pixels: %ld of %u (need >= %ld)\n", object, args.size * args.size, args.minPixels);
+    return object < args.minPixels ? 4 : 0;
+}
+
+int run(const Args& args) {
+    // ---- 1. mesh -> G1 quintic patches (CPU) ------------------------------------------------------
+    // One 21-point quintic triangle per mesh triangle, G1 across interior edges. A renderer does
+    // this once at load time (or loads a patch file written by `quintess g1`).
+    Result<TriangleMesh> mesh = readMesh(args.meshPath);
+    if (!mesh) return fail("reading mesh", mesh.error().message);
+    Result<PatchTable> patches = buildG1Patches(*mesh);
+    if (!patches) return fail("building G1 patches", patches.error().message);
+    std::printf("mesh %s: %zu triangles -> %u quintic patches\n", args.meshPath.c_str(), mesh->triangles.size(),
+                patches->patchCount());
+
+    // ---- Vulkan context ---------------------------------------------------------------------------
+    // A real renderer has its own instance and device; quintess only needs a VulkanContext that
+    // names them (device, queue, command pool, memory properties). Here the library creates it.
+    VulkanContextOptions contextOptions;
+    contextOptions.validation = args.validation;
+    contextOptions.synchronizationValidation = args.validation;
+    Result<std::unique_ptr<VulkanContext>> created = createVulkanContext(contextOptions);
+    if (!created) return fail("creating the Vulkan context", created.error().message);
+    VulkanContext& ctx = **created;
+    std::printf("device: %s, validation %s\n", ctx.info.name.c_str(), ctx.validation ? "on" : "off");
+
+    // ---- 2. patch table -> GPU --------------------------------------------------------------------
+    // Control points (vec4, homogeneous) and per-patch control indices in two storage buffers.
+    // The same GpuPatchTable feeds both the tessellation pipeline and the compute evaluator.
+    Result<GpuPatchTable> gpuPatches = uploadPatchTable(ctx, *patches);
+    if (!gpuPatches) return fail("uploading the patch table", gpuPatches.error().message);
+
+    // ---- 3. the renderer's own render pass and framebuffer ----------------------------------------
+    Result<OffscreenTarget> target = createOffscreenTarget(ctx, args.size, args.size);
+    if (!target) return fail("creating the render target", target.error().message);
+    OwnPass pass;
+    if (Status s = createOwnPass(ctx, *target, pass); !s) return fail("creating the render pass", s.error().message);
+
+    // ---- 4. the renderer's own fragment shader ----------------------------------------------------
+    Result<VkShaderModule> fragment = compileOwnFragmentShader(ctx);
+    if (!fragment) return fail("compiling the fragment shader", fragment.error().message);
+
+    // ---- 5. the tessellation pipeline with our fragment stage, in our render pass -----------------
+    // quintess supplies the vertex / tessellation control / evaluation stages (one "vertex" per
+    // patch; control points fetched from the storage buffers by gl_PrimitiveID).
+    TessellationPipelineOptions pipelineOptions;
+    pipelineOptions.type = PatchType::QuinticTriangle;
+    pipelineOptions.fragmentShader = *fragment;
+    pipelineOptions.renderPass = pass.renderPass;
+    pipelineOptions.subpass = 0;
+    Result<GpuTessellator> tessellator = createGpuTessellator(ctx, pipelineOptions);
+    if (!tessellator) return fail("creating the tessellation pipeline", tessellator.error().message);
+    // Descriptor set 0: the patch table's buffers (no capture buffer: we only draw).
+    Result<StorageSet> patchSet = createTessellationSet(ctx, *tessellator, *gpuPatches);
+    if (!patchSet) return fail("creating the descriptor set", patchSet.error().message);
+
+    // ---- 6. record into our own command buffer and submit -----------------------------------------
+    OwnCommands own;
+    if (Status s = createOwnCommands(ctx, own); !s) return fail("creating the command buffer", s.error().message);
+    const TessellationParams params = frameTheBox(boundingBox(*patches), args.size);
+    if (Status s = drawAndWait(ctx, own, pass, target->extent, *tessellator, patchSet->set, *gpuPatches, params); !s)
+        return fail("drawing", s.error().message);
+
+    // ---- 7. read back and write the PNG -----------------------------------------------------------
+    if (Status s = writeImage(ctx, *target, args.pngPath); !s) return fail("writing the PNG", s.error().message);
+    std::printf("wrote %s (%ux%u)\n", args.pngPath.c_str(), args.size, args.size);
+
+    // ---- 8. a few surface points with the compute evaluator ---------------------------------------
+    Result<GpuEvaluator> evaluator = createGpuEvaluator(ctx);
+    if (!evaluator) return fail("creating the compute evaluator", evaluator.error().message);
+    if (Status s = evaluateCentres(ctx, *evaluator, *gpuPatches, *patches); !s)
+        return fail("evaluating on the GPU", s.error().message);
 
     // ---- cleanup (reverse order of creation, once the GPU is idle) --------------------------------
     vkDeviceWaitIdle(ctx.device);
     destroyGpuEvaluator(ctx, *evaluator);
-    vkDestroyFence(ctx.device, fence, nullptr);
-    vkDestroyCommandPool(ctx.device, commandPool, nullptr);
+    vkDestroyFence(ctx.device, own.fence, nullptr);
+    vkDestroyCommandPool(ctx.device, own.pool, nullptr);
     destroyStorageSet(ctx, *patchSet);
     destroyGpuTessellator(ctx, *tessellator);
     vkDestroyShaderModule(ctx.device, *fragment, nullptr);
-    vkDestroyFramebuffer(ctx.device, framebuffer, nullptr);
-    vkDestroyRenderPass(ctx.device, renderPass, nullptr);
+    vkDestroyFramebuffer(ctx.device, pass.framebuffer, nullptr);
+    vkDestroyRenderPass(ctx.device, pass.renderPass, nullptr);
     destroyOffscreenTarget(ctx, *target);
     destroyGpuPatchTable(ctx, *gpuPatches);
 
     // With --validation, any message of the layer is a failure (that is what the ctest checks).
-    if (validation && validationIssueCount(ctx) > 0) {
+    if (args.validation && validationIssueCount(ctx) > 0) {
         std::fprintf(stderr, "quintess-embed-sample: validation messages:\n%s\n", validationReport(ctx).c_str());
         return 3;
     }
+    return args.minPixels >= 0 ? checkObjectPixels(args) : 0;
+}
 
-    // --min-pixels: re-read the file we wrote and count the pixels that are not background, to
-    // prove the PNG on disk shows the object.
-    if (minPixels >= 0) {
-        Result<Image> written = readPng(pngPath);
-        if (!written) return fail("re-reading the PNG", written.error().message);
-        const uint8_t bg[3] = {uint8_t(kClear[0] * 255.0f + 0.5f), uint8_t(kClear[1] * 255.0f + 0.5f),
-                               uint8_t(kClear[2] * 255.0f + 0.5f)};
-        long object = 0;
-        for (size_t i = 0; i < written->rgba.size(); i += 4) {
-            const uint8_t* px = &written->rgba[i];
-            if (std::abs(px[0] - bg[0]) > 2 || std::abs(px[1] - bg[1]) > 2 || std::abs(px[2] - bg[2]) > 2) ++object;
-        }
-        std::printf("object pixels: %ld of %u (need >= %ld)\n", object, size * size, minPixels);
-        if (object < minPixels) return 4;
-    }
-    return 0;
+} // namespace
+} // namespace quintess::embed
+
+int main(int argc, char** argv) {
+    quintess::embed::Args args;
+    if (const int code = quintess::embed::parseArgs(argc, argv, args)) return code;
+    return quintess::embed::run(args);
 }
