@@ -1,7 +1,7 @@
 # quintess-bench: ours vs OpenSubdiv, bandwidth bound, lavapipe (docs/PERFORMANCE.md). Needs no
 # Google Benchmark: it prints a table of same-run ratios, or JSON with --json.
 set(_qb_gpu_default OFF)
-if(EXISTS ${PROJECT_SOURCE_DIR}/host/src/vk/gpu_evaluator.cpp AND EXISTS ${PROJECT_SOURCE_DIR}/host/include/quintess/gpu_evaluator.h)
+if(EXISTS ${PROJECT_SOURCE_DIR}/host/src/vk/vk_evaluator.cpp AND EXISTS ${PROJECT_SOURCE_DIR}/host/include/quintess/vk_evaluator.h)
   set(_qb_gpu_default ON)
 endif()
 option(QUINTESS_BENCH_GPU "quintess-bench measures the Vulkan compute evaluator" ${_qb_gpu_default})

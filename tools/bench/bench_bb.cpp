@@ -14,8 +14,7 @@
 #include "quintess/bb_spline.h"
 #include "quintess/evaluate.h"
 
-using namespace quintess;
-
+namespace quintess::bench {
 namespace {
 
 constexpr uint32_t kGrid = 1000;
@@ -163,5 +162,7 @@ void BM_MemcpyOutput(benchmark::State& state) {
 BENCHMARK(BM_BuildSurface)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Evaluate)->ArgsProduct({{0, 1, 2}, {0, 1}})->ArgNames({"derivatives", "sorted"})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_MemcpyOutput)->Arg(0)->Arg(1)->Arg(2)->ArgName("derivatives")->Unit(benchmark::kMillisecond)->UseRealTime();
+
+} // namespace quintess::bench
 
 BENCHMARK_MAIN();

@@ -74,8 +74,8 @@ void* valloc(size_t size) { return memalign(4096, size); }
 void* pvalloc(size_t size) { return memalign(4096, (size + 4095) & ~size_t(4095)); }
 }
 
-namespace bench {
+namespace quintess::bench {
 int64_t liveBytes() { return gLive.load(std::memory_order_relaxed); }
 int64_t peakBytes() { return gPeak.load(std::memory_order_relaxed); }
 void resetPeak() { gPeak.store(gLive.load(std::memory_order_relaxed), std::memory_order_relaxed); }
-} // namespace bench
+} // namespace quintess::bench

@@ -3,11 +3,11 @@
 
 #include <cstdint>
 
-namespace bench {
+namespace quintess::bench {
 /// Heap bytes currently allocated through malloc / new (every library of the process).
 int64_t liveBytes();
 /// Largest liveBytes() since the last resetPeak().
 int64_t peakBytes();
 /// Starts a new peak measurement at the current live size.
 void resetPeak();
-} // namespace bench
+} // namespace quintess::bench

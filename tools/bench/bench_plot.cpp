@@ -10,7 +10,7 @@
 
 #include "quintess/image.h"
 
-namespace bench {
+namespace quintess::bench {
 namespace {
 
 constexpr int kWidth = 720, kHeight = 480;
@@ -187,4 +187,4 @@ bool writeLogLogPlot(const std::string& path, const std::string& xLabel, const s
     return true;
 }
 
-} // namespace bench
+} // namespace quintess::bench

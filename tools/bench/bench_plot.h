@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-namespace bench {
+namespace quintess::bench {
 
 struct PlotSeries {
     std::string label;
@@ -21,4 +21,4 @@ struct PlotSeries {
 bool writeLogLogPlot(const std::string& path, const std::string& xLabel, const std::string& yLabel,
                      const std::vector<PlotSeries>& series, std::string* error);
 
-} // namespace bench
+} // namespace quintess::bench

@@ -54,13 +54,14 @@
 #include "quintess/mesh_topology.h"
 
 #if QUINTESS_BENCH_GPU
-#include "quintess/glsl_compiler.h"
-#include "quintess/gpu_evaluator.h"
-#include "quintess/vk_resources.h"
-#include "quintess/vulkan_context.h"
+#include "quintess/vk_commands.h"
+#include "quintess/vk_context.h"
+#include "quintess/vk_evaluator.h"
+#include "quintess/vk_glsl_compiler.h"
 #endif
 
-using namespace quintess;
+namespace quintess::bench {
+
 namespace Far = OpenSubdiv::Far;
 namespace Osd = OpenSubdiv::Osd;
 namespace Sdc = OpenSubdiv::Sdc;
@@ -311,9 +312,9 @@ std::vector<std::pair<double, double>> triangleSamples(size_t k) {
 }
 
 // Evicts the caches before a timed evaluation or bound run, so that each starts with its output
-// (and input) in memory, not in cache: `threads` threads (one per core, like the timed run; on
-// this EPYC each group of cores has its own L3) each read their own 128 MB. Without it, the
-// bound measured "memory bandwidth" on an output that the previous repetition had left in L3.
+// (and input) in memory, not in cache (docs/PERFORMANCE.md: the bound is a fresh-cache bound):
+// `threads` threads, one per core like the timed run (cores may have their own L3), each read
+// their own 128 MB.
 void forThreads(unsigned threads, size_t n, const std::function<void(size_t, size_t)>& f);
 void evictCaches(unsigned threads) {
     static std::vector<uint64_t> junk;
@@ -625,29 +626,78 @@ std::string fmt(const char* f, double v) {
 
 double perFaceUs(double sec, size_t faces) { return faces ? sec / double(faces) * 1e6 : 0.0; }
 
-} // namespace
+// A column of a printed table: its header, width (the first column is left-aligned, the others
+// right-aligned after one space) and the cell of a row.
+template <class Row>
+struct Column {
+    const char* header;
+    int width;
+    std::function<std::string(const Row&)> cell;
+};
 
-int main(int argc, char** argv) {
-    const std::optional<Args> parsed = parseArgs(argc, argv);
-    if (!parsed) return 2;
-    const Args& args = *parsed;
-    const double loadStart = loadAverage();
-    auto say = [&](const std::string& s) {
-        if (!args.json) {
-            std::fputs(s.c_str(), stdout);
-            std::fflush(stdout);
-        }
+template <class Row>
+void printTable(const std::vector<Column<Row>>& columns, const std::vector<Row>& rows) {
+    auto line = [&](const std::function<std::string(const Column<Row>&)>& text) {
+        for (size_t c = 0; c < columns.size(); ++c)
+            std::printf(c == 0 ? "%-*s" : " %*s", columns[c].width, text(columns[c]).c_str());
+        std::printf("\n");
     };
-    say("quintess-bench: " + cpuModel() + ", " + std::to_string(std::thread::hardware_concurrency()) +
-        " hardware threads, load average " + fmt("%.2f", loadStart) + "\n");
+    line([](const Column<Row>& c) { return std::string(c.header); });
+    for (const Row& r : rows) line([&](const Column<Row>& c) { return c.cell(r); });
+}
 
-    // Inputs: icospheres of 20 * 4^s faces up to --max-faces, then the scan if given.
-    std::vector<std::pair<std::string, TriangleMesh>> meshes;
+// Per-face heap figures of a build, in the JSON and the table.
+struct BytesPerFace {
+    const char* key;
+    int64_t BuildRow::*bytes;
+};
+const BytesPerFace kBuildBytes[] = {{"ours_peak_bytes_per_face", &BuildRow::oursPeak},
+                                    {"osd_peak_bytes_per_face", &BuildRow::osdPeak},
+                                    {"ours_table_bytes_per_face", &BuildRow::oursTable},
+                                    {"osd_table_bytes_per_face", &BuildRow::osdTable}};
+
+// The rates of an evaluation row in the JSON ("evals"), in order; divisor 1e6: Mpoints/s.
+struct EvalField {
+    const char* key;
+    double EvalRow::*value;
+    double divisor;
+};
+const EvalField kEvalFields[] = {
+    {"ours_pos_mpts", &EvalRow::oursPos, 1e6},      {"ours_d1_mpts", &EvalRow::oursD1, 1e6},
+    {"reference_pos_mpts", &EvalRow::refPos, 1e6}, {"reference_d1_mpts", &EvalRow::refD1, 1e6},
+    {"osd_pos_mpts", &EvalRow::osdPos, 1e6},       {"osd_d1_mpts", &EvalRow::osdD1, 1e6},
+    {"memset_mpts", &EvalRow::memsetBound, 1e6},   {"memcpy_mpts", &EvalRow::memcpyBound, 1e6},
+    {"memset_warm_mpts", &EvalRow::memsetWarm, 1e6},
+    {"fast_vs_reference_max_diff", &EvalRow::maxDiff, 1.0}, // pos, du, dv; relative to the bbox diagonal
+    {"memcpy_warm_mpts", &EvalRow::memcpyWarm, 1e6},
+};
+
+// ---- the run, stage by stage ----------------------------------------------------------------------
+
+using Say = std::function<void(const std::string&)>;
+
+struct NamedMesh {
+    std::string name;
+    TriangleMesh mesh;
+};
+
+// Everything one run measured.
+struct Results {
+    double loadStart = 0.0;
+    std::vector<BuildRow> builds;
+    std::vector<EvalRow> evals;
+    double bbBuildSec = 0.0;
+    uint32_t bbPatches = 0;
+    GpuRow gpu;
+};
+
+// Icospheres of 20 * 4^s faces up to --max-faces, then the scan if given. 0, or the exit code.
+int loadMeshes(const Args& args, std::vector<NamedMesh>& meshes) {
     for (uint32_t s = 2; s <= 8; ++s) {
         const size_t faces = size_t(20) << (2 * s);
         if (faces > args.maxFaces) break;
         if (faces < 1000 && args.maxFaces >= 1000) continue; // from ~1k up, unless told smaller
-        meshes.emplace_back("icosphere(" + std::to_string(s) + ")", makeIcosphere(s));
+        meshes.push_back({"icosphere(" + std::to_string(s) + ")", makeIcosphere(s)});
     }
     if (!args.meshPath.empty()) {
         Result<TriangleMesh> m = readMesh(args.meshPath);
@@ -655,120 +705,141 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "quintess-bench: %s\n", m.error().message.c_str());
             return 1;
         }
-        std::string name = args.meshPath.substr(args.meshPath.find_last_of('/') + 1);
-        meshes.emplace_back(name, std::move(m).value());
+        meshes.push_back({args.meshPath.substr(args.meshPath.find_last_of('/') + 1), std::move(m).value()});
     }
     if (meshes.empty()) {
         std::fprintf(stderr, "quintess-bench: no mesh within --max-faces %llu\n", (unsigned long long)args.maxFaces);
         return 2;
     }
+    return 0;
+}
 
-    // ---- construction ----
-    std::vector<BuildRow> builds;
-    for (auto& [name, mesh] : meshes) {
+// Ours and OpenSubdiv's construction on every mesh. 0, or the exit code.
+int measureBuilds(const Args& args, const std::vector<NamedMesh>& meshes, const Say& say, Results& out) {
+    for (const NamedMesh& m : meshes) {
         BuildRow row;
-        row.name = name;
-        row.faces = mesh.triangles.size();
-        Result<MeshTopology> topo = buildTopology(mesh);
+        row.name = m.name;
+        row.faces = m.mesh.triangles.size();
+        Result<MeshTopology> topo = buildTopology(m.mesh);
         if (!topo) {
-            std::fprintf(stderr, "quintess-bench: %s rejected: %s\n", name.c_str(), topo.error().message.c_str());
+            std::fprintf(stderr, "quintess-bench: %s rejected: %s\n", m.name.c_str(), topo.error().message.c_str());
             return 1;
         }
-        say("build " + name + " (" + std::to_string(row.faces) + " faces) ...");
+        say("build " + m.name + " (" + std::to_string(row.faces) + " faces) ...");
         const bool repeat = row.faces <= 100000;
-        measureOsdBuild(mesh, args.osdLevel, row, repeat);
-        if (row.faces <= args.maxG1Faces) measureOursBuild(mesh, row, repeat, args.threads);
+        measureOsdBuild(m.mesh, args.osdLevel, row, repeat);
+        if (row.faces <= args.maxG1Faces) measureOursBuild(m.mesh, row, repeat, args.threads);
         else row.oursError = "skipped (above --max-g1-faces)";
         say(" OSD " + fmt("%.3f", row.osdSec) + " s, ours " +
             (row.oursOk ? fmt("%.3f", row.oursSec) + " s\n" : row.oursError + "\n"));
-        builds.push_back(std::move(row));
+        out.builds.push_back(std::move(row));
     }
+    return 0;
+}
 
-    // ---- evaluation: on the largest icosphere that we built with at least kMinSamplesPerFace
-    // of the evalPoints per face (else the smallest one), evalPoints / faces samples per face,
-    // face after face (a tessellator's order); the same samples for OpenSubdiv. The floor keeps
-    // the input the same when --max-g1-faces grows: 2M points on icosphere(5), 97 per face ----
-    constexpr size_t kMinSamplesPerFace = 91;  // a uniform level-12 tessellation of a triangle
+// The G1 table and coordinates the evaluators measure (the lavapipe evaluator too).
+struct G1EvalInput {
+    const PatchTable* table = nullptr;
+    std::vector<PatchCoord> coords;
+};
+
+// On the largest icosphere that we built with at least kMinSamplesPerFace of the evalPoints per
+// face (else the smallest one), evalPoints / faces samples per face, face after face (a
+// tessellator's order); the same samples for OpenSubdiv. The floor keeps the input the same
+// when --max-g1-faces grows: 2M points on icosphere(5), 97 per face.
+G1EvalInput measureG1Evaluation(const Args& args, const std::vector<NamedMesh>& meshes, const Say& say,
+                                Results& out) {
+    constexpr size_t kMinSamplesPerFace = 91; // a uniform level-12 tessellation of a triangle
     size_t evalMesh = SIZE_MAX;
     for (size_t i = 0; i < meshes.size(); ++i) {
-        if (meshes[i].first.rfind("icosphere", 0) != 0 || !builds[i].oursOk) continue;
-        const size_t faces = meshes[i].second.triangles.size();
+        if (meshes[i].name.rfind("icosphere", 0) != 0 || !out.builds[i].oursOk) continue;
+        const size_t faces = meshes[i].mesh.triangles.size();
         if (evalMesh == SIZE_MAX || faces * kMinSamplesPerFace <= args.evalPoints) evalMesh = i;
     }
-    std::vector<EvalRow> evals;
-    const PatchTable* evalTable = nullptr;
-    std::vector<PatchCoord> evalCoords;
-    if (evalMesh != SIZE_MAX) {
-        const TriangleMesh& mesh = meshes[evalMesh].second;
-        const PatchTable& t = *builds[evalMesh].table;
-        EvalRow row;
-        row.name = "G1 " + meshes[evalMesh].first;
-        const size_t k = std::max<size_t>(1, args.evalPoints / mesh.triangles.size());
-        const auto samples = triangleSamples(k);
-        for (uint32_t f = 0; f < t.patchCount(); ++f)
-            for (const auto& [u, v] : samples) evalCoords.push_back({f, u, v});
-        row.patches = t.patchCount();
-        row.points = evalCoords.size();
-        say("evaluate " + row.name + ": " + std::to_string(row.points) + " points ...\n");
-        measureOurs(t, evalCoords, args.threads, row);
-        measureOsdEval(mesh, args.osdLevel, samples, row);
-        evals.push_back(row);
-        evalTable = &t;
-    }
-    double bbBuildSec = 0.0;
-    uint32_t bbPatches = 0;
-    {
-        const uint32_t n = args.grid;
-        std::vector<glm::dvec3> pts;
-        std::vector<double> w;
-        std::mt19937 rng(1);
-        std::uniform_real_distribution<double> wd(0.6, 1.6), jd(-0.2, 0.2);
-        for (uint32_t y = 0; y < n; ++y)
-            for (uint32_t x = 0; x < n; ++x) {
-                pts.push_back({x + jd(rng), y + jd(rng), std::sin(0.05 * x) * std::cos(0.03 * y) * 10.0});
-                w.push_back(wd(rng));
-            }
-        say("build BB grid " + std::to_string(n) + "x" + std::to_string(n) + " ...\n");
-        std::optional<BBSpline> spline;
-        bbBuildSec = bestTime([&] {
-            Result<BBSpline> s = buildBBSplineSurface(n, n, pts, w, EndCondition::Natural, EndCondition::Natural);
-            if (s) spline = std::move(s).value();
-        }, 0.0, 1);
-        if (spline) {
-            const PatchTable& t = spline->table;
-            bbPatches = t.patchCount();
-            EvalRow row;
-            row.name = "BB grid " + std::to_string(n) + "x" + std::to_string(n);
-            row.patches = t.patchCount();
-            std::mt19937 r2(3);
-            std::uniform_real_distribution<double> d(0.0, 1.0);
-            const size_t k = std::max<size_t>(1, args.evalPoints / t.patchCount());
-            std::vector<PatchCoord> coords;
-            for (uint32_t p = 0; p < t.patchCount(); ++p)
-                for (size_t i = 0; i < k; ++i) coords.push_back({p, d(r2), d(r2)});
-            row.points = coords.size();
-            measureOurs(t, coords, args.threads, row);
-            evals.push_back(row);
-        }
-    }
+    G1EvalInput input;
+    if (evalMesh == SIZE_MAX) return input;
+    const TriangleMesh& mesh = meshes[evalMesh].mesh;
+    const PatchTable& t = *out.builds[evalMesh].table;
+    EvalRow row;
+    row.name = "G1 " + meshes[evalMesh].name;
+    const size_t k = std::max<size_t>(1, args.evalPoints / mesh.triangles.size());
+    const auto samples = triangleSamples(k);
+    for (uint32_t f = 0; f < t.patchCount(); ++f)
+        for (const auto& [u, v] : samples) input.coords.push_back({f, u, v});
+    row.patches = t.patchCount();
+    row.points = input.coords.size();
+    say("evaluate " + row.name + ": " + std::to_string(row.points) + " points ...\n");
+    measureOurs(t, input.coords, args.threads, row);
+    measureOsdEval(mesh, args.osdLevel, samples, row);
+    out.evals.push_back(row);
+    input.table = &t;
+    return input;
+}
 
-    // ---- lavapipe ----
+// A --grid x --grid BB surface of jittered points and weights: its build, then our evaluation.
+void measureBBGrid(const Args& args, const Say& say, Results& out) {
+    const uint32_t n = args.grid;
+    std::vector<glm::dvec3> pts;
+    std::vector<double> w;
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> wd(0.6, 1.6), jd(-0.2, 0.2);
+    for (uint32_t y = 0; y < n; ++y)
+        for (uint32_t x = 0; x < n; ++x) {
+            pts.push_back({x + jd(rng), y + jd(rng), std::sin(0.05 * x) * std::cos(0.03 * y) * 10.0});
+            w.push_back(wd(rng));
+        }
+    say("build BB grid " + std::to_string(n) + "x" + std::to_string(n) + " ...\n");
+    std::optional<BBSpline> spline;
+    out.bbBuildSec = bestTime([&] {
+        Result<BBSpline> s = buildBBSplineSurface(n, n, pts, w, EndCondition::Natural, EndCondition::Natural);
+        if (s) spline = std::move(s).value();
+    }, 0.0, 1);
+    if (!spline) return;
+    const PatchTable& t = spline->table;
+    out.bbPatches = t.patchCount();
+    EvalRow row;
+    row.name = "BB grid " + std::to_string(n) + "x" + std::to_string(n);
+    row.patches = t.patchCount();
+    std::mt19937 r2(3);
+    std::uniform_real_distribution<double> d(0.0, 1.0);
+    const size_t k = std::max<size_t>(1, args.evalPoints / t.patchCount());
+    std::vector<PatchCoord> coords;
+    for (uint32_t p = 0; p < t.patchCount(); ++p)
+        for (size_t i = 0; i < k; ++i) coords.push_back({p, d(r2), d(r2)});
+    row.points = coords.size();
+    measureOurs(t, coords, args.threads, row);
+    out.evals.push_back(row);
+}
+
+GpuRow measureLavapipe([[maybe_unused]] const Args& args, [[maybe_unused]] const G1EvalInput& input,
+                       [[maybe_unused]] const Say& say) {
     GpuRow gpu;
 #if QUINTESS_BENCH_GPU
     if (!args.gpu) gpu.why = "skipped (--no-gpu)";
-    else if (evalTable) {
+    else if (input.table) {
         say("lavapipe compute evaluator ...\n");
-        gpu = measureGpu(*evalTable, evalCoords, 16);
+        gpu = measureGpu(*input.table, input.coords, 16);
     } else gpu.why = "no G1 table to evaluate";
 #else
-    gpu.why = "the bench was built without the GPU evaluator (host/src/vk/gpu_evaluator.cpp absent at configure time)";
+    gpu.why = "the bench was built without the GPU evaluator (host/src/vk/vk_evaluator.cpp absent at configure time)";
 #endif
+    return gpu;
+}
 
-    // ---- summary figures ----
+// The build of the most faces we built, and the G1 evaluation row when OpenSubdiv ran on it.
+const BuildRow* largestBuild(const Results& r) {
     const BuildRow* largest = nullptr;
-    for (const BuildRow& b : builds)
+    for (const BuildRow& b : r.builds)
         if (b.oursOk && (!largest || b.faces > largest->faces)) largest = &b;
-    const EvalRow* ev = evals.empty() || evals[0].osdD1 == 0 ? nullptr : &evals[0];
+    return largest;
+}
+const EvalRow* g1Eval(const Results& r) { return r.evals.empty() || r.evals[0].osdD1 == 0 ? nullptr : &r.evals[0]; }
+
+// The contract keys first (docs/PERFORMANCE.md), then everything behind them.
+Json summaryJson(const Args& args, const Results& r) {
+    const BuildRow* largest = largestBuild(r);
+    const EvalRow* ev = g1Eval(r);
+    const GpuRow& gpu = r.gpu;
     const double oursBuildUs = largest && largest->oursOk ? perFaceUs(largest->oursSec, largest->faces) : 0.0;
     const double osdBuildUs = largest ? perFaceUs(largest->osdSec, largest->faces) : 0.0;
     Json j;
@@ -786,9 +857,8 @@ int main(int argc, char** argv) {
     j["lavapipe_compute_mpts"] = gpu.available ? gpu.posRate / 1e6 : 0.0;
     j["faces"] = largest ? largest->faces : 0;
     size_t osdLargest = 0;
-    for (const BuildRow& b : builds) osdLargest = std::max(osdLargest, b.faces);
+    for (const BuildRow& b : r.builds) osdLargest = std::max(osdLargest, b.faces);
     j["osd_faces_largest"] = osdLargest;
-    // Beyond the contract keys: everything behind them.
     j["lavapipe_available"] = gpu.available;
     if (!gpu.available) j["lavapipe_unavailable_reason"] = gpu.why;
     j["lavapipe_compute_d1_mpts"] = gpu.d1Rate / 1e6;
@@ -803,69 +873,165 @@ int main(int argc, char** argv) {
     const SimdLevel simd = fastEvalSimdLevel();
     j["eval_simd"] = simd == SimdLevel::Avx512 ? "avx512" : simd == SimdLevel::Avx2 ? "avx2" : "baseline";
     j["eval_cold_caches"] = true; // every timed evaluation and bound run starts after evictCaches
-    j["load_average_start"] = loadStart;
+    j["load_average_start"] = r.loadStart;
     j["load_average_end"] = loadAverage();
     j["osd_version"] = std::to_string(OPENSUBDIV_VERSION_MAJOR) + "." + std::to_string(OPENSUBDIV_VERSION_MINOR) + "." + std::to_string(OPENSUBDIV_VERSION_PATCH);
     j["osd_isolation_level"] = args.osdLevel;
-    j["bb_grid_build_us_per_patch"] = bbPatches ? bbBuildSec / bbPatches * 1e6 : 0.0;
+    j["bb_grid_build_us_per_patch"] = r.bbPatches ? r.bbBuildSec / r.bbPatches * 1e6 : 0.0;
     Json jb = Json::array();
-    for (const BuildRow& b : builds) {
-        Json r;
-        r["mesh"] = b.name;
-        r["faces"] = b.faces;
-        r["ours_ok"] = b.oursOk;
-        if (!b.oursOk) r["ours_error"] = b.oursError;
-        r["ours_us_per_face"] = b.oursOk ? perFaceUs(b.oursSec, b.faces) : 0.0;
-        r["osd_us_per_face"] = perFaceUs(b.osdSec, b.faces);
-        r["ours_peak_bytes_per_face"] = double(b.oursPeak) / double(b.faces);
-        r["osd_peak_bytes_per_face"] = double(b.osdPeak) / double(b.faces);
-        r["ours_table_bytes_per_face"] = double(b.oursTable) / double(b.faces);
-        r["osd_table_bytes_per_face"] = double(b.osdTable) / double(b.faces);
+    for (const BuildRow& b : r.builds) {
+        Json row;
+        row["mesh"] = b.name;
+        row["faces"] = b.faces;
+        row["ours_ok"] = b.oursOk;
+        if (!b.oursOk) row["ours_error"] = b.oursError;
+        row["ours_us_per_face"] = b.oursOk ? perFaceUs(b.oursSec, b.faces) : 0.0;
+        row["osd_us_per_face"] = perFaceUs(b.osdSec, b.faces);
+        for (const BytesPerFace& f : kBuildBytes) row[f.key] = double(b.*f.bytes) / double(b.faces);
         Json ph = Json::object();
         for (const auto& [stage, sec] : b.phases) ph[stage] = ph.contains(stage) ? ph[stage].get<double>() + sec : sec;
-        r["ours_phases_s"] = ph;
-        r["g1_iterations"] = b.report.iterations;
-        r["g1_residual"] = b.report.g1Residual;
-        jb.push_back(r);
+        row["ours_phases_s"] = ph;
+        row["g1_iterations"] = b.report.iterations;
+        row["g1_residual"] = b.report.g1Residual;
+        jb.push_back(row);
     }
     j["builds"] = jb;
     Json je = Json::array();
-    for (const EvalRow& e : evals) {
-        Json r;
-        r["input"] = e.name;
-        r["patches"] = e.patches;
-        r["points"] = e.points;
-        r["ours_pos_mpts"] = e.oursPos / 1e6;
-        r["ours_d1_mpts"] = e.oursD1 / 1e6;
-        r["reference_pos_mpts"] = e.refPos / 1e6;
-        r["reference_d1_mpts"] = e.refD1 / 1e6;
-        r["osd_pos_mpts"] = e.osdPos / 1e6;
-        r["osd_d1_mpts"] = e.osdD1 / 1e6;
-        r["memset_mpts"] = e.memsetBound / 1e6;
-        r["memcpy_mpts"] = e.memcpyBound / 1e6;
-        r["memset_warm_mpts"] = e.memsetWarm / 1e6;
-        r["fast_vs_reference_max_diff"] = e.maxDiff; // pos, du, dv; relative to the bbox diagonal
-        r["memcpy_warm_mpts"] = e.memcpyWarm / 1e6;
-        je.push_back(r);
+    for (const EvalRow& e : r.evals) {
+        Json row;
+        row["input"] = e.name;
+        row["patches"] = e.patches;
+        row["points"] = e.points;
+        for (const EvalField& f : kEvalFields) row[f.key] = e.*f.value / f.divisor;
+        je.push_back(row);
     }
     j["evals"] = je;
+    return j;
+}
 
-    if (!args.plotPath.empty()) {
-        std::vector<bench::PlotSeries> series(2);
-        series[0].label = "ours (G1)";
-        series[0].rgb = {200, 40, 40};
-        series[1].label = "OpenSubdiv (Loop)";
-        series[1].rgb = {40, 80, 200};
-        for (const BuildRow& b : builds) {
-            if (b.name.rfind("icosphere", 0) != 0) continue;
-            if (b.oursOk) series[0].points.emplace_back(double(b.faces), perFaceUs(b.oursSec, b.faces));
-            series[1].points.emplace_back(double(b.faces), perFaceUs(b.osdSec, b.faces));
-        }
-        std::string err;
-        if (!bench::writeLogLogPlot(args.plotPath, "faces", "us per face", series, &err))
-            std::fprintf(stderr, "quintess-bench: plot: %s\n", err.c_str());
+// Construction time per face against mesh size, ours and OpenSubdiv's, on the icospheres.
+void writePlot(const std::string& path, const Results& r) {
+    std::vector<PlotSeries> series(2);
+    series[0].label = "ours (G1)";
+    series[0].rgb = {200, 40, 40};
+    series[1].label = "OpenSubdiv (Loop)";
+    series[1].rgb = {40, 80, 200};
+    for (const BuildRow& b : r.builds) {
+        if (b.name.rfind("icosphere", 0) != 0) continue;
+        if (b.oursOk) series[0].points.emplace_back(double(b.faces), perFaceUs(b.oursSec, b.faces));
+        series[1].points.emplace_back(double(b.faces), perFaceUs(b.osdSec, b.faces));
     }
+    std::string err;
+    if (!writeLogLogPlot(path, "faces", "us per face", series, &err))
+        std::fprintf(stderr, "quintess-bench: plot: %s\n", err.c_str());
+}
 
+std::string bytesPerFace(int64_t bytes, size_t faces) { return fmt("%.0f", double(bytes) / double(faces)); }
+
+void printConstruction(const Results& r) {
+    std::printf("\nConstruction (best of up to 5 runs; memory: heap growth, bytes per face)\n");
+    const std::vector<Column<BuildRow>> columns = {
+        {"mesh", 22, [](const BuildRow& b) { return b.name; }},
+        {"faces", 9, [](const BuildRow& b) { return std::to_string(b.faces); }},
+        {"ours us/f", 11,
+         [](const BuildRow& b) {
+             return b.oursOk ? fmt("%.2f", perFaceUs(b.oursSec, b.faces))
+                             : b.oursError.rfind("skipped", 0) == 0 ? "skipped" : "failed";
+         }},
+        {"OSD us/f", 11, [](const BuildRow& b) { return fmt("%.2f", perFaceUs(b.osdSec, b.faces)); }},
+        {"ours/OSD", 8,
+         [](const BuildRow& b) {
+             return b.oursOk ? fmt("%.2f", perFaceUs(b.oursSec, b.faces) / perFaceUs(b.osdSec, b.faces)) : "-";
+         }},
+        {"ours peak", 11, [](const BuildRow& b) { return bytesPerFace(b.oursPeak, b.faces); }},
+        {"OSD peak", 11, [](const BuildRow& b) { return bytesPerFace(b.osdPeak, b.faces); }},
+        {"ours table", 11, [](const BuildRow& b) { return bytesPerFace(b.oursTable, b.faces); }},
+        {"OSD table", 11, [](const BuildRow& b) { return bytesPerFace(b.osdTable, b.faces); }},
+    };
+    printTable(columns, r.builds);
+    std::printf("\nG1 phases (s, from the builder's progress callback)\n");
+    for (const BuildRow& b : r.builds) {
+        std::printf("  %-20s", b.name.c_str());
+        for (const auto& [stage, sec] : b.phases) std::printf(" %s %.3f", stage.c_str(), sec);
+        std::printf("\n");
+    }
+}
+
+void printEvaluation(const Args& args, const Results& r, const std::string& simd) {
+    std::printf("\nEvaluation (Mpoints/s; ours = evaluatePatchesFast on %u threads, double, %s; OSD = CpuEvaluator, "
+                "1 thread, float; bound = best of memset/memcpy of 24 B/point on %u threads; every timed run\n"
+                "starts with the caches evicted; \"warm bound\": the same without eviction, for comparison)\n",
+                args.threads, simd.c_str(), args.threads);
+    auto rate = [](double EvalRow::*v) {
+        return [v](const EvalRow& e) { return fmt("%.1f", e.*v / 1e6); };
+    };
+    auto orDash = [](double EvalRow::*v) {
+        return [v](const EvalRow& e) { return e.*v ? fmt("%.1f", e.*v / 1e6) : "-"; };
+    };
+    const std::vector<Column<EvalRow>> columns = {
+        {"input", 22, [](const EvalRow& e) { return e.name; }},
+        {"points", 9, [](const EvalRow& e) { return std::to_string(e.points); }},
+        {"ours pos", 9, rate(&EvalRow::oursPos)},
+        {"ours d1", 9, rate(&EvalRow::oursD1)},
+        {"ref pos", 9, rate(&EvalRow::refPos)},
+        {"ref d1", 9, rate(&EvalRow::refD1)},
+        {"OSD pos", 9, orDash(&EvalRow::osdPos)},
+        {"OSD d1", 9, orDash(&EvalRow::osdD1)},
+        {"bound", 9, [](const EvalRow& e) { return fmt("%.1f", e.bound() / 1e6); }},
+        {"warm bnd", 9, [](const EvalRow& e) { return fmt("%.1f", e.warmBound() / 1e6); }},
+        {"d1/OSD", 9, [](const EvalRow& e) { return e.osdD1 ? fmt("%.2f", e.oursD1 / e.osdD1) : "-"; }},
+        {"pos/bound", 9, [](const EvalRow& e) { return fmt("%.3f", e.oursPos / e.bound()); }},
+        {"fast/ref", 9, [](const EvalRow& e) { return fmt("%.1f", e.oursD1 / e.refD1); }},
+    };
+    printTable(columns, r.evals);
+    for (const EvalRow& e : r.evals)
+        std::printf("  %s bound detail: memset %.1f, memcpy %.1f (warm: %.1f, %.1f); fast vs reference: max "
+                    "difference %.2g of the bbox diagonal\n", e.name.c_str(), e.memsetBound / 1e6,
+                    e.memcpyBound / 1e6, e.memsetWarm / 1e6, e.memcpyWarm / 1e6, e.maxDiff);
+}
+
+void printLavapipe(const Results& r) {
+    const GpuRow& gpu = r.gpu;
+    const EvalRow* ev = g1Eval(r);
+    std::printf("\nlavapipe: ");
+    if (!gpu.available) {
+        std::printf("unavailable: %s\n", gpu.why.c_str());
+        return;
+    }
+    std::printf("%s (%s): compute %.2f Mpts/s positions, %.2f Mpts/s with d1 (%.2fx our CPU positions), "
+                "%.2f M tessellated triangles/s (compute, uniform level %u)\n",
+                gpu.device.c_str(), gpu.driver.c_str(), gpu.posRate / 1e6, gpu.d1Rate / 1e6,
+                ev ? gpu.posRate / ev->oursPos : 0.0, gpu.trianglesPerSec / 1e6, gpu.tessLevel);
+    std::printf("  lavapipe copy bound (read the coordinates, write 3 floats, no evaluation): %.2f Mpts/s; "
+                "compute positions at %.2f of it; the bound is %.2fx our CPU positions\n",
+                gpu.copyRate / 1e6, gpu.copyRate > 0.0 ? gpu.posRate / gpu.copyRate : 0.0,
+                ev && ev->oursPos > 0.0 ? gpu.copyRate / ev->oursPos : 0.0);
+}
+
+int run(int argc, char** argv) {
+    const std::optional<Args> parsed = parseArgs(argc, argv);
+    if (!parsed) return 2;
+    const Args& args = *parsed;
+    Results results;
+    results.loadStart = loadAverage();
+    const Say say = [&](const std::string& s) {
+        if (!args.json) {
+            std::fputs(s.c_str(), stdout);
+            std::fflush(stdout);
+        }
+    };
+    say("quintess-bench: " + cpuModel() + ", " + std::to_string(std::thread::hardware_concurrency()) +
+        " hardware threads, load average " + fmt("%.2f", results.loadStart) + "\n");
+
+    std::vector<NamedMesh> meshes;
+    if (const int code = loadMeshes(args, meshes)) return code;
+    if (const int code = measureBuilds(args, meshes, say, results)) return code;
+    const G1EvalInput g1 = measureG1Evaluation(args, meshes, say, results);
+    measureBBGrid(args, say, results);
+    results.gpu = measureLavapipe(args, g1, say);
+
+    const Json j = summaryJson(args, results);
+    if (!args.plotPath.empty()) writePlot(args.plotPath, results);
     if (!args.jsonPath.empty()) {
         std::ofstream f(args.jsonPath);
         f << j.dump(2) << "\n";
@@ -875,58 +1041,18 @@ int main(int argc, char** argv) {
         std::printf("%s\n", j.dump(2).c_str());
         return 0;
     }
-
-    // ---- human-readable tables ----
-    std::printf("\nConstruction (best of up to 5 runs; memory: heap growth, bytes per face)\n");
-    std::printf("%-22s %9s %11s %11s %8s %11s %11s %11s %11s\n", "mesh", "faces", "ours us/f", "OSD us/f",
-                "ours/OSD", "ours peak", "OSD peak", "ours table", "OSD table");
-    for (const BuildRow& b : builds) {
-        const double o = perFaceUs(b.oursSec, b.faces), s = perFaceUs(b.osdSec, b.faces);
-        std::printf("%-22s %9zu %11s %11.2f %8s %11.0f %11.0f %11.0f %11.0f\n", b.name.c_str(), b.faces,
-                    b.oursOk ? fmt("%.2f", o).c_str() : b.oursError.rfind("skipped", 0) == 0 ? "skipped" : "failed", s, b.oursOk ? fmt("%.2f", o / s).c_str() : "-",
-                    double(b.oursPeak) / b.faces, double(b.osdPeak) / b.faces, double(b.oursTable) / b.faces,
-                    double(b.osdTable) / b.faces);
-    }
-    std::printf("\nG1 phases (s, from the builder's progress callback)\n");
-    for (const BuildRow& b : builds) {
-        std::printf("  %-20s", b.name.c_str());
-        for (const auto& [stage, sec] : b.phases) std::printf(" %s %.3f", stage.c_str(), sec);
-        std::printf("\n");
-    }
-    if (bbPatches)
-        std::printf("\nBB grid %ux%u: build %.3f s, %.2f us per patch\n", args.grid, args.grid, bbBuildSec,
-                    bbBuildSec / bbPatches * 1e6);
-    std::printf("\nEvaluation (Mpoints/s; ours = evaluatePatchesFast on %u threads, double, %s; OSD = CpuEvaluator, "
-                "1 thread, float; bound = best of memset/memcpy of 24 B/point on %u threads; every timed run\n"
-                "starts with the caches evicted; \"warm bound\": the same without eviction, for comparison)\n",
-                args.threads, j["eval_simd"].get<std::string>().c_str(), args.threads);
-    std::printf("%-22s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s\n", "input", "points", "ours pos", "ours d1",
-                "ref pos", "ref d1", "OSD pos", "OSD d1", "bound", "warm bnd", "d1/OSD", "pos/bound", "fast/ref");
-    for (const EvalRow& e : evals)
-        std::printf("%-22s %9zu %9.1f %9.1f %9.1f %9.1f %9s %9s %9.1f %9.1f %9s %9.3f %9.1f\n", e.name.c_str(),
-                    e.points, e.oursPos / 1e6, e.oursD1 / 1e6, e.refPos / 1e6, e.refD1 / 1e6,
-                    e.osdPos ? fmt("%.1f", e.osdPos / 1e6).c_str() : "-",
-                    e.osdD1 ? fmt("%.1f", e.osdD1 / 1e6).c_str() : "-", e.bound() / 1e6, e.warmBound() / 1e6,
-                    e.osdD1 ? fmt("%.2f", e.oursD1 / e.osdD1).c_str() : "-", e.oursPos / e.bound(),
-                    e.oursD1 / e.refD1);
-    for (const EvalRow& e : evals)
-        std::printf("  %s bound detail: memset %.1f, memcpy %.1f (warm: %.1f, %.1f); fast vs reference: max "
-                    "difference %.2g of the bbox diagonal\n", e.name.c_str(), e.memsetBound / 1e6,
-                    e.memcpyBound / 1e6, e.memsetWarm / 1e6, e.memcpyWarm / 1e6, e.maxDiff);
-    std::printf("\nlavapipe: ");
-    if (gpu.available)
-        std::printf("%s (%s): compute %.2f Mpts/s positions, %.2f Mpts/s with d1 (%.2fx our CPU positions), "
-                    "%.2f M tessellated triangles/s (compute, uniform level %u)\n",
-                    gpu.device.c_str(), gpu.driver.c_str(), gpu.posRate / 1e6, gpu.d1Rate / 1e6,
-                    ev ? gpu.posRate / ev->oursPos : 0.0, gpu.trianglesPerSec / 1e6, gpu.tessLevel);
-    if (gpu.available)
-        std::printf("  lavapipe copy bound (read the coordinates, write 3 floats, no evaluation): %.2f Mpts/s; "
-                    "compute positions at %.2f of it; the bound is %.2fx our CPU positions\n",
-                    gpu.copyRate / 1e6, gpu.copyRate > 0.0 ? gpu.posRate / gpu.copyRate : 0.0,
-                    ev && ev->oursPos > 0.0 ? gpu.copyRate / ev->oursPos : 0.0);
-    else
-        std::printf("unavailable: %s\n", gpu.why.c_str());
-    std::printf("\nload average %.2f at start, %.2f at end (2 cores shared: compare ratios, not times)\n", loadStart,
-                loadAverage());
+    printConstruction(results);
+    if (results.bbPatches)
+        std::printf("\nBB grid %ux%u: build %.3f s, %.2f us per patch\n", args.grid, args.grid, results.bbBuildSec,
+                    results.bbBuildSec / results.bbPatches * 1e6);
+    printEvaluation(args, results, j["eval_simd"].get<std::string>());
+    printLavapipe(results);
+    std::printf("\nload average %.2f at start, %.2f at end (2 cores shared: compare ratios, not times)\n",
+                results.loadStart, loadAverage());
     return 0;
 }
+
+} // namespace
+} // namespace quintess::bench
+
+int main(int argc, char** argv) { return quintess::bench::run(argc, argv); }
