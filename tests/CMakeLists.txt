@@ -2,7 +2,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Every test sees the lavapipe ICD and a private runtime dir (shared/NOTES-vulkan.md); the
+# Every test sees the lavapipe ICD and a private runtime dir (docs/LAVAPIPE.md); the
 # runtime's own device choice still applies, QUINTESS_DEVICE overrides it.
 set(QUINTESS_TEST_ENV
   "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime"
