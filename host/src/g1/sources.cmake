@@ -11,6 +11,7 @@ set(AREA_SOURCES
   g1_equations.cpp
   g1_energy.cpp
   g1_solve.cpp
+  g1_kkt.cpp
   g1_parts.cpp
   g1_check.cpp)
 set(AREA_DEPS qt_common qt_mesh Eigen3::Eigen quintess_cholmod)
