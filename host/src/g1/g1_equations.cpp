@@ -15,7 +15,7 @@
 // (g1_scalars.cpp); the others are the linear equations of the solve.
 //
 // Deviation from the paper: the paper solves these equations one at a time with fixed twists
-// ((3-3)..(3-6)), which divides by zero when lambda_0 = lambda_1 or mu_0 = 0 (shared/MATH.md).
+// ((3-3)..(3-6)), which divides by zero when lambda_0 = lambda_1 or mu_0 = 0 (docs/PAPERS.md).
 // Here they are only assembled; g1_solve.cpp satisfies all of them at once.
 #include <algorithm>
 
@@ -128,9 +128,9 @@ Equation edgeEquation(const EdgeFrame& f, const EdgeScalars& s, int alpha) {
         const double w = kBinomial[4][i] * kBinomial[d][j];
         // nu a_i + mu e_i + lambda c_i with a_i = p_i - c_i, e_i = c_{i+1} - c_i, c_i = q_i - c_i
         eq.terms.push_back({f.p[i], w * s.nu[j]});
-        eq.terms.push_back({f.q[i], w * s.la[j]});
+        eq.terms.push_back({f.q[i], w * s.lambda[j]});
         eq.terms.push_back({f.c[i + 1], w * s.mu[j]});
-        eq.terms.push_back({f.c[i], -w * (s.nu[j] + s.mu[j] + s.la[j])});
+        eq.terms.push_back({f.c[i], -w * (s.nu[j] + s.mu[j] + s.lambda[j])});
     }
     mergeTerms(eq.terms);
     return eq;

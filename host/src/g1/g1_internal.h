@@ -124,7 +124,7 @@ EdgeFrame edgeFrame(const TriangleMesh& mesh, const Layout& layout, const MeshTo
 /// Bernstein coefficients of degree 1 or 2 in the edge parameter.
 struct EdgeScalars {
     int degree = 1;
-    double nu[3] = {1, 1, 1}, mu[3] = {0, 0, 0}, la[3] = {1, 1, 1};
+    double nu[3] = {1, 1, 1}, mu[3] = {0, 0, 0}, lambda[3] = {1, 1, 1};
 };
 
 /// For every interior non-crease edge (others: degree 0 = no condition). Edges at X vertices
