@@ -1,5 +1,6 @@
-// buildG1Patches: the stages of the G1 quintic construction (Jiang, section 3, as reworked in
-// shared/MATH.md), in order:
+// buildG1Patches: the stages of the G1 quintic construction (Jiang, "The lowest degree of G1
+// interpolation over 3D triangulation", section 3, with the changes docs/CONCEPTS.md and
+// docs/PAPERS.md describe), in order:
 //   1. topology, crease edges, corner normals                    (host/src/mesh)
 //      made fold-free: no triangle faces away from its corners    (g1_unfold.cpp)
 //      one normal at crease vertices whose sectors cannot hold a fan (g1_kinks.cpp)
@@ -7,7 +8,7 @@
 //   3. default control points: elevated cubic (PN-like) patches  (g1_defaults.cpp)
 //   4. scalar functions nu, mu, lambda per interior edge         (g1_scalars.cpp)
 //   5. the G1 equations alpha = 1..3+d                           (g1_equations.cpp)
-//   6. one constrained least-squares solve for the inner points  (g1_solve.cpp),
+//   6. one constrained least-squares solve for the inner points  (g1_solve.cpp, g1_kkt.cpp),
 //      in parts for big meshes                                   (g1_parts.cpp)
 // and fills the patch table: shared control points (boundary curves stored once), adjacency and
 // the source data `quintess check` needs.
@@ -25,56 +26,61 @@ namespace {
 // Largest relative G1 equation residual the builder accepts (the check's G1 angle is then
 // about 1e-10 rad or less).
 constexpr double kMaxResidual = 1e-9;
-} // namespace
 
-Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& options,
-                                  G1BuildReport* report) {
-    Result<MeshTopology> topoResult = buildTopology(mesh);
-    if (!topoResult) return topoResult.error();
-    const MeshTopology& topo = *topoResult;
-    const std::vector<uint8_t> creases = markCreaseEdges(mesh, topo, options.creaseAngleDegrees);
-    Result<std::vector<glm::dvec3>> normalsResult =
-        computeCornerNormals(mesh, topo, options.normals, creases);
-    if (!normalsResult) return normalsResult.error();
-    std::vector<glm::dvec3>& normals = *normalsResult;
-    NormalMode resolved = options.normals;
-    if (resolved == NormalMode::Auto) resolved = mesh.cornerNormals.empty() ? NormalMode::Angle : NormalMode::File;
-    const bool estimated = resolved != NormalMode::File;
+// Stage 1's corner normals, and what was done to them.
+struct CornerNormals {
+    std::vector<glm::dvec3> normals;    ///< per corner
+    NormalMode resolved = NormalMode::Auto;  ///< the mode options.normals stands for
+    uint32_t tilted = 0;                ///< sectors tilted to be fold-free
+    std::vector<uint32_t> folded;       ///< vertices whose fans fold over themselves
+    uint32_t kinks = 0;                 ///< kinked crease vertices given one normal
+};
+
+Result<CornerNormals> foldFreeCornerNormals(const TriangleMesh& mesh, const MeshTopology& topo,
+                                            const std::vector<uint8_t>& creases, const G1Options& options) {
+    Result<std::vector<glm::dvec3>> computed = computeCornerNormals(mesh, topo, options.normals, creases);
+    if (!computed) return computed.error();
+    CornerNormals out;
+    out.normals = std::move(*computed);
+    out.resolved = options.normals;
+    if (out.resolved == NormalMode::Auto)
+        out.resolved = mesh.cornerNormals.empty() ? NormalMode::Angle : NormalMode::File;
+    const bool estimated = out.resolved != NormalMode::File;
     // estimated normals of fans folded over themselves stay as they are (reported)
-    std::vector<uint32_t> folded;
-    const Result<uint32_t> tilted =
-        unfoldCornerNormals(mesh, topo, creases, estimated, normals, estimated ? &folded : nullptr);
+    const Result<uint32_t> tilted = unfoldCornerNormals(mesh, topo, creases, estimated, out.normals,
+                                                        estimated ? &out.folded : nullptr);
     if (!tilted) return tilted.error();
-    const uint32_t kinks = estimated ? mergeKinkedCreaseSectors(mesh, topo, normals) : 0u;
+    out.tilted = *tilted;
+    out.kinks = estimated ? mergeKinkedCreaseSectors(mesh, topo, out.normals) : 0u;
+    return out;
+}
 
-    if (options.progress) options.progress("tangents", 0.0);
-    const Layout layout = makeLayout(mesh, topo);
-    // the Fitted length rule's reference: sphere-exact normals, for normals estimated otherwise
+// The Fitted length rule's reference: sphere-exact normals, for normals estimated otherwise;
+// empty for the Arc rule.
+Result<std::vector<glm::dvec3>> referenceNormals(const TriangleMesh& mesh, const MeshTopology& topo,
+                                                 const std::vector<uint8_t>& creases,
+                                                 const G1Options& options, NormalMode resolved) {
     const bool fitted = options.tangentLengths == TangentLengths::Fitted ||
                         (options.tangentLengths == TangentLengths::Auto && resolved != NormalMode::File &&
                          resolved != NormalMode::Sphere);
-    std::vector<glm::dvec3> referenceNormals;
-    if (fitted) {
-        Result<std::vector<glm::dvec3>> reference = computeCornerNormals(mesh, topo, NormalMode::Sphere, creases);
-        if (!reference) return reference.error();
-        referenceNormals = std::move(*reference);
-    }
-    const Tangents tangents = computeTangents(mesh, topo, layout, normals, referenceNormals, creases, options);
-    std::vector<glm::dvec3> points = defaultPoints(mesh, topo, layout, tangents);
+    if (!fitted) return std::vector<glm::dvec3>{};
+    return computeCornerNormals(mesh, topo, NormalMode::Sphere, creases);
+}
 
-    Result<ScalarResult> scalars = computeScalars(mesh, topo, layout, creases, tangents, points);
-    if (!scalars) return scalars.error();
-
+// The solve's input: the unknowns (the six interior points of every patch and the two middle
+// points of every G1 edge's curve), every G1 edge's equations (appended to `equations`) and
+// their length scale, the edge's length.
+SolveInput solveInput(const TriangleMesh& mesh, const MeshTopology& topo, const Layout& layout,
+                      const std::vector<EdgeScalars>& scalars, std::vector<Equation>& equations) {
     SolveInput in;
     in.mesh = &mesh;
     in.topo = &topo;
     in.layout = &layout;
-    std::vector<Equation> equations;
     in.isUnknown.assign(layout.pointCount(), 0);
     for (uint32_t t = 0; t < layout.faceCount; ++t)
         for (int s = 0; s < 6; ++s) in.isUnknown[layout.faceBase(t) + s] = 1;
     for (uint32_t e = 0; e < layout.edgeCount; ++e) {
-        const EdgeScalars& s = scalars->edges[e];
+        const EdgeScalars& s = scalars[e];
         if (s.degree == 0) continue;
         in.isUnknown[layout.edgeBase(e) + 1] = 1;
         in.isUnknown[layout.edgeBase(e) + 2] = 1;
@@ -85,38 +91,32 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
         in.rowScale.resize(equations.size(), len);
     }
     in.equations = &equations;
-    // normals of the unknown points: the patch's corner normals blended at the point's
-    // barycentric position (edge middle points: from the canonical half-edge's patch)
-    in.pointNormal.assign(layout.pointCount(), glm::dvec3(0.0));
-    in.pullMultiplicity.assign(layout.pointCount(), 0.0);
-    for (uint32_t t = 0; t < layout.faceCount; ++t)
-        for (const Bary& b : patchBary()) {
-            const uint32_t g = layout.patchPoint(mesh, t, b.n[0], b.n[1], b.n[2]);
-            if (!in.isUnknown[g]) continue;
-            in.pullMultiplicity[g] += 1.0;
-            in.pointNormal[g] += double(b.n[0]) * normals[3 * t] + double(b.n[1]) * normals[3 * t + 1] +
-                                 double(b.n[2]) * normals[3 * t + 2];
-        }
-    for (glm::dvec3& nrm : in.pointNormal)
-        if (glm::length(nrm) > 0.0) nrm = glm::normalize(nrm);
-    SolveOutput solved = solveG1(in, points, options);
-    if (!(solved.residual <= kMaxResidual)) {
-        const Equation& worst = equations[solved.worstEquation];
-        const uint32_t h = layout.canonical[worst.edge];
-        char residual[32];  // %.2e: std::to_string printed residuals of 1e-8 as "0.000000"
-        std::snprintf(residual, sizeof residual, "%.2e", solved.residual);
-        return Error{"G1 construction: the G1 equations of the edge between vertices " +
-                     std::to_string(halfedgeOrigin(mesh, h)) + " and " +
-                     std::to_string(halfedgeTarget(mesh, h)) + " could not be satisfied (relative " +
-                     "residual " + residual + " after " + std::to_string(solved.iterations) +
-                     " iterations, 1e-09 needed)"};
-    }
+    return in;
+}
 
+Error unsatisfied(const TriangleMesh& mesh, const Layout& layout, const std::vector<Equation>& equations,
+                  const SolveOutput& solved) {
+    const Equation& worst = equations[solved.worstEquation];
+    const uint32_t h = layout.canonical[worst.edge];
+    char residual[32];  // %.2e: std::to_string printed residuals of 1e-8 as "0.000000"
+    std::snprintf(residual, sizeof residual, "%.2e", solved.residual);
+    return Error{"G1 construction: the G1 equations of the edge between vertices " +
+                 std::to_string(halfedgeOrigin(mesh, h)) + " and " +
+                 std::to_string(halfedgeTarget(mesh, h)) + " could not be satisfied (relative " +
+                 "residual " + residual + " after " + std::to_string(solved.iterations) +
+                 " iterations, 1e-09 needed)"};
+}
+
+// The patch table of the solved points, and the report's measures of it: excursion, correction
+// (from the default points) and thin-plate energy.
+PatchTable patchTable(const TriangleMesh& mesh, const MeshTopology& topo, const Layout& layout,
+                      const std::vector<uint8_t>& creases, const std::vector<glm::dvec3>& normals,
+                      const std::vector<glm::dvec3>& solved, const std::vector<glm::dvec3>& defaults,
+                      G1BuildReport& measured) {
     PatchTable table;
     table.type = PatchType::QuinticTriangle;
     table.controlPoints.resize(layout.pointCount());
-    for (size_t i = 0; i < solved.points.size(); ++i)
-        table.controlPoints[i] = glm::dvec4(solved.points[i], 1.0);
+    for (size_t i = 0; i < solved.size(); ++i) table.controlPoints[i] = glm::dvec4(solved[i], 1.0);
     const auto& bary = patchBary();
     table.controlIndices.resize(size_t(layout.faceCount) * 21);
     table.edges.resize(size_t(layout.faceCount) * 3);
@@ -137,11 +137,11 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
             const Bary& b = bary[l];
             const uint32_t g = layout.patchPoint(mesh, t, b.n[0], b.n[1], b.n[2]);
             table.controlIndices[size_t(t) * 21 + l] = g;
-            local[l] = solved.points[g];
+            local[l] = solved[g];
             const glm::dvec3 flat = (double(b.n[0]) * c[0] + double(b.n[1]) * c[1] + double(b.n[2]) * c[2]) / 5.0;
             const double excursion = glm::length(local[l] - flat) / longest;
             if (excursion > maxExcursion) maxExcursion = excursion, maxExcursionPatch = t;
-            maxCorrection = std::max(maxCorrection, glm::length(local[l] - points[g]) / longest);
+            maxCorrection = std::max(maxCorrection, glm::length(local[l] - defaults[g]) / longest);
         }
         for (int a = 0; a < 21; ++a)
             for (int b = 0; b < 21; ++b) energy += K[a * 21 + b] * glm::dot(local[a], local[b]);
@@ -155,25 +155,53 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
         }
         for (int k = 0; k < 3; ++k) table.source.cornerVertices[size_t(t) * 3 + k] = tri[k];
     }
-    if (report) {
-        report->unknowns = 0;
-        for (uint8_t u : in.isUnknown) report->unknowns += u;
-        report->equations = uint32_t(equations.size());
-        report->xVertices = tangents.xCount;
-        report->tiltedNormals = *tilted;
-        report->foldedVertices = uint32_t(folded.size());
-        report->firstFoldedVertex = folded.empty() ? 0u : folded.front();
-        report->spreadFans = tangents.spreadFans;
-        report->creaseKinks = kinks;
-        report->quadraticEdges = scalars->quadraticEdges;
-        report->iterations = solved.iterations;
-        report->solveParts = solved.parts;
-        report->g1Residual = solved.residual;
-        report->maxExcursion = maxExcursion;
-        report->maxExcursionPatch = maxExcursionPatch;
-        report->maxCorrection = maxCorrection;
-        report->thinPlateEnergy = energy;
-    }
+    measured.maxExcursion = maxExcursion;
+    measured.maxExcursionPatch = maxExcursionPatch;
+    measured.maxCorrection = maxCorrection;
+    measured.thinPlateEnergy = energy;
+    return table;
+}
+
+} // namespace
+
+Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& options,
+                                  G1BuildReport* report) {
+    Result<MeshTopology> topoResult = buildTopology(mesh);
+    if (!topoResult) return topoResult.error();
+    const MeshTopology& topo = *topoResult;
+    const std::vector<uint8_t> creases = markCreaseEdges(mesh, topo, options.creaseAngleDegrees);
+    Result<CornerNormals> normals = foldFreeCornerNormals(mesh, topo, creases, options);
+    if (!normals) return normals.error();
+
+    if (options.progress) options.progress("tangents", 0.0);
+    const Layout layout = makeLayout(mesh, topo);
+    const Result<std::vector<glm::dvec3>> reference = referenceNormals(mesh, topo, creases, options, normals->resolved);
+    if (!reference) return reference.error();
+    const Tangents tangents = computeTangents(mesh, topo, layout, normals->normals, *reference, creases, options);
+    const std::vector<glm::dvec3> defaults = defaultPoints(mesh, topo, layout, tangents);
+
+    Result<ScalarResult> scalars = computeScalars(mesh, topo, layout, creases, tangents, defaults);
+    if (!scalars) return scalars.error();
+    std::vector<Equation> equations;
+    const SolveInput in = solveInput(mesh, topo, layout, scalars->edges, equations);
+    const SolveOutput solved = solveG1(in, defaults, options);
+    if (!(solved.residual <= kMaxResidual)) return unsatisfied(mesh, layout, equations, solved);
+
+    G1BuildReport built;
+    PatchTable table = patchTable(mesh, topo, layout, creases, normals->normals, solved.points, defaults, built);
+    for (uint8_t u : in.isUnknown) built.unknowns += u;
+    built.equations = uint32_t(equations.size());
+    built.xVertices = tangents.xCount;
+    built.tiltedNormals = normals->tilted;
+    built.foldedVertices = uint32_t(normals->folded.size());
+    built.firstFoldedVertex = normals->folded.empty() ? 0u : normals->folded.front();
+    built.spreadFans = tangents.spreadFans;
+    built.creaseKinks = normals->kinks;
+    built.quadraticEdges = scalars->quadraticEdges;
+    built.iterations = solved.iterations;
+    built.solveParts = solved.parts;
+    built.g1Residual = solved.residual;
+    if (report) *report = built;
     return table;
 }
 

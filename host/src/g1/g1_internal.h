@@ -175,8 +175,6 @@ struct SolveInput {
     const std::vector<Equation>* equations = nullptr;
     std::vector<uint8_t> isUnknown;     ///< per control point
     std::vector<double> rowScale;       ///< per equation: length scale of its edge
-    std::vector<glm::dvec3> pointNormal;    ///< per control point: unit normal (unknowns only)
-    std::vector<double> pullMultiplicity;   ///< per control point: patches it belongs to
 };
 struct SolveOutput {
     std::vector<glm::dvec3> points;
@@ -226,14 +224,15 @@ class ScopedBlasThreads {
     int saved_ = 0;
 };
 
+/// A domain of more than kPartsFrom * G1Options::partFaces triangles is solved in parts.
 constexpr uint64_t kPartsFrom = 3;
-/// The solve in parts (g1_parts.cpp): linear in the mesh size where one factorisation is not.
-/// Empty when the parts' result does not meet every equation (the caller then solves the
-/// whole mesh at once).
 /// The part (0 .. partCount-1) of each of `faces`, in equal runs along a Morton curve of the
 /// triangles' centroids (g1_parts.cpp).
 std::vector<uint32_t> partitionFaces(const TriangleMesh& mesh, const std::vector<uint32_t>& faces,
                                      uint32_t partCount);
+/// The solve in parts (g1_parts.cpp): linear in the mesh size where one factorisation is not.
+/// Empty when the parts' result does not meet every equation (the caller then solves the
+/// whole mesh at once).
 std::optional<SolveOutput> solveInParts(const SolveInput& in, std::vector<glm::dvec3> points,
                                         const G1Options& options);
 
