@@ -1,7 +1,7 @@
 // The G1 solve in parts, for big meshes: linear in the mesh size.
 //
-// One sparse factorisation of the whole mesh's system fills in (about n^1.3 in time and 22-30 KB
-// of heap per face here; docs/PERFORMANCE.md). The equations are local, though: an edge's
+// One sparse factorisation of the whole mesh's system fills in (about n^1.3 in time;
+// docs/PERFORMANCE.md). The equations are local, though: an edge's
 // equations see its own boundary curve, the rows next to it in its two patches and, through the
 // twist points, the other edge of each patch at each end. So a domain (at first the whole mesh)
 // of more than kPartsFrom * G1Options::partFaces triangles is solved in three steps:
@@ -32,9 +32,7 @@ namespace quintess::g1 {
 
 namespace {
 // Rings of triangles (by shared vertices) around the triangles with a cut edge in a border
-// domain. On icosphere(6) in parts of 4096: 0 rings moved control points by up to 6e-3 edge
-// lengths from the one solve's, 1 ring by 4.6e-4, 2 rings by 6.6e-5, but 2 rings made the
-// borders' own borders mostly border (no recursion) and the build 1.6x slower at 327k faces.
+// domain: tuned for closeness to the one solve against build time (docs/CONCEPTS.md).
 constexpr int kBorderRings = 1;
 
 uint64_t spreadBits(uint64_t x) {  // 21 bits to every third of 63
@@ -89,17 +87,23 @@ struct Solver {
     /// Solves the domain (its unknowns move in `points`): at once when it is small, else as a
     /// border domain (recursively) and independent parts (concurrently).
     void solve(SolvePart& domain, bool top);
+    /// The border domain: the faces marked inBorder (per index in domain.faces), the equations
+    /// among them and the domain's unknowns (unknown[point] != 0) that those see.
+    SolvePart borderDomain(const SolvePart& domain, const std::vector<uint8_t>& inBorder,
+                           const std::vector<uint8_t>& unknown) const;
+    /// Every part on its own, concurrently: its faces, its equations and the unknowns they see
+    /// that are still free (unknown[point] == 1).
+    void solveParts(std::vector<std::vector<uint32_t>>& partFacesOf,
+                    std::vector<std::vector<uint32_t>>& partEquations, const std::vector<uint8_t>& unknown);
 };
 
 // The parts' result is accepted at this relative residual over all equations, what one solve
-// accepts as final after GMRES (g1_solve.cpp; the builder needs 1e-9). Above it the whole mesh
-// is solved at once: CGAL's cheese.off, whose one solve crawls to 2.0e-10, did not reach 1e-10
-// in parts, and paid for both.
+// accepts as final after GMRES (g1_kkt.cpp; the builder needs 1e-9); above it the whole mesh is
+// solved at once (tuned for cheese.off, docs/CONCEPTS.md).
 constexpr double kAccept = 2.5e-10;
 
 void Solver::solve(SolvePart& domain, bool top) {
     const TriangleMesh& mesh = *in.mesh;
-    const Layout& layout = *in.layout;
     const std::vector<Equation>& equations = *in.equations;
     const uint32_t partFaces = options.partFaces;
     auto solveAtOnce = [&] {
@@ -145,23 +149,7 @@ void Solver::solve(SolvePart& domain, bool top) {
         return solveAtOnce();
     }
     if (top) parts = partCount;
-    SolvePart border;
-    std::vector<uint8_t> mark(points.size(), 0);
-    for (uint32_t k = 0; k < domain.faces.size(); ++k)
-        if (inBorder[k]) {
-            const uint32_t t = domain.faces[k];
-            border.faces.push_back(t);
-            for (uint32_t s = 0; s < 6; ++s) mark[layout.faceBase(t) + s] = unknown[layout.faceBase(t) + s];
-        }
-    for (uint32_t i : domain.equations) {
-        const auto [a, b] = facesOf(equations[i].edge);
-        if (!inBorder[size_t(faceSlot[a])] || !inBorder[size_t(faceSlot[b])]) continue;
-        border.equations.push_back(i);
-        for (const auto& term : equations[i].terms) mark[term.first] |= unknown[term.first];
-    }
-    for (uint32_t i : domain.unknowns)
-        if (mark[i]) border.unknowns.push_back(i);
-    mark = {};
+    SolvePart border = borderDomain(domain, inBorder, unknown);
     // the parts' faces and equations (before the recursion reuses faceSlot)
     std::vector<std::vector<uint32_t>> partFacesOf(partCount), partEquations(partCount);
     for (uint32_t k = 0; k < domain.faces.size(); ++k) partFacesOf[partOf[k]].push_back(domain.faces[k]);
@@ -184,7 +172,37 @@ void Solver::solve(SolvePart& domain, bool top) {
     border = {};
     cut = {};
 
-    // ---- the parts, concurrently ----
+    solveParts(partFacesOf, partEquations, unknown);
+}
+
+SolvePart Solver::borderDomain(const SolvePart& domain, const std::vector<uint8_t>& inBorder,
+                               const std::vector<uint8_t>& unknown) const {
+    const Layout& layout = *in.layout;
+    const std::vector<Equation>& equations = *in.equations;
+    SolvePart border;
+    std::vector<uint8_t> mark(points.size(), 0);
+    for (uint32_t k = 0; k < domain.faces.size(); ++k)
+        if (inBorder[k]) {
+            const uint32_t t = domain.faces[k];
+            border.faces.push_back(t);
+            for (uint32_t s = 0; s < 6; ++s) mark[layout.faceBase(t) + s] = unknown[layout.faceBase(t) + s];
+        }
+    for (uint32_t i : domain.equations) {
+        const auto [a, b] = facesOf(equations[i].edge);
+        if (!inBorder[size_t(faceSlot[a])] || !inBorder[size_t(faceSlot[b])]) continue;
+        border.equations.push_back(i);
+        for (const auto& term : equations[i].terms) mark[term.first] |= unknown[term.first];
+    }
+    for (uint32_t i : domain.unknowns)
+        if (mark[i]) border.unknowns.push_back(i);
+    return border;
+}
+
+void Solver::solveParts(std::vector<std::vector<uint32_t>>& partFacesOf,
+                        std::vector<std::vector<uint32_t>>& partEquations, const std::vector<uint8_t>& unknown) {
+    const Layout& layout = *in.layout;
+    const std::vector<Equation>& equations = *in.equations;
+    const uint32_t partCount = uint32_t(partFacesOf.size());
     std::atomic<uint32_t> next{0};
     std::mutex iterationsMutex;
     auto work = [&](std::vector<int32_t>& columnScratch) {
@@ -218,6 +236,7 @@ void Solver::solve(SolvePart& domain, bool top) {
     work(column);
     for (std::thread& t : threads) t.join();
 }
+
 } // namespace
 
 std::optional<SolveOutput> solveInParts(const SolveInput& in, std::vector<glm::dvec3> points,

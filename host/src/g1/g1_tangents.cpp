@@ -4,44 +4,14 @@
 // rule, per edge end at vertex a with chord d = b - a and unit normal n:
 //   direction  t = the chord projected onto the tangent plane, normalised; on a crease edge the
 //              tangent must lie in both sectors' planes, so t = n1 x n2 (sign towards b);
-//   length     |c1 - c0| = (2/5) |d| / (1 + cos phi), phi = angle between t and d  (Arc rule).
-// The length is the cubic Hermite length that reproduces a circular arc exactly at its ends
-// ((4/3) R tan(theta/4) = (2/3)|d| / (1 + cos(theta/2))), times 3/5 for the degree-elevated
-// quintic; with exact normals the boundary curves of sphere data are within ~1e-10 R of the
-// sphere. (Deviation from the paper, which leaves tangents free; shared/MATH.md: the chord/5
-// rule flings points away on curved meshes.)
-//
-// Fitted rule (the default for normals estimated from the mesh): estimated normals lean. On
-// cgal_sphere966 the angle-weighted normals next to its valence-44 poles lean 0.18 deg, and an
-// arc-reproducing curve whose end tangent leans by theta bulges by about 4/27 theta |d| (a cubic's
-// B1 weight): 6.8e-5 R there. The bulge comes from the tangent point's height over the chord,
-// |c1 - c0| sin(elevation of d over the tangent plane), so the Fitted rule keeps the direction
-// (the surface must still interpolate the normal) and scales the length by
-//   k = 1 + w (clamp((s_ref s + eps^2) / (s^2 + eps^2), 1/1.25, 1.25) - 1),
-// with s, s_ref the chord's elevation sin over the plane of the corner normal and of the
-// sphere-exact normal (Max 1999, NormalMode::Sphere), so that the height is the one the
-// reference normal predicts. eps (0.1 x the vertex's mean |s|, at least twice the angle between
-// its two normals) keeps near-flat and asymptotic directions (s ~ 0, where the ratio is noise)
-// at k ~ 1. w is the vertex's umbilic weight
-// (FittedLengths below): matching the height is right where normal sections are circles of one
-// radius, and not elsewhere: on a 48 x 24 torus grid, whose Max normals are exact too, the
-// unweighted factor made the surface 1.6x worse (2.7e-4 r against 1.67e-4 r). Only interior
-// non-crease edges are scaled. Measured (cgal_sphere966, angle normals): radial 6.99e-5 ->
-// 5.47e-5 R, normal error 0.40 -> 0.23 deg; icosphere(2) 9.6e-4 -> 2.2e-4 R; exact normals:
-// k = 1 to rounding; the torus grid: w = 0 everywhere, so Fitted is Arc bit for bit.
-//
-// Spread fans: where the projected directions of a vertex's fan are turned over (a fan folded
-// over itself, which no normal faces) or make a corner of ~0 or ~180 deg, they are replaced by
-// directions spread out around the normal in proportion to the triangles' corner angles
-// (spreadDegenerateFans below).
-//
-// Zero-mu edge ends and X vertices: where the two cross tangents of an edge end (the fan
-// neighbours of the edge) are within options.xVertexTolerance of opposite, they are snapped to
-// exactly opposite (never rotating a direction by more than a quarter of an adjacent corner
-// angle, so thin corners cannot fold), and mu = 0 holds exactly there. An interior valence-4
-// vertex with mu = 0 on all four edges is an X vertex; its compatibility condition is met with
-// quadratic scalar functions (g1_scalars.cpp). Nearly-X vertices left unsnapped would need
-// points of size 1/mu.
+//   length     |c1 - c0| = (2/5) |d| / (1 + cos phi), phi = angle between t and d  (Arc rule),
+//              the cubic Hermite length that reproduces a circular arc exactly at its ends,
+//              times 3/5 for the degree-elevated quintic;
+//              times the Fitted factor (FittedLengths) for normals estimated from the mesh.
+// Fans with no usable projection are spread out around the normal (spreadDegenerateFans), and
+// nearly opposite cross tangents are snapped to opposite (mu = 0; four at a valence-4 vertex make
+// an X vertex). docs/CONCEPTS.md ("Shape on sphere data", "Spread fans", "X vertices") gives
+// the reasons and the measurements.
 #include <algorithm>
 #include <cmath>
 
@@ -79,15 +49,14 @@ double elevation(const glm::dvec3& chord, const glm::dvec3& normal) {
     return -glm::dot(chord, normal) / glm::length(chord);
 }
 
-// The Fitted rule's factor on the Arc length (see the top of the file). Per vertex: eps (a tenth
-// of the mean |s| of its edges, and at least twice the angle between the vertex's two normals:
-// the elevations are only known to about that angle, so a ratio of two elevations smaller than
-// it is noise; cgal_mushroom's valence-3 vertices, nearly flat, with normals 0.63 deg apart,
-// otherwise got factors of 0.8 from elevations of 0.1 and 0.7 deg) and the umbilic weight w in
-// [0, 1], from the spread of the
-// normal curvature estimates 2 s_ref / |d| of its edges: w = 1 - spread / 0.25 with spread =
-// (max - min) / (|max| + |min|), 0 when the estimates change sign and at boundary and crease
-// vertices. Empty reference normals: every factor is 1.
+// The Fitted rule's factor on the Arc length, k = 1 + w (clamp((s_ref s + eps^2) / (s^2 + eps^2),
+// 1/1.25, 1.25) - 1), s and s_ref the sines of the chord's elevation over the planes of the
+// corner normal and of the sphere-exact one: the tangent point's height becomes the one the
+// reference normal predicts. Per vertex: eps (a tenth of the mean |s| of its edges, at least
+// twice the angle between its two normals) and the umbilic weight w in [0, 1], from the spread
+// of the normal curvature estimates 2 s_ref / |d| of its edges: w = 1 - spread / 0.25 with
+// spread = (max - min) / (|max| + |min|), 0 when the estimates change sign and at boundary and
+// crease vertices. Empty reference normals: every factor is 1.
 class FittedLengths {
   public:
     FittedLengths(const TriangleMesh& mesh, const MeshTopology& topo,
@@ -141,8 +110,11 @@ class FittedLengths {
     }
 
   private:
-    static constexpr double kEpsFraction = 0.1, kEpsDisagreement = 2.0, kSpreadLimit = 0.25,
-                            kMaxFactor = 1.25;
+    // (docs/CONCEPTS.md, "Shape on sphere data", has the measurements behind these)
+    static constexpr double kEpsFraction = 0.1;      // near-flat and asymptotic directions: k ~ 1
+    static constexpr double kEpsDisagreement = 2.0;  // for nearly flat vertices (cgal_mushroom)
+    static constexpr double kSpreadLimit = 0.25;     // near-umbilic only (a torus grid: w = 0)
+    static constexpr double kMaxFactor = 1.25;
     std::vector<double> eps_, umbilic_;
 };
 
@@ -158,37 +130,116 @@ void fanSlots(const Layout& layout, const VertexFan& fan, std::vector<uint32_t>&
 
 // Projected corners, in the vertex's tangent plane, whose sine is below this (turned over,
 // or within 0.06 deg of flat or of closed) make the fan's directions be spread out (below):
-// their alpha = 0 equation t + mu r + lambda s = 0 has r and s (nearly) parallel, so mu and
-// lambda are ~1 / sin (the CGAL demo meshes mpi_triang, ALSTOM_TEST4, hand and anchor_dense
-// have corners at exactly 180 deg and the solve got infinities).
+// their alpha = 0 equation has mu and lambda ~1 / sin (tuned for corners of exactly 180 deg).
 constexpr double kMinCornerSine = 1e-3;
 // Smallest and largest corner of a spread fan.
 const double kSpreadMinCorner = 1.0 * M_PI / 180.0, kSpreadMaxCorner = 179.0 * M_PI / 180.0;
 
+// One sector of a fan: its corners first .. first + corners - 1 (mod the fan's size), the
+// frame (e1, e2) of its normal's tangent plane, and theta[j], the angle of direction first + j
+// from e1.
+struct Sector {
+    size_t first = 0, corners = 0;
+    bool cyclic = false;                ///< one sector all round, no fixed direction
+    glm::dvec3 n, e1, e2;
+    std::vector<double> theta;
+};
+
+// Lays out a degenerate sector's free directions (all, or those between its two fixed ones:
+// boundary edges and creases) around its normal like an exponential map: corner angles
+// proportional to the triangles' own corner angles (clamped to [1, 179] deg), filling 2 pi or
+// the angle between the fixed directions, rotated to best match the projections.
+void spreadSector(const VertexFan& fan, const std::vector<uint32_t>& slots, const Sector& sector,
+                  std::vector<glm::dvec3>& dir) {
+    const size_t k = fan.size(), s = sector.first, m = sector.corners;
+    const bool cyclic = sector.cyclic;
+    const std::vector<glm::dvec3>& chord = fan.chords;
+    const std::vector<double>& theta = sector.theta;
+    const glm::dvec3 &n = sector.n, &e1 = sector.e1, &e2 = sector.e2;
+    // the angle to fill: all round, or from the first fixed direction to the last
+    double total = 2.0 * M_PI;
+    if (!cyclic) {
+        total = theta[m] - theta[0];
+        while (total <= 0.0) total += 2.0 * M_PI;
+    }
+    std::vector<double> alpha(m), beta(m);
+    double alphaSum = 0.0;
+    for (size_t j = 0; j < m; ++j) {
+        const glm::dvec3 a = chord[(s + j) % k], b = chord[(s + j + 1) % k];
+        alpha[j] = std::max(1e-9, std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
+        alphaSum += alpha[j];
+    }
+    // A boundary edge's direction is fixed only by its projection (it has no G1 condition, and
+    // its curve belongs to one patch): where the projected angle between the sector's ends is
+    // out of its corners' reach (a boundary fan folded over itself, both boundary edges
+    // projected onto nearly one direction), such an end moves, and the sector spans its
+    // triangles' own angle instead.
+    const bool startFree = !fan.closed && s == 0, endFree = !fan.closed && s + m == k - 1;
+    const double maxTotal = std::min(m * kSpreadMaxCorner, 2.0 * M_PI - kSpreadMinCorner);
+    const bool reachable = total >= m * kSpreadMinCorner && total <= maxTotal;
+    if (!cyclic && !reachable && (startFree || endFree)) total = std::clamp(alphaSum, m * kSpreadMinCorner, maxTotal);
+    const bool moveStart = !cyclic && !reachable && startFree;
+    const bool moveEnd = !cyclic && !reachable && endFree;
+    // proportional corners, clamped (water filling: clamped corners keep their bound, the
+    // others share the rest in proportion)
+    std::vector<uint8_t> clamped(m, 0);
+    const bool feasible = total >= m * kSpreadMinCorner && total <= m * kSpreadMaxCorner;
+    for (size_t pass = 0; pass <= m; ++pass) {
+        double fixedSum = 0.0, freeAlpha = 0.0;
+        for (size_t j = 0; j < m; ++j)
+            if (clamped[j]) fixedSum += beta[j];
+            else freeAlpha += alpha[j];
+        bool more = false;
+        for (size_t j = 0; j < m; ++j) {
+            if (clamped[j]) continue;
+            beta[j] = (total - fixedSum) * alpha[j] / freeAlpha;
+            if (!feasible) continue;
+            if (beta[j] < kSpreadMinCorner) beta[j] = kSpreadMinCorner, clamped[j] = more = true;
+            else if (beta[j] > kSpreadMaxCorner) beta[j] = kSpreadMaxCorner, clamped[j] = more = true;
+        }
+        if (!more) break;
+    }
+    // rotation: a fixed first direction stays; all round, the best fit to the projections,
+    // weighted by how far each chord is from the normal
+    double phi0 = theta[0];
+    if (moveStart && !moveEnd) {  // the end stays
+        phi0 = theta[m] - total;
+    } else if (cyclic || moveStart) {
+        double c = 0.0, sn = 0.0, cumulative = 0.0;
+        for (size_t j = 0; j < (cyclic ? m : m + 1); ++j) {
+            const glm::dvec3 d = chord[(s + j) % k];
+            const double w = glm::length(d - glm::dot(d, n) * n) / glm::length(d) + 1e-3;
+            c += w * std::cos(theta[j] - cumulative), sn += w * std::sin(theta[j] - cumulative);
+            if (j < m) cumulative += beta[j];
+        }
+        phi0 = std::atan2(sn, c);
+    }
+    double phi = phi0;
+    for (size_t j = 0; j <= m; ++j) {
+        const bool free = cyclic ? j < m : (j > 0 && j < m) || (j == 0 && moveStart) || (j == m && moveEnd);
+        if (free) dir[slots[(s + j) % k]] = std::cos(phi) * e1 + std::sin(phi) * e2;
+        if (j < m) phi += beta[j];
+    }
+}
+
 // Spreads the tangent directions of sectors whose projected corners are turned over or
-// degenerate. Projection is the right tangent rule wherever the triangles face the vertex
-// normal, and unfoldCornerNormals arranges that where it can; a fan folded over itself (no
-// direction faces all its triangles), or one with a corner of 0 or 180 deg, has no good
-// projection. There the sector's free directions (all, or those between its two fixed ones:
-// boundary edges and creases) are laid out around the normal like an exponential map: corner
-// angles proportional to the triangles' own corner angles (clamped to [1, 179] deg), filling
-// 2 pi or the angle between the fixed directions, rotated to best match the projections. Every
-// patch corner then has its interpolated normal, and the G1 equations keep the two sides of
-// every edge on the same side. Returns the number of vertices changed.
+// degenerate (spreadSector). Projection is the right tangent rule wherever the triangles face
+// the vertex normal, and unfoldCornerNormals arranges that where it can; a fan folded over
+// itself (no direction faces all its triangles), or one with a corner of 0 or 180 deg, has no
+// good projection. Every patch corner then has its interpolated normal, and the G1 equations
+// keep the two sides of every edge on the same side. Returns the number of vertices changed.
 uint32_t spreadDegenerateFans(const TriangleMesh& mesh, const MeshTopology& topo, const Layout& layout,
                               const std::vector<glm::dvec3>& cornerNormals, std::vector<glm::dvec3>& dir) {
     uint32_t changed = 0;
     VertexFan fan;
     std::vector<uint32_t> slots;
     std::vector<uint8_t> fixed;
-    std::vector<double> alpha, beta, theta;
-    std::vector<uint8_t> clamped;
+    Sector sector;
     for (uint32_t v = 0; v < layout.vertexCount; ++v) {
         walkFan(mesh, topo, v, fan);
         const size_t k = fan.size();
         if (k < 2) continue;
         fanSlots(layout, fan, slots);
-        const std::vector<glm::dvec3>& chord = fan.chords;
         const size_t corners = fan.corners();
         // sectors end where the fan is open or the normal changes (a crease between two sectors)
         fanSectorEnds(fan, cornerNormals, fixed);
@@ -211,8 +262,8 @@ uint32_t spreadDegenerateFans(const TriangleMesh& mesh, const MeshTopology& topo
             e1 = glm::normalize(e1);
             const glm::dvec3 e2 = glm::cross(n, e1);
             auto angleOf = [&](const glm::dvec3& t) { return std::atan2(glm::dot(t, e2), glm::dot(t, e1)); };
-            theta.resize(m + 1);
-            for (size_t j = 0; j <= m; ++j) theta[j] = angleOf(dir[slots[(s + j) % k]]);
+            sector.theta.resize(m + 1);
+            for (size_t j = 0; j <= m; ++j) sector.theta[j] = angleOf(dir[slots[(s + j) % k]]);
             bool degenerate = false;
             double sum = 0.0;
             for (size_t j = 0; j < m; ++j) {
@@ -223,72 +274,9 @@ uint32_t spreadDegenerateFans(const TriangleMesh& mesh, const MeshTopology& topo
             }
             if (cyclic ? std::abs(sum - 2.0 * M_PI) > 1e-6 : sum >= 2.0 * M_PI) degenerate = true;
             if (degenerate) {
-                // the angle to fill: all round, or from the first fixed direction to the last
-                double total = 2.0 * M_PI;
-                if (!cyclic) {
-                    total = theta[m] - theta[0];
-                    while (total <= 0.0) total += 2.0 * M_PI;
-                }
-                alpha.resize(m);
-                double alphaSum = 0.0;
-                for (size_t j = 0; j < m; ++j) {
-                    const glm::dvec3 a = chord[(s + j) % k], b = chord[(s + j + 1) % k];
-                    alpha[j] = std::max(1e-9, std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
-                    alphaSum += alpha[j];
-                }
-                // A boundary edge's direction is fixed only by its projection (it has no G1
-                // condition, and its curve belongs to one patch): where the projected angle
-                // between the sector's ends is out of its corners' reach (a boundary fan folded
-                // over itself, both boundary edges projected onto nearly one direction), such an
-                // end moves, and the sector spans its triangles' own angle instead.
-                const bool startFree = !fan.closed && s == 0, endFree = !fan.closed && s + m == k - 1;
-                const double maxTotal = std::min(m * kSpreadMaxCorner, 2.0 * M_PI - kSpreadMinCorner);
-                const bool reachable = total >= m * kSpreadMinCorner && total <= maxTotal;
-                if (!cyclic && !reachable && (startFree || endFree))
-                    total = std::clamp(alphaSum, m * kSpreadMinCorner, maxTotal);
-                const bool moveStart = !cyclic && !reachable && startFree;
-                const bool moveEnd = !cyclic && !reachable && endFree;
-                // proportional corners, clamped (water filling: clamped corners keep their bound,
-                // the others share the rest in proportion)
-                beta.resize(m);
-                clamped.assign(m, 0);
-                const bool feasible = total >= m * kSpreadMinCorner && total <= m * kSpreadMaxCorner;
-                for (size_t pass = 0; pass <= m; ++pass) {
-                    double fixedSum = 0.0, freeAlpha = 0.0;
-                    for (size_t j = 0; j < m; ++j)
-                        if (clamped[j]) fixedSum += beta[j];
-                        else freeAlpha += alpha[j];
-                    bool more = false;
-                    for (size_t j = 0; j < m; ++j) {
-                        if (clamped[j]) continue;
-                        beta[j] = (total - fixedSum) * alpha[j] / freeAlpha;
-                        if (!feasible) continue;
-                        if (beta[j] < kSpreadMinCorner) beta[j] = kSpreadMinCorner, clamped[j] = more = true;
-                        else if (beta[j] > kSpreadMaxCorner) beta[j] = kSpreadMaxCorner, clamped[j] = more = true;
-                    }
-                    if (!more) break;
-                }
-                // rotation: a fixed first direction stays; all round, the best fit to the
-                // projections, weighted by how far each chord is from the normal
-                double phi0 = theta[0];
-                if (moveStart && !moveEnd) {  // the end stays
-                    phi0 = theta[m] - total;
-                } else if (cyclic || moveStart) {
-                    double c = 0.0, sn = 0.0, cumulative = 0.0;
-                    for (size_t j = 0; j < (cyclic ? m : m + 1); ++j) {
-                        const glm::dvec3 d = chord[(s + j) % k];
-                        const double w = glm::length(d - glm::dot(d, n) * n) / glm::length(d) + 1e-3;
-                        c += w * std::cos(theta[j] - cumulative), sn += w * std::sin(theta[j] - cumulative);
-                        if (j < m) cumulative += beta[j];
-                    }
-                    phi0 = std::atan2(sn, c);
-                }
-                double phi = phi0;
-                for (size_t j = 0; j <= m; ++j) {
-                    const bool free = cyclic ? j < m : (j > 0 && j < m) || (j == 0 && moveStart) || (j == m && moveEnd);
-                    if (free) dir[slots[(s + j) % k]] = std::cos(phi) * e1 + std::sin(phi) * e2;
-                    if (j < m) phi += beta[j];
-                }
+                sector.first = s, sector.corners = m, sector.cyclic = cyclic;
+                sector.n = n, sector.e1 = e1, sector.e2 = e2;
+                spreadSector(fan, slots, sector, dir);
                 vertexChanged = true;
             }
             if (cyclic) break;
@@ -300,13 +288,10 @@ uint32_t spreadDegenerateFans(const TriangleMesh& mesh, const MeshTopology& topo
     return changed;
 }
 
-} // namespace
-
-Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, const Layout& layout,
-                         const std::vector<glm::dvec3>& cornerNormals,
-                         const std::vector<glm::dvec3>& referenceNormals,
-                         const std::vector<uint8_t>& creases, const G1Options& options) {
-    Tangents tg;
+// The direction of every edge end: the chord projected onto the tangent plane, or the crease
+// tangent; dir[2e] at the origin of the canonical half-edge, dir[2e + 1] at its target.
+std::vector<glm::dvec3> tangentDirections(const TriangleMesh& mesh, const MeshTopology& topo, const Layout& layout,
+                                          const std::vector<glm::dvec3>& cornerNormals) {
     std::vector<glm::dvec3> dir(2 * layout.edgeCount);
     for (uint32_t e = 0; e < layout.edgeCount; ++e) {
         const uint32_t h = layout.canonical[e], tw = topo.twin[h];
@@ -319,19 +304,22 @@ Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, con
         dir[2 * e] = tangentDirection(b - a, nA1, nA2);
         dir[2 * e + 1] = tangentDirection(a - b, nB1, nB2);
     }
+    return dir;
+}
 
-    // ---- zero-mu edge ends and X vertices ----
-    // Around vertex v the fan's tangents t_0..t_{k-1} (outgoing half-edges out[i] in fan order;
-    // at a boundary vertex the last one is the incoming boundary edge). The cross tangents of edge
-    // i are t_{i-1} and t_{i+1}; when they are (nearly) opposite, mu of edge i at v is (nearly)
-    // zero and e_1 drops out of its alpha = 1 equation. Nearly-opposite free directions are
-    // snapped to exactly opposite, so that mu = 0 holds exactly (g1_scalars.cpp) instead of a tiny
-    // mu that would need points of size 1/mu.
+// Zero-mu edge ends and X vertices. Around vertex v the fan's tangents t_0..t_{k-1} (outgoing
+// half-edges in fan order; at a boundary vertex the last one is the incoming boundary edge). The
+// cross tangents of edge i are t_{i-1} and t_{i+1}; when they are (nearly) opposite, mu of edge i
+// at v is (nearly) zero and e_1 drops out of its alpha = 1 equation. Nearly-opposite free
+// directions are snapped to exactly opposite, so that mu = 0 holds exactly (g1_scalars.cpp)
+// instead of a tiny mu that would need points of size 1/mu. Sets tg.muZero, tg.isX, tg.xCount.
+void snapOppositeCrossTangents(const TriangleMesh& mesh, const MeshTopology& topo, const Layout& layout,
+                               const std::vector<uint8_t>& creases, double tolerance,
+                               std::vector<glm::dvec3>& dir, Tangents& tg) {
     tg.muZero.assign(2 * layout.edgeCount, 0);
     tg.isX.assign(layout.vertexCount, 0);
-    const double cosTol = std::cos(options.xVertexTolerance);
+    const double cosTol = std::cos(tolerance);
     auto isG1 = [&](uint32_t h) { return topo.twin[h] != kNoHalfedge && !creases[h]; };
-    tg.spreadFans = spreadDegenerateFans(mesh, topo, layout, cornerNormals, dir);
     VertexFan fan;
     std::vector<uint32_t> slots;
     std::vector<uint8_t> snapped;
@@ -374,8 +362,7 @@ Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, con
             const double c = -glm::dot(dm, dp);
             if (c < cosTol) continue;
             // at a valence-3 vertex the two cross tangents bound the third corner: opposite
-            // ones would make it flat (a degenerate patch corner; the 170.5 deg corner of
-            // CGAL's helmet.off got snapped to 180 and its patch normal flipped)
+            // ones would make it flat (a degenerate patch corner whose normal flips; helmet.off)
             if (closed && k == 3) continue;
             // a neighbour that is a boundary or crease edge has a fixed direction
             const bool freeM = (closed || im != 0) && isG1(halfedges[im]) && !snapped[im];
@@ -415,15 +402,28 @@ Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, con
         } else if (closed && k == 4 && zeroCount > 0) {
             // Half an X: one pair of cross tangents snapped opposite makes the product of the
             // four lambdas 1, so the vertex's twist system is singular like an X vertex's, but
-            // without the X compatibility treatment; the G1 equations were then inconsistent
-            // (a heavily perturbed grid, 1 of 2880 fuzzed meshes). All four or none: undone.
+            // without the X compatibility treatment (the G1 equations were inconsistent on a
+            // fuzzed grid). All four or none: undone.
             for (size_t i = 0; i < 4; ++i) {
                 dir[slots[i]] = before[i];
                 tg.muZero[slots[i]] = 0;
             }
         }
     }
+}
 
+} // namespace
+
+Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, const Layout& layout,
+                         const std::vector<glm::dvec3>& cornerNormals,
+                         const std::vector<glm::dvec3>& referenceNormals,
+                         const std::vector<uint8_t>& creases, const G1Options& options) {
+    Tangents tg;
+    std::vector<glm::dvec3> dir = tangentDirections(mesh, topo, layout, cornerNormals);
+    tg.spreadFans = spreadDegenerateFans(mesh, topo, layout, cornerNormals, dir);
+    snapOppositeCrossTangents(mesh, topo, layout, creases, options.xVertexTolerance, dir, tg);
+
+    // the lengths: the Arc rule, times the Fitted factor on interior non-crease edges
     const FittedLengths fitted(mesh, topo, creases, cornerNormals, referenceNormals);
     tg.atEnd.resize(2 * layout.edgeCount);
     for (uint32_t e = 0; e < layout.edgeCount; ++e) {
@@ -431,7 +431,7 @@ Tangents computeTangents(const TriangleMesh& mesh, const MeshTopology& topo, con
         const uint32_t va = halfedgeOrigin(mesh, h), vb = halfedgeTarget(mesh, h);
         const glm::dvec3 a = mesh.positions[va], b = mesh.positions[vb];
         double ka = 1.0, kb = 1.0;
-        if (!referenceNormals.empty() && isG1(h)) {
+        if (!referenceNormals.empty() && topo.twin[h] != kNoHalfedge && !creases[h]) {
             ka = fitted.factor(va, b - a, cornerNormals[h], referenceNormals[h]);
             kb = fitted.factor(vb, a - b, cornerNormals[MeshTopology::next(h)],
                                referenceNormals[MeshTopology::next(h)]);
