@@ -15,7 +15,7 @@
 //                   unknowns of the G1 solve.
 //   X vertex        an interior vertex of valence 4 whose opposite edge tangents are collinear
 //                   (octahedron, quad grids split into triangles). Its G1 equations are singular;
-//                   the builder uses quadratic scalar functions on its edges (see g1_scalars.cpp).
+//                   the builder uses quadratic scalar functions on its edges.
 //   excursion       largest distance of a patch's control point from its flat position on the
 //                   triangle (b_ijk vs (i P0 + j P1 + k P2)/5), relative to the longest edge.
 //   surface excursion  the same for the surface: the patch at (u, v) = (j, k) / 5 against the
@@ -34,8 +34,8 @@
 
 namespace quintess {
 
-/// Length rule of the tangent points (g1_tangents.cpp; the direction is always the chord
-/// projected onto the corner's tangent plane).
+/// Length rule of the tangent points (the direction is always the chord projected onto the
+/// corner's tangent plane).
 enum class TangentLengths {
     Auto,    ///< Fitted when the normals are estimated from the mesh (angle, area, loop), Arc for
              ///< file and sphere normals.
@@ -64,29 +64,26 @@ struct G1Options {
     TangentLengths tangentLengths = TangentLengths::Auto;
     /// Objective of the G1 solve, per patch: thinPlateWeight * (thin-plate energy of the change
     /// from the default patch, times the triangle area) + pullWeight * (sum of squared changes
-    /// of the inner points). Both are scale-free; see g1_solve.cpp.
+    /// of the inner points). Both are scale-free (docs/CONCEPTS.md, "The G1 solve").
     double thinPlateWeight = 0.01;
     /// Weight of the pull term of the objective above (>= 0).
     double pullWeight = 1.0;
     /// Extra factor on the pull of the two middle points of every boundary curve with a G1
-    /// condition. Moving a curve moves both patches and the edge itself, where the defaults are
-    /// most accurate (our tangent rule reproduces circular arcs), so the solve should prefer the
-    /// patches' interior points: on cgal_sphere966 with the Arc length rule, 100 gives radial
-    /// 7.0e-5 R / normal 0.40 deg against 7.6e-5 R / 0.53 deg with 1. With the Fitted rule 1 is
-    /// a little better there (5.27e-5 R against 5.47e-5 R) but 8.8x worse on the icosahedron.
+    /// condition: the solve then prefers to move the patches' interior points rather than the
+    /// curves, where the defaults are most accurate (the tangent rule reproduces circular arcs).
+    /// The default was chosen on sphere data (docs/CONCEPTS.md, "The G1 solve").
     double curvePullFactor = 100.0;
     /// Threads of the BLAS inside the sparse factorisation (OpenBLAS under CHOLMOD; the
     /// process-wide OpenBLAS setting is changed for the solve only and restored). 0: leave the
     /// BLAS as the environment configured it (e.g. OPENBLAS_NUM_THREADS). The default, 1, is
-    /// the fastest on shared or busy machines: OpenBLAS's spinning threads made a 20k-face build
-    /// 3x slower when other processes held the cores. Not used without CHOLMOD.
+    /// the fastest on shared or busy machines (docs/PERFORMANCE.md). Not used without CHOLMOD.
     int solverThreads = 1;
     /// Meshes with more than 3 times this many triangles are solved in parts of about this
     /// many (see docs/CONCEPTS.md, "The solve in parts"): first the patches along the parts'
     /// borders, then every part on its own, concurrently. One factorisation of the whole mesh
-    /// grows faster than the mesh (about n^1.3 here); the parts keep the build linear. The
-    /// surface differs from the one-solve surface near the borders (measured on the test meshes:
-    /// 2e-4 to 2e-2 of the edge length) and is exactly G1 all the same. 0: always one solve.
+    /// grows faster than the mesh; the parts keep the build linear. The surface differs from
+    /// the one-solve surface near the borders and is exactly G1 all the same. 0: always one
+    /// solve.
     uint32_t partFaces = 4096;
     /// Threads solving the parts concurrently (0: one per hardware thread).
     int threads = 0;

@@ -11,16 +11,10 @@
 // barycentric index i), and integral_T B3_a B3_b = area * C3(a) C3(b) / (C6(a+b) * 28).
 //
 // fairingTriangle: the solve measures a patch's thin-plate energy over its triangle, but never
-// over one thinner than kMinFairingHeight (height over the longest edge; g1_internal.h). Over a
-// needle or cap of height h and length L the energy of a change that varies across the triangle
-// grows like L^3 / h^3 relative to its neighbours', so such a patch stayed all but rigid and its
-// neighbours made up for it: on CGAL's mpi_triang.off (needles of h/L = 0.001 around two
-// 0.005-long edges) a regular neighbour got control points 38.7 edge lengths from its triangle
-// and the surface bulged out by 1.9 bounding-box diagonals. The energy over the same triangle
-// with its apex moved out to h = 0.05 L keeps the needle about as stiff as a 20:1 triangle:
-// mpi_triang 38.7 -> 3.0 edge lengths, ChineseDragon-10kv 4.65 -> 1.9, anchor_dense 2.2 -> 0.7.
-// The G1 equations and the interpolation are those of the real triangle; only the measure of
-// fairness changes, and only on triangles thinner than the bound.
+// over one thinner than kMinFairingHeight (height over the longest edge; g1_internal.h): over a
+// needle or cap the energy grows like (L / h)^3, and such a patch stayed rigid while its
+// neighbours bulged (docs/CONCEPTS.md, "Needles and caps"). Only the measure of fairness
+// changes; the G1 equations and the interpolation are those of the real triangle.
 #include <cmath>
 
 #include "g1_internal.h"

@@ -4,11 +4,10 @@
 // separates, so it is their intersection n1 x n2 (g1_tangents.cpp). A crease that passes
 // through a vertex (two crease edges, two sectors) therefore has collinear tangents there, one
 // per side: fine where the crease runs straight on, but at a kink each sector's corners must
-// fill a half turn between them. A one-triangle sector with a 94 deg corner (CGAL's tripod.off
-// at --crease-angle 50) got a corner of 180 deg, a singular patch corner with a flipped
-// normal; about 30 of the CGAL demo meshes had such vertices at 50 deg. More crease edges have the
-// same problem wherever the angle between a sector's two crease tangents is out of reach of its
-// corners, and so do crease tangents that make the sectors wind round twice.
+// fill a half turn between them (a singular patch corner with a flipped normal; docs/CONCEPTS.md,
+// "Kinked creases"). More crease edges have the same problem wherever the angle between a
+// sector's two crease tangents is out of reach of its corners, and so do crease tangents that
+// make the sectors wind round twice.
 //
 // There is no normal pair that keeps both sectors interpolated and the corner regular, so such a
 // vertex gets one normal for all its corners (the angle-weighted normal of the whole fan): its

@@ -62,7 +62,7 @@ Eigen::VectorXd KktSystem::product(const Eigen::VectorXd& v) const {
 }
 
 // Assembled only for the LU fallback: the refinement's residuals come from H, A and A^T
-// (assembling it for every step cost about 15% of a 20k-face build).
+// (assembling it cost about 15% of a 20k-face build).
 Eigen::SparseMatrix<double> KktSystem::regularised(double eps) const {
     const Eigen::SparseMatrix<double>& H = objective.H;
     const Eigen::SparseMatrix<double>& A = constraints.A;

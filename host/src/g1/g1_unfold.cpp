@@ -3,21 +3,18 @@
 // A patch corner's tangent vectors are the triangle's two edges projected onto the corner's
 // tangent plane, so the patch normal there is cross(du, dv) ~ ((b - a) x (c - a)) . n n: it is the
 // interpolated normal only when the triangle's own normal f has f . n > 0. Where it does not
-// (a triangle that faces away from its vertex's normal, e.g. on the fins and folds of a scan:
-// four corners of CGAL's armadillo have f . n < 0, the worst at 101 deg), the patch turns over at
-// the corner: the surface is G1 to rounding and still wrong, with the normal flipped (`quintess
-// check` then reports normal and G1 angles of pi).
+// (a triangle that faces away from its vertex's normal, e.g. on the fins and folds of a scan),
+// the patch turns over at the corner: the surface is G1 to rounding and still wrong, with the
+// normal flipped (`quintess check` then reports normal and G1 angles of pi).
 //
 // Estimated normals are estimates, so they are tilted: to a nearby direction (cyclic projection
 // onto the caps f . n >= sin(target) of the offending triangles, each step the geodesically
-// nearest point of one cap) that every triangle of the sector faces. Normals from the file are the user's
-// data and are not changed: an error names the vertex and the triangle. A sector whose
-// triangles face no common direction (a fan folded over itself: 15 of the CGAL demo meshes we
-// tried have one) keeps its estimate and is reported (G1BuildReport::foldedVertices); the tangent
-// rule spreads its directions out around that normal (g1_tangents.cpp), so the patches twist
-// but do not turn over. Splitting such fans with creases at their sharpest edges
-// was tried: the crease tangents (the intersection of two planes more than 90 deg apart) then
-// run sideways and fold the corners anyway.
+// nearest point of one cap) that every triangle of the sector faces. Normals from the file are
+// the user's data and are not changed: an error names the vertex and the triangle. A sector
+// whose triangles face no common direction (a fan folded over itself) keeps its estimate and is
+// reported (G1BuildReport::foldedVertices); the tangent rule spreads its directions out around
+// that normal (g1_tangents.cpp), so the patches twist but do not turn over. docs/CONCEPTS.md,
+// "Folded fans", has the measurements and what was tried instead.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -29,11 +26,9 @@ namespace quintess::g1 {
 
 namespace {
 // A sector is tilted when one of its triangles is less than 2 deg from edge-on to its normal
-// (or faces away). It is tilted until every triangle faces it by 10 deg if that is possible,
-// else by 5, else by 2: on the armadillo's folds, 2 deg left control points 3.9 edge lengths
-// from their triangles (the nearly edge-on corner needs a sharp twist), 10 deg at most 0.56.
-// Triggering only below 2 deg keeps coarse meshes with steep but unfolded fans as they are
-// (loop_toroidal_tet has a triangle 81.7 deg from its vertex normal).
+// (or faces away): steep but unfolded fans of coarse meshes stay as they are.
+// It is tilted until every triangle faces it by 10 deg if that is possible, else by 5, else by
+// 2: tuned for the control points next to the armadillo's folds (docs/CONCEPTS.md).
 const double kFoldTrigger = std::sin(2.0 * M_PI / 180.0);
 const double kTargets[] = {std::sin(10.0 * M_PI / 180.0), std::sin(5.0 * M_PI / 180.0), kFoldTrigger};
 constexpr int kMaxProjections = 200;
