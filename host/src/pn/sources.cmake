@@ -1,2 +1,3 @@
 set(AREA_SOURCES pn_triangles.cpp)
-# Only the mesh and patch table headers are used here; tests link qt_mesh themselves.
+# buildFlatPatches needs buildTopology (qt_mesh).
+set(AREA_DEPS qt_patch qt_mesh)
