@@ -1,7 +1,7 @@
-# The quintess library. Each area of host/src is an object library with its own source list
-# (host/src/<area>/sources.cmake) so that its tests can be built and linked on their own; the
-# installed library `quintess` (shared) is all of them together.
-set(QUINTESS_AREAS common image bb mesh pn g1 load vk render)
+# The quintess library. Each area of host/src is an object library with its own source list and
+# dependencies (host/src/<area>/sources.cmake) so that its tests can be built and linked on their
+# own; the installed library `quintess` (shared) is all of them together.
+set(QUINTESS_AREAS io patch eval image bb mesh pn g1 load vk render)
 set(QUINTESS_AREA_TARGETS)
 
 foreach(area ${QUINTESS_AREAS})
@@ -27,15 +27,9 @@ endif()
 
 add_library(quintess SHARED)
 add_library(quintess::quintess ALIAS quintess)
-foreach(t ${QUINTESS_AREA_TARGETS})
-  target_sources(quintess PRIVATE $<TARGET_OBJECTS:${t}>)
-  get_target_property(deps ${t} LINK_LIBRARIES)
-  foreach(d ${deps})
-    if(NOT d MATCHES "quintess_build_flags|glm::glm|^qt_")
-      target_link_libraries(quintess PRIVATE ${d})
-    endif()
-  endforeach()
-endforeach()
+# Linked directly, an object library adds its objects and its usage requirements (the external
+# libraries its area needs) to the library.
+target_link_libraries(quintess PRIVATE ${QUINTESS_AREA_TARGETS})
 target_include_directories(quintess PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/shaders>

@@ -79,10 +79,8 @@ Result<Settings> checkArgs(const Args& a) {
         return Error{"--size '" + a.size + "': expected WxH with 1 <= W, H <= 16384, e.g. 800x600"};
     if (!a.resizeTo.empty() && !parseSize(a.resizeTo, s.resizeWidth, s.resizeHeight))
         return Error{"--resize-to '" + a.resizeTo + "': expected WxH with 1 <= W, H <= 16384"};
-    const std::optional<RenderShading> shading = parseRenderShading(a.shading);
-    if (!shading)
-        return Error{"--shading '" + a.shading + "': expected lit, normals, zebra, isophotes, mean-curvature, "
-                     "gaussian-curvature, g1-error or patch-id"};
+    const Result<RenderShading> shading = parseRenderShading(a.shading);
+    if (!shading) return Error{"--shading '" + a.shading + "': " + shading.error().message};
     if (!(a.fov > 0.0 && a.fov < 180.0)) return Error{"--fov must be in (0, 180) degrees"};
     if (!a.screenshot.empty() && fileExtension(a.screenshot) != ".png")
         return Error{"--screenshot '" + a.screenshot + "': the output must be a .png file"};

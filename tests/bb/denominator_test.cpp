@@ -1,4 +1,4 @@
-// Denominator positivity: the exact critical weight ratios of shared/MATH.md (curves 8.982,
+// Denominator positivity: the exact critical weight ratios of docs/PAPERS.md (curves 8.982,
 // surfaces 4.5497) on their worst-case weight patterns, and the subdivision bounds against dense
 // sampling.
 #include <gtest/gtest.h>
@@ -6,17 +6,17 @@
 #include <cmath>
 #include <random>
 
-#include "common/bernstein.h"
+#include "eval/bernstein.h"
 #include "quintess/bb_spline.h"
 
-using namespace quintess;
+namespace quintess::test {
 
 namespace {
 
 // Worst case for surfaces: weights K^e with these exponents (rows along v, columns along u).
 // Found by enumerating the integer patterns with neighbour exponents differing by at most one
 // (the extreme rays of the cone of admissible weights); its denominator first touches zero at
-// K = 4.54967 near (u, v) = (0.481, 0.481), as MATH.md states.
+// K = 4.54967 near (u, v) = (0.481, 0.481), as docs/PAPERS.md states.
 constexpr int kWorstSurface[16] = {2, 3, 2, 1, //
                                    3, 2, 1, 2, //
                                    2, 1, 0, 1, //
@@ -41,7 +41,7 @@ double sampledMinimum(PatchType type, const double* w, int n) {
     double m = 1e300;
     for (int a = 0; a <= n; ++a)
         for (int b = 0; b <= (type == PatchType::BBCurve ? 0 : n); ++b) {
-            const auto bu = detail::bbBasis(double(a) / n), bv = detail::bbBasis(double(b) / n);
+            const auto bu = eval::bbBasis(double(a) / n), bv = eval::bbBasis(double(b) / n);
             double d = 0.0;
             if (type == PatchType::BBCurve)
                 for (int i = 0; i < 4; ++i) d += w[i] * bu.value[i];
@@ -97,7 +97,7 @@ TEST(BBDenominator, CriticalSurfaceRatioIs4_5497) {
 TEST(BBDenominator, CurveCriticalRatioIs8_982) {
     auto curve = [](double K) {
         const std::vector<glm::dvec3> p = {{0, 0, 0}, {1, 0.5, 0}, {2, 0, 0}, {3, 1, 0}};
-        const std::vector<double> w = {K * K, K, 1.0, K}; // MATH.md's worst case
+        const std::vector<double> w = {K * K, K, 1.0, K}; // docs/PAPERS.md's worst case
         return buildBBSplineCurve(p, w, EndCondition::Given);
     };
     Result<BBSpline> bad = curve(8.99);
@@ -145,3 +145,5 @@ TEST(BBDenominator, EqualWeightsGiveTheWeight) {
     EXPECT_NEAR(b.upper, 2.5, 1e-14);
     EXPECT_TRUE(b.provenPositive);
 }
+
+} // namespace quintess::test

@@ -1,5 +1,5 @@
-// Per-pixel image comparison with a bad-pixel budget (shared/NOTES-vulkan.md: never gate on
-// the mean difference).
+// Per-pixel image comparison with a bad-pixel budget, never a mean difference (docs/LAVAPIPE.md:
+// a visible defect can have a lower mean than noise).
 #include <algorithm>
 #include <cstdlib>
 

@@ -13,4 +13,4 @@ set(AREA_SOURCES
   vk_evaluator.cpp
   vk_tessellation.cpp
   vk_glsl_compiler.cpp)
-set(AREA_DEPS qt_common Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
+set(AREA_DEPS qt_eval qt_patch Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)

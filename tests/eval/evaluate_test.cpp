@@ -3,10 +3,10 @@
 
 #include <random>
 
-#include "common/bernstein.h"
+#include "eval/bernstein.h"
 #include "quintess/evaluate.h"
 
-using namespace quintess;
+namespace quintess::test {
 
 namespace {
 
@@ -84,7 +84,7 @@ TEST(QuinticTriangle, DerivativesMatchFiniteDifferences) {
 }
 
 TEST(BBBasis, PropertiesDerivedFromTheMatrix) {
-    using detail::bbBasis;
+    using eval::bbBasis;
     const auto b0 = bbBasis(0.0), b1 = bbBasis(1.0);
     const double v0[4] = {0, 1, 0, 0}, v1[4] = {0, 0, 1, 0};
     const double d0[4] = {-0.5, 0, 0.5, 0}, d1[4] = {0, -0.5, 0, 0.5};
@@ -101,7 +101,7 @@ TEST(BBBasis, PropertiesDerivedFromTheMatrix) {
         const auto b = bbBasis(t), m = bbBasis(1.0 - t);
         EXPECT_NEAR(b.value[0] + b.value[1] + b.value[2] + b.value[3], 1.0, 1e-15);
         for (int i = 0; i < 4; ++i) EXPECT_NEAR(b.value[i], m.value[3 - i], 1e-15); // symmetry
-        // Closed forms from shared/MATH.md.
+        // Closed forms (docs/PAPERS.md).
         EXPECT_NEAR(b.value[0], -0.5 * t * std::pow(1 - t, 3) * (1 + 2 * t), 1e-15);
         EXPECT_NEAR(b.value[3], -0.5 * t * t * t * (1 - t) * (3 - 2 * t), 1e-15);
         EXPECT_GE(b.value[1] + b.value[2], 1.0 - 1e-15);
@@ -154,3 +154,5 @@ TEST(EvaluatePatches, WritesStridedOutputs) {
     EXPECT_DOUBLE_EQ(buffer[7], 0.5);
     EXPECT_DOUBLE_EQ(buffer[12], 1.0);
 }
+
+} // namespace quintess::test
