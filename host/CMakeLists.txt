@@ -1,7 +1,7 @@
 # The quintess library. Each area of host/src is an object library with its own source list and
 # dependencies (host/src/<area>/sources.cmake) so that its tests can be built and linked on their
 # own; the installed library `quintess` (shared) is all of them together.
-set(QUINTESS_AREAS io patch eval image bb mesh pn g1 load vk render)
+set(QUINTESS_AREAS io patch eval image bb mesh pn g1 pose load vk render)
 set(QUINTESS_AREA_TARGETS)
 
 foreach(area ${QUINTESS_AREAS})

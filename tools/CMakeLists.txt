@@ -4,6 +4,8 @@ add_executable(quintess_cli
   quintess/cmd_info.cpp
   quintess/cmd_bb.cpp
   quintess/cmd_g1.cpp
+  quintess/cmd_animate.cpp
+  quintess/cmd_animate_vulkan.cpp
   quintess/cmd_eval.cpp
   quintess/cmd_check.cpp
   quintess/cmd_tessellate.cpp

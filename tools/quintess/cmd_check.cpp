@@ -68,7 +68,7 @@ void addCheckCommand(CLI::App& app, int& exitCode) {
         Result<PatchTable> table = readPatchFile(*path);
         if (!table) { exitCode = fail("check", table.error().message); return; }
         nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
-        exitCode = table->type == PatchType::QuinticTriangle ? checkG1Patches(*table, *json, metrics)
+        exitCode = isTrianglePatch(table->type) ? checkG1Patches(*table, *json, metrics)
                                                              : checkBBPatches(*table, *json, metrics);
         if (exitCode != 0) return;
         for (const Limit& l : limits) {

@@ -24,19 +24,11 @@ namespace quintess::cli {
 namespace {
 // quintess g1 warns above this max excursion (edge lengths); the test meshes stay below 0.75
 constexpr double kExcursionWarning = 2.0;
-
-// The spellings of --tangent-lengths.
-Result<TangentLengths> parseTangentLengths(std::string_view name) {
-    if (name == "auto") return TangentLengths::Auto;
-    if (name == "arc") return TangentLengths::Arc;
-    if (name == "fitted") return TangentLengths::Fitted;
-    return Error{"unknown tangent length rule '" + std::string(name) + "' (expected auto, arc or fitted)"};
-}
 } // namespace
 
 void addG1Command(CLI::App& app, int& exitCode) {
     struct Args {
-        std::string mesh, output, normals = "auto", tangentLengths = "auto";
+        std::string mesh, output, normals = "auto", tangentLengths = "auto", construction = "global";
         double creaseAngle = -1.0;
         double xTolerance = G1Options{}.xVertexTolerance;
         uint32_t partFaces = G1Options{}.partFaces;
@@ -46,6 +38,9 @@ void addG1Command(CLI::App& app, int& exitCode) {
     CLI::App* cmd = app.add_subcommand("g1", "Build G1 quintic triangle patches from a triangle mesh");
     cmd->add_option("MESH", args->mesh, "Mesh file (OBJ, OFF, PLY)")->required();
     cmd->add_option("-o,--output", args->output, "Patch file to write")->required();
+    cmd->add_option("--construction", args->construction,
+                    "global (quintic triangles, one constrained solve for the whole mesh; default) or "
+                    "local (split-twist Gregory triangles: each from its neighbourhood, no solve)");
     cmd->add_option("--normals", args->normals,
                     "Vertex normals: auto (file if present, else angle), file, angle, area, loop, sphere");
     cmd->add_option("--crease-angle", args->creaseAngle,
@@ -70,9 +65,12 @@ void addG1Command(CLI::App& app, int& exitCode) {
         if (!normals) { exitCode = fail("g1", normals.error().message); return; }
         Result<TangentLengths> lengths = parseOption(parseTangentLengths, "--tangent-lengths", args->tangentLengths);
         if (!lengths) { exitCode = fail("g1", lengths.error().message); return; }
+        Result<G1Construction> construction = parseOption(parseG1Construction, "--construction", args->construction);
+        if (!construction) { exitCode = fail("g1", construction.error().message); return; }
         Result<TriangleMesh> mesh = readMesh(args->mesh);
         if (!mesh) { exitCode = fail("g1", mesh.error().message); return; }
         G1Options options;
+        options.construction = *construction;
         options.normals = *normals;
         options.creaseAngleDegrees = args->creaseAngle;
         options.xVertexTolerance = args->xTolerance;
@@ -95,6 +93,7 @@ void addG1Command(CLI::App& app, int& exitCode) {
                     "G1 residual %.2e, max excursion %.3f",
                     table->patchCount(), args->output.c_str(), report.unknowns, report.equations,
                     report.xVertices, report.g1Residual, report.maxExcursion);
+        std::printf(", %s construction", g1ConstructionName(options.construction));
         // (only when it happened: the line above is what scripts have parsed so far)
         if (report.solveParts > 1) std::printf(", solved in %u parts", report.solveParts);
         if (report.tiltedNormals)
@@ -140,7 +139,9 @@ int checkG1Patches(const PatchTable& table, bool json, nlohmann::ordered_json& j
         std::cout << j.dump(2) << "\n";
         return 0;
     }
-    std::printf("G1 quintic triangle patches: %u\n", table.patchCount());
+    std::printf("%s: %u\n", table.type == PatchType::GregoryTriangle ? "G1 Gregory triangle patches (local construction)"
+                                                                  : "G1 quintic triangle patches",
+                table.patchCount());
     std::printf("  %-22s %.3e   (max angle between normals across interior edges)\n",
                 "g1_max_angle_rad", r.g1MaxAngleRad);
     std::printf("  %-22s %.3e   (relative to the bounding box diagonal)\n", "c0_max_gap", r.c0MaxGap);

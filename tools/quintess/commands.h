@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "quintess/g1_quintic.h"
 #include "quintess/patch_table.h"
 
 namespace quintess::cli {
@@ -17,6 +18,7 @@ void addEvalCommand(CLI::App& app, int& exitCode);
 void addCheckCommand(CLI::App& app, int& exitCode);
 void addBBCommand(CLI::App& app, int& exitCode);
 void addG1Command(CLI::App& app, int& exitCode);
+void addAnimateCommand(CLI::App& app, int& exitCode);
 void addDiffCommand(CLI::App& app, int& exitCode);
 void addRenderCommand(CLI::App& app, int& exitCode);
 void addTessellateCommand(CLI::App& app, int& exitCode);
@@ -25,6 +27,10 @@ void addTessellateCommand(CLI::App& app, int& exitCode);
 /// stores its metrics (the JSON keys) in `metrics`; returns the exit code (0, or 2 on error).
 int checkBBPatches(const PatchTable& table, bool json, nlohmann::ordered_json& metrics);
 int checkG1Patches(const PatchTable& table, bool json, nlohmann::ordered_json& metrics);
+
+/// `quintess animate --device vulkan`: the compute construction, read back (cmd_animate_vulkan.cpp).
+int animateOnVulkan(const std::string& rest, const std::vector<std::string>& poses, const std::string& pattern,
+                    const G1Options& options);
 
 /// Prints "quintess <command>: <message>" to stderr and returns 2 (bad input / usage) .
 int fail(const std::string& command, const std::string& message);

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     addInfoCommand(app, exitCode);
     addBBCommand(app, exitCode);
     addG1Command(app, exitCode);
+    addAnimateCommand(app, exitCode);
     addEvalCommand(app, exitCode);
     addCheckCommand(app, exitCode);
     addDiffCommand(app, exitCode);

@@ -1,10 +1,17 @@
-// quintess — G1 quintic triangular Bezier patches over a triangle mesh (Jiang, section 3).
+// quintess — G1 quintic triangular patches over a triangle mesh.
 //
-// One quintic triangle patch (21 control points, PatchType::QuinticTriangle) per mesh triangle:
-// patch t is triangle t, with the triangle's corner order ((u,v) = (0,0) first corner). The
-// surface interpolates the mesh vertices and the corner normals and is G1 across every interior
-// edge that is not a crease; crease and boundary edges are C0 (boundary curves are stored once,
-// so C0 is exact bit for bit).
+// One patch per mesh triangle: patch t is triangle t, with the triangle's corner order
+// ((u,v) = (0,0) first corner). The surface interpolates the mesh vertices and the corner normals
+// and is G1 across every interior edge that is not a crease; crease and boundary edges are C0
+// (boundary curves are stored once, so C0 is exact bit for bit). Two constructions:
+//   global  one quintic triangular Bezier patch per triangle (21 control points,
+//           PatchType::QuinticTriangle) after Jiang ("The lowest degree of G1 interpolation over
+//           3D triangulation", section 3): the inner points of the whole mesh come from one
+//           constrained least-squares solve (fairest; 50-120 us per face).
+//   local   one split-twist quintic Gregory triangle per triangle (24 control points,
+//           PatchType::GregoryTriangle): every control point depends only on the two triangles
+//           of its edge and the fans of the edge's ends, in O(1) work per face and no solve (for
+//           animated meshes, pose_plan.h); rational near the corners.
 //
 // Vocabulary (used by the builder, the check and the CLI):
 //   tangent point   the boundary control point next to a corner (b_410 etc.); fixed by the
@@ -26,6 +33,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 
 #include "quintess/mesh.h"
 #include "quintess/mesh_topology.h"
@@ -47,8 +55,26 @@ enum class TangentLengths {
              ///< its boundary curves would bulge by 4/27 of the lean times the edge length.
 };
 
+/// Parses the CLI spelling of a length rule: "auto", "arc" or "fitted"; the error lists them.
+Result<TangentLengths> parseTangentLengths(std::string_view name);
+
+/// Which construction builds the patches (see the top of this file).
+enum class G1Construction {
+    Global, ///< Jiang's quintic triangles, one solve for the whole mesh
+    Local,  ///< split-twist quintic Gregory triangles, no solve
+};
+
+/// Parses the CLI spelling of a construction: "global" or "local"; the error lists them.
+Result<G1Construction> parseG1Construction(std::string_view name);
+/// The CLI spelling of a construction.
+const char* g1ConstructionName(G1Construction construction);
+
 /// Options of buildG1Patches.
 struct G1Options {
+    /// The construction (global by default). The local one ignores the solve's options
+    /// (xVertexTolerance, thinPlateWeight, pullWeight, curvePullFactor, solverThreads,
+    /// partFaces, threads): it has no equations to solve.
+    G1Construction construction = G1Construction::Global;
     /// Where vertex normals come from (mesh_topology.h). Auto = file normals if present, else
     /// angle-weighted.
     NormalMode normals = NormalMode::Auto;
@@ -144,7 +170,7 @@ struct G1CheckReport {
     double surfaceExcursion = 0.0;  ///< see the vocabulary above
 };
 
-/// Precondition: table.type == QuinticTriangle and validatePatchTable(table) succeeded; edges
+/// Precondition: table.type is a triangle patch type (isTrianglePatch) and validatePatchTable(table) succeeded; edges
 /// and source (cornerNormals, cornerVertices) may be empty, then the related measures are 0.
 G1CheckReport checkG1Table(const PatchTable& table);
 

@@ -17,6 +17,10 @@
 //   BBSurface        16 points P[row][col], row-major, index = 4*row + col; BB_col(u) BB_row(v).
 //                    u runs along increasing column index, v along increasing row index.
 //   BBCurve          4 points P[0..3]; the parameter is u (v is ignored).
+//   GregoryTriangle  24 points: the 21 of QuinticTriangle, where the twist b_311 (b_131, b_113) at
+//                    corner c is the copy owned by the patch edge leaving corner c (edge c), then
+//                    points 21 + c: the copies owned by the edge arriving at corner c (edge c+2).
+//                    The surface blends each corner's two copies rationally (see evaluate.h).
 #pragma once
 
 #include <array>
@@ -35,11 +39,22 @@ enum class PatchType : uint32_t {
     QuinticTriangle = 1, ///< Jiang's quintic triangular Bezier patch (21 points), G1 construction
     BBSurface = 2,       ///< Fang & Zhu rational BB spline surface patch (4x4 points)
     BBCurve = 3,         ///< Fang & Zhu rational BB spline curve segment (4 points)
+    GregoryTriangle = 4, ///< split-twist quintic Gregory triangle (24 points), local G1 construction
 };
 
-/// Number of control points of one patch of the given type (21, 16 or 4).
+/// Number of control points of one patch of the given type (21, 16, 4 or 24).
 constexpr uint32_t pointsPerPatch(PatchType type) {
-    return type == PatchType::QuinticTriangle ? 21u : type == PatchType::BBSurface ? 16u : 4u;
+    return type == PatchType::QuinticTriangle ? 21u
+           : type == PatchType::BBSurface     ? 16u
+           : type == PatchType::BBCurve       ? 4u
+                                              : 24u;
+}
+/// The most control points any patch type has.
+constexpr uint32_t kMaxPointsPerPatch = 24;
+
+/// Triangle patch types (quintic and Gregory): three corners, three edges, adjacency.
+constexpr bool isTrianglePatch(PatchType type) {
+    return type == PatchType::QuinticTriangle || type == PatchType::GregoryTriangle;
 }
 
 /// Index of quintic triangle control point b_ijk (i = 5-j-k) in a patch's 21 points.

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "bernstein.h"
+#include "gregory_blend.h"
 
 namespace quintess {
 namespace {
@@ -93,10 +94,25 @@ Homogeneous evalBBCurve(const glm::dvec4* p, double t, int order) {
     return r;
 }
 
+// The quintic with mean twists plus the three twists' blend terms (gregory_blend.h).
+Homogeneous evalGregoryTriangle(const glm::dvec4* points, double u, double v, int order) {
+    glm::dvec4 quintic[21], delta[3];
+    eval::splitGregory(points, quintic, delta);
+    Homogeneous r = evalQuinticTriangle(quintic, u, v, order);
+    for (int c = 0; c < 3; ++c) {
+        const eval::TwistBlend g = eval::twistBlend(c, u, v);
+        r.h += g.g * delta[c];
+        if (order >= 1) r.hu += g.gu * delta[c], r.hv += g.gv * delta[c];
+        if (order >= 2) r.huu += g.guu * delta[c], r.huv += g.guv * delta[c], r.hvv += g.gvv * delta[c];
+    }
+    return r;
+}
+
 Homogeneous evalHomogeneous(PatchType type, const glm::dvec4* points, double u, double v,
                             int order) {
     switch (type) {
     case PatchType::QuinticTriangle: return evalQuinticTriangle(points, u, v, order);
+    case PatchType::GregoryTriangle: return evalGregoryTriangle(points, u, v, order);
     case PatchType::BBSurface: return evalBBSurface(points, u, v, order);
     case PatchType::BBCurve: return evalBBCurve(points, u, order);
     }
@@ -140,7 +156,7 @@ PatchSample evaluateControlPoints(PatchType type, const glm::dvec4* points, doub
 
 PatchSample evaluatePatch(const PatchTable& table, const PatchCoord& coord, int derivatives) {
     const uint32_t n = pointsPerPatch(table.type);
-    glm::dvec4 points[21];
+    glm::dvec4 points[kMaxPointsPerPatch];
     for (uint32_t i = 0; i < n; ++i) points[i] = table.point(coord.patch, i);
     return evaluateControlPoints(table.type, points, coord.u, coord.v, derivatives);
 }

@@ -40,6 +40,7 @@
 #include <vector>
 
 #include "bernstein.h"
+#include "gregory_blend.h"
 #include "quintess/evaluate.h"
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(QUINTESS_PORTABLE_SIMD)
@@ -285,6 +286,34 @@ QT_INLINE void trianglePowerForm(const glm::dvec4* points, const uint32_t* index
 
 // H = sum_k v^k R_k(u), R_k(u) = sum_j a_jk u^j. Horner in u for every row (with the row's
 // derivatives by the derivative recurrence), then in v. C channels (3: polynomial, w = 1).
+// Gregory triangles: the quintic with mean twists (its power form in a[0..20]) plus the blend
+// terms of the three twist differences (a[21..23]; gregory_blend.h), lane by lane: the blend is
+// a rational function with a corner case, and its cost is small next to the quintic's.
+template <int W, int Order, int C>
+QT_INLINE void addTwistBlends(const double (*delta)[4], const Vec<W>& u, const Vec<W>& v, Homog<W>& r) {
+    for (int l = 0; l < W; ++l)
+        for (int c = 0; c < 3; ++c) {
+            const eval::TwistBlend g = eval::twistBlend(c, u[l], v[l]);
+            for (int k = 0; k < C; ++k) {
+                const double d = delta[c][k];
+                r.h[k][l] += g.g * d;
+                if constexpr (Order >= 1) r.hu[k][l] += g.gu * d, r.hv[k][l] += g.gv * d;
+                if constexpr (Order >= 2) r.huu[k][l] += g.guu * d, r.huv[k][l] += g.guv * d, r.hvv[k][l] += g.gvv * d;
+            }
+        }
+}
+
+// The prepared data of a Gregory patch: the power form of its mean-twist quintic, then the three
+// twist differences.
+QT_INLINE void gregoryPrepared(const glm::dvec4* points, const uint32_t* index, double (*a)[4]) {
+    glm::dvec4 patch[24], quintic[21], delta[3];
+    for (int k = 0; k < 24; ++k) patch[k] = points[index[k]];
+    eval::splitGregory(patch, quintic, delta);
+    static constexpr uint32_t kIdentity[21] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20};
+    trianglePowerForm(quintic, kIdentity, a);
+    for (int c = 0; c < 3; ++c) std::memcpy(a[21 + c], &delta[c], sizeof a[21 + c]);
+}
+
 template <int W, int Order, int C>
 QT_INLINE void triangleKernel(const double (*a)[4], const Vec<W>& u, const Vec<W>& v, Homog<W>& r) {
     using V = Vec<W>;
@@ -592,7 +621,10 @@ QT_INLINE void evalBlock(const Job& job, const double (*a)[4], size_t first, int
     constexpr int C = Rational ? 4 : 3;
     Homog<W> r;
     if constexpr (T == PatchType::QuinticTriangle) triangleKernel<W, Order, C>(a, u, v, r);
-    else if constexpr (T == PatchType::BBSurface) bbSurfaceKernel<W, Order, C>(Broadcast{a}, u, v, r);
+    else if constexpr (T == PatchType::GregoryTriangle) {
+        triangleKernel<W, Order, C>(a, u, v, r);
+        addTwistBlends<W, Order, C>(a + 21, u, v, r);
+    } else if constexpr (T == PatchType::BBSurface) bbSurfaceKernel<W, Order, C>(Broadcast{a}, u, v, r);
     else bbCurveKernel<W, Order, C>(Broadcast{a}, u, r);
     finish<T, W, Order, Rational>(job, r, first, lanes);
 }
@@ -767,7 +799,7 @@ QT_INLINE void evalRange(const Job& job, size_t begin, size_t end) {
     bool shortRuns = true;
     while (i < end) {
         const uint32_t patch = job.coords[i].patch;
-        if constexpr (T != PatchType::QuinticTriangle) {
+        if constexpr (T == PatchType::BBSurface || T == PatchType::BBCurve) {
             // BB: a run shorter than W/2 ahead (the grid benchmark has 2 to 5 points per patch)
             // goes into a gathered block of the next W coordinates, whatever their patches.
             if (shortRuns) {
@@ -802,6 +834,8 @@ QT_INLINE void evalRange(const Job& job, size_t begin, size_t end) {
         }
         if constexpr (T == PatchType::QuinticTriangle) {
             trianglePowerForm(cp, pi, prepared);
+        } else if constexpr (T == PatchType::GregoryTriangle) {
+            gregoryPrepared(cp, pi, prepared);
         } else {
             // A local copy: the compiler may then keep the points in registers across the
             // output stores (they could alias the table otherwise).
@@ -818,7 +852,7 @@ QT_INLINE void evalRange(const Job& job, size_t begin, size_t end) {
 // the file comment), each small enough to compile quickly.
 using RangeFn = void (*)(const Job&, size_t, size_t);
 struct RangeFns {
-    RangeFn f[3][3]; // [type - 1][order]
+    RangeFn f[4][3]; // [type - 1][order]
 };
 #define QT_RANGE_FNS(ATTR, NAME, W)                                                                \
     ATTR void NAME##T0(const Job& j, size_t b, size_t e) { evalRange<PatchType::QuinticTriangle, W, 0>(j, b, e); } \
@@ -830,7 +864,11 @@ struct RangeFns {
     ATTR void NAME##C0(const Job& j, size_t b, size_t e) { evalRange<PatchType::BBCurve, W, 0>(j, b, e); }         \
     ATTR void NAME##C1(const Job& j, size_t b, size_t e) { evalRange<PatchType::BBCurve, W, 1>(j, b, e); }         \
     ATTR void NAME##C2(const Job& j, size_t b, size_t e) { evalRange<PatchType::BBCurve, W, 2>(j, b, e); }         \
-    constexpr RangeFns NAME = {{{NAME##T0, NAME##T1, NAME##T2}, {NAME##S0, NAME##S1, NAME##S2}, {NAME##C0, NAME##C1, NAME##C2}}};
+    ATTR void NAME##G0(const Job& j, size_t b, size_t e) { evalRange<PatchType::GregoryTriangle, W, 0>(j, b, e); } \
+    ATTR void NAME##G1(const Job& j, size_t b, size_t e) { evalRange<PatchType::GregoryTriangle, W, 1>(j, b, e); } \
+    ATTR void NAME##G2(const Job& j, size_t b, size_t e) { evalRange<PatchType::GregoryTriangle, W, 2>(j, b, e); } \
+    constexpr RangeFns NAME = {{{NAME##T0, NAME##T1, NAME##T2}, {NAME##S0, NAME##S1, NAME##S2}, {NAME##C0, NAME##C1, NAME##C2}, \
+                                {NAME##G0, NAME##G1, NAME##G2}}};
 
 QT_RANGE_FNS(, kBaseline, 2)
 #if QT_X86_LEVELS

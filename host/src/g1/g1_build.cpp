@@ -17,6 +17,7 @@
 #include <string>
 
 #include "g1_internal.h"
+#include "g1_local.h"
 
 namespace quintess {
 
@@ -67,9 +68,10 @@ Result<std::vector<glm::dvec3>> referenceNormals(const TriangleMesh& mesh, const
     return computeCornerNormals(mesh, topo, NormalMode::Sphere, creases);
 }
 
-// The solve's input: the unknowns (the six interior points of every patch and the two middle
-// points of every G1 edge's curve), every G1 edge's equations (appended to `equations`) and
-// their length scale, the edge's length.
+} // namespace
+
+namespace g1 {
+
 SolveInput solveInput(const TriangleMesh& mesh, const MeshTopology& topo, const Layout& layout,
                       const std::vector<EdgeScalars>& scalars, std::vector<Equation>& equations) {
     SolveInput in;
@@ -94,6 +96,10 @@ SolveInput solveInput(const TriangleMesh& mesh, const MeshTopology& topo, const 
     return in;
 }
 
+} // namespace g1
+
+namespace {
+
 Error unsatisfied(const TriangleMesh& mesh, const Layout& layout, const std::vector<Equation>& equations,
                   const SolveOutput& solved) {
     const Equation& worst = equations[solved.worstEquation];
@@ -107,8 +113,10 @@ Error unsatisfied(const TriangleMesh& mesh, const Layout& layout, const std::vec
                  " iterations, 1e-09 needed)"};
 }
 
-// The patch table of the solved points, and the report's measures of it: excursion, correction
-// (from the default points) and thin-plate energy.
+} // namespace
+
+namespace g1 {
+
 PatchTable patchTable(const TriangleMesh& mesh, const MeshTopology& topo, const Layout& layout,
                       const std::vector<uint8_t>& creases, const std::vector<glm::dvec3>& normals,
                       const std::vector<glm::dvec3>& solved, const std::vector<glm::dvec3>& defaults,
@@ -162,10 +170,28 @@ PatchTable patchTable(const TriangleMesh& mesh, const MeshTopology& topo, const 
     return table;
 }
 
-} // namespace
+} // namespace g1
+
+Result<TangentLengths> parseTangentLengths(std::string_view name) {
+    if (name == "auto") return TangentLengths::Auto;
+    if (name == "arc") return TangentLengths::Arc;
+    if (name == "fitted") return TangentLengths::Fitted;
+    return Error{"unknown tangent length rule '" + std::string(name) + "' (expected auto, arc or fitted)"};
+}
+
+Result<G1Construction> parseG1Construction(std::string_view name) {
+    if (name == "global") return G1Construction::Global;
+    if (name == "local") return G1Construction::Local;
+    return Error{"unknown construction '" + std::string(name) + "' (expected global or local)"};
+}
+
+const char* g1ConstructionName(G1Construction construction) {
+    return construction == G1Construction::Local ? "local" : "global";
+}
 
 Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& options,
                                   G1BuildReport* report) {
+    if (options.construction == G1Construction::Local) return buildLocalPatches(mesh, options, report);
     Result<MeshTopology> topoResult = buildTopology(mesh);
     if (!topoResult) return topoResult.error();
     const MeshTopology& topo = *topoResult;

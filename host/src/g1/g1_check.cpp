@@ -48,6 +48,17 @@ glm::dvec2 cornerParam(uint32_t c) {
     return c == 0 ? glm::dvec2(0, 0) : c == 1 ? glm::dvec2(1, 0) : glm::dvec2(0, 1);
 }
 
+// A point of the row next to patch edge `edge` (n[(edge + 2) % 3] == 1): on a Gregory patch, a
+// twist there is the copy that edge owns (the one leaving its corner is in the quintic slot, the
+// one arriving is point 21 + corner).
+glm::dvec3 rowPointAt(const PatchTable& table, uint32_t patch, uint32_t edge, const int n[3]) {
+    if (table.type == PatchType::GregoryTriangle) {
+        const uint32_t arriving = (edge + 1) % 3;
+        if (n[arriving] == 3) return glm::dvec3(table.point(patch, 21 + arriving));
+    }
+    return pointAt(table, patch, n);
+}
+
 double edgeResidual(const PatchTable& table, uint32_t tp, uint32_t e, uint32_t tq, uint32_t eq) {
     glm::dvec3 c[6], p[5], q[5];
     for (int m = 0; m <= 5; ++m) {
@@ -58,10 +69,10 @@ double edgeResidual(const PatchTable& table, uint32_t tp, uint32_t e, uint32_t t
     for (int m = 0; m <= 4; ++m) {
         int n[3] = {0, 0, 0};
         n[e] = 4 - m, n[(e + 1) % 3] = m, n[(e + 2) % 3] = 1;
-        p[m] = pointAt(table, tp, n);
+        p[m] = rowPointAt(table, tp, e, n);
         int k[3] = {0, 0, 0};
         k[(eq + 1) % 3] = 4 - m, k[eq] = m, k[(eq + 2) % 3] = 1;
-        q[m] = pointAt(table, tq, k);
+        q[m] = rowPointAt(table, tq, eq, k);
     }
     Eigen::MatrixXd M = Eigen::MatrixXd::Zero(21, 9);
     for (int j = 0; j <= 2; ++j)
@@ -97,6 +108,11 @@ G1CheckReport checkG1Table(const PatchTable& table) {
         for (const g1::Bary& b : g1::patchBary()) {
             const glm::dvec3 flat = (double(b.n[0]) * c[0] + double(b.n[1]) * c[1] + double(b.n[2]) * c[2]) / 5.0;
             r.maxExcursion = std::max(r.maxExcursion, glm::length(pointAt(table, t, b.n) - flat) / longest);
+            if (table.type == PatchType::GregoryTriangle)  // a twist's second copy
+                for (uint32_t corner = 0; corner < 3; ++corner)
+                    if (b.n[corner] == 3 && b.n[(corner + 1) % 3] == 1)
+                        r.maxExcursion = std::max(
+                            r.maxExcursion, glm::length(glm::dvec3(table.point(t, 21 + corner)) - flat) / longest);
             // the surface at the point's own parameters (n1, n2) / 5, where the flat triangle is `flat`
             const PatchSample s = evaluatePatch(table, {t, b.n[1] / 5.0, b.n[2] / 5.0}, 0);
             r.surfaceExcursion = std::max(r.surfaceExcursion, glm::length(s.position - flat) / longest);

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -183,9 +184,41 @@ struct SolveOutput {
     uint32_t worstEquation = 0;
     uint32_t parts = 1;
 };
+/// The solve's input: the unknowns (the six interior points of every patch and the two middle
+/// points of every G1 edge's curve), every G1 edge's equations (appended to `equations`) and
+/// their length scale, the edge's length (g1_build.cpp).
+SolveInput solveInput(const TriangleMesh& mesh, const MeshTopology& topo, const Layout& layout,
+                      const std::vector<EdgeScalars>& scalars, std::vector<Equation>& equations);
+/// The patch table of the solved points, and the report's measures of it: excursion, correction
+/// (from the default points) and thin-plate energy (g1_build.cpp).
+PatchTable patchTable(const TriangleMesh& mesh, const MeshTopology& topo, const Layout& layout,
+                      const std::vector<uint8_t>& creases, const std::vector<glm::dvec3>& normals,
+                      const std::vector<glm::dvec3>& solved, const std::vector<glm::dvec3>& defaults,
+                      G1BuildReport& measured);
 /// The whole mesh at once, or in parts (solveInParts) when it has more than kPartsFrom times
 /// G1Options::partFaces triangles.
 SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const G1Options& options);
+
+/// The whole-mesh solve of a sequence of poses of one mesh (a plan: every pose has the same
+/// unknowns and equations, so the same sparsity pattern). The pattern is analysed once; each
+/// pose is then either factorised anew with the regularisation that worked for the first, or,
+/// with `reuse`, refined with the previous pose's factorisation as its preconditioner (and
+/// factorised anew only where that does not converge). Falls back to solveKkt's full sequence
+/// of regularisations when a pose's refinement fails.
+class PoseSolver {
+  public:
+    PoseSolver(bool reuse);
+    ~PoseSolver();
+    PoseSolver(const PoseSolver&) = delete;
+    PoseSolver& operator=(const PoseSolver&) = delete;
+    /// Solves one pose from its default points; `refactorised` says whether it factorised.
+    SolveOutput solve(const SolveInput& in, std::vector<glm::dvec3> points, const G1Options& options,
+                      bool& refactorised);
+
+  private:
+    struct State;
+    std::unique_ptr<State> state_;
+};
 
 /// One part of the solve: the patches whose energy counts, the equations to meet, and the
 /// control points that are unknown in it. Every other point keeps its value in `points`; where

@@ -256,25 +256,41 @@ void refineGmres(const KktSystem& system, const KktPreconditioner& preconditione
     }
 }
 
-void solveKkt(const KktSystem& system, KktSolution& best, const Progress& progress) {
+// Richardson, then GMRES where it crawls; true when GMRES ran.
+bool refine(const KktSystem& system, const KktPreconditioner& preconditioner, KktSolution& best,
+            const Progress& progress) {
+    double smallest = HUGE_VAL;
+    const Eigen::MatrixXd xSmallest = refineRichardson(system, preconditioner, best, smallest, progress);
+    if (best.residual > kGoodEnough && std::isfinite(smallest) && smallest < kGmresFrom) {
+        refineGmres(system, preconditioner, xSmallest, best);
+        return true;
+    }
+    return false;
+}
+
+double solveKktWith(const KktSystem& system, KktPreconditioner& preconditioner, KktSolution& best,
+                    const Progress& progress) {
     const double meanDiagonal = system.meanDiagonal();
-    KktPreconditioner preconditioner;
-    preconditioner.analyse(system);
     // The smaller eps, the faster the refinement converges on nearly dependent equations but
     // the less accurate the factorisation: the smallest first, larger ones where the refinement
     // stalls above the tolerance or diverges.
     bool usedKrylov = false;
+    double used = 0.0;
     for (const double relativeEps : kRegularisations) {
         if (preconditioner.factorise(system, relativeEps / meanDiagonal)) {
-            double smallest = HUGE_VAL;
-            const Eigen::MatrixXd xSmallest = refineRichardson(system, preconditioner, best, smallest, progress);
-            if (best.residual > kGoodEnough && std::isfinite(smallest) && smallest < kGmresFrom) {
-                usedKrylov = true;
-                refineGmres(system, preconditioner, xSmallest, best);
-            }
+            const double before = best.residual;
+            usedKrylov = refine(system, preconditioner, best, progress) || usedKrylov;
+            if (best.residual < before) used = relativeEps;
         }
         if (best.residual <= kGoodEnough || (usedKrylov && best.residual <= kKrylovGoodEnough)) break;
     }
+    return used;
+}
+
+void solveKkt(const KktSystem& system, KktSolution& best, const Progress& progress) {
+    KktPreconditioner preconditioner;
+    preconditioner.analyse(system);
+    solveKktWith(system, preconditioner, best, progress);
 }
 
 } // namespace quintess::g1

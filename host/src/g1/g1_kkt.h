@@ -134,4 +134,16 @@ void refineGmres(const KktSystem& system, const KktPreconditioner& preconditione
 /// iterate was found.
 void solveKkt(const KktSystem& system, KktSolution& best, const Progress& progress);
 
+/// solveKkt with the caller's preconditioner, already analysed for the system's pattern (it
+/// stays factorised for the last regularisation tried). Returns the relative regularisation
+/// (of kRegularisations) that gave `best`, or 0 when none improved it.
+double solveKktWith(const KktSystem& system, KktPreconditioner& preconditioner, KktSolution& best,
+                    const Progress& progress);
+
+/// One refinement with the preconditioner as it is (factorised for this system, or for another
+/// of the same size, which then serves as an approximate inverse): Richardson's iteration, and
+/// GMRES where it crawls. Returns whether GMRES ran.
+bool refine(const KktSystem& system, const KktPreconditioner& preconditioner, KktSolution& best,
+            const Progress& progress);
+
 } // namespace quintess::g1

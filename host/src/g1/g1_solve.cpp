@@ -189,4 +189,68 @@ SolveOutput solveG1(const SolveInput& in, std::vector<glm::dvec3> points, const 
     return out;
 }
 
+struct PoseSolver::State {
+    bool reuse = false;
+    // the system the preconditioner was last factorised for (it reads that system's A)
+    std::unique_ptr<KktSystem> factorised;
+    KktPreconditioner preconditioner;
+    bool analysed = false;
+    double relativeEps = 0.0;  ///< the regularisation that solved the first pose
+};
+
+PoseSolver::PoseSolver(bool reuse) : state_(std::make_unique<State>()) { state_->reuse = reuse; }
+PoseSolver::~PoseSolver() = default;
+
+SolveOutput PoseSolver::solve(const SolveInput& in, std::vector<glm::dvec3> points, const G1Options& options,
+                              bool& refactorised) {
+    // a pose is done when its residual is well inside the builder's 1e-9
+    constexpr double kPoseTarget = 1e-10;
+    State& st = *state_;
+    refactorised = false;
+    const SolvePart whole = wholeMesh(in);
+    const int n = int(whole.unknowns.size()), m = int(whole.equations.size());
+    std::vector<int32_t> column(points.size(), -1);
+    for (int c = 0; c < n; ++c) column[whole.unknowns[size_t(c)]] = c;
+    const std::vector<glm::dvec3> defaults = points;
+    auto system = std::make_unique<KktSystem>(assembleObjective(in, whole, defaults, points, column, options),
+                                              assembleConstraints(in, whole, points, column));
+    const ScopedBlasThreads blasThreads(options.solverThreads);
+    KktSolution best;
+    best.x = Eigen::MatrixXd::Zero(n + m, 3);
+    SolveOutput out;
+    const double initialResidual = m ? system->rowResidual(system->constraints.r, best.worstRow) : 0.0;
+    if (m > 0) {
+        bool solved = false;
+        if (st.reuse && st.factorised && st.factorised->n == n && st.factorised->m == m) {
+            refine(*system, st.preconditioner, best, options.progress);
+            solved = best.residual <= kPoseTarget;
+        }
+        if (!solved) {
+            if (!st.analysed) {
+                st.preconditioner.analyse(*system);  // false: LU only, which factorise() handles
+                st.analysed = true;
+            }
+            refactorised = true;
+            if (st.relativeEps > 0.0 && st.preconditioner.factorise(*system, st.relativeEps / system->meanDiagonal())) {
+                refine(*system, st.preconditioner, best, options.progress);
+                solved = best.residual <= kPoseTarget;
+            }
+            if (!solved) {
+                const double used = solveKktWith(*system, st.preconditioner, best, options.progress);
+                if (st.relativeEps == 0.0) st.relativeEps = used;
+            }
+            st.factorised = std::move(system);
+        }
+    }
+    out.residual = best.residual < HUGE_VAL ? best.residual : initialResidual;
+    out.worstEquation = m ? whole.equations[best.worstRow] : 0u;
+    out.iterations = best.iterations;
+    for (int c = 0; c < n; ++c) {
+        const uint32_t i = whole.unknowns[size_t(c)];
+        points[i] += glm::dvec3(best.x(c, 0), best.x(c, 1), best.x(c, 2));
+    }
+    out.points = std::move(points);
+    return out;
+}
+
 } // namespace quintess::g1

@@ -13,5 +13,8 @@ set(AREA_SOURCES
   g1_solve.cpp
   g1_kkt.cpp
   g1_parts.cpp
+  g1_local_plan.cpp
+  g1_local_pose.cpp
+  g1_local_build.cpp
   g1_check.cpp)
 set(AREA_DEPS qt_eval qt_patch qt_mesh Eigen3::Eigen quintess_cholmod)

@@ -113,7 +113,7 @@ Result<PatchTable> parsePatchFile(std::string_view b, const std::string& path) {
         pos += std::min(size_t((8 - size % 8) % 8), b.size() - pos);
     }
     if (!haveHead) return fail("missing HEAD section");
-    if (head.type < 1 || head.type > 3) return fail("unknown patch type " + std::to_string(head.type));
+    if (head.type < 1 || head.type > 4) return fail("unknown patch type " + std::to_string(head.type));
     t.type = PatchType(head.type);
     if (head.pointsPerPatch != pointsPerPatch(t.type)) return fail("HEAD: wrong points per patch");
     if (head.endU > 2 || head.endV > 2) return fail("HEAD: unknown end condition");

@@ -9,16 +9,19 @@ namespace quintess {
 // Patch types and their sizes are numbers the shaders share (quintess_shared.h).
 static_assert(uint32_t(PatchType::QuinticTriangle) == QT_PATCH_QUINTIC_TRIANGLE &&
               uint32_t(PatchType::BBSurface) == QT_PATCH_BB_SURFACE &&
-              uint32_t(PatchType::BBCurve) == QT_PATCH_BB_CURVE);
+              uint32_t(PatchType::BBCurve) == QT_PATCH_BB_CURVE &&
+              uint32_t(PatchType::GregoryTriangle) == QT_PATCH_GREGORY_TRIANGLE);
 static_assert(pointsPerPatch(PatchType::QuinticTriangle) == QT_POINTS_QUINTIC_TRIANGLE &&
               pointsPerPatch(PatchType::BBSurface) == QT_POINTS_BB_SURFACE &&
               pointsPerPatch(PatchType::BBCurve) == QT_POINTS_BB_CURVE &&
-              QT_MAX_POINTS_PER_PATCH == QT_POINTS_QUINTIC_TRIANGLE);
+              pointsPerPatch(PatchType::GregoryTriangle) == QT_POINTS_GREGORY_TRIANGLE &&
+              QT_MAX_POINTS_PER_PATCH == QT_POINTS_GREGORY_TRIANGLE &&
+              kMaxPointsPerPatch == QT_MAX_POINTS_PER_PATCH);
 
 Status validatePatchTable(const PatchTable& t) {
     const uint32_t ppp = pointsPerPatch(t.type);
     if (t.type != PatchType::QuinticTriangle && t.type != PatchType::BBSurface &&
-        t.type != PatchType::BBCurve)
+        t.type != PatchType::BBCurve && t.type != PatchType::GregoryTriangle)
         return Error{"unknown patch type " + std::to_string(uint32_t(t.type))};
     if (t.controlIndices.size() % ppp != 0)
         return Error{"control index count " + std::to_string(t.controlIndices.size()) +
@@ -35,8 +38,8 @@ Status validatePatchTable(const PatchTable& t) {
             return Error{"control point " + std::to_string(i) + " is not finite"};
     }
     if (!t.edges.empty()) {
-        if (t.type != PatchType::QuinticTriangle)
-            return Error{"edge adjacency is only defined for quintic triangle patches"};
+        if (!isTrianglePatch(t.type))
+            return Error{"edge adjacency is only defined for triangle patches (quintic, Gregory)"};
         if (t.edges.size() != size_t(patches) * 3)
             return Error{"edge table has " + std::to_string(t.edges.size()) + " entries, expected " +
                          std::to_string(size_t(patches) * 3)};
