@@ -13,6 +13,19 @@
 
 namespace quintess {
 
+/// A face-varying attribute of a mesh: `components` values per triangle corner, so that a
+/// corner's values may differ across an edge (a UV seam) while the positions are shared.
+/// Well-known names: "uv" (texture coordinates, 2 components), "color" (linear RGBA in [0, 1],
+/// 4 components).
+struct MeshAttribute {
+    /// The attribute's name.
+    std::string name;
+    /// Values per corner (1 to 4).
+    uint32_t components = 0;
+    /// components * 3 values per triangle, in triangle and corner order.
+    std::vector<double> values;
+};
+
 /// A triangle mesh as read from a file, after triangulation of polygons.
 struct TriangleMesh {
     /// Vertex positions.
@@ -22,6 +35,8 @@ struct TriangleMesh {
     /// Per-corner normals from the file (OBJ vn, PLY nx/ny/nz); empty when the file has none,
     /// otherwise 3 per triangle, in corner order.
     std::vector<glm::dvec3> cornerNormals;
+    /// Face-varying attributes (texture coordinates, colours), each with values for every corner.
+    std::vector<MeshAttribute> attributes;
     /// For each triangle, the index of the file's face (polygon) it came from, in file order.
     std::vector<uint32_t> sourceFace;
     /// For each triangle, the 1-based line of the file's face (0 for binary files).
