@@ -22,6 +22,11 @@ void qtComputeFetch(uint patchType, uint patchIndex, out vec4 cp[QT_MAX_POINTS_P
         uint base = patchIndex * uint(QT_POINTS_BB_SURFACE);
         QT_LOAD(0) QT_LOAD(1) QT_LOAD(2) QT_LOAD(3) QT_LOAD(4) QT_LOAD(5) QT_LOAD(6) QT_LOAD(7)
         QT_LOAD(8) QT_LOAD(9) QT_LOAD(10) QT_LOAD(11) QT_LOAD(12) QT_LOAD(13) QT_LOAD(14) QT_LOAD(15)
+    } else if (patchType == QT_PATCH_GREGORY_TRIANGLE) {
+        uint base = patchIndex * uint(QT_POINTS_GREGORY_TRIANGLE);
+        QT_LOAD(0) QT_LOAD(1) QT_LOAD(2) QT_LOAD(3) QT_LOAD(4) QT_LOAD(5) QT_LOAD(6) QT_LOAD(7)
+        QT_LOAD(8) QT_LOAD(9) QT_LOAD(10) QT_LOAD(11) QT_LOAD(12) QT_LOAD(13) QT_LOAD(14) QT_LOAD(15)
+        QT_LOAD(16) QT_LOAD(17) QT_LOAD(18) QT_LOAD(19) QT_LOAD(20) QT_LOAD(21) QT_LOAD(22) QT_LOAD(23)
     } else {
         uint base = patchIndex * uint(QT_POINTS_BB_CURVE);
         QT_LOAD(0) QT_LOAD(1) QT_LOAD(2) QT_LOAD(3)

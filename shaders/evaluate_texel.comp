@@ -37,6 +37,12 @@ void qtComputeFetch(uint patchType, uint patchIndex, out vec4 cp[QT_MAX_POINTS_P
         uint q = patchIndex * uint(QT_POINTS_BB_SURFACE / 4); // 16 indices: four whole texels
         uvec4 i0 = QT_TEXEL(q), i1 = QT_TEXEL(q + 1u), i2 = QT_TEXEL(q + 2u), i3 = QT_TEXEL(q + 3u);
         QT_POINTS4(0, i0) QT_POINTS4(4, i1) QT_POINTS4(8, i2) QT_POINTS4(12, i3)
+    } else if (patchType == QT_PATCH_GREGORY_TRIANGLE) {
+        uint q = patchIndex * uint(QT_POINTS_GREGORY_TRIANGLE / 4); // 24 indices: six whole texels
+        uvec4 i0 = QT_TEXEL(q), i1 = QT_TEXEL(q + 1u), i2 = QT_TEXEL(q + 2u), i3 = QT_TEXEL(q + 3u),
+              i4 = QT_TEXEL(q + 4u), i5 = QT_TEXEL(q + 5u);
+        QT_POINTS4(0, i0) QT_POINTS4(4, i1) QT_POINTS4(8, i2) QT_POINTS4(12, i3) QT_POINTS4(16, i4)
+        QT_POINTS4(20, i5)
     } else {
         uvec4 i0 = QT_TEXEL(patchIndex); // 4 indices: one texel
         QT_POINTS4(0, i0)

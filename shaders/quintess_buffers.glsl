@@ -13,7 +13,8 @@ layout(std430, set = 0, binding = QT_BINDING_CONTROL_INDICES) readonly buffer Qt
 
 uint qtPointsPerPatch(uint patchType) {
     return patchType == QT_PATCH_QUINTIC_TRIANGLE ? QT_POINTS_QUINTIC_TRIANGLE
-         : patchType == QT_PATCH_BB_SURFACE ? QT_POINTS_BB_SURFACE : QT_POINTS_BB_CURVE;
+         : patchType == QT_PATCH_BB_SURFACE ? QT_POINTS_BB_SURFACE
+         : patchType == QT_PATCH_GREGORY_TRIANGLE ? QT_POINTS_GREGORY_TRIANGLE : QT_POINTS_BB_CURVE;
 }
 
 // Gathers patch `patchIndex`'s homogeneous control points into a local array.

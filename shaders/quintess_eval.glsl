@@ -4,7 +4,9 @@
 // Composable: a renderer may #include this (after quintess_shared.h) in its own stages.
 // Every patch type is evaluated as a homogeneous polynomial H(u,v) = (wx, wy, wz, w) followed by
 // the quotient rule, as on the CPU. Control points come in a local array `cp`, in the per-type
-// order of patch_table.h (quintic: index(j,k) = k*(13-k)/2 + j; BB surface: 4*row + col).
+// order of patch_table.h (quintic: index(j,k) = k*(13-k)/2 + j; BB surface: 4*row + col; Gregory
+// triangle: the quintic's 21 with the twist copies of the edges leaving the corners, then the
+// copies of the edges arriving at corners 0, 1, 2).
 #ifndef QUINTESS_EVAL_GLSL
 #define QUINTESS_EVAL_GLSL
 
@@ -134,6 +136,97 @@ QtHomogeneous qtEvalBBCurve(vec4 cp[QT_MAX_POINTS_PER_PATCH], float t) {
     return r;
 }
 
+// ---- Gregory triangles -----------------------------------------------------------------------
+// As on the CPU: the quintic with mean twists plus sum_c g_c(u, v) (T_out - T_in), with
+// g_c = 10 l0^3 H(l1, l2), H(y, z) = y z (y - z) / (y + z), (l0, l1, l2) = (w, u, v) rotated to
+// start at corner c. With d = y + z, s = y / d, t = z / d:
+//   H = d^2 s t (s - t),  H_y = d t (s^2 + 2 s t - t^2),  H_z = d s (s^2 - 2 s t - t^2),
+//   H_yy = 4 t^3,  H_yz = s^3 + 3 s^2 t - 3 s t^2 - t^3,  H_zz = -4 s^3.
+// That is the CPU's quotient form rewritten so that nothing grows as d -> 0 (its 1 / d^3
+// overflows float near a corner). Below QT_GREGORY_CORNER_EPS the terms are 0, the corner limit.
+
+struct QtTwistBlend {
+    float g, gu, gv, guu, guv, gvv;
+};
+
+// g_c and its partials in (u, v) up to `order` (a constant; members not computed are 0).
+QtTwistBlend qtTwistBlend(int c, float u, float v, int order) {
+    // One rounding, relative to w: near corners 1 and 2 the direction of approach (s, t below)
+    // is set by w, and 1 - u - v would round it to 1e-7 absolute.
+    float w = (1.0 - max(u, v)) - min(u, v);
+    float x = c == 0 ? w : c == 1 ? u : v;
+    // Clamped: where rounding puts (u, v) a hair outside the domain, s and t stay in [0, 1].
+    float y = max(c == 0 ? u : c == 1 ? v : w, 0.0);
+    float z = max(c == 0 ? v : c == 1 ? w : u, 0.0);
+    // d/du and d/dv of (x, y, z).
+    vec3 a = c == 0 ? vec3(-1.0, 1.0, 0.0) : c == 1 ? vec3(1.0, 0.0, -1.0) : vec3(0.0, -1.0, 1.0);
+    vec3 b = c == 0 ? vec3(-1.0, 0.0, 1.0) : c == 1 ? vec3(0.0, 1.0, -1.0) : vec3(1.0, -1.0, 0.0);
+    float d = y + z;
+    bool corner = !(d > float(QT_GREGORY_CORNER_EPS));
+    float id = corner ? 0.0 : 1.0 / d;
+    d = corner ? 0.0 : d;
+    float s = y * id, t = z * id; // every term below has a factor s or t: 0 at the corner
+    float x2 = x * x, x3 = x2 * x;
+    QtTwistBlend r;
+    r.gu = r.gv = r.guu = r.guv = r.gvv = 0.0;
+    float h = d * d * s * t * (s - t);
+    r.g = 10.0 * x3 * h;
+    if (order >= 1) {
+        float hy = d * t * (s * s + 2.0 * s * t - t * t);
+        float hz = d * s * (s * s - 2.0 * s * t - t * t);
+        vec3 grad = vec3(30.0 * x2 * h, 10.0 * x3 * hy, 10.0 * x3 * hz);
+        r.gu = dot(a, grad);
+        r.gv = dot(b, grad);
+        if (order >= 2) {
+            float hyy = 4.0 * t * t * t, hzz = -4.0 * s * s * s;
+            float hyz = s * s * s + 3.0 * s * s * t - 3.0 * s * t * t - t * t * t;
+            // Symmetric Hessian of 10 x^3 H(y, z) in (x, y, z), by columns.
+            mat3 hess = mat3(60.0 * x * h, 30.0 * x2 * hy, 30.0 * x2 * hz,
+                             30.0 * x2 * hy, 10.0 * x3 * hyy, 10.0 * x3 * hyz,
+                             30.0 * x2 * hz, 10.0 * x3 * hyz, 10.0 * x3 * hzz);
+            vec3 ha = hess * a, hb = hess * b;
+            r.guu = dot(a, ha);
+            r.guv = dot(b, ha);
+            r.gvv = dot(b, hb);
+        }
+    }
+    return r;
+}
+
+// Replaces the twist copies in cp[7], cp[9], cp[16] (b_311, b_131, b_113) by the means of each
+// corner's two copies and returns the differences T_out - T_in (w = 0).
+void qtSplitGregory(inout vec4 cp[QT_MAX_POINTS_PER_PATCH], out vec4 delta[3]) {
+    delta[0] = cp[7] - cp[21];
+    delta[1] = cp[9] - cp[22];
+    delta[2] = cp[16] - cp[23];
+    cp[7] = 0.5 * (cp[7] + cp[21]);
+    cp[9] = 0.5 * (cp[9] + cp[22]);
+    cp[16] = 0.5 * (cp[16] + cp[23]);
+}
+
+// Adds corner c's blend term to the homogeneous quintic H (members up to `order`).
+void qtAddTwistBlend(inout QtHomogeneous H, int c, vec4 delta, float u, float v, int order) {
+    QtTwistBlend g = qtTwistBlend(c, u, v, order);
+    H.h += g.g * delta;
+    if (order >= 1) {
+        H.hu += g.gu * delta;
+        H.hv += g.gv * delta;
+    }
+    if (order >= 2) {
+        H.huu += g.guu * delta;
+        H.huv += g.guv * delta;
+        H.hvv += g.gvv * delta;
+    }
+}
+
+// The three corners' terms, each with a constant corner index.
+QtHomogeneous qtAddTwistBlends(QtHomogeneous H, vec4 delta[3], float u, float v, int order) {
+    qtAddTwistBlend(H, 0, delta[0], u, v, order);
+    qtAddTwistBlend(H, 1, delta[1], u, v, order);
+    qtAddTwistBlend(H, 2, delta[2], u, v, order);
+    return H;
+}
+
 // Position and derivatives of P = X / w from the homogeneous H (quotient rule), up to `order`
 // (0, 1 or 2; members not computed are 0), and with `normal` (needs order 2, for the
 // degenerate-point fallback) the unit geometric normal of a surface: at a degenerate point
@@ -165,11 +258,17 @@ QtSample qtQuotient(uint patchType, QtHomogeneous H, int order, bool normal) {
 }
 
 // Position, first and second derivatives and the unit geometric normal (qtQuotient).
+// Gregory triangles share the quintic's code (one copy of it in a stage that takes any type:
+// lavapipe's compile time grows with each).
 QtSample qtEvaluate(uint patchType, vec4 cp[QT_MAX_POINTS_PER_PATCH], float u, float v) {
     QtHomogeneous H;
-    if (patchType == QT_PATCH_QUINTIC_TRIANGLE) H = qtEvalQuinticTriangle(cp, u, v, 2);
+    bool gregory = patchType == QT_PATCH_GREGORY_TRIANGLE;
+    vec4 delta[3];
+    if (gregory) qtSplitGregory(cp, delta);
+    if (patchType == QT_PATCH_QUINTIC_TRIANGLE || gregory) H = qtEvalQuinticTriangle(cp, u, v, 2);
     else if (patchType == QT_PATCH_BB_SURFACE) H = qtEvalBBSurface(cp, u, v, 2);
     else H = qtEvalBBCurve(cp, u);
+    if (gregory) H = qtAddTwistBlends(H, delta, u, v, 2);
     return qtQuotient(patchType, H, 2, true);
 }
 
@@ -339,9 +438,13 @@ QtHomogeneous qtEvalBBCurveUnrolled(vec4 cp[QT_MAX_POINTS_PER_PATCH], float t, i
 QtSample qtEvaluateUnrolled(uint patchType, vec4 cp[QT_MAX_POINTS_PER_PATCH], float u, float v, int order,
                             bool normal) {
     QtHomogeneous H;
-    if (patchType == QT_PATCH_QUINTIC_TRIANGLE) H = qtEvalQuinticTriangleUnrolled(cp, u, v, order);
+    bool gregory = patchType == QT_PATCH_GREGORY_TRIANGLE;
+    vec4 delta[3];
+    if (gregory) qtSplitGregory(cp, delta);
+    if (patchType == QT_PATCH_QUINTIC_TRIANGLE || gregory) H = qtEvalQuinticTriangleUnrolled(cp, u, v, order);
     else if (patchType == QT_PATCH_BB_SURFACE) H = qtEvalBBSurfaceUnrolled(cp, u, v, order);
     else H = qtEvalBBCurveUnrolled(cp, u, order);
+    if (gregory) H = qtAddTwistBlends(H, delta, u, v, order);
     return qtQuotient(patchType, H, order, normal);
 }
 

@@ -68,6 +68,12 @@ using vec4 = glm::vec4;
 // threshold that float cancellation noise at an exactly collapsed corner reliably stays under.
 #define QT_DEGENERATE_NORMAL_EPS 1e-10
 
+// Gregory triangles: where l1 + l2 (the barycentric coordinates of the two other corners) is at
+// most this, corner c's blend terms are 0, their limit there (the second derivatives have none
+// and are 0 there by definition, as on the CPU). Far above float's smallest normal number, so
+// that nothing in the blend is denormal.
+#define QT_GREGORY_CORNER_EPS 1e-30
+
 // Tessellation levels are clamped to [1, QT_TESS_MAX_LEVEL] (further clamped by the device).
 #define QT_TESS_MAX_LEVEL 64.0
 
@@ -135,7 +141,8 @@ static_assert(sizeof(GpuTessParams) == 96 && offsetof(GpuTessParams, viewport) =
               offsetof(GpuTessParams, uniformLevel) == 80);
 static_assert(sizeof(GpuTessVertex) == 64 && offsetof(GpuTessVertex, patchIndex) == 48);
 static_assert(sizeof(vec4) == 16);
-static_assert(QT_POINTS_QUINTIC_TRIANGLE == 21 && QT_POINTS_BB_SURFACE == 16 && QT_POINTS_BB_CURVE == 4);
+static_assert(QT_POINTS_QUINTIC_TRIANGLE == 21 && QT_POINTS_BB_SURFACE == 16 && QT_POINTS_BB_CURVE == 4 &&
+              QT_POINTS_GREGORY_TRIANGLE == 24);
 } // namespace quintess::gpu
 #endif
 

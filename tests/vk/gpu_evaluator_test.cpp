@@ -117,7 +117,7 @@ TEST_F(GpuEvaluatorTest, DegenerateCornerNormalMatchesCpuFallback) {
 // Without them the evaluator reads the storage buffers (evaluate.comp): the same values.
 TEST_F(GpuEvaluatorTest, StorageBufferPathMatchesTexelPath) {
     const PatchTable tables[] = {test::randomQuinticTable(13, 4), test::randomBBSurfaceTable(6, 7, 5),
-                                 test::randomBBCurveTable(11, 6)};
+                                 test::randomBBCurveTable(11, 6), test::randomGregoryTable(13, 4)};
     for (const PatchTable& t : tables) {
         Result<GpuPatchTable> g = uploadPatchTable(*ctx, t);
         ASSERT_TRUE(g.ok()) << g.error().message;
@@ -130,17 +130,7 @@ TEST_F(GpuEvaluatorTest, StorageBufferPathMatchesTexelPath) {
         // All seven outputs, interleaved (21 doubles per coordinate).
         auto run = [&](const GpuPatchTable& table, std::vector<double>& buf) {
             buf.assign(n * 21, -1.0);
-            double* p = buf.data();
-            EvalOutputs o;
-            o.position = o.du = o.dv = o.normal = o.duu = o.duv = o.dvv = p;
-            o.positionDesc = {0, 3, 21};
-            o.duDesc = {3, 3, 21};
-            o.dvDesc = {6, 3, 21};
-            o.normalDesc = {9, 3, 21};
-            o.duuDesc = {12, 3, 21};
-            o.duvDesc = {15, 3, 21};
-            o.dvvDesc = {18, 3, 21};
-            Status s = evaluatePatchesGpu(*ctx, evaluator, table, coords.data(), n, o);
+            Status s = evaluatePatchesGpu(*ctx, evaluator, table, coords.data(), n, test::wireAllOutputs(buf));
             EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.error().message);
         };
         std::vector<double> texel, storage, cpu(n * 21);
@@ -152,16 +142,7 @@ TEST_F(GpuEvaluatorTest, StorageBufferPathMatchesTexelPath) {
                                                       [&](const GpuEvalPipeline& p) { return p.type == t.type && !p.texel; });
         EXPECT_EQ(texelPipelines, 1u);
         EXPECT_EQ(storagePipelines, 1u);
-        EvalOutputs co;
-        co.position = co.du = co.dv = co.normal = co.duu = co.duv = co.dvv = cpu.data();
-        co.positionDesc = {0, 3, 21};
-        co.duDesc = {3, 3, 21};
-        co.dvDesc = {6, 3, 21};
-        co.normalDesc = {9, 3, 21};
-        co.duuDesc = {12, 3, 21};
-        co.duvDesc = {15, 3, 21};
-        co.dvvDesc = {18, 3, 21};
-        evaluatePatches(t, coords.data(), n, co);
+        evaluatePatches(t, coords.data(), n, test::wireAllOutputs(cpu));
         // Per output (3 values each): the largest |CPU| value and the largest difference of the paths.
         double scale[7] = {}, diff[7] = {};
         for (size_t i = 0; i < n * 21; ++i) {
@@ -171,6 +152,7 @@ TEST_F(GpuEvaluatorTest, StorageBufferPathMatchesTexelPath) {
         }
         std::printf("[ figures  ] %s: texel vs storage path, largest difference per output relative to the "
                     "largest |value|:", t.type == PatchType::QuinticTriangle ? "quintic triangles"
+                                        : t.type == PatchType::GregoryTriangle ? "Gregory triangles"
                                         : t.type == PatchType::BBSurface   ? "BB surfaces"
                                                                            : "BB curves");
         for (int out = 0; out < 7; ++out) {

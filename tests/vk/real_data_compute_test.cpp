@@ -38,23 +38,6 @@ struct Figures {
 
 constexpr double kPositionTol = 1e-5, kNormalTol = 1e-4, kFirstTol = 1e-5, kSecondTol = 5e-4;
 
-// Interleaved output: position, du, dv, normal, duu, duv, dvv = 21 doubles per point.
-constexpr int kStride = 21;
-enum Slot { kPos = 0, kDu = 3, kDv = 6, kNormal = 9, kDuu = 12, kDuv = 15, kDvv = 18 };
-
-EvalOutputs wire(std::vector<double>& buf) {
-    EvalOutputs e;
-    double* b = buf.data();
-    e.position = b; e.positionDesc = {kPos, 3, kStride};
-    e.du = b;       e.duDesc = {kDu, 3, kStride};
-    e.dv = b;       e.dvDesc = {kDv, 3, kStride};
-    e.normal = b;   e.normalDesc = {kNormal, 3, kStride};
-    e.duu = b;      e.duuDesc = {kDuu, 3, kStride};
-    e.duv = b;      e.duvDesc = {kDuv, 3, kStride};
-    e.dvv = b;      e.dvvDesc = {kDvv, 3, kStride};
-    return e;
-}
-
 void expectWithinTolerance(const Figures& f, bool curve, const std::string& what) {
     SCOPED_TRACE(what);
     EXPECT_GT(f.points, 0u);
@@ -77,36 +60,33 @@ protected:
         EXPECT_TRUE(g.ok()) << what << ": " << (g.ok() ? "" : g.error().message);
         if (!g) return f;
         const size_t n = coords.size();
-        std::vector<double> gpu(n * kStride), cpu(n * kStride);
+        std::vector<double> gpu(n * kOutputStride), cpu(n * kOutputStride);
         const auto t0 = std::chrono::steady_clock::now();
-        Status s = evaluatePatchesGpu(*ctx, evaluator, *g, coords.data(), n, wire(gpu));
+        Status s = evaluatePatchesGpu(*ctx, evaluator, *g, coords.data(), n, wireAllOutputs(gpu));
         const auto t1 = std::chrono::steady_clock::now();
         EXPECT_TRUE(s.ok()) << what << ": " << (s.ok() ? "" : s.error().message);
         destroyGpuPatchTable(*ctx, *g);
         if (!s.ok()) return f;
-        evaluatePatches(table, coords.data(), n, wire(cpu));
+        evaluatePatches(table, coords.data(), n, wireAllOutputs(cpu));
 
-        auto v3 = [&](const std::vector<double>& b, size_t i, int at) {
-            return glm::dvec3(b[i * kStride + at], b[i * kStride + at + 1], b[i * kStride + at + 2]);
-        };
         const double diag = boundingBox(table).diagonal();
         double maxFirst = 0, maxSecond = 0;
         for (size_t i = 0; i < n; ++i) {
-            maxFirst = std::max({maxFirst, glm::length(v3(cpu, i, kDu)), glm::length(v3(cpu, i, kDv))});
-            maxSecond = std::max({maxSecond, glm::length(v3(cpu, i, kDuu)), glm::length(v3(cpu, i, kDuv)),
-                                  glm::length(v3(cpu, i, kDvv))});
+            maxFirst = std::max({maxFirst, glm::length(outputAt(cpu, i, kDu)), glm::length(outputAt(cpu, i, kDv))});
+            maxSecond = std::max({maxSecond, glm::length(outputAt(cpu, i, kDuu)), glm::length(outputAt(cpu, i, kDuv)),
+                                  glm::length(outputAt(cpu, i, kDvv))});
         }
         EXPECT_GT(diag, 0.0) << what;
         EXPECT_GT(maxFirst, 0.0) << what;
         if (maxSecond == 0.0) maxSecond = 1.0; // flat data: compare absolutely
         const bool curve = table.type == PatchType::BBCurve;
         for (size_t i = 0; i < n; ++i) {
-            f.position = std::max(f.position, glm::length(v3(gpu, i, kPos) - v3(cpu, i, kPos)) / diag);
+            f.position = std::max(f.position, glm::length(outputAt(gpu, i, kPos) - outputAt(cpu, i, kPos)) / diag);
             for (int at : {kDu, kDv})
-                f.first = std::max(f.first, glm::length(v3(gpu, i, at) - v3(cpu, i, at)) / maxFirst);
+                f.first = std::max(f.first, glm::length(outputAt(gpu, i, at) - outputAt(cpu, i, at)) / maxFirst);
             for (int at : {kDuu, kDuv, kDvv})
-                f.second = std::max(f.second, glm::length(v3(gpu, i, at) - v3(cpu, i, at)) / maxSecond);
-            if (!curve) f.normalAngle = std::max(f.normalAngle, test::angleBetween(v3(gpu, i, kNormal), v3(cpu, i, kNormal)));
+                f.second = std::max(f.second, glm::length(outputAt(gpu, i, at) - outputAt(cpu, i, at)) / maxSecond);
+            if (!curve) f.normalAngle = std::max(f.normalAngle, test::angleBetween(outputAt(gpu, i, kNormal), outputAt(cpu, i, kNormal)));
         }
         f.points = n;
         std::printf("[ figures  ] %s: %zu patches, %zu points: position %.3g of bbox diag, d1 %.3g, d2 %.3g "

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -62,18 +63,27 @@ protected:
     bool haveEvaluator = false;
 };
 
-/// `patches` random quintic triangle patches: every control point in [-1,1]^3, w = 1, no
-/// sharing (a random net has no degenerate corners with probability 1).
-inline PatchTable randomQuinticTable(uint32_t patches, uint32_t seed) {
+/// `patches` random triangle patches of `type` (quintic or Gregory): every control point in
+/// [-1,1]^3, w = 1, no sharing (a random net has no degenerate corners with probability 1; a
+/// Gregory patch's twist copies differ as much as any two points).
+inline PatchTable randomTrianglePatchTable(PatchType type, uint32_t patches, uint32_t seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> d(-1.0, 1.0);
     PatchTable t;
-    t.type = PatchType::QuinticTriangle;
-    for (uint32_t p = 0; p < patches * 21; ++p) {
+    t.type = type;
+    for (uint32_t p = 0; p < patches * pointsPerPatch(type); ++p) {
         t.controlPoints.push_back({d(rng), d(rng), d(rng), 1.0});
         t.controlIndices.push_back(p);
     }
     return t;
+}
+
+inline PatchTable randomQuinticTable(uint32_t patches, uint32_t seed) {
+    return randomTrianglePatchTable(PatchType::QuinticTriangle, patches, seed);
+}
+
+inline PatchTable randomGregoryTable(uint32_t patches, uint32_t seed) {
+    return randomTrianglePatchTable(PatchType::GregoryTriangle, patches, seed);
 }
 
 /// A random rows x cols BB control grid with weights in [0.5, 2] (homogeneous (w x, w, y, w z, w)),
@@ -123,7 +133,7 @@ inline std::vector<PatchCoord> randomCoords(const PatchTable& t, uint32_t perPat
         coords.push_back({p, 0.0, t.type == PatchType::BBCurve ? 0.0 : 1.0});
         for (uint32_t i = 0; i < perPatch; ++i) {
             double u = d(rng), v = t.type == PatchType::BBCurve ? 0.0 : d(rng);
-            if (t.type == PatchType::QuinticTriangle && u + v > 1.0) {
+            if (isTrianglePatch(t.type) && u + v > 1.0) {
                 u = 1.0 - u;
                 v = 1.0 - v;
             }
@@ -131,6 +141,30 @@ inline std::vector<PatchCoord> randomCoords(const PatchTable& t, uint32_t perPat
         }
     }
     return coords;
+}
+
+/// Every output of the evaluators interleaved in one buffer, kOutputStride doubles per point:
+/// position, du, dv, normal, duu, duv, dvv at these offsets.
+constexpr int kOutputStride = 21;
+enum OutputSlot { kPos = 0, kDu = 3, kDv = 6, kNormal = 9, kDuu = 12, kDuv = 15, kDvv = 18 };
+
+inline EvalOutputs wireAllOutputs(std::vector<double>& buf) {
+    EvalOutputs e;
+    double* b = buf.data();
+    e.position = b; e.positionDesc = {kPos, 3, kOutputStride};
+    e.du = b;       e.duDesc = {kDu, 3, kOutputStride};
+    e.dv = b;       e.dvDesc = {kDv, 3, kOutputStride};
+    e.normal = b;   e.normalDesc = {kNormal, 3, kOutputStride};
+    e.duu = b;      e.duuDesc = {kDuu, 3, kOutputStride};
+    e.duv = b;      e.duvDesc = {kDuv, 3, kOutputStride};
+    e.dvv = b;      e.dvvDesc = {kDvv, 3, kOutputStride};
+    return e;
+}
+
+/// Output `slot` of point i in a wireAllOutputs buffer.
+inline glm::dvec3 outputAt(const std::vector<double>& buf, size_t i, int slot) {
+    const double* p = &buf[i * kOutputStride + size_t(slot)];
+    return {p[0], p[1], p[2]};
 }
 
 /// Angle between two unit vectors (robust near 0).

@@ -50,7 +50,7 @@ Result<std::vector<PatchCoord>> readCoords(const std::string& path, const PatchT
                          std::to_string(patches) + " patches)"};
         if (!std::isfinite(u) || !std::isfinite(v)) return Error{where() + "u and v must be finite"};
         constexpr double eps = 1e-12;
-        const bool triangle = table.type == PatchType::QuinticTriangle;
+        const bool triangle = isTrianglePatch(table.type);
         if (u < -eps || v < -eps || u > 1 + eps || v > 1 + eps || (triangle && u + v > 1 + eps))
             return Error{where() + "(u, v) = (" + std::to_string(u) + ", " + std::to_string(v) +
                          ") is outside the patch domain" + (triangle ? " (u, v >= 0, u + v <= 1)" : " [0,1]^2")};

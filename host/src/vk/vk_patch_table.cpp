@@ -14,6 +14,9 @@ namespace quintess {
 static_assert(uint32_t(PatchType::QuinticTriangle) == QT_PATCH_QUINTIC_TRIANGLE);
 static_assert(uint32_t(PatchType::BBSurface) == QT_PATCH_BB_SURFACE);
 static_assert(uint32_t(PatchType::BBCurve) == QT_PATCH_BB_CURVE);
+static_assert(uint32_t(PatchType::GregoryTriangle) == QT_PATCH_GREGORY_TRIANGLE);
+// evaluate_texel.comp reads a Gregory patch's 24 indices as six whole texels.
+static_assert(QT_POINTS_GREGORY_TRIANGLE % 4 == 0);
 
 namespace {
 
