@@ -22,7 +22,8 @@ void main() {
     gPatch = qtVertexPatch[0];
     gl_out[gl_InvocationID].gl_Position = vec4(0.0);
     qtControlPatch = gPatch;
-    if (qtParams.patchType == QT_PATCH_QUINTIC_TRIANGLE) {
+    // Gregory triangles have the quintic's boundary curves (points 0..20 in the same order).
+    if (qtParams.patchType == QT_PATCH_QUINTIC_TRIANGLE || qtParams.patchType == QT_PATCH_GREGORY_TRIANGLE) {
         float e0 = qtEdgeLevel6(Q(0, 0), Q(1, 0), Q(2, 0), Q(3, 0), Q(4, 0), Q(5, 0)); // v = 0
         float e1 = qtEdgeLevel6(Q(5, 0), Q(4, 1), Q(3, 2), Q(2, 3), Q(1, 4), Q(0, 5)); // u + v = 1
         float e2 = qtEdgeLevel6(Q(0, 5), Q(0, 4), Q(0, 3), Q(0, 2), Q(0, 1), Q(0, 0)); // u = 0

@@ -48,7 +48,7 @@ float edgeJump(uint patchIndex, int e, float t) {
 void main() {
     // Derivatives first (uniform control flow): distances to the patch boundary in pixels.
     vec2 uv = qtPatchUV;
-    bool triangle = qtParams.patchType == QT_PATCH_QUINTIC_TRIANGLE;
+    bool triangle = qtParams.patchType == QT_PATCH_QUINTIC_TRIANGLE || qtParams.patchType == QT_PATCH_GREGORY_TRIANGLE;
     vec3 bary = vec3(1.0 - uv.x - uv.y, uv.x, uv.y); // (w, u, v)
     vec3 baryPixels = bary / max(fwidth(bary), vec3(1e-9));
     vec4 quadEdges = vec4(uv.x, 1.0 - uv.x, uv.y, 1.0 - uv.y);

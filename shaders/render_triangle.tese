@@ -1,4 +1,4 @@
-// quintess — render tessellation evaluation, triangle domain (quintic triangle patches).
+// quintess — render tessellation evaluation, triangle domain (quintic and Gregory triangle patches).
 // (u, v) = gl_TessCoord.xy; edge order: quintess_tess.glsl.
 #version 450
 #extension GL_GOOGLE_include_directive : require

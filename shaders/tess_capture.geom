@@ -1,4 +1,4 @@
-// quintess — geometry capture of tessellated triangles (quintic and BB surface pipelines).
+// quintess — geometry capture of tessellated triangles (triangle and BB surface pipelines).
 #version 450
 #extension GL_GOOGLE_include_directive : require
 layout(triangles) in;

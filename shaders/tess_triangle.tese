@@ -1,4 +1,4 @@
-// quintess — tessellation evaluation, triangle domain (quintic triangle patches).
+// quintess — tessellation evaluation, triangle domain (quintic and Gregory triangle patches).
 // (u, v) = gl_TessCoord.xy: see quintess_tess.glsl for the edge order.
 #version 450
 #extension GL_GOOGLE_include_directive : require

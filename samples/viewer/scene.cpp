@@ -37,6 +37,7 @@ const char* patchTypeName(PatchType type) {
     case PatchType::QuinticTriangle: return "quintic triangle";
     case PatchType::BBSurface: return "BB surface";
     case PatchType::BBCurve: return "BB curve";
+    case PatchType::GregoryTriangle: return "Gregory triangle";
     }
     return "unknown";
 }

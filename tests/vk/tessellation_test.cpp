@@ -6,11 +6,22 @@
 #include <set>
 #include <array>
 
+#include "quintess/g1_quintic.h"
+#include "quintess/mesh.h"
 #include "quintess/vk_tessellation.h"
 #include "vk_test_util.h"
 
 namespace quintess::test {
 namespace {
+
+/// The local construction (Gregory triangles) of loop_toroidal_tet, a closed genus-3 mesh.
+Result<PatchTable> localToroidalTet() {
+    Result<TriangleMesh> mesh = readMesh(std::string(QUINTESS_TEST_DATA_DIR) + "/meshes/loop_toroidal_tet.obj");
+    if (!mesh) return mesh.error();
+    G1Options local;
+    local.construction = G1Construction::Local;
+    return buildG1Patches(*mesh, local);
+}
 
 struct TessFigures {
     size_t vertices = 0;
@@ -96,6 +107,33 @@ TEST_F(TessellationTest, QuinticTrianglesUniformMatchCpu) {
         EXPECT_EQ(r.u, r.tessCoord.x);
         EXPECT_EQ(r.v, r.tessCoord.y);
     }
+}
+
+// Gregory triangles on the triangle pipeline: random nets (each corner's twist copies far apart)
+// and the local construction of a closed mesh, uniform and adaptive levels.
+TEST_F(TessellationTest, GregoryTrianglesUniformAndAdaptiveMatchCpu) {
+    const PatchTable random = test::randomGregoryTable(6, 18);
+    Result<PatchTable> tet = localToroidalTet();
+    ASSERT_TRUE(tet.ok()) << tet.error().message;
+    TessellationParams p;
+    p.viewport = {128, 128};
+    p.uniformLevel = 9;
+    p.viewProjection = orthoScale(0.5f);
+    const auto vs = run(random, p);
+    const TessFigures f = compareWithCpu(random, vs, "Gregory, uniform level 9");
+    EXPECT_EQ(f.vertices, 6u * 75u); // as for quintics: 75 vertices per level-9 triangle
+    EXPECT_LE(f.position, 1e-5);
+    EXPECT_LE(f.normalAngle, 1e-4);
+    for (const auto& r : vs) {
+        EXPECT_EQ(r.u, r.tessCoord.x);
+        EXPECT_EQ(r.v, r.tessCoord.y);
+    }
+    p.viewProjection = orthoScale(0.25f);
+    p.adaptivePixels = 2.0f;
+    const TessFigures a = compareWithCpu(*tet, run(*tet, p), "Gregory, local toroidal tet, adaptive 2 px");
+    EXPECT_GT(a.vertices, tet->patchCount() * 3u);
+    EXPECT_LE(a.position, 1e-5);
+    EXPECT_LE(a.normalAngle, 1e-4);
 }
 
 TEST_F(TessellationTest, RationalBBSurfaceUniformAndAdaptiveMatchCpu) {
@@ -411,6 +449,25 @@ TEST_F(TessellatedMeshTest, ManyVerticesStayClosed) {
     EXPECT_EQ(m.indices.size() / 3, t.patchCount() * 41u * 41u * 2u);
     EXPECT_EQ(m.positions.size(), t.patchCount() * 41u * 41u);
     EXPECT_EQ(openEdges(m), 0u);
+}
+
+// The local construction's Gregory triangles share their boundary curves like quintics: the
+// welded tessellation of a closed genus-3 mesh is closed (V - E + F = -4).
+TEST_F(TessellatedMeshTest, LocalConstructionOfAClosedMeshWeldsToClosedMesh) {
+    Result<PatchTable> t = localToroidalTet();
+    ASSERT_TRUE(t.ok()) << t.error().message;
+    ASSERT_EQ(t->type, PatchType::GregoryTriangle);
+    TessellationParams p;
+    p.viewProjection = orthoScale(0.2f);
+    p.viewport = {512, 512};
+    p.adaptivePixels = 4.0f;
+    const TessellatedMesh m = tessellate(*t, p);
+    std::printf("[ figures  ] local toroidal tet adaptive 4 px: %zu triangles, %zu vertices, %zu open edges\n",
+                m.indices.size() / 3, m.positions.size(), openEdges(m));
+    EXPECT_GT(m.indices.size() / 3, size_t(t->patchCount()) * 4);
+    EXPECT_EQ(openEdges(m), 0u);
+    const size_t F = m.indices.size() / 3, E = 3 * F / 2;
+    EXPECT_EQ(long(m.positions.size()) - long(E) + long(F), -4);
 }
 
 TEST_F(TessellatedMeshTest, ClosedQuinticTetrahedronWeldsToClosedMesh) {

@@ -88,7 +88,9 @@ struct RenderOptions {
     glm::vec3 background{1.0f, 1.0f, 1.0f}; ///< clear colour, linear 0..1
     RenderShading shading = RenderShading::Lit; ///< shading mode
     bool wireframe = false;  ///< tessellation lines (second pass, polygon mode LINE)
-    bool controlNet = false; ///< the control polygons of the patches
+    /// The control polygons of the patches (Gregory triangles: the net of the quintic with
+    /// mean twists, and a segment joining each corner's two twist copies).
+    bool controlNet = false;
     bool meshEdges = false;  ///< the patch boundaries (the input mesh's edges on the surface)
     /// Colour legend (curvature and g1-error modes) drawn into the image.
     bool legend = true;

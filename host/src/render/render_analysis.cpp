@@ -2,7 +2,9 @@
 // (evaluate.h): normal jumps along edges (g1-error mode), curvature ranges, the control net.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
+#include "eval/gregory_blend.h"
 #include "quintess/evaluate.h"
 #include "quintess_shared.h"
 #include "render_shared.glsl"
@@ -35,7 +37,7 @@ double curvature(const PatchSample& s, bool gaussian) {
 
 std::vector<float> computeEdgeJumps(const PatchTable& table) {
     constexpr uint32_t S = QT_RENDER_EDGE_SAMPLES;
-    if (table.type != PatchType::QuinticTriangle) return {-1.0f};
+    if (!isTrianglePatch(table.type)) return {-1.0f};
     std::vector<float> jumps(size_t(table.patchCount()) * 3 * S, -1.0f);
     if (table.edges.size() != size_t(table.patchCount()) * 3) return jumps;
     for (uint32_t p = 0; p < table.patchCount(); ++p)
@@ -59,14 +61,30 @@ std::vector<glm::vec4> controlNetLines(const PatchTable& table) {
         lines.push_back(glm::vec4(table.point(patch, a)));
         lines.push_back(glm::vec4(table.point(patch, b)));
     };
+    // The triangular net of 21 points (homogeneous, quintic order).
+    auto addTriangleNet = [&](const glm::dvec4* b) {
+        for (uint32_t k = 0; k <= 4; ++k)
+            for (uint32_t j = 0; j + k <= 4; ++j) {
+                const uint32_t i0 = quinticIndex(j, k), iu = quinticIndex(j + 1, k), iv = quinticIndex(j, k + 1);
+                for (auto [a, c] : {std::pair{i0, iu}, std::pair{i0, iv}, std::pair{iu, iv}}) {
+                    lines.push_back(glm::vec4(b[a]));
+                    lines.push_back(glm::vec4(b[c]));
+                }
+            }
+    };
     for (uint32_t p = 0; p < table.patchCount(); ++p) {
         if (table.type == PatchType::QuinticTriangle) {
-            for (uint32_t k = 0; k <= 4; ++k)
-                for (uint32_t j = 0; j + k <= 4; ++j) {
-                    add(p, quinticIndex(j, k), quinticIndex(j + 1, k));
-                    add(p, quinticIndex(j, k), quinticIndex(j, k + 1));
-                    add(p, quinticIndex(j + 1, k), quinticIndex(j, k + 1));
-                }
+            glm::dvec4 points[21];
+            for (uint32_t i = 0; i < 21; ++i) points[i] = table.point(p, i);
+            addTriangleNet(points);
+        } else if (table.type == PatchType::GregoryTriangle) {
+            // The net of the quintic with mean twists (the surface's polynomial part), and each
+            // corner's two twist copies joined through their mean: all 24 points are line ends.
+            glm::dvec4 points[24], quintic[21], delta[3];
+            for (uint32_t i = 0; i < 24; ++i) points[i] = table.point(p, i);
+            eval::splitGregory(points, quintic, delta);
+            addTriangleNet(quintic);
+            for (uint32_t c = 0; c < 3; ++c) add(p, eval::kGregoryTwistSlot[c], 21 + c);
         } else if (table.type == PatchType::BBSurface) {
             for (uint32_t r = 0; r < 4; ++r)
                 for (uint32_t c = 0; c < 3; ++c) {
@@ -87,7 +105,7 @@ void curvaturePercentiles(const PatchTable& table, bool gaussian, double* lo, do
         for (uint32_t p = 0; p < table.patchCount(); ++p)
             for (uint32_t i = 0; i <= n; ++i)
                 for (uint32_t j = 0; j <= n; ++j) {
-                    if (table.type == PatchType::QuinticTriangle && i + j > n) continue;
+                    if (isTrianglePatch(table.type) && i + j > n) continue;
                     const double c = curvature(evaluatePatch(table, {p, double(i) / n, double(j) / n}, 2), gaussian);
                     if (std::isfinite(c)) values.push_back(c);
                 }

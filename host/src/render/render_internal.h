@@ -32,7 +32,8 @@ namespace render {
 /// every triangle patch ([patch][edge][sample]); -1 where there is no G1 neighbour.
 std::vector<float> computeEdgeJumps(const PatchTable& table);
 
-/// Control polygon as LINE_LIST vertices (homogeneous).
+/// Control polygon as LINE_LIST vertices (homogeneous). Gregory triangles: the net of the quintic
+/// with mean twists, plus a segment joining each corner's two twist copies.
 std::vector<glm::vec4> controlNetLines(const PatchTable& table);
 
 /// Percentile range of H (mean) or K (Gaussian) over a grid on every patch.

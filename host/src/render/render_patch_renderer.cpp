@@ -99,9 +99,9 @@ Status buildRenderer(VulkanContext& ctx, PatchRenderer& r, const PatchTable& tab
     if (!set) return set.error();
     r.set = *set;
 
-    const char* tese = table.type == PatchType::QuinticTriangle ? "render_triangle.tese"
-                     : table.type == PatchType::BBSurface       ? "render_quad.tese"
-                                                                : "render_isoline.tese";
+    const char* tese = isTrianglePatch(table.type)        ? "render_triangle.tese"
+                     : table.type == PatchType::BBSurface ? "render_quad.tese"
+                                                          : "render_isoline.tese";
     Result<VkPipeline> surface = createPipeline(ctx, r.layout.layout, desc, {"render_patch.vert", "render_patch.tesc", tese, VK_POLYGON_MODE_FILL});
     if (!surface) return surface.error();
     r.surface = *surface;

@@ -20,7 +20,8 @@ constexpr VkDeviceSize kCaptureHeader = 16;
 
 const char* evaluationShader(PatchType type) {
     switch (type) {
-    case PatchType::QuinticTriangle: return "tess_triangle.tese";
+    case PatchType::QuinticTriangle:
+    case PatchType::GregoryTriangle: return "tess_triangle.tese";
     case PatchType::BBSurface: return "tess_quad.tese";
     case PatchType::BBCurve: return "tess_isoline.tese";
     }
