@@ -35,6 +35,8 @@ target_include_directories(quintess PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/shaders>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(quintess PUBLIC Vulkan::Vulkan glm::glm PRIVATE quintess_build_flags)
+# The public headers are C++20 (std::span in vk_pipelines.h): consumers compile with it too.
+target_compile_features(quintess PUBLIC cxx_std_20)
 set_target_properties(quintess PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
   EXPORT_NAME quintess)
 

@@ -1,7 +1,8 @@
 // quintess-embed-sample: what a renderer author does to draw quintess patches in their own
 // renderer, top to bottom, with nothing hidden in helpers that a real renderer would own.
 //
-//   1. load a triangle mesh and build its G1 quintic patches (CPU, once)
+//   1. load a triangle mesh and build its G1 patches (CPU, once): quintic triangles, or with
+//      --construction local Gregory triangles
 //   2. upload the patch table to the GPU (storage buffers, vk_patch_table.h)
 //   3. create the renderer's OWN render pass and framebuffer
 //   4. compile the renderer's OWN fragment shader from GLSL at run time (vk_glsl_compiler.h)
@@ -11,7 +12,10 @@
 //   8. evaluate a few surface points with the compute evaluator (e.g. for picking or placing
 //      objects on the surface) and compare them with the CPU evaluator
 //
-// Usage: quintess-embed-sample MESH OUT.png [--size N] [--validation] [--min-pixels N]
+// Usage: quintess-embed-sample MESH OUT.png [--size N] [--construction global|local] [--validation]
+//                              [--min-pixels N]
+//   --construction  the G1 construction (g1_quintic.h): global (quintic triangles, the default)
+//                   or local (Gregory triangles); everything after step 1 is the same for both
 //   --validation    enable the Vulkan validation layer (+ synchronization validation); any
 //                   validation message makes the sample exit 3
 //   --min-pixels N  re-read OUT.png and exit 4 if fewer than N pixels differ from the background
@@ -64,6 +68,7 @@ constexpr float kClear[4] = {0.08f, 0.08f, 0.12f, 1.0f};
 struct Args {
     std::string meshPath, pngPath;
     uint32_t size = 256;
+    G1Construction construction = G1Construction::Global;
     bool validation = false;
     long minPixels = -1;
 };
@@ -85,7 +90,14 @@ int parseArgs(int argc, char** argv, Args& args) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--size" && i + 1 < argc) args.size = uint32_t(std::strtoul(argv[++i], nullptr, 10));
-        else if (a == "--validation") args.validation = true;
+        else if (a == "--construction" && i + 1 < argc) {
+            Result<G1Construction> c = parseG1Construction(argv[++i]);
+            if (!c) {
+                std::fprintf(stderr, "quintess-embed-sample: --construction: %s\n", c.error().message.c_str());
+                return 2;
+            }
+            args.construction = *c;
+        } else if (a == "--validation") args.validation = true;
         else if (a == "--min-pixels" && i + 1 < argc) args.minPixels = std::strtol(argv[++i], nullptr, 10);
         else if (!a.empty() && a[0] != '-' && args.meshPath.empty()) args.meshPath = a;
         else if (!a.empty() && a[0] != '-' && args.pngPath.empty()) args.pngPath = a;
@@ -95,8 +107,8 @@ int parseArgs(int argc, char** argv, Args& args) {
         }
     }
     if (args.meshPath.empty() || args.pngPath.empty() || args.size < 16 || args.size > 4096) {
-        std::fprintf(stderr, "usage: quintess-embed-sample MESH OUT.png [--size N (16..4096)] [--validation] "
-                             "[--min-pixels N]\n");
+        std::fprintf(stderr, "usage: quintess-embed-sample MESH OUT.png [--size N (16..4096)] "
+                             "[--construction global|local] [--validation] [--min-pixels N]\n");
         return 2;
     }
     return 0;
@@ -300,15 +312,18 @@ int checkObjectPixels(const Args& args) {
 }
 
 int run(const Args& args) {
-    // ---- 1. mesh -> G1 quintic patches (CPU) ------------------------------------------------------
-    // One 21-point quintic triangle per mesh triangle, G1 across interior edges. A renderer does
-    // this once at load time (or loads a patch file written by `quintess g1`).
+    // ---- 1. mesh -> G1 patches (CPU) ------------------------------------------------------------
+    // One patch per mesh triangle, G1 across interior edges: a 21-point quintic triangle (global
+    // construction) or a 24-point Gregory triangle (local). A renderer does this once at load
+    // time (or loads a patch file written by `quintess g1`).
     Result<TriangleMesh> mesh = readMesh(args.meshPath);
     if (!mesh) return fail("reading mesh", mesh.error().message);
-    Result<PatchTable> patches = buildG1Patches(*mesh);
+    G1Options g1;
+    g1.construction = args.construction;
+    Result<PatchTable> patches = buildG1Patches(*mesh, g1);
     if (!patches) return fail("building G1 patches", patches.error().message);
-    std::printf("mesh %s: %zu triangles -> %u quintic patches\n", args.meshPath.c_str(), mesh->triangles.size(),
-                patches->patchCount());
+    std::printf("mesh %s: %zu triangles -> %u %s patches\n", args.meshPath.c_str(), mesh->triangles.size(),
+                patches->patchCount(), patches->type == PatchType::GregoryTriangle ? "Gregory" : "quintic");
 
     // ---- Vulkan context ---------------------------------------------------------------------------
     // A real renderer has its own instance and device; quintess only needs a VulkanContext that
@@ -341,7 +356,7 @@ int run(const Args& args) {
     // quintess supplies the vertex / tessellation control / evaluation stages (one "vertex" per
     // patch; control points fetched from the storage buffers by gl_PrimitiveID).
     TessellationPipelineOptions pipelineOptions;
-    pipelineOptions.type = PatchType::QuinticTriangle;
+    pipelineOptions.type = patches->type; // one pipeline per patch type
     pipelineOptions.fragmentShader = *fragment;
     pipelineOptions.renderPass = pass.renderPass;
     pipelineOptions.subpass = 0;

@@ -24,4 +24,10 @@ if(TARGET quintess-embed-sample)
     COMMAND quintess-embed-sample ${PROJECT_SOURCE_DIR}/tests/data/meshes/loop_toroidal_tet.obj
             ${CMAKE_CURRENT_BINARY_DIR}/embed_sample.png --size 256 --validation --min-pixels 2000)
   set_tests_properties(vk_embed_sample PROPERTIES TIMEOUT 180 ENVIRONMENT "${QUINTESS_TEST_ENV}")
+  # The same with the local construction's Gregory triangles.
+  add_test(NAME vk_embed_sample_local
+    COMMAND quintess-embed-sample ${PROJECT_SOURCE_DIR}/tests/data/meshes/loop_toroidal_tet.obj
+            ${CMAKE_CURRENT_BINARY_DIR}/embed_sample_local.png --size 256 --construction local --validation
+            --min-pixels 2000)
+  set_tests_properties(vk_embed_sample_local PROPERTIES TIMEOUT 180 ENVIRONMENT "${QUINTESS_TEST_ENV}")
 endif()
