@@ -6,6 +6,7 @@
 
 #include "cli/cli_runner.h"
 #include "quintess/image.h"
+#include "quintess/render.h"
 
 namespace quintess::test {
 
@@ -63,6 +64,27 @@ TEST_F(CliRender, PatchKindsOfAMesh) {
         EXPECT_EQ(r.exitCode, 0) << kind << ": " << r.err;
     }
     EXPECT_NE(readTextFile((dir / "g1.png").string()), readTextFile((dir / "flat.png").string()));
+}
+
+// A Gregory patch file (`quintess g1 --construction local`) in every shading mode and with both
+// overlays, validation on; its image differs from the global construction's.
+TEST_F(CliRender, RendersAGregoryPatchFileInEveryMode) {
+    const std::string local = (dir / "local.qtp").string(), global = (dir / "global.qtp").string();
+    ASSERT_EQ(runQuintess("g1 " + mesh("loop_toroidal_tet.obj") + " --construction local -o " + local).exitCode, 0);
+    ASSERT_EQ(runQuintess("g1 " + mesh("loop_toroidal_tet.obj") + " -o " + global).exitCode, 0);
+    for (uint32_t m = 0; m <= uint32_t(RenderShading::PatchId); ++m) {
+        const std::string name = renderShadingName(RenderShading(m));
+        const std::string out = (dir / (name + ".png")).string();
+        CliResult r = runQuintess("render " + local + " -o " + out + " --size 96x72 --validation --shading " + name);
+        EXPECT_EQ(r.exitCode, 0) << name << ": " << r.err;
+        EXPECT_TRUE(fs::exists(out)) << name;
+    }
+    const std::string args = " --size 96x72 --validation --wireframe --control-net --level 3";
+    const std::string a = (dir / "local_net.png").string(), b = (dir / "global_net.png").string();
+    CliResult r = runQuintess("render " + local + " -o " + a + args);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    ASSERT_EQ(runQuintess("render " + global + " -o " + b + args).exitCode, 0);
+    EXPECT_NE(readTextFile(a), readTextFile(b));
 }
 
 struct BadCase {

@@ -10,6 +10,17 @@
 namespace quintess::test {
 namespace {
 
+/// Both overlays (tessellation lines, control nets) at level 3, MSAA 4, on a dark background.
+RenderOptions overlayOptions() {
+    RenderOptions o = test::smallOptions();
+    o.wireframe = true;
+    o.controlNet = true;
+    o.level = 3.0f;
+    o.msaa = 4;
+    o.background = {0.1f, 0.1f, 0.12f};
+    return o;
+}
+
 class Golden : public test::VulkanTest {
 protected:
     void render(const std::string& name, const PatchTable& table, const RenderOptions& o) {
@@ -39,6 +50,26 @@ TEST_F(Golden, ToroidalTetG1MeanCurvatureWithLegend) {
     render("toroidal_tet_g1_mean_curvature", test::g1Table(test::loadMesh("loop_toroidal_tet.obj")), o);
 }
 
+// The local construction's Gregory triangles in the modes that show continuity and shape.
+TEST_F(Golden, ToroidalTetLocalLitZebraG1ErrorMeanCurvature) {
+    const PatchTable table = test::g1LocalTable(test::loadMesh("loop_toroidal_tet.obj"));
+    const std::pair<RenderShading, const char*> modes[] = {{RenderShading::Lit, "lit"},
+                                                           {RenderShading::Zebra, "zebra"},
+                                                           {RenderShading::G1Error, "g1_error"},
+                                                           {RenderShading::MeanCurvature, "mean_curvature"}};
+    for (const auto& [shading, name] : modes) {
+        RenderOptions o = test::smallOptions();
+        o.shading = shading;
+        render(std::string("toroidal_tet_local_") + name, table, o);
+    }
+}
+
+// The overlays: tessellation lines and the 24-point control nets (the quintic net with mean
+// twists and each corner's twist pair).
+TEST_F(Golden, ToroidalTetLocalWireframeControlNetMsaa4) {
+    render("toroidal_tet_local_wire_net", test::g1LocalTable(test::loadMesh("loop_toroidal_tet.obj")), overlayOptions());
+}
+
 TEST_F(Golden, IcospherePnG1ErrorWithLegend) {
     RenderOptions o = test::smallOptions();
     o.shading = RenderShading::G1Error;
@@ -49,13 +80,7 @@ TEST_F(Golden, IcospherePnG1ErrorWithLegend) {
 TEST_F(Golden, ToroidalTetFlatWireframeControlNetMsaa4) {
     Result<PatchTable> flat = buildFlatPatches(test::loadMesh("loop_toroidal_tet.obj"));
     ASSERT_TRUE(flat.ok());
-    RenderOptions o = test::smallOptions();
-    o.wireframe = true;
-    o.controlNet = true;
-    o.level = 3.0f;
-    o.msaa = 4;
-    o.background = {0.1f, 0.1f, 0.12f};
-    render("toroidal_tet_flat_wire_net", *flat, o);
+    render("toroidal_tet_flat_wire_net", *flat, overlayOptions());
 }
 
 TEST_F(Golden, IcosahedronG1PatchIdMeshEdges) {

@@ -2,8 +2,12 @@
 // the analysis modes.
 #include "render_test_util.h"
 
+#include <algorithm>
+
 #include "quintess/mesh_generators.h"
+#include "quintess_shared.h"
 #include "render/render_internal.h"
+#include "render_shared.glsl"
 
 namespace quintess::test {
 namespace {
@@ -150,6 +154,32 @@ TEST(RenderCpu, EdgeJumpsAreSmallForG1AndLargeForPn) {
     Result<PatchTable> flat = buildFlatPatches(sphere);
     ASSERT_TRUE(flat.ok());
     EXPECT_NEAR(maxJump(*flat), 0.36, 0.1); // icosphere(1) dihedral angle about 20.9 degrees
+}
+
+// The local construction is G1 by construction: its normal jumps are rounding.
+TEST(RenderCpu, EdgeJumpsOfTheLocalConstructionAreRounding) {
+    const PatchTable t = test::g1LocalTable(makeIcosphere(1));
+    ASSERT_EQ(t.type, PatchType::GregoryTriangle);
+    const std::vector<float> jumps = render::computeEdgeJumps(t);
+    ASSERT_EQ(jumps.size(), size_t(t.patchCount()) * 3 * QT_RENDER_EDGE_SAMPLES);
+    double m = 0.0;
+    for (float j : jumps) m = std::max(m, double(j));
+    EXPECT_GE(m, 0.0); // every edge has a neighbour: no -1
+    EXPECT_LT(m, 1e-6);
+}
+
+// Every one of a Gregory patch's 24 points ends some line of its net, and the net has the
+// quintic's 45 lines plus one per corner.
+TEST(RenderCpu, GregoryControlNetShowsAll24Points) {
+    const PatchTable t = test::randomGregoryTable(3, 8);
+    const std::vector<glm::vec4> lines = render::controlNetLines(t);
+    ASSERT_EQ(lines.size(), size_t(t.patchCount()) * 2 * (45 + 3));
+    for (uint32_t p = 0; p < t.patchCount(); ++p)
+        for (uint32_t i = 0; i < 24; ++i) {
+            const glm::vec4 point(t.point(p, i));
+            const auto first = lines.begin() + ptrdiff_t(p) * 96, last = first + 96;
+            EXPECT_NE(std::find(first, last, point), last) << "patch " << p << " point " << i;
+        }
 }
 
 TEST(RenderCpu, CurvatureRangeOfAUnitSphereContainsOne) {

@@ -39,6 +39,15 @@ inline PatchTable g1Table(const TriangleMesh& mesh) {
     return t.ok() ? *t : PatchTable{};
 }
 
+/// The local construction: Gregory triangles.
+inline PatchTable g1LocalTable(const TriangleMesh& mesh) {
+    G1Options o;
+    o.construction = G1Construction::Local;
+    Result<PatchTable> t = buildG1Patches(mesh, o);
+    EXPECT_TRUE(t.ok()) << (t.ok() ? "" : t.error().message);
+    return t.ok() ? *t : PatchTable{};
+}
+
 inline PatchTable pnTable(const TriangleMesh& mesh) {
     Result<MeshTopology> topo = buildTopology(mesh);
     EXPECT_TRUE(topo.ok());

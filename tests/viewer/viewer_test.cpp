@@ -137,6 +137,19 @@ TEST_F(Viewer, PatchFileScreenshotMatchesHeadlessRender) {
     EXPECT_LE(f.bad, kMaxBad);
 }
 
+// Gregory triangles (the local construction) with both overlays: the control net shows the
+// 24-point nets.
+TEST_F(Viewer, GregoryPatchFileScreenshotMatchesHeadlessRender) {
+    const std::string patches = file("tet_local.qtp");
+    CliResult b = runCli("g1 " + data("meshes/loop_toroidal_tet.obj") + " --construction local -o " + patches);
+    ASSERT_EQ(b.exitCode, 0) << b.err;
+    const DiffFigures f = compare(patches, "--size 240x200 --yaw 30 --pitch 20 --shading zebra --level 4 --wireframe "
+                                           "--control-net");
+    EXPECT_EQ(f.exitCode, 0);
+    EXPECT_LE(f.bad, kMaxBad);
+    EXPECT_LE(f.maxDifference, kThreshold);
+}
+
 TEST_F(Viewer, ResizedWindowRecreatesTheSwapchainAndMatchesAtTheNewSize) {
     // 200x150 for the first frame, then --resize-to: the last frame is presented at 300x220.
     const std::string shot = file("viewer.png"), ref = file("render.png");

@@ -33,6 +33,34 @@ std::string tempPath(const std::string& name) {
     return ::testing::TempDir() + "quintess_vk_cli_" + name;
 }
 
+/// Vertex, normal and face counts of a triangle OBJ `quintess tessellate` wrote, and its edges
+/// not used by exactly two faces (a face line it cannot read fails the test).
+struct ObjCounts {
+    size_t v = 0, vn = 0, f = 0, open = 0;
+};
+
+ObjCounts countObj(const std::string& path) {
+    ObjCounts c;
+    std::ifstream in(path);
+    std::string line;
+    std::map<std::pair<long, long>, int> uses;
+    while (std::getline(in, line)) {
+        if (line.rfind("v ", 0) == 0) ++c.v;
+        else if (line.rfind("vn ", 0) == 0) ++c.vn;
+        else if (line.rfind("f ", 0) == 0) {
+            ++c.f;
+            long idx[3];
+            if (std::sscanf(line.c_str(), "f %ld//%*d %ld//%*d %ld//%*d", &idx[0], &idx[1], &idx[2]) != 3) {
+                ADD_FAILURE() << path << ": " << line;
+                continue;
+            }
+            for (int e = 0; e < 3; ++e) ++uses[{std::min(idx[e], idx[(e + 1) % 3]), std::max(idx[e], idx[(e + 1) % 3])}];
+        }
+    }
+    for (const auto& [edge, n] : uses) c.open += n != 2;
+    return c;
+}
+
 PatchTable closedTorus() {
     PatchTable t;
     t.type = PatchType::BBSurface;
@@ -98,22 +126,8 @@ TEST(VulkanCliTest, TessellateClosedTorusGivesClosedObj) {
     int rc = -1;
     const std::string out = run("tessellate " + patches + " --adaptive 6 -o " + obj, rc);
     ASSERT_EQ(rc, 0) << out;
-    std::ifstream in(obj);
-    std::string line;
-    size_t v = 0, vn = 0, f = 0;
-    std::map<std::pair<long, long>, int> uses;
-    while (std::getline(in, line)) {
-        if (line.rfind("v ", 0) == 0) ++v;
-        else if (line.rfind("vn ", 0) == 0) ++vn;
-        else if (line.rfind("f ", 0) == 0) {
-            ++f;
-            long idx[3];
-            ASSERT_EQ(std::sscanf(line.c_str(), "f %ld//%*d %ld//%*d %ld//%*d", &idx[0], &idx[1], &idx[2]), 3) << line;
-            for (int e = 0; e < 3; ++e) ++uses[{std::min(idx[e], idx[(e + 1) % 3]), std::max(idx[e], idx[(e + 1) % 3])}];
-        }
-    }
-    size_t open = 0;
-    for (const auto& [edge, n] : uses) open += n != 2;
+    const ObjCounts m = countObj(obj);
+    const size_t v = m.v, vn = m.vn, f = m.f, open = m.open;
     std::printf("[ figures  ] tessellate --adaptive 6: %zu vertices, %zu triangles, %zu open edges\n", v, f, open);
     EXPECT_GT(f, 1000u);
     EXPECT_EQ(v, vn);
@@ -123,6 +137,69 @@ TEST(VulkanCliTest, TessellateClosedTorusGivesClosedObj) {
     const std::string bad = run("tessellate " + patches + " --level 3 -o " + tempPath("x.stl"), rc);
     EXPECT_EQ(rc, 2);
     EXPECT_NE(bad.find("must end in .obj or .ply"), std::string::npos) << bad;
+}
+
+// A Gregory patch file from `quintess g1 --construction local`: eval --device vulkan against the
+// CPU with second derivatives at the corners, edge midpoints and inside (positions relative to the
+// bounding box, derivatives to each line's largest CPU derivative), and tessellate to a closed OBJ.
+TEST(VulkanCliTest, GregoryPatchFileEvalAndTessellate) {
+    const std::string patches = tempPath("tet_local.qtp"), coords = tempPath("tet_local_coords.txt");
+    int rc = -1;
+    const std::string built = run("g1 " + std::string(QUINTESS_TEST_DATA_DIR) + "/meshes/loop_toroidal_tet.obj "
+                                  "--construction local -o " + patches, rc);
+    ASSERT_EQ(rc, 0) << built;
+    Result<PatchTable> t = readPatchFile(patches);
+    ASSERT_TRUE(t.ok()) << t.error().message;
+    ASSERT_EQ(t->type, PatchType::GregoryTriangle);
+    {
+        std::ofstream c(coords);
+        for (uint32_t p = 0; p < t->patchCount(); ++p)
+            c << p << " 0 0\n" << p << " 1 0\n" << p << " 0 1\n" << p << " 0.5 0.5\n" << p << " 0.25 0.125\n";
+    }
+    const std::string args = "eval " + patches + " --coords " + coords + " --derivatives 2";
+    const std::string cpu = run(args, rc);
+    ASSERT_EQ(rc, 0) << cpu;
+    const std::string gpu = run(args + " --device vulkan", rc);
+    ASSERT_EQ(rc, 0) << gpu;
+    std::istringstream a(cpu), b(gpu);
+    std::string la, lb;
+    size_t lines = 0;
+    double position = 0, first = 0, second = 0;
+    const double diag = boundingBox(*t).diagonal();
+    while (std::getline(a, la)) {
+        ASSERT_TRUE(std::getline(b, lb)) << "GPU output has fewer lines";
+        std::istringstream fa(la), fb(lb);
+        std::vector<double> x(18), y(18);
+        for (int i = 0; i < 18; ++i) ASSERT_TRUE((fa >> x[i]) && (fb >> y[i])) << la << "\n" << lb;
+        auto len = [](const std::vector<double>& v, int at) { return glm::length(glm::dvec3(v[at], v[at + 1], v[at + 2])); };
+        auto diff = [&](int at) {
+            return glm::length(glm::dvec3(x[at], x[at + 1], x[at + 2]) - glm::dvec3(y[at], y[at + 1], y[at + 2]));
+        };
+        const double d1 = std::max(len(x, 3), len(x, 6)), d2 = std::max({len(x, 9), len(x, 12), len(x, 15), d1});
+        position = std::max(position, diff(0) / diag);
+        first = std::max({first, diff(3) / d1, diff(6) / d1});
+        second = std::max({second, diff(9) / d2, diff(12) / d2, diff(15) / d2});
+        ++lines;
+    }
+    EXPECT_FALSE(std::getline(b, lb)) << "GPU output has more lines";
+    EXPECT_EQ(lines, 5u * t->patchCount());
+    std::printf("[ figures  ] Gregory eval --device vulkan vs cpu: %zu lines, position %.3g of bbox diag, d1 %.3g, "
+                "d2 %.3g\n", lines, position, first, second);
+    // About 3 times the figures measured: 3.3e-8, 3.2e-7, 1.3e-6.
+    EXPECT_LE(position, 1e-7);
+    EXPECT_LE(first, 1e-6);
+    EXPECT_LE(second, 4e-6);
+
+    const std::string obj = tempPath("tet_local.obj");
+    const std::string out = run("tessellate " + patches + " --adaptive 6 -o " + obj, rc);
+    ASSERT_EQ(rc, 0) << out;
+    const ObjCounts m = countObj(obj);
+    std::printf("[ figures  ] tessellate Gregory --adaptive 6: %zu vertices, %zu triangles, %zu open edges\n", m.v,
+                m.f, m.open);
+    EXPECT_GT(m.f, 1000u);
+    EXPECT_EQ(m.v, m.vn);
+    EXPECT_EQ(m.open, 0u);
+    EXPECT_EQ(long(m.v) - long(m.f) / 2, -4); // V - E + F of a genus-3 surface
 }
 
 TEST(VulkanCliTest, EvalOverTheDeviceMemoryLimitExitsNonzeroWithTheMessage) {
