@@ -40,7 +40,7 @@ function(quintess_add_gtest)
   set_property(GLOBAL APPEND PROPERTY QUINTESS_GTEST_TARGETS ${ARG_NAME})
 endfunction()
 
-foreach(area patch eval image bb mesh pn g1 vk cli render viewer bench)
+foreach(area patch eval image bb mesh pn g1 pose vk cli render viewer bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/tests.cmake)
     include(${area}/tests.cmake)
   endif()

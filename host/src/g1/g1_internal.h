@@ -57,6 +57,13 @@ struct Tangents {
     /// Per edge end (same indexing): mu = 0 exactly there (the two cross tangents are opposite).
     std::vector<uint8_t> muZero;
     std::vector<uint8_t> isX;            ///< per vertex: interior, valence 4, mu = 0 on all edges
+    /// The snaps made, in order: the directions at edge ends m and p (atEnd indices) were made
+    /// exactly opposite, both turned (mode 0), m set to -p (1), p to -m (2), or neither (3:
+    /// both fixed and already opposite). A plan replays them per pose (pose_global.cpp).
+    struct Snap {
+        uint32_t m = 0, p = 0, mode = 0;
+    };
+    std::vector<Snap> snaps;
     uint32_t xCount = 0;
     /// Vertices whose tangent directions are spread out instead of projected (a fan folded
     /// over itself, or with a projected corner of 0 or 180 deg).

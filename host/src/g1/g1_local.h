@@ -82,10 +82,9 @@ struct PlanDecisions {
 
 /// Plans the local construction of `mesh` (its topology validated, creases, sectors, kinks,
 /// tilts and spread fans decided at this pose). Errors as buildG1Patches.
-/// With `globalTangents`, the plan serves the global construction: its frozen ends also keep the
-/// X snaps of options.xVertexTolerance (exactly opposite cross tangents stay exactly opposite
-/// in their sector's frame), and the rest pose's tangents (mu = 0 ends, X vertices) are stored
-/// there.
+/// With `globalTangents`, the plan serves the global construction: the rest pose's tangents with
+/// the X snaps of options.xVertexTolerance (mu = 0 ends, X vertices, the snaps to replay) are
+/// stored there.
 Result<LocalPlan> planLocal(const TriangleMesh& mesh, const MeshTopology& topo, const G1Options& options,
                             PlanDecisions* decisions, Tangents* globalTangents = nullptr);
 
@@ -93,6 +92,7 @@ Result<LocalPlan> planLocal(const TriangleMesh& mesh, const MeshTopology& topo, 
 struct PoseScratch {
     std::vector<glm::dvec3> sectorNormal, sectorX, sectorReference;
     std::vector<glm::dvec2> vertexFit;   ///< Fitted: (eps, umbilic weight) per vertex
+    std::vector<glm::dvec3> direction;   ///< per end: the unit tangent direction
     std::vector<glm::dvec3> tangent;     ///< per end: the quintic tangent vector c1 - c0
 };
 void makeScratch(const LocalPlan& plan, PoseScratch& scratch);
@@ -111,6 +111,12 @@ void poseVertexFit(const LocalPlan& plan, const glm::dvec3* positions, PoseScrat
                    uint32_t end);
 void poseEnds(const LocalPlan& plan, const glm::dvec3* positions, PoseScratch& s, uint32_t begin,
               uint32_t end);
+/// poseEnds in two steps, for the global construction's snaps in between: the directions
+/// (into s.direction), then the tangents of those directions.
+void poseEndDirections(const LocalPlan& plan, const glm::dvec3* positions, PoseScratch& s, uint32_t begin,
+                       uint32_t end);
+void poseEndLengths(const LocalPlan& plan, const glm::dvec3* positions, PoseScratch& s, uint32_t begin,
+                    uint32_t end);
 void poseCurves(const LocalPlan& plan, const glm::dvec3* positions, const PoseScratch& s,
                 glm::dvec4* points, uint32_t begin, uint32_t end);
 void poseRows(const LocalPlan& plan, const glm::dvec3* positions, const PoseScratch& s,

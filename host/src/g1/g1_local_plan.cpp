@@ -166,8 +166,9 @@ Result<LocalPlan> planLocal(const TriangleMesh& mesh, const MeshTopology& topo, 
         reference.resize(poseNormals.size());
         for (uint32_t c = 0; c < reference.size(); ++c) reference[c] = scratch.sectorReference[plan.cornerSector[c]];
     }
+    // frozen directions are the spread fans' (snaps to X are replayed per pose instead)
     G1Options tangentOptions = options;
-    if (!globalTangents) tangentOptions.xVertexTolerance = 0.0;  // no equations, so no X vertices to snap
+    tangentOptions.xVertexTolerance = 0.0;
     const Tangents rest = computeTangents(mesh, topo, layout, poseNormals, reference, creases, tangentOptions);
     plan.frozen.assign(plan.ends.size(), glm::dvec2(0.0));
     std::vector<uint8_t> spread(plan.vertexCount, 0);
@@ -182,7 +183,7 @@ Result<LocalPlan> planLocal(const TriangleMesh& mesh, const MeshTopology& topo, 
         spread[end.vertex] = 1;
     }
     for (uint8_t s : spread) made.spreadVertices += s;
-    if (globalTangents) *globalTangents = rest;
+    if (globalTangents) *globalTangents = computeTangents(mesh, topo, layout, poseNormals, reference, creases, options);
     if (decisions) *decisions = std::move(made);
     return plan;
 }

@@ -80,6 +80,7 @@ void makeScratch(const LocalPlan& plan, PoseScratch& s) {
     s.sectorReference.assign(plan.fitted ? plan.sectorCount : 0, glm::dvec3(0.0));
     s.vertexFit.assign(plan.fitted ? plan.vertexCount : 0, glm::dvec2(0.0));
     s.tangent.assign(2 * size_t(plan.edgeCount), glm::dvec3(0.0));
+    s.direction.assign(2 * size_t(plan.edgeCount), glm::dvec3(0.0));
 }
 
 void poseSectors(const LocalPlan& plan, const glm::dvec3* positions, const glm::dvec3* cornerNormals,
@@ -148,31 +149,52 @@ void poseVertexFit(const LocalPlan& plan, const glm::dvec3* positions, PoseScrat
     }
 }
 
+namespace {
+
+glm::dvec3 endDirection(const LocalPlan& plan, const glm::dvec3* positions, const PoseScratch& s, uint32_t i) {
+    const EdgeEnd& e = plan.ends[i];
+    const glm::dvec3& n1 = s.sectorNormal[e.sector];
+    if (e.flags & kEndFrozen) {
+        const glm::dvec3 x = s.sectorX[e.sector], y = glm::cross(n1, x);
+        return safeNormalize(plan.frozen[i].x * x + plan.frozen[i].y * y, x);
+    }
+    return tangentDirection(positions[e.other] - positions[e.vertex], n1, s.sectorNormal[e.otherSector]);
+}
+
+// The Arc length, times the Fitted factor on interior non-crease edges.
+glm::dvec3 endTangent(const LocalPlan& plan, const glm::dvec3* positions, const PoseScratch& s, uint32_t i,
+                      const glm::dvec3& dir) {
+    const EdgeEnd& e = plan.ends[i];
+    const glm::dvec3 chord = positions[e.other] - positions[e.vertex];
+    const double len = glm::length(chord);
+    const double cosPhi = std::clamp(glm::dot(dir, chord) / len, 0.0, 1.0);
+    double factor = 1.0;
+    if (plan.fitted && (e.flags & kEndG1) && s.vertexFit[e.vertex].y != 0.0) {
+        const double eps = s.vertexFit[e.vertex].x, umbilic = s.vertexFit[e.vertex].y;
+        const glm::dvec3& n1 = s.sectorNormal[e.sector];
+        const double el = elevation(chord, n1), ref = elevation(chord, s.sectorReference[e.sector]);
+        const double den = el * el + eps * eps;
+        if (den > 0.0)
+            factor = 1.0 + umbilic * (std::clamp((ref * el + eps * eps) / den, 1.0 / kMaxFactor, kMaxFactor) - 1.0);
+    }
+    return (factor * 0.4 * len / (1.0 + cosPhi)) * dir;
+}
+
+} // namespace
+
 void poseEnds(const LocalPlan& plan, const glm::dvec3* positions, PoseScratch& s, uint32_t begin,
               uint32_t end) {
-    for (uint32_t i = begin; i < end; ++i) {
-        const EdgeEnd& e = plan.ends[i];
-        const glm::dvec3 chord = positions[e.other] - positions[e.vertex];
-        const glm::dvec3& n1 = s.sectorNormal[e.sector];
-        glm::dvec3 dir;
-        if (e.flags & kEndFrozen) {
-            const glm::dvec3 x = s.sectorX[e.sector], y = glm::cross(n1, x);
-            dir = safeNormalize(plan.frozen[i].x * x + plan.frozen[i].y * y, x);
-        } else {
-            dir = tangentDirection(chord, n1, s.sectorNormal[e.otherSector]);
-        }
-        const double len = glm::length(chord);
-        const double cosPhi = std::clamp(glm::dot(dir, chord) / len, 0.0, 1.0);
-        double factor = 1.0;
-        if (plan.fitted && (e.flags & kEndG1) && s.vertexFit[e.vertex].y != 0.0) {
-            const double eps = s.vertexFit[e.vertex].x, umbilic = s.vertexFit[e.vertex].y;
-            const double el = elevation(chord, n1), ref = elevation(chord, s.sectorReference[e.sector]);
-            const double den = el * el + eps * eps;
-            if (den > 0.0)
-                factor = 1.0 + umbilic * (std::clamp((ref * el + eps * eps) / den, 1.0 / kMaxFactor, kMaxFactor) - 1.0);
-        }
-        s.tangent[i] = (factor * 0.4 * len / (1.0 + cosPhi)) * dir;
-    }
+    for (uint32_t i = begin; i < end; ++i) s.tangent[i] = endTangent(plan, positions, s, i, endDirection(plan, positions, s, i));
+}
+
+void poseEndDirections(const LocalPlan& plan, const glm::dvec3* positions, PoseScratch& s, uint32_t begin,
+                       uint32_t end) {
+    for (uint32_t i = begin; i < end; ++i) s.direction[i] = endDirection(plan, positions, s, i);
+}
+
+void poseEndLengths(const LocalPlan& plan, const glm::dvec3* positions, PoseScratch& s, uint32_t begin,
+                    uint32_t end) {
+    for (uint32_t i = begin; i < end; ++i) s.tangent[i] = endTangent(plan, positions, s, i, s.direction[i]);
 }
 
 void poseCurves(const LocalPlan& plan, const glm::dvec3* positions, const PoseScratch& s,

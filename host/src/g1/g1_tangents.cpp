@@ -337,6 +337,7 @@ void snapOppositeCrossTangents(const TriangleMesh& mesh, const MeshTopology& top
         if (slots.empty()) continue;
         const size_t k = slots.size();
         snapped.assign(k, 0);
+        const size_t firstSnap = tg.snaps.size();
         glm::dvec3 before[4];
         if (closed && k == 4)
             for (size_t i = 0; i < 4; ++i) before[i] = dir[slots[i]];
@@ -379,19 +380,24 @@ void snapOppositeCrossTangents(const TriangleMesh& mesh, const MeshTopology& top
                 return 0.25 * r;
             };
             const double deviation = std::acos(std::clamp(c, -1.0, 1.0));
+            uint32_t mode = 3;
             if (freeM && freeP) {
                 if (0.5 * deviation > std::min(room(im), room(ip))) continue;
                 const glm::dvec3 t = glm::normalize(dm - dp);
                 dm = t, dp = -t;
+                mode = 0;
             } else if (freeM) {
                 if (deviation > room(im)) continue;
                 dm = -dp;
+                mode = 1;
             } else if (freeP) {
                 if (deviation > room(ip)) continue;
                 dp = -dm;
+                mode = 2;
             } else if (c < 1.0 - 1e-15) {
                 continue;  // both fixed and not collinear to rounding: leave mu as computed
             }
+            tg.snaps.push_back({slots[im], slots[ip], mode});
             snapped[im] = snapped[ip] = 1;
             tg.muZero[slots[i]] = 1;
             ++zeroCount;
@@ -408,6 +414,7 @@ void snapOppositeCrossTangents(const TriangleMesh& mesh, const MeshTopology& top
                 dir[slots[i]] = before[i];
                 tg.muZero[slots[i]] = 0;
             }
+            tg.snaps.resize(firstSnap);
         }
     }
 }

@@ -2,9 +2,9 @@
 // at the rest pose.
 //
 // Normals, tangent directions and lengths come from the local construction's passes
-// (gregory_pose.cpp) over the same kind of plan, with the X snaps frozen as well (the cross
-// tangents snapped opposite at rest stay exactly opposite in their sector's frame, so mu = 0
-// holds exactly at every pose, and the X vertices and quadratic edges never change). Then, per
+// (g1_local_pose.cpp) over the same kind of plan, and the rest pose's X snaps are replayed on the
+// directions (the same pairs made exactly opposite the same way, so mu = 0 holds exactly at every
+// pose, and the X vertices and quadratic edges never change). Then, per
 // pose: default points, scalar functions, equations (the same ones every pose), and the solve on
 // the pattern analysed once (g1::PoseSolver): refactorised, or preconditioned by the previous
 // pose's factorisation. The whole mesh is solved at once (the solve in parts would need its
@@ -104,7 +104,21 @@ Status PlannedGlobal::pose(const glm::dvec3* cornerNormals, PatchTable& table, P
     }
     g1::poseSectors(plan_, positions, cornerNormals, scratch_, 0, plan_.sectorCount);
     if (plan_.fitted) g1::poseVertexFit(plan_, positions, scratch_, 0, plan_.vertexCount);
-    g1::poseEnds(plan_, positions, scratch_, 0, 2 * plan_.edgeCount);
+    g1::poseEndDirections(plan_, positions, scratch_, 0, 2 * plan_.edgeCount);
+    // the rest pose's snaps, in their order: mu = 0 stays exact at every pose
+    for (const g1::Tangents::Snap& snap : tangents_.snaps) {
+        glm::dvec3& dm = scratch_.direction[snap.m];
+        glm::dvec3& dp = scratch_.direction[snap.p];
+        if (snap.mode == 0) {
+            const glm::dvec3 t = glm::normalize(dm - dp);
+            dm = t, dp = -t;
+        } else if (snap.mode == 1) {
+            dm = -dp;
+        } else if (snap.mode == 2) {
+            dp = -dm;
+        }
+    }
+    g1::poseEndLengths(plan_, positions, scratch_, 0, 2 * plan_.edgeCount);
     tangents_.atEnd = scratch_.tangent;
 
     const std::vector<glm::dvec3> defaults = g1::defaultPoints(mesh_, topo_, layout_, tangents_);

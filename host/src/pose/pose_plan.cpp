@@ -1,5 +1,5 @@
 // PosePlan: the plan of an animated mesh and its per-pose update (local construction: the five
-// passes of gregory_pose.cpp on a worker pool; global: pose_global.cpp).
+// passes of g1_local_pose.cpp on a worker pool; global: pose_global.cpp).
 #include "quintess/pose_plan.h"
 
 #include <algorithm>
