@@ -70,7 +70,12 @@ Result<LocalPlan> planLocal(const TriangleMesh& mesh, const MeshTopology& topo, 
     plan.vertexCount = uint32_t(mesh.positions.size());
     plan.faceCount = uint32_t(mesh.triangles.size());
     plan.normals = poseNormalsFor(options.normals, mesh);
-    const bool estimated = plan.normals != PoseNormals::Given;
+    // Loop normals are estimates too (tilted and merged at kinks as the others); file normals
+    // are the user's data
+    const NormalMode resolved = options.normals == NormalMode::Auto
+                                    ? (mesh.cornerNormals.empty() ? NormalMode::Angle : NormalMode::File)
+                                    : options.normals;
+    const bool estimated = resolved != NormalMode::File;
     plan.triangles.resize(3 * size_t(plan.faceCount));
     for (uint32_t t = 0; t < plan.faceCount; ++t)
         for (int c = 0; c < 3; ++c) plan.triangles[3 * t + c] = mesh.triangles[t][c];
