@@ -36,7 +36,7 @@ PatchTable randomTable(PatchType type, uint32_t patches, std::mt19937& rng, bool
     PatchTable t;
     t.type = type;
     const uint32_t n = pointsPerPatch(type);
-    const bool rational = type != PatchType::QuinticTriangle || rationalTriangles;
+    const bool rational = !isTrianglePatch(type) || rationalTriangles;
     // Points [0, pool) have weights, points [pool, 2 pool) have w = 1.
     const uint32_t pool = patches * n / 2 + n;
     for (uint32_t i = 0; i < 2 * pool; ++i) {
@@ -54,7 +54,7 @@ PatchTable randomTable(PatchType type, uint32_t patches, std::mt19937& rng, bool
 PatchCoord randomCoord(const PatchTable& t, uint32_t patch, std::mt19937& rng) {
     std::uniform_real_distribution<double> d(0.0, 1.0);
     double u = d(rng), v = d(rng);
-    if (t.type == PatchType::QuinticTriangle && u + v > 1.0) {
+    if (isTrianglePatch(t.type) && u + v > 1.0) {
         u = 1.0 - u;
         v = 1.0 - v;
     }
@@ -79,7 +79,8 @@ std::vector<PatchCoord> makeCoords(const PatchTable& t, Order order, size_t minC
         coords.push_back({p, 0.0, 1.0});
         coords.push_back({p, 0.5, 0.0});
         coords.push_back({p, 0.0, 0.5});
-        if (t.type != PatchType::QuinticTriangle) coords.push_back({p, 1.0, 1.0});
+        if (!isTrianglePatch(t.type)) coords.push_back({p, 1.0, 1.0});
+        else coords.push_back({p, 1e-9, 2e-9});  // next to a corner: the Gregory blend's limit
     }
     if (order == Order::Shuffled) std::shuffle(coords.begin(), coords.end(), rng);
     return coords;
@@ -234,7 +235,8 @@ double check(const Case& k) {
     return worst;
 }
 
-const PatchType kTypes[] = {PatchType::QuinticTriangle, PatchType::BBSurface, PatchType::BBCurve};
+const PatchType kTypes[] = {PatchType::QuinticTriangle, PatchType::BBSurface, PatchType::BBCurve,
+                            PatchType::GregoryTriangle};
 const Layout kLayouts[] = {Layout::Packed, Layout::PackedOffset, Layout::Stride4, Layout::Interleaved};
 
 } // namespace
@@ -312,7 +314,7 @@ TEST(EvaluateFast, ToleranceIsTight) {
     // The same coordinates shifted by 1e-9 in u must fail the comparison: it can catch real
     // errors, far below anything visible.
     std::mt19937 rng(99);
-    for (PatchType type : {PatchType::QuinticTriangle, PatchType::BBSurface}) {
+    for (PatchType type : {PatchType::QuinticTriangle, PatchType::BBSurface, PatchType::GregoryTriangle}) {
         const PatchTable table = randomTable(type, 20, rng);
         std::vector<PatchCoord> coords = makeCoords(table, Order::Runs, 200, rng);
         Outputs ref(Layout::Packed, coords.size(), 1, false), fast(Layout::Packed, coords.size(), 1, false);

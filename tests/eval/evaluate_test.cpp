@@ -1,6 +1,7 @@
 // The CPU reference evaluator against closed forms and finite differences.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "eval/bernstein.h"
@@ -80,6 +81,81 @@ TEST(QuinticTriangle, DerivativesMatchFiniteDifferences) {
         const auto net = randomNet(rng);
         checkDerivativesByDifferences(PatchType::QuinticTriangle, net.data(), 0.2, 0.3);
         checkDerivativesByDifferences(PatchType::QuinticTriangle, net.data(), 0.6, 0.1);
+    }
+}
+
+// A Gregory net: the quintic net, then three second twist copies.
+std::array<glm::dvec4, 24> gregoryNet(const std::array<glm::dvec4, 21>& quintic, std::mt19937& rng, double spread) {
+    std::uniform_real_distribution<double> d(-spread, spread);
+    std::array<glm::dvec4, 24> net{};
+    for (int i = 0; i < 21; ++i) net[size_t(i)] = quintic[size_t(i)];
+    const uint32_t twist[3] = {quinticIndex(1, 1), quinticIndex(3, 1), quinticIndex(1, 3)};
+    for (int c = 0; c < 3; ++c)
+        net[size_t(21 + c)] = quintic[twist[c]] + glm::dvec4(d(rng), d(rng), d(rng), 0.0);
+    return net;
+}
+
+TEST(GregoryTriangle, EqualTwistCopiesAreTheQuintic) {
+    std::mt19937 rng(5);
+    const auto quintic = randomNet(rng);
+    const auto net = gregoryNet(quintic, rng, 0.0);
+    for (const glm::dvec2 uv : {glm::dvec2(0.2, 0.3), glm::dvec2(0.0, 0.0), glm::dvec2(0.5, 0.5), glm::dvec2(0.0, 0.7)}) {
+        const PatchSample g = evaluateControlPoints(PatchType::GregoryTriangle, net.data(), uv.x, uv.y, 2);
+        const PatchSample q = evaluateControlPoints(PatchType::QuinticTriangle, quintic.data(), uv.x, uv.y, 2);
+        expectNear(g.position, q.position, 1e-15);
+        expectNear(g.du, q.du, 1e-14);
+        expectNear(g.dvv, q.dvv, 1e-13);
+    }
+}
+
+// Along each edge the patch and its cross-boundary derivative are those of the quintic whose twists
+// are the edge's own copies: edge 0 (v = 0) owns corner 0's first copy and corner 1's second.
+TEST(GregoryTriangle, EachEdgeSeesItsOwnTwistCopies) {
+    std::mt19937 rng(6);
+    const auto net = gregoryNet(randomNet(rng), rng, 0.5);
+    const uint32_t twist[3] = {quinticIndex(1, 1), quinticIndex(3, 1), quinticIndex(1, 3)};
+    for (int e = 0; e < 3; ++e) {
+        std::array<glm::dvec4, 21> own{};
+        for (int i = 0; i < 21; ++i) own[size_t(i)] = net[size_t(i)];
+        const int arriving = (e + 1) % 3;  // the edge arrives at its second corner
+        own[twist[arriving]] = net[size_t(21 + arriving)];
+        for (double s : {0.1, 0.37, 0.5, 0.8}) {
+            const glm::dvec2 uv = e == 0 ? glm::dvec2(s, 0) : e == 1 ? glm::dvec2(1 - s, s) : glm::dvec2(0, 1 - s);
+            const PatchSample g = evaluateControlPoints(PatchType::GregoryTriangle, net.data(), uv.x, uv.y, 1);
+            const PatchSample q = evaluateControlPoints(PatchType::QuinticTriangle, own.data(), uv.x, uv.y, 1);
+            expectNear(g.position, q.position, 1e-14);
+            expectNear(g.du, q.du, 1e-13);
+            expectNear(g.dv, q.dv, 1e-13);
+        }
+    }
+}
+
+TEST(GregoryTriangle, DerivativesMatchFiniteDifferencesAndCornersHaveTheirLimits) {
+    std::mt19937 rng(7);
+    for (int trial = 0; trial < 5; ++trial) {
+        const auto quintic = randomNet(rng);
+        const auto net = gregoryNet(quintic, rng, 0.5);
+        checkDerivativesByDifferences(PatchType::GregoryTriangle, net.data(), 0.2, 0.3);
+        checkDerivativesByDifferences(PatchType::GregoryTriangle, net.data(), 0.6, 0.1);
+        checkDerivativesByDifferences(PatchType::GregoryTriangle, net.data(), 0.05, 0.9);
+        // at a corner: the corner point, the quintic's first derivatives (the blend's vanish),
+        // and the mean-twist quintic's second derivatives (the definition there)
+        std::array<glm::dvec4, 21> mean = quintic;
+        const uint32_t twist[3] = {quinticIndex(1, 1), quinticIndex(3, 1), quinticIndex(1, 3)};
+        for (int c = 0; c < 3; ++c) mean[twist[c]] = 0.5 * (net[twist[c]] + net[size_t(21 + c)]);
+        for (const glm::dvec2 uv : {glm::dvec2(0, 0), glm::dvec2(1, 0), glm::dvec2(0, 1)}) {
+            const PatchSample g = evaluateControlPoints(PatchType::GregoryTriangle, net.data(), uv.x, uv.y, 2);
+            const PatchSample m = evaluateControlPoints(PatchType::QuinticTriangle, mean.data(), uv.x, uv.y, 2);
+            expectNear(g.position, m.position, 1e-15);
+            expectNear(g.du, m.du, 1e-14);
+            expectNear(g.duv, m.duv, 1e-13);
+            // approaching the corner, the first derivatives tend to the corner's
+            const glm::dvec2 in = uv + 1e-7 * (glm::dvec2(1.0 / 3.0, 1.0 / 3.0) - uv);
+            const PatchSample near = evaluateControlPoints(PatchType::GregoryTriangle, net.data(), in.x, in.y, 2);
+            expectNear(near.du, g.du, 1e-5);
+            expectNear(near.dv, g.dv, 1e-5);
+            EXPECT_TRUE(std::isfinite(near.duu.x) && std::isfinite(near.duv.y) && std::isfinite(near.dvv.z));
+        }
     }
 }
 

@@ -52,6 +52,29 @@ TEST(PatchFile, RoundTripsEveryField) {
     fs::remove(path);
 }
 
+TEST(PatchFile, RoundTripsGregoryTriangles) {
+    PatchTable t = twoTriangles();
+    t.type = PatchType::GregoryTriangle;
+    t.controlIndices.clear();
+    for (int p = 0; p < 2; ++p)
+        for (uint32_t i = 0; i < 24; ++i) t.controlIndices.push_back(p * 6 + i);
+    const std::string path = tempPath("gregory.qtp");
+    ASSERT_TRUE(writePatchFile(t, path).ok());
+    Result<PatchTable> r = readPatchFile(path);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_EQ(r->type, PatchType::GregoryTriangle);
+    EXPECT_EQ(r->patchCount(), 2u);
+    EXPECT_EQ(r->controlIndices, t.controlIndices);
+    EXPECT_EQ(r->controlPoints, t.controlPoints);
+    ASSERT_EQ(r->edges.size(), 6u);
+    EXPECT_EQ(r->edges[0].neighbourPatch, 1u);
+    EXPECT_EQ(r->source.cornerNormals, t.source.cornerNormals);
+    // 21 indices per patch are a damaged Gregory table
+    t.controlIndices.resize(42);
+    EXPECT_FALSE(validatePatchTable(t).ok());
+    fs::remove(path);
+}
+
 TEST(PatchFile, RejectsDamagedFiles) {
     const std::string path = tempPath("damaged.qtp");
     ASSERT_TRUE(writePatchFile(twoTriangles(), path).ok());

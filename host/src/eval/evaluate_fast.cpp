@@ -513,7 +513,10 @@ QT_INLINE void finish(const Job& job, const Homog<W>& r, size_t first, int lanes
                 for (int l = 0; l < W; ++l) inv[l] = 1.0 / std::sqrt(std::max(nn[l], 1e-300));
                 store3<W>(job.nrm, first, lanes, nx * inv, ny * inv, nz * inv);
                 for (int l = 0; l < lanes; ++l) {
-                    if (nn[l] > 1e-28 * scale[l] * scale[l]) continue;
+                    // Looser than the reference's 1e-28: where the reference sees an exact zero
+                    // (a repeated control point) the power form leaves ~1e-14 of rounding, and
+                    // its cross product is noise; the reference then decides.
+                    if (nn[l] > 1e-20 * scale[l] * scale[l]) continue;
                     // Rare: collapsed corner or pole. The reference owns the fallback rule.
                     const size_t i = first + size_t(l);
                     const glm::dvec3 n = evaluatePatch(*job.table, job.coords[i], 1).normal;
