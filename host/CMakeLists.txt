@@ -35,6 +35,9 @@ target_include_directories(quintess PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/shaders>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(quintess PUBLIC Vulkan::Vulkan glm::glm PRIVATE quintess_build_flags)
+# The public headers need C++20 (std::span, designated initialisers): a requirement of every
+# client, exported with the target (INTERFACE_COMPILE_FEATURES) and in quintess.pc.
+target_compile_features(quintess PUBLIC cxx_std_20)
 set_target_properties(quintess PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
   EXPORT_NAME quintess)
 
@@ -57,5 +60,8 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/quintessConfigVersi
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/quintessConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/quintessConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quintess)
+# quintess.pc locates itself (${pcfiledir}), so that it is right for whatever prefix the
+# package is installed to (cmake --install --prefix), not only CMAKE_INSTALL_PREFIX.
+file(RELATIVE_PATH QUINTESS_PC_TO_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
 configure_file(${PROJECT_SOURCE_DIR}/cmake/quintess.pc.in ${CMAKE_CURRENT_BINARY_DIR}/quintess.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/quintess.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -13,8 +13,17 @@ cmake -S "$src_dir" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" \
   -DCMAKE_EXE_LINKER_FLAGS="$link_flags" > "$work/configure.log"
 cmake --build "$work/build" > "$work/build.log"
 LD_LIBRARY_PATH="$work/prefix/lib:${LD_LIBRARY_PATH:-}" "$work/build/consumer"
-# The pkg-config file describes the same library.
-PKG_CONFIG_PATH="$work/prefix/lib/pkgconfig" pkg-config --modversion quintess
+# The pkg-config file describes the same library, at the prefix it was installed to, and a client
+# built through it alone (its Cflags carry the C++ standard) runs.
+export PKG_CONFIG_PATH="$work/prefix/lib/pkgconfig"
+pkg-config --modversion quintess
+pc_prefix=$(pkg-config --variable=prefix quintess)
+[ "$(cd "$pc_prefix" && pwd)" = "$(cd "$work/prefix" && pwd)" ] ||
+  { echo "quintess.pc says prefix $pc_prefix, installed to $work/prefix" >&2; exit 1; }
+pkg-config --cflags quintess | grep -q -- "-std=c++20" || { echo "quintess.pc Cflags lack -std=c++20" >&2; exit 1; }
+# shellcheck disable=SC2046
+c++ "$src_dir/main.cpp" -o "$work/pc_consumer" $(pkg-config --cflags --libs quintess) $link_flags
+LD_LIBRARY_PATH="$work/prefix/lib:${LD_LIBRARY_PATH:-}" "$work/pc_consumer"
 # The GLSL sources are installed for composition (shaders/CMakeLists.txt).
 for f in quintess_shared.h quintess_buffers.glsl quintess_eval.glsl quintess_tess.glsl tess.tesc; do
   test -f "$work/prefix/share/quintess/shaders/$f" || { echo "missing share/quintess/shaders/$f" >&2; exit 1; }
