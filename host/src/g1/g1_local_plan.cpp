@@ -61,39 +61,17 @@ std::vector<uint32_t> mergeSectors(const TriangleMesh& mesh, const std::vector<u
     return merged;
 }
 
-} // namespace
-
-Result<LocalPlan> planLocal(const TriangleMesh& mesh, const MeshTopology& topo, const G1Options& options,
-                            PlanDecisions* decisions, Tangents* globalTangents) {
-    LocalPlan plan;
-    PlanDecisions made;
-    plan.vertexCount = uint32_t(mesh.positions.size());
-    plan.faceCount = uint32_t(mesh.triangles.size());
-    plan.normals = poseNormalsFor(options.normals, mesh);
-    // Loop normals are estimates too (tilted and merged at kinks as the others); file normals
-    // are the user's data
-    const NormalMode resolved = options.normals == NormalMode::Auto
-                                    ? (mesh.cornerNormals.empty() ? NormalMode::Angle : NormalMode::File)
-                                    : options.normals;
-    const bool estimated = resolved != NormalMode::File;
-    plan.triangles.resize(3 * size_t(plan.faceCount));
-    for (uint32_t t = 0; t < plan.faceCount; ++t)
-        for (int c = 0; c < 3; ++c) plan.triangles[3 * t + c] = mesh.triangles[t][c];
-    const Layout layout = makeLayout(mesh, topo);
-    plan.edgeCount = layout.edgeCount;
-    plan.edgeOf = layout.edgeOf;
-    plan.canonical = layout.canonical;
-
-    // ---- creases, normals at rest, tilts, kinks ----
-    const std::vector<uint8_t> creases = markCreaseEdges(mesh, topo, options.creaseAngleDegrees);
-    plan.twin = topo.twin;
-    plan.crease = creases;
+// Stage 1: creases, the rest pose's corner normals, tilts and kinks; the plan's sectors (crease
+// sectors, merged at kinked vertices) and each sector's tilt, the tilted normal in the frame
+// (n, x, n x x) of the untilted one. Returns the rest normals (per corner, as computed).
+Result<std::vector<glm::dvec3>> planSectors(const TriangleMesh& mesh, const MeshTopology& topo, const G1Options& options,
+                                            bool estimated, LocalPlan& plan, PlanDecisions& made) {
+    const std::vector<uint8_t>& creases = plan.crease;
     Result<std::vector<glm::dvec3>> restNormals = computeCornerNormals(mesh, topo, options.normals, creases);
     if (!restNormals) return restNormals.error();
     std::vector<glm::dvec3> normals = *restNormals;
-    const std::vector<glm::dvec3> untilted = normals;
     Result<uint32_t> tilted = unfoldCornerNormals(mesh, topo, creases, estimated, normals,
-                                                      estimated ? &made.foldedVertices : nullptr);
+                                                  estimated ? &made.foldedVertices : nullptr);
     if (!tilted) return tilted.error();
     std::vector<uint8_t> kinked(plan.vertexCount, 0);
     if (estimated) {
@@ -102,13 +80,12 @@ Result<LocalPlan> planLocal(const TriangleMesh& mesh, const MeshTopology& topo, 
         for (uint32_t c = 0; c < normals.size(); ++c)
             if (normals[c] != beforeKinks[c]) kinked[mesh.triangles[c / 3][c % 3]] = 1;
     }
-    uint32_t creaseSectors = 0;
+    uint32_t creaseSectors = 0, sectorCount = 0;
     const std::vector<uint32_t> sector = computeCornerSectors(mesh, topo, creases, &creaseSectors);
-    uint32_t sectorCount = 0;
-    const std::vector<uint32_t> merged = mergeSectors(mesh, sector, kinked, sectorCount);
+    const std::vector<uint32_t> merged = mergeSectors(mesh, sector, kinked, sectorCount);  // sets sectorCount
     fillSectors(plan, merged, sectorCount);
 
-    // tilts: the tilted normal in the frame (n, x, n x x) of the untilted one
+    const std::vector<glm::dvec3>& untilted = *restNormals;
     plan.sectorTilt.assign(plan.sectorCount, glm::dvec4(0.0));
     for (uint32_t s = 0; s < plan.sectorCount; ++s) {
         const uint32_t h = plan.sectorCorner[plan.sectorStart[s]];
@@ -123,14 +100,16 @@ Result<LocalPlan> planLocal(const TriangleMesh& mesh, const MeshTopology& topo, 
         plan.sectorTilt[s] = glm::dvec4(glm::dot(normals[h], n), glm::dot(normals[h], x), glm::dot(normals[h], y), 1.0);
         ++made.tiltedSectors;
     }
+    return restNormals;
+}
 
-    // ---- edge ends and the Fitted rule's vertex data ----
-    plan.fitted = options.tangentLengths == TangentLengths::Fitted ||
-                  (options.tangentLengths == TangentLengths::Auto && estimated && plan.normals != PoseNormals::Sphere);
+// Stage 2: the edge ends (their vertices and sectors) and, for the Fitted rule, every vertex's
+// corners and whether it is excluded (boundary and crease vertices).
+void planEnds(const TriangleMesh& mesh, const MeshTopology& topo, LocalPlan& plan) {
     plan.ends.resize(2 * size_t(plan.edgeCount));
     for (uint32_t e = 0; e < plan.edgeCount; ++e) {
-        const uint32_t h = layout.canonical[e], tw = topo.twin[h];
-        const bool g1 = tw != kNoHalfedge && !creases[h];
+        const uint32_t h = plan.canonical[e], tw = topo.twin[h];
+        const bool g1 = tw != kNoHalfedge && !plan.crease[h];
         for (int side = 0; side < 2; ++side) {
             EdgeEnd& end = plan.ends[2 * e + side];
             const uint32_t corner = side == 0 ? h : MeshTopology::next(h);
@@ -147,34 +126,37 @@ Result<LocalPlan> planLocal(const TriangleMesh& mesh, const MeshTopology& topo, 
     for (uint32_t c = 0; c < 3 * plan.faceCount; ++c) ++plan.vertexStart[plan.triangles[c] + 1];
     for (uint32_t v = 0; v < plan.vertexCount; ++v) plan.vertexStart[v + 1] += plan.vertexStart[v];
     plan.vertexCorner.resize(3 * size_t(plan.faceCount));
-    {
-        std::vector<uint32_t> fill(plan.vertexStart.begin(), plan.vertexStart.end() - 1);
-        for (uint32_t c = 0; c < 3 * plan.faceCount; ++c) plan.vertexCorner[fill[plan.triangles[c]]++] = c;
-    }
+    std::vector<uint32_t> fill(plan.vertexStart.begin(), plan.vertexStart.end() - 1);
+    for (uint32_t c = 0; c < 3 * plan.faceCount; ++c) plan.vertexCorner[fill[plan.triangles[c]]++] = c;
     for (uint32_t h = 0; h < 3 * plan.faceCount; ++h)
-        if (creases[h]) plan.vertexExcluded[halfedgeOrigin(mesh, h)] = plan.vertexExcluded[halfedgeTarget(mesh, h)] = 1;
+        if (plan.crease[h]) plan.vertexExcluded[halfedgeOrigin(mesh, h)] = plan.vertexExcluded[halfedgeTarget(mesh, h)] = 1;
     for (uint32_t v = 0; v < plan.vertexCount; ++v)
         if (topo.isBoundaryVertex[v]) plan.vertexExcluded[v] = 1;
+}
 
-    // ---- frozen ends: where the rest directions (spread fans) are not what a pose computes ----
+// Stage 3: the frozen ends, where the static tangent rule's rest directions (spread fans) are
+// not what a pose computes; with `globalTangents`, also the rest tangents with X snaps.
+void planFrozenEnds(const TriangleMesh& mesh, const MeshTopology& topo, const G1Options& options,
+                    const std::vector<glm::dvec3>& restNormals, LocalPlan& plan, PlanDecisions& made,
+                    Tangents* globalTangents) {
     PoseScratch scratch;
     makeScratch(plan, scratch);
-    std::vector<glm::dvec3> positions = mesh.positions;
-    const glm::dvec3* given = plan.normals == PoseNormals::Given ? restNormals->data() : nullptr;
-    poseSectors(plan, positions.data(), given, scratch, 0, plan.sectorCount);
-    if (plan.fitted) poseVertexFit(plan, positions.data(), scratch, 0, plan.vertexCount);
-    poseEnds(plan, positions.data(), scratch, 0, 2 * plan.edgeCount);
-    std::vector<glm::dvec3> poseNormals(3 * size_t(plan.faceCount));
+    const glm::dvec3* positions = mesh.positions.data();
+    const glm::dvec3* given = plan.normals == PoseNormals::Given ? restNormals.data() : nullptr;
+    poseSectors(plan, positions, given, scratch, 0, plan.sectorCount);
+    if (plan.fitted) poseVertexFit(plan, positions, scratch, 0, plan.vertexCount);
+    poseEnds(plan, positions, scratch, 0, 2 * plan.edgeCount);
+    std::vector<glm::dvec3> poseNormals(3 * size_t(plan.faceCount)), reference;
     for (uint32_t c = 0; c < poseNormals.size(); ++c) poseNormals[c] = scratch.sectorNormal[plan.cornerSector[c]];
-    std::vector<glm::dvec3> reference;
     if (plan.fitted) {
         reference.resize(poseNormals.size());
         for (uint32_t c = 0; c < reference.size(); ++c) reference[c] = scratch.sectorReference[plan.cornerSector[c]];
     }
     // frozen directions are the spread fans' (snaps to X are replayed per pose instead)
+    const Layout layout = makeLayout(mesh, topo);
     G1Options tangentOptions = options;
     tangentOptions.xVertexTolerance = 0.0;
-    const Tangents rest = computeTangents(mesh, topo, layout, poseNormals, reference, creases, tangentOptions);
+    const Tangents rest = computeTangents(mesh, topo, layout, poseNormals, reference, plan.crease, tangentOptions);
     plan.frozen.assign(plan.ends.size(), glm::dvec2(0.0));
     std::vector<uint8_t> spread(plan.vertexCount, 0);
     for (uint32_t i = 0; i < plan.ends.size(); ++i) {
@@ -188,7 +170,40 @@ Result<LocalPlan> planLocal(const TriangleMesh& mesh, const MeshTopology& topo, 
         spread[end.vertex] = 1;
     }
     for (uint8_t s : spread) made.spreadVertices += s;
-    if (globalTangents) *globalTangents = computeTangents(mesh, topo, layout, poseNormals, reference, creases, options);
+    if (globalTangents) *globalTangents = computeTangents(mesh, topo, layout, poseNormals, reference, plan.crease, options);
+}
+
+} // namespace
+
+Result<LocalPlan> planLocal(const TriangleMesh& mesh, const MeshTopology& topo, const G1Options& options,
+                            PlanDecisions* decisions, Tangents* globalTangents) {
+    LocalPlan plan;
+    PlanDecisions made;
+    plan.vertexCount = uint32_t(mesh.positions.size());
+    plan.faceCount = uint32_t(mesh.triangles.size());
+    plan.normals = poseNormalsFor(options.normals, mesh);
+    // Loop normals are estimates too (tilted and merged at kinks as the others); file normals
+    // are the user's data
+    const NormalMode resolved = options.normals == NormalMode::Auto
+                                    ? (mesh.cornerNormals.empty() ? NormalMode::Angle : NormalMode::File)
+                                    : options.normals;
+    const bool estimated = resolved != NormalMode::File;
+    plan.fitted = options.tangentLengths == TangentLengths::Fitted ||
+                  (options.tangentLengths == TangentLengths::Auto && estimated && plan.normals != PoseNormals::Sphere);
+    plan.triangles.resize(3 * size_t(plan.faceCount));
+    for (uint32_t t = 0; t < plan.faceCount; ++t)
+        for (int c = 0; c < 3; ++c) plan.triangles[3 * t + c] = mesh.triangles[t][c];
+    const Layout layout = makeLayout(mesh, topo);
+    plan.edgeCount = layout.edgeCount;
+    plan.edgeOf = layout.edgeOf;
+    plan.canonical = layout.canonical;
+    plan.twin = topo.twin;
+    plan.crease = markCreaseEdges(mesh, topo, options.creaseAngleDegrees);
+
+    Result<std::vector<glm::dvec3>> restNormals = planSectors(mesh, topo, options, estimated, plan, made);
+    if (!restNormals) return restNormals.error();
+    planEnds(mesh, topo, plan);
+    planFrozenEnds(mesh, topo, options, *restNormals, plan, made, globalTangents);
     if (decisions) *decisions = std::move(made);
     return plan;
 }
