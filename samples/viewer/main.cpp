@@ -393,8 +393,8 @@ int main(int argc, char** argv) {
     CLI::Option* adaptive = app.add_option("--adaptive", a.adaptive, "Adaptive tessellation: segment length in pixels (default 8)")
                                 ->check(CLI::PositiveNumber);
     level->excludes(adaptive);
-    app.add_option("--patches", a.patches, "Mesh input: g1, pn or flat")
-        ->check(CLI::IsMember({"g1", "pn", "flat"}))->capture_default_str();
+    app.add_option("--patches", a.patches, "Mesh input: g1 (global construction), local (local construction), pn or flat")
+        ->check(CLI::IsMember({"g1", "local", "pn", "flat"}))->capture_default_str();
     app.add_flag("--wireframe", a.wireframe, "Overlay the tessellation");
     app.add_flag("--control-net", a.controlNet, "Overlay the control nets");
     app.add_flag("--mesh-edges", a.meshEdges, "Overlay the patch boundaries");

@@ -160,8 +160,8 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
     cmd->add_flag("--control-net", a->controlNet, "Overlay the control nets");
     cmd->add_flag("--mesh-edges", a->meshEdges, "Overlay the patch boundaries (the mesh edges)");
     CLI::Option* patches = cmd->add_option("--patches", a->patches,
-                                           "Mesh input: g1 (G1 quintic), pn (PN triangles, C0) or flat (the mesh)")
-                               ->check(CLI::IsMember({"g1", "pn", "flat"}))->capture_default_str();
+                                           "Mesh input: g1 (G1 quintic, global construction), local (G1 Gregory, local construction), pn (PN triangles, C0) or flat (the mesh)")
+                               ->check(CLI::IsMember({"g1", "local", "pn", "flat"}))->capture_default_str();
     cmd->add_option("--curvature-range", a->curvatureRange, "Curvature colour map MIN,MAX (default: automatic)");
     cmd->add_flag("--no-legend", a->noLegend, "No colour legend in curvature and g1-error modes");
     cmd->add_flag("--validation", a->validation, "Vulkan validation; any message is an error (also QUINTESS_VALIDATION=1)");

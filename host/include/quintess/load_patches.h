@@ -1,5 +1,6 @@
 // quintess — any input the tools accept, as a patch table built with default options:
-//   a mesh (.obj/.off/.ply)  G1 quintics ("g1": buildG1Patches), PN triangles ("pn":
+//   a mesh (.obj/.off/.ply)  G1 quintics ("g1": buildG1Patches), G1 Gregory triangles ("local": the
+//                            local construction), PN triangles ("pn":
 //                            buildPNTriangles with NormalMode::Auto corner normals) or the flat
 //                            mesh ("flat": buildFlatPatches)
 //   a BB JSON grid (.json)   the document `quintess bb` reads: readBBSplineJson + buildBBSpline
@@ -20,7 +21,7 @@ std::string fileExtension(const std::string& path);
 /// True for the mesh extensions (.obj, .off, .ply).
 bool isMeshPath(const std::string& path);
 
-/// Loads `path` as above; `meshPatches` ("g1", "pn", "flat"; anything else is an Error) applies
+/// Loads `path` as above; `meshPatches` ("g1", "local", "pn", "flat"; anything else is an Error) applies
 /// to mesh inputs only.
 Result<PatchTable> loadPatches(const std::string& path, const std::string& meshPatches = "g1");
 

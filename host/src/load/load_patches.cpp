@@ -25,7 +25,12 @@ Result<PatchTable> patchesFromMesh(const std::string& path, const std::string& k
         if (!normals) return normals.error();
         return buildPNTriangles(*mesh, *topo, *normals);
     }
-    if (kind != "g1") return Error{"unknown mesh patch kind '" + kind + "' (g1, pn or flat)"};
+    if (kind == "local") {
+        G1Options options;
+        options.construction = G1Construction::Local;
+        return buildG1Patches(*mesh, options);
+    }
+    if (kind != "g1") return Error{"unknown mesh patch kind '" + kind + "' (g1, local, pn or flat)"};
     return buildG1Patches(*mesh);
 }
 
