@@ -7,7 +7,7 @@ function(quintess_add_fuzzer name source)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
 endfunction()
 
-quintess_add_fuzzer(fuzz_patch_file fuzz_patch_file.cpp qt_patch qt_io)
+quintess_add_fuzzer(fuzz_patch_file fuzz_patch_file.cpp qt_patch qt_eval qt_io)
 if(TARGET qt_mesh)
   include(${CMAKE_CURRENT_SOURCE_DIR}/mesh_fuzzers.cmake OPTIONAL)
 endif()
