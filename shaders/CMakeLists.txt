@@ -18,6 +18,11 @@ set(QUINTESS_SHADER_STAGES
   render_surface.frag
   render_patch.vert
   render_patch.tesc
+  quintess_pose_sectors.comp
+  quintess_pose_vertices.comp
+  quintess_pose_ends.comp
+  quintess_pose_curves.comp
+  quintess_pose_rows.comp
 )
 set(QUINTESS_GLSL_INCLUDES
   quintess_shared.h
@@ -32,6 +37,8 @@ set(QUINTESS_GLSL_INCLUDES
   render_tese_main.glsl
   render_colormap.glsl
   render_camera.glsl
+  quintess_pose.glsl
+  quintess_pose_row.glsl
 )
 if(QUINTESS_SHADER_STAGES)
   quintess_add_shaders(TARGET qt_shaders INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}

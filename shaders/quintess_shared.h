@@ -126,6 +126,108 @@ struct GpuTessPrimitive {
     vec4 normal[3];   // xyz, w = 0
 };
 
+// ---- The compute construction of a pose (quintess_pose.glsl, vk_pose.h) ----
+// The local G1 construction's five passes, one stage (quintess_pose_<pass>.comp) and dispatch
+// each, in this order, one invocation per item: sectors, vertices (the Fitted rule's data and
+// the copy of the vertices into the control points), edge ends, edges (boundary curves),
+// half-edges (the rows next to the patch edges).
+#define QT_POSE_WORKGROUP_SIZE 64
+#define QT_POSE_PASS_SECTORS 0
+#define QT_POSE_PASS_VERTICES 1
+#define QT_POSE_PASS_ENDS 2
+#define QT_POSE_PASS_CURVES 3
+#define QT_POSE_PASS_ROWS 4
+#define QT_POSE_PASS_COUNT 5
+// Specialization constant ids of the passes' stages (uint each).
+#define QT_SPEC_POSE_NORMALS 0  // a QT_POSE_NORMALS_* id
+#define QT_SPEC_POSE_FITTED 1   // 1: Fitted tangent lengths, 0: Arc
+// How a pose's sector normals are obtained (the numbers of g1::PoseNormals).
+#define QT_POSE_NORMALS_ANGLE 0
+#define QT_POSE_NORMALS_AREA 1
+#define QT_POSE_NORMALS_SPHERE 2
+#define QT_POSE_NORMALS_GIVEN 3  // read from the corner normal buffer
+// GpuPoseEnd::flags (the bits of g1::EdgeEnd::flags).
+#define QT_POSE_END_G1 1u      // interior, not a crease: the Fitted rule applies
+#define QT_POSE_END_FROZEN 2u  // direction frozen in the sector frame (spread fans)
+// GpuPoseSector::firstFoldedCorner of a sector without folds.
+#define QT_POSE_NO_CORNER 0xffffffffu
+// Constants of the construction, shared by the CPU passes (g1_local_pose.cpp) and the shader:
+// the Fitted rule's noise floor (a fraction of the mean elevation, a multiple of the angle
+// between the two normals), its umbilic spread limit and its largest factor; the cross product
+// of two unit normals below which an edge end takes the projected chord, not the crease line.
+#define QT_POSE_EPS_FRACTION 0.1
+#define QT_POSE_EPS_DISAGREEMENT 2.0
+#define QT_POSE_SPREAD_LIMIT 0.25
+#define QT_POSE_MAX_FACTOR 1.25
+#define QT_POSE_CREASE_CROSS 1e-10
+
+// Descriptor bindings (set 0) of the passes: the plan (uploaded once), the pose's inputs,
+// the scratch of one pose, and the patch table's control points.
+#define QT_POSE_BINDING_PLAN 0            // uint plan[]: LocalPlan's index arrays (GpuPoseParams sections)
+#define QT_POSE_BINDING_TILTS 1           // vec4 sectorTilt[]
+#define QT_POSE_BINDING_ENDS 2            // GpuPoseEnd ends[]
+#define QT_POSE_BINDING_POSITIONS 3       // float positions[] (xyz at offset + i * stride)
+#define QT_POSE_BINDING_NORMALS 4         // float cornerNormals[] (QT_POSE_NORMALS_GIVEN only)
+#define QT_POSE_BINDING_SECTORS 5         // GpuPoseSector sectors[]
+#define QT_POSE_BINDING_VERTEX_FIT 6      // vec2 vertexFit[] (eps, umbilic weight; Fitted only)
+#define QT_POSE_BINDING_TANGENTS 7        // vec4 tangent[]: per edge end, c1 - c0 (w = 0)
+#define QT_POSE_BINDING_CONTROL_POINTS 8  // vec4 controlPoints[] of the GpuPatchTable
+#define QT_POSE_BINDING_COUNT 9
+
+/// An edge end of the plan (g1::EdgeEnd with its frozen direction).
+struct GpuPoseEnd {
+    uint vertex;       // this end's vertex
+    uint other;        // the curve's other end
+    uint sector;       // sector of the corner on the canonical half-edge's side
+    uint otherSector;  // the twin's side (== sector unless the edge is a crease)
+    uint flags;        // QT_POSE_END_*
+    float frozenX;     // QT_POSE_END_FROZEN: the direction in the sector's frame
+    float frozenY;
+    uint pad0;
+};
+
+/// A sector of one pose (scratch of the sectors pass, read by the later passes).
+struct GpuPoseSector {
+    vec4 normal;             // xyz: the sector normal (tilted where planned)
+    vec4 x;                  // xyz: the frame's first axis (the first chord, projected)
+    vec4 reference;          // xyz: the sphere-exact normal (Fitted rule only)
+    uint foldedCorners;      // corners whose triangle faces away from the normal
+    uint firstFoldedCorner;  // the first of them (QT_POSE_NO_CORNER: none)
+    uint pad0;
+    uint pad1;
+};
+
+/// Push constants of the passes. The plan buffer holds LocalPlan's index arrays one
+/// after the other; each section member is where its array starts (in uints).
+struct GpuPoseParams {
+    uint first;           // the first item of this dispatch
+    uint count;           // items of this dispatch
+    uint vertexCount;
+    uint edgeCount;
+    uint positionOffset;  // floats, as GpuBufferDescriptor
+    uint positionStride;
+    uint normalOffset;
+    uint normalStride;
+    uint triangles;       // 3 per face
+    uint edgeOf;          // per half-edge
+    uint canonical;       // per edge
+    uint cornerSector;    // per corner
+    uint sectorStart;     // sectorCount + 1
+    uint sectorCorner;    // per corner, grouped by sector
+    uint vertexStart;     // vertexCount + 1
+    uint vertexCorner;    // per corner, grouped by vertex
+    uint vertexExcluded;  // per vertex
+    uint pad0;
+    uint pad1;
+    uint pad2;
+};
+
+#ifdef __cplusplus
+static_assert(sizeof(GpuPoseEnd) == 32 && offsetof(GpuPoseEnd, frozenX) == 20);
+static_assert(sizeof(GpuPoseSector) == 64 && offsetof(GpuPoseSector, foldedCorners) == 48);
+static_assert(sizeof(GpuPoseParams) == 80 && offsetof(GpuPoseParams, triangles) == 32);
+#endif
+
 #ifdef __cplusplus
 static_assert(sizeof(GpuTessPrimitive) == 96);
 static_assert(sizeof(GpuPatchCoord) == 16);

@@ -25,3 +25,7 @@ if(TARGET quintess-embed-sample)
             ${CMAKE_CURRENT_BINARY_DIR}/embed_sample.png --size 256 --validation --min-pixels 2000)
   set_tests_properties(vk_embed_sample PROPERTIES TIMEOUT 180 ENVIRONMENT "${QUINTESS_TEST_ENV}")
 endif()
+# The compute construction of animated meshes (vk_pose.h) against PosePlan::update on the CPU.
+quintess_add_gtest(NAME test_vk_pose TIMEOUT 600
+  SOURCES vk/pose_test.cpp
+  LIBS qt_vk qt_shaders qt_pose qt_g1 qt_mesh qt_eval qt_patch qt_io Eigen3::Eigen)

@@ -12,7 +12,7 @@
 //   for (each frame) plan->update(posedPositions, table);
 //
 // The local construction (G1Construction::Local) updates in O(1) work per face, on all cores,
-// without allocating; the same passes run on the GPU (gpu_pose.h). The global construction
+// without allocating; the same passes run on the GPU (vk_pose.h). The global construction
 // refactorises its solve per pose.
 #pragma once
 

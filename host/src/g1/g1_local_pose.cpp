@@ -16,6 +16,7 @@
 
 #include "g1_local.h"
 #include "g1_local_row.h"
+#include "quintess_shared.h"
 
 namespace quintess::g1 {
 
@@ -57,7 +58,7 @@ glm::dvec3 inPlane(const glm::dvec3& chord, const glm::dvec3& n) {
 glm::dvec3 tangentDirection(const glm::dvec3& chord, const glm::dvec3& n1, const glm::dvec3& n2) {
     const glm::dvec3 cr = glm::cross(n1, n2);
     const double crLen = glm::length(cr);
-    if (crLen > 1e-10) {
+    if (crLen > QT_POSE_CREASE_CROSS) {
         const glm::dvec3 t = cr / crLen;
         return glm::dot(t, chord) < 0.0 ? -t : t;
     }
@@ -69,8 +70,9 @@ double elevation(const glm::dvec3& chord, const glm::dvec3& normal) {
     return -glm::dot(chord, normal) / glm::length(chord);
 }
 
-// The Fitted rule (g1_tangents.cpp, FittedLengths): its constants.
-constexpr double kEpsFraction = 0.1, kEpsDisagreement = 2.0, kSpreadLimit = 0.25, kMaxFactor = 1.25;
+// The Fitted rule (g1_tangents.cpp, FittedLengths): its constants, shared with the shader.
+constexpr double kEpsFraction = QT_POSE_EPS_FRACTION, kEpsDisagreement = QT_POSE_EPS_DISAGREEMENT,
+                 kSpreadLimit = QT_POSE_SPREAD_LIMIT, kMaxFactor = QT_POSE_MAX_FACTOR;
 
 } // namespace
 

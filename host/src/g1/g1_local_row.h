@@ -1,5 +1,5 @@
 // The two formulas of the local construction that every implementation must share (the GLSL
-// compute construction, shaders/quintess_pose.comp, transcribes them line by line).
+// compute construction, shaders/quintess_pose_row.glsl, evaluates them in float).
 #pragma once
 
 #include <glm/glm.hpp>

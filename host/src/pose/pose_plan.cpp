@@ -1,10 +1,9 @@
 // PosePlan: the plan of an animated mesh and its per-pose update (local construction: the five
-// passes of gregory_pose.cpp on a worker pool; global: pose_global.cpp).
+// passes of g1_local_pose.cpp on a worker pool; global: pose_global.cpp).
 #include "quintess/pose_plan.h"
 
 #include <algorithm>
 #include <atomic>
-#include <cmath>
 #include <string>
 
 #include "g1/g1_local.h"
@@ -62,8 +61,6 @@ void rowsKernel(void* c, uint32_t b, uint32_t e) {
     for (uint32_t h = b; h < e; ++h)
         p.table->source.cornerNormals[h] = p.scratch->sectorNormal[p.plan->cornerSector[h]];
 }
-
-bool finite(const glm::dvec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 } // namespace
 
@@ -143,22 +140,8 @@ Status PosePlan::update(std::span<const glm::dvec3> positions, PatchTable& table
 Status PosePlan::update(std::span<const glm::dvec3> positions, std::span<const glm::dvec3> cornerNormals,
                         PatchTable& table, PoseReport* report) {
     Impl& m = *impl_;
-    if (positions.size() != m.vertexCount)
-        return Error{"pose: " + std::to_string(positions.size()) + " positions for a plan of " +
-                     std::to_string(m.vertexCount) + " vertices"};
-    for (size_t v = 0; v < positions.size(); ++v)
-        if (!finite(positions[v])) return Error{"pose: vertex " + std::to_string(v) + " has a non-finite position"};
-    const size_t corners = 3 * m.triangles.size();
-    if (m.needsNormals) {
-        if (cornerNormals.size() != corners)
-            return Error{"pose: the plan uses the mesh's normals, so every pose needs " + std::to_string(corners) +
-                         " corner normals (3 per triangle); got " + std::to_string(cornerNormals.size())};
-        for (size_t c = 0; c < corners; ++c)
-            if (!finite(cornerNormals[c]) || !(glm::length(cornerNormals[c]) > 0.0))
-                return Error{"pose: the normal of corner " + std::to_string(c % 3) + " of triangle " +
-                             std::to_string(c / 3) + " (vertex " + std::to_string(m.triangles[c / 3][c % 3]) +
-                             ") is zero or not finite"};
-    }
+    Status inputs = checkPoseInputs(m.vertexCount, m.triangles, m.needsNormals, positions, cornerNormals);
+    if (!inputs) return inputs;
     const PatchTable& rest = m.rest;
     if (table.type != rest.type || table.controlPoints.size() != rest.controlPoints.size() ||
         table.controlIndices.size() != rest.controlIndices.size() ||

@@ -12,5 +12,9 @@ set(AREA_SOURCES
   vk_patch_table.cpp
   vk_evaluator.cpp
   vk_tessellation.cpp
-  vk_glsl_compiler.cpp)
+  vk_glsl_compiler.cpp
+  vk_pose.cpp
+  vk_pose_readback.cpp)
+# vk_pose*.cpp read a PosePlan's planned arrays through host/src/pose/pose_internal.h, header only:
+# this area does not link qt_pose.
 set(AREA_DEPS qt_eval qt_patch Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
