@@ -10,7 +10,8 @@ set_tests_properties(vk_no_driver PROPERTIES TIMEOUT 60 ENVIRONMENT
   "${QUINTESS_TEST_ENV};VK_DRIVER_FILES=/nonexistent/quintess_no_icd.json;VK_ICD_FILENAMES=/nonexistent/quintess_no_icd.json")
 # The CLI's Vulkan paths (eval --device vulkan, tessellate) as subprocesses; needs the whole
 # library (quintess_cli), so it is its own executable.
-quintess_add_gtest(NAME test_vk_cli TIMEOUT 300 SOURCES vk/cli_test.cpp LIBS qt_patch qt_io)
+quintess_add_gtest(NAME test_vk_cli TIMEOUT 300 SOURCES vk/cli_test.cpp vk/cli_animate_test.cpp
+  LIBS qt_mesh qt_eval qt_patch qt_io)
 target_compile_definitions(test_vk_cli PRIVATE QUINTESS_CLI="$<TARGET_FILE:quintess_cli>")
 add_dependencies(test_vk_cli quintess_cli)
 # Compute evaluator vs CPU on real data (G1 patches of every mesh, BB grids with every end

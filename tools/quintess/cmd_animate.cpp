@@ -2,7 +2,8 @@
 //                  [--normals MODE] [--crease-angle DEG] [--tangent-lengths MODE]
 //   plans the construction once from REST (quintess/pose_plan.h) and writes one patch file per
 //   POSE to PATTERN (a printf pattern with one integer conversion, numbered from 0 in argument
-//   order), printing one line per pose with its update time. A pose that fails (unreadable,
+//   order), printing one line per pose with its update time (and with --device vulkan the GPU
+//   time of the compute construction, cmd_animate_vulkan.cpp). A pose that fails (unreadable,
 //   other vertex count or triangles, non-finite positions) is reported and not written; the
 //   others are, and the exit status is then 2.
 #include <cctype>
@@ -45,6 +46,45 @@ Result<std::string> poseFileName(const std::string& pattern, uint32_t index) {
     return std::string(name.data());
 }
 
+// Poses every POSE with `update` and writes its patch file; returns the exit code.
+int animatePoses(const PosePlan& plan, const PatchTable& rest, const std::vector<std::string>& poses,
+                 const std::string& pattern, const PoseUpdate& update) {
+    PatchTable table = rest;
+    bool failed = false;
+    for (uint32_t i = 0; i < poses.size(); ++i) {
+        const std::string& path = poses[i];
+        Result<TriangleMesh> pose = readMesh(path);
+        Status ok = pose ? plan.matches(*pose) : Status(pose.error());
+        PoseReport report;
+        double us = 0.0, gpuUs = -1.0;
+        if (ok) {
+            const auto start = std::chrono::steady_clock::now();
+            ok = update(*pose, table, report, gpuUs);
+            us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+        }
+        const std::string name = *poseFileName(pattern, i);
+        if (ok) ok = writePatchFile(table, name);
+        if (!ok) {
+            fail("animate", "pose " + std::to_string(i) + " (" + path + "): " + ok.error().message);
+            failed = true;
+            continue;
+        }
+        std::printf("pose %u: %s -> %s: update %.1f us (%.3f us per face)", i, path.c_str(), name.c_str(), us,
+                    us / double(plan.triangleCount()));
+        if (gpuUs >= 0.0) std::printf(", GPU %.1f us", gpuUs);
+        if (plan.construction() == G1Construction::Global)
+            std::printf(", %u iterations, G1 residual %.2e%s", report.iterations, report.g1Residual,
+                        report.refactorised ? ", refactorised" : "");
+        std::printf("\n");
+        if (report.foldedCorners)
+            std::fprintf(stderr,
+                         "quintess animate: warning: pose %u: %u triangle corners face away from their "
+                         "normal (the first at vertex %u): the patches fold over there\n",
+                         i, report.foldedCorners, report.firstFoldedVertex);
+    }
+    return failed ? 2 : 0;
+}
+
 } // namespace
 
 void addAnimateCommand(CLI::App& app, int& exitCode) {
@@ -65,7 +105,8 @@ void addAnimateCommand(CLI::App& app, int& exitCode) {
     cmd->add_option("--construction", args->construction,
                     "local (O(1) per face, no solve; default) or global (one constrained solve per pose)")
         ->check(CLI::IsMember({"local", "global"}));
-    cmd->add_option("--device", args->device, "cpu (default) or vulkan (the compute construction)")
+    cmd->add_option("--device", args->device,
+                    "cpu (default) or vulkan (the compute construction, read back; local construction only)")
         ->check(CLI::IsMember({"cpu", "vulkan"}));
     cmd->add_option("--normals", args->normals, "Vertex normals (as quintess g1): auto, file, angle, area, loop, sphere");
     cmd->add_option("--crease-angle", args->creaseAngle,
@@ -83,8 +124,8 @@ void addAnimateCommand(CLI::App& app, int& exitCode) {
         options.construction = args->construction == "global" ? G1Construction::Global : G1Construction::Local;
         Result<std::string> firstName = poseFileName(args->output, 0);
         if (!firstName) { exitCode = fail("animate", firstName.error().message); return; }
-        if (args->device == "vulkan") {
-            exitCode = animateOnVulkan(args->rest, args->poses, args->output, options);
+        if (args->device == "vulkan" && options.construction != G1Construction::Local) {
+            exitCode = fail("animate", "--device vulkan runs the local construction only (--construction local)");
             return;
         }
 
@@ -96,39 +137,16 @@ void addAnimateCommand(CLI::App& app, int& exitCode) {
         const double planMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - planStart).count();
         std::printf("planned %s construction of %u triangles from %s in %.1f ms\n", args->construction.c_str(),
                     plan->triangleCount(), args->rest.c_str(), planMs);
-        PatchTable table = plan->restTable();
-        bool failed = false;
-        for (uint32_t i = 0; i < args->poses.size(); ++i) {
-            const std::string& path = args->poses[i];
-            Result<TriangleMesh> pose = readMesh(path);
-            Status ok = pose ? plan->matches(*pose) : Status(pose.error());
-            PoseReport report;
-            double us = 0.0;
-            if (ok) {
-                const auto start = std::chrono::steady_clock::now();
-                ok = plan->update(pose->positions, pose->cornerNormals, table, &report);
-                us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-            }
-            const std::string name = *poseFileName(args->output, i);
-            if (ok) ok = writePatchFile(table, name);
-            if (!ok) {
-                fail("animate", "pose " + std::to_string(i) + " (" + path + "): " + ok.error().message);
-                failed = true;
-                continue;
-            }
-            std::printf("pose %u: %s -> %s: update %.1f us (%.3f us per face)", i, path.c_str(), name.c_str(), us,
-                        us / double(plan->triangleCount()));
-            if (plan->construction() == G1Construction::Global)
-                std::printf(", %u iterations, G1 residual %.2e%s", report.iterations, report.g1Residual,
-                            report.refactorised ? ", refactorised" : "");
-            std::printf("\n");
-            if (report.foldedCorners)
-                std::fprintf(stderr,
-                             "quintess animate: warning: pose %u: %u triangle corners face away from their "
-                             "normal (the first at vertex %u): the patches fold over there\n",
-                             i, report.foldedCorners, report.firstFoldedVertex);
+        PosePlan& p = *plan;
+        PoseUpdate update = [&p](const TriangleMesh& pose, PatchTable& table, PoseReport& report, double&) {
+            return p.update(pose.positions, pose.cornerNormals, table, &report);
+        };
+        if (args->device == "vulkan") {
+            Result<PoseUpdate> gpu = vulkanPoseUpdate(p);
+            if (!gpu) { exitCode = fail("animate", gpu.error().message); return; }
+            update = std::move(*gpu);
         }
-        exitCode = failed ? 2 : 0;
+        exitCode = animatePoses(p, p.restTable(), args->poses, args->output, update);
     });
 }
 

@@ -1,6 +1,7 @@
 // The `quintess` command-line tool: one binary, one file per subcommand.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -8,7 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "quintess/g1_quintic.h"
+#include "quintess/mesh.h"
 #include "quintess/patch_table.h"
+#include "quintess/pose_plan.h"
 
 namespace quintess::cli {
 
@@ -28,9 +31,13 @@ void addTessellateCommand(CLI::App& app, int& exitCode);
 int checkBBPatches(const PatchTable& table, bool json, nlohmann::ordered_json& metrics);
 int checkG1Patches(const PatchTable& table, bool json, nlohmann::ordered_json& metrics);
 
-/// `quintess animate --device vulkan`: the compute construction, read back (cmd_animate_vulkan.cpp).
-int animateOnVulkan(const std::string& rest, const std::vector<std::string>& poses, const std::string& pattern,
-                    const G1Options& options);
+/// One pose of `quintess animate`: poses `pose` into `table` (a copy of the plan's restTable()),
+/// sets `gpuMicroseconds` where a GPU measured the construction.
+using PoseUpdate = std::function<Status(const TriangleMesh& pose, PatchTable& table, PoseReport& report,
+                                        double& gpuMicroseconds)>;
+/// `quintess animate --device vulkan`: the compute construction of `plan` on the Vulkan device,
+/// read back (cmd_animate_vulkan.cpp).
+Result<PoseUpdate> vulkanPoseUpdate(const PosePlan& plan);
 
 /// Prints "quintess <command>: <message>" to stderr and returns 2 (bad input / usage) .
 int fail(const std::string& command, const std::string& message);
