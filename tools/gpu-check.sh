@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The real-GPU check: run as it is on a machine with a GPU and its Vulkan driver. Builds (or
-# reuses) build/, prints the device and driver, runs the Vulkan test suites and
-# `quintess-bench --quick --json` on that device, and prints every figure. Under 8 minutes.
+# reuses) build/, prints the device and driver, runs the Vulkan test suites, the compute
+# construction of a pose, and `quintess-bench --quick --json` on that device, and prints every
+# figure. Under 8 minutes.
 #   tools/gpu-check.sh [DEVICE]      DEVICE: index or name substring (QUINTESS_DEVICE); default:
 #                                    the first non-CPU device, else whatever the runtime picks
 # Works with or without lavapipe installed; nothing here needs network access when build/ exists.
@@ -40,6 +41,16 @@ step "Vulkan test suites"
 timeout 240 ctest --test-dir "$build_dir" -R "^(vk|Vulkan|Gpu|Tess|Render|Golden|Pose|GpuPose)|vk_" --output-on-failure \
   -j "$(nproc)" 2>&1 | tail -40
 tests_rc=${PIPESTATUS[0]}
+
+step "compute construction of a pose (animate --device vulkan: GPU time per pose)"
+pose_dir=$(mktemp -d)
+for mesh in cgal_sphere966.obj cgal_cow.off; do
+  # the rest mesh as its own pose, 8 times: the passes cost the same for any pose
+  timeout 60 "$build_dir/bin/quintess" animate "tests/data/meshes/$mesh" \
+    $(for _ in 1 2 3 4 5 6 7 8; do printf 'tests/data/meshes/%s ' "$mesh"; done) \
+    -o "$pose_dir/${mesh%.*}%02d.qtp" --device vulkan 2>&1 | grep -v 'warning: pose'
+done
+rm -rf "$pose_dir"
 
 step "bench --quick --json"
 timeout 180 "$build_dir/bin/quintess-bench" --quick --json --json-file "$build_dir/gpu-check-bench.json" 2>&1 | tail -60
