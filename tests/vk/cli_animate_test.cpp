@@ -49,12 +49,10 @@ TEST(VulkanCliTest, AnimateOnVulkanMatchesCpu) {
         poses += " " + path;
     }
     const CliResult cpu = runQuintess("animate " + rest + poses + " -o " + tempPath("cpu%02d.qtp"));
-    // the child inherits these: the validation layer with synchronization validation
-    setenv("QUINTESS_VALIDATION", "1", 1);
-    setenv("VK_LAYER_ENABLES", "VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT", 1);
+    // the child inherits it: the validation layer with synchronization validation
+    setenv("QUINTESS_VALIDATION", "sync", 1);
     const CliResult gpu = runQuintess("animate " + rest + poses + " -o " + tempPath("gpu%02d.qtp") + " --device vulkan");
     unsetenv("QUINTESS_VALIDATION");
-    unsetenv("VK_LAYER_ENABLES");
     ASSERT_EQ(cpu.exitCode, 0) << cpu.err;
     ASSERT_EQ(gpu.exitCode, 0) << gpu.err;
     EXPECT_EQ(gpu.err, "");

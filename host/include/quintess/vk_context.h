@@ -47,9 +47,10 @@ inline const std::vector<std::string> kDefaultOptionalFeatures = {
 /// Options of createVulkanContext.
 struct VulkanContextOptions {
     /// Enable VK_LAYER_KHRONOS_validation and a debug messenger that records every warning and
-    /// error of the validation layer. Also enabled by env QUINTESS_VALIDATION=1.
+    /// error of the validation layer. Also enabled by env QUINTESS_VALIDATION=1 (or =sync).
     bool validation = false;
-    /// With validation: also enable synchronization validation.
+    /// With validation: also enable synchronization validation. Also enabled by env
+    /// QUINTESS_VALIDATION=sync.
     bool synchronizationValidation = false;
     /// Device index or name substring; empty: env QUINTESS_DEVICE, then automatic choice.
     std::string device;

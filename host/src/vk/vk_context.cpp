@@ -24,6 +24,13 @@ bool envFlag(const char* name) {
     return v && *v && std::strcmp(v, "0") != 0;
 }
 
+// QUINTESS_VALIDATION=sync: validation with synchronization validation, for programs that do
+// not set the option themselves (the CLI under test).
+bool syncValidationFromEnv() {
+    const char* v = std::getenv("QUINTESS_VALIDATION");
+    return v && std::strcmp(v, "sync") == 0;
+}
+
 std::string lower(std::string s) {
     for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
     return s;
@@ -193,7 +200,7 @@ Status createInstance(VulkanContext& ctx, const VulkanContextOptions& o) {
     VkValidationFeaturesEXT features = vkStruct<VkValidationFeaturesEXT>(VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT);
     if (ctx.validation) {
         info.pNext = &messengerInfo;
-        if (o.synchronizationValidation) {
+        if (o.synchronizationValidation || syncValidationFromEnv()) {
             features.enabledValidationFeatureCount = 1;
             features.pEnabledValidationFeatures = &syncValidation;
             messengerInfo.pNext = &features;
