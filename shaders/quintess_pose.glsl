@@ -221,29 +221,35 @@ void poseVertex(uint v) {
 
 #elif QT_POSE_PASS == QT_POSE_PASS_ENDS
 // ---- 3. edge ends: the tangent vector c1 - c0 ----
-void poseEnd(uint i) {
+vec3 endDirection(uint i) {
     GpuPoseEnd e = qtEnds[i];
-    vec3 chord = position(e.other) - position(e.vertex);
     vec3 n1 = qtSectors[e.sector].normal.xyz;
-    vec3 dir;
     if ((e.flags & QT_POSE_END_FROZEN) != 0u) {
         vec3 x = qtSectors[e.sector].x.xyz, y = cross(n1, x);
-        dir = safeNormalize(e.frozenX * x + e.frozenY * y, x);
-    } else {
-        dir = tangentDirection(chord, n1, qtSectors[e.otherSector].normal.xyz);
+        return safeNormalize(e.frozenX * x + e.frozenY * y, x);
     }
+    return tangentDirection(position(e.other) - position(e.vertex), n1, qtSectors[e.otherSector].normal.xyz);
+}
+
+// The Arc length, times the Fitted factor on interior non-crease edges.
+vec3 endTangent(uint i, vec3 dir) {
+    GpuPoseEnd e = qtEnds[i];
+    vec3 chord = position(e.other) - position(e.vertex);
     float len = length(chord);
     float cosPhi = clamp(dot(dir, chord) / len, 0.0, 1.0);
     float factor = 1.0;
     if (kFitted != 0u && (e.flags & QT_POSE_END_G1) != 0u && qtVertexFit[e.vertex].y != 0.0) {
         float eps = qtVertexFit[e.vertex].x, umbilic = qtVertexFit[e.vertex].y;
+        vec3 n1 = qtSectors[e.sector].normal.xyz;
         float el = elevation(chord, n1), ref = elevation(chord, qtSectors[e.sector].reference.xyz);
         float den = el * el + eps * eps;
         if (den > 0.0)
             factor = 1.0 + umbilic * (clamp((ref * el + eps * eps) / den, 1.0 / QT_POSE_MAX_FACTOR, QT_POSE_MAX_FACTOR) - 1.0);
     }
-    qtTangent[i] = vec4((factor * 0.4 * len / (1.0 + cosPhi)) * dir, 0.0);
+    return (factor * 0.4 * len / (1.0 + cosPhi)) * dir;
 }
+
+void poseEnd(uint i) { qtTangent[i] = vec4(endTangent(i, endDirection(i)), 0.0); }
 
 #elif QT_POSE_PASS == QT_POSE_PASS_CURVES
 // ---- 4. edges: the boundary curves ----
@@ -265,7 +271,7 @@ void poseCurve(uint e) {
 // so this pass needs only the edge-end pass before it.
 
 // The tangent of half-edge h's curve at its origin (side 0) or its target (side 1).
-vec3 endTangent(uint h, uint side) {
+vec3 curveTangent(uint h, uint side) {
     uint e = edgeOf(h);
     return qtTangent[2u * e + (canonical(e) == h ? side : 1u - side)].xyz;
 }
@@ -274,10 +280,10 @@ void poseRow(uint h) {
     uint t = h / 3u, e = h % 3u;
     uint hn = 3u * t + (e + 1u) % 3u, hp = 3u * t + (e + 2u) % 3u;
     vec3 a = position(triangles(h)), b = position(triangles(hn));
-    vec3 ta = endTangent(h, 0u), tb = endTangent(h, 1u);
+    vec3 ta = curveTangent(h, 0u), tb = curveTangent(h, 1u);
     // towardsA - c0: on the curve of hp, next to a; towardsB - c4: on the curve of hn, next to b
-    vec3 crossA = endTangent(hp, 1u);
-    vec3 crossB = endTangent(hn, 0u) - tb;
+    vec3 crossA = curveTangent(hp, 1u);
+    vec3 crossB = curveTangent(hn, 0u) - tb;
     vec3 na = qtSectors[cornerSector(h)].normal.xyz;
     vec3 nb = qtSectors[cornerSector(hn)].normal.xyz;
     vec3 row[3];

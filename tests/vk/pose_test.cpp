@@ -235,8 +235,7 @@ TEST_F(GpuPoseTest, TwistedSequence) {
 // The pass recorded into the caller's command buffer between its own writes of the vertex buffer
 // (transfers, stride 4 after a 4-float header) and a compute evaluation of the control points,
 // twice: synchronization validation checks the barriers (the caller's writes before the pass, the
-// evaluation after it, the second pose's writes after the first pose's reads). The evaluator
-// reads the table as quintic triangles (each patch's first 21 points), which it can evaluate.
+// evaluation after it, the second pose's writes after the first pose's reads).
 TEST_F(GpuPoseTest, RecordedBetweenTheCallersWritesAndAnEvaluation) {
     const TriangleMesh mesh = loadShared("loop_xord_interior.obj");
     planOnGpu(mesh, local());
@@ -259,24 +258,9 @@ TEST_F(GpuPoseTest, RecordedBetweenTheCallersWritesAndAnEvaluation) {
         staging[k] = *b;
         ASSERT_TRUE(uploadBuffer(*ctx, staging[k], data.data(), vertexBytes).ok());
     }
-    // the quintic view of the table: the same control-point buffer, 21 indices per patch
-    const PatchTable& rest = plan->restTable();
-    PatchTable quintic;
-    quintic.type = PatchType::QuinticTriangle;
-    for (uint32_t p = 0; p < patches; ++p)
-        quintic.controlIndices.insert(quintic.controlIndices.end(), rest.controlIndices.begin() + 24 * p,
-                                      rest.controlIndices.begin() + 24 * p + 21);
-    Result<GpuBuffer> indices = createStorageBuffer(*ctx, quintic.controlIndices.data(),
-                                                    quintic.controlIndices.size() * sizeof(uint32_t), "quintic view indices");
-    ASSERT_TRUE(indices.ok()) << indices.error().message;
-    GpuPatchTable view;
-    view.type = PatchType::QuinticTriangle;
-    view.patchCount = patches;
-    view.controlPoints = gpuTable.controlPoints;
-    view.controlIndices = *indices;
     const std::vector<PatchCoord> coords = samples(patches);
     const uint32_t count = uint32_t(coords.size());
-    Result<GpuBuffer> coordBuffer = uploadPatchCoords(*ctx, view, coords.data(), count);
+    Result<GpuBuffer> coordBuffer = uploadPatchCoords(*ctx, gpuTable, coords.data(), count);
     ASSERT_TRUE(coordBuffer.ok()) << coordBuffer.error().message;
     GpuBuffer outputs[2];
     for (GpuBuffer& o : outputs) {
@@ -297,7 +281,7 @@ TEST_F(GpuPoseTest, RecordedBetweenTheCallersWritesAndAnEvaluation) {
             GpuEvalOutputs out;
             out.position = {outputs[k].buffer, 0, 3, 6};
             out.normal = {outputs[k].buffer, 3, 3, 6};
-            if (recorded) recorded = recordEvaluatePatches(*ctx, *evaluator, cmd, view, coordBuffer->buffer, count, out);
+            if (recorded) recorded = recordEvaluatePatches(*ctx, *evaluator, cmd, gpuTable, coordBuffer->buffer, count, out);
         }
         recordHostReadBarrier(cmd);
     }).ok());
@@ -306,13 +290,12 @@ TEST_F(GpuPoseTest, RecordedBetweenTheCallersWritesAndAnEvaluation) {
     for (int k = 0; k < 2; ++k) {
         std::vector<float> gpu(size_t(count) * 6);
         ASSERT_TRUE(readbackBuffer(*ctx, outputs[k], gpu.data(), gpu.size() * sizeof(float)).ok());
-        PatchTable table = rest;
+        PatchTable table = plan->restTable();
         ASSERT_TRUE(plan->update(poses[k], table).ok());
-        quintic.controlPoints = table.controlPoints;
         const double diag = diagonal(poses[k]);
         double worstPoint = 0.0, worstNormal = 0.0;
         for (uint32_t i = 0; i < count; ++i) {
-            const PatchSample cpu = evaluatePatch(quintic, coords[i]);
+            const PatchSample cpu = evaluatePatch(table, coords[i]);
             const glm::dvec3 p(gpu[6 * i], gpu[6 * i + 1], gpu[6 * i + 2]), n(gpu[6 * i + 3], gpu[6 * i + 4], gpu[6 * i + 5]);
             worstPoint = std::max(worstPoint, glm::length(p - cpu.position) / diag);
             worstNormal = std::max(worstNormal, angleBetween(n, cpu.normal) / normalTolerance(cpu));
@@ -320,7 +303,7 @@ TEST_F(GpuPoseTest, RecordedBetweenTheCallersWritesAndAnEvaluation) {
         EXPECT_LE(worstPoint, kPointTolerance) << "pose " << k;
         EXPECT_LE(worstNormal, 1.0) << "pose " << k;
     }
-    for (GpuBuffer* b : {&outputs[0], &outputs[1], &*coordBuffer, &*indices, &staging[0], &staging[1], &*vertexBuffer})
+    for (GpuBuffer* b : {&outputs[0], &outputs[1], &*coordBuffer, &staging[0], &staging[1], &*vertexBuffer})
         destroyBuffer(*ctx, *b);
     destroyGpuEvaluator(*ctx, *evaluator);
 }
