@@ -36,15 +36,14 @@
 #include <nlohmann/json.hpp>
 
 #include <opensubdiv/far/patchMap.h>
-#include <opensubdiv/far/patchTableFactory.h>
-#include <opensubdiv/far/stencilTableFactory.h>
-#include <opensubdiv/far/topologyDescriptor.h>
 #include <opensubdiv/osd/cpuEvaluator.h>
 #include <opensubdiv/osd/cpuPatchTable.h>
 #include <opensubdiv/osd/cpuVertexBuffer.h>
 #include <opensubdiv/version.h>
 
+#include "bench_common.h"
 #include "bench_memory.h"
+#include "bench_osd.h"
 #include "bench_plot.h"
 #include "quintess/bb_spline.h"
 #include "quintess/evaluate.h"
@@ -64,14 +63,11 @@ namespace quintess::bench {
 
 namespace Far = OpenSubdiv::Far;
 namespace Osd = OpenSubdiv::Osd;
-namespace Sdc = OpenSubdiv::Sdc;
 using Json = nlohmann::ordered_json;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 unsigned gEvictThreads = 1; // threads of evictCaches: --threads
-double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
 // Smallest time of repeated runs: at least one run, more until `budget` seconds are spent or
 // `maxRuns` is reached. The minimum is the least noisy estimate on a shared machine. `before`
@@ -198,43 +194,6 @@ struct BuildRow {
     G1BuildReport report;
     std::optional<PatchTable> table; // ours, kept for the evaluation benchmark
 };
-
-struct OsdMesh {
-    std::vector<int> vertsPerFace, indices;
-    std::vector<float> positions;
-};
-
-OsdMesh toOsd(const TriangleMesh& m) {
-    OsdMesh o;
-    o.vertsPerFace.assign(m.triangles.size(), 3);
-    for (const auto& t : m.triangles)
-        for (uint32_t v : t) o.indices.push_back(int(v));
-    for (const auto& p : m.positions) {
-        o.positions.push_back(float(p.x));
-        o.positions.push_back(float(p.y));
-        o.positions.push_back(float(p.z));
-    }
-    return o;
-}
-
-Far::TopologyRefiner* osdRefiner(const TriangleMesh& m, const OsdMesh& o) {
-    Far::TopologyDescriptor desc;
-    desc.numVertices = int(m.positions.size());
-    desc.numFaces = int(m.triangles.size());
-    desc.numVertsPerFace = o.vertsPerFace.data();
-    desc.vertIndicesPerFace = o.indices.data();
-    Sdc::Options sdc;
-    sdc.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
-    using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-    return Factory::Create(desc, Factory::Options(Sdc::SCHEME_LOOP, sdc));
-}
-
-Far::PatchTable* osdPatchTable(Far::TopologyRefiner& refiner, int level) {
-    refiner.RefineAdaptive(Far::TopologyRefiner::AdaptiveOptions(level));
-    Far::PatchTableFactory::Options po(level);
-    po.endCapType = Far::PatchTableFactory::Options::ENDCAP_GREGORY_BASIS;
-    return Far::PatchTableFactory::Create(refiner, po);
-}
 
 // Runs after buildTopology accepted the mesh: OpenSubdiv corrupts memory on bad indices.
 void measureOsdBuild(const TriangleMesh& mesh, int level, BuildRow& row, bool repeat) {
@@ -429,15 +388,7 @@ void measureOsdEval(const TriangleMesh& mesh, int level, const std::vector<std::
     const OsdMesh o = toOsd(mesh);
     Far::TopologyRefiner* r = osdRefiner(mesh, o);
     Far::PatchTable* pt = osdPatchTable(*r, level);
-    Far::StencilTableFactory::Options so;
-    so.generateOffsets = true;
-    so.generateIntermediateLevels = true; // adaptive patches refer to points of every level
-    const Far::StencilTable* st = Far::StencilTableFactory::Create(*r, so);
-    if (const Far::StencilTable* local = pt->GetLocalPointStencilTable()) {
-        const Far::StencilTable* all = Far::StencilTableFactory::AppendLocalPointStencilTable(*r, st, local);
-        delete st;
-        st = all;
-    }
+    const Far::StencilTable* st = osdPatchPointStencils(*r, *pt);
     const int coarse = int(mesh.positions.size());
     const int total = coarse + st->GetNumStencils();
     Osd::CpuVertexBuffer* vb = Osd::CpuVertexBuffer::Create(3, total);
@@ -617,34 +568,6 @@ GpuRow measureGpu(const PatchTable& table, const std::vector<PatchCoord>& coords
 #endif
 
 // ---- output ---------------------------------------------------------------------------------------
-
-std::string fmt(const char* f, double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, f, v);
-    return b;
-}
-
-double perFaceUs(double sec, size_t faces) { return faces ? sec / double(faces) * 1e6 : 0.0; }
-
-// A column of a printed table: its header, width (the first column is left-aligned, the others
-// right-aligned after one space) and the cell of a row.
-template <class Row>
-struct Column {
-    const char* header;
-    int width;
-    std::function<std::string(const Row&)> cell;
-};
-
-template <class Row>
-void printTable(const std::vector<Column<Row>>& columns, const std::vector<Row>& rows) {
-    auto line = [&](const std::function<std::string(const Column<Row>&)>& text) {
-        for (size_t c = 0; c < columns.size(); ++c)
-            std::printf(c == 0 ? "%-*s" : " %*s", columns[c].width, text(columns[c]).c_str());
-        std::printf("\n");
-    };
-    line([](const Column<Row>& c) { return std::string(c.header); });
-    for (const Row& r : rows) line([&](const Column<Row>& c) { return c.cell(r); });
-}
 
 // Per-face heap figures of a build, in the JSON and the table.
 struct BytesPerFace {
