@@ -23,16 +23,23 @@ namespace {
 
 struct Corner {
     glm::dvec3 p, next, prev;  ///< the corner's vertex and the other two, in triangle order
-    glm::dvec3 cross;          ///< the face's cross product in its vertex order
+    glm::dvec3 cross;          ///< the face's cross product in its vertex order (cornerAt only)
 };
 
-Corner cornerAt(const LocalPlan& plan, const glm::dvec3* positions, uint32_t h) {
+// Inlined: these run for every corner of every pass, and most callers use only part of them.
+[[gnu::always_inline]] inline Corner cornerPoints(const LocalPlan& plan, const glm::dvec3* positions, uint32_t h) {
     const uint32_t* tri = &plan.triangles[h - h % 3];
     const uint32_t c = h % 3;
     Corner k;
     k.p = positions[tri[c]];
-    k.next = positions[tri[(c + 1) % 3]];
-    k.prev = positions[tri[(c + 2) % 3]];
+    k.next = positions[tri[c == 2 ? 0 : c + 1]];
+    k.prev = positions[tri[c == 0 ? 2 : c - 1]];
+    return k;
+}
+
+[[gnu::always_inline]] inline Corner cornerAt(const LocalPlan& plan, const glm::dvec3* positions, uint32_t h) {
+    Corner k = cornerPoints(plan, positions, h);
+    const uint32_t* tri = &plan.triangles[h - h % 3];
     const glm::dvec3 p0 = positions[tri[0]], p1 = positions[tri[1]], p2 = positions[tri[2]];
     k.cross = glm::cross(p1 - p0, p2 - p0);
     return k;
@@ -64,9 +71,10 @@ glm::dvec3 tangentDirection(const glm::dvec3& chord, const glm::dvec3& n1, const
     return inPlane(chord, n1);
 }
 
-// Sine of the chord's elevation below the tangent plane (> 0 on convex data).
-double elevation(const glm::dvec3& chord, const glm::dvec3& normal) {
-    return -glm::dot(chord, normal) / glm::length(chord);
+// Sine of the chord's elevation below the tangent plane (> 0 on convex data); `length` is
+// glm::length(chord), computed once by callers that need several.
+double elevation(const glm::dvec3& chord, const glm::dvec3& normal, double length) {
+    return -glm::dot(chord, normal) / length;
 }
 
 // The Fitted rule (g1_tangents.cpp, FittedLengths): its constants.
@@ -88,11 +96,14 @@ void poseSectors(const LocalPlan& plan, const glm::dvec3* positions, const glm::
     for (uint32_t sector = begin; sector < end; ++sector) {
         glm::dvec3 sum(0.0), reference(0.0);
         const uint32_t first = plan.sectorCorner[plan.sectorStart[sector]];
+        const bool sphere = plan.normals == PoseNormals::Sphere;
         for (uint32_t i = plan.sectorStart[sector]; i < plan.sectorStart[sector + 1]; ++i) {
             const uint32_t h = plan.sectorCorner[i];
             const Corner k = cornerAt(plan, positions, h);
             const glm::dvec3 e1 = k.next - k.p, e2 = k.prev - k.p;
-            const glm::dvec3 max = k.cross / (glm::dot(e1, e1) * glm::dot(e2, e2));
+            // Max's weights: the Sphere normal, and the Fitted rule's reference
+            glm::dvec3 max(0.0);
+            if (sphere || plan.fitted) max = k.cross / (glm::dot(e1, e1) * glm::dot(e2, e2));
             switch (plan.normals) {
             case PoseNormals::Given: sum += cornerNormals[h]; break;
             case PoseNormals::Area: sum += k.cross; break;
@@ -103,7 +114,7 @@ void poseSectors(const LocalPlan& plan, const glm::dvec3* positions, const glm::
                 break;
             }
             }
-            reference += max;
+            if (plan.fitted) reference += max;
         }
         const Corner k = cornerAt(plan, positions, first);
         const glm::dvec3 faceNormal = safeNormalize(k.cross, glm::dvec3(0, 0, 1));
@@ -125,19 +136,24 @@ void poseVertexFit(const LocalPlan& plan, const glm::dvec3* positions, PoseScrat
         s.vertexFit[v] = glm::dvec2(0.0);
         if (plan.vertexExcluded[v] || plan.vertexStart[v] == plan.vertexStart[v + 1]) continue;
         double sumAbs = 0.0, kMin = HUGE_VAL, kMax = -HUGE_VAL, disagreement = 0.0;
-        uint32_t count = 0;
+        uint32_t count = 0, lastSector = UINT32_MAX;
         for (uint32_t i = plan.vertexStart[v]; i < plan.vertexStart[v + 1]; ++i) {
             const uint32_t h = plan.vertexCorner[i];
-            const Corner k = cornerAt(plan, positions, h);
-            const glm::dvec3& n = s.sectorNormal[plan.cornerSector[h]];
-            const glm::dvec3& r = s.sectorReference[plan.cornerSector[h]];
+            const Corner k = cornerPoints(plan, positions, h);
+            const uint32_t sector = plan.cornerSector[h];
+            const glm::dvec3& n = s.sectorNormal[sector];
+            const glm::dvec3& r = s.sectorReference[sector];
             for (const glm::dvec3 chord : {k.next - k.p, k.prev - k.p}) {
-                sumAbs += std::abs(elevation(chord, n));
+                const double len = glm::length(chord);
+                sumAbs += std::abs(elevation(chord, n, len));
                 ++count;
-                const double curvature = 2.0 * elevation(chord, r) / glm::length(chord);
+                const double curvature = 2.0 * elevation(chord, r, len) / len;
                 kMin = std::min(kMin, curvature), kMax = std::max(kMax, curvature);
             }
-            disagreement = std::max(disagreement, std::atan2(glm::length(glm::cross(n, r)), glm::dot(n, r)));
+            // the same for every corner of a sector: once per run of them
+            if (sector != lastSector)
+                disagreement = std::max(disagreement, std::atan2(glm::length(glm::cross(n, r)), glm::dot(n, r)));
+            lastSector = sector;
         }
         const double eps = std::max(kEpsFraction * sumAbs / count, kEpsDisagreement * disagreement);
         double umbilic = 0.0;
@@ -172,7 +188,7 @@ glm::dvec3 endTangent(const LocalPlan& plan, const glm::dvec3* positions, const 
     if (plan.fitted && (e.flags & kEndG1) && s.vertexFit[e.vertex].y != 0.0) {
         const double eps = s.vertexFit[e.vertex].x, umbilic = s.vertexFit[e.vertex].y;
         const glm::dvec3& n1 = s.sectorNormal[e.sector];
-        const double el = elevation(chord, n1), ref = elevation(chord, s.sectorReference[e.sector]);
+        const double el = elevation(chord, n1, len), ref = elevation(chord, s.sectorReference[e.sector], len);
         const double den = el * el + eps * eps;
         if (den > 0.0)
             factor = 1.0 + umbilic * (std::clamp((ref * el + eps * eps) / den, 1.0 / kMaxFactor, kMaxFactor) - 1.0);
