@@ -19,27 +19,33 @@ WorkerPool::~WorkerPool() {
     for (std::thread& t : workers_) t.join();
 }
 
-void WorkerPool::drain() {
+void WorkerPool::drain(Kernel kernel, void* context, uint32_t count, uint32_t chunk) {
     for (;;) {
-        const uint32_t begin = next_.fetch_add(chunk_, std::memory_order_relaxed);
-        if (begin >= count_) return;
-        kernel_(context_, begin, std::min(count_, begin + chunk_));
+        const uint32_t begin = next_.fetch_add(chunk, std::memory_order_relaxed);
+        if (begin >= count) return;
+        kernel(context, begin, std::min(count, begin + chunk));
     }
 }
 
 void WorkerPool::work() {
     uint64_t seen = 0;
     for (;;) {
+        Kernel kernel;
+        void* context;
+        uint32_t count, chunk;
         {
             std::unique_lock<std::mutex> lock(mutex_);
             wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
             if (stop_) return;
+            // the newest loop (one this worker slept through is finished: it finds no chunks)
             seen = generation_;
+            kernel = kernel_, context = context_, count = count_, chunk = chunk_;
+            ++active_;
         }
-        drain();
+        drain(kernel, context, count, chunk);
         {
             std::lock_guard<std::mutex> lock(mutex_);
-            if (--busy_ == 0) done_.notify_one();
+            if (--active_ == 0) done_.notify_one();
         }
     }
 }
@@ -54,16 +60,17 @@ void WorkerPool::run(uint32_t count, uint32_t grain, Kernel kernel, void* contex
     // a few chunks per thread, so that uneven chunks balance
     const uint32_t chunk = std::max(grain, (count + 4 * threads - 1) / (4 * threads));
     {
-        std::lock_guard<std::mutex> lock(mutex_);
+        std::unique_lock<std::mutex> lock(mutex_);
+        // a worker that joined the previous loop late may still be looking at its counter
+        done_.wait(lock, [&] { return active_ == 0; });
         kernel_ = kernel, context_ = context, count_ = count, chunk_ = chunk;
         next_.store(0, std::memory_order_relaxed);
-        busy_ = unsigned(workers_.size());
         ++generation_;
     }
     wake_.notify_all();
-    drain();
+    drain(kernel, context, count, chunk);
     std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [&] { return busy_ == 0; });
+    done_.wait(lock, [&] { return active_ == 0; });
 }
 
 } // namespace quintess::pose

@@ -25,18 +25,20 @@ class WorkerPool {
 
     unsigned threads() const { return unsigned(workers_.size()) + 1; }
     /// Runs kernel over [0, count) in chunks of at least `grain`, on every thread, and returns
-    /// when all are done. Small loops run on the calling thread alone.
+    /// when all are done. Small loops run on the calling thread alone. Only the workers that
+    /// joined the loop are waited for: on a loaded machine a worker that has not woken yet does
+    /// not hold the loop up (the caller takes its chunks).
     void run(uint32_t count, uint32_t grain, Kernel kernel, void* context);
 
   private:
     void work();
-    void drain();
+    void drain(Kernel kernel, void* context, uint32_t count, uint32_t chunk);
 
     std::vector<std::thread> workers_;
     std::mutex mutex_;
     std::condition_variable wake_, done_;
     uint64_t generation_ = 0;
-    unsigned busy_ = 0;
+    unsigned active_ = 0;   ///< workers that joined the current loop and have not left it
     bool stop_ = false;
     Kernel kernel_ = nullptr;
     void* context_ = nullptr;
