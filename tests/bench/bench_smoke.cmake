@@ -1,8 +1,11 @@
 # ctest quintess_bench_smoke (registered in tests/bench/tests.cmake): runs quintess-bench
-# --quick --json on tiny inputs and checks the interchange keys (docs/PERFORMANCE.md): present, numbers, finite and > 0. The lavapipe keys
-# may be 0 only when the bench reports the GPU evaluator as unavailable. No timing assertions.
+# --quick --json on tiny inputs and checks the interchange keys (docs/PERFORMANCE.md): present,
+# numbers, finite and > 0. The lavapipe keys may be 0 only when the bench reports the GPU
+# evaluator (lavapipe_available) or the compute construction (lavapipe_pose_available) as
+# unavailable. The per-pose stage runs on icosphere(3) and its flipped twin (1,280 faces each),
+# every method, 3 poses. No timing assertions.
 execute_process(
-  COMMAND ${BENCH} --quick --json --max-faces 1300 --grid 40 --eval-points 20000
+  COMMAND ${BENCH} --quick --json --max-faces 1300 --grid 40 --eval-points 20000 --poses 3
   OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "quintess-bench exited with ${rc}\n${err}\n${out}")
@@ -11,10 +14,16 @@ string(JSON available ERROR_VARIABLE e GET "${out}" lavapipe_available)
 if(e)
   message(FATAL_ERROR "not JSON or no lavapipe_available: ${e}\n${out}")
 endif()
+string(JSON pose_available ERROR_VARIABLE e GET "${out}" lavapipe_pose_available)
+if(e)
+  message(FATAL_ERROR "no lavapipe_pose_available: ${e}")
+endif()
 foreach(key build_time_ratio_vs_osd eval_d1_speedup_vs_osd eval_pos_fraction_of_bandwidth
             lavapipe_compute_vs_cpu osd_build_us_per_face ours_build_us_per_face osd_eval_d1_mpts
             ours_eval_d1_mpts ours_eval_pos_mpts bandwidth_bound_mpts lavapipe_compute_mpts faces
-            lavapipe_copy_bound_mpts lavapipe_compute_fraction_of_copy_bound)
+            lavapipe_copy_bound_mpts lavapipe_compute_fraction_of_copy_bound
+            deform_local_us_per_face deform_global_us_per_face deform_lavapipe_us_per_face
+            osd_deform_us_per_face deform_local_vs_osd lavapipe_construct_fraction_of_copy_bound)
   string(JSON value ERROR_VARIABLE e GET "${out}" ${key})
   if(e)
     message(FATAL_ERROR "key ${key} missing: ${e}")
@@ -23,8 +32,12 @@ foreach(key build_time_ratio_vs_osd eval_d1_speedup_vs_osd eval_pos_fraction_of_
   if(NOT type STREQUAL "NUMBER")
     message(FATAL_ERROR "key ${key} is ${type}, not a number: ${value}")
   endif()
-  if(key MATCHES "^lavapipe" AND NOT available)
+  if(key MATCHES "^lavapipe_comp|^lavapipe_copy" AND NOT available)
     message(STATUS "${key} = ${value} (lavapipe unavailable)")
+    continue()
+  endif()
+  if(key MATCHES "^deform_lavapipe|^lavapipe_construct" AND NOT pose_available)
+    message(STATUS "${key} = ${value} (lavapipe compute construction unavailable)")
     continue()
   endif()
   # Finite and positive: a plain decimal or exponent form greater than zero (nan, inf, null,
@@ -34,3 +47,16 @@ foreach(key build_time_ratio_vs_osd eval_d1_speedup_vs_osd eval_pos_fraction_of_
   endif()
   message(STATUS "${key} = ${value}")
 endforeach()
+# The per-pose rows: one per mesh, the flipped icosphere among them, with irregular vertices.
+string(JSON rows ERROR_VARIABLE e LENGTH "${out}" poses)
+if(e OR rows LESS 2)
+  message(FATAL_ERROR "poses: ${rows} rows (${e})")
+endif()
+string(JSON mesh GET "${out}" poses 1 mesh)
+string(JSON irregular GET "${out}" poses 1 irregular_vertices)
+string(JSON vertices GET "${out}" poses 1 vertices)
+math(EXPR half "${vertices} / 2")
+if(NOT mesh MATCHES "^flipped" OR NOT irregular GREATER half)
+  message(FATAL_ERROR "poses row 1 is ${mesh} with ${irregular} of ${vertices} vertices irregular")
+endif()
+message(STATUS "${mesh}: ${irregular} of ${vertices} vertices irregular")

@@ -5,8 +5,9 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/host/src/vk/vk_evaluator.cpp AND EXISTS ${PROJEC
   set(_qb_gpu_default ON)
 endif()
 option(QUINTESS_BENCH_GPU "quintess-bench measures the Vulkan compute evaluator" ${_qb_gpu_default})
-add_executable(quintess-bench quintess_bench.cpp bench_memory.cpp bench_osd.cpp bench_plot.cpp)
-target_link_libraries(quintess-bench PRIVATE qt_g1 qt_mesh qt_bb qt_image qt_eval qt_patch qt_io quintess_opensubdiv
+add_executable(quintess-bench quintess_bench.cpp bench_memory.cpp bench_meshes.cpp bench_osd.cpp bench_plot.cpp
+  bench_pose.cpp)
+target_link_libraries(quintess-bench PRIVATE qt_pose qt_g1 qt_mesh qt_bb qt_image qt_eval qt_patch qt_io quintess_opensubdiv
   nlohmann_json::nlohmann_json Eigen3::Eigen Threads::Threads quintess_build_flags)
 if(QUINTESS_BENCH_GPU)
   target_link_libraries(quintess-bench PRIVATE qt_vk qt_shaders Vulkan::Vulkan)

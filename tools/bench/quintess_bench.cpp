@@ -17,6 +17,10 @@
 //                 left there by the previous repetition; the warm figures are reported beside it.
 //   memory        the counting allocator of bench_memory.cpp: peak heap growth during a build,
 //                 and the live heap of the result (patch table) after it.
+//   per pose      an animated mesh (bench_pose.cpp): PosePlan::update, local and global
+//                 construction, against OpenSubdiv's per-frame stencils (EvalStencils), on the
+//                 icospheres, the same with random edge flips (irregular vertices everywhere,
+//                 bench_meshes.cpp) and the scan.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -43,8 +47,10 @@
 
 #include "bench_common.h"
 #include "bench_memory.h"
+#include "bench_meshes.h"
 #include "bench_osd.h"
 #include "bench_plot.h"
+#include "bench_pose.h"
 #include "quintess/bb_spline.h"
 #include "quintess/evaluate.h"
 #include "quintess/g1_quintic.h"
@@ -90,6 +96,8 @@ struct Args {
     bool quick = false, json = false, gpu = true;
     uint64_t maxFaces = 0;        // 0: 1.3M (full) or 100k (quick)
     uint64_t maxG1Faces = 0;      // 0: 1.4M (full) or 5.2k (quick)
+    uint64_t maxPoseGlobalFaces = 0; // 0: 20.5k (full) or 5.2k (quick)
+    int poses = 6;
     std::string meshPath;         // a scan, e.g. CGAL's armadillo.off
     std::string plotPath;
     std::string jsonPath;         // also write the JSON object here (table and JSON of one run)
@@ -104,11 +112,15 @@ void usage() {
         "quintess-bench [--quick] [--json] [--max-faces N] [--max-g1-faces N] [--mesh FILE]\n"
         "               [--plot FILE.png] [--json-file FILE]\n"
         "               [--grid N] [--eval-points N] [--osd-level L] [--threads T] [--no-gpu]\n"
+        "               [--max-pose-global-faces N] [--poses N]\n"
         "  --quick        meshes up to ~100k faces, 300x300 BB grid, 500k evaluation points\n"
         "  --max-faces N  skip icospheres above N faces (the smoke test uses a few thousand)\n"
         "  --max-g1-faces N  build our G1 patches only up to N faces (default 1.4M: icosphere(8),\n"
         "                 about 100 s and 6 GB of heap; quick 5.2k;\n"
         "                 OpenSubdiv still runs on every mesh)\n"
+        "  --max-pose-global-faces N  pose the global construction only up to N faces (it solves\n"
+        "                 the whole mesh per pose; default 20.5k, quick 5.2k)\n"
+        "  --poses N      distinct poses of the per-pose stage (default 6)\n"
         "  --mesh FILE    also build a scanned mesh (OBJ/OFF/PLY), e.g. CGAL's armadillo.off\n"
         "                 (docs/PERFORMANCE.md: how to get it from Debian's libcgal-demo)\n"
         "  --plot FILE    PNG of construction time per face against mesh size, ours and OSD\n"
@@ -134,6 +146,8 @@ std::optional<Args> parseArgs(int argc, char** argv) {
         else if (s == "--no-gpu") a.gpu = false;
         else if (s == "--max-faces") a.maxFaces = std::strtoull(next(), nullptr, 10);
         else if (s == "--max-g1-faces") a.maxG1Faces = std::strtoull(next(), nullptr, 10);
+        else if (s == "--max-pose-global-faces") a.maxPoseGlobalFaces = std::strtoull(next(), nullptr, 10);
+        else if (s == "--poses") a.poses = std::max(2, std::atoi(next()));
         else if (s == "--mesh") a.meshPath = next();
         else if (s == "--plot") a.plotPath = next();
         else if (s == "--json-file") a.jsonPath = next();
@@ -152,6 +166,7 @@ std::optional<Args> parseArgs(int argc, char** argv) {
     }
     if (!a.maxFaces) a.maxFaces = a.quick ? 100000 : 1400000;
     if (!a.maxG1Faces) a.maxG1Faces = a.quick ? 5200 : 1400000;
+    if (!a.maxPoseGlobalFaces) a.maxPoseGlobalFaces = a.quick ? 5200 : 20500;
     if (!a.grid) a.grid = a.quick ? 300 : 1000;
     if (!a.evalPoints) a.evalPoints = a.quick ? 500000 : 2000000;
     if (a.osdLevel < 1 || a.osdLevel > 10) a.osdLevel = 2;
@@ -612,16 +627,29 @@ struct Results {
     double bbBuildSec = 0.0;
     uint32_t bbPatches = 0;
     GpuRow gpu;
+    std::vector<PoseRow> poses;
 };
 
-// Icospheres of 20 * 4^s faces up to --max-faces, then the scan if given. 0, or the exit code.
+// The largest flipped icosphere (quick: 20k faces, else 82k): on irregular meshes OpenSubdiv's
+// stencil table is large (about 50 stencils and 500 weights per face) and slow to build.
+uint32_t maxFlippedSubdivisions(const Args& args) { return args.quick ? 5 : 6; }
+
+// Icospheres of 20 * 4^s faces up to --max-faces, the same with random edge flips up to
+// maxFlippedSubdivisions, then the scan if given. 0, or the exit code.
 int loadMeshes(const Args& args, std::vector<NamedMesh>& meshes) {
+    std::vector<uint32_t> levels;
     for (uint32_t s = 2; s <= 8; ++s) {
         const size_t faces = size_t(20) << (2 * s);
         if (faces > args.maxFaces) break;
         if (faces < 1000 && args.maxFaces >= 1000) continue; // from ~1k up, unless told smaller
         meshes.push_back({"icosphere(" + std::to_string(s) + ")", makeIcosphere(s)});
+        levels.push_back(s);
     }
+    for (uint32_t s : levels)
+        if (s <= maxFlippedSubdivisions(args)) {
+            TriangleMesh m = makeFlippedIcosphere(s);
+            meshes.push_back({m.sourceName, std::move(m)});
+        }
     if (!args.meshPath.empty()) {
         Result<TriangleMesh> m = readMesh(args.meshPath);
         if (!m) {
@@ -749,6 +777,23 @@ GpuRow measureLavapipe([[maybe_unused]] const Args& args, [[maybe_unused]] const
     return gpu;
 }
 
+// The per-pose update on every mesh.
+void measurePoses(const Args& args, const std::vector<NamedMesh>& meshes, const Say& say, Results& out) {
+    PoseArgs pa;
+    pa.threads = args.threads;
+    pa.maxGlobalFaces = args.maxPoseGlobalFaces;
+    pa.osdLevel = args.osdLevel;
+    pa.poses = args.poses;
+    pa.gpu = args.gpu;
+    for (const NamedMesh& m : meshes) {
+        say("pose " + m.name + " ...");
+        out.poses.push_back(measurePose(m.name, m.mesh, pa));
+        const PoseRow& r = out.poses.back();
+        say(" local " + fmt("%.4f", perFaceUs(r.localSec, r.faces)) + " us/face, OSD " +
+            fmt("%.4f", perFaceUs(r.osdSec, r.faces)) + " us/face\n");
+    }
+}
+
 // The build of the most faces we built, and the G1 evaluation row when OpenSubdiv ran on it.
 const BuildRow* largestBuild(const Results& r) {
     const BuildRow* largest = nullptr;
@@ -829,6 +874,7 @@ Json summaryJson(const Args& args, const Results& r) {
         je.push_back(row);
     }
     j["evals"] = je;
+    poseJson(r.poses, j);
     return j;
 }
 
@@ -952,6 +998,7 @@ int run(int argc, char** argv) {
     const G1EvalInput g1 = measureG1Evaluation(args, meshes, say, results);
     measureBBGrid(args, say, results);
     results.gpu = measureLavapipe(args, g1, say);
+    measurePoses(args, meshes, say, results);
 
     const Json j = summaryJson(args, results);
     if (!args.plotPath.empty()) writePlot(args.plotPath, results);
@@ -970,6 +1017,9 @@ int run(int argc, char** argv) {
                     results.bbBuildSec / results.bbPatches * 1e6);
     printEvaluation(args, results, j["eval_simd"].get<std::string>());
     printLavapipe(results);
+    PoseArgs pa;
+    pa.threads = args.threads;
+    printPose(results.poses, pa);
     std::printf("\nload average %.2f at start, %.2f at end (2 cores shared: compare ratios, not times)\n",
                 results.loadStart, loadAverage());
     return 0;
