@@ -80,8 +80,10 @@ struct PoseTime {
 };
 
 // Median times of each f(pose), the functions alternating pose after pose: one untimed round,
-// then rounds until every function has spent `budget` seconds (at least two rounds, at most 50).
-// A function that returns false stops being timed (its medians are of what it had).
+// then at least two timed rounds; after those, a function is timed on only until it has spent
+// `budget` seconds (at most 50 rounds), so that a fast one gets enough poses without holding a
+// slow one to as many. A function that returns false stops being timed (its medians are of
+// what it had).
 std::vector<PoseTime> medianPoseTimes(const std::vector<std::function<bool(size_t)>>& f, size_t poses,
                                       double budget, size_t& samples) {
     std::vector<std::vector<double>> wall(f.size()), cpu(f.size());
@@ -90,7 +92,7 @@ std::vector<PoseTime> medianPoseTimes(const std::vector<std::function<bool(size_
     for (int round = -1; round < 50; ++round) {
         for (size_t k = 0; k < poses; ++k)
             for (size_t i = 0; i < f.size(); ++i) {
-                if (failed[i]) continue;
+                if (failed[i] || (round >= 2 && spent[i] >= budget)) continue;
                 const double c0 = threadSeconds();
                 const auto t0 = Clock::now();
                 const bool ok = f[i](k);
@@ -101,12 +103,11 @@ std::vector<PoseTime> medianPoseTimes(const std::vector<std::function<bool(size_
         if (round >= 1 && *std::min_element(spent.begin(), spent.end()) >= budget) break;
     }
     std::vector<PoseTime> m;
-    samples = SIZE_MAX;
+    samples = 0;
     for (size_t i = 0; i < f.size(); ++i) {
         m.push_back({median(wall[i]), median(cpu[i])});
-        if (!failed[i]) samples = std::min(samples, wall[i].size());
+        samples = std::max(samples, wall[i].size());
     }
-    if (samples == SIZE_MAX) samples = 0;
     return m;
 }
 
@@ -333,7 +334,9 @@ void poseJson(const std::vector<PoseRow>& rows, Json& j) {
 
 void printPose(const std::vector<PoseRow>& rows, const PoseArgs& args) {
     std::printf("\nPer-pose update (us per face, median of the timed poses; ours local on %u threads and on 1, "
-                "double; global on the whole mesh; OSD = CpuEvaluator::EvalStencils, 1 thread, float)\n",
+                "double; global on the whole mesh; OSD = CpuEvaluator::EvalStencils, 1 thread, float;\n"
+                "\"cpu\": the thread's CPU time, which the load of a shared machine inflates less; cpu/OSD: one "
+                "thread each)\n",
                 args.threads);
     auto us = [](double PoseRow::*v) {
         return [v](const PoseRow& r) { return r.*v > 0.0 ? fmt("%.4f", usPerFace(r.*v, r)) : std::string("-"); };
@@ -349,12 +352,14 @@ void printPose(const std::vector<PoseRow>& rows, const PoseArgs& args) {
         {"weights", 10, [](const PoseRow& r) { return std::to_string(r.osdWeights); }},
         {"local", 8, us(&PoseRow::localSec)},
         {"local 1t", 8, us(&PoseRow::local1Sec)},
+        {"1t cpu", 8, us(&PoseRow::local1CpuSec)},
         {"glob reuse", 10, us(&PoseRow::globalReuseSec)},
         {"glob refac", 10, us(&PoseRow::globalRefactoriseSec)},
         {"OSD", 8, us(&PoseRow::osdSec)},
+        {"OSD cpu", 8, us(&PoseRow::osdCpuSec)},
         {"local/OSD", 9, ratio(&PoseRow::localSec)},
         {"1t/OSD", 7, ratio(&PoseRow::local1Sec)},
-        {"cpu 1t/OSD", 10, [](const PoseRow& r) { return r.osdCpuSec > 0.0 ? fmt("%.2f", r.local1CpuSec / r.osdCpuSec) : std::string("-"); }},
+        {"cpu/OSD", 7, [](const PoseRow& r) { return r.osdCpuSec > 0.0 ? fmt("%.2f", r.local1CpuSec / r.osdCpuSec) : std::string("-"); }},
         {"lavapipe", 8, us(&PoseRow::lavapipeSec)},
         {"lvp/copy", 8, [](const PoseRow& r) { return r.lavapipeSec > 0.0 ? fmt("%.2f", r.lavapipeCopySec / r.lavapipeSec) : std::string("-"); }},
     };

@@ -18,7 +18,7 @@ struct PoseArgs {
     size_t maxGlobalFaces = 0;     ///< the global construction's poses only up to this many faces
     int osdLevel = 2;
     int poses = 6;                 ///< distinct poses, timed round after round
-    double budget = 0.3;           ///< seconds of timed updates per method and mesh (at least two rounds)
+    double budget = 0.3;           ///< seconds of timed updates per method and mesh (beyond two rounds)
     bool gpu = true;
 };
 
@@ -27,7 +27,7 @@ struct PoseRow {
     std::string mesh;
     size_t faces = 0, vertices = 0;
     uint32_t irregularVertices = 0;   ///< valence other than 6
-    size_t samples = 0;               ///< timed poses per method (local and OpenSubdiv)
+    size_t samples = 0;               ///< timed poses of the method timed most (local or OpenSubdiv)
     double localPlanSec = 0.0;        ///< PosePlan::create (local), once
     double localSec = 0.0, local1Sec = 0.0; ///< update() on all threads, on one thread
     double local1CpuSec = 0.0, osdCpuSec = 0.0; ///< CPU time of the one-thread methods (load-independent)
