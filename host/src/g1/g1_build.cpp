@@ -2,7 +2,7 @@
 // interpolation over 3D triangulation", section 3, with the changes docs/CONCEPTS.md and
 // docs/PAPERS.md describe), in order:
 //   1. topology, crease edges, corner normals                    (host/src/mesh)
-//      made fold-free: no triangle faces away from its corners    (g1_unfold.cpp)
+//      made fold-free: no triangle faces away from its corners    (mesh/mesh_unfold.cpp)
 //      one normal at crease vertices whose sectors cannot hold a fan (g1_kinks.cpp)
 //   2. tangent points and X vertices                             (g1_tangents.cpp)
 //   3. default control points: elevated cubic (PN-like) patches  (g1_defaults.cpp)

@@ -20,6 +20,7 @@
 #include <glm/glm.hpp>
 
 #include "quintess/g1_quintic.h"
+#include "mesh/mesh_unfold.h"
 #include "quintess/mesh_topology.h"
 
 namespace quintess::g1 {
@@ -62,14 +63,8 @@ struct Tangents {
     /// over itself, or with a projected corner of 0 or 180 deg).
     uint32_t spreadFans = 0;
 };
-/// Fold-free corner normals (g1_unfold.cpp): tilts, per sector, a normal that a triangle of the
-/// sector faces by less than 2 deg to the nearest one all its triangles face (mayTilt; else an
-/// error naming the vertex and triangle). Returns the number of sectors tilted. A sector that
-/// no direction works for is an error, or, with `foldedVertices`, its vertex is appended there.
-Result<uint32_t> unfoldCornerNormals(const TriangleMesh& mesh, const MeshTopology& topo,
-                                     const std::vector<uint8_t>& creases, bool mayTilt,
-                                     std::vector<glm::dvec3>& normals,
-                                     std::vector<uint32_t>* foldedVertices = nullptr);
+/// Fold-free corner normals (mesh/mesh_unfold.h; the mesh repair tilts file normals with it).
+using mesh::unfoldCornerNormals;
 
 /// A vertex's fan in walk order from vertexHalfedge (g1_fan.cpp): the outgoing half-edges and,
 /// at a boundary vertex, the incoming boundary edge last; chords[i] runs from the vertex to the

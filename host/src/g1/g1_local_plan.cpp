@@ -2,10 +2,11 @@
 // poses differ only continuously (a decision that flipped between two frames would pop).
 //
 // The decisions are the global construction's (host/src/g1), taken at the rest pose:
-//   creases           edges whose dihedral angle exceeds the crease angle;
+//   creases           edges whose dihedral angle exceeds the crease angle, and the file's
+//                     hard edges with file or auto normals (markCreases);
 //   sectors           crease sectors, merged into one at kinked crease vertices (g1_kinks.cpp);
 //   tilts             estimated sector normals tilted so that no triangle faces away
-//                     (g1_unfold.cpp), kept as a direction in the frame of the untilted normal;
+//                     (mesh/mesh_unfold.cpp), kept as a direction in the frame of the untilted normal;
 //   frozen ends       tangent directions that are not projections (spread fans, g1_tangents.cpp),
 //                     kept as directions in their sector's frame.
 // Each pose then recomputes normals, tangents, curves and rows from its own positions

@@ -2,7 +2,6 @@
 # file (g1_build.cpp runs them in order), and the check.
 set(AREA_SOURCES
   g1_build.cpp
-  g1_unfold.cpp
   g1_fan.cpp
   g1_kinks.cpp
   g1_tangents.cpp

@@ -8,5 +8,6 @@ set(AREA_SOURCES
   read_mesh.cpp
   read_obj.cpp
   read_off.cpp
-  read_ply.cpp)
+  read_ply.cpp
+  mesh_unfold.cpp)
 set(AREA_DEPS qt_io quintess_opensubdiv)

@@ -10,26 +10,29 @@
 // Estimated normals are estimates, so they are tilted: to a nearby direction (cyclic projection
 // onto the caps f . n >= sin(target) of the offending triangles, each step the geodesically
 // nearest point of one cap) that every triangle of the sector faces. Normals from the file are
-// the user's data and are not changed: an error names the vertex and the triangle. A sector
+// the user's data and are not changed by the G1 builder: an error names the vertex and the
+// triangle (repairMesh tilts them here first, and says so). A sector
 // whose triangles face no common direction (a fan folded over itself) keeps its estimate and is
 // reported (G1BuildReport::foldedVertices); the tangent rule spreads its directions out around
-// that normal (g1_tangents.cpp), so the patches twist but do not turn over. docs/CONCEPTS.md,
+// that normal (host/src/g1/g1_tangents.cpp), so the patches twist but do not turn over. docs/CONCEPTS.md,
 // "Folded fans", has the measurements and what was tried instead.
 #include <cmath>
 #include <cstdio>
 #include <string>
 
-#include "g1_internal.h"
-#include "mesh/mesh_describe.h"
+#include "mesh_describe.h"
+#include "mesh_unfold.h"
+#include "quintess/mesh_normals.h"
+#include "quintess/mesh_topology.h"
 
-namespace quintess::g1 {
+namespace quintess::mesh {
 
 namespace {
 // A sector is tilted when one of its triangles is less than 2 deg from edge-on to its normal
 // (or faces away): steep but unfolded fans of coarse meshes stay as they are.
 // It is tilted until every triangle faces it by 10 deg if that is possible, else by 5, else by
 // 2: tuned for the control points next to the armadillo's folds (docs/CONCEPTS.md).
-const double kFoldTrigger = std::sin(2.0 * M_PI / 180.0);
+const double kFoldTrigger = kFoldFacing;
 const double kTargets[] = {std::sin(10.0 * M_PI / 180.0), std::sin(5.0 * M_PI / 180.0), kFoldTrigger};
 constexpr int kMaxProjections = 200;
 
@@ -118,4 +121,4 @@ Result<uint32_t> unfoldCornerNormals(const TriangleMesh& mesh, const MeshTopolog
     return tilted;
 }
 
-} // namespace quintess::g1
+} // namespace quintess::mesh
