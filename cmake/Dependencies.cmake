@@ -5,6 +5,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 QUIET CONFIG)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+# glTF 2.0 input (libtinygltf-dev, built as a shared library by Debian).
+find_package(TinyGLTF REQUIRED CONFIG)
 find_package(glslang REQUIRED CONFIG)
 find_program(SPIRV_VAL spirv-val REQUIRED)
 

@@ -9,7 +9,7 @@ packages=(
   glslang-tools glslang-dev spirv-tools
   libosd-dev libglfw3-dev libglm-dev libeigen3-dev libsuitesparse-dev libopenblas0-pthread
   libgtest-dev libgmock-dev libbenchmark-dev
-  nlohmann-json3-dev libcli11-dev libstb-dev
+  nlohmann-json3-dev libcli11-dev libstb-dev libtinygltf-dev
   xvfb xauth
   clang libclang-rt-14-dev doxygen
 )

@@ -181,10 +181,11 @@ TEST(ReadPly, BinaryFloatCoordsUcharIntListsWithNormals) {
 
 TEST(ReadMesh, ExtensionIsCaseInsensitiveAndUnknownOnesAreRejected) {
     EXPECT_EQ(load("UPPER.OBJ", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").triangles.size(), 1u);
-    const std::string stl = writeTemp("x.stl", "solid\n");
-    auto r = readMesh(stl);
+    const std::string x3d = writeTemp("x.x3d", "<X3D/>\n");
+    auto r = readMesh(x3d);
     ASSERT_FALSE(r.ok());
-    EXPECT_NE(r.error().message.find("unknown mesh file extension '.stl' (expected .obj, .off or .ply)"), std::string::npos);
+    EXPECT_NE(r.error().message.find("unknown mesh file extension '.x3d' (expected .obj, .off, .ply, .stl, .gltf or .glb)"),
+              std::string::npos);
     auto missing = readMesh("/nonexistent/dir/m.obj");
     ASSERT_FALSE(missing.ok());
     EXPECT_NE(missing.error().message.find("cannot read '/nonexistent/dir/m.obj'"), std::string::npos);

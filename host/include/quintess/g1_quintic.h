@@ -79,7 +79,8 @@ struct G1Options {
     /// angle-weighted.
     NormalMode normals = NormalMode::Auto;
     /// Interior edges whose dihedral angle exceeds this (degrees) are creases (C0 only, normals
-    /// split per sector). Negative: no creases.
+    /// split per sector). Negative: no creases. With NormalMode::File and Auto the file's hard
+    /// edges are creases too: split file normals and smoothing group borders (markCreases).
     double creaseAngleDegrees = -1.0;
     /// Edge-end cross tangents within this angle (radians) of opposite are snapped to exactly
     /// opposite (mu = 0 there; four such ends at a valence-4 vertex make an exact X vertex), since

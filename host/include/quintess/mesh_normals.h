@@ -44,6 +44,17 @@ std::vector<uint8_t> markCreaseEdges(const TriangleMesh& mesh, const MeshTopolog
 void markFileNormalCreases(const TriangleMesh& mesh, const MeshTopology& topo,
                            std::vector<uint8_t>& creases, double toleranceRadians = 1e-6);
 
+/// Adds to `creases` (per half-edge, resized to 3 per triangle if empty) every interior edge
+/// between triangles of different smoothing groups (TriangleMesh::smoothingGroups; none when
+/// the mesh has no groups).
+void markSmoothingGroupCreases(const TriangleMesh& mesh, const MeshTopology& topo, std::vector<uint8_t>& creases);
+
+/// The creases of a build: the dihedral-angle ones (markCreaseEdges) and, when `mode` is File
+/// or Auto, the hard edges the file authors: split file normals (markFileNormalCreases, when
+/// the mesh has normals) and smoothing group borders (markSmoothingGroupCreases).
+std::vector<uint8_t> markCreases(const TriangleMesh& mesh, const MeshTopology& topo, double creaseAngleDegrees,
+                                 NormalMode mode);
+
 /// Sectors of the vertex fans: corner c of triangle t (= the origin of half-edge 3t+c) gets a
 /// sector id; corners of one vertex share an id unless a crease edge separates them in the fan
 /// (a vertex with n >= 2 crease edges has n sectors; with 0 or 1 it has one). Ids are dense in

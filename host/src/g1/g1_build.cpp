@@ -195,7 +195,7 @@ Result<PatchTable> buildG1Patches(const TriangleMesh& mesh, const G1Options& opt
     Result<MeshTopology> topoResult = buildTopology(mesh);
     if (!topoResult) return topoResult.error();
     const MeshTopology& topo = *topoResult;
-    const std::vector<uint8_t> creases = markCreaseEdges(mesh, topo, options.creaseAngleDegrees);
+    const std::vector<uint8_t> creases = markCreases(mesh, topo, options.creaseAngleDegrees, options.normals);
     Result<CornerNormals> normals = foldFreeCornerNormals(mesh, topo, creases, options);
     if (!normals) return normals.error();
 

@@ -81,7 +81,7 @@ Result<LocalPlan> planLocal(const TriangleMesh& mesh, const MeshTopology& topo, 
     plan.canonical = layout.canonical;
 
     // ---- creases, normals at rest, tilts, kinks ----
-    const std::vector<uint8_t> creases = markCreaseEdges(mesh, topo, options.creaseAngleDegrees);
+    const std::vector<uint8_t> creases = markCreases(mesh, topo, options.creaseAngleDegrees, options.normals);
     plan.twin = topo.twin;
     plan.crease = creases;
     Result<std::vector<glm::dvec3>> restNormals = computeCornerNormals(mesh, topo, options.normals, creases);

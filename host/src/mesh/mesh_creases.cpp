@@ -54,6 +54,25 @@ void markFileNormalCreases(const TriangleMesh& mesh, const MeshTopology& topo, s
     }
 }
 
+void markSmoothingGroupCreases(const TriangleMesh& mesh, const MeshTopology& topo, std::vector<uint8_t>& creases) {
+    if (creases.empty()) creases.assign(topo.twin.size(), 0);
+    if (mesh.smoothingGroups.size() != mesh.triangles.size()) return;
+    for (uint32_t h = 0; h < topo.twin.size(); ++h) {
+        const uint32_t g = topo.twin[h];
+        if (g != kNoHalfedge && mesh.smoothingGroups[h / 3] != mesh.smoothingGroups[g / 3]) creases[h] = 1;
+    }
+}
+
+std::vector<uint8_t> markCreases(const TriangleMesh& mesh, const MeshTopology& topo, double creaseAngleDegrees,
+                                 NormalMode mode) {
+    std::vector<uint8_t> creases = markCreaseEdges(mesh, topo, creaseAngleDegrees);
+    if (mode != NormalMode::File && mode != NormalMode::Auto) return creases;
+    if (mesh.cornerNormals.size() == 3 * mesh.triangles.size() && !mesh.triangles.empty())
+        markFileNormalCreases(mesh, topo, creases);
+    markSmoothingGroupCreases(mesh, topo, creases);
+    return creases;
+}
+
 std::vector<uint32_t> computeCornerSectors(const TriangleMesh& mesh, const MeshTopology& topo,
                                            const std::vector<uint8_t>& creases, uint32_t* sectorCount) {
     assert(creases.empty() || creases.size() == topo.twin.size());

@@ -1,6 +1,7 @@
 // Internal: line splitting, tokens, numbers and error locations shared by the mesh readers.
 #pragma once
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -8,7 +9,9 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "mesh_polygon.h"
 #include "quintess/mesh.h"
 
 namespace quintess::mesh {
@@ -112,14 +115,25 @@ inline std::optional<std::string> checkCoordinate(double x, const char* what) {
     return std::nullopt;
 }
 
-/// Checks a file normal and normalizes it.
-inline std::optional<std::string> checkNormal(glm::dvec3& n) {
+/// Checks a file normal and normalizes it. A lenient read (`keepBad`) keeps a zero-length or
+/// non-finite normal as read, for repairMesh to replace.
+inline std::optional<std::string> checkNormal(glm::dvec3& n, bool keepBad = false) {
+    if (keepBad) {
+        const double len = glm::length(n);
+        if (std::isfinite(len) && len > 1e-30) n /= len;
+        return std::nullopt;
+    }
     for (int k = 0; k < 3; ++k)
         if (auto e = checkCoordinate(n[k], "normal component")) return e;
     const double len = glm::length(n);
     if (!(len > 1e-30)) return std::string("zero-length normal");
     n /= len;
     return std::nullopt;
+}
+
+/// Adds a warning line when the caller asked for them.
+inline void warn(const MeshReadOptions& options, std::string line) {
+    if (options.warnings) options.warnings->push_back(std::move(line));
 }
 
 /// "name:12: what"
@@ -149,13 +163,30 @@ inline void reserveTriangles(TriangleMesh& mesh, size_t count, bool withNormals)
     if (withNormals) mesh.cornerNormals.reserve(mesh.cornerNormals.size() + 3 * count);
 }
 
-/// Appends polygon `corners` (already validated indices) as a fan from its first vertex.
-inline void appendPolygon(TriangleMesh& mesh, const uint32_t* corners, size_t n, uint32_t face, uint32_t line) {
-    for (size_t k = 1; k + 1 < n; ++k) {
-        mesh.triangles.push_back({corners[0], corners[k], corners[k + 1]});
+/// Appends polygon `corners` (already validated indices) as the triangles of triangulatePolygon
+/// (a fan from its first vertex; ear clipping for a concave polygon in a lenient read, with a
+/// warning naming `where`, e.g. "name:12: "). `local` receives the local corner triples.
+inline void appendPolygon(TriangleMesh& mesh, const uint32_t* corners, size_t n, uint32_t face, uint32_t line,
+                          const MeshReadOptions& options, const std::string& where,
+                          std::vector<std::array<uint32_t, 3>>& local) {
+    if (triangulatePolygon(mesh.positions, corners, n, !options.strict, local))
+        warn(options, where + "concave face of " + std::to_string(n) +
+                          " vertices triangulated by ear clipping (a fan from its first vertex would fold over)");
+    for (const auto& tri : local) {
+        mesh.triangles.push_back({corners[tri[0]], corners[tri[1]], corners[tri[2]]});
         mesh.sourceFace.push_back(face);
         mesh.sourceLine.push_back(line);
     }
+}
+
+/// What a face of fewer than 3 vertices is: an error, or skipped with a warning (a lenient read).
+/// `where` prefixes the message ("name:12: "). Returns the error, or nullopt when the face is
+/// to be skipped.
+inline std::optional<Error> shortFace(const MeshReadOptions& options, const std::string& where, int64_t corners) {
+    const std::string what = "face has " + std::to_string(corners) + " vertices (at least 3 needed)";
+    if (options.strict) return Error{where + what};
+    warn(options, where + what + ": skipped (" + (corners == 2 ? "a line" : corners == 1 ? "a point" : "no geometry") + ")");
+    return std::nullopt;
 }
 
 } // namespace quintess::mesh

@@ -19,7 +19,7 @@ constexpr uint32_t kNone = UINT32_MAX;
 // Statements that carry nothing a triangle mesh needs.
 bool isIgnoredStatement(std::string_view k) {
     static constexpr std::string_view kIgnored[] = {
-        "vt", "vp", "o", "g", "s", "usemtl", "mtllib", "l", "p", "cstype", "deg", "bmat", "step",
+        "vt", "vp", "o", "g", "usemtl", "mtllib", "l", "p", "cstype", "deg", "bmat", "step",
         "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "con", "mg", "bevel",
         "c_interp", "d_interp", "lod", "maplib", "usemap", "shadow_obj", "trace_obj", "ctech", "stech",
         "call", "csh"};
@@ -32,6 +32,8 @@ struct Face {
     uint32_t firstCorner;
     uint32_t cornerCount;
     uint32_t line;
+    uint32_t index;  // in file order, counting skipped faces
+    uint32_t group;  // smoothing group
 };
 
 // Resolves one index of a face corner: 1-based or negative relative to `count` elements so far.
@@ -57,6 +59,9 @@ struct Statements {
     std::vector<glm::dvec3> positions, normals;
     std::vector<Face> faces;
     std::vector<uint32_t> cornerVertex, cornerNormal;  // cornerNormal: kNone when absent
+    uint32_t fileFaces = 0;
+    uint32_t group = 0;       // the current smoothing group (`s off` = 0)
+    bool hasGroups = false;   // the file has an `s` statement
 };
 
 // Reserves for the lines starting with "v " and "f ": counting them first avoids the copies of
@@ -77,7 +82,7 @@ void reserveStatements(std::string_view bytes, Statements& st) {
 
 // "v x y z [w]" or "vn x y z" (after the keyword).
 std::optional<Error> parseVertex(std::string_view rest, std::string_view keyword, const std::string& name,
-                                 uint32_t line, Statements& st) {
+                                 uint32_t line, const MeshReadOptions& options, Statements& st) {
     const bool isNormal = keyword == "vn";
     double xyz[3];
     std::string_view tok;
@@ -86,6 +91,7 @@ std::optional<Error> parseVertex(std::string_view rest, std::string_view keyword
             return lineError(name, line, std::string(isNormal ? "normal" : "vertex") + " needs 3 coordinates, found " +
                                              std::to_string(k));
         if (auto e = parseDouble(tok, xyz[k])) return lineError(name, line, *e);
+        if (isNormal && !options.strict) continue;  // checkNormal keeps a bad normal for repairMesh
         if (auto e = checkCoordinate(xyz[k], isNormal ? "normal component" : "coordinate"))
             return lineError(name, line, *e);
     }
@@ -97,7 +103,7 @@ std::optional<Error> parseVertex(std::string_view rest, std::string_view keyword
     }
     if (isNormal) {
         glm::dvec3 n(xyz[0], xyz[1], xyz[2]);
-        if (auto e = checkNormal(n)) return lineError(name, line, *e);
+        if (auto e = checkNormal(n, !options.strict)) return lineError(name, line, *e);
         st.normals.push_back(n);
     } else {
         if (st.positions.size() >= UINT32_MAX - 1) return lineError(name, line, "too many vertices");
@@ -141,17 +147,37 @@ std::optional<Error> parseCorner(std::string_view corner, const std::string& nam
 }
 
 // "f c1 c2 c3 ..." (after the keyword).
-std::optional<Error> parseFace(std::string_view rest, const std::string& name, uint32_t line, Statements& st) {
-    Face face{uint32_t(st.cornerVertex.size()), 0, line};
+std::optional<Error> parseFace(std::string_view rest, const std::string& name, uint32_t line,
+                               const MeshReadOptions& options, Statements& st) {
+    Face face{uint32_t(st.cornerVertex.size()), 0, line, st.fileFaces, st.group};
     std::string_view corner;
     while (nextToken(rest, corner)) {
         if (auto e = parseCorner(corner, name, line, st)) return e;
         ++face.cornerCount;
     }
-    if (face.cornerCount < 3)
-        return lineError(name, line, "face has " + std::to_string(face.cornerCount) + " vertices (at least 3 needed)");
-    if (st.faces.size() >= UINT32_MAX - 1) return lineError(name, line, "too many faces");
+    if (st.fileFaces >= UINT32_MAX - 1) return lineError(name, line, "too many faces");
+    ++st.fileFaces;
+    if (face.cornerCount < 3) {
+        if (auto e = shortFace(options, name + ":" + std::to_string(line) + ": ", face.cornerCount)) return e;
+        st.cornerVertex.resize(face.firstCorner);
+        st.cornerNormal.resize(face.firstCorner);
+        return std::nullopt;
+    }
     st.faces.push_back(face);
+    return std::nullopt;
+}
+
+// "s N" or "s off" (after the keyword): the smoothing group of the faces that follow.
+std::optional<Error> parseSmoothingGroup(std::string_view rest, const std::string& name, uint32_t line, Statements& st) {
+    std::string_view token;
+    if (!nextToken(rest, token)) return lineError(name, line, "smoothing group statement without a group ('s N' or 's off')");
+    int64_t group = 0;
+    if (token != "off") {
+        if (parseInt(token, group) || group < 0 || group > int64_t(UINT32_MAX))
+            return lineError(name, line, "smoothing group: expected a non-negative integer or 'off', found " + quoted(token));
+    }
+    st.group = uint32_t(group);
+    st.hasGroups = true;
     return std::nullopt;
 }
 
@@ -180,7 +206,7 @@ Result<bool> checkCorners(const Statements& st, const std::string& name) {
 
 } // namespace
 
-Result<TriangleMesh> parseObj(std::string_view bytes, const std::string& name) {
+Result<TriangleMesh> parseObj(std::string_view bytes, const std::string& name, const MeshReadOptions& options) {
     if (bytes.empty()) return Error{name + ": empty file"};
     if (uint32_t nul = lineOfFirstNul(bytes)) return lineError(name, nul, "binary data (a NUL byte) in a text OBJ file");
 
@@ -194,13 +220,17 @@ Result<TriangleMesh> parseObj(std::string_view bytes, const std::string& name) {
         std::string_view keyword;
         if (!nextToken(rest, keyword)) continue;
         if (keyword == "v" || keyword == "vn") {
-            if (auto e = parseVertex(rest, keyword, name, line, st)) return *e;
+            if (auto e = parseVertex(rest, keyword, name, line, options, st)) return *e;
         } else if (keyword == "f" || keyword == "fo") {
-            if (auto e = parseFace(rest, name, line, st)) return *e;
+            if (auto e = parseFace(rest, name, line, options, st)) return *e;
+        } else if (keyword == "s") {
+            if (auto e = parseSmoothingGroup(rest, name, line, st)) return *e;
         } else if (!isIgnoredStatement(keyword)) {
             return lineError(name, line, "unknown OBJ statement " + quoted(keyword));
         }
     }
+    if (st.faces.empty() && st.fileFaces > 0)
+        return Error{name + ": no triangles (its " + std::to_string(st.fileFaces) + " faces have fewer than 3 vertices)"};
     if (st.faces.empty()) return Error{name + ": no faces (the file has " + std::to_string(st.positions.size()) + " vertices and no 'f' lines)"};
     Result<bool> useNormals = checkCorners(st, name);
     if (!useNormals) return useNormals.error();
@@ -211,16 +241,16 @@ Result<TriangleMesh> parseObj(std::string_view bytes, const std::string& name) {
     size_t triangleCount = 0;
     for (const Face& f : st.faces) triangleCount += f.cornerCount - 2;
     reserveTriangles(mesh, triangleCount, *useNormals);
-    for (uint32_t fi = 0; fi < st.faces.size(); ++fi) {
-        const Face& f = st.faces[fi];
-        appendPolygon(mesh, &st.cornerVertex[f.firstCorner], f.cornerCount, fi, f.line);
+    if (st.hasGroups) mesh.smoothingGroups.reserve(triangleCount);
+    std::vector<std::array<uint32_t, 3>> local;
+    for (const Face& f : st.faces) {
+        appendPolygon(mesh, &st.cornerVertex[f.firstCorner], f.cornerCount, f.index, f.line, options,
+                      name + ":" + std::to_string(f.line) + ": ", local);
+        if (st.hasGroups) mesh.smoothingGroups.insert(mesh.smoothingGroups.end(), local.size(), f.group);
         if (*useNormals) {
             const uint32_t* n = &st.cornerNormal[f.firstCorner];
-            for (uint32_t k = 1; k + 1 < f.cornerCount; ++k) {
-                mesh.cornerNormals.push_back(st.normals[n[0]]);
-                mesh.cornerNormals.push_back(st.normals[n[k]]);
-                mesh.cornerNormals.push_back(st.normals[n[k + 1]]);
-            }
+            for (const auto& tri : local)
+                for (uint32_t k : tri) mesh.cornerNormals.push_back(st.normals[n[k]]);
         }
     }
     return mesh;

@@ -30,7 +30,7 @@ bool nextContentLine(LineReader& reader, std::string_view& content) {
 
 } // namespace
 
-Result<TriangleMesh> parseOff(std::string_view bytes, const std::string& name) {
+Result<TriangleMesh> parseOff(std::string_view bytes, const std::string& name, const MeshReadOptions& options) {
     if (bytes.empty()) return Error{name + ": empty file"};
     if (uint32_t nul = lineOfFirstNul(bytes)) return lineError(name, nul, "binary data (a NUL byte) in a text OFF file (binary OFF is not supported)");
 
@@ -82,17 +82,19 @@ Result<TriangleMesh> parseOff(std::string_view bytes, const std::string& name) {
                 return lineError(name, line, std::string("vertex ") + std::to_string(v) + " needs " + (hasNormals ? "6" : "3") +
                                                  " numbers (x y z" + (hasNormals ? " nx ny nz" : "") + "), found " + std::to_string(k));
             if (auto e = parseDouble(token, x[k])) return lineError(name, line, *e);
+            if (k >= 3 && !options.strict) continue;  // checkNormal keeps a bad normal for repairMesh
             if (auto e = checkCoordinate(x[k], k < 3 ? "coordinate" : "normal component")) return lineError(name, line, *e);
         }
         mesh.positions.push_back({x[0], x[1], x[2]});
         if (hasNormals) {
             glm::dvec3 n(x[3], x[4], x[5]);
-            if (auto e = checkNormal(n)) return lineError(name, line, *e);
+            if (auto e = checkNormal(n, !options.strict)) return lineError(name, line, *e);
             vertexNormals.push_back(n);
         }
     }
     reserveTriangles(mesh, faceCount, hasNormals);  // exact for triangle meshes; bounded by the file size
     std::vector<uint32_t> corners;
+    std::vector<std::array<uint32_t, 3>> local;
     for (uint64_t f = 0; f < faceCount; ++f) {
         if (!nextContentLine(reader, rest))
             return lineError(name, reader.lineNumber(), "file ends after " + std::to_string(f) + " of " +
@@ -101,7 +103,10 @@ Result<TriangleMesh> parseOff(std::string_view bytes, const std::string& name) {
         int64_t n = 0;
         nextToken(rest, token);
         if (auto e = parseInt(token, n)) return lineError(name, line, "face vertex count: " + *e);
-        if (n < 3) return lineError(name, line, "face has " + std::to_string(n) + " vertices (at least 3 needed)");
+        if (n < 3) {
+            if (auto e = shortFace(options, name + ":" + std::to_string(line) + ": ", n)) return *e;
+            continue;
+        }
         if (uint64_t(n) > rest.size() / 2 + 1)
             return lineError(name, line, "face declares " + std::to_string(n) + " vertices but its line is too short for them");
         corners.clear();
@@ -117,7 +122,8 @@ Result<TriangleMesh> parseOff(std::string_view bytes, const std::string& name) {
         }
         // Anything after the indices is a colour: ignored.
         const size_t first = mesh.triangles.size();
-        appendPolygon(mesh, corners.data(), corners.size(), uint32_t(f), line);
+        appendPolygon(mesh, corners.data(), corners.size(), uint32_t(f), line, options,
+                      name + ":" + std::to_string(line) + ": ", local);
         if (hasNormals)
             for (size_t t = first; t < mesh.triangles.size(); ++t)
                 for (uint32_t v : mesh.triangles[t]) mesh.cornerNormals.push_back(vertexNormals[v]);

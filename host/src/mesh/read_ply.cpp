@@ -162,7 +162,7 @@ Result<Property> parseProperty(std::string_view rest, const std::string& name, u
     return p;
 }
 
-Result<Header> parseHeader(std::string_view bytes, const std::string& name) {
+Result<Header> parseHeader(std::string_view bytes, const std::string& name, const MeshReadOptions& options) {
     LineReader header(bytes);
     std::string_view raw, token;
     if (!header.next(raw) || raw != "ply") return lineError(name, 1, "not a PLY file (the first line is not 'ply')");
@@ -203,8 +203,12 @@ Result<Header> parseHeader(std::string_view bytes, const std::string& name) {
             Result<Property> p = parseProperty(rest, name, line);
             if (!p) return p.error();
             h.elements.back().properties.push_back(std::move(*p));
-        } else {
+        } else if (options.strict) {
             return lineError(name, line, "unknown PLY header keyword " + quoted(token));
+        } else {
+            // Blender 2.4x wrote a "Created by ..." line without `comment`
+            warn(options, name + ":" + std::to_string(line) + ": header line " + quoted(raw) +
+                              " skipped (" + quoted(token) + " is no PLY keyword)");
         }
     }
     if (!ended) return Error{name + ": PLY header has no 'end_header' line (truncated?)"};
@@ -282,7 +286,7 @@ Result<Layout> locateMesh(const Header& h, uint64_t bodyBytes, const std::string
 // index is known to be in range).
 struct Body {
     std::vector<glm::dvec3> positions, vertexNormals;
-    struct Face { uint32_t first, count, line; size_t offset; };
+    struct Face { uint32_t first, count, line; size_t offset; uint32_t index; };
     std::vector<Face> faces;
     std::vector<uint32_t> corners;
 };
@@ -320,7 +324,8 @@ std::optional<Error> readInstance(ValueReader& in, const Element& e, bool isVert
 
 // Reads every element; keeps the vertices and faces. A face index is checked here when the
 // vertex element came first, else after the body (the range is known only then).
-Result<Body> readBody(std::string_view bytes, const Header& h, const Layout& l, const std::string& name) {
+Result<Body> readBody(std::string_view bytes, const Header& h, const Layout& l, const std::string& name,
+                      const MeshReadOptions& options) {
     const uint64_t vertexCount = h.elements[l.vertexElement].count;
     const bool hasNormals = l.hasNormals();
     Body body;
@@ -346,16 +351,21 @@ Result<Body> readBody(std::string_view bytes, const Header& h, const Layout& l, 
                 body.positions.push_back({xyz[0], xyz[1], xyz[2]});
                 if (hasNormals) {
                     glm::dvec3 n(nxyz[0], nxyz[1], nxyz[2]);
-                    if (auto err = checkNormal(n)) return in.here("vertex " + std::to_string(i) + ": " + *err);
+                    if (auto err = checkNormal(n, !options.strict)) return in.here("vertex " + std::to_string(i) + ": " + *err);
                     body.vertexNormals.push_back(n);
                 }
             } else if (isFace) {
-                if (faceIndices.size() < 3)
-                    return in.here("face " + std::to_string(i) + " has " + std::to_string(faceIndices.size()) +
-                                   " vertices (at least 3 needed)");
+                if (faceIndices.size() < 3) {
+                    if (options.strict)
+                        return in.here("face " + std::to_string(i) + " has " + std::to_string(faceIndices.size()) +
+                                       " vertices (at least 3 needed)");
+                    const Error where = in.here("face " + std::to_string(i) + ": ");
+                    (void)shortFace(options, where.message, int64_t(faceIndices.size()));
+                    continue;
+                }
                 if (body.faces.size() >= UINT32_MAX - 1) return in.here("too many faces");
                 body.faces.push_back({uint32_t(body.corners.size()), uint32_t(faceIndices.size()),
-                                      h.binary ? 0u : in.lineNumber(), in.instanceOffset()});
+                                      h.binary ? 0u : in.lineNumber(), in.instanceOffset(), uint32_t(i)});
                 for (int64_t v : faceIndices) {
                     if (v < 0 || uint64_t(v) >= vertexCount) {
                         // Range is known only once the vertex element is read; it may come later.
@@ -374,14 +384,15 @@ Result<Body> readBody(std::string_view bytes, const Header& h, const Layout& l, 
 
 } // namespace
 
-Result<TriangleMesh> parsePly(std::string_view bytes, const std::string& name) {
+Result<TriangleMesh> parsePly(std::string_view bytes, const std::string& name, const MeshReadOptions& options) {
     if (bytes.empty()) return Error{name + ": empty file"};
-    Result<Header> header = parseHeader(bytes, name);
+    Result<Header> header = parseHeader(bytes, name, options);
     if (!header) return header.error();
     Result<Layout> layout = locateMesh(*header, bytes.size() - header->bodyStart, name);
     if (!layout) return layout.error();
-    Result<Body> body = readBody(bytes, *header, *layout, name);
+    Result<Body> body = readBody(bytes, *header, *layout, name, options);
     if (!body) return body.error();
+    if (body->faces.empty()) return Error{name + ": PLY file has no faces of 3 or more vertices"};
 
     const uint64_t vertexCount = header->elements[layout->vertexElement].count;
     const bool hasNormals = layout->hasNormals();
@@ -389,17 +400,20 @@ Result<TriangleMesh> parsePly(std::string_view bytes, const std::string& name) {
     mesh.sourceName = name;
     mesh.positions = std::move(body->positions);
     reserveTriangles(mesh, body->corners.size() - 2 * body->faces.size(), hasNormals);
+    std::vector<std::array<uint32_t, 3>> local;
     for (uint32_t f = 0; f < body->faces.size(); ++f) {
         const Body::Face& face = body->faces[f];
         const uint32_t* corners = &body->corners[face.first];
         for (uint32_t k = 0; k < face.count; ++k)
             if (corners[k] >= vertexCount) {
-                const std::string what = "face " + std::to_string(f) + ": vertex index " + std::to_string(corners[k]) +
+                const std::string what = "face " + std::to_string(face.index) + ": vertex index " + std::to_string(corners[k]) +
                                          " out of range (the file has " + std::to_string(vertexCount) + " vertices)";
                 return header->binary ? byteError(name, face.offset, what) : lineError(name, face.line, what);
             }
         const size_t first = mesh.triangles.size();
-        appendPolygon(mesh, corners, face.count, f, face.line);
+        const std::string where = header->binary ? name + ": face " + std::to_string(face.index) + ": "
+                                                 : name + ":" + std::to_string(face.line) + ": ";
+        appendPolygon(mesh, corners, face.count, face.index, face.line, options, where, local);
         if (hasNormals)
             for (size_t t = first; t < mesh.triangles.size(); ++t)
                 for (uint32_t v : mesh.triangles[t]) mesh.cornerNormals.push_back(body->vertexNormals[v]);

@@ -9,5 +9,10 @@ set(AREA_SOURCES
   read_obj.cpp
   read_off.cpp
   read_ply.cpp
+  mesh_polygon.cpp
+  read_stl.cpp
+  read_gltf.cpp
+  gltf_accessor.cpp
+  mesh_weld.cpp
   mesh_unfold.cpp)
-set(AREA_DEPS qt_io quintess_opensubdiv)
+set(AREA_DEPS qt_io quintess_opensubdiv TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
