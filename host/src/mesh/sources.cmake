@@ -14,5 +14,9 @@ set(AREA_SOURCES
   read_gltf.cpp
   gltf_accessor.cpp
   mesh_weld.cpp
-  mesh_unfold.cpp)
+  mesh_unfold.cpp
+  mesh_repair.cpp
+  mesh_repair_topology.cpp
+  mesh_repair_collapse.cpp
+  mesh_repair_normals.cpp)
 set(AREA_DEPS qt_io quintess_opensubdiv TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
