@@ -10,7 +10,8 @@ add_executable(quintess_cli
   quintess/cmd_check.cpp
   quintess/cmd_tessellate.cpp
   quintess/cmd_diff.cpp
-  quintess/cmd_render.cpp)
+  quintess/cmd_render.cpp
+  quintess/mesh_input.cpp)
 set_target_properties(quintess_cli PROPERTIES OUTPUT_NAME quintess)
 target_compile_definitions(quintess_cli PRIVATE QUINTESS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(quintess_cli PRIVATE quintess nlohmann_json::nlohmann_json quintess_build_flags)

@@ -23,11 +23,7 @@ namespace {
 
 std::string data(const std::string& name) { return std::string(QUINTESS_TEST_DATA_DIR) + "/" + name; }
 
-fs::path tmpFile(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("qt_cli_g1_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d / name;
-}
+fs::path tmpFile(const std::string& name) { return tempPath("cli_g1", name); }
 
 nlohmann::json checkJson(const fs::path& patches) {
     const CliResult c = runQuintess("check '" + patches.string() + "' --json");
@@ -162,7 +158,7 @@ TEST(G1Cli, FoldingFileNormalsAreRejectedAndEstimatedOnesTilted) {
     const std::string mesh = data("g1/folded_normals.obj");
     const fs::path out = tmpFile("folded.qtp");
     fs::remove(out);
-    const CliResult file = runQuintess("g1 '" + mesh + "' -o '" + out.string() + "'");
+    const CliResult file = runQuintess("g1 '" + mesh + "' -o '" + out.string() + "' --strict");
     EXPECT_EQ(file.exitCode, 2);
     EXPECT_NE(file.err.find("folded_normals.obj: G1 construction: the file normal of vertex 17: the normal of "
                             "triangle 31 (face 31, line 134) is 89.2 deg from the vertex normal"),
@@ -173,13 +169,29 @@ TEST(G1Cli, FoldingFileNormalsAreRejectedAndEstimatedOnesTilted) {
     EXPECT_NE(angle.out.find(", 2 vertex normals tilted so that no triangle faces away from them"), std::string::npos)
         << angle.out;
     expectExactG1(checkJson(out));
+    // without --strict the file normals are repaired: tilted the same way, with a warning
+    const CliResult repaired = runQuintess("g1 '" + mesh + "' -o '" + out.string() + "'");
+    ASSERT_EQ(repaired.exitCode, 0) << repaired.err;
+    EXPECT_NE(repaired.err.find("quintess g1: warning: " + mesh + ": vertex 17: file normal tilted by "), std::string::npos)
+        << repaired.err;
+    EXPECT_NE(repaired.out.find("\nrepaired: 2 folding normals tilted\n"), std::string::npos) << repaired.out;
+    expectExactG1(checkJson(out));
 }
 
 TEST(G1Cli, FoldedFansAreSpreadAndWarned) {
-    // CGAL's corner_poly.off: four vertices whose fans fold over themselves
+    // CGAL's corner_poly.off: four vertices whose fans fold over themselves, read as a fan from
+    // each polygon's first vertex (--strict: without it, its two concave hexagons are ear-clipped
+    // and no fan folds)
     const fs::path out = tmpFile("corner_poly.qtp");
     fs::remove(out);
-    const CliResult r = runQuintess("g1 '" + data("meshes/cgal_corner_poly.off") + "' -o '" + out.string() + "'");
+    const CliResult clipped = runQuintess("g1 '" + data("meshes/cgal_corner_poly.off") + "' -o '" + out.string() + "'");
+    ASSERT_EQ(clipped.exitCode, 0) << clipped.err;
+    EXPECT_EQ(clipped.out.find("spread out"), std::string::npos) << clipped.out;
+    EXPECT_NE(clipped.err.find("cgal_corner_poly.off:17: concave face of 6 vertices triangulated by ear clipping"),
+              std::string::npos) << clipped.err;
+    expectExactG1(checkJson(out));
+    const CliResult r =
+        runQuintess("g1 '" + data("meshes/cgal_corner_poly.off") + "' -o '" + out.string() + "' --strict");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find(", 4 vertex fans with tangents spread out"), std::string::npos) << r.out;
     EXPECT_NE(r.err.find("quintess g1: warning: 4 vertices (the first: vertex 8) have fans folded over themselves"),

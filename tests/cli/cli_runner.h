@@ -23,6 +23,13 @@ inline std::string readTextFile(const std::string& path) {
     return ss.str();
 }
 
+/// A path in a private temporary directory of this test program ("qt_<tag>_<pid>"), created.
+inline std::filesystem::path tempPath(const std::string& tag, const std::string& name) {
+    const std::filesystem::path d = std::filesystem::temp_directory_path() / ("qt_" + tag + "_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d / name;
+}
+
 /// `args` is appended to the binary path verbatim (quote paths with spaces yourself).
 inline CliResult runQuintess(const std::string& args) {
     namespace fs = std::filesystem;

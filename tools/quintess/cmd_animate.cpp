@@ -1,10 +1,12 @@
 // quintess animate REST POSE... -o PATTERN [--construction local|global] [--device cpu|vulkan]
-//                  [--normals MODE] [--crease-angle DEG] [--tangent-lengths MODE]
+//                  [--normals MODE] [--crease-angle DEG] [--tangent-lengths MODE] [--strict] [--weld EPS]
 //   plans the construction once from REST (quintess/pose_plan.h) and writes one patch file per
 //   POSE to PATTERN (a printf pattern with one integer conversion, numbered from 0 in argument
 //   order), printing one line per pose with its update time. A pose that fails (unreadable,
 //   other vertex count or triangles, non-finite positions) is reported and not written; the
-//   others are, and the exit status is then 2.
+//   others are, and the exit status is then 2. Unless --strict, REST is repaired (quintess/mesh_repair.h)
+//   and every pose gets the same repair (applyRepair: poses have REST's vertices and triangles as
+//   read, before the repair).
 #include <cctype>
 #include <chrono>
 #include <cstdio>
@@ -55,6 +57,7 @@ void addAnimateCommand(CLI::App& app, int& exitCode) {
         double creaseAngle = -1.0;
     };
     auto args = std::make_shared<Args>();
+    auto input = std::make_shared<MeshInputArgs>();
     CLI::App* cmd = app.add_subcommand(
         "animate", "Plan G1 patches once from a rest mesh and pose them for every pose mesh");
     cmd->add_option("REST", args->rest, "Rest mesh (OBJ, OFF, PLY): every decision is taken here")->required();
@@ -71,7 +74,8 @@ void addAnimateCommand(CLI::App& app, int& exitCode) {
     cmd->add_option("--crease-angle", args->creaseAngle,
                     "Dihedral angle (degrees, at the rest pose) above which an edge is a C0 crease; default: none");
     cmd->add_option("--tangent-lengths", args->tangentLengths, "Tangent point lengths (as quintess g1): auto, arc, fitted");
-    cmd->callback([args, &exitCode] {
+    addMeshInputOptions(cmd, *input);
+    cmd->callback([args, input, &exitCode] {
         G1Options options;
         Result<NormalMode> normals = parseNormalMode(args->normals);
         if (!normals) { exitCode = fail("animate", normals.error().message); return; }
@@ -88,7 +92,9 @@ void addAnimateCommand(CLI::App& app, int& exitCode) {
             return;
         }
 
-        Result<TriangleMesh> rest = readMesh(args->rest);
+        MeshInputReport restReport;
+        Result<TriangleMesh> rest = loadMesh(args->rest, meshInputOptions(*input, options.normals), &restReport);
+        printMeshWarnings("animate", restReport);
         if (!rest) { exitCode = fail("animate", rest.error().message); return; }
         const auto planStart = std::chrono::steady_clock::now();
         Result<PosePlan> plan = PosePlan::create(*rest, options);
@@ -96,11 +102,14 @@ void addAnimateCommand(CLI::App& app, int& exitCode) {
         const double planMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - planStart).count();
         std::printf("planned %s construction of %u triangles from %s in %.1f ms\n", args->construction.c_str(),
                     plan->triangleCount(), args->rest.c_str(), planMs);
+        if (const std::string repaired = repairSummary(restReport.repair); !repaired.empty())
+            std::printf("%s (the same for every pose)\n", repaired.c_str());
         PatchTable table = plan->restTable();
         bool failed = false;
         for (uint32_t i = 0; i < args->poses.size(); ++i) {
             const std::string& path = args->poses[i];
-            Result<TriangleMesh> pose = readMesh(path);
+            Result<TriangleMesh> pose = readMesh(path, MeshReadOptions{input->strict, nullptr});
+            if (pose && !input->strict) pose = applyRepair(restReport.repair, *rest, *pose);
             Status ok = pose ? plan->matches(*pose) : Status(pose.error());
             PoseReport report;
             double us = 0.0;

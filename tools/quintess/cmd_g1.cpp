@@ -1,8 +1,9 @@
 // quintess g1 MESH -o PATCHES [--normals auto|file|angle|area|loop|sphere] [--crease-angle DEG]
 //                             [--x-tolerance RAD] [--tangent-lengths auto|arc|fitted]
-//                             [--part-faces N] [--threads N]
+//                             [--part-faces N] [--threads N] [--strict] [--weld EPS]
 //   builds G1 quintic triangle patches (host/include/quintess/g1_quintic.h); patch p is the
-//   p-th triangle after triangulation of MESH.
+//   p-th triangle after triangulation of MESH and its repair (quintess/mesh_repair.h; none with
+//   --strict), whose summary is a second line of output.
 // quintess check PATCHES [--json] for QuinticTriangle tables: checkG1Patches below. The JSON keys
 // are an interchange contract: g1_max_angle_rad, c0_max_gap, interp_max_error,
 // normal_max_angle_rad, g1_residual, x_vertices, max_excursion (the keys), then
@@ -35,8 +36,9 @@ void addG1Command(CLI::App& app, int& exitCode) {
         int threads = 0;
     };
     auto args = std::make_shared<Args>();
+    auto input = std::make_shared<MeshInputArgs>();
     CLI::App* cmd = app.add_subcommand("g1", "Build G1 quintic triangle patches from a triangle mesh");
-    cmd->add_option("MESH", args->mesh, "Mesh file (OBJ, OFF, PLY)")->required();
+    cmd->add_option("MESH", args->mesh, "Mesh file (OBJ, OFF, PLY, STL, glTF 2.0 .gltf/.glb)")->required();
     cmd->add_option("-o,--output", args->output, "Patch file to write")->required();
     cmd->add_option("--construction", args->construction,
                     "global (quintic triangles, one constrained solve for the whole mesh; default) or "
@@ -60,15 +62,19 @@ void addG1Command(CLI::App& app, int& exitCode) {
         ->check(CLI::Range(0u, 1u << 30));
     cmd->add_option("--threads", args->threads, "Threads solving the parts (0: all cores); default 0")
         ->check(CLI::Range(0, 1024));
-    cmd->callback([args, &exitCode] {
+    addMeshInputOptions(cmd, *input);
+    cmd->callback([args, input, &exitCode] {
         Result<NormalMode> normals = parseOption(parseNormalMode, "--normals", args->normals);
         if (!normals) { exitCode = fail("g1", normals.error().message); return; }
         Result<TangentLengths> lengths = parseOption(parseTangentLengths, "--tangent-lengths", args->tangentLengths);
         if (!lengths) { exitCode = fail("g1", lengths.error().message); return; }
         Result<G1Construction> construction = parseOption(parseG1Construction, "--construction", args->construction);
         if (!construction) { exitCode = fail("g1", construction.error().message); return; }
-        Result<TriangleMesh> mesh = readMesh(args->mesh);
+        MeshInputReport inputReport;
+        Result<TriangleMesh> mesh = loadMesh(args->mesh, meshInputOptions(*input, *normals), &inputReport);
+        printMeshWarnings("g1", inputReport);
         if (!mesh) { exitCode = fail("g1", mesh.error().message); return; }
+        const std::string repaired = repairSummary(inputReport.repair);
         G1Options options;
         options.construction = *construction;
         options.normals = *normals;
@@ -86,6 +92,7 @@ void addG1Command(CLI::App& app, int& exitCode) {
         G1BuildReport report;
         Result<PatchTable> table = buildG1Patches(*mesh, options, &report);
         if (options.progress) std::fprintf(stderr, "\r%40s\r", "");
+        if (!table && !repaired.empty()) std::fprintf(stderr, "quintess g1: %s\n", repaired.c_str());
         if (!table) { exitCode = fail("g1", table.error().message); return; }
         Status written = writePatchFile(*table, args->output);
         if (!written) { exitCode = fail("g1", written.error().message); return; }
@@ -110,6 +117,7 @@ void addG1Command(CLI::App& app, int& exitCode) {
                          "estimated normal, so the patches twist there (see quintess check)\n",
                          report.foldedVertices, report.firstFoldedVertex);
         std::printf("\n");
+        if (!repaired.empty()) std::printf("%s\n", repaired.c_str());
         // Far-flung control points are legal (the surface is still G1) but rarely what the user
         // wants; they come from needle and cap triangles and folds (docs/CONCEPTS.md)
         if (report.maxExcursion > kExcursionWarning) {

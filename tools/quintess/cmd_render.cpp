@@ -1,9 +1,10 @@
 // quintess render INPUT -o OUT.png [--size WxH] [--yaw DEG --pitch DEG --distance D --fov DEG]
 //   [--level N | --adaptive PIXELS] [--msaa N] [--background R,G,B] [--shading MODE]
 //   [--wireframe] [--control-net] [--mesh-edges] [--patches g1|pn|flat]
-//   [--curvature-range MIN,MAX] [--no-legend] [--validation]
+//   [--curvature-range MIN,MAX] [--no-legend] [--validation] [--strict] [--weld EPS]
 //
-// INPUT: a mesh (.obj/.off/.ply; patches built with default options: G1, or --patches pn / flat),
+// INPUT: a mesh (.obj/.off/.ply/.stl/.gltf/.glb, repaired unless --strict; patches built with
+// default options: G1, or --patches pn / flat),
 // a BB JSON grid (.json, as for `quintess bb`), or a patch file (anything else). Renders
 // offscreen with Vulkan (lavapipe needs no display) and writes the PNG atomically: on any error
 // no output file is left behind. Exit status 0 ok, 2 error.
@@ -28,6 +29,7 @@ struct RenderArgs {
     float level = 0.0f, adaptive = 8.0f;
     uint32_t msaa = 1;
     bool wireframe = false, controlNet = false, meshEdges = false, noLegend = false, validation = false;
+    MeshInputArgs meshInput;
 };
 
 Result<std::vector<double>> parseList(const std::string& text, size_t count, const std::string& what) {
@@ -68,7 +70,15 @@ Result<glm::vec3> parseBackground(const std::string& text) {
     return c;
 }
 
-Result<PatchTable> loadInput(const RenderArgs& a) { return loadPatches(a.input, a.patches); }
+// The input's patches; for a mesh, the reader's and the repair's warnings go to stderr and the
+// repair's summary to `repaired`.
+Result<PatchTable> loadInput(const RenderArgs& a, std::string& repaired) {
+    MeshInputReport report;
+    Result<PatchTable> table = loadPatches(a.input, a.patches, meshInputOptions(a.meshInput, NormalMode::Auto), &report);
+    printMeshWarnings("render", report);
+    repaired = repairSummary(report.repair);
+    return table;
+}
 
 int runRender(const RenderArgs& a, bool patchesGiven) {
     RenderOptions o;
@@ -105,11 +115,11 @@ int runRender(const RenderArgs& a, bool patchesGiven) {
     o.meshEdges = a.meshEdges;
     o.legend = !a.noLegend;
     if (fileExtension(a.output) != ".png") return fail("render", "-o '" + a.output + "': the output must be a .png file");
-    const std::string ext = fileExtension(a.input);
-    if (patchesGiven && ext != ".obj" && ext != ".off" && ext != ".ply")
-        return fail("render", "--patches applies to mesh inputs (.obj, .off, .ply) only");
+    if (patchesGiven && !isMeshPath(a.input))
+        return fail("render", "--patches applies to mesh inputs (.obj, .off, .ply, .stl, .gltf, .glb) only");
 
-    Result<PatchTable> table = loadInput(a);
+    std::string repaired;
+    Result<PatchTable> table = loadInput(a, repaired);
     if (!table) return fail("render", table.error().message);
     VulkanContextOptions co;
     co.validation = a.validation;
@@ -127,6 +137,7 @@ int runRender(const RenderArgs& a, bool patchesGiven) {
                 stats.device.c_str());
     if (o.shading == RenderShading::MeanCurvature || o.shading == RenderShading::GaussianCurvature)
         std::printf("curvature map range: %.6g .. %.6g\n", stats.mapMin, stats.mapMax);
+    if (!repaired.empty()) std::printf("%s\n", repaired.c_str());
     return 0;
 }
 
@@ -136,7 +147,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
     auto a = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand("render", "Render patches (or a mesh / BB grid built with default options) "
                                                  "offscreen to a PNG with Vulkan");
-    cmd->add_option("INPUT", a->input, "Mesh (.obj/.off/.ply), BB JSON grid (.json) or patch file")->required();
+    cmd->add_option("INPUT", a->input, "Mesh (.obj/.off/.ply/.stl/.gltf/.glb), BB JSON grid (.json) or patch file")->required();
     cmd->add_option("-o,--output", a->output, "PNG to write (atomically)")->required();
     cmd->add_option("--size", a->size, "Image size WxH")->capture_default_str();
     cmd->add_option("--yaw", a->yaw, "Camera yaw about +y in degrees")->capture_default_str();
@@ -165,6 +176,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
     cmd->add_option("--curvature-range", a->curvatureRange, "Curvature colour map MIN,MAX (default: automatic)");
     cmd->add_flag("--no-legend", a->noLegend, "No colour legend in curvature and g1-error modes");
     cmd->add_flag("--validation", a->validation, "Vulkan validation; any message is an error (also QUINTESS_VALIDATION=1)");
+    addMeshInputOptions(cmd, a->meshInput);
     cmd->callback([a, patches, &exitCode] { exitCode = runRender(*a, patches->count() > 0); });
 }
 

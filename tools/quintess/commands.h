@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "quintess/g1_quintic.h"
+#include "quintess/load_patches.h"
 #include "quintess/patch_table.h"
 
 namespace quintess::cli {
@@ -31,6 +32,17 @@ int checkG1Patches(const PatchTable& table, bool json, nlohmann::ordered_json& m
 /// `quintess animate --device vulkan`: the compute construction, read back (cmd_animate_vulkan.cpp).
 int animateOnVulkan(const std::string& rest, const std::vector<std::string>& poses, const std::string& pattern,
                     const G1Options& options);
+
+/// --strict and --weld (mesh_input.cpp), for the commands that build patches from a mesh.
+struct MeshInputArgs {
+    bool strict = false;
+    double weld = 0.0;
+};
+void addMeshInputOptions(CLI::App* cmd, MeshInputArgs& args);
+/// The library's options for a mesh input read with `args`, for patches using `normals`.
+MeshInputOptions meshInputOptions(const MeshInputArgs& args, NormalMode normals);
+/// The reader's and the repair's warnings, one "quintess <command>: warning: ..." line each.
+void printMeshWarnings(const std::string& command, const MeshInputReport& report);
 
 /// Prints "quintess <command>: <message>" to stderr and returns 2 (bad input / usage) .
 int fail(const std::string& command, const std::string& message);

@@ -8,14 +8,17 @@
 #include "quintess/bb_spline.h"
 #include "quintess/g1_quintic.h"
 #include "quintess/mesh.h"
+#include "quintess/mesh_repair.h"
 #include "quintess/mesh_topology.h"
 #include "quintess/pn_triangles.h"
 
 namespace quintess {
 namespace {
 
-Result<PatchTable> patchesFromMesh(const std::string& path, const std::string& kind) {
-    Result<TriangleMesh> mesh = readMesh(path);
+Result<PatchTable> patchesFromMesh(const std::string& path, const std::string& kind, const MeshInputOptions& options,
+                                   MeshInputReport* report) {
+    if (kind != "flat" && kind != "pn" && kind != "g1") return Error{"unknown mesh patch kind '" + kind + "' (g1, pn or flat)"};
+    Result<TriangleMesh> mesh = loadMesh(path, options, report);
     if (!mesh) return mesh.error();
     if (kind == "flat") return buildFlatPatches(*mesh);
     if (kind == "pn") {
@@ -25,7 +28,6 @@ Result<PatchTable> patchesFromMesh(const std::string& path, const std::string& k
         if (!normals) return normals.error();
         return buildPNTriangles(*mesh, *topo, *normals);
     }
-    if (kind != "g1") return Error{"unknown mesh patch kind '" + kind + "' (g1, pn or flat)"};
     return buildG1Patches(*mesh);
 }
 
@@ -51,11 +53,31 @@ std::string fileExtension(const std::string& path) {
 
 bool isMeshPath(const std::string& path) {
     const std::string ext = fileExtension(path);
-    return ext == ".obj" || ext == ".off" || ext == ".ply";
+    for (const char* mesh : {".obj", ".off", ".ply", ".stl", ".gltf", ".glb"})
+        if (ext == mesh) return true;
+    return false;
 }
 
-Result<PatchTable> loadPatches(const std::string& path, const std::string& meshPatches) {
-    if (isMeshPath(path)) return patchesFromMesh(path, meshPatches);
+Result<TriangleMesh> loadMesh(const std::string& path, const MeshInputOptions& options, MeshInputReport* report) {
+    MeshInputReport local;
+    MeshInputReport& out = report ? *report : local;
+    out = {};
+    if (options.strict) return readMesh(path);
+    Result<TriangleMesh> mesh = readMesh(path, MeshReadOptions{false, &out.warnings});
+    if (!mesh) return mesh.error();
+    RepairOptions repair;
+    repair.weld = options.weld;
+    repair.fileNormals = options.normals == NormalMode::File || options.normals == NormalMode::Auto;
+    Result<RepairReport> repaired = repairMesh(*mesh, repair);
+    if (!repaired) return repaired.error();
+    out.repair = std::move(*repaired);
+    out.warnings.insert(out.warnings.end(), out.repair.warnings.begin(), out.repair.warnings.end());
+    return mesh;
+}
+
+Result<PatchTable> loadPatches(const std::string& path, const std::string& meshPatches, const MeshInputOptions& meshOptions,
+                               MeshInputReport* meshReport) {
+    if (isMeshPath(path)) return patchesFromMesh(path, meshPatches, meshOptions, meshReport);
     if (fileExtension(path) == ".json") return patchesFromBBJson(path);
     return readPatchFile(path);
 }
