@@ -1,11 +1,13 @@
 // quintess animate REST POSE... -o PATTERN [--construction local|global] [--device cpu|vulkan]
-//                  [--normals MODE] [--crease-angle DEG] [--tangent-lengths MODE]
+//                  [--normals MODE] [--crease-angle DEG] [--tangent-lengths MODE] [--strict] [--weld EPS]
 //   plans the construction once from REST (quintess/pose_plan.h) and writes one patch file per
 //   POSE to PATTERN (a printf pattern with one integer conversion, numbered from 0 in argument
 //   order), printing one line per pose with its update time (and with --device vulkan the GPU
 //   time of the compute construction, cmd_animate_vulkan.cpp). A pose that fails (unreadable,
 //   other vertex count or triangles, non-finite positions) is reported and not written; the
-//   others are, and the exit status is then 2.
+//   others are, and the exit status is then 2. Unless --strict, REST is repaired (quintess/mesh_repair.h)
+//   and every pose gets the same repair (applyRepair: poses have REST's vertices and triangles as
+//   read, before the repair).
 #include <cctype>
 #include <chrono>
 #include <cstdio>
@@ -46,14 +48,22 @@ Result<std::string> poseFileName(const std::string& pattern, uint32_t index) {
     return std::string(name.data());
 }
 
+// How each pose is read: as REST was, and then given REST's repair.
+struct PoseInput {
+    bool strict = false;
+    const RepairReport* repair = nullptr;
+    const TriangleMesh* repairedRest = nullptr;
+};
+
 // Poses every POSE with `update` and writes its patch file; returns the exit code.
-int animatePoses(const PosePlan& plan, const PatchTable& rest, const std::vector<std::string>& poses,
+int animatePoses(const PosePlan& plan, const PoseInput& input, const std::vector<std::string>& poses,
                  const std::string& pattern, const PoseUpdate& update) {
-    PatchTable table = rest;
+    PatchTable table = plan.restTable();
     bool failed = false;
     for (uint32_t i = 0; i < poses.size(); ++i) {
         const std::string& path = poses[i];
-        Result<TriangleMesh> pose = readMesh(path);
+        Result<TriangleMesh> pose = readMesh(path, MeshReadOptions{input.strict, nullptr});
+        if (pose && !input.strict) pose = applyRepair(*input.repair, *input.repairedRest, *pose);
         Status ok = pose ? plan.matches(*pose) : Status(pose.error());
         PoseReport report;
         double us = 0.0, gpuUs = -1.0;
@@ -95,9 +105,10 @@ void addAnimateCommand(CLI::App& app, int& exitCode) {
         double creaseAngle = -1.0;
     };
     auto args = std::make_shared<Args>();
+    auto input = std::make_shared<MeshInputArgs>();
     CLI::App* cmd = app.add_subcommand(
         "animate", "Plan G1 patches once from a rest mesh and pose them for every pose mesh");
-    cmd->add_option("REST", args->rest, "Rest mesh (OBJ, OFF, PLY): every decision is taken here")->required();
+    cmd->add_option("REST", args->rest, "Rest mesh (any format g1 reads): every decision is taken here")->required();
     cmd->add_option("POSE", args->poses, "Posed meshes: the rest mesh's vertex count and triangles")->required();
     cmd->add_option("-o,--output", args->output,
                     "Patch file pattern with one integer conversion, e.g. out/f%03d.qtp (poses numbered from 0)")
@@ -112,7 +123,8 @@ void addAnimateCommand(CLI::App& app, int& exitCode) {
     cmd->add_option("--crease-angle", args->creaseAngle,
                     "Dihedral angle (degrees, at the rest pose) above which an edge is a C0 crease; default: none");
     cmd->add_option("--tangent-lengths", args->tangentLengths, "Tangent point lengths (as quintess g1): auto, arc, fitted");
-    cmd->callback([args, &exitCode] {
+    addMeshInputOptions(cmd, *input);
+    cmd->callback([args, input, &exitCode] {
         G1Options options;
         Result<NormalMode> normals = parseNormalMode(args->normals);
         if (!normals) { exitCode = fail("animate", normals.error().message); return; }
@@ -129,7 +141,9 @@ void addAnimateCommand(CLI::App& app, int& exitCode) {
             return;
         }
 
-        Result<TriangleMesh> rest = readMesh(args->rest);
+        MeshInputReport restReport;
+        Result<TriangleMesh> rest = loadMesh(args->rest, meshInputOptions(*input, options.normals), &restReport);
+        printMeshWarnings("animate", restReport);
         if (!rest) { exitCode = fail("animate", rest.error().message); return; }
         const auto planStart = std::chrono::steady_clock::now();
         Result<PosePlan> plan = PosePlan::create(*rest, options);
@@ -137,6 +151,8 @@ void addAnimateCommand(CLI::App& app, int& exitCode) {
         const double planMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - planStart).count();
         std::printf("planned %s construction of %u triangles from %s in %.1f ms\n", args->construction.c_str(),
                     plan->triangleCount(), args->rest.c_str(), planMs);
+        if (const std::string repaired = repairSummary(restReport.repair); !repaired.empty())
+            std::printf("%s (the same for every pose)\n", repaired.c_str());
         PosePlan& p = *plan;
         PoseUpdate update = [&p](const TriangleMesh& pose, PatchTable& table, PoseReport& report, double&) {
             return p.update(pose.positions, pose.cornerNormals, table, &report);
@@ -146,7 +162,8 @@ void addAnimateCommand(CLI::App& app, int& exitCode) {
             if (!gpu) { exitCode = fail("animate", gpu.error().message); return; }
             update = std::move(*gpu);
         }
-        exitCode = animatePoses(p, p.restTable(), args->poses, args->output, update);
+        const PoseInput poseInput{input->strict, &restReport.repair, &*rest};
+        exitCode = animatePoses(p, poseInput, args->poses, args->output, update);
     });
 }
 

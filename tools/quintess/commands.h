@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "quintess/g1_quintic.h"
+#include "quintess/load_patches.h"
 #include "quintess/mesh.h"
 #include "quintess/patch_table.h"
 #include "quintess/pose_plan.h"
@@ -38,6 +39,17 @@ using PoseUpdate = std::function<Status(const TriangleMesh& pose, PatchTable& ta
 /// `quintess animate --device vulkan`: the compute construction of `plan` on the Vulkan device,
 /// read back (cmd_animate_vulkan.cpp).
 Result<PoseUpdate> vulkanPoseUpdate(const PosePlan& plan);
+
+/// --strict and --weld (mesh_input.cpp), for the commands that build patches from a mesh.
+struct MeshInputArgs {
+    bool strict = false;
+    double weld = 0.0;
+};
+void addMeshInputOptions(CLI::App* cmd, MeshInputArgs& args);
+/// The library's options for a mesh input read with `args`, for patches using `normals`.
+MeshInputOptions meshInputOptions(const MeshInputArgs& args, NormalMode normals);
+/// The reader's and the repair's warnings, one "quintess <command>: warning: ..." line each.
+void printMeshWarnings(const std::string& command, const MeshInputReport& report);
 
 /// Prints "quintess <command>: <message>" to stderr and returns 2 (bad input / usage) .
 int fail(const std::string& command, const std::string& message);

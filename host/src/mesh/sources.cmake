@@ -8,5 +8,15 @@ set(AREA_SOURCES
   read_mesh.cpp
   read_obj.cpp
   read_off.cpp
-  read_ply.cpp)
-set(AREA_DEPS qt_io quintess_opensubdiv)
+  read_ply.cpp
+  mesh_polygon.cpp
+  read_stl.cpp
+  read_gltf.cpp
+  gltf_accessor.cpp
+  mesh_weld.cpp
+  mesh_unfold.cpp
+  mesh_repair.cpp
+  mesh_repair_topology.cpp
+  mesh_repair_collapse.cpp
+  mesh_repair_normals.cpp)
+set(AREA_DEPS qt_io quintess_opensubdiv TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
