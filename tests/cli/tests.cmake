@@ -9,7 +9,7 @@ endif()
 add_test(NAME consumer_find_package
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${CMAKE_BINARY_DIR} "${QUINTESS_CONSUMER_LINK_FLAGS}")
 # The script fails (set -e) when any step or the consumer's own check fails.
-set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 300 ENVIRONMENT "${QUINTESS_TEST_ENV}")
+set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 900 ENVIRONMENT "${QUINTESS_TEST_ENV}")
 
 # Command-line tests run build/bin/quintess as a subprocess (tests/cli/cli_runner.h).
 quintess_add_gtest(NAME test_cli

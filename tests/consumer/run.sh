@@ -11,7 +11,7 @@ trap 'rm -rf "$work"' EXIT
 cmake --install "$build_dir" --prefix "$work/prefix" > "$work/install.log"
 cmake -S "$src_dir" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" \
   -DCMAKE_EXE_LINKER_FLAGS="$link_flags" > "$work/configure.log"
-cmake --build "$work/build" > "$work/build.log"
+cmake --build "$work/build" --parallel "$(nproc)" > "$work/build.log"
 LD_LIBRARY_PATH="$work/prefix/lib:${LD_LIBRARY_PATH:-}" "$work/build/consumer"
 # The pkg-config file describes the same library, at the prefix it was installed to, and a client
 # built through it alone (its Cflags carry the C++ standard) runs.
