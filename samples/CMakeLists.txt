@@ -5,6 +5,7 @@ find_package(glfw3 3.3 QUIET)
 if(glfw3_FOUND)
   add_executable(quintess-viewer
     viewer/main.cpp
+    viewer/animation.cpp
     viewer/window.cpp
     viewer/swapchain.cpp
     viewer/frame_loop.cpp

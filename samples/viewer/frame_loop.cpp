@@ -158,7 +158,8 @@ Status readCapture(VulkanContext& ctx, const Swapchain& sc, const FrameLoop& loo
 } // namespace
 
 Result<FrameOutcome> drawFrame(VulkanContext& ctx, Swapchain& sc, FrameLoop& loop, glm::vec3 background,
-                               const std::function<void(VkCommandBuffer)>& record, Image* capture) {
+                               const std::function<void(VkCommandBuffer)>& record, Image* capture,
+                               const std::function<Status(VkCommandBuffer)>& beforeRendering) {
     FrameSlot& slot = loop.slots[loop.current];
     QT_VK_CHECK(vkWaitForFences(ctx.device, 1, &slot.done, VK_TRUE, UINT64_MAX));
 
@@ -179,6 +180,11 @@ Result<FrameOutcome> drawFrame(VulkanContext& ctx, Swapchain& sc, FrameLoop& loo
     VkCommandBufferBeginInfo begin = vkStruct<VkCommandBufferBeginInfo>(VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO);
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     QT_VK_CHECK(vkBeginCommandBuffer(slot.cmd, &begin));
+    if (beforeRendering)
+        if (Status s = beforeRendering(slot.cmd); !s) {
+            vkEndCommandBuffer(slot.cmd); // not submitted; the pool is reset on the slot's next use
+            return s.error();
+        }
     recordRendering(slot.cmd, sc, imageIndex, background, record);
     recordPresentTransition(slot.cmd, sc, sc.images[imageIndex], capture ? &loop.capture : nullptr);
     QT_VK_CHECK(vkEndCommandBuffer(slot.cmd));

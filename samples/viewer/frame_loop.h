@@ -49,10 +49,13 @@ enum class FrameOutcome {
 /// Draws one frame: `record` is called inside dynamic rendering on the acquired image (cleared
 /// to `background`, depth cleared to 1, viewport and scissor set to the whole image). With
 /// `capture`, the finished image is also copied out and returned as RGBA8 (alpha 255) after
-/// the frame's fence: exactly the pixels handed to vkQueuePresentKHR.
+/// the frame's fence: exactly the pixels handed to vkQueuePresentKHR. `beforeRendering`, when
+/// set, is recorded first, outside the rendering scope (compute passes the draw reads, such as
+/// an animated mesh's construction), after the slot's fence: the slot's earlier frame is done.
 Result<FrameOutcome> drawFrame(VulkanContext& ctx, Swapchain& sc, FrameLoop& loop,
                                          glm::vec3 background,
                                          const std::function<void(VkCommandBuffer)>& record,
-                                         Image* capture = nullptr);
+                                         Image* capture = nullptr,
+                                         const std::function<Status(VkCommandBuffer)>& beforeRendering = {});
 
 } // namespace quintess::viewer

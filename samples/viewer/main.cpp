@@ -2,17 +2,21 @@
 //   [--shading MODE] [--level N | --adaptive PIXELS] [--patches g1|pn|flat]
 //   [--wireframe] [--control-net] [--mesh-edges] [--no-vsync] [--validation]
 //   [--frames N] [--screenshot OUT.png] [--resize-to WxH] [--keys KEYS]
+//   [--animate twist|wave [--pose-device vulkan|cpu]]
 //
 // An interactive window (GLFW + a Vulkan swapchain) showing a mesh (.obj/.off/.ply, as G1
 // patches), a BB JSON grid or a patch file, given here or dropped on the window; keys and mouse
 // in controls.h. The view options are `quintess render`'s, so `--frames N --screenshot OUT.png`
 // (render N frames, write the last presented image, exit) reproduces a headless render.
+// --animate moves a mesh every frame and rebuilds its patches (the local construction) on the
+// GPU inside the frame's command buffer (animation.h); the title shows the construction time.
 //
 // Exit status: 0 ok; 2 bad arguments or input, no display, no presentable surface, a Vulkan
 // failure; 3 the validation layer reported a warning or error (--validation or
 // QUINTESS_VALIDATION=1). Teardown: device idle, then everything destroyed in reverse order.
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -21,6 +25,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "animation.h"
 #include "camera.h"
 #include "controls.h"
 #include "frame_loop.h"
@@ -40,6 +45,8 @@ using Clock = std::chrono::steady_clock;
 
 struct Args {
     std::string input, size = "800x600", shading = "lit", patches = "g1", screenshot, resizeTo, keys;
+    std::string animate, poseDevice = "vulkan";
+    bool patchesGiven = false;
     double yaw = 30.0, pitch = 20.0, distance = 0.0, fov = 35.0;
     float level = 0.0f, adaptive = 8.0f;
     bool wireframe = false, controlNet = false, meshEdges = false, noVsync = false, validation = false;
@@ -71,6 +78,7 @@ struct Settings {
     unsigned frameLimit = 0;                    ///< 0: until the window is closed
     ViewState view;
     OrbitCamera initialCamera;
+    std::optional<AnimateRequest> animate;
 };
 
 Result<Settings> checkArgs(const Args& a) {
@@ -84,6 +92,16 @@ Result<Settings> checkArgs(const Args& a) {
     if (!(a.fov > 0.0 && a.fov < 180.0)) return Error{"--fov must be in (0, 180) degrees"};
     if (!a.screenshot.empty() && fileExtension(a.screenshot) != ".png")
         return Error{"--screenshot '" + a.screenshot + "': the output must be a .png file"};
+    if (!a.animate.empty()) {
+        const Result<Motion> motion = parseMotion(a.animate);
+        if (!motion) return Error{"--animate: " + motion.error().message};
+        const Result<PoseDevice> device = parsePoseDevice(a.poseDevice);
+        if (!device) return Error{"--pose-device: " + device.error().message};
+        if (a.patchesGiven && a.patches != "local")
+            return Error{"--animate rebuilds the local construction's patches: --patches '" + a.patches +
+                         "' cannot be animated (leave it out or give local)"};
+        s.animate = AnimateRequest{*motion, *device};
+    }
     s.frameLimit = a.frames > 0 ? a.frames : (a.screenshot.empty() ? 0u : 1u);
     s.view.shading = *shading;
     s.view.level = a.level;
@@ -126,6 +144,7 @@ struct App {
     Swapchain swapchain;
     FrameLoop frames;
     Scene scene;
+    std::optional<AnimateRequest> animate; ///< --animate: every mesh loaded is animated
 };
 
 /// Returns the number of validation messages seen before the context went away.
@@ -134,6 +153,7 @@ size_t shutdown(App& app) {
     if (app.ctx) {
         vkDeviceWaitIdle(app.ctx->device);
         app.scene.renderer.reset();
+        app.scene.animation.reset();
         destroyFrameLoop(*app.ctx, app.frames);
         destroySwapchain(*app.ctx, app.swapchain);
         if (app.surface) vkDestroySurfaceKHR(app.ctx->instance, app.surface, nullptr);
@@ -181,7 +201,8 @@ Status createSwapchainAndFrames(App& app, const Args& a) {
 /// Loads `path` into the scene, for the swapchain's formats.
 Status load(App& app, const std::string& path, const std::string& meshPatches) {
     vkDeviceWaitIdle(app.ctx->device); // the old renderer's buffers may be in flight
-    QT_TRY(loadScene(*app.ctx, path, meshPatches, app.swapchain.format, app.swapchain.depthFormat, app.scene));
+    QT_TRY(loadScene(*app.ctx, path, meshPatches, app.swapchain.format, app.swapchain.depthFormat, app.scene,
+                     app.animate));
     std::printf("loaded %s: %u %s patches (%.3f s build, %.3f s renderer)\n", path.c_str(),
                 app.scene.table.patchCount(), patchTypeName(app.scene.table.type), app.scene.loadSeconds,
                 app.scene.rendererSeconds);
@@ -286,6 +307,10 @@ void updateTitle(App& app, LoopState& loop) {
     for (size_t i = loop.frameMs.size() - recent; i < loop.frameMs.size(); ++i) sum += loop.frameMs[i];
     loop.title = windowTitle(app.scene.path, app.scene.table.patchCount(), patchTypeName(app.scene.table.type),
                              loop.view, sum / double(recent), mapRange(app.scene, loop.view.shading));
+    if (app.scene.animation) {
+        const std::string construction = constructionText(*app.scene.animation);
+        if (!construction.empty()) loop.title += " | " + construction;
+    }
     glfwSetWindowTitle(app.window.handle, loop.title.c_str());
     loop.lastTitle = now;
 }
@@ -304,12 +329,19 @@ Status runFrames(App& app, const Args& a, const Settings& settings, LoopState& l
         }
         const PatchDrawParams draw = drawParams(app, loop);
         const bool capture = !a.screenshot.empty() && loop.frameCount + 1 == settings.frameLimit;
+        // The slot drawFrame records into; its previous frame is done when the callback runs.
+        const uint32_t slot = app.frames.current;
+        std::function<Status(VkCommandBuffer)> construct;
+        if (app.scene.animation && app.scene.renderer)
+            construct = [&](VkCommandBuffer cmd) {
+                return recordAnimationFrame(*app.scene.animation, slot, cmd, patchRendererTable(*app.scene.renderer));
+            };
         Result<FrameOutcome> outcome = drawFrame(
             *app.ctx, app.swapchain, app.frames, glm::vec3(1.0f),
             [&](VkCommandBuffer cmd) {
                 if (app.scene.renderer) recordPatchDraw(*app.scene.renderer, cmd, draw);
             },
-            capture ? &loop.shot : nullptr);
+            capture ? &loop.shot : nullptr, construct);
         if (!outcome) return outcome.error();
         loop.stale = *outcome == FrameOutcome::SwapchainStale;
         ++loop.frameCount;
@@ -330,6 +362,11 @@ void printFrameTimes(const App& app, const LoopState& loop) {
                     loop.frameCount, loop.frameMs.front(), median(rest), presentModeName(app.swapchain.presentMode),
                     app.swapchain.extent.width, app.swapchain.extent.height, loop.recreations);
     }
+    if (const Animation* anim = app.scene.animation.get()) {
+        std::printf("animation: %u frames posed, last %s", anim->frame, constructionText(*anim).c_str());
+        if (anim->device == PoseDevice::Cpu) std::printf(", %u folded corners", anim->foldedCorners);
+        std::printf("\n");
+    }
     std::printf("title: %s\n", loop.title.c_str());
 }
 
@@ -344,6 +381,8 @@ int run(const Args& a) {
         shutdown(app);
         return fail(e.message);
     };
+    app.animate = settings->animate;
+    if (settings->animate && a.input.empty()) return fail("--animate needs a mesh INPUT");
     if (Status s = createWindow(app.window, int(settings->width), int(settings->height), "quintess-viewer"); !s)
         return failAndShutdown(s.error());
     if (Status s = createPresentingContext(app, a.validation); !s) return failAndShutdown(s.error());
@@ -393,8 +432,13 @@ int main(int argc, char** argv) {
     CLI::Option* adaptive = app.add_option("--adaptive", a.adaptive, "Adaptive tessellation: segment length in pixels (default 8)")
                                 ->check(CLI::PositiveNumber);
     level->excludes(adaptive);
-    app.add_option("--patches", a.patches, "Mesh input: g1 (global construction), local (local construction), pn or flat")
+    CLI::Option* patches = app.add_option("--patches", a.patches, "Mesh input: g1 (global construction), local (local construction), pn or flat")
         ->check(CLI::IsMember({"g1", "local", "pn", "flat"}))->capture_default_str();
+    app.add_option("--animate", a.animate,
+                   "Move the mesh every frame (twist|wave) and rebuild its patches (local construction) on the GPU")
+        ->check(CLI::IsMember({"twist", "wave"}));
+    app.add_option("--pose-device", a.poseDevice, "With --animate: build each pose on vulkan (compute pass) or cpu")
+        ->check(CLI::IsMember({"vulkan", "cpu"}))->capture_default_str();
     app.add_flag("--wireframe", a.wireframe, "Overlay the tessellation");
     app.add_flag("--control-net", a.controlNet, "Overlay the control nets");
     app.add_flag("--mesh-edges", a.meshEdges, "Overlay the patch boundaries");
@@ -406,6 +450,7 @@ int main(int argc, char** argv) {
     app.add_option("--resize-to", a.resizeTo, "Resize the window to WxH after the first frame (swapchain recreation)");
     try {
         app.parse(argc, argv);
+        a.patchesGiven = patches->count() > 0;
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? 0 : 2;
     }

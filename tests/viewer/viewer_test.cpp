@@ -223,6 +223,65 @@ TEST_F(Viewer, ReportsFrameTimesAndPatchCounts) {
     std::printf("%s", r.out.c_str());
 }
 
+// --animate: frame N's patches built on the GPU in the frame's command buffer render as the same
+// frame built on the CPU (PosePlan::update, copied in); frame 1 is the rest pose, the static
+// local construction; later frames move. Measured on lavapipe: 0 pixels over the threshold
+// between the GPU and CPU poses (max difference 1: float against double control points); the
+// budget leaves a few pixels for drivers that round the two differently.
+constexpr size_t kAnimatedMaxBad = 16;
+
+TEST_F(Viewer, AnimatedTwistBuiltOnTheGpuMatchesTheCpuPoseAndMoves) {
+    const std::string mesh = data("meshes/loop_toroidal_tet.obj"), view = " --size 256x200 --yaw 30 --pitch 20";
+    const std::string rest = file("rest.png"), first = file("first.png"), gpu = file("gpu.png"), cpu = file("cpu.png");
+    expectClean(runViewer(mesh + view + " --patches local --frames 1 --screenshot " + rest + " --validation"));
+    expectClean(runViewer(mesh + view + " --animate twist --frames 1 --screenshot " + first + " --validation"));
+    // Synchronization validation on the GPU runs: the construction, its barriers and the draw.
+    CliResult g = runCommand("VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT " +
+                             std::string(QUINTESS_XVFB_RUN) + " -a " + QUINTESS_VIEWER + " " + mesh + view +
+                             " --animate twist --frames 12 --screenshot " + gpu + " --validation");
+    expectClean(g);
+    std::printf("%s", g.out.c_str());
+    EXPECT_NE(g.out.find("animation: 12 frames posed"), std::string::npos) << g.out;
+    EXPECT_TRUE(std::regex_search(g.out, std::regex(R"(title: .*Gregory triangle patches.*\| construction [0-9.]+ ms/frame \(vulkan\))")))
+        << g.out;
+    CliResult c = runViewer(mesh + view + " --animate twist --pose-device cpu --frames 12 --screenshot " + cpu +
+                            " --validation");
+    expectClean(c);
+    EXPECT_NE(c.out.find("construction"), std::string::npos) << c.out;
+    EXPECT_TRUE(std::regex_search(c.out, std::regex(R"(\(cpu\), \d+ folded corners)"))) << c.out;
+
+    const DiffFigures atRest = diff(first, rest);
+    EXPECT_LE(atRest.bad, kAnimatedMaxBad);
+    EXPECT_GE(atRest.maxDifference, 0); // the summary line was parsed
+    const DiffFigures posed = diff(gpu, cpu);
+    EXPECT_LE(posed.bad, kAnimatedMaxBad);
+    EXPECT_GE(posed.maxDifference, 0);
+    // Measured: 11041 of 51200 pixels over the threshold at frame 12.
+    const DiffFigures moved = diff(gpu, rest);
+    EXPECT_GT(moved.bad, 3000u);
+}
+
+TEST_F(Viewer, AnimatedWaveMovesTheMesh) {
+    const std::string mesh = data("meshes/loop_toroidal_tet.obj"), view = " --size 200x160 --shading zebra";
+    const std::string rest = file("rest.png"), wave = file("wave.png");
+    expectClean(runViewer(mesh + view + " --patches local --frames 1 --screenshot " + rest + " --validation"));
+    expectClean(runViewer(mesh + view + " --animate wave --frames 8 --screenshot " + wave + " --validation"));
+    EXPECT_GT(diff(wave, rest).bad, 1000u);
+}
+
+TEST_F(Viewer, AnimateNeedsAMeshAndTheLocalConstruction) {
+    CliResult grid = runViewer(data("bb/torus.json") + " --animate twist --frames 1 --validation");
+    EXPECT_EQ(grid.exitCode, 2) << grid.out << grid.err;
+    EXPECT_NE(grid.err.find("is not a mesh"), std::string::npos) << grid.err;
+    CliResult pn = runCommand(std::string(QUINTESS_VIEWER) + " " + data("meshes/loop_toroidal_tet.obj") +
+                              " --animate twist --patches pn --frames 1");
+    EXPECT_EQ(pn.exitCode, 2) << pn.out << pn.err;
+    EXPECT_NE(pn.err.find("--patches 'pn' cannot be animated"), std::string::npos) << pn.err;
+    CliResult motion = runCommand(std::string(QUINTESS_VIEWER) + " " + data("meshes/loop_toroidal_tet.obj") +
+                                  " --animate spin --frames 1");
+    EXPECT_EQ(motion.exitCode, 2) << motion.out << motion.err;
+}
+
 TEST_F(Viewer, WithoutADisplayFailsWithAClearError) {
     CliResult r = runCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(QUINTESS_VIEWER) + " " +
                              data("bb/torus.json") + " --frames 1");

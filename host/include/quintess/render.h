@@ -31,6 +31,7 @@
 #include "quintess/pn_triangles.h" // buildFlatPatches: the flat mesh, a render input of its own
 #include "quintess/status.h"
 #include "quintess/vk_context.h"
+#include "quintess/vk_patch_table.h"
 
 namespace quintess {
 
@@ -175,6 +176,13 @@ Result<PatchRendererPtr> createPatchRenderer(VulkanContext& ctx, const PatchTabl
 /// which must be inside a rendering scope compatible with the renderer's desc, with viewport
 /// and scissor set. Binds its own pipelines, descriptor set and push constants.
 void recordPatchDraw(const PatchRenderer& renderer, VkCommandBuffer cmd, const PatchDrawParams& params);
+
+/// The renderer's GPU patch table: the control points and indices its draws read. A compute
+/// pass may rewrite the control points between draws (an animated mesh: vk_pose.h
+/// recordPosePatches, with `renderer` made from the plan's restTable()); what the renderer
+/// computed on the CPU at creation (the g1-error edge jumps, the control-net overlay, the
+/// automatic curvature ranges) stays that of the table it was made from.
+const GpuPatchTable& patchRendererTable(const PatchRenderer& renderer);
 
 /// The automatic colour-map range of a curvature mode (2nd and 98th percentiles of the CPU
 /// reference evaluator's values on a grid of every patch), widened if it is (nearly) empty.

@@ -157,6 +157,8 @@ Result<PatchRendererPtr> createPatchRenderer(VulkanContext& ctx, const PatchTabl
     return r;
 }
 
+const GpuPatchTable& patchRendererTable(const PatchRenderer& r) { return r.patches; }
+
 void autoCurvatureRange(const PatchRenderer& r, RenderShading shading, double* lo, double* hi) {
     const bool gaussian = shading == RenderShading::GaussianCurvature;
     *lo = gaussian ? r.gaussLo : r.meanLo;
