@@ -23,5 +23,5 @@ endif()
 
 # The "embed quintess in your renderer" sample (no window: renders offscreen, writes a PNG).
 # Links the installed library target like an application would. Its ctest is in tests/vk/tests.cmake.
-add_executable(quintess-embed-sample embed/main.cpp)
+add_executable(quintess-embed-sample embed/main.cpp embed/animate.cpp)
 target_link_libraries(quintess-embed-sample PRIVATE quintess quintess_build_flags)

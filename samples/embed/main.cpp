@@ -13,13 +13,17 @@
 //      objects on the surface) and compare them with the CPU evaluator
 //
 // Usage: quintess-embed-sample MESH OUT.png [--size N] [--construction global|local] [--validation]
-//                              [--min-pixels N]
+//                              [--min-pixels N] [--animate [--frames N]]
 //   --construction  the G1 construction (g1_quintic.h): global (quintic triangles, the default)
 //                   or local (Gregory triangles); everything after step 1 is the same for both
 //   --validation    enable the Vulkan validation layer (+ synchronization validation); any
 //                   validation message makes the sample exit 3
 //   --min-pixels N  re-read OUT.png and exit 4 if fewer than N pixels differ from the background
-// Exit codes: 0 ok, 1 runtime error, 2 usage, 3 validation messages, 4 too few object pixels.
+//   --animate       the animated walkthrough instead (animate.cpp): skinning pass -> construction
+//                   pass -> tessellated draw in one command buffer per frame, for --frames N
+//                   (default 8); exit 5 if the last frame's control points differ from the CPU's
+// Exit codes: 0 ok, 1 runtime error, 2 usage, 3 validation messages, 4 too few object pixels,
+// 5 (--animate) GPU and CPU poses differ.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -31,6 +35,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "animate.h"
 #include "quintess/evaluate.h"
 #include "quintess/g1_quintic.h"
 #include "quintess/image.h"
@@ -71,6 +76,8 @@ struct Args {
     G1Construction construction = G1Construction::Global;
     bool validation = false;
     long minPixels = -1;
+    bool animate = false;
+    uint32_t frames = 8;
 };
 
 int fail(const std::string& what, const std::string& message) {
@@ -99,6 +106,8 @@ int parseArgs(int argc, char** argv, Args& args) {
             args.construction = *c;
         } else if (a == "--validation") args.validation = true;
         else if (a == "--min-pixels" && i + 1 < argc) args.minPixels = std::strtol(argv[++i], nullptr, 10);
+        else if (a == "--animate") args.animate = true;
+        else if (a == "--frames" && i + 1 < argc) args.frames = uint32_t(std::strtoul(argv[++i], nullptr, 10));
         else if (!a.empty() && a[0] != '-' && args.meshPath.empty()) args.meshPath = a;
         else if (!a.empty() && a[0] != '-' && args.pngPath.empty()) args.pngPath = a;
         else {
@@ -106,9 +115,11 @@ int parseArgs(int argc, char** argv, Args& args) {
             return 2;
         }
     }
-    if (args.meshPath.empty() || args.pngPath.empty() || args.size < 16 || args.size > 4096) {
+    if (args.meshPath.empty() || args.pngPath.empty() || args.size < 16 || args.size > 4096 || args.frames < 1 ||
+        args.frames > 10000) {
         std::fprintf(stderr, "usage: quintess-embed-sample MESH OUT.png [--size N (16..4096)] "
-                             "[--construction global|local] [--validation] [--min-pixels N]\n");
+                             "[--construction global|local] [--validation] [--min-pixels N] "
+                             "[--animate [--frames N (1..10000)]]\n");
         return 2;
     }
     return 0;
@@ -404,11 +415,19 @@ int run(const Args& args) {
     return args.minPixels >= 0 ? checkObjectPixels(args) : 0;
 }
 
+// --animate: the animated walkthrough, then the same check of the PNG.
+int runAnimatedAndCheck(const Args& args) {
+    AnimateArgs animate{args.meshPath, args.pngPath, args.size, args.frames, args.validation, kClear};
+    if (const int code = runAnimated(animate)) return code;
+    return args.minPixels >= 0 ? checkObjectPixels(args) : 0;
+}
+
 } // namespace
 } // namespace quintess::embed
 
 int main(int argc, char** argv) {
     quintess::embed::Args args;
     if (const int code = quintess::embed::parseArgs(argc, argv, args)) return code;
+    if (args.animate) return quintess::embed::runAnimatedAndCheck(args);
     return quintess::embed::run(args);
 }

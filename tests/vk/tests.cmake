@@ -31,6 +31,14 @@ if(TARGET quintess-embed-sample)
             ${CMAKE_CURRENT_BINARY_DIR}/embed_sample_local.png --size 256 --construction local --validation
             --min-pixels 2000)
   set_tests_properties(vk_embed_sample_local PROPERTIES TIMEOUT 180 ENVIRONMENT "${QUINTESS_TEST_ENV}")
+  # --animate: skinning -> construction -> draw per frame in one command buffer; exit 5 when the
+  # last frame's control points differ from PosePlan::update of the same pose by > 1e-5 of the
+  # diagonal, or did not move.
+  add_test(NAME vk_embed_sample_animate
+    COMMAND quintess-embed-sample ${PROJECT_SOURCE_DIR}/tests/data/meshes/loop_toroidal_tet.obj
+            ${CMAKE_CURRENT_BINARY_DIR}/embed_sample_animate.png --size 256 --animate --frames 6 --validation
+            --min-pixels 2000)
+  set_tests_properties(vk_embed_sample_animate PROPERTIES TIMEOUT 180 ENVIRONMENT "${QUINTESS_TEST_ENV}")
 endif()
 # The compute construction of animated meshes (vk_pose.h) against PosePlan::update on the CPU.
 quintess_add_gtest(NAME test_vk_pose TIMEOUT 600
