@@ -315,6 +315,27 @@ Sequence foldSequence() {
     return s;
 }
 
+// The waving triangulated grid: the alternating grid waves (its wave travels along x)
+// while the spike of spikeSequence sinks, with creases at 100 deg: the spike's steepest edges
+// drop below the crease angle (6 -> 2 crease edges) and, later, its neighbours' normals stop
+// needing the tilt (2 -> 0), as the pose-by-pose rebuild decides.
+Sequence wavingGridSequence() {
+    Sequence s;
+    s.options.creaseAngleDegrees = 100.0;
+    const int n = 8;
+    const uint32_t spike = 4 * (n + 1) + 3;
+    for (int i = 0; i <= 48; ++i) {
+        const double t = i / 48.0;
+        TriangleMesh mesh = makeGrid(n, n, GridDiagonals::Alternating, [&](double x, double y) {
+            return 0.3 * std::sin(3.0 * x + 0.4 + 0.5 * t) * std::cos(2.0 * y);
+        });
+        mesh.positions[spike].z += 1.0 - 0.15 * t;
+        if (i == 0) s.rest = mesh;
+        s.poses.push_back(mesh.positions);
+    }
+    return s;
+}
+
 // What the pose-by-pose rebuild decided differently along a sequence (X vertices, tilted
 // normals, crease edges), and its coherence.
 struct Rebuilt {
@@ -384,6 +405,9 @@ void expectCoherent(const Sequence& s, const char* what, bool x, bool tilt, bool
 TEST(PoseCoherence, TwistedExtraordinaryVertices) { expectCoherent(twistSequence(), "xord twist", true, false, false); }
 TEST(PoseCoherence, ASinkingSpike) { expectCoherent(spikeSequence(), "sinking spike", false, true, false); }
 TEST(PoseCoherence, AnOpeningFold) { expectCoherent(foldSequence(), "opening fold", true, false, true); }
+TEST(PoseCoherence, AWavingGridCrossingATiltAndACrease) {
+    expectCoherent(wavingGridSequence(), "waving grid", false, true, true);
+}
 
 // ---- bad poses ----
 
