@@ -3,6 +3,8 @@
 //
 //   ours, local   PosePlan::update (G1Construction::Local), all threads and one thread;
 //   ours, global  PosePlan::update (G1Construction::Global), PoseSolve::Reuse and Refactorise;
+//   ours, lavapipe the Vulkan compute construction (vk_pose.h) of the local plan, GPU time by
+//                 timestamps, beside vkCmdCopyBuffer moving the same bytes (the copy bound);
 //   OpenSubdiv    Osd::CpuEvaluator::EvalStencils of the stencil table of every point its
 //                 adaptive patch table (Gregory basis end caps) refers to, from the posed coarse
 //                 vertices (float): the per-frame work of an animated Loop surface.
@@ -27,6 +29,15 @@
 #include "bench_meshes.h"
 #include "bench_osd.h"
 #include "quintess/pose_plan.h"
+#if QUINTESS_BENCH_GPU
+#include "quintess/vk_buffers.h"
+#include "quintess/vk_check.h"
+#include "quintess/vk_commands.h"
+#include "quintess/vk_context.h"
+#include "quintess/vk_patch_table.h"
+#include "quintess/vk_pose.h"
+#include "quintess/vk_resources.h"
+#endif
 
 namespace quintess::bench {
 
@@ -139,6 +150,135 @@ void buildOsdStencils(const TriangleMesh& mesh, int level, OsdStencils& osd, Pos
     osd.points.assign(3 * row.osdStencils, 0.0f);
 }
 
+#if QUINTESS_BENCH_GPU
+// Repetitions per submission: the timestamps then span several poses (or copies) back to back.
+constexpr uint32_t kGpuRepeats = 4;
+
+// One context for every mesh of the run (compute only); null with `why` when there is none.
+VulkanContext* poseContext(std::string& why) {
+    static std::unique_ptr<VulkanContext> ctx;
+    static std::string error;
+    static bool tried = false;
+    if (!tried) {
+        tried = true;
+        VulkanContextOptions vo;
+        vo.requiredFeatures.clear();
+        Result<std::unique_ptr<VulkanContext>> c = createVulkanContext(vo);
+        if (c) ctx = std::move(*c);
+        else error = "no Vulkan device: " + c.error().message;
+    }
+    why = error;
+    return ctx.get();
+}
+
+// GPU seconds between two timestamps around what `record` records, per repetition.
+struct GpuTimer {
+    VulkanContext& ctx;
+    VkQueryPool pool = VK_NULL_HANDLE;
+    double period = 0.0;
+    explicit GpuTimer(VulkanContext& c) : ctx(c) {
+        uint32_t n = 0;
+        vkGetPhysicalDeviceQueueFamilyProperties(ctx.physicalDevice, &n, nullptr);
+        std::vector<VkQueueFamilyProperties> families(n);
+        vkGetPhysicalDeviceQueueFamilyProperties(ctx.physicalDevice, &n, families.data());
+        if (ctx.queueFamily >= n || families[ctx.queueFamily].timestampValidBits == 0) return;
+        VkQueryPoolCreateInfo info = vkStruct<VkQueryPoolCreateInfo>(VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO);
+        info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+        info.queryCount = 2;
+        if (vkCreateQueryPool(ctx.device, &info, nullptr, &pool) != VK_SUCCESS) pool = VK_NULL_HANDLE;
+        period = ctx.info.limits.timestampPeriod;
+    }
+    ~GpuTimer() {
+        if (pool) vkDestroyQueryPool(ctx.device, pool, nullptr);
+    }
+    // 0 when anything failed.
+    double time(const std::function<bool(VkCommandBuffer)>& record) {
+        if (!pool) return 0.0;
+        bool ok = true;
+        const Status s = submitOneShot(ctx, [&](VkCommandBuffer cmd) {
+            vkCmdResetQueryPool(cmd, pool, 0, 2);
+            vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, pool, 0);
+            for (uint32_t r = 0; r < kGpuRepeats && ok; ++r) ok = record(cmd);
+            vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, pool, 1);
+        });
+        uint64_t ticks[2] = {};
+        if (!s || !ok ||
+            vkGetQueryPoolResults(ctx.device, pool, 0, 2, sizeof ticks, ticks, sizeof(uint64_t),
+                                  VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT) != VK_SUCCESS)
+            return 0.0;
+        return double(ticks[1] - ticks[0]) * period * 1e-9 / kGpuRepeats;
+    }
+};
+
+// The bytes one pose of the compute construction reads and writes: the positions and the
+// plan's arrays read, its scratch written and read back, the control points written.
+double poseBytes(const GpuPosePlan& g, const GpuBuffer& positions, const GpuPatchTable& table) {
+    return double(positions.size + g.plan.size + g.tilts.size + g.ends.size +
+                  2 * (g.sectors.size + g.vertexFit.size + g.tangents.size) + table.controlPoints.size);
+}
+
+// The compute construction of every pose on lavapipe, and a copy of the same bytes, alternately
+// (medians of GPU time, the same budget as the CPU methods).
+void measureLavapipe(const PosePlan& plan, const std::vector<std::vector<float>>& posesF, const PoseArgs& args,
+                     PoseRow& row) {
+    VulkanContext* ctx = poseContext(row.lavapipeWhy);
+    if (!ctx) return;
+    Result<GpuPosePlan> g = createGpuPosePlan(*ctx, plan);
+    Result<GpuPatchTable> table = g ? uploadPatchTable(*ctx, plan.restTable()) : Result<GpuPatchTable>(g.error());
+    const VkDeviceSize positionBytes = VkDeviceSize(posesF[0].size() * sizeof(float));
+    Result<GpuBuffer> positions = table ? createStorageBuffer(*ctx, posesF[0].data(), positionBytes, "posed vertices")
+                                        : Result<GpuBuffer>(table.error());
+    GpuTimer timer(*ctx);
+    if (positions && !timer.pool) row.lavapipeWhy = "the queue has no timestamps";
+    if (positions && timer.pool) {
+        row.lavapipeBytes = poseBytes(*g, *positions, *table);
+        // The copy moves the same bytes: half read, half written.
+        const VkDeviceSize half = std::max<VkDeviceSize>(16, VkDeviceSize(row.lavapipeBytes / 2) / 16 * 16);
+        Result<GpuBuffer> src = createBuffer(*ctx, half, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal);
+        Result<GpuBuffer> dst = createBuffer(*ctx, half, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal);
+        GpuPoseInputs inputs;
+        inputs.positions = {positions->buffer, 0, 3, 3};
+        auto construct = [&](VkCommandBuffer cmd) { return bool(recordPosePatches(*ctx, *g, cmd, inputs, *table)); };
+        auto copy = [&](VkCommandBuffer cmd) {
+            VkMemoryBarrier b = vkStruct<VkMemoryBarrier>(VK_STRUCTURE_TYPE_MEMORY_BARRIER);
+            b.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT;
+            b.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT;
+            vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 1, &b, 0,
+                                 nullptr, 0, nullptr);
+            const VkBufferCopy region{0, 0, half};
+            vkCmdCopyBuffer(cmd, src->buffer, dst->buffer, 1, &region);
+            return true;
+        };
+        std::vector<double> poseSec, copySec;
+        double spent = 0.0;
+        for (int round = 0; round < 50 && (round < 2 || spent < args.budget) && src && dst; ++round)
+            for (size_t k = 0; k < posesF.size(); ++k) {
+                if (!uploadBuffer(*ctx, *positions, posesF[k].data(), positionBytes)) break;
+                const double p = timer.time(construct), c = timer.time(copy);
+                if (p <= 0.0 || c <= 0.0) {
+                    row.lavapipeWhy = "a timed submission failed";
+                    round = 50;
+                    break;
+                }
+                poseSec.push_back(p);
+                copySec.push_back(c);
+                spent += kGpuRepeats * (p + c);
+            }
+        if (row.lavapipeWhy.empty() && !poseSec.empty()) {
+            row.lavapipeSec = median(poseSec);
+            row.lavapipeCopySec = median(copySec);
+        } else if (row.lavapipeWhy.empty()) row.lavapipeWhy = "buffer allocation failed";
+        if (src) destroyBuffer(*ctx, *src);
+        if (dst) destroyBuffer(*ctx, *dst);
+    }
+    if (!g || !table || !positions)
+        row.lavapipeWhy = (!g ? g.error() : !table ? table.error() : positions.error()).message;
+    if (positions) destroyBuffer(*ctx, *positions);
+    if (table) destroyGpuPatchTable(*ctx, *table);
+    if (g) destroyGpuPosePlan(*ctx, *g);
+}
+#endif
+
 // The local construction (all threads, one thread) and OpenSubdiv, alternately.
 void measureLocalAndOsd(const TriangleMesh& mesh, const std::vector<std::vector<glm::dvec3>>& poses,
                         const PoseArgs& args, PoseRow& row) {
@@ -180,6 +320,12 @@ void measureLocalAndOsd(const TriangleMesh& mesh, const std::vector<std::vector<
     }
     row.osdSec = t[2].wall;
     row.osdCpuSec = t[2].cpu;
+#if QUINTESS_BENCH_GPU
+    if (args.gpu && row.localError.empty()) measureLavapipe(*plan, posesF, args, row);
+    else row.lavapipeWhy = args.gpu ? "the local plan failed" : "--no-gpu";
+#else
+    row.lavapipeWhy = "the bench was built without Vulkan (QUINTESS_BENCH_GPU off)";
+#endif
 }
 
 // The global construction, both per-pose solves: a warm-up pose, then the others in order
@@ -241,7 +387,6 @@ PoseRow measurePose(const std::string& name, const TriangleMesh& mesh, const Pos
         const size_t n = std::min<size_t>(kGlobalPoses, poses.size());
         measureGlobal(mesh, std::vector(poses.begin(), poses.begin() + ptrdiff_t(n)), row);
     } else row.globalError = "skipped (above --max-pose-global-faces)";
-    row.lavapipeWhy = "the Vulkan compute construction is not part of this build";
     return row;
 }
 
