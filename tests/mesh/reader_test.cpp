@@ -57,9 +57,9 @@ TEST(ReadObj, AllCornerFormsNegativeIndicesAndPolygonFan) {
         "# comment\nmtllib x.mtl\no thing\ng group\ns 1\nusemtl red\n"
         "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 1.5 0 1.0\n"
         "vt 0 0\nvt 1 0\nvt 1 1\n"
-        "f 1 2 3\n"          // line 15: v
-        "f 1/1 3/3 4/2\n"    // line 16: v/vt
-        "f -5 -1 -2 -4\n");  // line 17: relative quad (1, 5, 4, 2) -> fan (1,5,4), (1,4,2)
+        "f 1/1 2/2 3/3\n"            // line 15: v/vt
+        "f 1/1 3/3 4/2\n"            // line 16: v/vt
+        "f -5/1 -1/2 -2/3 -4/-1\n");  // line 17: relative quad (1, 5, 4, 2) -> fan (1,5,4), (1,4,2)
     ASSERT_EQ(m.positions.size(), 5u);
     ASSERT_EQ(m.triangles.size(), 4u);
     EXPECT_EQ(m.triangles[0], (std::array<uint32_t, 3>{0, 1, 2}));
@@ -73,9 +73,16 @@ TEST(ReadObj, AllCornerFormsNegativeIndicesAndPolygonFan) {
 }
 
 TEST(ReadObj, NormalsPerCornerNormalizedWithBothNormalForms) {
-    const TriangleMesh m = load("normals.obj",
+    // A lenient read: corners with and without vt in one file are an error in a strict one.
+    std::vector<std::string> warnings;
+    Result<TriangleMesh> read = parseMesh(
         "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvn 0 0 2\nvn 0 3 4\n"
-        "f 1//1 2//1 3//2\nf 1/1/1 3/1/-1 4/1/-2\n");
+        "f 1//1 2//1 3//2\nf 1/1/1 3/1/-1 4/1/-2\n",
+        MeshFormat::Obj, "normals.obj", MeshReadOptions{.strict = false, .warnings = &warnings});
+    ASSERT_TRUE(read.ok()) << read.error().message;
+    const TriangleMesh& m = *read;
+    EXPECT_EQ(warnings.size(), 1u);
+    EXPECT_TRUE(m.attributes.empty());
     ASSERT_EQ(m.cornerNormals.size(), 6u);
     EXPECT_EQ(m.cornerNormals[0], glm::dvec3(0, 0, 1));
     EXPECT_NEAR(m.cornerNormals[2].y, 0.6, 1e-15);

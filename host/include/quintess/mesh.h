@@ -84,20 +84,30 @@ struct MeshReadOptions {
 /// - Declared counts (OFF, PLY, STL, glTF) are checked against the file size before anything is
 ///   allocated.
 ///
-/// OBJ: `v x y z [w | r g b]`, `vn x y z`, `f` with corners v, v/vt, v//vn or v/vt/vn; 1-based
-/// indices, negative ones relative to the elements defined so far, positive ones may refer to
-/// vertices defined later. Either every face corner has a normal index (-> cornerNormals) or
-/// none does (a mix is an error). `s N` / `s off` set the smoothing group of the faces that
-/// follow (-> smoothingGroups, when the file has an `s` statement). Ignored: vt, vp, o, g, usemtl,
+/// OBJ: `v x y z [w | r g b]`, `vt u [v [w]]`, `vn x y z`, `f` with corners v, v/vt, v//vn or
+/// v/vt/vn; 1-based indices, negative ones relative to the elements defined so far, positive
+/// ones may refer to vertices (texture coordinates) defined later. Either every face corner has
+/// a normal index (-> cornerNormals) or none does (a mix is an error). Likewise for texture
+/// coordinates (-> attribute "uv"): a mix is an error in a strict read, and drops them with a
+/// warning otherwise; an index out of range and a non-finite u or v are errors. `v x y z r g b`
+/// on every vertex gives attribute "color" (alpha 1; with some vertices uncoloured the colours
+/// are dropped with a warning). `s N` / `s off` set the smoothing group of the faces that
+/// follow (-> smoothingGroups, when the file has an `s` statement). Ignored: vp, o, g, usemtl,
 /// mtllib, l, p, comments, and the free-form geometry statements; any other statement is an
 /// error. No `\` line continuation.
 /// OFF: optional `[C][N]OFF` keyword (counts may follow it on the same line), then `V F [E]`,
-/// V vertex lines (x y z, then nx ny nz for NOFF, then ignored colours), F face lines
-/// (n i0 .. in-1, 0-based, then ignored colours); `#` comments. NOFF normals become cornerNormals.
+/// V vertex lines (x y z, then nx ny nz for NOFF, then r g b [a] for COFF), F face lines
+/// (n i0 .. in-1, 0-based, then an optional colour r g b [a]); `#` comments. NOFF normals become
+/// cornerNormals. Colours (integers 0..255, or numbers in [0, 1] when a token has a '.' or an
+/// exponent) become attribute "color": COFF's vertex colours, else the face colours when every
+/// face has one.
 /// PLY: `format ascii 1.0` or `binary_little_endian 1.0` (big-endian is rejected). Element
 /// `vertex` with x, y, z (and optionally nx, ny, nz) of any numeric type; element `face` with a
-/// list `vertex_indices` (or `vertex_index`) of any integer count and index types; every other
-/// element and property is skipped. ASCII PLY holds one element instance per line.
+/// list `vertex_indices` (or `vertex_index`) of any integer count and index types; texture
+/// coordinates (-> "uv") as vertex properties `s t`, `u v`, `texture_u texture_v` or
+/// `texture_s texture_t`, or as a float face list `texcoord` (2 values per corner, else all the
+/// file's face lists are ignored with a warning; they win over vertex ones); colours (-> "color") `red green blue [alpha]`, integer types scaled by their
+/// largest value (uchar: 255), float ones as given. Every other element and property is skipped. ASCII PLY holds one element instance per line.
 /// STL: ASCII (`solid`, `facet normal`, `outer loop`, `vertex x y z` ..., `endloop`, `endfacet`,
 /// `endsolid`; several solids are one mesh) or binary (80-byte header, u32 count, 50 bytes per
 /// triangle), told apart by content: a file whose size is 84 + 50 x its count is binary even when

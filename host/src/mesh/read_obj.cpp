@@ -5,6 +5,7 @@
 // rely on it; the spec says "defined before"), so their range is checked after the whole file is
 // read, while negative (relative) indices are resolved and checked when their line is read.
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,7 @@ constexpr uint32_t kNone = UINT32_MAX;
 // Statements that carry nothing a triangle mesh needs.
 bool isIgnoredStatement(std::string_view k) {
     static constexpr std::string_view kIgnored[] = {
-        "vt", "vp", "o", "g", "usemtl", "mtllib", "l", "p", "cstype", "deg", "bmat", "step",
+        "vp", "o", "g", "usemtl", "mtllib", "l", "p", "cstype", "deg", "bmat", "step",
         "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "con", "mg", "bevel",
         "c_interp", "d_interp", "lod", "maplib", "usemap", "shadow_obj", "trace_obj", "ctech", "stech",
         "call", "csh"};
@@ -57,8 +58,12 @@ std::optional<std::string> resolveIndex(std::string_view token, const char* what
 // What the statements define, before the deferred checks and the triangulation.
 struct Statements {
     std::vector<glm::dvec3> positions, normals;
+    std::vector<glm::dvec2> texcoords;
+    std::vector<glm::dvec3> colors;      // per position, when `v` has r g b
+    uint32_t coloredVertices = 0;        // positions with a colour
+    uint32_t firstUncolored = 0;         // line of the first `v` without one (0: none)
     std::vector<Face> faces;
-    std::vector<uint32_t> cornerVertex, cornerNormal;  // cornerNormal: kNone when absent
+    std::vector<uint32_t> cornerVertex, cornerNormal, cornerTexcoord;  // normal, texcoord: kNone when absent
     uint32_t fileFaces = 0;
     uint32_t group = 0;       // the current smoothing group (`s off` = 0)
     bool hasGroups = false;   // the file has an `s` statement
@@ -78,6 +83,7 @@ void reserveStatements(std::string_view bytes, Statements& st) {
     st.faces.reserve(f);
     st.cornerVertex.reserve(3 * f);
     st.cornerNormal.reserve(3 * f);
+    st.cornerTexcoord.reserve(3 * f);
 }
 
 // "v x y z [w]" or "vn x y z" (after the keyword).
@@ -95,11 +101,25 @@ std::optional<Error> parseVertex(std::string_view rest, std::string_view keyword
         if (auto e = checkCoordinate(xyz[k], isNormal ? "normal component" : "coordinate"))
             return lineError(name, line, *e);
     }
-    // Extra values (w, or the r g b of some exporters) are ignored, but must be numbers.
-    for (int extra = 0; nextToken(rest, tok); ++extra) {
-        double ignored;
-        if (auto e = parseDouble(tok, ignored)) return lineError(name, line, *e);
-        if (extra >= 4) return lineError(name, line, "too many values in a " + std::string(keyword) + " statement");
+    // Extra values: w (ignored), or the vertex colour r g b of many exporters (`v` only).
+    double extra[4];
+    int extraCount = 0;
+    for (; nextToken(rest, tok); ++extraCount) {
+        if (extraCount >= 4) return lineError(name, line, "too many values in a " + std::string(keyword) + " statement");
+        if (auto e = parseDouble(tok, extra[extraCount])) return lineError(name, line, *e);
+    }
+    if (!isNormal) {
+        const bool colored = extraCount == 3;
+        if (colored) {
+            for (int k = 0; k < 3; ++k)
+                if (!std::isfinite(extra[k]))
+                    return lineError(name, line, "vertex colour component " + std::to_string(k) + " is not finite");
+            st.colors.resize(st.positions.size(), glm::dvec3(1.0));
+            st.colors.push_back({extra[0], extra[1], extra[2]});
+            ++st.coloredVertices;
+        } else if (st.firstUncolored == 0) {
+            st.firstUncolored = line;
+        }
     }
     if (isNormal) {
         glm::dvec3 n(xyz[0], xyz[1], xyz[2]);
@@ -109,6 +129,23 @@ std::optional<Error> parseVertex(std::string_view rest, std::string_view keyword
         if (st.positions.size() >= UINT32_MAX - 1) return lineError(name, line, "too many vertices");
         st.positions.push_back({xyz[0], xyz[1], xyz[2]});
     }
+    return std::nullopt;
+}
+
+// "vt u [v [w]]" (after the keyword); v defaults to 0, w is ignored.
+std::optional<Error> parseTexcoord(std::string_view rest, const std::string& name, uint32_t line, Statements& st) {
+    double uvw[3] = {0.0, 0.0, 0.0};
+    std::string_view tok;
+    int count = 0;
+    for (; nextToken(rest, tok); ++count) {
+        if (count >= 3) return lineError(name, line, "too many values in a vt statement (u [v [w]])");
+        if (auto e = parseDouble(tok, uvw[count])) return lineError(name, line, *e);
+        if (!std::isfinite(uvw[count]))
+            return lineError(name, line, std::string("texture coordinate ") + "uvw"[count] + " is not finite");
+    }
+    if (count == 0) return lineError(name, line, "vt statement without a texture coordinate");
+    if (st.texcoords.size() >= UINT32_MAX - 1) return lineError(name, line, "too many texture coordinates");
+    st.texcoords.push_back({uvw[0], uvw[1]});
     return std::nullopt;
 }
 
@@ -127,9 +164,11 @@ std::optional<Error> parseCorner(std::string_view corner, const std::string& nam
     if (parts[0].empty()) return lineError(name, line, "face corner " + quoted(corner) + " has no vertex index");
     int64_t v = 0;
     if (auto e = resolveIndex(parts[0], "vertex", st.positions.size(), v)) return lineError(name, line, *e);
+    uint32_t t = kNone;
     if (partCount >= 2 && !parts[1].empty()) {
-        int64_t vt = 0;  // validated syntactically, then ignored
-        if (auto e = resolveIndex(parts[1], "texture", SIZE_MAX / 2, vt)) return lineError(name, line, *e);
+        int64_t vt = 0;  // range checked at the end: vt may follow the face
+        if (auto e = resolveIndex(parts[1], "texture coordinate", st.texcoords.size(), vt)) return lineError(name, line, *e);
+        t = uint32_t(vt);
     }
     uint32_t n = kNone;
     if (partCount == 3) {
@@ -143,6 +182,7 @@ std::optional<Error> parseCorner(std::string_view corner, const std::string& nam
     }
     st.cornerVertex.push_back(uint32_t(v));
     st.cornerNormal.push_back(n);
+    st.cornerTexcoord.push_back(t);
     return std::nullopt;
 }
 
@@ -161,6 +201,7 @@ std::optional<Error> parseFace(std::string_view rest, const std::string& name, u
         if (auto e = shortFace(options, name + ":" + std::to_string(line) + ": ", face.cornerCount)) return e;
         st.cornerVertex.resize(face.firstCorner);
         st.cornerNormal.resize(face.firstCorner);
+        st.cornerTexcoord.resize(face.firstCorner);
         return std::nullopt;
     }
     st.faces.push_back(face);
@@ -204,6 +245,41 @@ Result<bool> checkCorners(const Statements& st, const std::string& name) {
     return useNormals;
 }
 
+// Texture coordinate indices are in range, and given for all corners or none: a mix is an error
+// in a strict read, and drops the texture coordinates with a warning otherwise. Returns whether
+// the corners have texture coordinates.
+Result<bool> checkTexcoords(const Statements& st, const std::string& name, const MeshReadOptions& options) {
+    uint32_t withTexcoord = 0;
+    for (uint32_t t : st.cornerTexcoord) withTexcoord += t != kNone;
+    if (withTexcoord == 0) return false;
+    for (const Face& f : st.faces)
+        for (uint32_t k = 0; k < f.cornerCount; ++k) {
+            const uint32_t t = st.cornerTexcoord[f.firstCorner + k];
+            if (t != kNone && t >= st.texcoords.size())
+                return lineError(name, f.line, "texture coordinate index " + std::to_string(uint64_t(t) + 1) +
+                                                   " out of range (the file has " + std::to_string(st.texcoords.size()) +
+                                                   " texture coordinates)");
+        }
+    if (withTexcoord == st.cornerTexcoord.size()) return true;
+    for (const Face& f : st.faces)
+        for (uint32_t k = 0; k < f.cornerCount; ++k)
+            if (st.cornerTexcoord[f.firstCorner + k] == kNone) {
+                const std::string what = "face corner has no texture coordinate index, but other faces' corners have one";
+                if (options.strict)
+                    return lineError(name, f.line, what + " (give every corner a texture coordinate, as v/vt or v/vt/vn, or none)");
+                warn(options, name + ":" + std::to_string(f.line) + ": " + what + ": texture coordinates ignored");
+                return false;
+            }
+    return false;
+}
+
+// Appends the per-corner values of the triangles of one polygon (`local`: its corner triples).
+void appendCornerValues(std::vector<double>& values, const std::vector<std::array<uint32_t, 3>>& local,
+                        const auto& valueOfCorner) {
+    for (const auto& tri : local)
+        for (uint32_t k : tri) valueOfCorner(k, values);
+}
+
 } // namespace
 
 Result<TriangleMesh> parseObj(std::string_view bytes, const std::string& name, const MeshReadOptions& options) {
@@ -221,6 +297,8 @@ Result<TriangleMesh> parseObj(std::string_view bytes, const std::string& name, c
         if (!nextToken(rest, keyword)) continue;
         if (keyword == "v" || keyword == "vn") {
             if (auto e = parseVertex(rest, keyword, name, line, options, st)) return *e;
+        } else if (keyword == "vt") {
+            if (auto e = parseTexcoord(rest, name, line, st)) return *e;
         } else if (keyword == "f" || keyword == "fo") {
             if (auto e = parseFace(rest, name, line, options, st)) return *e;
         } else if (keyword == "s") {
@@ -234,6 +312,13 @@ Result<TriangleMesh> parseObj(std::string_view bytes, const std::string& name, c
     if (st.faces.empty()) return Error{name + ": no faces (the file has " + std::to_string(st.positions.size()) + " vertices and no 'f' lines)"};
     Result<bool> useNormals = checkCorners(st, name);
     if (!useNormals) return useNormals.error();
+    Result<bool> useTexcoords = checkTexcoords(st, name, options);
+    if (!useTexcoords) return useTexcoords.error();
+    const bool useColors = st.coloredVertices == st.positions.size();
+    if (st.coloredVertices > 0 && !useColors)
+        warn(options, name + ":" + std::to_string(st.firstUncolored) +
+                          ": vertex without a colour (r g b), but other vertices have one: vertex colours ignored");
+    std::vector<double> uv, color;
 
     TriangleMesh mesh;
     mesh.sourceName = name;
@@ -252,7 +337,19 @@ Result<TriangleMesh> parseObj(std::string_view bytes, const std::string& name, c
             for (const auto& tri : local)
                 for (uint32_t k : tri) mesh.cornerNormals.push_back(st.normals[n[k]]);
         }
+        if (*useTexcoords)
+            appendCornerValues(uv, local, [&](uint32_t k, std::vector<double>& out) {
+                const glm::dvec2 t = st.texcoords[st.cornerTexcoord[f.firstCorner + k]];
+                out.insert(out.end(), {t.x, t.y});
+            });
+        if (useColors)
+            appendCornerValues(color, local, [&](uint32_t k, std::vector<double>& out) {
+                const glm::dvec3 c = st.colors[st.cornerVertex[f.firstCorner + k]];
+                out.insert(out.end(), {c.x, c.y, c.z, 1.0});
+            });
     }
+    if (*useTexcoords) mesh.attributes.push_back({"uv", 2, std::move(uv)});
+    if (useColors) mesh.attributes.push_back({"color", 4, std::move(color)});
     return mesh;
 }
 

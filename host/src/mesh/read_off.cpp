@@ -3,6 +3,7 @@
 // Reference: Geomview manual, section 4.2.1 "OFF Files". Deviation: each vertex and each face
 // must be on its own line (the format is token-based, but colours after a face's indices can only
 // be told apart from the next face by the line break, and every writer we know does this).
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,27 @@ bool nextContentLine(LineReader& reader, std::string_view& content) {
     return false;
 }
 
+// An optional colour after a vertex's or face's numbers: r g b [a], integers in 0..255 or
+// numbers in [0, 1] (Geomview's two forms, told apart by whether every token is an integer).
+// Returns whether there was one; an error text for a malformed one.
+std::optional<std::string> parseColor(std::string_view rest, bool& found, glm::dvec4& rgba) {
+    double c[4] = {1, 1, 1, 1};
+    std::string_view token;
+    int count = 0;
+    bool integers = true;
+    for (; nextToken(rest, token); ++count) {
+        if (count == 4) return "too many values for a colour (r g b [a])";
+        if (auto e = parseDouble(token, c[count])) return "colour: " + *e;
+        if (!std::isfinite(c[count])) return "colour component is not finite";
+        integers &= token.find_first_of(".eE") == std::string_view::npos;
+    }
+    found = count >= 3;
+    if (count != 0 && !found) return "a colour needs 3 or 4 values (r g b [a]), found " + std::to_string(count);
+    const double scale = integers ? 255.0 : 1.0;
+    rgba = glm::dvec4(c[0], c[1], c[2], count == 4 ? c[3] : scale) / scale;
+    return std::nullopt;
+}
+
 } // namespace
 
 Result<TriangleMesh> parseOff(std::string_view bytes, const std::string& name, const MeshReadOptions& options) {
@@ -40,11 +62,12 @@ Result<TriangleMesh> parseOff(std::string_view bytes, const std::string& name, c
     std::string_view token;
     std::string_view probe = rest;
     nextToken(probe, token);
-    bool hasNormals = false;
+    bool hasNormals = false, hasVertexColors = false;
     if (token.size() >= 3 && token.substr(token.size() - 3) == "OFF") {
         const std::string_view prefix = token.substr(0, token.size() - 3);
         for (char c : prefix) {
             if (c == 'N') hasNormals = true;
+            else if (c == 'C') hasVertexColors = true;
             else if (c == '4' || c == 'n') return lineError(name, reader.lineNumber(), "only 3-dimensional OFF is supported, found " + quoted(token));
             else if (c != 'C' && c != 'S' && c != 'T') return lineError(name, reader.lineNumber(), "unknown OFF keyword " + quoted(token));
         }
@@ -71,6 +94,7 @@ Result<TriangleMesh> parseOff(std::string_view bytes, const std::string& name, c
     mesh.sourceName = name;
     mesh.positions.reserve(vertexCount);
     std::vector<glm::dvec3> vertexNormals;
+    std::vector<glm::dvec4> vertexColors;
     for (uint64_t v = 0; v < vertexCount; ++v) {
         if (!nextContentLine(reader, rest))
             return lineError(name, reader.lineNumber(), "file ends after " + std::to_string(v) + " of " +
@@ -91,10 +115,19 @@ Result<TriangleMesh> parseOff(std::string_view bytes, const std::string& name, c
             if (auto e = checkNormal(n, !options.strict)) return lineError(name, line, *e);
             vertexNormals.push_back(n);
         }
+        if (hasVertexColors) {
+            bool found = false;
+            glm::dvec4 c;
+            if (auto e = parseColor(rest, found, c)) return lineError(name, line, *e);
+            if (!found) return lineError(name, line, "vertex " + std::to_string(v) + " has no colour (COFF: x y z r g b [a])");
+            vertexColors.push_back(c);
+        }
     }
     reserveTriangles(mesh, faceCount, hasNormals);  // exact for triangle meshes; bounded by the file size
     std::vector<uint32_t> corners;
     std::vector<std::array<uint32_t, 3>> local;
+    std::vector<double> rgba;
+    bool faceColors = !hasVertexColors;  // every face so far has a colour
     for (uint64_t f = 0; f < faceCount; ++f) {
         if (!nextContentLine(reader, rest))
             return lineError(name, reader.lineNumber(), "file ends after " + std::to_string(f) + " of " +
@@ -120,14 +153,24 @@ Result<TriangleMesh> parseOff(std::string_view bytes, const std::string& name, c
                                                  std::to_string(vertexCount) + " vertices, indexed from 0)");
             corners.push_back(uint32_t(i));
         }
-        // Anything after the indices is a colour: ignored.
+        // Anything after the indices is the face's colour, used when every face has one.
+        bool found = false;
+        glm::dvec4 faceColor;
+        if (auto e = parseColor(rest, found, faceColor)) return lineError(name, line, *e);
+        faceColors &= found;
         const size_t first = mesh.triangles.size();
         appendPolygon(mesh, corners.data(), corners.size(), uint32_t(f), line, options,
                       name + ":" + std::to_string(line) + ": ", local);
         if (hasNormals)
             for (size_t t = first; t < mesh.triangles.size(); ++t)
                 for (uint32_t v : mesh.triangles[t]) mesh.cornerNormals.push_back(vertexNormals[v]);
+        for (size_t t = first; t < mesh.triangles.size() && (hasVertexColors || faceColors); ++t)
+            for (uint32_t v : mesh.triangles[t]) {
+                const glm::dvec4 c = hasVertexColors ? vertexColors[v] : faceColor;
+                rgba.insert(rgba.end(), {c.r, c.g, c.b, c.a});
+            }
     }
+    if (hasVertexColors || faceColors) mesh.attributes.push_back({"color", 4, std::move(rgba)});
     return mesh;
 }
 

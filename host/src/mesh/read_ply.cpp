@@ -222,11 +222,41 @@ Result<Header> parseHeader(std::string_view bytes, const std::string& name, cons
 struct Layout {
     int vertexElement = -1, faceElement = -1;
     int position[3] = {-1, -1, -1}, normal[3] = {-1, -1, -1}, indices = -1;
+    int uv[2] = {-1, -1}, color[4] = {-1, -1, -1, -1}, faceTexcoords = -1;
     bool hasNormals() const { return normal[0] >= 0 && normal[1] >= 0 && normal[2] >= 0; }
+    bool hasVertexUv() const { return uv[0] >= 0 && uv[1] >= 0; }
+    bool hasColor() const { return color[0] >= 0 && color[1] >= 0 && color[2] >= 0; }
 };
 
 bool isIndexList(const Element& e, const Property& p) {
     return p.isList && e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index");
+}
+
+// Texture coordinates (s t, u v, texture_u texture_v, texture_s texture_t) and colours
+// (red green blue [alpha]) among the vertex properties.
+void locateVertexAttributes(const Property& p, int index, Layout& l) {
+    if (p.isList) return;
+    static constexpr const char* kUv[][2] = {{"s", "t"}, {"u", "v"}, {"texture_u", "texture_v"}, {"texture_s", "texture_t"}};
+    static constexpr const char* kRgba[] = {"red", "green", "blue", "alpha"};
+    for (const auto& names : kUv)
+        for (int k = 0; k < 2; ++k)
+            if (p.name == names[k] && l.uv[k] < 0) l.uv[k] = index;
+    for (int k = 0; k < 4; ++k)
+        if (p.name == kRgba[k]) l.color[k] = index;
+}
+
+// Integer colour components are scaled by their type's largest value (uchar: 255), float
+// ones are taken as they are (in [0, 1]).
+double colorScale(Type t) {
+    switch (t) {
+    case Type::Int8: return 127.0;
+    case Type::UInt8: return 255.0;
+    case Type::Int16: return 32767.0;
+    case Type::UInt16: return 65535.0;
+    case Type::Int32: return 2147483647.0;
+    case Type::UInt32: return 4294967295.0;
+    default: return 1.0;
+    }
 }
 
 // Locates the vertex and face properties, and rejects counts the rest of the file cannot hold.
@@ -259,6 +289,7 @@ Result<Layout> locateMesh(const Header& h, uint64_t bodyBytes, const std::string
                     if (p.name == kXyz[k] && !p.isList) l.position[k] = int(pi);
                     if (p.name == kNxyz[k] && !p.isList) l.normal[k] = int(pi);
                 }
+                locateVertexAttributes(p, int(pi), l);
             }
         } else if (e.name == "face") {
             l.faceElement = int(ei);
@@ -268,6 +299,10 @@ Result<Layout> locateMesh(const Header& h, uint64_t bodyBytes, const std::string
                     if (!p.isList) return lineError(name, e.line, "face property '" + p.name + "' must be a list");
                     if (!isInteger(p.type)) return lineError(name, e.line, "face vertex indices must have an integer type");
                     l.indices = int(pi);
+                }
+                if ((p.name == "texcoord" || p.name == "texcoords") && p.isList && l.faceTexcoords < 0) {
+                    if (isInteger(p.type)) return lineError(name, e.line, "face texture coordinates must have a float type");
+                    l.faceTexcoords = int(pi);
                 }
             }
         }
@@ -286,14 +321,33 @@ Result<Layout> locateMesh(const Header& h, uint64_t bodyBytes, const std::string
 // index is known to be in range).
 struct Body {
     std::vector<glm::dvec3> positions, vertexNormals;
+    std::vector<glm::dvec2> vertexUv;
+    std::vector<glm::dvec4> vertexColor;
+    std::vector<double> cornerTexcoords;  // 2 per corner, from the faces' texcoord lists
+    bool ignoreFaceTexcoords = false;     // a face's list is not 2 per corner
     struct Face { uint32_t first, count, line; size_t offset; uint32_t index; };
     std::vector<Face> faces;
     std::vector<uint32_t> corners;
 };
 
-// One element instance's properties; fills xyz / nxyz (vertex) or faceIndices (face).
+// What one element instance holds of the mesh.
+struct Instance {
+    double xyz[3] = {0, 0, 0}, nxyz[3] = {0, 0, 0}, uv[2] = {0, 0}, rgba[4] = {1, 1, 1, 1};
+    std::vector<int64_t> faceIndices;
+    std::vector<double> faceTexcoords;
+    // Back to the defaults, keeping the lists' capacity.
+    void clear() {
+        for (int k = 0; k < 3; ++k) xyz[k] = nxyz[k] = 0.0;
+        uv[0] = uv[1] = 0.0;
+        for (double& c : rgba) c = 1.0;
+        faceIndices.clear();
+        faceTexcoords.clear();
+    }
+};
+
+// One element instance's properties; fills the vertex or face parts of `out`.
 std::optional<Error> readInstance(ValueReader& in, const Element& e, bool isVertex, bool isFace, const Layout& l,
-                                  double xyz[3], double nxyz[3], std::vector<int64_t>& faceIndices) {
+                                  Instance& out) {
     for (size_t pi = 0; pi < e.properties.size(); ++pi) {
         const Property& p = e.properties[pi];
         if (p.isList) {
@@ -307,18 +361,57 @@ std::optional<Error> readInstance(ValueReader& in, const Element& e, bool isVert
             for (int64_t k = 0; k < int64_t(count); ++k) {
                 double item = 0;
                 if (auto err = in.read(p.type, item)) return *err;
-                if (isFace && int(pi) == l.indices) faceIndices.push_back(int64_t(item));
+                if (isFace && int(pi) == l.indices) out.faceIndices.push_back(int64_t(item));
+                if (isFace && int(pi) == l.faceTexcoords) out.faceTexcoords.push_back(item);
             }
             continue;
         }
         double value = 0;
         if (auto err = in.read(p.type, value)) return *err;
-        if (isVertex)
+        if (isVertex) {
             for (int k = 0; k < 3; ++k) {
-                if (int(pi) == l.position[k]) xyz[k] = value;
-                if (int(pi) == l.normal[k]) nxyz[k] = value;
+                if (int(pi) == l.position[k]) out.xyz[k] = value;
+                if (int(pi) == l.normal[k]) out.nxyz[k] = value;
             }
+            for (int k = 0; k < 2; ++k)
+                if (int(pi) == l.uv[k]) out.uv[k] = value;
+            for (int k = 0; k < 4; ++k)
+                if (int(pi) == l.color[k]) out.rgba[k] = value / colorScale(p.type);
+        }
     }
+    return std::nullopt;
+}
+
+// Keeps a vertex's texture coordinates (which must be finite) and colour, when the file has them.
+std::optional<Error> keepVertexAttributes(const ValueReader& in, const Layout& l, uint64_t i, const Instance& inst, Body& body) {
+    if (l.hasVertexUv()) {
+        if (!std::isfinite(inst.uv[0]) || !std::isfinite(inst.uv[1]))
+            return in.here("vertex " + std::to_string(i) + ": texture coordinate is not finite");
+        body.vertexUv.push_back({inst.uv[0], inst.uv[1]});
+    }
+    if (l.hasColor()) {
+        for (double c : inst.rgba)
+            if (!std::isfinite(c)) return in.here("vertex " + std::to_string(i) + ": colour is not finite");
+        body.vertexColor.push_back({inst.rgba[0], inst.rgba[1], inst.rgba[2], inst.rgba[3]});
+    }
+    return std::nullopt;
+}
+
+// Keeps a face's texcoord list: 2 finite values per corner. A list of another length is no
+// per-corner texture coordinate: the file's face texcoords are ignored, with a warning.
+std::optional<Error> keepFaceTexcoords(const ValueReader& in, const Layout& l, uint64_t i, const Instance& inst, Body& body,
+                                       const MeshReadOptions& options) {
+    if (l.faceTexcoords < 0 || body.ignoreFaceTexcoords) return std::nullopt;
+    if (inst.faceTexcoords.size() != 2 * inst.faceIndices.size()) {
+        warn(options, in.here("face " + std::to_string(i) + ": texcoord list has " + std::to_string(inst.faceTexcoords.size()) +
+                              " values for " + std::to_string(inst.faceIndices.size()) +
+                              " corners (2 per corner needed): face texture coordinates ignored").message);
+        body.ignoreFaceTexcoords = true;
+        return std::nullopt;
+    }
+    for (double t : inst.faceTexcoords)
+        if (!std::isfinite(t)) return in.here("face " + std::to_string(i) + ": texture coordinate is not finite");
+    body.cornerTexcoords.insert(body.cornerTexcoords.end(), inst.faceTexcoords.begin(), inst.faceTexcoords.end());
     return std::nullopt;
 }
 
@@ -334,7 +427,7 @@ Result<Body> readBody(std::string_view bytes, const Header& h, const Layout& l, 
     body.faces.reserve(h.elements[l.faceElement].count);
     body.corners.reserve(3 * h.elements[l.faceElement].count);
     if (hasNormals) body.vertexNormals.reserve(vertexCount);
-    std::vector<int64_t> faceIndices;
+    Instance inst;
 
     ValueReader in(bytes, h.bodyStart, h.lineCount, h.binary, name);
     for (size_t ei = 0; ei < h.elements.size(); ++ei) {
@@ -342,10 +435,13 @@ Result<Body> readBody(std::string_view bytes, const Header& h, const Layout& l, 
         const bool isVertex = int(ei) == l.vertexElement, isFace = int(ei) == l.faceElement;
         for (uint64_t i = 0; i < e.count; ++i) {
             if (auto err = in.beginInstance(e.name, i, e.count)) return *err;
-            double xyz[3] = {0, 0, 0}, nxyz[3] = {0, 0, 0};
-            faceIndices.clear();
-            if (auto err = readInstance(in, e, isVertex, isFace, l, xyz, nxyz, faceIndices)) return *err;
+            inst.clear();
+            if (auto err = readInstance(in, e, isVertex, isFace, l, inst)) return *err;
+            const double* xyz = inst.xyz;
+            const double* nxyz = inst.nxyz;
+            const std::vector<int64_t>& faceIndices = inst.faceIndices;
             if (isVertex) {
+                if (auto err = keepVertexAttributes(in, l, i, inst, body)) return *err;
                 for (int k = 0; k < 3; ++k)
                     if (auto err = checkCoordinate(xyz[k], "coordinate")) return in.here("vertex " + std::to_string(i) + ": " + *err);
                 body.positions.push_back({xyz[0], xyz[1], xyz[2]});
@@ -366,6 +462,7 @@ Result<Body> readBody(std::string_view bytes, const Header& h, const Layout& l, 
                 if (body.faces.size() >= UINT32_MAX - 1) return in.here("too many faces");
                 body.faces.push_back({uint32_t(body.corners.size()), uint32_t(faceIndices.size()),
                                       h.binary ? 0u : in.lineNumber(), in.instanceOffset(), uint32_t(i)});
+                if (auto err = keepFaceTexcoords(in, l, i, inst, body, options)) return *err;
                 for (int64_t v : faceIndices) {
                     if (v < 0 || uint64_t(v) >= vertexCount) {
                         // Range is known only once the vertex element is read; it may come later.
@@ -401,6 +498,9 @@ Result<TriangleMesh> parsePly(std::string_view bytes, const std::string& name, c
     mesh.positions = std::move(body->positions);
     reserveTriangles(mesh, body->corners.size() - 2 * body->faces.size(), hasNormals);
     std::vector<std::array<uint32_t, 3>> local;
+    const bool faceUv = layout->faceTexcoords >= 0 && !body->ignoreFaceTexcoords, vertexUv = !faceUv && layout->hasVertexUv();
+    const bool color = layout->hasColor();
+    std::vector<double> uv, rgba;
     for (uint32_t f = 0; f < body->faces.size(); ++f) {
         const Body::Face& face = body->faces[f];
         const uint32_t* corners = &body->corners[face.first];
@@ -417,7 +517,16 @@ Result<TriangleMesh> parsePly(std::string_view bytes, const std::string& name, c
         if (hasNormals)
             for (size_t t = first; t < mesh.triangles.size(); ++t)
                 for (uint32_t v : mesh.triangles[t]) mesh.cornerNormals.push_back(body->vertexNormals[v]);
+        for (const auto& tri : local)
+            for (uint32_t k : tri) {
+                const uint32_t v = corners[k];
+                if (faceUv) uv.insert(uv.end(), {body->cornerTexcoords[2 * (face.first + k)], body->cornerTexcoords[2 * (face.first + k) + 1]});
+                if (vertexUv) uv.insert(uv.end(), {body->vertexUv[v].x, body->vertexUv[v].y});
+                if (color) rgba.insert(rgba.end(), {body->vertexColor[v].r, body->vertexColor[v].g, body->vertexColor[v].b, body->vertexColor[v].a});
+            }
     }
+    if (faceUv || vertexUv) mesh.attributes.push_back({"uv", 2, std::move(uv)});
+    if (color) mesh.attributes.push_back({"color", 4, std::move(rgba)});
     return mesh;
 }
 
