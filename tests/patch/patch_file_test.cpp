@@ -1,6 +1,7 @@
 // Patch file round trip and rejection of damaged files.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -135,6 +136,66 @@ TEST(PatchFile, EmptySectionsAreHandled) {
     Result<PatchTable> r = parsePatchFile(bytes, "empty-sections");
     ASSERT_TRUE(r.ok()) << r.error().message;
     EXPECT_EQ(r->patchCount(), 0u);
+}
+
+TEST(PatchFile, AttributesRoundTripAndOldFilesStillRead) {
+    PatchTable t = twoTriangles();
+    const std::string path = tempPath("attributes.qtp");
+    ASSERT_TRUE(writePatchFile(t, path).ok());
+    Result<std::string> withoutAttributes = io::readWholeFile(path);
+    ASSERT_TRUE(withoutAttributes.ok());
+    EXPECT_EQ(withoutAttributes->find("ATTR"), std::string::npos);  // unchanged for tables without
+    t.attributes.push_back({"uv", 2, {0, 0, 1, 0, 0, 1, 1, 0, 1, 1, 0, 1}});
+    t.attributes.push_back({"a_longer_name_past_eight", 1, {1, 2, 3, 4, 5, 6}});
+    ASSERT_TRUE(writePatchFile(t, path).ok());
+    Result<PatchTable> r = readPatchFile(path);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    ASSERT_EQ(r->attributes.size(), 2u);
+    EXPECT_EQ(r->attributes[0].name, "uv");
+    EXPECT_EQ(r->attributes[0].components, 2u);
+    EXPECT_EQ(r->attributes[0].values, t.attributes[0].values);
+    EXPECT_EQ(r->attributes[1].name, "a_longer_name_past_eight");
+    EXPECT_EQ(r->attributes[1].values, t.attributes[1].values);
+    EXPECT_EQ(r->controlPoints, t.controlPoints);
+    // Every truncation of the attribute file is an error, never a crash.
+    Result<std::string> bytes = io::readWholeFile(path);
+    ASSERT_TRUE(bytes.ok());
+    for (size_t len = bytes->find("ATTR"); len < bytes->size(); len += 3)
+        EXPECT_FALSE(parsePatchFile(std::string_view(*bytes).substr(0, len), "cut").ok()) << len;
+    // A damaged component count is caught by validation, a damaged value count by the parser.
+    std::string corrupt = *bytes;
+    const size_t attr = corrupt.find("ATTR") + 16;
+    const uint32_t components = 3;
+    std::memcpy(corrupt.data() + attr + 8, &components, 4);
+    Result<PatchTable> bad = parsePatchFile(corrupt, "bad");
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.error().message.find("attribute 0 'uv': 12 values, expected 18"), std::string::npos) << bad.error().message;
+    corrupt = *bytes;
+    const uint64_t values = 1u << 30;
+    std::memcpy(corrupt.data() + attr + 16, &values, 8);
+    bad = parsePatchFile(corrupt, "bad");
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.error().message.find("section ATTR: attribute 0 'uv': 1073741824 values run past"), std::string::npos)
+        << bad.error().message;
+    fs::remove(path);
+}
+
+TEST(PatchFile, AttributeValidation) {
+    PatchTable t = twoTriangles();
+    t.attributes = {{"uv", 2, std::vector<double>(12, 0.0)}};
+    EXPECT_TRUE(validatePatchTable(t).ok());
+    auto expect = [&](PatchAttribute a, const std::string& part) {
+        PatchTable u = t;
+        u.attributes.push_back(std::move(a));
+        Status st = validatePatchTable(u);
+        ASSERT_FALSE(st.ok()) << part;
+        EXPECT_NE(st.error().message.find(part), std::string::npos) << st.error().message;
+    };
+    expect({"uv", 2, std::vector<double>(12, 0.0)}, "attribute 1 'uv': the name is used twice");
+    expect({"", 1, std::vector<double>(6, 0.0)}, "name must have 1 to 255 bytes");
+    expect({"w", 5, std::vector<double>(30, 0.0)}, "5 components (1 to 4 accepted)");
+    expect({"w", 1, std::vector<double>(5, 0.0)}, "5 values, expected 6");
+    expect({"w", 1, {0, 0, 0, 0, std::nan(""), 0}}, "attribute 1 'w': patch 1: value is not finite");
 }
 
 } // namespace quintess::test

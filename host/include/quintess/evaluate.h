@@ -59,6 +59,17 @@ struct BufferDescriptor {
     size_t stride = 3;
 };
 
+/// Where the values of one attribute (PatchTable::attributes) go: element i is written to
+/// buffer[offset + i*stride .. +length), length = the attribute's components.
+struct AttributeOutput {
+    /// Index into PatchTable::attributes.
+    uint32_t attribute = 0;
+    /// The output buffer; null skips this attribute.
+    double* buffer = nullptr;
+    /// Its layout (length: the attribute's components).
+    BufferDescriptor desc{0, 0, 0};
+};
+
 /// Output buffers of evaluatePatches: one (buffer, descriptor) pair per quantity; a null
 /// buffer is not written (and its derivative order is not computed unless another output needs it).
 struct EvalOutputs {
@@ -89,6 +100,11 @@ struct EvalOutputs {
     /// Unit normals and their layout.
     ///@{
     double* normal = nullptr;    BufferDescriptor normalDesc;
+    ///@}
+    /// Attribute outputs (attributeCount of them; may be null when 0), see evaluatePatchAttributes.
+    ///@{
+    const AttributeOutput* attributes = nullptr;
+    size_t attributeCount = 0;
     ///@}
 };
 
@@ -132,6 +148,19 @@ SimdLevel fastEvalSimdLevel(SimdLevel requested = SimdLevel::Auto);
 /// Same preconditions as evaluatePatches; the output ranges must not overlap the inputs.
 void evaluatePatchesFast(const PatchTable& table, const PatchCoord* coords, size_t count,
                          const EvalOutputs& outputs, const FastEvalOptions& options = {});
+
+/// Interpolates attributes at `count` coordinates: on triangle patches linearly in the
+/// barycentric coordinates (w, u, v) from the patch's 3 corner values, on BB patches with the
+/// patch's rational basis (its control point weights), as PatchAttribute describes. A triangle's
+/// corner gives that corner's values exactly; along an edge whose corner values the two sides
+/// share, they agree to rounding (a UV seam is where they do not). Preconditions: every outputs[k].attribute <
+/// table.attributes.size(), its desc.length equals that attribute's components, and those of
+/// evaluatePatches. evaluatePatches and evaluatePatchesFast call it for EvalOutputs::attributes.
+void evaluatePatchAttributes(const PatchTable& table, const PatchCoord* coords, size_t count,
+                             const AttributeOutput* outputs, size_t outputCount);
+
+/// One attribute at one patch coordinate into `out` (components values).
+void evaluateAttribute(const PatchTable& table, uint32_t attribute, const PatchCoord& coord, double* out);
 
 /// Low-level: evaluate one patch given its homogeneous control points (pointsPerPatch(type)).
 PatchSample evaluateControlPoints(PatchType type, const glm::dvec4* points, double u, double v,

@@ -101,9 +101,32 @@ struct PatchSource {
     EndCondition endV = EndCondition::Natural; ///< along a column (across rows)
 };
 
+/// Attribute points of one patch: the 3 corners of a triangle patch (quintic, Gregory), whose
+/// values are interpolated linearly in barycentric coordinates (w, u, v); the control points of
+/// a BB patch (16 or 4), whose values are interpolated with the patch's own rational basis and
+/// control point weights, like its positions.
+constexpr uint32_t attributePointsPerPatch(PatchType type) {
+    return isTrianglePatch(type) ? 3u : pointsPerPatch(type);
+}
+
+/// A value carried over the patches and interpolated across each of them (texture coordinates,
+/// colours): face-varying, so that a patch corner's values may differ from its neighbour's
+/// across an edge (a UV seam) while the surface is the same.
+/// Well-known names: "uv" (2 components), "color" (linear RGBA, 4 components).
+struct PatchAttribute {
+    /// Name, 1 to 255 bytes, unique within a table.
+    std::string name;
+    /// Values per attribute point (1 to 4).
+    uint32_t components = 0;
+    /// attributePointsPerPatch(type) * components values per patch, in patch and point order
+    /// (triangles: corner 0, 1, 2; BB: control point order). Finite.
+    std::vector<double> values;
+};
+
 /// A set of patches of one type. Invariants (checked by validatePatchTable):
 /// controlIndices.size() == patchCount() * pointsPerPatch(type), every index < controlPoints.size(),
-/// edges is empty or has 3 entries per patch (QuinticTriangle only).
+/// edges is empty or has 3 entries per patch (QuinticTriangle only), every attribute has its
+/// values for every patch (PatchAttribute).
 struct PatchTable {
     /// Type of every patch in the table.
     PatchType type = PatchType::QuinticTriangle;
@@ -112,6 +135,8 @@ struct PatchTable {
     std::vector<PatchEdge> edges;           ///< QuinticTriangle: 3 per patch (adjacency)
     /// What the patches were built from (may be empty).
     PatchSource source;
+    /// Attributes interpolated over the patches (may be empty).
+    std::vector<PatchAttribute> attributes;
 
     /// Number of patches (controlIndices.size() / pointsPerPatch(type)).
     uint32_t patchCount() const {

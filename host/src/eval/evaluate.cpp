@@ -183,6 +183,7 @@ void evaluatePatches(const PatchTable& table, const PatchCoord* coords, size_t c
         put(out.dvv, out.dvvDesc, i, s.dvv);
         put(out.normal, out.normalDesc, i, s.normal);
     }
+    evaluatePatchAttributes(table, coords, count, out.attributes, out.attributeCount);
 }
 
 } // namespace quintess

@@ -919,6 +919,8 @@ SimdLevel fastEvalSimdLevel(SimdLevel requested) {
 void evaluatePatchesFast(const PatchTable& table, const PatchCoord* coords, size_t count,
                          const EvalOutputs& outputs, const FastEvalOptions& options) {
     if (count == 0) return;
+    // Attributes are linear on triangles: the reference is as fast as their memory traffic.
+    evaluatePatchAttributes(table, coords, count, outputs.attributes, outputs.attributeCount);
     Job job;
     job.table = &table;
     job.coords = coords;

@@ -18,6 +18,7 @@
 
 #include "g1_internal.h"
 #include "g1_local.h"
+#include "quintess/patch_attributes.h"
 
 namespace quintess {
 
@@ -131,6 +132,7 @@ PatchTable patchTable(const TriangleMesh& mesh, const MeshTopology& topo, const 
     table.source.points = mesh.positions;
     table.source.cornerNormals = normals;
     table.source.cornerVertices.resize(size_t(layout.faceCount) * 3);
+    table.attributes = patchAttributes(mesh);
     double maxCorrection = 0.0, maxExcursion = 0.0, energy = 0.0;
     uint32_t maxExcursionPatch = 0;
     for (uint32_t t = 0; t < layout.faceCount; ++t) {

@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include "g1_local.h"
+#include "quintess/patch_attributes.h"
 
 namespace quintess::g1 {
 
@@ -49,6 +50,7 @@ Result<LocalBuild> buildLocal(const TriangleMesh& mesh, const G1Options& options
     }
     poseAll(*plan, mesh.positions.data(), given.empty() ? nullptr : given.data(), scratch, table.controlPoints.data());
     table.source.points = mesh.positions;
+    table.attributes = patchAttributes(mesh);
     table.source.cornerNormals.resize(3 * size_t(plan->faceCount));
     for (uint32_t c = 0; c < table.source.cornerNormals.size(); ++c)
         table.source.cornerNormals[c] = scratch.sectorNormal[plan->cornerSector[c]];

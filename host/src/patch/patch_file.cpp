@@ -36,6 +36,56 @@ public:
     uint32_t sections = 0;
 };
 
+// ATTR: u32 attribute count, u32 0, then per attribute u32 components, u32 name bytes,
+// u64 value count, the name zero-padded to a multiple of 8, the f64 values.
+std::string attributeSection(const std::vector<PatchAttribute>& attributes) {
+    Writer w;
+    w.pod(uint32_t(attributes.size()));
+    w.pod(uint32_t(0));
+    for (const PatchAttribute& a : attributes) {
+        w.pod(a.components);
+        w.pod(uint32_t(a.name.size()));
+        w.pod(uint64_t(a.values.size()));
+        w.bytes += a.name;
+        w.bytes.append((8 - a.name.size() % 8) % 8, '\0');
+        w.bytes.append(reinterpret_cast<const char*>(a.values.data()), a.values.size() * sizeof(double));
+    }
+    return std::move(w.bytes);
+}
+
+// Parses an ATTR payload; every length is checked against the bytes present before allocating.
+Result<std::vector<PatchAttribute>> parseAttributeSection(std::string_view b) {
+    std::vector<PatchAttribute> out;
+    size_t pos = 8;
+    if (b.size() < 8) return Error{"section ATTR is truncated"};
+    uint32_t count;
+    std::memcpy(&count, b.data(), 4);
+    if (count > b.size() / 16) return Error{"section ATTR: " + std::to_string(count) + " attributes cannot fit in it"};
+    for (uint32_t i = 0; i < count; ++i) {
+        const std::string where = "section ATTR: attribute " + std::to_string(i);
+        if (b.size() - pos < 16) return Error{where + " is truncated"};
+        uint32_t components, nameBytes;
+        uint64_t valueCount;
+        std::memcpy(&components, b.data() + pos, 4);
+        std::memcpy(&nameBytes, b.data() + pos + 4, 4);
+        std::memcpy(&valueCount, b.data() + pos + 8, 8);
+        pos += 16;
+        const size_t paddedName = (size_t(nameBytes) + 7) / 8 * 8;
+        if (nameBytes > 255 || paddedName > b.size() - pos) return Error{where + ": bad name length " + std::to_string(nameBytes)};
+        PatchAttribute a;
+        a.name.assign(b.data() + pos, nameBytes);
+        a.components = components;
+        pos += paddedName;
+        if (valueCount > (b.size() - pos) / sizeof(double))
+            return Error{where + " '" + a.name + "': " + std::to_string(valueCount) + " values run past the section"};
+        a.values.resize(size_t(valueCount));
+        if (valueCount > 0) std::memcpy(a.values.data(), b.data() + pos, size_t(valueCount) * sizeof(double));
+        pos += size_t(valueCount) * sizeof(double);
+        out.push_back(std::move(a));
+    }
+    return out;
+}
+
 } // namespace
 
 Status writePatchFile(const PatchTable& t, const std::string& path) {
@@ -55,6 +105,10 @@ Status writePatchFile(const PatchTable& t, const std::string& path) {
     w.vec("SWGT", t.source.weights);
     w.vec("SNRM", t.source.cornerNormals);
     w.vec("SCVX", t.source.cornerVertices);
+    if (!t.attributes.empty()) {
+        const std::string attr = attributeSection(t.attributes);
+        w.section("ATTR", attr.data(), attr.size());
+    }
     std::memcpy(w.bytes.data() + 12, &w.sections, 4);
     return io::writeFileAtomically(path, w.bytes);
 }
@@ -108,6 +162,11 @@ Result<PatchTable> parsePatchFile(std::string_view b, const std::string& path) {
         else if (name == "SWGT") good = load(t.source.weights);
         else if (name == "SNRM") good = load(t.source.cornerNormals);
         else if (name == "SCVX") good = load(t.source.cornerVertices);
+        else if (name == "ATTR") {
+            Result<std::vector<PatchAttribute>> attributes = parseAttributeSection(std::string_view(payload, size_t(size)));
+            if (!attributes) return fail(attributes.error().message);
+            t.attributes = std::move(*attributes);
+        }
         if (!good) return fail(std::string("section ") + tag + " has a bad size (" + std::to_string(size) + " bytes)");
         pos += size_t(size);
         pos += std::min(size_t((8 - size % 8) % 8), b.size() - pos);

@@ -18,6 +18,32 @@ static_assert(pointsPerPatch(PatchType::QuinticTriangle) == QT_POINTS_QUINTIC_TR
               QT_MAX_POINTS_PER_PATCH == QT_POINTS_GREGORY_TRIANGLE &&
               kMaxPointsPerPatch == QT_MAX_POINTS_PER_PATCH);
 
+namespace {
+
+Status validateAttributes(const PatchTable& t) {
+    const size_t points = size_t(t.patchCount()) * attributePointsPerPatch(t.type);
+    for (size_t i = 0; i < t.attributes.size(); ++i) {
+        const PatchAttribute& a = t.attributes[i];
+        const std::string what = "attribute " + std::to_string(i) + " '" + a.name + "'";
+        if (a.name.empty() || a.name.size() > 255) return Error{"attribute " + std::to_string(i) + ": name must have 1 to 255 bytes"};
+        for (size_t j = 0; j < i; ++j)
+            if (t.attributes[j].name == a.name) return Error{what + ": the name is used twice"};
+        if (a.components < 1 || a.components > 4)
+            return Error{what + ": " + std::to_string(a.components) + " components (1 to 4 accepted)"};
+        if (a.values.size() != points * a.components)
+            return Error{what + ": " + std::to_string(a.values.size()) + " values, expected " +
+                         std::to_string(points * a.components) + " (" + std::to_string(a.components) + " at each of " +
+                         std::to_string(attributePointsPerPatch(t.type)) + " points per patch)"};
+        for (size_t k = 0; k < a.values.size(); ++k)
+            if (!std::isfinite(a.values[k]))
+                return Error{what + ": patch " + std::to_string(k / a.components / attributePointsPerPatch(t.type)) +
+                             ": value is not finite"};
+    }
+    return {};
+}
+
+} // namespace
+
 Status validatePatchTable(const PatchTable& t) {
     const uint32_t ppp = pointsPerPatch(t.type);
     if (t.type != PatchType::QuinticTriangle && t.type != PatchType::BBSurface &&
@@ -69,7 +95,7 @@ Status validatePatchTable(const PatchTable& t) {
                 return Error{"patch " + std::to_string(i / 3) + " corner " + std::to_string(i % 3) +
                              ": source vertex out of range"};
     }
-    return {};
+    return validateAttributes(t);
 }
 
 } // namespace quintess

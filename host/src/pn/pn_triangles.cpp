@@ -3,6 +3,7 @@
 // used: quintess shades with the true geometric normal of the surface, which is what makes the
 // C0 kinks of PN visible next to the G1 surface. Also the flat mesh as linear quintics.
 #include "quintess/pn_triangles.h"
+#include "quintess/patch_attributes.h"
 
 #include <algorithm>
 #include <array>
@@ -82,6 +83,7 @@ PatchTable buildPNTriangles(const TriangleMesh& mesh, const MeshTopology& topolo
         }
     }
     table.source.points = mesh.positions;
+    table.attributes = patchAttributes(mesh);
     table.source.cornerNormals = cornerNormals;
     table.source.cornerVertices.reserve(triangles * 3);
     for (const auto& tri : mesh.triangles) table.source.cornerVertices.insert(table.source.cornerVertices.end(), tri.begin(), tri.end());
@@ -125,6 +127,7 @@ Result<PatchTable> buildFlatPatches(const TriangleMesh& mesh) {
         t.edges[h] = {twin / 3, twin % 3, 0u};
     }
     t.source.points = mesh.positions;
+    t.attributes = patchAttributes(mesh);
     for (const auto& tri : mesh.triangles)
         for (uint32_t c = 0; c < 3; ++c) t.source.cornerVertices.push_back(tri[c]);
     return t;
