@@ -13,7 +13,7 @@ set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 300 ENVIRONMENT "$
 
 # Command-line tests run build/bin/quintess as a subprocess (tests/cli/cli_runner.h).
 quintess_add_gtest(NAME test_cli
-  SOURCES cli/cli_diff_test.cpp cli/cli_g1_test.cpp cli/cli_animate_test.cpp cli/cli_repair_test.cpp
+  SOURCES cli/cli_diff_test.cpp cli/cli_g1_test.cpp cli/cli_animate_test.cpp cli/cli_repair_test.cpp cli/cli_attributes_test.cpp
   LIBS qt_image qt_io qt_mesh qt_patch)
 target_compile_definitions(test_cli PRIVATE QUINTESS_CLI="$<TARGET_FILE:quintess_cli>")
 add_dependencies(test_cli quintess_cli)

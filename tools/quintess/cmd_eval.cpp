@@ -1,8 +1,9 @@
-// quintess eval PATCHES --coords COORDS [--derivatives 0|1|2] [--device cpu|vulkan]
+// quintess eval PATCHES --coords COORDS [--derivatives 0|1|2] [--attributes] [--device cpu|vulkan]
 //
 // COORDS: text, one "patch u v" per line (curves: "segment t 0"); blank lines and lines starting
-// with '#' are skipped. Output: one line per coordinate, x y z [du dv [duu duv dvv]], every
-// number printed with %.17g so that it round-trips to the same double. --device vulkan evaluates
+// with '#' are skipped. Output: one line per coordinate, x y z [du dv [duu duv dvv]], then with
+// --attributes every attribute's values in the patch file's order, every number printed with
+// %.17g so that it round-trips to the same double. --device vulkan evaluates
 // with the compute evaluator (float; vk_evaluator.h) on the device QUINTESS_DEVICE selects and
 // prints its float results widened to double, in the same format.
 #include <cmath>
@@ -23,6 +24,7 @@ namespace {
 struct EvalArgs {
     std::string patches, coords, device = "cpu";
     int derivatives = 0;
+    bool attributes = false;
 };
 
 Result<std::vector<PatchCoord>> readCoords(const std::string& path, const PatchTable& table) {
@@ -102,6 +104,9 @@ int runEval(const EvalArgs& a) {
     if (!table) return fail("eval", table.error().message);
     Result<std::vector<PatchCoord>> coords = readCoords(a.coords, *table);
     if (!coords) return fail("eval", coords.error().message);
+    if (a.attributes && a.device == "vulkan")
+        return fail("eval", "--attributes with --device vulkan: the compute evaluator has no attribute outputs yet "
+                            "(use --device cpu)");
     std::string out;
     char buf[32];
     auto num = [&](double x) {
@@ -121,6 +126,11 @@ int runEval(const EvalArgs& a) {
         vec(s.position);
         if (a.derivatives >= 1) { vec(s.du); vec(s.dv); }
         if (a.derivatives >= 2) { vec(s.duu); vec(s.duv); vec(s.dvv); }
+        for (uint32_t k = 0; a.attributes && k < table->attributes.size(); ++k) {
+            double values[4];
+            evaluateAttribute(*table, k, (*coords)[i], values);
+            for (uint32_t c = 0; c < table->attributes[k].components; ++c) num(values[c]);
+        }
         out += '\n';
     }
     std::fwrite(out.data(), 1, out.size(), stdout);
@@ -136,6 +146,9 @@ void addEvalCommand(CLI::App& app, int& exitCode) {
     cmd->add_option("--coords", args->coords, "Text file, one 'patch u v' per line (curves: 'segment t 0')")->required();
     cmd->add_option("--derivatives", args->derivatives, "0: x y z; 1: also du dv; 2: also duu duv dvv")
         ->check(CLI::Range(0, 2));
+    cmd->add_flag("--attributes", args->attributes,
+                  "Append each attribute's values (texture coordinates, colours; all of them, in the patch file's "
+                  "order) after the position and derivative columns");
     cmd->add_option("--device", args->device,
                     "Evaluator: cpu (double precision reference) or vulkan (compute shader, float; "
                     "device from env QUINTESS_DEVICE, see `quintess info`)")
