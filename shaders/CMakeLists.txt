@@ -6,6 +6,9 @@ set(QUINTESS_SHADER_STAGES
   tess.vert
   tess.tesc
   tess_triangle.tese
+  tess_triangle_capture.tese
+  tess_quad_capture.tese
+  tess_isoline_capture.tese
   tess_quad.tese
   tess_isoline.tese
   tess.frag

@@ -13,6 +13,8 @@ layout(std430, set = 0, binding = QT_BINDING_PRIMITIVES) buffer QtPrimitives {
 
 layout(location = 0) in vec3 qtWorldPosition[];
 layout(location = 1) in vec3 qtWorldNormal[];
+layout(location = 2) in vec3 qtCaptureTessCoord[];
+layout(location = 3) flat in uint qtCapturePatch[];
 
 void main() {
     uint slot = atomicAdd(qtPrimitiveCount, 1u);
@@ -22,6 +24,11 @@ void main() {
         int c = min(i, QT_CAPTURE_CORNERS - 1);
         p.position[i] = vec4(qtWorldPosition[c], 1.0);
         p.normal[i] = vec4(qtWorldNormal[c], 0.0);
+        p.tessCoord[i] = vec4(qtCaptureTessCoord[c], 0.0);
     }
+    p.patchIndex = qtCapturePatch[0];
+    p.pad0 = 0u;
+    p.pad1 = 0u;
+    p.pad2 = 0u;
     qtPrimitives[slot] = p;
 }

@@ -128,8 +128,11 @@ struct GpuTessVertex {
 /// (tess_capture.geom: triangles; tess_capture_lines.geom: segments, corner 2 unused). The
 /// capture buffer is {uint count; uint capacity; uint pad[2]; GpuTessPrimitive primitives[];}.
 struct GpuTessPrimitive {
-    vec4 position[3]; // xyz, w = 1
-    vec4 normal[3];   // xyz, w = 0
+    vec4 position[3];  // xyz, w = 1
+    vec4 normal[3];    // xyz, w = 0
+    vec4 tessCoord[3]; // gl_TessCoord of each corner, w = 0
+    uint patchIndex;   // the patch the primitive belongs to
+    uint pad0, pad1, pad2;
 };
 
 // ---- The compute construction of a pose (quintess_pose.glsl, vk_pose.h) ----
@@ -235,7 +238,7 @@ static_assert(sizeof(GpuPoseParams) == 80 && offsetof(GpuPoseParams, triangles) 
 #endif
 
 #ifdef __cplusplus
-static_assert(sizeof(GpuTessPrimitive) == 96);
+static_assert(sizeof(GpuTessPrimitive) == 160 && offsetof(GpuTessPrimitive, patchIndex) == 144);
 static_assert(sizeof(GpuPatchCoord) == 16);
 static_assert(sizeof(GpuEvalParams) == 80 && offsetof(GpuEvalParams, outputOffset) == 16 &&
               offsetof(GpuEvalParams, outputStride) == 48);

@@ -13,12 +13,19 @@ layout(std430, set = 0, binding = QT_BINDING_CAPTURE) buffer QtCapture {
     GpuTessVertex qtCaptured[];
 };
 
+layout(location = 0) patch in uint qtControlPatch; // the patch index, from tess.tesc
 layout(location = 0) out vec3 qtWorldPosition;
 layout(location = 1) out vec3 qtWorldNormal;
+#ifdef QT_TESE_CAPTURE_COORDS
+// For the geometry capture stage only (tess_*_capture.tese): where each vertex lies in its patch,
+// so that tessellateToMesh can share the vertices of patch edges by topology.
+layout(location = 2) out vec3 qtCaptureTessCoord;
+layout(location = 3) flat out uint qtCapturePatch;
+#endif
 
 void main() {
     vec2 uv = QT_TESE_UV;
-    uint patchIndex = uint(gl_PrimitiveID);
+    uint patchIndex = qtControlPatch;
     vec4 cp[QT_MAX_POINTS_PER_PATCH];
     qtFetchPatch(qtParams.patchType, patchIndex, cp);
     QtSample s = qtEvaluate(qtParams.patchType, cp, uv.x, uv.y);
@@ -36,6 +43,10 @@ void main() {
             qtCaptured[slot] = r;
         }
     }
+#ifdef QT_TESE_CAPTURE_COORDS
+    qtCaptureTessCoord = gl_TessCoord;
+    qtCapturePatch = patchIndex;
+#endif
     qtWorldPosition = s.position;
     qtWorldNormal = s.normal;
     gl_Position = qtClip(s.position);

@@ -1,5 +1,6 @@
 // quintess — tessellation control for every patch type: sets uniform or adaptive levels.
-// One control-point output; the evaluation stages read the patch by gl_PrimitiveID.
+// One control-point output; the patch index comes from the vertex stage (tess.vert says why)
+// and goes on to the evaluation stage as qtControlPatch.
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "quintess_shared.h"
@@ -8,13 +9,16 @@ layout(push_constant) uniform QtTessPush { GpuTessParams qtParams; };
 #include "quintess_tess.glsl"
 
 layout(vertices = 1) out;
+layout(location = 0) flat in uint qtVertexPatch[];
+layout(location = 0) patch out uint qtControlPatch;
 
-vec4 P(uint i) { return qtControlPoints[qtControlIndices[gl_PrimitiveID * qtPointsPerPatch(qtParams.patchType) + i]]; }
+vec4 P(uint i) { return qtControlPoints[qtControlIndices[qtVertexPatch[0] * qtPointsPerPatch(qtParams.patchType) + i]]; }
 // Quintic b_ijk with i = 5 - j - k (patch_table.h order).
 vec4 Q(int j, int k) { return P(uint(k * (13 - k) / 2 + j)); }
 
 void main() {
     gl_out[gl_InvocationID].gl_Position = vec4(0.0);
+    qtControlPatch = qtVertexPatch[0];
     if (gl_InvocationID != 0) return;
     // Gregory triangles have the quintic's boundary curves (points 0..20 in the same order).
     if (qtParams.patchType == QT_PATCH_QUINTIC_TRIANGLE || qtParams.patchType == QT_PATCH_GREGORY_TRIANGLE) {

@@ -354,7 +354,8 @@ int run(const Args& args) {
 
     // ---- 5. the tessellation pipeline with our fragment stage, in our render pass -----------------
     // quintess supplies the vertex / tessellation control / evaluation stages (one "vertex" per
-    // patch; control points fetched from the storage buffers by gl_PrimitiveID).
+    // patch; control points fetched from the storage buffers by the vertex index, the draws
+    // batched by recordTessellatedDraw).
     TessellationPipelineOptions pipelineOptions;
     pipelineOptions.type = patches->type; // one pipeline per patch type
     pipelineOptions.fragmentShader = *fragment;

@@ -2,7 +2,7 @@
 # no Vulkan device fails (never skips). Golden images: tests/data/golden/<device>/, regenerate
 # with QUINTESS_UPDATE_GOLDENS=1 (tools/update-goldens.sh is not needed: see render_test_util.h).
 quintess_add_gtest(NAME test_render TIMEOUT 900
-  SOURCES render/golden_test.cpp render/render_test.cpp render/cli_render_test.cpp
+  SOURCES render/golden_test.cpp render/render_test.cpp render/cli_render_test.cpp render/public_draw_test.cpp
   LIBS qt_render qt_vk qt_shaders qt_image qt_mesh qt_pn qt_g1 qt_bb qt_eval qt_patch qt_io Eigen3::Eigen)
 target_compile_definitions(test_render PRIVATE
   QUINTESS_CLI="$<TARGET_FILE:quintess_cli>"

@@ -451,6 +451,26 @@ TEST_F(TessellatedMeshTest, ManyVerticesStayClosed) {
     EXPECT_EQ(openEdges(m), 0u);
 }
 
+// A device whose maxStorageBufferRange holds fewer primitives than the tessellation produces
+// (lavapipe's 128 MiB at level 16 on a 5k-face mesh): tessellateToMesh captures the patches in
+// groups, one submission each, and gets the same closed mesh.
+TEST_F(TessellatedMeshTest, CapturesInGroupsWithinTheStorageBufferRange) {
+    const PatchTable t = closedBBTorus(8, 12);
+    TessellationParams p;
+    p.viewProjection = orthoScale(0.3f);
+    p.uniformLevel = 5;
+    const TessellatedMesh whole = tessellate(t, p);
+    const VkPhysicalDeviceLimits real = ctx->info.limits;
+    // 1000 primitives per binding, 4800 in all: 14 groups of 7 patches at the estimate.
+    ctx->info.limits.maxStorageBufferRange = uint32_t(16 + 1000 * sizeof(gpu::GpuTessPrimitive));
+    const TessellatedMesh grouped = tessellate(t, p);
+    ctx->info.limits = real;
+    EXPECT_EQ(grouped.capturedPrimitives, t.patchCount() * 5u * 5u * 2u);
+    EXPECT_EQ(grouped.indices.size(), whole.indices.size());
+    EXPECT_EQ(grouped.positions.size(), whole.positions.size());
+    EXPECT_EQ(openEdges(grouped), 0u);
+}
+
 // The local construction's Gregory triangles share their boundary curves like quintics: the
 // welded tessellation of a closed genus-3 mesh is closed (V - E + F = -4).
 TEST_F(TessellatedMeshTest, LocalConstructionOfAClosedMeshWeldsToClosedMesh) {

@@ -31,6 +31,16 @@ if(TARGET quintess-embed-sample)
             ${CMAKE_CURRENT_BINARY_DIR}/embed_sample_local.png --size 256 --construction local --validation
             --min-pixels 2000)
   set_tests_properties(vk_embed_sample_local PROPERTIES TIMEOUT 180 ENVIRONMENT "${QUINTESS_TEST_ENV}")
+  # A 1,848-patch mesh (one unbatched draw of it is wrong on lavapipe) against its golden image
+  # (regenerate: run the sample with these arguments and copy embed_sample_sphere966.png there).
+  if(TARGET quintess_cli)
+    add_test(NAME vk_embed_sample_sphere966
+      COMMAND sh -c "\"$1\" \"$2\" \"$3\" --size 384 --validation && \"$4\" diff \"$3\" \"$5\" --threshold 16 --max-bad 300"
+              sh $<TARGET_FILE:quintess-embed-sample> ${PROJECT_SOURCE_DIR}/tests/data/meshes/cgal_sphere966.obj
+              ${CMAKE_CURRENT_BINARY_DIR}/embed_sample_sphere966.png $<TARGET_FILE:quintess_cli>
+              ${PROJECT_SOURCE_DIR}/tests/data/golden/llvmpipe/embed_sample_sphere966.png)
+    set_tests_properties(vk_embed_sample_sphere966 PROPERTIES TIMEOUT 240 ENVIRONMENT "${QUINTESS_TEST_ENV}")
+  endif()
 endif()
 # The compute construction of animated meshes (vk_pose.h) against PosePlan::update on the CPU.
 quintess_add_gtest(NAME test_vk_pose TIMEOUT 600

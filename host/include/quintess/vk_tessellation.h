@@ -1,9 +1,11 @@
 // quintess — drawing patches with the hardware tessellator: quintic triangles in the triangle
 // domain, rational BB surfaces in the quad domain, BB curves as isolines.
 //
-// The pipeline draws one "vertex" per patch (patchControlPoints = 1, vkCmdDraw(patchCount)):
-// control points are fetched from the patch table's storage buffers by gl_PrimitiveID, so the
+// The pipeline draws one "vertex" per patch (patchControlPoints = 1, vertex index = patch index):
+// control points are fetched from the patch table's storage buffers by that index, so the
 // 21-point quintic and 16-point BB patches never meet maxTessellationPatchSize (32 on lavapipe).
+// Draws are split into batches of patches (recordPatchDraws): some drivers (lavapipe) corrupt
+// single draws of more than 65,536 tessellated vertices.
 // The evaluation stage computes position and the true geometric normal from the analytic
 // derivatives (shaders/quintess_eval.glsl, the compute evaluator's code).
 //
@@ -86,8 +88,25 @@ struct TessellationParams {
 /// The push constants for `params` (exposed for renderers that compose their own stages).
 gpu::GpuTessParams tessellationPushConstants(const TessellationParams& params, PatchType type);
 
+/// Patches per vkCmdDraw such that one draw tessellates at most ~60,000 vertices at the highest
+/// level `params` can produce (adaptive: QT_TESS_MAX_LEVEL), and at most 64 patches. lavapipe
+/// draws larger tessellated draws wrongly (missing surface, other patches' triangles, aliased
+/// geometry-stage inputs); on other drivers the split costs a few draw calls.
+uint32_t tessellationPatchesPerDraw(const TessellationParams& params);
+/// The same for a uniform level (`level` > 0) or adaptive levels (`level` <= 0).
+uint32_t tessellationPatchesPerDraw(float level);
+
+/// Draws patches [firstPatch, firstPatch + patchCount) with vkCmdDraw(count, 1, first, 0) in
+/// batches of `patchesPerDraw`, the patch index being gl_VertexIndex (which includes `first`). This is
+/// what recordTessellatedDraw does after binding; stages of your own read the patch index from
+/// gl_VertexIndex in the vertex stage (tess.vert), never from gl_PrimitiveID, which restarts at 0
+/// in every draw.
+void recordPatchDraws(VkCommandBuffer cmd, uint32_t firstPatch, uint32_t patchCount, uint32_t patchesPerDraw);
+
 /// Records the draw into the caller's command buffer, inside its render pass / dynamic
-/// rendering, with viewport and scissor already set (dynamic state).
+/// rendering, with viewport and scissor already set (dynamic state): binds the pipeline and the
+/// set, pushes the constants and draws every patch of `table` in batches (recordPatchDraws with
+/// tessellationPatchesPerDraw(params)).
 void recordTessellatedDraw(VkCommandBuffer cmd, const GpuTessellator& tessellator, VkDescriptorSet set,
                            const GpuPatchTable& table, const TessellationParams& params);
 
@@ -102,10 +121,11 @@ Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx,
                                                             const OffscreenTarget& target,
                                                             TessellationParams params);
 
-/// A tessellated mesh: triangles (surfaces) or segments (curves), indexed, positions welded.
+/// A tessellated mesh: triangles (surfaces) or segments (curves), indexed, vertices shared.
 struct TessellatedMesh {
     bool lines = false;                 ///< BB curves: `indices` holds 2 per segment
-    /// Welded vertex positions.
+    /// Vertex positions: one per patch corner, per tessellated point of a patch edge (shared by
+    /// the edge's patches) and per inner tessellated point.
     std::vector<glm::dvec3> positions;
     std::vector<glm::dvec3> normals;    ///< unit; zero for curves
     std::vector<uint32_t> indices;      ///< 3 per triangle (or 2 per segment)
@@ -114,10 +134,17 @@ struct TessellatedMesh {
 };
 
 /// Draws `table` through a capturePrimitives tessellator (blocking; uploads the table itself,
-/// drawing in batches of patches) and returns the primitive soup welded: vertices closer than
-/// `weldTolerance` (world units) become one vertex, which joins the patches along their shared
-/// edges (the levels make both sides of an edge produce the same vertices). Degenerate and
-/// repeated primitives are dropped.
+/// drawing in batches of patches, and captures in as many submissions as the device's
+/// maxStorageBufferRange needs, so any patch count and level fit) and returns the primitives
+/// as an indexed mesh whose vertices are shared by topology, not by distance: one vertex per
+/// patch corner (the control point it interpolates, shared by the corner's patches), one per
+/// tessellated point of a patch edge (both patches of an edge tessellate it with the same level,
+/// so their k-th points along it are one vertex, with the position and normal of the edge's
+/// patch of lower index; across a crease the two normals differ and the vertex keeps that
+/// patch's), one per inner point. A closed patch table therefore gives a closed mesh at every
+/// level: every edge in exactly two triangles. Degenerate and repeated primitives are dropped.
+/// `weldTolerance` is unused (vertices used to be welded by distance); kept for source
+/// compatibility.
 Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellator& tessellator,
                                          const PatchTable& table, TessellationParams params,
                                          double weldTolerance);

@@ -10,6 +10,7 @@
 
 #include "quintess/evaluate.h"
 #include "quintess/vk_check.h"
+#include "quintess/vk_tessellation.h"
 #include "quintess_shared.h"
 #include "render_shared.glsl"
 #include "render_internal.h"
@@ -47,7 +48,7 @@ Result<VkPipeline> createPipeline(VulkanContext& ctx, VkPipelineLayout layout, c
     p.vertexShader = spec.vertex;
     if (tess) p.controlShader = spec.control, p.evaluationShader = spec.evaluation;
     p.fragmentShader = "render_surface.frag";
-    // One "vertex" per patch: control points come from storage buffers by gl_PrimitiveID
+    // One "vertex" per patch: control points come from storage buffers by the patch index
     // (lavapipe's maxTessellationPatchSize is 32).
     p.patchControlPoints = 1;
     p.topology = tess ? VK_PRIMITIVE_TOPOLOGY_PATCH_LIST : VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
@@ -118,16 +119,6 @@ Status buildRenderer(VulkanContext& ctx, PatchRenderer& r, const PatchTable& tab
     render::curvaturePercentiles(table, false, &r.meanLo, &r.meanHi);
     render::curvaturePercentiles(table, true, &r.gaussLo, &r.gaussHi);
     return {};
-}
-
-// Patches per vkCmdDraw: small enough that lavapipe draws large tables correctly
-// (docs/LAVAPIPE.md). The patch index comes from gl_VertexIndex (render_patch.vert), so a draw
-// with firstVertex = first patch needs nothing else.
-constexpr uint32_t kPatchesPerDraw = 64;
-
-void drawPatches(VkCommandBuffer cmd, uint32_t patchCount) {
-    for (uint32_t first = 0; first < patchCount; first += kPatchesPerDraw)
-        vkCmdDraw(cmd, std::min(kPatchesPerDraw, patchCount - first), 1, first, 0);
 }
 
 gpu::vec4 row(const glm::dmat4& m, int i) { return gpu::vec4(float(m[0][i]), float(m[1][i]), float(m[2][i]), float(m[3][i])); }
@@ -201,14 +192,17 @@ void recordPatchDraw(const PatchRenderer& r, VkCommandBuffer cmd, const PatchDra
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout.layout, 0, 1, &r.set.set, 0, nullptr);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.surface);
     push();
-    drawPatches(cmd, r.patches.patchCount);
+    // Batched like the public draw (vk_tessellation.h); the patch index is gl_VertexIndex
+    // (render_patch.vert).
+    const uint32_t perDraw = tessellationPatchesPerDraw(tess.adaptivePixels > 0.0f ? 0.0f : tess.uniformLevel);
+    recordPatchDraws(cmd, 0, r.patches.patchCount, perDraw);
     if (p.wireframe && r.wireframe) {
         rp.shading = QT_SHADE_FLAT_COLOR;
         rp.value = gpu::vec4(0.1f, 0.12f, 0.3f, 1.0f);
         rp.depthOffset = 2e-4f;
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.wireframe);
         push();
-        drawPatches(cmd, r.patches.patchCount);
+        recordPatchDraws(cmd, 0, r.patches.patchCount, perDraw);
     }
     if (p.controlNet && r.net) {
         rp.shading = QT_SHADE_FLAT_COLOR;

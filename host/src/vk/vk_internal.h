@@ -3,9 +3,11 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "quintess/vk_check.h"
 #include "quintess/vk_context.h"
+#include "quintess/vk_tessellation.h"
 
 namespace quintess::vk {
 
@@ -30,5 +32,9 @@ Error uploadError(std::string_view what, const Error& error);
 Status createImage(VulkanContext& ctx, VkFormat format, VkExtent2D extent, VkSampleCountFlagBits samples,
                    VkImageUsageFlags usage, VkImageAspectFlags aspect, VkImage& image,
                    VkDeviceMemory& memory, VkImageView& view, const std::string& what);
+
+/// tessellateToMesh's primitives as an indexed mesh whose patches share their corner and edge
+/// vertices by topology (vk_tessellation_mesh.cpp); repeated and degenerate primitives dropped.
+TessellatedMesh shareTessellatedVertices(const std::vector<gpu::GpuTessPrimitive>& primitives, const PatchTable& table);
 
 } // namespace quintess::vk

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <unordered_map>
 
 #include "quintess/vk_tessellation.h"
 #include "quintess/vk_commands.h"
@@ -17,13 +16,17 @@ constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_ST
                                        VK_SHADER_STAGE_FRAGMENT_BIT;
 constexpr uint32_t kBindings = QT_BINDING_PRIMITIVES + 1;
 constexpr VkDeviceSize kCaptureHeader = 16;
+// Tessellated vertices per draw: below the 65,536 past which lavapipe corrupts a draw.
+constexpr uint32_t kVerticesPerDraw = 60000;
+constexpr uint32_t kMaxPatchesPerDraw = 64;
 
-const char* evaluationShader(PatchType type) {
+// `capture`: the variant that passes each vertex's coordinates on to the capture stage.
+const char* evaluationShader(PatchType type, bool capture) {
     switch (type) {
     case PatchType::QuinticTriangle:
-    case PatchType::GregoryTriangle: return "tess_triangle.tese";
-    case PatchType::BBSurface: return "tess_quad.tese";
-    case PatchType::BBCurve: return "tess_isoline.tese";
+    case PatchType::GregoryTriangle: return capture ? "tess_triangle_capture.tese" : "tess_triangle.tese";
+    case PatchType::BBSurface: return capture ? "tess_quad_capture.tese" : "tess_quad.tese";
+    case PatchType::BBCurve: return capture ? "tess_isoline_capture.tese" : "tess_isoline.tese";
     }
     return "";
 }
@@ -44,7 +47,7 @@ Result<GpuTessellator> createGpuTessellator(VulkanContext& ctx, const Tessellati
     d.layout = t.layout.layout;
     d.vertexShader = "tess.vert";
     d.controlShader = "tess.tesc";
-    d.evaluationShader = evaluationShader(o.type);
+    d.evaluationShader = evaluationShader(o.type, o.capturePrimitives);
     d.fragmentShader = "tess.frag";
     if (o.capturePrimitives) {
         // Capture only: the geometry stage emits nothing, so no fragment stage (whose inputs
@@ -121,7 +124,26 @@ void recordTessellatedDraw(VkCommandBuffer cmd, const GpuTessellator& t, VkDescr
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, t.pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, t.layout.layout, 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(cmd, t.layout.layout, kStages, 0, sizeof(push), &push);
-    vkCmdDraw(cmd, table.patchCount, 1, 0, 0); // one vertex = one patch: gl_PrimitiveID = patch index
+    recordPatchDraws(cmd, 0, table.patchCount, tessellationPatchesPerDraw(params));
+}
+
+uint32_t tessellationPatchesPerDraw(float level) {
+    // Bound of the vertices of one patch at fractional odd level L: (L + 3)^2 (a quad's (n + 1)^2
+    // with n <= L + 2 segments per edge; a triangle has fewer). The 64-patch cap is what the
+    // library's renderer drew correctly on lavapipe at every level before (docs/LAVAPIPE.md).
+    const float l = level > 0.0f ? std::clamp(level, 1.0f, float(QT_TESS_MAX_LEVEL)) : float(QT_TESS_MAX_LEVEL);
+    const uint32_t perPatch = uint32_t((l + 3.0f) * (l + 3.0f));
+    return std::clamp(kVerticesPerDraw / perPatch, 1u, kMaxPatchesPerDraw);
+}
+
+uint32_t tessellationPatchesPerDraw(const TessellationParams& params) {
+    return tessellationPatchesPerDraw(params.adaptivePixels > 0.0f ? 0.0f : params.uniformLevel);
+}
+
+void recordPatchDraws(VkCommandBuffer cmd, uint32_t firstPatch, uint32_t patchCount, uint32_t patchesPerDraw) {
+    const uint32_t batch = std::max(1u, patchesPerDraw);
+    for (uint32_t done = 0; done < patchCount; done += batch)
+        vkCmdDraw(cmd, std::min(batch, patchCount - done), 1, firstPatch + done, 0);
 }
 
 Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx, const GpuTessellator& t,
@@ -189,174 +211,91 @@ Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx,
 
 namespace {
 
-/// Welds positions closer than `tol` with a hash grid of cell size `tol` (27-cell search), so a
-/// pair straddling a cell boundary is still found.
-class Welder {
-public:
-    Welder(double tol, TessellatedMesh& mesh) : tol_(tol > 0 ? tol : 1e-12), mesh_(mesh) {}
-    uint32_t add(const glm::dvec3& p, const glm::dvec3& n) {
-        const glm::ivec3 c = cell(p);
-        for (int dz = -1; dz <= 1; ++dz)
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) {
-                    auto it = grid_.find(key(c + glm::ivec3(dx, dy, dz)));
-                    if (it == grid_.end()) continue;
-                    for (uint32_t v : it->second)
-                        if (glm::length(mesh_.positions[v] - p) <= tol_) return v;
-                }
-        const uint32_t v = uint32_t(mesh_.positions.size());
-        mesh_.positions.push_back(p);
-        mesh_.normals.push_back(n);
-        grid_[key(c)].push_back(v);
-        return v;
-    }
+// Primitives a patch can produce at `params`' highest level (triangles: fewer than two per
+// vertex of the (L + 3)^2 bound).
+uint32_t primitivesPerPatch(const TessellationParams& params) {
+    const float level = params.adaptivePixels > 0 ? float(QT_TESS_MAX_LEVEL) : std::clamp(params.uniformLevel, 1.0f, 64.0f);
+    return 2 * uint32_t((level + 3) * (level + 3));
+}
 
-private:
-    glm::ivec3 cell(const glm::dvec3& p) const { return glm::ivec3(glm::floor(p / tol_)); }
-    static uint64_t key(const glm::ivec3& c) {
-        return (uint64_t(uint32_t(c.x) & 0x1FFFFF) << 42) | (uint64_t(uint32_t(c.y) & 0x1FFFFF) << 21) |
-               uint64_t(uint32_t(c.z) & 0x1FFFFF);
-    }
-    double tol_;
-    TessellatedMesh& mesh_;
-    std::unordered_map<uint64_t, std::vector<uint32_t>> grid_;
-};
-
-// Every primitive the geometry stage captured while drawing `table` in batches (tessellateToMesh).
+// Every primitive the geometry stage captured while drawing `table` (tessellateToMesh). The
+// draws are batched (recordPatchDraws); the capture buffer is bound whole, so the patches are
+// captured in groups whose primitives fit one storage-buffer binding, one submission per group.
 Result<std::vector<gpu::GpuTessPrimitive>> drawAndCapturePrimitives(VulkanContext& ctx, const GpuTessellator& t,
                                                                     const PatchTable& table,
                                                                     TessellationParams params) {
-    Result<GpuPatchTable> full = uploadPatchTable(ctx, table);
-    if (!full) return full.error();
     params.captureCapacity = 0; // no per-vertex capture
-    const float level = params.adaptivePixels > 0 ? float(QT_TESS_MAX_LEVEL) : std::clamp(params.uniformLevel, 1.0f, 64.0f);
-    const uint32_t verticesPerPatch = uint32_t((level + 3) * (level + 3));
-    // Batches of at most ~60k tessellated vertices: lavapipe's geometry stage sees wrong vertices
-    // past 65536 in one draw (docs/LAVAPIPE.md). Each batch is its own draw with its own
-    // control-index buffer, so gl_PrimitiveID is the patch index within the batch.
-    const uint32_t batch = std::max(1u, 60000u / verticesPerPatch);
     const uint32_t patches = table.patchCount();
-    const uint32_t ppp = pointsPerPatch(table.type);
-    constexpr VkDeviceSize kHeader = 16;
-    uint32_t capacity = std::max(1024u, std::min(patches * 2 * verticesPerPatch, 1u << 22));
-    // The primitive buffer is bound whole: no more than one storage-buffer binding holds.
-    capacity = uint32_t(std::min<VkDeviceSize>(
-        capacity, (ctx.info.limits.maxStorageBufferRange - kHeader) / sizeof(gpu::GpuTessPrimitive)));
+    const VkDeviceSize fit = (ctx.info.limits.maxStorageBufferRange - kCaptureHeader) / sizeof(gpu::GpuTessPrimitive);
+    const uint32_t maxCapacity = uint32_t(std::min<VkDeviceSize>(fit, 1u << 24));
+    const uint32_t perPatch = primitivesPerPatch(params);
+    uint32_t capacity = uint32_t(std::clamp<uint64_t>(uint64_t(patches) * perPatch, 1024u, maxCapacity));
+    uint32_t group = std::clamp(capacity / perPatch, 1u, patches);
+    Result<GpuPatchTable> gpuTable = uploadPatchTable(ctx, table);
+    if (!gpuTable) return gpuTable.error();
     Result<OffscreenTarget> target = createOffscreenTarget(ctx, 1, 1);
     if (!target) {
-        destroyGpuPatchTable(ctx, *full);
+        destroyGpuPatchTable(ctx, *gpuTable);
         return target.error();
     }
-    // Per batch: a control-index buffer and a descriptor set.
-    std::vector<GpuPatchTable> views;
-    std::vector<StorageSet> sets;
+    const std::string what = "tessellateToMesh: primitive capture buffer (" + std::to_string(capacity) + " primitives)";
+    const VkDeviceSize bytes = kCaptureHeader + VkDeviceSize(capacity) * sizeof(gpu::GpuTessPrimitive);
+    Status s = vk::checkStorageBufferRange(ctx, bytes, what);
+    Result<GpuBuffer> buf = s ? createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible, what)
+                              : Result<GpuBuffer>(s.error());
+    Result<StorageSet> set = buf ? createTessellationSet(ctx, t, *gpuTable, VK_NULL_HANDLE, buf->buffer)
+                                 : Result<StorageSet>(buf.error());
     std::vector<gpu::GpuTessPrimitive> prims;
-    Status s;
-    for (uint32_t first = 0; first < patches && s; first += batch) {
-        GpuPatchTable view = *full;
-        view.patchCount = std::min(batch, patches - first);
-        Result<GpuBuffer> idx = createBuffer(ctx, VkDeviceSize(view.patchCount) * ppp * 4,
-                                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal,
-                                             "tessellateToMesh: control indices of a batch of " +
-                                                 std::to_string(view.patchCount) + " patches");
-        if (!idx) {
-            s = idx.error();
-            break;
-        }
-        view.controlIndices = *idx;
-        views.push_back(view);
-        s = uploadBuffer(ctx, view.controlIndices, table.controlIndices.data() + size_t(first) * ppp,
-                         size_t(view.patchCount) * ppp * 4);
-    }
-    for (int attempt = 0; attempt < 2 && s; ++attempt) {
-        const VkDeviceSize bytes = kHeader + VkDeviceSize(capacity) * sizeof(gpu::GpuTessPrimitive);
-        const std::string what = "tessellateToMesh: primitive capture buffer (" + std::to_string(capacity) +
-                                 " primitives)";
-        s = vk::checkStorageBufferRange(ctx, bytes, what);
-        if (!s) break;
-        Result<GpuBuffer> buf = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible, what);
-        if (!buf) {
-            s = buf.error();
-            break;
-        }
+    s = set ? Status{} : Status(set.error());
+    const gpu::GpuTessParams push = tessellationPushConstants(params, t.type);
+    const uint32_t perDraw = tessellationPatchesPerDraw(params);
+    for (uint32_t first = 0; first < patches && s;) {
+        const uint32_t count = std::min(group, patches - first);
         const uint32_t header[4] = {0, capacity, 0, 0};
         s = uploadBuffer(ctx, *buf, header, sizeof(header));
-        for (const GpuPatchTable& view : views) {
-            if (!s) break;
-            Result<StorageSet> set = createTessellationSet(ctx, t, view, VK_NULL_HANDLE, buf->buffer);
-            if (!set) s = set.error();
-            else sets.push_back(*set);
-        }
         const float clear[4] = {0, 0, 0, 0};
         if (s) s = submitOneShot(ctx, [&](VkCommandBuffer cmd) {
             recordBeginRendering(cmd, *target, clear);
-            for (size_t b = 0; b < views.size(); ++b) recordTessellatedDraw(cmd, t, sets[b].set, views[b], params);
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, t.pipeline);
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, t.layout.layout, 0, 1, &set->set, 0, nullptr);
+            vkCmdPushConstants(cmd, t.layout.layout, kStages, 0, sizeof(push), &push);
+            recordPatchDraws(cmd, first, count, perDraw);
             vkCmdEndRendering(cmd);
             recordHostReadBarrier(cmd);
         });
-        uint32_t count = 0;
-        if (s) s = readbackBuffer(ctx, *buf, &count, sizeof(count));
-        if (s && count <= capacity) {
-            prims.resize(count);
-            s = readbackBuffer(ctx, *buf, prims.data(), count * sizeof(gpu::GpuTessPrimitive), kHeader);
-            attempt = 2;
-        } else if (s) {
-            capacity = count; // overflowed: redraw with room for everything
-            if (attempt == 1) s = Error{"tessellateToMesh: the primitive buffer overflowed twice"};
+        uint32_t captured = 0;
+        if (s) s = readbackBuffer(ctx, *buf, &captured, sizeof(captured));
+        if (!s) break;
+        if (captured > capacity) {
+            // More than the estimate: capture fewer patches per submission.
+            if (count == 1) s = Error{"tessellateToMesh: patch " + std::to_string(first) + " alone produced " +
+                                      std::to_string(captured) + " primitives, more than the " +
+                                      std::to_string(capacity) + " the capture buffer holds"};
+            group = std::max(1u, uint32_t(uint64_t(count) * capacity / captured / 2));
+            continue;
         }
-        for (StorageSet& set : sets) destroyStorageSet(ctx, set);
-        sets.clear();
-        destroyBuffer(ctx, *buf);
+        const size_t at = prims.size();
+        prims.resize(at + captured);
+        s = readbackBuffer(ctx, *buf, prims.data() + at, captured * sizeof(gpu::GpuTessPrimitive), kCaptureHeader);
+        first += count;
     }
-    for (GpuPatchTable& view : views) destroyBuffer(ctx, view.controlIndices);
-    destroyGpuPatchTable(ctx, *full);
+    if (set) destroyStorageSet(ctx, *set);
+    if (buf) destroyBuffer(ctx, *buf);
+    destroyGpuPatchTable(ctx, *gpuTable);
     destroyOffscreenTarget(ctx, *target);
     if (!s) return s.error();
     return prims;
 }
 
-// The primitive soup welded into an indexed mesh (tessellateToMesh).
-TessellatedMesh weldPrimitives(const std::vector<gpu::GpuTessPrimitive>& prims, PatchType type,
-                               double weldTolerance) {
-    TessellatedMesh mesh;
-    mesh.lines = type == PatchType::BBCurve;
-    const int corners = mesh.lines ? 2 : 3;
-    Welder welder(weldTolerance, mesh);
-    // The pipeline may hand a primitive to the geometry stage more than once (lavapipe does at
-    // high adaptive levels: docs/LAVAPIPE.md), so keep each vertex set once.
-    std::unordered_map<uint64_t, std::vector<std::array<uint32_t, 3>>> seen;
-    size_t duplicates = 0;
-    for (const gpu::GpuTessPrimitive& p : prims) {
-        uint32_t v[3] = {0, 0, 0};
-        for (int i = 0; i < corners; ++i)
-            v[i] = welder.add(glm::dvec3(glm::vec3(p.position[i])), glm::dvec3(glm::vec3(p.normal[i])));
-        const bool degenerate = v[0] == v[1] || (corners == 3 && (v[1] == v[2] || v[0] == v[2]));
-        if (degenerate) continue;
-        std::array<uint32_t, 3> sorted = {v[0], v[1], v[2]};
-        std::sort(sorted.begin(), sorted.begin() + corners);
-        const uint64_t h = (uint64_t(sorted[0]) * 0x9E3779B97F4A7C15ull) ^ (uint64_t(sorted[1]) << 21) ^ sorted[2];
-        std::vector<std::array<uint32_t, 3>>& bucket = seen[h];
-        if (std::find(bucket.begin(), bucket.end(), sorted) != bucket.end()) {
-            ++duplicates;
-            continue;
-        }
-        bucket.push_back(sorted);
-        mesh.indices.insert(mesh.indices.end(), v, v + corners);
-    }
-    mesh.duplicatePrimitives = duplicates;
-    mesh.capturedPrimitives = prims.size();
-    return mesh;
-}
-
 } // namespace
 
 Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellator& t, const PatchTable& table,
-                                         TessellationParams params, double weldTolerance) {
+                                         TessellationParams params, double /*weldTolerance: unused*/) {
     if (!t.capturePrimitives) return Error{"tessellateToMesh needs a tessellator created with capturePrimitives"};
     if (table.type != t.type) return Error{"tessellateToMesh: the patch table's type differs from the pipeline's"};
     Result<std::vector<gpu::GpuTessPrimitive>> prims = drawAndCapturePrimitives(ctx, t, table, params);
     if (!prims) return prims.error();
-    return weldPrimitives(*prims, table.type, weldTolerance);
+    return vk::shareTessellatedVertices(*prims, table);
 }
 
 } // namespace quintess
