@@ -6,6 +6,8 @@
 #include <set>
 #include <array>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "quintess/g1_quintic.h"
 #include "quintess/mesh.h"
 #include "quintess/vk_tessellation.h"
@@ -469,6 +471,62 @@ TEST_F(TessellatedMeshTest, CapturesInGroupsWithinTheStorageBufferRange) {
     EXPECT_EQ(grouped.indices.size(), whole.indices.size());
     EXPECT_EQ(grouped.positions.size(), whole.positions.size());
     EXPECT_EQ(openEdges(grouped), 0u);
+}
+
+// Every closed input tessellates to a mesh closed by index (each edge in exactly two
+// triangles) at uniform levels 1, 2, 5, 16 and adaptive 40, 8, 3 px: the shared meshes and CGAL
+// scans (fandisk, welded by distance, left 12 open edges at adaptive 8), quintic (global
+// construction), Gregory (local construction) and BB patches. Fandisk at level 16 (5.6M
+// triangles, ~1 min and ~2 GB here) is left to a manual run (docs/PERFORMANCE.md).
+TEST_F(TessellatedMeshTest, ClosedMeshesStayClosedByIndexAtEveryLevel) {
+    struct Input {
+        std::string name;
+        PatchTable table;
+        long euler;
+        bool level16 = true;
+    };
+    std::vector<Input> inputs;
+    auto g1 = [&](const char* file, G1Construction c, long euler, bool level16 = true) {
+        Result<TriangleMesh> mesh = readMesh(std::string(QUINTESS_TEST_DATA_DIR) + "/meshes/" + file);
+        ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+        G1Options o;
+        o.construction = c;
+        Result<PatchTable> t = buildG1Patches(*mesh, o);
+        ASSERT_TRUE(t.ok()) << t.error().message;
+        inputs.push_back({std::string(file) + (c == G1Construction::Local ? " (local)" : ""), *t, euler, level16});
+    };
+    g1("loop_toroidal_tet.obj", G1Construction::Global, -4);
+    g1("loop_toroidal_tet.obj", G1Construction::Local, -4);
+    g1("cgal_sphere966.obj", G1Construction::Global, 2);
+    g1("cgal_joint.off", G1Construction::Global, -2);
+    g1("cgal_anchor.off", G1Construction::Local, -6);
+    g1("cgal_fandisk.off", G1Construction::Local, 2, false);
+    inputs.push_back({"BB torus", closedBBTorus(8, 12), 0});
+    struct Setting {
+        float level, adaptive;
+    };
+    const Setting settings[] = {{1, 0}, {2, 0}, {5, 0}, {16, 0}, {0, 40}, {0, 8}, {0, 3}};
+    for (const Input& in : inputs) {
+        const BoundingBox box = boundingBox(in.table);
+        const float scale = float(1.8 / box.diagonal());
+        const glm::vec3 centre = glm::vec3((box.min + box.max) * 0.5);
+        for (const Setting& s : settings) {
+            if (s.level == 16 && !in.level16) continue;
+            TessellationParams p;
+            p.viewProjection = orthoScale(scale) * glm::translate(glm::mat4(1.0f), -centre);
+            p.viewport = {256, 256};
+            p.uniformLevel = s.level > 0 ? s.level : 1.0f;
+            p.adaptivePixels = s.adaptive;
+            const TessellatedMesh m = tessellate(in.table, p);
+            const size_t open = openEdges(m), F = m.indices.size() / 3;
+            std::printf("[ figures  ] %s, %s %g: %zu triangles, %zu vertices, %zu open or overused edges\n",
+                        in.name.c_str(), s.level > 0 ? "level" : "adaptive px", s.level > 0 ? s.level : s.adaptive, F,
+                        m.positions.size(), open);
+            EXPECT_GT(F, 0u);
+            EXPECT_EQ(open, 0u) << in.name << " level " << s.level << " adaptive " << s.adaptive;
+            EXPECT_EQ(long(m.positions.size()) - long(3 * F / 2) + long(F), in.euler) << in.name;
+        }
+    }
 }
 
 // The local construction's Gregory triangles share their boundary curves like quintics: the
