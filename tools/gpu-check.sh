@@ -38,9 +38,14 @@ echo "QUINTESS_DEVICE=${QUINTESS_DEVICE:-<runtime default>}"
 "$build_dir/bin/quintess" info
 
 step "Vulkan test suites"
-timeout 240 ctest --test-dir "$build_dir" -R "^(vk|Vulkan|Gpu|Tess|Render|Golden|Pose|GpuPose)|vk_" --output-on-failure \
+timeout 240 ctest --test-dir "$build_dir" -R "^(vk|Vulkan|Gpu|Tess|Render|Golden|Pose|GpuPose|PublicDraw)|vk_" --output-on-failure \
   -j "$(nproc)" 2>&1 | tail -40
 tests_rc=${PIPESTATUS[0]}
+
+step "lavapipe workaround: batched tessellated draws (the picture, and whether this driver needs them)"
+# The batched public draw against the library renderer, and how far one unbatched draw of the
+# same 1,848 patches is off here (lavapipe: ~22k pixels at level 7; a driver without the bug: 0).
+timeout 120 "$build_dir/bin/test_render" --gtest_filter='PublicDraw.LargeMesh*' 2>&1 | grep -E 'figures|OK|FAILED'
 
 step "compute construction of a pose (animate --device vulkan: GPU time per pose)"
 pose_dir=$(mktemp -d)

@@ -395,6 +395,13 @@ size_t openEdges(const TessellatedMesh& m) {
 
 class TessellatedMeshTest : public test::VulkanTest {
 protected:
+    /// Uniform `level`, the BB tori's view.
+    static TessellationParams uniform(float level) {
+        TessellationParams p;
+        p.viewProjection = orthoScale(0.3f);
+        p.uniformLevel = level;
+        return p;
+    }
     TessellatedMesh tessellate(const PatchTable& table, const TessellationParams& p) {
         TessellationPipelineOptions o;
         o.type = table.type;
@@ -442,10 +449,7 @@ TEST_F(TessellatedMeshTest, ClosedBBTorusWeldsToClosedMesh) {
 // geometry stage aliased vertices (tessellateToMesh draws in batches to avoid it).
 TEST_F(TessellatedMeshTest, ManyVerticesStayClosed) {
     const PatchTable t = closedBBTorus(6, 8);
-    TessellationParams p;
-    p.viewProjection = orthoScale(0.3f);
-    p.uniformLevel = 41;
-    const TessellatedMesh m = tessellate(t, p);
+    const TessellatedMesh m = tessellate(t, uniform(41));
     std::printf("[ figures  ] BB torus level 41: %zu triangles, %zu vertices, %zu open edges\n",
                 m.indices.size() / 3, m.positions.size(), openEdges(m));
     EXPECT_EQ(m.indices.size() / 3, t.patchCount() * 41u * 41u * 2u);
@@ -458,9 +462,7 @@ TEST_F(TessellatedMeshTest, ManyVerticesStayClosed) {
 // groups, one submission each, and gets the same closed mesh.
 TEST_F(TessellatedMeshTest, CapturesInGroupsWithinTheStorageBufferRange) {
     const PatchTable t = closedBBTorus(8, 12);
-    TessellationParams p;
-    p.viewProjection = orthoScale(0.3f);
-    p.uniformLevel = 5;
+    const TessellationParams p = uniform(5);
     const TessellatedMesh whole = tessellate(t, p);
     const VkPhysicalDeviceLimits real = ctx->info.limits;
     // 1000 primitives per binding, 4800 in all: 14 groups of 7 patches at the estimate.

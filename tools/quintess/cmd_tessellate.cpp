@@ -2,9 +2,9 @@
 //
 // Tessellates the patches on the GPU (vk_tessellation.h: the same pipelines a renderer draws
 // with, plus a geometry stage that captures the triangles) and writes the mesh with positions
-// and normals. Vertices closer than 1e-6 of the bounding-box diagonal are welded, which joins
-// the patches along shared edges (their edge levels agree, so both sides produce the same
-// vertices). BB curves are written as line segments (OBJ `l`, PLY `edge`).
+// and normals. The patches share their corner and edge vertices by topology (tessellateToMesh),
+// so a closed patch table gives a closed mesh at every level. BB curves are written as line
+// segments (OBJ `l`, PLY `edge`).
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -73,6 +73,27 @@ std::string toPly(const TessellatedMesh& m, const std::string& what) {
     return out.str();
 }
 
+// Host memory a uniform level needs, about: the captured primitives (160 bytes each) and the
+// shared mesh with its edge maps, ~400 bytes per triangle (fandisk at level 16: 5.6M triangles,
+// 1.8 GB peak). Fractional odd spacing rounds the level up to the next odd integer.
+double hostBytesForLevel(const PatchTable& table, double level) {
+    const double n = 2.0 * std::ceil((level - 1.0) / 2.0) + 1.0;
+    const double perPatch = table.type == PatchType::BBSurface ? 2.0 * n * n : table.type == PatchType::BBCurve ? n : n * n;
+    return 400.0 * perPatch * table.patchCount();
+}
+
+// MemAvailable of /proc/meminfo in bytes; 0 where unknown.
+double availableHostBytes() {
+    std::FILE* f = std::fopen("/proc/meminfo", "r");
+    if (!f) return 0.0;
+    char line[256];
+    double kib = 0.0;
+    while (std::fgets(line, sizeof line, f))
+        if (std::sscanf(line, "MemAvailable: %lf kB", &kib) == 1) break;
+    std::fclose(f);
+    return kib * 1024.0;
+}
+
 bool endsWith(const std::string& s, const std::string& suffix) {
     return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
@@ -88,6 +109,15 @@ int runTessellate(const TessellateArgs& a) {
         return fail("tessellate", "--viewport takes 2 positive numbers: width height");
     Result<PatchTable> table = readPatchFile(a.patches);
     if (!table) return fail("tessellate", table.error().message);
+    if (a.level > 0) {
+        const double need = hostBytesForLevel(*table, a.level), have = availableHostBytes();
+        if (have > 0 && need > have) {
+            char msg[256];
+            std::snprintf(msg, sizeof msg, "--level %g on %u patches needs about %.1f GiB of host memory, %.1f GiB "
+                          "are available", a.level, table->patchCount(), need / 1073741824.0, have / 1073741824.0);
+            return fail("tessellate", msg);
+        }
+    }
     const BoundingBox box = boundingBox(*table);
     const double diag = std::max(box.diagonal(), 1e-30);
     const glm::dvec3 center = 0.5 * (box.min + box.max);
@@ -137,7 +167,7 @@ int runTessellate(const TessellateArgs& a) {
 void addTessellateCommand(CLI::App& app, int& exitCode) {
     auto args = std::make_shared<TessellateArgs>();
     CLI::App* cmd = app.add_subcommand(
-        "tessellate", "Tessellate patches on the GPU and write the welded mesh (positions, normals)");
+        "tessellate", "Tessellate patches on the GPU and write the mesh (positions, normals; vertices shared along patch edges)");
     cmd->add_option("PATCHES", args->patches, "Patch file (from `quintess bb` or `quintess g1`)")->required();
     cmd->add_option("-o,--output", args->output, "OUT.obj or OUT.ply")->required();
     cmd->add_option("--level", args->level, "Uniform tessellation level in [1, 64] (fractional odd spacing)");
