@@ -105,7 +105,7 @@ struct GpuTessParams {
     vec4 viewProjRow1;
     vec4 viewProjRow2;
     vec4 viewProjRow3;
-    vec4 viewport;       // width, height in pixels, 0, 0
+    vec4 viewport;       // width, height in pixels, frustum culling (> 0: on), 0
     float uniformLevel;  // used when adaptivePixels <= 0
     float adaptivePixels;// target edge length in pixels; > 0 selects adaptive levels
     uint patchType;

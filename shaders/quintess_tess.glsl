@@ -20,6 +20,18 @@ vec4 qtClip(vec3 p) {
                 dot(qtParams.viewProjRow2, p1), dot(qtParams.viewProjRow3, p1));
 }
 
+// GpuTessParams::viewport.z > 0: the control stage culls patches outside the view frustum.
+// Bits of the clip planes (x, y in [-w, w], z in [0, w]) a homogeneous control point lies
+// outside of. Clip coordinates are linear in the homogeneous point and the weights are
+// positive, so when every control point lies outside one plane the whole patch does (convex
+// hull property): a culled patch is never visible.
+uint qtOutsideClipPlanes(vec4 h) {
+    vec4 c = vec4(dot(qtParams.viewProjRow0, h), dot(qtParams.viewProjRow1, h), dot(qtParams.viewProjRow2, h),
+                  dot(qtParams.viewProjRow3, h));
+    return (c.x < -c.w ? 1u : 0u) | (c.x > c.w ? 2u : 0u) | (c.y < -c.w ? 4u : 0u) | (c.y > c.w ? 8u : 0u) |
+           (c.z < 0.0 ? 16u : 0u) | (c.z > c.w ? 32u : 0u);
+}
+
 // Projected (pixel) position of a homogeneous control point; w <= 0 (behind the eye) gives
 // a far-away point so that the edge gets the maximum level.
 vec2 qtScreen(vec4 h) {

@@ -20,6 +20,15 @@ void main() {
     gl_out[gl_InvocationID].gl_Position = vec4(0.0);
     qtControlPatch = qtVertexPatch[0];
     if (gl_InvocationID != 0) return;
+    if (qtParams.viewport.z > 0.0) {
+        uint outside = 63u;
+        for (uint i = 0u; i < qtPointsPerPatch(qtParams.patchType); ++i) outside &= qtOutsideClipPlanes(P(i));
+        if (outside != 0u) { // culled: outer level 0 discards the patch
+            gl_TessLevelOuter[0] = gl_TessLevelOuter[1] = gl_TessLevelOuter[2] = gl_TessLevelOuter[3] = 0.0;
+            gl_TessLevelInner[0] = gl_TessLevelInner[1] = 0.0;
+            return;
+        }
+    }
     // Gregory triangles have the quintic's boundary curves (points 0..20 in the same order).
     if (qtParams.patchType == QT_PATCH_QUINTIC_TRIANGLE || qtParams.patchType == QT_PATCH_GREGORY_TRIANGLE) {
         float e0 = qtEdgeLevel6(Q(0, 0), Q(1, 0), Q(2, 0), Q(3, 0), Q(4, 0), Q(5, 0)); // v = 0

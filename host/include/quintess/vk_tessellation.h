@@ -83,6 +83,10 @@ struct TessellationParams {
     float uniformLevel = 8.0f;      ///< used when adaptivePixels <= 0
     float adaptivePixels = 0.0f;    ///< > 0: target edge length in pixels
     uint32_t captureCapacity = 0;   ///< > 0: record up to this many TES vertices
+    /// The control stage discards patches whose control points all lie outside one plane of
+    /// the view frustum (conservative: such a patch is invisible). tessellateAndCapture and
+    /// tessellateToMesh capture every patch and ignore it.
+    bool cullOutsideFrustum = true;
 };
 
 /// The push constants for `params` (exposed for renderers that compose their own stages).

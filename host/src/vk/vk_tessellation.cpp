@@ -110,7 +110,7 @@ gpu::GpuTessParams tessellationPushConstants(const TessellationParams& p, PatchT
     g.viewProjRow1 = rows[1];
     g.viewProjRow2 = rows[2];
     g.viewProjRow3 = rows[3];
-    g.viewport = {p.viewport.x, p.viewport.y, 0.0f, 0.0f};
+    g.viewport = {p.viewport.x, p.viewport.y, p.cullOutsideFrustum ? 1.0f : 0.0f, 0.0f};
     g.uniformLevel = p.uniformLevel;
     g.adaptivePixels = p.adaptivePixels;
     g.patchType = uint32_t(type);
@@ -150,6 +150,7 @@ Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx,
                                                             const GpuPatchTable& table,
                                                             const OffscreenTarget& target,
                                                             TessellationParams params) {
+    params.cullOutsideFrustum = false; // every vertex, seen or not
     if (params.captureCapacity == 0) {
         // Level 64 everywhere: a triangle has at most ~3.2k distinct vertices, a quad ~4.3k.
         const float level = params.adaptivePixels > 0 ? 64.0f : std::min(64.0f, params.uniformLevel);
@@ -225,6 +226,7 @@ Result<std::vector<gpu::GpuTessPrimitive>> drawAndCapturePrimitives(VulkanContex
                                                                     const PatchTable& table,
                                                                     TessellationParams params) {
     params.captureCapacity = 0; // no per-vertex capture
+    params.cullOutsideFrustum = false; // every patch, seen or not
     const uint32_t patches = table.patchCount();
     const VkDeviceSize fit = (ctx.info.limits.maxStorageBufferRange - kCaptureHeader) / sizeof(gpu::GpuTessPrimitive);
     const uint32_t maxCapacity = uint32_t(std::min<VkDeviceSize>(fit, 1u << 24));
