@@ -17,9 +17,9 @@
 namespace quintess::vk {
 namespace {
 
-// A tessellation coordinate this close to 0 or 1 lies on the domain's boundary: coordinates of
-// inner vertices are at least 1 / (2 * 64) away from it.
-constexpr float kOnBoundary = 1e-6f;
+// Boundary coordinates are exact: the tessellator puts edge vertices at exactly 0 or 1 in the
+// coordinate across the edge. No tolerance: at fractional levels just above 1 an edge's two
+// short segments put vertices arbitrarily close to the corners.
 
 // Corner c of a patch: the control point the corner interpolates (triangles: b_500, b_050,
 // b_005), or for BB surfaces the grid point at that corner of the 4x4 window (the corners of
@@ -40,13 +40,13 @@ struct DomainPoint {
     float along = 0;  // Edge: parameter from the edge's first corner to its second
 };
 
-bool zero(float x) { return x <= kOnBoundary; }
-bool one(float x) { return x >= 1.0f - kOnBoundary; }
+bool zero(float x) { return x <= 0.0f; }
+bool one(float x) { return x >= 1.0f; }
 
 // Triangles: (u, v, w) = gl_TessCoord; edge e joins corner e to corner (e + 1) % 3 (PatchEdge):
 // edge 0 is v = 0 (parameter u), edge 1 w = 0 (v), edge 2 u = 0 (w).
 DomainPoint classifyTriangle(const glm::vec3& c) {
-    const bool u0 = zero(c.x), v0 = zero(c.y), w0 = zero(c.z);
+    const bool u0 = zero(c.x), v0 = zero(c.y), w0 = zero(c.z) || c.x + c.y >= 1.0f;
     if (u0 && v0) return {DomainPoint::Corner, 0, 0};
     if (v0 && w0) return {DomainPoint::Corner, 1, 0};
     if (w0 && u0) return {DomainPoint::Corner, 2, 0};
