@@ -1,5 +1,6 @@
 // quintess — tessellation control for every patch type: sets uniform or adaptive levels.
-// One control-point output; the evaluation stages read the patch by gl_PrimitiveID.
+// One control-point output; the patch index comes from the vertex stage (tess.vert says why)
+// and goes on to the evaluation stage as qtControlPatch.
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "quintess_shared.h"
@@ -8,14 +9,26 @@ layout(push_constant) uniform QtTessPush { GpuTessParams qtParams; };
 #include "quintess_tess.glsl"
 
 layout(vertices = 1) out;
+layout(location = 0) flat in uint qtVertexPatch[];
+layout(location = 0) patch out uint qtControlPatch;
 
-vec4 P(uint i) { return qtControlPoints[qtControlIndices[gl_PrimitiveID * qtPointsPerPatch(qtParams.patchType) + i]]; }
+vec4 P(uint i) { return qtControlPoints[qtControlIndices[qtVertexPatch[0] * qtPointsPerPatch(qtParams.patchType) + i]]; }
 // Quintic b_ijk with i = 5 - j - k (patch_table.h order).
 vec4 Q(int j, int k) { return P(uint(k * (13 - k) / 2 + j)); }
 
 void main() {
     gl_out[gl_InvocationID].gl_Position = vec4(0.0);
+    qtControlPatch = qtVertexPatch[0];
     if (gl_InvocationID != 0) return;
+    if (qtParams.viewport.z > 0.0) {
+        uint outside = 63u;
+        for (uint i = 0u; i < qtPointsPerPatch(qtParams.patchType); ++i) outside &= qtOutsideClipPlanes(P(i));
+        if (outside != 0u) { // culled: outer level 0 discards the patch
+            gl_TessLevelOuter[0] = gl_TessLevelOuter[1] = gl_TessLevelOuter[2] = gl_TessLevelOuter[3] = 0.0;
+            gl_TessLevelInner[0] = gl_TessLevelInner[1] = 0.0;
+            return;
+        }
+    }
     // Gregory triangles have the quintic's boundary curves (points 0..20 in the same order).
     if (qtParams.patchType == QT_PATCH_QUINTIC_TRIANGLE || qtParams.patchType == QT_PATCH_GREGORY_TRIANGLE) {
         float e0 = qtEdgeLevel6(Q(0, 0), Q(1, 0), Q(2, 0), Q(3, 0), Q(4, 0), Q(5, 0)); // v = 0
