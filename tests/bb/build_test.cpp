@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <stdexcept>
 
 #include "bb_test_util.h"
 #include "quintess/bb_spline.h"
@@ -24,8 +25,9 @@ glm::dvec3 at(const PatchTable& t, uint32_t patch, double u, double v, int d = 0
 BBSpline buildOk(uint32_t rows, uint32_t cols, const std::vector<glm::dvec3>& p, const std::vector<double>& w,
                  EndCondition eu, EndCondition ev) {
     Result<BBSpline> s = buildBBSplineSurface(rows, cols, p, w, eu, ev);
-    EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.error().message);
-    return s.ok() ? std::move(s).value() : BBSpline{};
+    // A failure ends the test with the builder's message (an empty spline indexed would crash).
+    if (!s.ok()) throw std::runtime_error("buildBBSplineSurface failed: " + s.error().message);
+    return std::move(s).value();
 }
 
 } // namespace

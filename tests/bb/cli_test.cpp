@@ -12,6 +12,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "quintess/evaluate.h"
+#include "quintess/patch_table.h"
+
 namespace quintess::test {
 
 namespace fs = std::filesystem;
@@ -103,6 +106,18 @@ TEST(BBCli, EvalAtPatchCornersGivesTheTorusGridPoints) {
     for (int i = 0; i < 4; ++i)
         for (int k = 0; k < 3; ++k)
             EXPECT_NEAR(rows[i][k], grid(expected[i][0], expected[i][1])[k].get<double>(), 1e-15) << i;
+    // Every column is the library's value at that coordinate, in the documented order.
+    Result<PatchTable> table = readPatchFile(patches.string());
+    ASSERT_TRUE(table.ok()) << table.error().message;
+    const PatchCoord at[5] = {{0, 0, 0}, {0, 1, 0}, {0, 0, 1}, {31, 1, 1}, {13, 0.5, 0.5}};
+    for (int i = 0; i < 5; ++i) {
+        const PatchSample s = evaluatePatch(*table, at[i], 2);
+        const glm::dvec3 columns[6] = {s.position, s.du, s.dv, s.duu, s.duv, s.dvv};
+        for (int c = 0; c < 6; ++c)
+            for (int k = 0; k < 3; ++k)
+                EXPECT_NEAR(rows[i][3 * c + k], columns[c][k], 1e-12 * (1.0 + std::abs(columns[c][k])))
+                    << "row " << i << " column " << 3 * c + k;
+    }
 }
 
 TEST(BBCli, BadInputsFailWithAMessageAndNoOutputFile) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -74,7 +75,8 @@ TEST(BBClosed, RingIsC2AcrossTheSeamAndCloseToTheCircle) {
             EXPECT_NEAR(glm::length(evaluatePatch(s->table, {3, 0.5, 0}, 0).position), mid, 1e-15);
             EXPECT_NEAR(worst, 1.0 - mid, 1e-12);
         } else {
-            EXPECT_LT(worst, 0.05);
+            std::printf("    rational ring: radius within %.4g of 1\n", worst);
+            EXPECT_LT(worst, 4e-3);  // measured 2.56e-3
         }
     }
 }

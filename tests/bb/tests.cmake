@@ -6,7 +6,7 @@ quintess_add_gtest(NAME test_bb
 
 quintess_add_gtest(NAME test_bb_cli
   SOURCES bb/cli_test.cpp
-  LIBS nlohmann_json::nlohmann_json)
+  LIBS qt_eval qt_patch qt_io nlohmann_json::nlohmann_json)
 target_compile_definitions(test_bb_cli PRIVATE
   QUINTESS_CLI_PATH="$<TARGET_FILE:quintess_cli>"
   QUINTESS_BB_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/bb_cli_tmp")

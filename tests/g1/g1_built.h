@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include "quintess/g1_quintic.h"
 
 namespace quintess::test {
@@ -13,12 +15,17 @@ struct Built {
     G1CheckReport check;
 };
 
-/// Builds (a failure is a test failure, with the builder's message) and checks the result.
+/// Thrown by buildOrDie: GoogleTest reports it as a failure of the test that built, with the
+/// builder's message, and goes on with the next test (an empty table indexed would crash).
+struct BuildFailed : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// Builds (a failure ends the test, with the builder's message) and checks the result.
 inline Built buildOrDie(const TriangleMesh& mesh, const G1Options& options = {}) {
     Built b;
     Result<PatchTable> r = buildG1Patches(mesh, options, &b.build);
-    EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message);
-    if (!r.ok()) return b;
+    if (!r.ok()) throw BuildFailed("buildG1Patches failed: " + r.error().message);
     b.table = std::move(r).value();
     b.check = checkG1Table(b.table);
     return b;

@@ -102,7 +102,7 @@ TEST(G1Build, Icosahedron) {
     EXPECT_EQ(b.check.xVertices, 0u);
     const SphereError e = sphereError(b.table, glm::dvec3(0.0), 1.0);
     std::printf("    icosahedron: radial %.3e R, normal %.3f deg\n", e.radial, e.normal * 180 / M_PI);
-    EXPECT_LE(e.radial, 0.02);
+    EXPECT_LE(e.radial, 2e-3);  // measured 1.24e-3
 }
 
 TEST(G1Build, Icosphere2) {
@@ -479,6 +479,35 @@ TEST(G1Check, SingularCornerIsAWrongNormal) {
     const G1CheckReport r = checkG1Table(t);
     EXPECT_NEAR(r.normalMaxAngleRad, M_PI, 1e-12);
     EXPECT_NEAR(r.g1MaxAngleRad, M_PI, 1e-12);
+}
+
+// A slightly broken edge: the middle point of the row next to edge 0 of patch 0 (an interior
+// edge) moved by 1e-7 of the edge's length along the face normal. Both measures of the check see
+// it (the G1 angle sampled along the edge and the refitted residual), for both constructions,
+// as BBContinuity.CheckSeesABrokenJoin does for BB splines.
+TEST(G1Check, SeesASlightlyBrokenEdge) {
+    for (const G1Construction construction : {G1Construction::Global, G1Construction::Local}) {
+        SCOPED_TRACE(g1ConstructionName(construction));
+        G1Options options;
+        options.construction = construction;
+        Built b = buildOrDie(makeIcosahedron(), options);
+        ASSERT_LE(b.check.g1MaxAngleRad, kG1Angle);
+        ASSERT_LE(b.check.g1Residual, 1e-10);
+        PatchTable& t = b.table;
+        ASSERT_FALSE(t.edges[0].flags & kEdgeBoundary);
+        const glm::dvec3 c0(t.point(0, quinticIndex(0, 0))), c1(t.point(0, quinticIndex(5, 0))),
+            c2(t.point(0, quinticIndex(0, 5)));
+        const glm::dvec3 n = glm::normalize(glm::cross(c1 - c0, c2 - c0));
+        glm::dvec4& row = t.controlPoints[t.controlIndices[size_t(0) * pointsPerPatch(t.type) + quinticIndex(2, 1)]];
+        row += glm::dvec4(1e-7 * glm::length(c1 - c0) * n, 0.0);
+        const G1CheckReport r = checkG1Table(t);
+        std::printf("    %s: broken edge: g1 %.2e rad (was %.2e), residual %.2e (was %.2e)\n",
+                    g1ConstructionName(construction), r.g1MaxAngleRad, b.check.g1MaxAngleRad, r.g1Residual,
+                    b.check.g1Residual);
+        EXPECT_GT(r.g1MaxAngleRad, 1e-9);
+        EXPECT_GT(r.g1Residual, 1e-9);
+        EXPECT_LE(r.c0MaxGap, kC0Gap);  // the boundary is untouched
+    }
 }
 
 // Fans with no good projection: projected corners of exactly 180 deg (mpi_triang: the solve got

@@ -35,8 +35,22 @@ std::string tempPath(const std::string& name) {
 
 } // namespace
 
+// Every field of the table and its source, each with values that differ between its entries (a
+// field read into the wrong place, or not at all, changes the result).
 TEST(PatchFile, RoundTripsEveryField) {
-    const PatchTable t = twoTriangles();
+    PatchTable t = twoTriangles();
+    t.edges[1] = {UINT32_MAX, UINT32_MAX, kEdgeBoundary};
+    t.edges[2] = {1, 0, kEdgeCrease};
+    t.edges[3] = {0, 2, kEdgeCrease};
+    t.edges[4] = {UINT32_MAX, 7, kEdgeBoundary | kEdgeCrease};
+    for (size_t c = 0; c < t.source.cornerNormals.size(); ++c)
+        t.source.cornerNormals[c] = glm::normalize(glm::dvec3(1.0 + c, -0.5 * c, 2.0));
+    t.source.weights = {0.5, 1.0, 1.5, 2.0};
+    t.source.rows = 2;
+    t.source.cols = 3;
+    t.source.endU = EndCondition::Given;
+    t.source.endV = EndCondition::Closed;
+    ASSERT_TRUE(validatePatchTable(t).ok());
     const std::string path = tempPath("roundtrip.qtp");
     ASSERT_TRUE(writePatchFile(t, path).ok());
     Result<PatchTable> r = readPatchFile(path);
@@ -44,11 +58,43 @@ TEST(PatchFile, RoundTripsEveryField) {
     EXPECT_EQ(r->type, t.type);
     EXPECT_EQ(r->controlPoints, t.controlPoints);
     EXPECT_EQ(r->controlIndices, t.controlIndices);
-    ASSERT_EQ(r->edges.size(), 6u);
-    EXPECT_EQ(r->edges[0].neighbourPatch, 1u);
-    EXPECT_EQ(r->edges[5].neighbourEdge, 0u);
+    ASSERT_EQ(r->edges.size(), t.edges.size());
+    for (size_t e = 0; e < t.edges.size(); ++e) {
+        EXPECT_EQ(r->edges[e].neighbourPatch, t.edges[e].neighbourPatch) << "edge " << e;
+        EXPECT_EQ(r->edges[e].neighbourEdge, t.edges[e].neighbourEdge) << "edge " << e;
+        EXPECT_EQ(r->edges[e].flags, t.edges[e].flags) << "edge " << e;
+    }
+    EXPECT_EQ(r->source.points, t.source.points);
+    EXPECT_EQ(r->source.weights, t.source.weights);
+    EXPECT_EQ(r->source.cornerNormals, t.source.cornerNormals);
+    EXPECT_EQ(r->source.cornerVertices, t.source.cornerVertices);
+    EXPECT_EQ(r->source.rows, 2u);
+    EXPECT_EQ(r->source.cols, 3u);
+    EXPECT_EQ(r->source.endU, EndCondition::Given);
+    EXPECT_EQ(r->source.endV, EndCondition::Closed);
+    fs::remove(path);
+}
+
+// One patch: CIDX (84 bytes), EDGE (36) and SCVX (12) are not multiples of 8, so the sections
+// after them start after padding.
+TEST(PatchFile, RoundTripsSectionsThatNeedPadding) {
+    PatchTable t = twoTriangles();
+    t.controlIndices.resize(21);
+    t.edges.assign(3, PatchEdge{});
+    t.edges[1].flags = kEdgeBoundary | kEdgeCrease;
+    t.source.cornerVertices = {3, 1, 2};
+    t.source.cornerNormals = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    ASSERT_TRUE(validatePatchTable(t).ok());
+    const std::string path = tempPath("padded.qtp");
+    ASSERT_TRUE(writePatchFile(t, path).ok());
+    Result<PatchTable> r = readPatchFile(path);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_EQ(r->controlIndices, t.controlIndices);
+    ASSERT_EQ(r->edges.size(), 3u);
+    EXPECT_EQ(r->edges[1].flags, t.edges[1].flags);
     EXPECT_EQ(r->source.points, t.source.points);
     EXPECT_EQ(r->source.cornerVertices, t.source.cornerVertices);
+    EXPECT_EQ(r->source.cornerNormals, t.source.cornerNormals);
     fs::remove(path);
 }
 
