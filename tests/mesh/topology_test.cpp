@@ -87,8 +87,9 @@ TEST(Topology, BoundaryVertexStartsAtItsOutgoingBoundaryHalfedge) {
     EXPECT_EQ(test::fanSize(*topo, 0), 3u);
 }
 
-TEST(Topology, LargeGridBuildsInLinearTime) {
-    // 2 * 708 * 708 = 1,002,528 triangles; timing is printed, not asserted.
+TEST(Topology, LargeGridHasTheExpectedEdgesAndBoundary) {
+    // 2 * 708 * 708 = 1,002,528 triangles. Its time is a figure, printed here (too machine- and
+    // load-dependent to assert in a test).
     const TriangleMesh grid = makeGrid(708, 708, GridDiagonals::Alternating);
     const auto t0 = std::chrono::steady_clock::now();
     auto topo = buildTopology(grid);

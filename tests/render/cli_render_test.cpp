@@ -1,4 +1,5 @@
 // `quintess render`: output files, and clear errors with no partial files for bad input.
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -15,6 +16,23 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string mesh(const std::string& name) { return std::string(QUINTESS_TEST_DATA_DIR) + "/meshes/" + name; }
+
+// The fraction of the image's pixels that differ from its corner pixel (the background) by more
+// than 8 in a channel: how much of the view the object covers.
+double coverage(const std::string& png) {
+    Result<Image> image = readPng(png);
+    EXPECT_TRUE(image.ok()) << png << ": " << (image.ok() ? "" : image.error().message);
+    if (!image.ok() || image->width == 0 || image->height == 0) return 0.0;
+    const uint8_t* background = image->rgba.data();
+    size_t covered = 0;
+    for (size_t i = 0; i < image->rgba.size(); i += 4)
+        for (int c = 0; c < 4; ++c)
+            if (std::abs(int(image->rgba[i + c]) - int(background[c])) > 8) {
+                ++covered;
+                break;
+            }
+    return double(covered) / (double(image->width) * image->height);
+}
 
 class CliRender : public ::testing::Test {
 protected:
@@ -35,6 +53,10 @@ TEST_F(CliRender, RendersAMeshToPng) {
     ASSERT_TRUE(image.ok());
     EXPECT_EQ(image->width, 128u);
     EXPECT_EQ(image->height, 96u);
+    // the default framing shows the whole object, filling a good part of the view
+    const double covered = coverage(out);
+    EXPECT_GT(covered, 0.1);
+    EXPECT_LT(covered, 0.9);
 }
 
 TEST_F(CliRender, SameInputGivesTheSameFile) {
@@ -54,7 +76,12 @@ TEST_F(CliRender, RendersBBJsonAndPatchFiles) {
     r = runQuintess("render " + patches + " -o " + (dir / "p.png").string() + " --size 96x72 --shading mean-curvature");
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("curvature map range"), std::string::npos);
-    EXPECT_EQ(readTextFile((dir / "j.png").string()).size() > 0, true);
+    // the JSON and the patch file built from it show the same surface (the shading differs)
+    for (const char* png : {"j.png", "p.png"}) {
+        const double covered = coverage((dir / png).string());
+        EXPECT_GT(covered, 0.1) << png;
+        EXPECT_LT(covered, 0.9) << png;
+    }
 }
 
 TEST_F(CliRender, PatchKindsOfAMesh) {
@@ -77,7 +104,7 @@ TEST_F(CliRender, RendersAGregoryPatchFileInEveryMode) {
         const std::string out = (dir / (name + ".png")).string();
         CliResult r = runQuintess("render " + local + " -o " + out + " --size 96x72 --validation --shading " + name);
         EXPECT_EQ(r.exitCode, 0) << name << ": " << r.err;
-        EXPECT_TRUE(fs::exists(out)) << name;
+        EXPECT_GT(coverage(out), 0.1) << name;
     }
     const std::string args = " --size 96x72 --validation --wireframe --control-net --level 3";
     const std::string a = (dir / "local_net.png").string(), b = (dir / "global_net.png").string();

@@ -3,6 +3,7 @@
 #include "render_test_util.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "quintess/mesh_generators.h"
 #include "quintess_shared.h"
@@ -149,8 +150,9 @@ TEST(RenderCpu, EdgeJumpsAreSmallForG1AndLargeForPn) {
         return m;
     };
     const double g1 = maxJump(test::g1Table(sphere)), pn = maxJump(test::pnTable(sphere));
-    EXPECT_LT(g1, 1e-4);
-    EXPECT_GT(pn, 1e-2);
+    std::printf("    edge jumps: G1 %.3g, PN %.3g\n", g1, pn);
+    EXPECT_LT(g1, 1e-12);  // measured 1.9e-15 (rounding)
+    EXPECT_GT(pn, 0.03);   // measured 0.0446
     Result<PatchTable> flat = buildFlatPatches(sphere);
     ASSERT_TRUE(flat.ok());
     EXPECT_NEAR(maxJump(*flat), 0.36, 0.1); // icosphere(1) dihedral angle about 20.9 degrees
@@ -186,10 +188,11 @@ TEST(RenderCpu, CurvatureRangeOfAUnitSphereContainsOne) {
     const PatchTable table = test::g1Table(makeIcosphere(3));
     double lo = 0, hi = 0;
     render::curvaturePercentiles(table, false, &lo, &hi);
+    std::printf("    curvature percentiles %.6f %.6f\n", lo, hi);
     EXPECT_LT(lo, 1.0);
     EXPECT_GT(hi, 1.0);
-    EXPECT_GT(lo, 0.8);
-    EXPECT_LT(hi, 1.2);
+    EXPECT_GT(lo, 0.88);  // measured 0.904
+    EXPECT_LT(hi, 1.14);  // measured 1.119
 }
 
 TEST(RenderCpu, FramingPutsTheBoundingSphereInView) {

@@ -3,7 +3,8 @@
 // Golden images live in tests/data/golden/<device key>/<name>.png, the key being "llvmpipe" for
 // lavapipe (any version) and the lower-cased device name otherwise. Regenerate them with
 //   QUINTESS_UPDATE_GOLDENS=1 ./build/bin/test_render --gtest_filter='Golden*'
-// (writes every golden the run renders; review the PNGs before committing them).
+// (writes every golden the run renders and fails each of those tests, so that the variable can
+// never make a run pass; review the PNGs, then run again without it).
 #pragma once
 
 #include <cctype>
@@ -73,7 +74,7 @@ inline RenderOptions smallOptions() {
     return o;
 }
 
-/// Compares `image` with its golden (or writes it with QUINTESS_UPDATE_GOLDENS=1). A channel
+/// Compares `image` with its golden (or writes it with QUINTESS_UPDATE_GOLDENS=1, and fails). A channel
 /// may differ by 16 on at most 0.2% of the pixels (driver updates move a few edge pixels).
 inline void expectMatchesGolden(const VulkanContext& ctx, const std::string& name, const Image& image) {
     namespace fs = std::filesystem;
@@ -84,7 +85,9 @@ inline void expectMatchesGolden(const VulkanContext& ctx, const std::string& nam
         fs::create_directories(dir);
         Status s = writePng(image, golden.string());
         ASSERT_TRUE(s.ok()) << s.error().message;
-        std::printf("updated golden %s\n", golden.string().c_str());
+        // A run that updates goldens never passes, so that the variable cannot turn a CI run green.
+        ADD_FAILURE() << "wrote golden " << golden.string()
+                      << " (QUINTESS_UPDATE_GOLDENS=1: review it, then run again without the variable)";
         return;
     }
     Result<Image> expected = readPng(golden.string());

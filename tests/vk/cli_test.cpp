@@ -82,42 +82,68 @@ PatchTable closedTorus() {
     return t;
 }
 
+// Every column: the CPU run gives the library's values (to the 17 digits printed), the Vulkan run
+// the same within the compute evaluator's tolerances (positions relative to the bounding-box
+// diagonal, derivatives relative to the patch's largest CPU derivative of that order).
 TEST(VulkanCliTest, EvalOnVulkanMatchesCpu) {
     const PatchTable t = test::randomQuinticTable(3, 2);
     const std::string patches = tempPath("random.qtp"), coords = tempPath("coords.txt");
     ASSERT_TRUE(writePatchFile(t, patches).ok());
+    const std::vector<PatchCoord> at = test::randomCoords(t, 20, 3);
     {
         std::ofstream c(coords);
-        for (const PatchCoord& pc : test::randomCoords(t, 20, 3)) c << pc.patch << ' ' << pc.u << ' ' << pc.v << '\n';
+        c.precision(17);
+        for (const PatchCoord& pc : at) c << pc.patch << ' ' << pc.u << ' ' << pc.v << '\n';
     }
     int rcCpu = -1, rcGpu = -1;
-    const std::string cpu = run("eval " + patches + " --coords " + coords + " --derivatives 1", rcCpu);
-    const std::string gpu = run("eval " + patches + " --coords " + coords + " --derivatives 1 --device vulkan", rcGpu);
+    const std::string cpu = run("eval " + patches + " --coords " + coords + " --derivatives 2", rcCpu);
+    const std::string gpu = run("eval " + patches + " --coords " + coords + " --derivatives 2 --device vulkan", rcGpu);
     ASSERT_EQ(rcCpu, 0) << cpu;
     ASSERT_EQ(rcGpu, 0) << gpu;
-    std::istringstream a(cpu), b(gpu);
-    std::string la, lb;
-    size_t lines = 0;
-    double worst = 0;
-    const double diag = boundingBox(t).diagonal();
-    while (std::getline(a, la)) {
-        ASSERT_TRUE(std::getline(b, lb)) << "GPU output has fewer lines";
-        std::istringstream fa(la), fb(lb);
-        double x, y;
-        int fields = 0;
-        while (fa >> x) {
-            ASSERT_TRUE(fb >> y);
-            if (fields < 3) worst = std::max(worst, std::abs(x - y) / diag);
-            ++fields;
+    auto parse = [](const std::string& text) {
+        std::vector<std::vector<double>> rows;
+        std::istringstream in(text);
+        for (std::string line; std::getline(in, line);) {
+            std::istringstream f(line);
+            rows.emplace_back();
+            for (double x; f >> x;) rows.back().push_back(x);
         }
-        EXPECT_EQ(fields, 9); // x y z, du, dv
-        ++lines;
+        return rows;
+    };
+    const auto rowsCpu = parse(cpu), rowsGpu = parse(gpu);
+    ASSERT_EQ(rowsCpu.size(), at.size());
+    ASSERT_EQ(rowsGpu.size(), at.size());
+    std::vector<PatchSample> lib(at.size());
+    std::vector<double> first(t.patchCount(), 0.0), second(t.patchCount(), 0.0);
+    for (size_t i = 0; i < at.size(); ++i) {
+        lib[i] = evaluatePatch(t, at[i], 2);
+        first[at[i].patch] = std::max({first[at[i].patch], glm::length(lib[i].du), glm::length(lib[i].dv)});
+        second[at[i].patch] = std::max({second[at[i].patch], glm::length(lib[i].duu), glm::length(lib[i].duv),
+                                        glm::length(lib[i].dvv)});
     }
-    EXPECT_FALSE(std::getline(b, lb)) << "GPU output has more lines";
-    EXPECT_EQ(lines, 3u * 23u);
-    std::printf("[ figures  ] eval --device vulkan vs cpu: %zu lines, max position difference %.3g of bbox diag\n",
-                lines, worst);
-    EXPECT_LE(worst, 1e-5);
+    const double diag = boundingBox(t).diagonal();
+    double worst[3] = {0, 0, 0};  // position, d1, d2 (GPU vs library, normalised as above)
+    for (size_t i = 0; i < at.size(); ++i) {
+        ASSERT_EQ(rowsCpu[i].size(), 18u) << "x y z, du, dv, duu, duv, dvv";
+        ASSERT_EQ(rowsGpu[i].size(), 18u);
+        const glm::dvec3 columns[6] = {lib[i].position, lib[i].du, lib[i].dv, lib[i].duu, lib[i].duv, lib[i].dvv};
+        const double scale[6] = {diag, first[at[i].patch], first[at[i].patch], second[at[i].patch],
+                                 second[at[i].patch], second[at[i].patch]};
+        for (int c = 0; c < 6; ++c) {
+            const glm::dvec3 fromCpu(rowsCpu[i][3 * c], rowsCpu[i][3 * c + 1], rowsCpu[i][3 * c + 2]);
+            const glm::dvec3 fromGpu(rowsGpu[i][3 * c], rowsGpu[i][3 * c + 1], rowsGpu[i][3 * c + 2]);
+            EXPECT_LE(glm::length(fromCpu - columns[c]), 1e-14 * (diag + glm::length(columns[c])))
+                << "line " << i << " column group " << c;
+            double& w = worst[c == 0 ? 0 : c < 3 ? 1 : 2];
+            w = std::max(w, glm::length(fromGpu - columns[c]) / scale[c]);
+        }
+    }
+    std::printf("[ figures  ] eval --device vulkan vs the library: %zu lines, position %.3g of bbox diag, d1 %.3g, "
+                "d2 %.3g (rel. to the patch's max)\n", at.size(), worst[0], worst[1], worst[2]);
+    // measured 6.9e-8, 1.6e-7, 2.1e-7
+    EXPECT_LE(worst[0], 1e-6);
+    EXPECT_LE(worst[1], 1e-6);
+    EXPECT_LE(worst[2], 1e-6);
 }
 
 TEST(VulkanCliTest, TessellateClosedTorusGivesClosedObj) {

@@ -48,6 +48,17 @@ TEST(VulkanContextTest, DeviceSelectorByIndexAndName) {
     for (char& c : byName.device) c = char(std::toupper(static_cast<unsigned char>(c)));
     Result<std::unique_ptr<VulkanContext>> b = createVulkanContext(byName);
     ASSERT_TRUE(b.ok()) << b.error().message;
+    // the device chosen by name is the first one in enumeration order whose name contains it
+    auto lower = [](std::string x) {
+        for (char& c : x) c = char(std::tolower(static_cast<unsigned char>(c)));
+        return x;
+    };
+    const VulkanDeviceInfo* expected = nullptr;
+    for (const VulkanDeviceInfo& d : *devices)
+        if (!expected && lower(d.name).find(lower(byName.device)) != std::string::npos) expected = &d;
+    ASSERT_NE(expected, nullptr);
+    EXPECT_EQ((*b)->info.name, expected->name);
+    EXPECT_EQ((*b)->info.index, expected->index);
 }
 
 TEST(VulkanContextTest, SelectorNamingNoDeviceIsAnError) {

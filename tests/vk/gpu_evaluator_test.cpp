@@ -1,94 +1,86 @@
-// The compute evaluator against the CPU reference: every patch type, random data, tolerances
-// relative to the bounding box (positions 1e-5 of the diagonal, normals 1e-4 rad).
+// The compute evaluator against the CPU reference: every patch type, random data, every output
+// (positions relative to the bounding-box diagonal, first and second derivatives relative to the
+// patch's largest of that order, normals as angles).
 #include <algorithm>
 #include <chrono>
 
+#include "quintess/vk_buffers.h"
+#include "quintess/vk_commands.h"
 #include "quintess/vk_evaluator.h"
 #include "vk_test_util.h"
 
 namespace quintess::test {
 namespace {
 
-struct Figures {
-    double position = 0, du = 0, dv = 0, normalAngle = 0;
-};
-
 class GpuEvaluatorTest : public test::EvaluatorTest {
 protected:
 
-    /// Evaluates on both sides; returns the largest differences (position relative to the
-    /// bounding-box diagonal, derivatives relative to the largest CPU derivative).
-    Figures compare(const PatchTable& table, const std::vector<PatchCoord>& coords, const char* what) {
-        Figures f;
+    /// Evaluates every output on both sides; returns the largest differences, normalised per
+    /// patch (vk_test_util.h, PerPatchDifferences).
+    PerPatchDifferences compare(const PatchTable& table, const std::vector<PatchCoord>& coords, const char* what) {
+        PerPatchDifferences f;
         Result<GpuPatchTable> g = uploadPatchTable(*ctx, table);
         EXPECT_TRUE(g.ok()) << (g.ok() ? "" : g.error().message);
         if (!g) return f;
         const size_t n = coords.size();
-        // Interleaved like a vertex buffer: position, du, dv, normal = 12 doubles per point.
-        std::vector<double> gpuOut(n * 12), cpuOut(n * 12);
-        EvalOutputs o;
-        o.position = o.du = o.dv = o.normal = nullptr;
-        auto wire = [&](std::vector<double>& buf) {
-            EvalOutputs e;
-            e.position = buf.data(); e.positionDesc = {0, 3, 12};
-            e.du = buf.data();       e.duDesc = {3, 3, 12};
-            e.dv = buf.data();       e.dvDesc = {6, 3, 12};
-            e.normal = buf.data();   e.normalDesc = {9, 3, 12};
-            return e;
-        };
+        std::vector<double> gpuOut(n * kOutputStride), cpuOut(n * kOutputStride);
         const auto t0 = std::chrono::steady_clock::now();
-        Status s = evaluatePatchesGpu(*ctx, evaluator, *g, coords.data(), n, wire(gpuOut));
+        Status s = evaluatePatchesGpu(*ctx, evaluator, *g, coords.data(), n, wireAllOutputs(gpuOut));
         const auto t1 = std::chrono::steady_clock::now();
         EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.error().message);
-        evaluatePatches(table, coords.data(), n, wire(cpuOut));
+        evaluatePatches(table, coords.data(), n, wireAllOutputs(cpuOut));
         const auto t2 = std::chrono::steady_clock::now();
-        const double diag = boundingBox(table).diagonal();
-        double maxDeriv = 0;
-        for (size_t i = 0; i < n; ++i)
-            for (int k = 3; k < 9; ++k) maxDeriv = std::max(maxDeriv, std::abs(cpuOut[i * 12 + k]));
-        for (size_t i = 0; i < n; ++i) {
-            auto v3 = [&](const std::vector<double>& b, int at) {
-                return glm::dvec3(b[i * 12 + at], b[i * 12 + at + 1], b[i * 12 + at + 2]);
-            };
-            f.position = std::max(f.position, glm::length(v3(gpuOut, 0) - v3(cpuOut, 0)) / diag);
-            f.du = std::max(f.du, glm::length(v3(gpuOut, 3) - v3(cpuOut, 3)) / maxDeriv);
-            f.dv = std::max(f.dv, glm::length(v3(gpuOut, 6) - v3(cpuOut, 6)) / maxDeriv);
-            if (table.type != PatchType::BBCurve)
-                f.normalAngle = std::max(f.normalAngle, test::angleBetween(v3(gpuOut, 9), v3(cpuOut, 9)));
-        }
-        std::printf("[ figures  ] %s: %zu points, position %.3g of bbox diag, du %.3g, dv %.3g (rel. to max "
-                    "|d|), normal angle %.3g rad; GPU %.1f ms incl. upload/readback, CPU %.1f ms\n",
-                    what, n, f.position, f.du, f.dv, f.normalAngle,
+        destroyGpuPatchTable(*ctx, *g);
+        if (!s.ok()) return f;
+        f = perPatchDifferences(table, coords, gpuOut, cpuOut);
+        std::printf("[ figures  ] %s: %zu points, position %.3g of bbox diag, d1 %.3g, d2 %.3g (rel. to the "
+                    "patch's max |d| of that order), normal angle %.3g rad; GPU %.1f ms incl. upload/readback, "
+                    "CPU %.1f ms\n",
+                    what, n, f.position, f.first, f.second, f.normalAngle,
                     1e3 * std::chrono::duration<double>(t1 - t0).count(),
                     1e3 * std::chrono::duration<double>(t2 - t1).count());
-        destroyGpuPatchTable(*ctx, *g);
         return f;
     }
 };
 
+// Tolerances at about 3 times the largest figures measured on lavapipe (docs/TESTING.md).
 TEST_F(GpuEvaluatorTest, RandomQuinticNetsMatchCpu) {
     const PatchTable t = test::randomQuinticTable(64, 21);
-    const Figures f = compare(t, test::randomCoords(t, 200, 5), "quintic triangles");
+    const PerPatchDifferences f = compare(t, test::randomCoords(t, 200, 5), "quintic triangles");
+    EXPECT_EQ(f.nonFinite, 0u);
     EXPECT_LE(f.position, 1e-5);
     EXPECT_LE(f.normalAngle, 1e-4);
-    EXPECT_LE(f.du, 1e-5);
-    EXPECT_LE(f.dv, 1e-5);
+    EXPECT_LE(f.first, 1.5e-6);
+    EXPECT_LE(f.second, 1.5e-6);  // measured d1 3.4e-7, d2 3.8e-7
+}
+
+TEST_F(GpuEvaluatorTest, RandomGregoryNetsMatchCpu) {
+    const PatchTable t = test::randomGregoryTable(64, 22);
+    const PerPatchDifferences f = compare(t, test::randomCoords(t, 200, 4), "Gregory triangles");
+    EXPECT_EQ(f.nonFinite, 0u);
+    EXPECT_LE(f.position, 1e-5);
+    EXPECT_LE(f.normalAngle, 1e-4);
+    EXPECT_LE(f.first, 1.5e-6);
+    EXPECT_LE(f.second, 6e-6);  // measured d1 3.8e-7, d2 2.0e-6
 }
 
 TEST_F(GpuEvaluatorTest, RandomRationalBBGridsMatchCpu) {
     const PatchTable t = test::randomBBSurfaceTable(9, 12, 8);
-    const Figures f = compare(t, test::randomCoords(t, 200, 6), "rational BB surfaces");
+    const PerPatchDifferences f = compare(t, test::randomCoords(t, 200, 6), "rational BB surfaces");
+    EXPECT_EQ(f.nonFinite, 0u);
     EXPECT_LE(f.position, 1e-5);
     EXPECT_LE(f.normalAngle, 1e-4);
-    EXPECT_LE(f.du, 1e-5);
-    EXPECT_LE(f.dv, 1e-5);
+    EXPECT_LE(f.first, 1e-5);
+    EXPECT_LE(f.second, 2e-5);  // measured d1 3.0e-6, d2 6.5e-6
 }
 
 TEST_F(GpuEvaluatorTest, RandomRationalBBCurvesMatchCpu) {
     const PatchTable t = test::randomBBCurveTable(30, 4);
-    const Figures f = compare(t, test::randomCoords(t, 200, 7), "rational BB curves");
+    const PerPatchDifferences f = compare(t, test::randomCoords(t, 200, 7), "rational BB curves");
+    EXPECT_EQ(f.nonFinite, 0u);
     EXPECT_LE(f.position, 1e-5);
-    EXPECT_LE(f.du, 1e-5);
+    EXPECT_LE(f.first, 3e-5);
+    EXPECT_LE(f.second, 3e-5);  // measured d1 8.4e-6, d2 7.6e-6
 }
 
 // A collapsed corner (all of b_500's neighbours at b_500 itself is too much: collapse only the
@@ -215,6 +207,20 @@ TEST_F(GpuEvaluatorTest, ThroughputAgainstCpu) {
     std::printf("[ figures  ] %u quintic points (position+normal): GPU dispatch %.2f Mpts/s, CPU double "
                 "%.2f Mpts/s (1 thread), ratio %.2f on '%s'\n", n, n / best * 1e-6, n / cpu * 1e-6,
                 cpu / best, ctx->info.name.c_str());
+    // The timing is a figure, not a test (machines differ); what the timed dispatches wrote is:
+    // the recorded path (float outputs, 6 per point) gives the CPU's positions and normals.
+    std::vector<float> gpu(size_t(n) * 6);
+    ASSERT_TRUE(submitOneShot(*ctx, [&](VkCommandBuffer cmd) { recordHostReadBarrier(cmd); }).ok());
+    ASSERT_TRUE(readbackBuffer(*ctx, *out, gpu.data(), VkDeviceSize(gpu.size() * sizeof(float))).ok());
+    const double diag = boundingBox(t).diagonal();
+    double position = 0, normal = 0;
+    for (size_t i = 0; i < n; ++i) {
+        const glm::dvec3 p(gpu[6 * i], gpu[6 * i + 1], gpu[6 * i + 2]), m(gpu[6 * i + 3], gpu[6 * i + 4], gpu[6 * i + 5]);
+        position = std::max(position, glm::length(p - glm::dvec3(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2])) / diag);
+        normal = std::max(normal, test::angleBetween(m, glm::dvec3(nrm[3 * i], nrm[3 * i + 1], nrm[3 * i + 2])));
+    }
+    EXPECT_LE(position, 1e-5);
+    EXPECT_LE(normal, 1e-4);
     destroyBuffer(*ctx, *out);
     destroyBuffer(*ctx, *c);
     destroyGpuPatchTable(*ctx, *g);

@@ -2,11 +2,12 @@
 // every mesh of tests/data/meshes, BB surfaces and curves built from random rational grids with
 // every end condition, and the shipped BB documents of tests/data/bb. Tolerances (issue 5):
 // position <= 1e-5 of the bounding-box diagonal, normal angle <= 1e-4 rad. Derivatives are
-// compared relative to the largest CPU derivative of the same order over the batch: first
-// derivatives <= 1e-5, second derivatives <= 5e-4. The GPU stores the control points in float,
-// so a second derivative (a second difference of control points, 20 (b0 - 2 b1 + b2)) carries an
-// error of order float eps * coordinate magnitude / patch size^2: largest on the finest mesh
-// (cgal_mushroom, 4608 patches: 8.6e-5 measured), hence 5e-4 rather than the 1e-5 of d1.
+// compared relative to the largest CPU derivative of the same order on the same patch
+// (PerPatchDifferences, vk_test_util.h), so that a small patch cannot hide behind the batch's
+// largest. The GPU stores the control points in float, so a second derivative (a second
+// difference of control points, 20 (b0 - 2 b1 + b2)) carries an error of order float eps *
+// coordinate magnitude / patch size^2: largest on the finest meshes (docs/TESTING.md has the
+// figures), hence a looser bound for d2 than for d1.
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -36,7 +37,8 @@ struct Figures {
     }
 };
 
-constexpr double kPositionTol = 1e-5, kNormalTol = 1e-4, kFirstTol = 1e-5, kSecondTol = 5e-4;
+// About 3 times the largest figures measured on lavapipe: d1 2.3e-6, d2 7.2e-5 (cgal_sphere966).
+constexpr double kPositionTol = 1e-5, kNormalTol = 1e-4, kFirstTol = 1e-5, kSecondTol = 2e-4;
 
 void expectWithinTolerance(const Figures& f, bool curve, const std::string& what) {
     SCOPED_TRACE(what);
@@ -69,28 +71,12 @@ protected:
         if (!s.ok()) return f;
         evaluatePatches(table, coords.data(), n, wireAllOutputs(cpu));
 
-        const double diag = boundingBox(table).diagonal();
-        double maxFirst = 0, maxSecond = 0;
-        for (size_t i = 0; i < n; ++i) {
-            maxFirst = std::max({maxFirst, glm::length(outputAt(cpu, i, kDu)), glm::length(outputAt(cpu, i, kDv))});
-            maxSecond = std::max({maxSecond, glm::length(outputAt(cpu, i, kDuu)), glm::length(outputAt(cpu, i, kDuv)),
-                                  glm::length(outputAt(cpu, i, kDvv))});
-        }
-        EXPECT_GT(diag, 0.0) << what;
-        EXPECT_GT(maxFirst, 0.0) << what;
-        if (maxSecond == 0.0) maxSecond = 1.0; // flat data: compare absolutely
-        const bool curve = table.type == PatchType::BBCurve;
-        for (size_t i = 0; i < n; ++i) {
-            f.position = std::max(f.position, glm::length(outputAt(gpu, i, kPos) - outputAt(cpu, i, kPos)) / diag);
-            for (int at : {kDu, kDv})
-                f.first = std::max(f.first, glm::length(outputAt(gpu, i, at) - outputAt(cpu, i, at)) / maxFirst);
-            for (int at : {kDuu, kDuv, kDvv})
-                f.second = std::max(f.second, glm::length(outputAt(gpu, i, at) - outputAt(cpu, i, at)) / maxSecond);
-            if (!curve) f.normalAngle = std::max(f.normalAngle, test::angleBetween(outputAt(gpu, i, kNormal), outputAt(cpu, i, kNormal)));
-        }
+        const PerPatchDifferences d = perPatchDifferences(table, coords, gpu, cpu);
+        EXPECT_EQ(d.nonFinite, 0u) << what;
+        f.position = d.position, f.first = d.first, f.second = d.second, f.normalAngle = d.normalAngle;
         f.points = n;
         std::printf("[ figures  ] %s: %zu patches, %zu points: position %.3g of bbox diag, d1 %.3g, d2 %.3g "
-                    "(rel. to max |d| of that order), normal %.3g rad; GPU %.0f ms incl. upload/readback\n",
+                    "(rel. to the patch's max |d| of that order), normal %.3g rad; GPU %.0f ms incl. upload/readback\n",
                     what.c_str(), size_t(table.patchCount()), n, f.position, f.first, f.second, f.normalAngle,
                     1e3 * std::chrono::duration<double>(t1 - t0).count());
         return f;

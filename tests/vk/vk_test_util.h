@@ -2,6 +2,7 @@
 // validation message, random patch data, and the GPU-vs-CPU comparison figures.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -170,6 +171,53 @@ inline glm::dvec3 outputAt(const std::vector<double>& buf, size_t i, int slot) {
 /// Angle between two unit vectors (robust near 0).
 inline double angleBetween(const glm::dvec3& a, const glm::dvec3& b) {
     return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+}
+
+/// The largest GPU-vs-CPU differences over a batch of points evaluated into wireAllOutputs
+/// buffers: positions relative to the bounding-box diagonal, derivatives relative to the largest
+/// CPU derivative of the same order on the same patch (one small patch cannot hide behind a large
+/// one, as it would behind the batch's largest), second derivatives floored by the patch's
+/// largest first derivative (a flat patch has none to compare with), normals as angles.
+struct PerPatchDifferences {
+    double position = 0, first = 0, second = 0, normalAngle = 0;
+    size_t points = 0, nonFinite = 0;
+    void merge(const PerPatchDifferences& o) {
+        position = std::max(position, o.position);
+        first = std::max(first, o.first);
+        second = std::max(second, o.second);
+        normalAngle = std::max(normalAngle, o.normalAngle);
+        points += o.points;
+        nonFinite += o.nonFinite;
+    }
+};
+
+inline PerPatchDifferences perPatchDifferences(const PatchTable& table, const std::vector<PatchCoord>& coords,
+                                               const std::vector<double>& gpu, const std::vector<double>& cpu) {
+    PerPatchDifferences f;
+    const size_t n = coords.size();
+    std::vector<double> first(table.patchCount(), 0.0), second(table.patchCount(), 0.0);
+    for (size_t i = 0; i < n; ++i) {
+        double& d1 = first[coords[i].patch];
+        double& d2 = second[coords[i].patch];
+        for (int at : {kDu, kDv}) d1 = std::max(d1, glm::length(outputAt(cpu, i, at)));
+        for (int at : {kDuu, kDuv, kDvv}) d2 = std::max(d2, glm::length(outputAt(cpu, i, at)));
+    }
+    const double diag = boundingBox(table).diagonal();
+    const bool curve = table.type == PatchType::BBCurve;
+    for (size_t i = 0; i < n; ++i) {
+        for (int k = 0; k < kOutputStride; ++k) f.nonFinite += !std::isfinite(gpu[i * kOutputStride + size_t(k)]);
+        const uint32_t p = coords[i].patch;
+        EXPECT_GT(first[p], 0.0) << "patch " << p << " has no first derivative to compare with";
+        const double d1 = first[p], d2 = std::max(second[p], first[p]);
+        auto error = [&](int at) { return glm::length(outputAt(gpu, i, at) - outputAt(cpu, i, at)); };
+        f.position = std::max(f.position, error(kPos) / diag);
+        f.first = std::max({f.first, error(kDu) / d1, error(kDv) / d1});
+        f.second = std::max({f.second, error(kDuu) / d2, error(kDuv) / d2, error(kDvv) / d2});
+        if (!curve)
+            f.normalAngle = std::max(f.normalAngle, angleBetween(outputAt(gpu, i, kNormal), outputAt(cpu, i, kNormal)));
+    }
+    f.points = n;
+    return f;
 }
 
 } // namespace quintess::test
