@@ -15,6 +15,7 @@ import json
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -132,7 +133,14 @@ def run_tests(m, build, every, timeout, log):
     return failed
 
 
+def stop(signum, frame):
+    # Raised inside the wait for a build or test: the mutant's file is restored (finally) and
+    # no result is recorded for it.
+    raise SystemExit("mutate: stopped by signal %d" % signum)
+
+
 def main():
+    signal.signal(signal.SIGTERM, stop)
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--list", default=os.path.join(ROOT, "tools", "mutants.txt"))
@@ -184,7 +192,13 @@ def main():
         return any(m["name"] == o or m["area"] == o or
                    (o.endswith(".") and m["name"].startswith(o)) for o in args.only)
 
-    todo = [m for m in mutants if selected(m)]
+    def rank(m):  # in the order of --only (then the list's order)
+        for i, o in enumerate(args.only):
+            if m["name"] == o or m["area"] == o or (o.endswith(".") and m["name"].startswith(o)):
+                return i
+        return 0
+
+    todo = sorted((m for m in mutants if selected(m)), key=rank)
     src = args.work
     build = os.path.join(args.work, "build")
     os.makedirs(build, exist_ok=True)

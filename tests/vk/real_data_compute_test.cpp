@@ -37,8 +37,9 @@ struct Figures {
     }
 };
 
-// About 3 times the largest figures measured on lavapipe: d1 2.3e-6, d2 7.2e-5 (cgal_sphere966).
-constexpr double kPositionTol = 1e-5, kNormalTol = 1e-4, kFirstTol = 1e-5, kSecondTol = 2e-4;
+// About 3 times the largest figures measured on lavapipe: d1 1.35e-5, d2 9.4e-5, both on
+// cgal_mushroom (4608 patches, the smallest against their coordinates' float resolution).
+constexpr double kPositionTol = 1e-5, kNormalTol = 1e-4, kFirstTol = 4e-5, kSecondTol = 3e-4;
 
 void expectWithinTolerance(const Figures& f, bool curve, const std::string& what) {
     SCOPED_TRACE(what);
