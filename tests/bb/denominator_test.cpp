@@ -137,6 +137,18 @@ TEST(BBDenominator, BoundsBracketTheSampledMinimum) {
     }
 }
 
+// A tolerance that lets every box stop at once still proves positivity: a box is done only when
+// it also proves the bound safe (or the minimum is already refuted). Weights 8, 1, 1, 8 (ratio 8,
+// below the curves' critical 8.98) give a positive denominator whose Bernstein coefficients on
+// the whole segment are not all positive.
+TEST(BBDenominator, ALooseToleranceStillProves) {
+    const double w[4] = {8.0, 1.0, 1.0, 8.0};
+    const DenominatorBounds b = bbDenominatorBounds(PatchType::BBCurve, w, 10.0);
+    EXPECT_TRUE(b.provenPositive);
+    EXPECT_GT(b.lower, 0.0);
+    EXPECT_LE(b.lower, b.upper);
+}
+
 TEST(BBDenominator, EqualWeightsGiveTheWeight) {
     double w[16];
     for (double& x : w) x = 2.5;
