@@ -152,6 +152,29 @@ TEST(BBContinuity, CheckSeesABrokenJoin) {
     EXPECT_GT(rep->c2MaxJump, 1e-6);
 }
 
+// A break of C2 alone: patch 0 gets its own copies of its control points (row 0, columns 1 and
+// 3), both moved by the same homogeneous delta. At u = 1 BB_1 and BB_3 vanish, their first
+// derivatives are -1/2 and 1/2 and their second derivatives 1 and 1: the join with patch 1 keeps
+// its values and first partials (and d2/dudv, d2/dv2) and only d2/du2 jumps. Row 0 (BB_0(v))
+// vanishes to second order at v = 1, so the join above is untouched.
+TEST(BBContinuity, CheckSeesASecondDerivativeJump) {
+    std::mt19937 rng(13);
+    const auto p = wavyGrid(4, 5, rng);
+    BBSpline s = buildOk(4, 5, p, randomWeights(p.size(), rng), EndCondition::Natural, EndCondition::Natural);
+    PatchTable& t = s.table;
+    for (uint32_t slot : {1u, 3u}) {
+        glm::dvec4 moved = t.controlPoints[t.controlIndices[slot]];
+        moved.x += 1e-3;
+        t.controlPoints.push_back(moved);
+        t.controlIndices[slot] = uint32_t(t.controlPoints.size() - 1);
+    }
+    Result<BBCheckReport> rep = checkBBSpline(t);
+    ASSERT_TRUE(rep.ok());
+    EXPECT_LE(rep->c0MaxJump, 1e-12);
+    EXPECT_LE(rep->c1MaxJump, 1e-12);
+    EXPECT_GT(rep->c2MaxJump, 1e-6);
+}
+
 TEST(BBContinuity, RandomRationalCurvesAreC2AndInterpolate) {
     std::mt19937 rng(5);
     double c2 = 0.0, minDen = 1e300;
