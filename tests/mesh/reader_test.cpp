@@ -168,7 +168,8 @@ TEST(ReadPly, BinaryFloatCoordsUcharIntListsWithNormals) {
     std::string s = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                     "property float z\nproperty float nx\nproperty float ny\nproperty float nz\n"
                     "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
-    const float p[3][6] = {{0, 0, 0, 0, 0, 1}, {1, 0, 0, 0, 0, 1}, {0, 1, 0, 0, 0, 3}};
+    // coordinates with every mantissa bit in use: the floats are read exactly
+    const float p[3][6] = {{0.1f, 0, 0, 0, 0, 1}, {1, 0.3f, 0, 0, 0, 1}, {0, 1, 0.7f, 0, 0, 3}};
     for (const auto& v : p)
         for (float c : v) append(s, c);
     append(s, uint8_t(3));
@@ -177,6 +178,7 @@ TEST(ReadPly, BinaryFloatCoordsUcharIntListsWithNormals) {
     ASSERT_EQ(m.triangles.size(), 1u);
     ASSERT_EQ(m.cornerNormals.size(), 3u);
     EXPECT_EQ(m.cornerNormals[2], glm::dvec3(0, 0, 1));
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(m.positions[i], glm::dvec3(p[i][0], p[i][1], p[i][2])) << i;
 }
 
 TEST(ReadMesh, ExtensionIsCaseInsensitiveAndUnknownOnesAreRejected) {
