@@ -28,10 +28,7 @@ struct Tolerances {
 constexpr Tolerances kRandomNetTolerances{5e-7, 1.5e-6, 1e-5, 2e-5};
 constexpr Tolerances kMeshTolerances{6e-7, 1e-4, 1e-3, 1e-3};
 
-struct Figures {
-    double position = 0, first = 0, second = 0, normalAngle = 0;
-    size_t points = 0, nonFinite = 0;
-};
+using Figures = PerPatchDifferences;
 
 /// Per patch: its corners, its edge midpoints, one random point on each edge, points at 1e-2,
 /// 1e-4 and 1e-6 from each corner in random directions, and `interior` random points. All are
@@ -86,26 +83,7 @@ protected:
         if (!s.ok()) return f;
         evaluatePatches(table, coords.data(), n, wireAllOutputs(cpu));
 
-        std::vector<double> first(table.patchCount(), 0.0), second(table.patchCount(), 0.0);
-        for (size_t i = 0; i < n; ++i) {
-            double& d1 = first[coords[i].patch];
-            double& d2 = second[coords[i].patch];
-            for (int at : {kDu, kDv}) d1 = std::max(d1, glm::length(outputAt(cpu, i, at)));
-            for (int at : {kDuu, kDuv, kDvv}) d2 = std::max(d2, glm::length(outputAt(cpu, i, at)));
-        }
-        const double diag = boundingBox(table).diagonal();
-        for (size_t i = 0; i < n; ++i) {
-            for (int k = 0; k < kOutputStride; ++k) f.nonFinite += !std::isfinite(gpu[i * kOutputStride + size_t(k)]);
-            const uint32_t p = coords[i].patch;
-            EXPECT_GT(first[p], 0.0) << what << " patch " << p;
-            const double d1 = first[p], d2 = std::max(second[p], first[p]);
-            auto error = [&](int at) { return glm::length(outputAt(gpu, i, at) - outputAt(cpu, i, at)); };
-            f.position = std::max(f.position, error(kPos) / diag);
-            f.first = std::max({f.first, error(kDu) / d1, error(kDv) / d1});
-            f.second = std::max({f.second, error(kDuu) / d2, error(kDuv) / d2, error(kDvv) / d2});
-            f.normalAngle = std::max(f.normalAngle, angleBetween(outputAt(gpu, i, kNormal), outputAt(cpu, i, kNormal)));
-        }
-        f.points = n;
+        f = perPatchDifferences(table, coords, gpu, cpu);
         std::printf("[ figures  ] %s: %u patches, %zu points: position %.3g of bbox diag, d1 %.3g, d2 %.3g "
                     "(rel. to the patch's max |d| of that order), normal %.3g rad\n",
                     what.c_str(), table.patchCount(), n, f.position, f.first, f.second, f.normalAngle);

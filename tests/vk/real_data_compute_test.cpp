@@ -25,17 +25,7 @@ namespace quintess::test {
 namespace {
 
 /// Largest GPU-vs-CPU differences over a batch (see the file comment for the normalisation).
-struct Figures {
-    double position = 0, first = 0, second = 0, normalAngle = 0;
-    size_t points = 0;
-    void merge(const Figures& o) {
-        position = std::max(position, o.position);
-        first = std::max(first, o.first);
-        second = std::max(second, o.second);
-        normalAngle = std::max(normalAngle, o.normalAngle);
-        points += o.points;
-    }
-};
+using Figures = PerPatchDifferences;
 
 // About 3 times the largest figures measured on lavapipe: d1 1.35e-5, d2 9.4e-5, both on
 // cgal_mushroom (4608 patches, the smallest against their coordinates' float resolution).
@@ -72,10 +62,8 @@ protected:
         if (!s.ok()) return f;
         evaluatePatches(table, coords.data(), n, wireAllOutputs(cpu));
 
-        const PerPatchDifferences d = perPatchDifferences(table, coords, gpu, cpu);
-        EXPECT_EQ(d.nonFinite, 0u) << what;
-        f.position = d.position, f.first = d.first, f.second = d.second, f.normalAngle = d.normalAngle;
-        f.points = n;
+        f = perPatchDifferences(table, coords, gpu, cpu);
+        EXPECT_EQ(f.nonFinite, 0u) << what;
         std::printf("[ figures  ] %s: %zu patches, %zu points: position %.3g of bbox diag, d1 %.3g, d2 %.3g "
                     "(rel. to the patch's max |d| of that order), normal %.3g rad; GPU %.0f ms incl. upload/readback\n",
                     what.c_str(), size_t(table.patchCount()), n, f.position, f.first, f.second, f.normalAngle,
