@@ -43,44 +43,37 @@ protected:
     }
 };
 
-// Tolerances at about 3 times the largest figures measured on lavapipe (docs/TESTING.md).
-TEST_F(GpuEvaluatorTest, RandomQuinticNetsMatchCpu) {
-    const PatchTable t = test::randomQuinticTable(64, 21);
-    const PerPatchDifferences f = compare(t, test::randomCoords(t, 200, 5), "quintic triangles");
+// Tolerances at about 3 times the largest figures measured on lavapipe (in the comments).
+struct Tolerances {
+    double first, second, normal = 1e-4;
+};
+
+void expectWithin(const PerPatchDifferences& f, const Tolerances& tol) {
     EXPECT_EQ(f.nonFinite, 0u);
     EXPECT_LE(f.position, 1e-5);
-    EXPECT_LE(f.normalAngle, 1e-4);
-    EXPECT_LE(f.first, 1.5e-6);
-    EXPECT_LE(f.second, 1.5e-6);  // measured d1 3.4e-7, d2 3.8e-7
+    EXPECT_LE(f.normalAngle, tol.normal);
+    EXPECT_LE(f.first, tol.first);
+    EXPECT_LE(f.second, tol.second);
+}
+
+TEST_F(GpuEvaluatorTest, RandomQuinticNetsMatchCpu) {
+    const PatchTable t = test::randomQuinticTable(64, 21);
+    expectWithin(compare(t, test::randomCoords(t, 200, 5), "quintic triangles"), {1.5e-6, 1.5e-6});  // d1 3.4e-7, d2 3.8e-7
 }
 
 TEST_F(GpuEvaluatorTest, RandomGregoryNetsMatchCpu) {
     const PatchTable t = test::randomGregoryTable(64, 22);
-    const PerPatchDifferences f = compare(t, test::randomCoords(t, 200, 4), "Gregory triangles");
-    EXPECT_EQ(f.nonFinite, 0u);
-    EXPECT_LE(f.position, 1e-5);
-    EXPECT_LE(f.normalAngle, 1e-4);
-    EXPECT_LE(f.first, 1.5e-6);
-    EXPECT_LE(f.second, 6e-6);  // measured d1 3.8e-7, d2 2.0e-6
+    expectWithin(compare(t, test::randomCoords(t, 200, 4), "Gregory triangles"), {1.5e-6, 6e-6});  // d1 3.8e-7, d2 2.0e-6
 }
 
 TEST_F(GpuEvaluatorTest, RandomRationalBBGridsMatchCpu) {
     const PatchTable t = test::randomBBSurfaceTable(9, 12, 8);
-    const PerPatchDifferences f = compare(t, test::randomCoords(t, 200, 6), "rational BB surfaces");
-    EXPECT_EQ(f.nonFinite, 0u);
-    EXPECT_LE(f.position, 1e-5);
-    EXPECT_LE(f.normalAngle, 1e-4);
-    EXPECT_LE(f.first, 1e-5);
-    EXPECT_LE(f.second, 2e-5);  // measured d1 3.0e-6, d2 6.5e-6
+    expectWithin(compare(t, test::randomCoords(t, 200, 6), "rational BB surfaces"), {1e-5, 2e-5});  // d1 3.0e-6, d2 6.5e-6
 }
 
 TEST_F(GpuEvaluatorTest, RandomRationalBBCurvesMatchCpu) {
     const PatchTable t = test::randomBBCurveTable(30, 4);
-    const PerPatchDifferences f = compare(t, test::randomCoords(t, 200, 7), "rational BB curves");
-    EXPECT_EQ(f.nonFinite, 0u);
-    EXPECT_LE(f.position, 1e-5);
-    EXPECT_LE(f.first, 3e-5);
-    EXPECT_LE(f.second, 3e-5);  // measured d1 8.4e-6, d2 7.6e-6
+    expectWithin(compare(t, test::randomCoords(t, 200, 7), "rational BB curves"), {3e-5, 3e-5, 0.0});  // d1 8.4e-6, d2 7.6e-6
 }
 
 // A collapsed corner (all of b_500's neighbours at b_500 itself is too much: collapse only the
