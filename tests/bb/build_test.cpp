@@ -30,6 +30,14 @@ BBSpline buildOk(uint32_t rows, uint32_t cols, const std::vector<glm::dvec3>& p,
     return std::move(s).value();
 }
 
+// Gives the patch owning control index `slot` its own copy of that point (the neighbours keep the
+// shared one) and returns it, to be moved.
+glm::dvec4& ownCopy(PatchTable& t, uint32_t slot) {
+    t.controlPoints.push_back(t.controlPoints[t.controlIndices[slot]]);
+    t.controlIndices[slot] = uint32_t(t.controlPoints.size() - 1);
+    return t.controlPoints.back();
+}
+
 } // namespace
 
 TEST(BBNumbering, PatchCountsAndStartPoints) {
@@ -141,11 +149,8 @@ TEST(BBContinuity, CheckSeesABrokenJoin) {
     // Give patch 1 its own copy of its control point (row 1, column 3), moved slightly: the join
     // with patch 0 (which uses it with BB_3(u) = 0 at u = 1, but BB_3'(1) != 0) loses C1 and C2.
     PatchTable& t = s.table;
-    const uint32_t slot = 16 * 1 + 4 * 1 + 3;
-    glm::dvec4 moved = t.controlPoints[t.controlIndices[slot]];
+    glm::dvec4& moved = ownCopy(t, 16 * 1 + 4 * 1 + 3);
     moved.x += 1e-3 * moved.w;
-    t.controlPoints.push_back(moved);
-    t.controlIndices[slot] = uint32_t(t.controlPoints.size() - 1);
     Result<BBCheckReport> rep = checkBBSpline(t);
     ASSERT_TRUE(rep.ok());
     EXPECT_GT(rep->c1MaxJump, 1e-6);
@@ -162,12 +167,7 @@ TEST(BBContinuity, CheckSeesASecondDerivativeJump) {
     const auto p = wavyGrid(4, 5, rng);
     BBSpline s = buildOk(4, 5, p, randomWeights(p.size(), rng), EndCondition::Natural, EndCondition::Natural);
     PatchTable& t = s.table;
-    for (uint32_t slot : {1u, 3u}) {
-        glm::dvec4 moved = t.controlPoints[t.controlIndices[slot]];
-        moved.x += 1e-3;
-        t.controlPoints.push_back(moved);
-        t.controlIndices[slot] = uint32_t(t.controlPoints.size() - 1);
-    }
+    for (uint32_t slot : {1u, 3u}) ownCopy(t, slot).x += 1e-3;
     Result<BBCheckReport> rep = checkBBSpline(t);
     ASSERT_TRUE(rep.ok());
     EXPECT_LE(rep->c0MaxJump, 1e-12);
