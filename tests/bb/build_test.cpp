@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <stdexcept>
 
 #include "bb_test_util.h"
 #include "quintess/bb_spline.h"
@@ -24,8 +25,17 @@ glm::dvec3 at(const PatchTable& t, uint32_t patch, double u, double v, int d = 0
 BBSpline buildOk(uint32_t rows, uint32_t cols, const std::vector<glm::dvec3>& p, const std::vector<double>& w,
                  EndCondition eu, EndCondition ev) {
     Result<BBSpline> s = buildBBSplineSurface(rows, cols, p, w, eu, ev);
-    EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.error().message);
-    return s.ok() ? std::move(s).value() : BBSpline{};
+    // A failure ends the test with the builder's message (an empty spline indexed would crash).
+    if (!s.ok()) throw std::runtime_error("buildBBSplineSurface failed: " + s.error().message);
+    return std::move(s).value();
+}
+
+// Gives the patch owning control index `slot` its own copy of that point (the neighbours keep the
+// shared one) and returns it, to be moved.
+glm::dvec4& ownCopy(PatchTable& t, uint32_t slot) {
+    t.controlPoints.push_back(t.controlPoints[t.controlIndices[slot]]);
+    t.controlIndices[slot] = uint32_t(t.controlPoints.size() - 1);
+    return t.controlPoints.back();
 }
 
 } // namespace
@@ -139,14 +149,29 @@ TEST(BBContinuity, CheckSeesABrokenJoin) {
     // Give patch 1 its own copy of its control point (row 1, column 3), moved slightly: the join
     // with patch 0 (which uses it with BB_3(u) = 0 at u = 1, but BB_3'(1) != 0) loses C1 and C2.
     PatchTable& t = s.table;
-    const uint32_t slot = 16 * 1 + 4 * 1 + 3;
-    glm::dvec4 moved = t.controlPoints[t.controlIndices[slot]];
+    glm::dvec4& moved = ownCopy(t, 16 * 1 + 4 * 1 + 3);
     moved.x += 1e-3 * moved.w;
-    t.controlPoints.push_back(moved);
-    t.controlIndices[slot] = uint32_t(t.controlPoints.size() - 1);
     Result<BBCheckReport> rep = checkBBSpline(t);
     ASSERT_TRUE(rep.ok());
     EXPECT_GT(rep->c1MaxJump, 1e-6);
+    EXPECT_GT(rep->c2MaxJump, 1e-6);
+}
+
+// A break of C2 alone: patch 0 gets its own copies of its control points (row 0, columns 1 and
+// 3), both moved by the same homogeneous delta. At u = 1 BB_1 and BB_3 vanish, their first
+// derivatives are -1/2 and 1/2 and their second derivatives 1 and 1: the join with patch 1 keeps
+// its values and first partials (and d2/dudv, d2/dv2) and only d2/du2 jumps. Row 0 (BB_0(v))
+// vanishes to second order at v = 1, so the join above is untouched.
+TEST(BBContinuity, CheckSeesASecondDerivativeJump) {
+    std::mt19937 rng(13);
+    const auto p = wavyGrid(4, 5, rng);
+    BBSpline s = buildOk(4, 5, p, randomWeights(p.size(), rng), EndCondition::Natural, EndCondition::Natural);
+    PatchTable& t = s.table;
+    for (uint32_t slot : {1u, 3u}) ownCopy(t, slot).x += 1e-3;
+    Result<BBCheckReport> rep = checkBBSpline(t);
+    ASSERT_TRUE(rep.ok());
+    EXPECT_LE(rep->c0MaxJump, 1e-12);
+    EXPECT_LE(rep->c1MaxJump, 1e-12);
     EXPECT_GT(rep->c2MaxJump, 1e-6);
 }
 
