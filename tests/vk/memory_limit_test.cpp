@@ -252,7 +252,9 @@ protected:
             ctx->memoryProperties = realMemory;
         }
         test::EvaluatorTest::TearDown();  // destroys the evaluator
-        if (ctx) EXPECT_EQ(deviceMemoryInUse(*ctx), 0u);
+        if (ctx) {
+            EXPECT_EQ(deviceMemoryInUse(*ctx), 0u);
+        }
     }
     VulkanDeviceInfo real;
     VkPhysicalDeviceMemoryProperties realMemory{};
