@@ -101,7 +101,9 @@ void weldVertices(RepairWork& w, double weld) {
     // index order joins the first representative within `cell`, or becomes one.
     struct KeyHash {
         size_t operator()(const std::array<int64_t, 3>& k) const {
-            return size_t(k[0] * 73856093) ^ size_t(k[1] * 19349663) ^ size_t(k[2] * 83492791);
+            // Unsigned: the exact keys are bit patterns, whose products would overflow int64_t.
+            return size_t(uint64_t(k[0]) * 73856093u) ^ size_t(uint64_t(k[1]) * 19349663u) ^
+                   size_t(uint64_t(k[2]) * 83492791u);
         }
     };
     std::unordered_map<std::array<int64_t, 3>, std::vector<uint32_t>, KeyHash> grid;
@@ -114,8 +116,9 @@ void weldVertices(RepairWork& w, double weld) {
             for (int64_t& i : k) i = i == int64_t(0x8000000000000000ull) ? 0 : i;  // -0 is 0
             return k;
         }
-        return std::array<int64_t, 3>{int64_t(std::floor(x.x / cell)), int64_t(std::floor(x.y / cell)),
-                                      int64_t(std::floor(x.z / cell))};
+        // Clamped so that a tiny weld cannot overflow the cell index or its neighbours' (key + 1).
+        const auto index = [&](double c) { return int64_t(std::clamp(std::floor(c / cell), -0x1p62, 0x1p62)); };
+        return std::array<int64_t, 3>{index(x.x), index(x.y), index(x.z)};
     };
     for (uint32_t v = 0; v < p.size(); ++v) {
         if (!referenced[v]) continue;
