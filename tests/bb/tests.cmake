@@ -2,6 +2,7 @@
 # binary on the files in tests/data/bb and tests/data/bad/bb.
 quintess_add_gtest(NAME test_bb
   SOURCES bb/basis_test.cpp bb/build_test.cpp bb/denominator_test.cpp bb/closed_test.cpp
+    bb/attributes_test.cpp
   LIBS qt_bb qt_eval qt_patch qt_io)
 
 quintess_add_gtest(NAME test_bb_cli

@@ -89,6 +89,21 @@ Result<BBSpline> buildBBSplineSurface(uint32_t rows, uint32_t cols, std::span<co
                                       std::span<const double> weights, EndCondition endU,
                                       EndCondition endV, const BBSplineOptions& options = {});
 
+/// An attribute given per grid point ("uv", "color"), interpolated over the patches with their
+/// own rational basis: the control value of a grid point is its value, a natural end's phantom
+/// control value follows the phantom point rule (bbNaturalPhantomPoint) applied to the values, so
+/// the attribute reproduces the given values at the interpolated grid points.
+struct BBPointAttribute {
+    std::string name;           ///< unique, 1 to 255 bytes
+    uint32_t components = 0;    ///< values per point (1 to 4)
+    std::vector<double> values; ///< components per grid point, in grid point order; finite
+};
+
+/// Fills spline.table.attributes from `attributes` (the table was built by buildBBSplineCurve or
+/// buildBBSplineSurface: its PatchSource describes the grid). Errors name the attribute: a value
+/// count that is not components per grid point, non-finite values, bad names or components.
+Status addBBSplineAttributes(BBSpline& spline, std::span<const BBPointAttribute> attributes);
+
 /// A parsed and checked BB JSON document (the input of `quintess bb`), not yet built.
 struct BBSplineInput {
     bool curve = false;                    ///< "kind": "curve" (else "surface")
@@ -98,6 +113,9 @@ struct BBSplineInput {
     std::vector<double> weights;           ///< one per point, or empty for all 1
     EndCondition endU = EndCondition::Natural; ///< "u" (surfaces) or "end" (curves)
     EndCondition endV = EndCondition::Natural; ///< "v" (surfaces)
+    /// "uv" ([u, v] per point: 2 components) and "color" ([r, g, b] or [r, g, b, a] per point:
+    /// 4 components, alpha 1 where absent), in that order when both are given.
+    std::vector<BBPointAttribute> attributes;
 };
 
 /// Parses the JSON document; errors name `name` and what is wrong (malformed JSON with its byte
@@ -108,7 +126,8 @@ Result<BBSplineInput> parseBBSplineJson(std::string_view text, const std::string
 /// Reads and parses a BB JSON file; errors name the path.
 Result<BBSplineInput> readBBSplineJson(const std::string& path);
 
-/// Builds the curve or surface the document describes (buildBBSplineCurve / ...Surface).
+/// Builds the curve or surface the document describes (buildBBSplineCurve / ...Surface) with its
+/// attributes (addBBSplineAttributes).
 Result<BBSpline> buildBBSpline(const BBSplineInput& input, const BBSplineOptions& options = {});
 
 /// The phantom point and weight beyond the end point Q0 (with neighbour Q1) that make the rational

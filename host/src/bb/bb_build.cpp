@@ -103,38 +103,34 @@ Status checkInput(bool curve, uint32_t rows, uint32_t cols, std::span<const glm:
     return {};
 }
 
-// The phantom control points of natural ends (after the grid points in t.controlPoints), entered
-// into `grid`: rows -1 and R, columns -1 and C, then the corners.
-void addNaturalPhantoms(PatchTable& t, ExtendedGrid& grid, bool curve) {
-    const uint32_t rows = t.source.rows, cols = t.source.cols;
-    const std::vector<glm::dvec3>& points = t.source.points;
-    const std::vector<double>& w = t.source.weights;
-    auto Q = [&](uint32_t r, uint32_t c) { return points[size_t(r) * cols + c]; };
-    auto W = [&](uint32_t r, uint32_t c) { return w[size_t(r) * cols + c]; };
-    auto addPhantom = [&](int r, int c, const glm::dvec3& p, double weight) {
-        grid.at(r, c) = uint32_t(t.controlPoints.size());
-        t.controlPoints.push_back(glm::dvec4(weight * p, weight));
-    };
-    // Euclidean phantom point (row-wise or column-wise), kept for the corners.
-    std::vector<glm::dvec3> rowPhantom[2], colPhantom[2];
-    const bool naturalV = !curve && t.source.endV == EndCondition::Natural;
-    const bool naturalU = t.source.endU == EndCondition::Natural;
+// The phantom values of natural ends, in control point order (rows -1 and R, columns -1 and C,
+// then the corners): `emit(r, c, value, weight)` for each. Shared by the positions and the
+// attributes so that both get the same phantoms in the same order. Q(r, c) is a grid value,
+// `phantom(q0, w0, q1, w1)` the phantom rule for that value type.
+template <class Value, class GridValue, class Phantom, class Emit>
+void naturalPhantoms(const PatchSource& s, bool curve, GridValue Q, Phantom phantom, Emit emit) {
+    const uint32_t rows = s.rows, cols = s.cols;
+    auto W = [&](uint32_t r, uint32_t c) { return s.weights[size_t(r) * cols + c]; };
+    // Phantom value (row-wise or column-wise), kept for the corners.
+    std::vector<Value> rowPhantom[2], colPhantom[2];
+    const bool naturalV = !curve && s.endV == EndCondition::Natural;
+    const bool naturalU = s.endU == EndCondition::Natural;
     if (naturalV)
         for (int side = 0; side < 2; ++side) {
             const uint32_t r0 = side ? rows - 1 : 0, r1 = side ? rows - 2 : 1;
             for (uint32_t c = 0; c < cols; ++c) {
-                const glm::dvec3 p = bbNaturalPhantomPoint(Q(r0, c), W(r0, c), Q(r1, c), W(r1, c));
+                const Value p = phantom(Q(r0, c), W(r0, c), Q(r1, c), W(r1, c));
                 rowPhantom[side].push_back(p);
-                addPhantom(side ? int(rows) : -1, int(c), p, W(r0, c));
+                emit(side ? int(rows) : -1, int(c), p, W(r0, c));
             }
         }
     if (naturalU)
         for (int side = 0; side < 2; ++side) {
             const uint32_t c0 = side ? cols - 1 : 0, c1 = side ? cols - 2 : 1;
             for (uint32_t r = 0; r < rows; ++r) {
-                const glm::dvec3 p = bbNaturalPhantomPoint(Q(r, c0), W(r, c0), Q(r, c1), W(r, c1));
+                const Value p = phantom(Q(r, c0), W(r, c0), Q(r, c1), W(r, c1));
                 colPhantom[side].push_back(p);
-                addPhantom(int(r), side ? int(cols) : -1, p, W(r, c0));
+                emit(int(r), side ? int(cols) : -1, p, W(r, c0));
             }
         }
     if (naturalU && naturalV)
@@ -143,12 +139,23 @@ void addNaturalPhantoms(PatchTable& t, ExtendedGrid& grid, bool curve) {
                 const uint32_t r0 = sr ? rows - 1 : 0, r1 = sr ? rows - 2 : 1;
                 const uint32_t c0 = sc ? cols - 1 : 0, c1 = sc ? cols - 2 : 1;
                 // Phantom row extended along u, and phantom column extended along v.
-                const glm::dvec3 alongRow = bbNaturalPhantomPoint(rowPhantom[sr][c0], W(r0, c0),
-                                                                  rowPhantom[sr][c1], W(r0, c1));
-                const glm::dvec3 alongCol = bbNaturalPhantomPoint(colPhantom[sc][r0], W(r0, c0),
-                                                                  colPhantom[sc][r1], W(r1, c0));
-                addPhantom(sr ? int(rows) : -1, sc ? int(cols) : -1, 0.5 * (alongRow + alongCol), W(r0, c0));
+                const Value alongRow = phantom(rowPhantom[sr][c0], W(r0, c0), rowPhantom[sr][c1], W(r0, c1));
+                const Value alongCol = phantom(colPhantom[sc][r0], W(r0, c0), colPhantom[sc][r1], W(r1, c0));
+                emit(sr ? int(rows) : -1, sc ? int(cols) : -1, 0.5 * (alongRow + alongCol), W(r0, c0));
             }
+}
+
+// The phantom control points of natural ends (after the grid points in t.controlPoints), entered
+// into `grid`.
+void addNaturalPhantoms(PatchTable& t, ExtendedGrid& grid, bool curve) {
+    const std::vector<glm::dvec3>& points = t.source.points;
+    const uint32_t cols = t.source.cols;
+    naturalPhantoms<glm::dvec3>(
+        t.source, curve, [&](uint32_t r, uint32_t c) { return points[size_t(r) * cols + c]; },
+        bbNaturalPhantomPoint, [&](int r, int c, const glm::dvec3& p, double weight) {
+            grid.at(r, c) = uint32_t(t.controlPoints.size());
+            t.controlPoints.push_back(glm::dvec4(weight * p, weight));
+        });
 }
 
 // The control indices of every patch, row of patches after row.
@@ -249,7 +256,55 @@ Result<BBSpline> build(PatchType type, uint32_t rows, uint32_t cols, std::span<c
     return out;
 }
 
+// The attribute's value at every control point (grid points, then the phantoms in the order
+// addNaturalPhantoms adds them), up to 4 components in a dvec4.
+std::vector<glm::dvec4> controlValues(const PatchSource& s, bool curve, const BBPointAttribute& a) {
+    const size_t count = size_t(s.rows) * s.cols;
+    std::vector<glm::dvec4> out(count, glm::dvec4(0.0));
+    for (size_t i = 0; i < count; ++i)
+        for (uint32_t k = 0; k < a.components; ++k) out[i][int(k)] = a.values[i * a.components + k];
+    auto phantom = [](const glm::dvec4& q0, double w0, const glm::dvec4& q1, double w1) {
+        const glm::dvec3 xyz = bbNaturalPhantomPoint(glm::dvec3(q0), w0, glm::dvec3(q1), w1);
+        const double w = bbNaturalPhantomPoint(glm::dvec3(q0.w, 0, 0), w0, glm::dvec3(q1.w, 0, 0), w1).x;
+        return glm::dvec4(xyz, w);
+    };
+    naturalPhantoms<glm::dvec4>(
+        s, curve, [&](uint32_t r, uint32_t c) { return out[size_t(r) * s.cols + c]; }, phantom,
+        [&](int, int, const glm::dvec4& p, double) { out.push_back(p); });
+    return out;
+}
+
 } // namespace
+
+Status addBBSplineAttributes(BBSpline& spline, std::span<const BBPointAttribute> attributes) {
+    PatchTable& t = spline.table;
+    const bool curve = t.type == PatchType::BBCurve;
+    const char* what = curve ? "curve" : "surface";
+    const size_t count = size_t(t.source.rows) * t.source.cols;
+    for (const BBPointAttribute& a : attributes) {
+        const std::string name = std::string(what) + ": attribute \"" + a.name + "\"";
+        if (a.components < 1 || a.components > 4)
+            return Error{name + ": " + std::to_string(a.components) + " components; expected 1 to 4"};
+        if (a.values.size() != count * a.components)
+            return Error{name + ": " + std::to_string(a.values.size()) + " values given, expected " +
+                         std::to_string(count * a.components) + " (" + std::to_string(a.components) +
+                         " per point, " + std::to_string(count) + " points)"};
+        for (size_t i = 0; i < a.values.size(); ++i)
+            if (!std::isfinite(a.values[i]))
+                return Error{name + ": the value of point " + std::to_string(i / a.components) + " is not finite"};
+        const std::vector<glm::dvec4> values = controlValues(t.source, curve, a);
+        PatchAttribute out{a.name, a.components, {}};
+        out.values.reserve(t.controlIndices.size() * a.components);
+        for (uint32_t index : t.controlIndices)
+            for (uint32_t k = 0; k < a.components; ++k) out.values.push_back(values[index][int(k)]);
+        t.attributes.push_back(std::move(out));
+    }
+    if (Status st = validatePatchTable(t); !st) {
+        t.attributes.clear();
+        return Error{std::string(what) + ": " + st.error().message};
+    }
+    return {};
+}
 
 Result<BBSpline> buildBBSplineCurve(std::span<const glm::dvec3> points, std::span<const double> weights,
                                     EndCondition end, const BBSplineOptions& options) {

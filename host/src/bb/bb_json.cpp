@@ -2,12 +2,14 @@
 //   {"kind": "surface", "rows": R, "cols": C, "points": [[x,y,z], ...], "weights": [...],
 //    "u": "natural"|"closed"|"given", "v": ...}
 //   {"kind": "curve", "points": [...], "weights": [...], "end": ...}
+//   both optionally with "uv": [[u, v], ...] and "color": [[r, g, b(, a)], ...], one per point.
 // Strict: unknown keys are errors (a misspelt "weights" would otherwise silently mean all ones),
 // numbers must be finite, counts positive integers. Shared by the CLI, the renderer, the viewer
 // and the fuzzer, so every tool accepts and rejects the same documents.
 #include <cmath>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -43,6 +45,35 @@ Result<double> parseNumber(const json& j, const std::string& where) {
     return x;
 }
 
+// A per-point attribute array: one entry per point, each `minLength` to `maxLength` numbers;
+// entries shorter than `components` are completed with 1 (a colour's alpha).
+Result<BBPointAttribute> parseAttribute(const json& j, const std::string& key, size_t points, uint32_t components,
+                                        size_t minLength) {
+    const std::string shape = minLength == components ? std::to_string(components) + " numbers"
+                                                      : std::to_string(minLength) + " or " + std::to_string(components) + " numbers";
+    if (!j.is_array()) return Error{"\"" + key + "\" must be an array with one entry of " + shape + " per point"};
+    if (j.size() != points)
+        return Error{"\"" + key + "\" has " + std::to_string(j.size()) + " entries; expected " + std::to_string(points) +
+                     " (one per point)"};
+    BBPointAttribute a{key, components, {}};
+    a.values.reserve(points * components);
+    for (size_t i = 0; i < j.size(); ++i) {
+        const std::string where = key + "[" + std::to_string(i) + "]";
+        if (!j[i].is_array() || j[i].size() < minLength || j[i].size() > components)
+            return Error{where + " must be an array of " + shape};
+        for (size_t k = 0; k < components; ++k) {
+            if (k >= j[i].size()) {
+                a.values.push_back(1.0);
+                continue;
+            }
+            Result<double> x = parseNumber(j[i][k], where + "[" + std::to_string(k) + "]");
+            if (!x) return x.error();
+            a.values.push_back(*x);
+        }
+    }
+    return a;
+}
+
 Result<BBSplineInput> parseDocument(std::string_view text, const std::string& path) {
     auto fail = [&](const std::string& why) { return Error{"'" + path + "': " + why}; };
     json doc;
@@ -60,8 +91,8 @@ Result<BBSplineInput> parseDocument(std::string_view text, const std::string& pa
     const std::string kind = doc["kind"].get<std::string>();
     if (kind != "surface" && kind != "curve") return fail("\"kind\" is \"" + kind + "\"; expected \"surface\" or \"curve\"");
     in.curve = kind == "curve";
-    const std::set<std::string> allowed = in.curve ? std::set<std::string>{"kind", "points", "weights", "end"}
-                                                   : std::set<std::string>{"kind", "rows", "cols", "points", "weights", "u", "v"};
+    const std::set<std::string> allowed = in.curve ? std::set<std::string>{"kind", "points", "weights", "end", "uv", "color"}
+                                                   : std::set<std::string>{"kind", "rows", "cols", "points", "weights", "u", "v", "uv", "color"};
     // Unknown keys are errors: a misspelt "weights" would otherwise silently mean all ones.
     for (const auto& item : doc.items())
         if (!allowed.count(item.key())) return fail("unknown key \"" + item.key() + "\" for a " + kind);
@@ -109,6 +140,14 @@ Result<BBSplineInput> parseDocument(std::string_view text, const std::string& pa
         }
     }
     if (in.curve) in.cols = uint32_t(std::min<size_t>(in.points.size(), UINT32_MAX));
+    const size_t expected = in.curve ? in.points.size() : size_t(in.rows) * in.cols;
+    for (const auto& [key, components, minLength] :
+         {std::tuple<const char*, uint32_t, size_t>{"uv", 2, 2}, {"color", 4, 3}}) {
+        if (!doc.contains(key)) continue;
+        Result<BBPointAttribute> a = parseAttribute(doc[key], key, expected, components, minLength);
+        if (!a) return fail(a.error().message);
+        in.attributes.push_back(std::move(*a));
+    }
     return in;
 }
 
@@ -125,9 +164,12 @@ Result<BBSplineInput> readBBSplineJson(const std::string& path) {
 }
 
 Result<BBSpline> buildBBSpline(const BBSplineInput& in, const BBSplineOptions& options) {
-    return in.curve ? buildBBSplineCurve(in.points, in.weights, in.endU, options)
-                    : buildBBSplineSurface(in.rows, in.cols, in.points, in.weights, in.endU, in.endV,
-                                           options);
+    Result<BBSpline> s = in.curve ? buildBBSplineCurve(in.points, in.weights, in.endU, options)
+                                  : buildBBSplineSurface(in.rows, in.cols, in.points, in.weights, in.endU,
+                                                         in.endV, options);
+    if (!s) return s;
+    if (Status st = addBBSplineAttributes(*s, in.attributes); !st) return st.error();
+    return s;
 }
 
 } // namespace quintess
