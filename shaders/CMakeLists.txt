@@ -3,6 +3,7 @@
 set(QUINTESS_SHADER_STAGES
   evaluate.comp
   evaluate_texel.comp
+  evaluate_attributes.comp
   tess.vert
   tess.tesc
   tess_triangle.tese

@@ -99,6 +99,26 @@ struct GpuEvalParams {
     uint pad2;
 };
 
+/// Push constants of the compute evaluator's attribute kernel (evaluate_attributes.comp), one
+/// dispatch per attribute: coordinate k's `components` values are written at
+/// out[outputOffset + k * outputStride + 0..components); the attribute's values of patch p start
+/// at values[valueOffset + p * pointsPerPatch * components] (PatchAttribute order).
+struct GpuAttributeParams {
+    uint coordCount;
+    uint patchType;
+    uint components;
+    uint valueOffset;
+    uint outputOffset;
+    uint outputStride;
+    uint pad0;
+    uint pad1;
+};
+
+// Descriptor bindings (set 0) of evaluate_attributes.comp; 0 to 2 as the compute evaluator's.
+#define QT_ATTRIBUTE_BINDING_VALUES 3  // float values[]: every attribute, GpuPatchTable::attributeValues
+#define QT_ATTRIBUTE_BINDING_OUTPUT 4  // float out[]
+#define QT_ATTRIBUTE_BINDING_COUNT 5
+
 /// Push constants of the tessellation pipelines (vertex/tess control/tess eval stages).
 struct GpuTessParams {
     vec4 viewProjRow0;   // rows of the column-vector matrix clip = M * (x, y, z, 1)
@@ -239,6 +259,7 @@ static_assert(sizeof(GpuTessPrimitive) == 96);
 static_assert(sizeof(GpuPatchCoord) == 16);
 static_assert(sizeof(GpuEvalParams) == 80 && offsetof(GpuEvalParams, outputOffset) == 16 &&
               offsetof(GpuEvalParams, outputStride) == 48);
+static_assert(sizeof(GpuAttributeParams) == 32);
 static_assert(sizeof(GpuTessParams) == 96 && offsetof(GpuTessParams, viewport) == 64 &&
               offsetof(GpuTessParams, uniformLevel) == 80);
 static_assert(sizeof(GpuTessVertex) == 64 && offsetof(GpuTessVertex, patchIndex) == 48);

@@ -49,10 +49,30 @@ TEST(AttributesCli, EvalAppendsUvAndColourAfterTheDerivatives) {
     ASSERT_EQ(seam.size(), 15u);
     EXPECT_EQ(seam[9], 1.5);
     EXPECT_EQ(seam[10], 1.0);
-    // The GPU evaluator has no attribute outputs yet: a clear error, not wrong columns.
-    const CliResult gpu = runQuintess("eval '" + patches + "' --coords '" + coords + "' --attributes --device vulkan");
-    EXPECT_EQ(gpu.exitCode, 2);
-    EXPECT_NE(gpu.err.find("--attributes with --device vulkan"), std::string::npos) << gpu.err;
+}
+
+TEST(AttributesCli, EvalOnVulkanAppendsTheSameAttributeColumns) {
+    const std::string mesh = std::string(QUINTESS_TEST_DATA_DIR) + "/attributes/octahedron_uv.obj";
+    const std::string patches = tempPath("attr-vk", "oct.qtp").string(), coords = tempPath("attr-vk", "coords.txt").string();
+    ASSERT_EQ(runQuintess("g1 '" + mesh + "' -o '" + patches + "'").exitCode, 0);
+    std::ofstream(coords) << "0 0.25 0.5\n4 0 0\n7 0.1 0.3\n";
+    const CliResult cpu = runQuintess("eval '" + patches + "' --coords '" + coords + "' --derivatives 1 --attributes");
+    const CliResult gpu =
+        runQuintess("eval '" + patches + "' --coords '" + coords + "' --derivatives 1 --attributes --device vulkan");
+    ASSERT_EQ(cpu.exitCode, 0) << cpu.err;
+    ASSERT_EQ(gpu.exitCode, 0) << gpu.err;
+    std::istringstream cpuLines(cpu.out), gpuLines(gpu.out);
+    std::string cpuLine, gpuLine;
+    int count = 0;
+    while (std::getline(cpuLines, cpuLine)) {
+        ASSERT_TRUE(std::getline(gpuLines, gpuLine));
+        const std::vector<double> c = numbers(cpuLine), g = numbers(gpuLine);
+        ASSERT_EQ(c.size(), 15u);
+        ASSERT_EQ(g.size(), 15u);
+        for (size_t k = 9; k < 15; ++k) EXPECT_NEAR(g[k], c[k], 1e-6) << "line " << count << " column " << k;
+        ++count;
+    }
+    EXPECT_EQ(count, 3);
 }
 
 } // namespace quintess::test

@@ -6,6 +6,7 @@
 // %.17g so that it round-trips to the same double. --device vulkan evaluates
 // with the compute evaluator (float; vk_evaluator.h) on the device QUINTESS_DEVICE selects and
 // prints its float results widened to double, in the same format.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
@@ -61,9 +62,16 @@ Result<std::vector<PatchCoord>> readCoords(const std::string& path, const PatchT
     return coords;
 }
 
-/// All samples on the GPU; only the outputs `derivatives` asks for are filled.
-Result<std::vector<PatchSample>> evaluateOnVulkan(const PatchTable& table,
-                                                  const std::vector<PatchCoord>& coords, int derivatives) {
+/// What the GPU evaluated: the samples (only the outputs `derivatives` asks for are filled) and,
+/// with attributes, every attribute's values per coordinate, attribute after attribute.
+struct VulkanResults {
+    std::vector<PatchSample> samples;
+    std::vector<double> attributes;
+    size_t attributeStride = 0; ///< doubles per coordinate in `attributes`
+};
+
+Result<VulkanResults> evaluateOnVulkan(const PatchTable& table, const std::vector<PatchCoord>& coords,
+                                       int derivatives, bool attributes) {
     Result<std::unique_ptr<VulkanContext>> ctx = createVulkanContext();
     if (!ctx) return Error{"--device vulkan: " + ctx.error().message};
     VulkanContext& c = **ctx;
@@ -74,7 +82,9 @@ Result<std::vector<PatchSample>> evaluateOnVulkan(const PatchTable& table,
         destroyGpuEvaluator(c, *evaluator);
         return gpuTable.error();
     }
-    std::vector<PatchSample> samples(coords.size());
+    VulkanResults r;
+    std::vector<PatchSample>& samples = r.samples;
+    samples.resize(coords.size());
     // PatchSample is 7 dvec3s: describe its members as strided double outputs.
     double* base = samples.empty() ? nullptr : &samples[0].position.x;
     const size_t stride = sizeof(PatchSample) / sizeof(double);
@@ -92,11 +102,28 @@ Result<std::vector<PatchSample>> evaluateOnVulkan(const PatchTable& table,
             out.dvv = base; out.dvvDesc = at(offsetof(PatchSample, dvv));
         }
     }
-    Status s = evaluatePatchesGpu(c, *evaluator, *gpuTable, coords.data(), coords.size(), out);
+    std::vector<AttributeOutput> attributeOutputs;
+    for (uint32_t k = 0; attributes && k < table.attributes.size(); ++k) {
+        attributeOutputs.push_back({k, nullptr, {r.attributeStride, table.attributes[k].components, 0}});
+        r.attributeStride += table.attributes[k].components;
+    }
+    r.attributes.resize(coords.size() * r.attributeStride);
+    for (AttributeOutput& o : attributeOutputs) {
+        o.buffer = r.attributes.empty() ? nullptr : r.attributes.data();
+        o.desc.stride = r.attributeStride;
+    }
+    // The evaluator takes at most kMaxGpuAttributeOutputs at once.
+    Status s;
+    for (size_t first = 0; s && (first == 0 || first < attributeOutputs.size()); first += kMaxGpuAttributeOutputs) {
+        EvalOutputs batch = first == 0 ? out : EvalOutputs{};
+        batch.attributes = attributeOutputs.data() + first;
+        batch.attributeCount = std::min<size_t>(kMaxGpuAttributeOutputs, attributeOutputs.size() - first);
+        s = evaluatePatchesGpu(c, *evaluator, *gpuTable, coords.data(), coords.size(), batch);
+    }
     destroyGpuPatchTable(c, *gpuTable);
     destroyGpuEvaluator(c, *evaluator);
     if (!s) return s.error();
-    return samples;
+    return r;
 }
 
 int runEval(const EvalArgs& a) {
@@ -104,9 +131,6 @@ int runEval(const EvalArgs& a) {
     if (!table) return fail("eval", table.error().message);
     Result<std::vector<PatchCoord>> coords = readCoords(a.coords, *table);
     if (!coords) return fail("eval", coords.error().message);
-    if (a.attributes && a.device == "vulkan")
-        return fail("eval", "--attributes with --device vulkan: the compute evaluator has no attribute outputs yet "
-                            "(use --device cpu)");
     std::string out;
     char buf[32];
     auto num = [&](double x) {
@@ -115,18 +139,20 @@ int runEval(const EvalArgs& a) {
         out += buf;
     };
     auto vec = [&](const glm::dvec3& p) { num(p.x); num(p.y); num(p.z); };
-    std::vector<PatchSample> gpuSamples;
+    VulkanResults gpu;
     if (a.device == "vulkan") {
-        Result<std::vector<PatchSample>> r = evaluateOnVulkan(*table, *coords, a.derivatives);
+        Result<VulkanResults> r = evaluateOnVulkan(*table, *coords, a.derivatives, a.attributes);
         if (!r) return fail("eval", r.error().message);
-        gpuSamples = std::move(r).value();
+        gpu = std::move(r).value();
     }
     for (size_t i = 0; i < coords->size(); ++i) {
-        const PatchSample s = a.device == "vulkan" ? gpuSamples[i] : evaluatePatch(*table, (*coords)[i], a.derivatives);
+        const PatchSample s = a.device == "vulkan" ? gpu.samples[i] : evaluatePatch(*table, (*coords)[i], a.derivatives);
         vec(s.position);
         if (a.derivatives >= 1) { vec(s.du); vec(s.dv); }
         if (a.derivatives >= 2) { vec(s.duu); vec(s.duv); vec(s.dvv); }
-        for (uint32_t k = 0; a.attributes && k < table->attributes.size(); ++k) {
+        if (a.attributes && a.device == "vulkan")
+            for (size_t c = 0; c < gpu.attributeStride; ++c) num(gpu.attributes[i * gpu.attributeStride + c]);
+        for (uint32_t k = 0; a.attributes && a.device != "vulkan" && k < table->attributes.size(); ++k) {
             double values[4];
             evaluateAttribute(*table, k, (*coords)[i], values);
             for (uint32_t c = 0; c < table->attributes[k].components; ++c) num(values[c]);

@@ -6,6 +6,10 @@
 // Buffer layouts (std430, shaders/quintess_shared.h), besides the patch table's:
 //   coordinates      GpuPatchCoord {uint patchIndex; float u, v; uint pad;} (16 bytes)
 //   outputs          float arrays; element i at [offset + i*stride, +3)
+//   attribute outputs float arrays; element i at [offset + i*stride, +components)
+// Attributes (PatchTable::attributes, GpuPatchTable::attributeValues) are interpolated as on the
+// CPU (evaluatePatchAttributes): linearly on triangle patches, with the rational basis on BB
+// patches; within 1e-6 of the CPU in attribute units for values of magnitude about 1.
 // Accuracy against the double CPU evaluator: positions within ~1e-7 of the bounding-box
 // diagonal, normals within ~1e-5 rad on random nets. The pipeline for a patch type and output
 // set is created by the first recordEvaluatePatches that needs it (docs/PERFORMANCE.md: rates).
@@ -28,23 +32,41 @@ Result<GpuBuffer> uploadPatchCoords(VulkanContext& ctx, const GpuPatchTable& tab
                                     const PatchCoord* coords, size_t count);
 
 /// Where one output goes, in floats: element i is written to buffer[offset + i*stride, +length).
-/// length must be 3. A null buffer skips the output.
+/// length must be 3 (attribute outputs: the attribute's components). A null buffer skips the output.
 struct GpuBufferDescriptor {
     /// Destination buffer (a storage buffer); VK_NULL_HANDLE skips this output.
     VkBuffer buffer = VK_NULL_HANDLE;
     /// Index (in floats) of element 0.
     uint32_t offset = 0;
-    /// Floats written per element; must be 3.
+    /// Floats written per element; must be 3 (attribute outputs: the attribute's components).
     uint32_t length = 3;
     /// Distance (in floats) between consecutive elements.
     uint32_t stride = 3;
 };
+
+/// Where the values of one attribute (PatchTable::attributes) go.
+struct GpuAttributeOutput {
+    /// Index into PatchTable::attributes (and GpuPatchTable::attributes).
+    uint32_t attribute = 0;
+    /// Its layout; length: the attribute's components. A null buffer skips it.
+    GpuBufferDescriptor desc;
+};
+
+/// Most attribute outputs one recordEvaluatePatches call takes (one dispatch and descriptor set
+/// each).
+constexpr uint32_t kMaxGpuAttributeOutputs = 8;
 
 /// Output buffers of recordEvaluatePatches; outputs with a null buffer are skipped.
 struct GpuEvalOutputs {
     /// Position, first partials, unit normal and second partials.
     ///@{
     GpuBufferDescriptor position, du, dv, normal, duu, duv, dvv;
+    ///@}
+    /// Attribute outputs (attributeCount of them, at most kMaxGpuAttributeOutputs; may be null
+    /// when 0).
+    ///@{
+    const GpuAttributeOutput* attributes = nullptr;
+    uint32_t attributeCount = 0;
     ///@}
 };
 
@@ -79,6 +101,12 @@ struct GpuEvaluator {
     /// Sets allocated since the last resetGpuEvaluator.
     uint32_t setsInUse = 0;
     GpuBuffer dummy; ///< bound to disabled outputs (no nullDescriptor feature needed)
+    /// Descriptor set and pipeline layout of evaluate_attributes.comp (all storage buffers).
+    StorageLayout attributeLayout;
+    /// evaluate_attributes.comp, created by the first recordEvaluatePatches with attributes.
+    VkPipeline attributePipeline = VK_NULL_HANDLE;
+    /// Pool of the attribute outputs' descriptor sets (maxBatches * kMaxGpuAttributeOutputs).
+    VkDescriptorPool attributePool = VK_NULL_HANDLE;
 };
 
 /// maxBatches: how many recordEvaluatePatches calls may be outstanding between resets.
@@ -92,7 +120,10 @@ void destroyGpuEvaluator(VulkanContext& ctx, GpuEvaluator& evaluator);
 /// buffers have completed. Reads the control points through the table's texel views where it
 /// has them, through its storage buffers otherwise; binds the pipeline specialized for the
 /// table's type and the requested outputs, creating it on first use (the evaluator is not
-/// thread-safe). No outputs or count 0: records nothing. Errors: a descriptor with length != 3,
+/// thread-safe). Each attribute output is one more dispatch (evaluate_attributes.comp) and
+/// descriptor set. No outputs or count 0: records nothing. Errors: a descriptor with length != 3,
+/// an attribute index out of range or a length other than its components, more than
+/// kMaxGpuAttributeOutputs attribute outputs,
 /// the pool exhausted, pipeline creation failing, more
 /// coordinates than one dispatch can cover (maxComputeWorkGroupCount[0] * 64).
 Status recordEvaluatePatches(VulkanContext& ctx, GpuEvaluator& evaluator, VkCommandBuffer cmd,
@@ -103,7 +134,8 @@ Status resetGpuEvaluator(VulkanContext& ctx, GpuEvaluator& evaluator);
 /// Convenience (blocking): the CPU evaluator's interface on the GPU. Uploads the coordinates,
 /// evaluates, reads back and converts to double into the EvalOutputs of evaluate.h. Large counts
 /// go in batches that fit one dispatch and one storage-buffer binding; the coordinate and output
-/// buffers (16 bytes and 12 bytes per requested output per coordinate of a batch) are allocated
+/// buffers (16 bytes, and 12 bytes per requested output and 4 per attribute component per
+/// coordinate of a batch) are allocated
 /// once. Out of device memory is an Error naming the buffer and its size; the context and the
 /// evaluator stay usable. Resets the evaluator (resetGpuEvaluator) when done.
 Status evaluatePatchesGpu(VulkanContext& ctx, GpuEvaluator& evaluator, const GpuPatchTable& table,

@@ -6,9 +6,11 @@
 //   control indices  uint, pointsPerPatch(type) per patch (21 / 16 / 4), then a few zeros
 //   texel views      of the two buffers above (RGBA32F points, RGBA32UI indices), read by the
 //                    compute evaluator where the device has them (evaluate_texel.comp)
+//   attribute values float, every PatchTable::attributes entry's values one after the other
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "quintess/patch_table.h"
 #include "quintess/vk_buffers.h"
@@ -34,6 +36,17 @@ struct GpuPatchTable {
     /// R32G32B32A32_UINT uniform texel buffer view of controlIndices (four indices per texel), or
     /// VK_NULL_HANDLE as for controlPointTexels.
     VkBufferView controlIndexTexels = VK_NULL_HANDLE;
+    /// The values of every attribute (PatchTable::attributes, converted to float), attribute
+    /// after attribute; an empty GpuBuffer when the table has none. Read by the compute
+    /// evaluator's attribute outputs (GpuEvalOutputs::attributes).
+    GpuBuffer attributeValues;
+    /// Where each attribute is in attributeValues.
+    struct Attribute {
+        uint32_t components = 0; ///< PatchAttribute::components
+        uint32_t offset = 0;     ///< index (in floats) of the attribute's first value
+    };
+    /// One per PatchTable::attributes entry, in its order.
+    std::vector<Attribute> attributes;
 };
 
 /// Uploads the table's control points (converted to float) and indices. The table must be

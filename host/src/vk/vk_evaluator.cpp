@@ -81,6 +81,72 @@ Result<VkPipeline> specializedPipeline(VulkanContext& ctx, GpuEvaluator& e, Patc
     return *made;
 }
 
+// Checks the attribute outputs against the table (index, length, how many).
+Status checkAttributeOutputs(const GpuPatchTable& table, const GpuEvalOutputs& out) {
+    if (out.attributeCount > kMaxGpuAttributeOutputs)
+        return Error{"recordEvaluatePatches: " + std::to_string(out.attributeCount) + " attribute outputs, at most " +
+                     std::to_string(kMaxGpuAttributeOutputs) + " per call"};
+    for (uint32_t i = 0; i < out.attributeCount; ++i) {
+        const GpuAttributeOutput& a = out.attributes[i];
+        if (!a.desc.buffer) continue;
+        if (a.attribute >= table.attributes.size())
+            return Error{"recordEvaluatePatches: attribute output " + std::to_string(i) + ": attribute " +
+                         std::to_string(a.attribute) + " out of range (the table has " +
+                         std::to_string(table.attributes.size()) + ")"};
+        if (a.desc.length != table.attributes[a.attribute].components)
+            return Error{"recordEvaluatePatches: attribute output " + std::to_string(i) + ": length " +
+                         std::to_string(a.desc.length) + ", expected the attribute's " +
+                         std::to_string(table.attributes[a.attribute].components) + " components"};
+    }
+    return {};
+}
+
+// One dispatch of evaluate_attributes.comp per attribute output (checkAttributeOutputs passed).
+Status recordAttributeOutputs(VulkanContext& ctx, GpuEvaluator& e, VkCommandBuffer cmd, const GpuPatchTable& table,
+                              VkBuffer coords, uint32_t count, const GpuEvalOutputs& out) {
+    for (uint32_t i = 0; i < out.attributeCount; ++i) {
+        const GpuAttributeOutput& a = out.attributes[i];
+        if (!a.desc.buffer) continue;
+        if (!e.attributePipeline) {
+            Result<VkPipeline> made = createComputePipeline(ctx, e.attributeLayout.layout, "evaluate_attributes.comp");
+            if (!made) return made.error();
+            e.attributePipeline = *made;
+        }
+        VkDescriptorSetAllocateInfo alloc = vkStruct<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
+        alloc.descriptorPool = e.attributePool;
+        alloc.descriptorSetCount = 1;
+        alloc.pSetLayouts = &e.attributeLayout.setLayout;
+        VkDescriptorSet set = VK_NULL_HANDLE;
+        const VkResult r = vkAllocateDescriptorSets(ctx.device, &alloc, &set);
+        if (r == VK_ERROR_OUT_OF_POOL_MEMORY || r == VK_ERROR_FRAGMENTED_POOL)
+            return Error{"recordEvaluatePatches: all attribute descriptor sets of the evaluator are in use; call "
+                         "resetGpuEvaluator after the work completed"};
+        QT_VK_CHECK(r);
+        const VkBuffer buffers[QT_ATTRIBUTE_BINDING_COUNT] = {table.controlPoints.buffer, table.controlIndices.buffer,
+                                                              coords, table.attributeValues.buffer, a.desc.buffer};
+        VkDescriptorBufferInfo infos[QT_ATTRIBUTE_BINDING_COUNT];
+        VkWriteDescriptorSet writes[QT_ATTRIBUTE_BINDING_COUNT];
+        for (uint32_t b = 0; b < QT_ATTRIBUTE_BINDING_COUNT; ++b) {
+            infos[b] = {buffers[b], 0, VK_WHOLE_SIZE};
+            writes[b] = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
+            writes[b].dstSet = set;
+            writes[b].dstBinding = b;
+            writes[b].descriptorCount = 1;
+            writes[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+            writes[b].pBufferInfo = &infos[b];
+        }
+        vkUpdateDescriptorSets(ctx.device, QT_ATTRIBUTE_BINDING_COUNT, writes, 0, nullptr);
+        const GpuPatchTable::Attribute& layout = table.attributes[a.attribute];
+        const gpu::GpuAttributeParams params{count, uint32_t(table.type), layout.components, layout.offset,
+                                             a.desc.offset, a.desc.stride, 0, 0};
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, e.attributePipeline);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, e.attributeLayout.layout, 0, 1, &set, 0, nullptr);
+        vkCmdPushConstants(cmd, e.attributeLayout.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
+        vkCmdDispatch(cmd, (count + QT_EVAL_WORKGROUP_SIZE - 1) / QT_EVAL_WORKGROUP_SIZE, 1, 1);
+    }
+    return {};
+}
+
 } // namespace
 
 Result<GpuBuffer> uploadPatchCoords(VulkanContext& ctx, const GpuPatchTable& table,
@@ -120,6 +186,17 @@ Result<GpuEvaluator> createGpuEvaluator(VulkanContext& ctx, uint32_t maxBatches)
                                            "the evaluator's placeholder output buffer");
     if (!dummy) return fail(dummy.error());
     e.dummy = *dummy;
+    Result<StorageLayout> attributeLayout = createStorageLayout(ctx, QT_ATTRIBUTE_BINDING_COUNT, VK_SHADER_STAGE_COMPUTE_BIT,
+                                                                sizeof(gpu::GpuAttributeParams));
+    if (!attributeLayout) return fail(attributeLayout.error());
+    e.attributeLayout = *attributeLayout;
+    const VkDescriptorPoolSize attributeSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                             maxBatches * kMaxGpuAttributeOutputs * QT_ATTRIBUTE_BINDING_COUNT};
+    poolInfo.maxSets = maxBatches * kMaxGpuAttributeOutputs;
+    poolInfo.poolSizeCount = 1;
+    poolInfo.pPoolSizes = &attributeSize;
+    const VkResult ra = vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &e.attributePool);
+    if (ra != VK_SUCCESS) return fail(vkError(ra, "vkCreateDescriptorPool", __FILE__, __LINE__));
     return e;
 }
 
@@ -127,6 +204,9 @@ void destroyGpuEvaluator(VulkanContext& ctx, GpuEvaluator& e) {
     if (e.pipeline) vkDestroyPipeline(ctx.device, e.pipeline, nullptr);
     for (const GpuEvalPipeline& p : e.specialized) vkDestroyPipeline(ctx.device, p.pipeline, nullptr);
     if (e.pool) vkDestroyDescriptorPool(ctx.device, e.pool, nullptr);
+    if (e.attributePipeline) vkDestroyPipeline(ctx.device, e.attributePipeline, nullptr);
+    if (e.attributePool) vkDestroyDescriptorPool(ctx.device, e.attributePool, nullptr);
+    destroyStorageLayout(ctx, e.attributeLayout);
     destroyStorageLayout(ctx, e.layout);
     destroyStorageLayout(ctx, e.texelLayout);
     destroyBuffer(ctx, e.dummy);
@@ -135,6 +215,7 @@ void destroyGpuEvaluator(VulkanContext& ctx, GpuEvaluator& e) {
 
 Status resetGpuEvaluator(VulkanContext& ctx, GpuEvaluator& e) {
     QT_VK_CHECK(vkResetDescriptorPool(ctx.device, e.pool, 0));
+    QT_VK_CHECK(vkResetDescriptorPool(ctx.device, e.attributePool, 0));
     e.setsInUse = 0;
     return {};
 }
@@ -163,7 +244,10 @@ Status recordEvaluatePatches(VulkanContext& ctx, GpuEvaluator& e, VkCommandBuffe
         params.outputOffset[i] = d.offset;
         params.outputStride[i] = d.stride;
     }
-    if (count == 0 || params.outputMask == 0) return {};
+    QT_TRY(checkAttributeOutputs(table, out));
+    bool attributes = false;
+    for (uint32_t i = 0; i < out.attributeCount; ++i) attributes = attributes || out.attributes[i].desc.buffer;
+    if (count == 0 || (params.outputMask == 0 && !attributes)) return {};
     const uint64_t groups = (uint64_t(count) + QT_EVAL_WORKGROUP_SIZE - 1) / QT_EVAL_WORKGROUP_SIZE;
     const uint32_t maxGroups = ctx.info.limits.maxComputeWorkGroupCount[0];
     if (groups > maxGroups)
@@ -172,6 +256,8 @@ Status recordEvaluatePatches(VulkanContext& ctx, GpuEvaluator& e, VkCommandBuffe
                      ", more than maxComputeWorkGroupCount[0] (" + std::to_string(maxGroups) + ") of device '" +
                      ctx.info.name + "'; evaluate at most " + std::to_string(uint64_t(maxGroups) * QT_EVAL_WORKGROUP_SIZE) +
                      " per call (evaluatePatchesGpu splits by itself)"};
+    if (attributes) QT_TRY(recordAttributeOutputs(ctx, e, cmd, table, coords, count, out));
+    if (params.outputMask == 0) return {};
 
     const bool texel = table.controlPointTexels && table.controlIndexTexels;
     Result<VkPipeline> pipeline = specializedPipeline(ctx, e, table.type, params.outputMask, texel);
@@ -225,8 +311,21 @@ Status evaluatePatchesGpu(VulkanContext& ctx, GpuEvaluator& e, const GpuPatchTab
                                                               &out.normalDesc, &out.duuDesc, &out.duvDesc, &out.dvvDesc};
     uint32_t used = 0;
     for (double* p : cpu) used += p ? 1 : 0;
-    if (used == 0) return {};
-    const uint32_t stride = 3 * used;
+    if (out.attributeCount > kMaxGpuAttributeOutputs)
+        return Error{"evaluatePatchesGpu: " + std::to_string(out.attributeCount) + " attribute outputs, at most " +
+                     std::to_string(kMaxGpuAttributeOutputs)};
+    // Attribute outputs after the others in the same buffer, `components` floats each.
+    uint32_t attributeFloats = 0;
+    for (size_t i = 0; i < out.attributeCount; ++i) {
+        const AttributeOutput& a = out.attributes[i];
+        if (!a.buffer) continue;
+        if (a.attribute >= table.attributes.size())
+            return Error{"evaluatePatchesGpu: attribute " + std::to_string(a.attribute) + " out of range (the table has " +
+                         std::to_string(table.attributes.size()) + ")"};
+        attributeFloats += table.attributes[a.attribute].components;
+    }
+    if (used == 0 && attributeFloats == 0) return {};
+    const uint32_t stride = 3 * used + attributeFloats;
     // Batches that fit one dispatch and one storage-buffer binding of the coordinates and of the
     // outputs; the buffers are allocated once, for the largest batch.
     const VkPhysicalDeviceLimits& limits = ctx.info.limits;
@@ -256,6 +355,15 @@ Status evaluatePatchesGpu(VulkanContext& ctx, GpuEvaluator& e, const GpuPatchTab
             *gd[i] = {result->buffer, offset, 3, stride};
             offset += 3;
         }
+    GpuAttributeOutput ga[kMaxGpuAttributeOutputs];
+    for (size_t i = 0; i < out.attributeCount; ++i) {
+        const AttributeOutput& a = out.attributes[i];
+        const uint32_t components = a.buffer ? table.attributes[a.attribute].components : 0;
+        ga[i] = {a.attribute, {a.buffer ? result->buffer : VK_NULL_HANDLE, offset, components, stride}};
+        offset += components;
+    }
+    g.attributes = ga;
+    g.attributeCount = uint32_t(out.attributeCount);
     std::vector<gpu::GpuPatchCoord> gpuCoords;
     std::vector<float> values;
     Status s;
@@ -282,6 +390,14 @@ Status evaluatePatchesGpu(VulkanContext& ctx, GpuEvaluator& e, const GpuPatchTab
                     dst[0] = src[0];
                     dst[1] = src[1];
                     dst[2] = src[2];
+                }
+            for (size_t k = 0; k < n; ++k)
+                for (size_t i = 0; i < out.attributeCount; ++i) {
+                    const AttributeOutput& a = out.attributes[i];
+                    if (!a.buffer) continue;
+                    const float* src = &values[k * stride + ga[i].desc.offset];
+                    double* dst = a.buffer + a.desc.offset + (first + k) * a.desc.stride;
+                    for (uint32_t c = 0; c < ga[i].desc.length; ++c) dst[c] = src[c];
                 }
         }
         Status reset = resetGpuEvaluator(ctx, e);

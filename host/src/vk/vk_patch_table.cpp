@@ -41,6 +41,28 @@ Result<VkBufferView> createTexelView(VulkanContext& ctx, VkBuffer buffer, VkForm
     return view;
 }
 
+// The attributes' values, one buffer for all of them (float), and where each one starts.
+Status uploadAttributes(VulkanContext& ctx, const PatchTable& table, GpuPatchTable& g) {
+    if (table.attributes.empty()) return {};
+    std::vector<float> values;
+    for (const PatchAttribute& a : table.attributes) {
+        if (values.size() + a.values.size() > UINT32_MAX)
+            return Error{"patch table attributes: more than 2^32 values"};
+        g.attributes.push_back({a.components, uint32_t(values.size())});
+        for (double x : a.values) values.push_back(float(x));
+    }
+    const VkDeviceSize bytes = std::max<size_t>(1, values.size()) * sizeof(float);
+    const std::string what = "patch table attributes (" + std::to_string(table.attributes.size()) + " attributes, " +
+                             std::to_string(values.size()) + " values)";
+    QT_TRY(vk::checkStorageBufferRange(ctx, bytes, what));
+    Result<GpuBuffer> buffer = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal, what);
+    if (!buffer) return buffer.error();
+    g.attributeValues = *buffer;
+    Status s = uploadBuffer(ctx, g.attributeValues, values.data(), values.size() * sizeof(float));
+    if (!s) return vk::uploadError(what, s.error());
+    return {};
+}
+
 } // namespace
 
 Result<GpuPatchTable> uploadPatchTable(VulkanContext& ctx, const PatchTable& table) {
@@ -92,6 +114,7 @@ Result<GpuPatchTable> uploadPatchTable(VulkanContext& ctx, const PatchTable& tab
         if (iv) g.controlIndexTexels = *iv;
         if (!iv) s = iv.error();
     }
+    if (s) s = uploadAttributes(ctx, table, g);
     if (!s) {
         destroyGpuPatchTable(ctx, g);
         return s.error();
@@ -104,6 +127,7 @@ void destroyGpuPatchTable(VulkanContext& ctx, GpuPatchTable& t) {
     if (t.controlIndexTexels) vkDestroyBufferView(ctx.device, t.controlIndexTexels, nullptr);
     destroyBuffer(ctx, t.controlPoints);
     destroyBuffer(ctx, t.controlIndices);
+    destroyBuffer(ctx, t.attributeValues);
     t = GpuPatchTable{};
 }
 
