@@ -105,6 +105,32 @@ TEST(BBCli, EvalAtPatchCornersGivesTheTorusGridPoints) {
             EXPECT_NEAR(rows[i][k], grid(expected[i][0], expected[i][1])[k].get<double>(), 1e-15) << i;
 }
 
+TEST(BBCli, UvArrayGoesThroughThePatchFileAndEvalReproducesIt) {
+    const fs::path json = tmpDir() / "uv_surface.json", patches = tmpDir() / "uv_surface.qtp",
+                   coords = tmpDir() / "uv_coords.txt";
+    // 2 x 3 natural: patch c maps (0,0) to point c, (1,0) to c+1, (0,1) to c+3.
+    std::ofstream(json) << R"({"kind": "surface", "rows": 2, "cols": 3,
+        "points": [[0,0,0], [1,0,0], [2,0,0], [0,1,0], [1,1,1], [2,1,0]], "weights": [1, 1, 1, 1, 2, 1],
+        "u": "natural", "v": "natural", "uv": [[0,0], [0.5,0], [1,0], [0,1], [0.5,1], [1,1]]})";
+    ASSERT_EQ(quintess("bb '" + json.string() + "' -o '" + patches.string() + "'").code, 0);
+    std::ofstream(coords) << "0 0 0\n0 1 0\n1 1 1\n1 0 1\n";
+    CliRun e = quintess("eval '" + patches.string() + "' --coords '" + coords.string() + "' --attributes");
+    ASSERT_EQ(e.code, 0) << e.err;
+    std::istringstream lines(e.out);
+    const double expected[4][2] = {{0, 0}, {0.5, 0}, {1, 1}, {0.5, 1}};
+    int i = 0;
+    for (std::string line; std::getline(lines, line); ++i) {
+        std::istringstream f(line);
+        std::vector<double> v;
+        for (double x; f >> x;) v.push_back(x);
+        ASSERT_EQ(v.size(), 5u) << line; // x y z u v
+        ASSERT_LT(i, 4);
+        EXPECT_NEAR(v[3], expected[i][0], 1e-12) << i;
+        EXPECT_NEAR(v[4], expected[i][1], 1e-12) << i;
+    }
+    EXPECT_EQ(i, 4);
+}
+
 TEST(BBCli, BadInputsFailWithAMessageAndNoOutputFile) {
     const std::vector<std::pair<std::string, std::string>> cases = {
         {"malformed.json", "malformed JSON"},
