@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sys/wait.h>
 #include <sstream>
 #include <string>
@@ -12,6 +13,7 @@
 #include <unistd.h>
 
 #include "cli/cli_runner.h"
+#include "quintess/mesh.h"
 #include "vk_test_util.h"
 
 namespace quintess::test {
@@ -167,6 +169,84 @@ TEST(VulkanCliTest, TessellateClosedTorusGivesClosedObj) {
 
 // A Gregory patch file from `quintess g1 --construction local`: eval --device vulkan against the
 // CPU with second derivatives at the corners, edge midpoints and inside (positions relative to the
+// The octahedron with a UV seam at its equator and vertex colours: `tessellate` writes OBJ
+// `f v/vt/vn` closed by `v` index with 4n more `vt` than `v` (the seam's vertices, nothing else),
+// and PLY vertices with `s t` and colours that readMesh reads back (a vertex of the input keeps
+// its colour and both of its texture coordinates).
+TEST(VulkanCliTest, TessellateWritesTextureCoordinatesAndColours) {
+    const std::string patches = tempPath("octahedron_uv.qtp"), obj = tempPath("octahedron_uv.obj"),
+                      ply = tempPath("octahedron_uv.ply");
+    int rc = -1;
+    const std::string built =
+        run("g1 " + std::string(QUINTESS_TEST_DATA_DIR) + "/attributes/octahedron_uv.obj -o " + patches, rc);
+    ASSERT_EQ(rc, 0) << built;
+    const std::string out = run("tessellate " + patches + " --level 3 -o " + obj, rc);
+    ASSERT_EQ(rc, 0) << out;
+    EXPECT_NE(out.find("54 vertices, 104 triangles"), std::string::npos) << out;
+    EXPECT_NE(out.find("66 texture coordinates"), std::string::npos) << out;
+    std::ifstream in(obj);
+    std::string line;
+    size_t v = 0, vt = 0, f = 0, sameVn = 0;
+    std::map<std::pair<long, long>, int> uses;
+    while (std::getline(in, line)) {
+        if (line.rfind("v ", 0) == 0) {
+            ++v;
+            double x[6];
+            EXPECT_EQ(std::sscanf(line.c_str(), "v %lf %lf %lf %lf %lf %lf", &x[0], &x[1], &x[2], &x[3], &x[4], &x[5]), 6)
+                << "a colour after the position: " << line;
+        } else if (line.rfind("vt ", 0) == 0) {
+            ++vt;
+        } else if (line.rfind("f ", 0) == 0) {
+            ++f;
+            long p[3], t[3], n[3];
+            ASSERT_EQ(std::sscanf(line.c_str(), "f %ld/%ld/%ld %ld/%ld/%ld %ld/%ld/%ld", &p[0], &t[0], &n[0], &p[1], &t[1],
+                                  &n[1], &p[2], &t[2], &n[2]), 9) << line;
+            for (int e = 0; e < 3; ++e) {
+                sameVn += p[e] == n[e];
+                ++uses[{std::min(p[e], p[(e + 1) % 3]), std::max(p[e], p[(e + 1) % 3])}];
+            }
+        }
+    }
+    size_t open = 0;
+    for (const auto& [edge, k] : uses) open += k != 2;
+    std::printf("[ figures  ] tessellate octahedron_uv --level 3: %zu v, %zu vt, %zu f, %zu open edges\n", v, vt, f, open);
+    // Corners, edge interiors, 3 inner points per patch; a sphere: F = 2V - 4.
+    EXPECT_EQ(v, 6u + 12 * 2 + 8 * 3);
+    EXPECT_EQ(vt, v + 4 * 3);
+    EXPECT_EQ(f, 2 * v - 4);
+    EXPECT_EQ(sameVn, 3 * f);
+    EXPECT_EQ(open, 0u);
+
+    ASSERT_EQ(run("tessellate " + patches + " --level 5 -o " + ply, rc).size() > 0, true);
+    ASSERT_EQ(rc, 0);
+    Result<TriangleMesh> back = readMesh(ply);
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    const size_t level5 = 6 + 12 * 4 + 8 * 12; // as above, 12 inner points per patch
+    EXPECT_EQ(back->positions.size(), level5 + 4 * 5) << "split at the seam only";
+    EXPECT_EQ(back->triangles.size(), 2 * level5 - 4);
+    const MeshAttribute* uv = nullptr;
+    const MeshAttribute* color = nullptr;
+    for (const MeshAttribute& a : back->attributes) {
+        if (a.name == "uv") uv = &a;
+        if (a.name == "color") color = &a;
+    }
+    ASSERT_TRUE(uv && color);
+    ASSERT_EQ(color->components, 4u);
+    // Input vertex 1 at (1, 0, 0): red, uv (1, 0.5) above the equator and (2, 0.5) below.
+    std::set<std::pair<double, double>> uvAtVertex1;
+    size_t corners = 0;
+    for (size_t tri = 0; tri < back->triangles.size(); ++tri)
+        for (int c = 0; c < 3; ++c) {
+            if (glm::length(back->positions[back->triangles[tri][c]] - glm::dvec3(1, 0, 0)) > 1e-6) continue;
+            ++corners;
+            const size_t at = 3 * tri + c;
+            for (int k = 0; k < 4; ++k) EXPECT_NEAR(color->values[4 * at + k], k == 0 || k == 3 ? 1.0 : 0.0, 1e-6);
+            uvAtVertex1.insert({uv->values[2 * at], uv->values[2 * at + 1]});
+        }
+    EXPECT_GT(corners, 0u);
+    EXPECT_EQ(uvAtVertex1, (std::set<std::pair<double, double>>{{1.0, 0.5}, {2.0, 0.5}}));
+}
+
 // bounding box, derivatives to each line's largest CPU derivative), and tessellate to a closed OBJ.
 TEST(VulkanCliTest, GregoryPatchFileEvalAndTessellate) {
     const std::string patches = tempPath("tet_local.qtp"), coords = tempPath("tet_local_coords.txt");

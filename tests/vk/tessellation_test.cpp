@@ -582,5 +582,58 @@ TEST_F(TessellatedMeshTest, ClosedQuinticTetrahedronWeldsToClosedMesh) {
     EXPECT_EQ(long(m.positions.size()) - long(E) + long(F), 2); // a sphere
 }
 
+// The octahedron of the attribute tests (its equator is a UV seam: the lower half's u is the
+// upper half's + 1) at uniform levels 3 and 5: the tessellated mesh stays closed by index, every
+// corner's texture coordinate is the CPU's attribute at the corner's patch coordinate, and only
+// the 4n vertices of the equator get a second texture coordinate, 1 further in u.
+TEST_F(TessellatedMeshTest, UvSeamSplitsOnlyTheSeamVertices) {
+    Result<TriangleMesh> mesh = readMesh(std::string(QUINTESS_TEST_DATA_DIR) + "/attributes/octahedron_uv.obj");
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+    Result<PatchTable> t = buildG1Patches(*mesh);
+    ASSERT_TRUE(t.ok()) << t.error().message;
+    ASSERT_EQ(t->attributes.size(), 2u); // uv, color
+    for (const float level : {3.0f, 5.0f}) {
+        const size_t n = size_t(level);
+        const TessellatedMesh m = tessellate(*t, uniform(level));
+        ASSERT_EQ(m.cornerCoords.size(), m.indices.size());
+        EXPECT_EQ(openEdges(m), 0u);
+        // Corners, edge interiors and the inner rings' points (3 at level 3, 3 + 9 at level 5).
+        const size_t inner = n == 3 ? 3 : 12;
+        EXPECT_EQ(m.positions.size(), 6 + 12 * (n - 1) + 8 * inner);
+        const std::vector<TessellatedAttribute> attrs = tessellatedAttributes(m, *t);
+        ASSERT_EQ(attrs.size(), 2u);
+        const TessellatedAttribute& uv = attrs[0];
+        ASSERT_EQ(uv.name, "uv");
+        ASSERT_EQ(uv.indices.size(), m.indices.size());
+        EXPECT_EQ(uv.values.size() / 2, m.positions.size() + 4 * n) << "level " << level;
+        EXPECT_EQ(attrs[1].values.size() / 4, m.positions.size()) << "colours have no seam";
+        double worst = 0.0;
+        std::vector<std::set<uint32_t>> entries(m.positions.size());
+        for (size_t i = 0; i < m.indices.size(); ++i) {
+            double expected[2];
+            evaluateAttribute(*t, 0, m.cornerCoords[i], expected);
+            for (int k = 0; k < 2; ++k) worst = std::max(worst, std::abs(uv.values[2 * size_t(uv.indices[i]) + k] - expected[k]));
+            entries[m.indices[i]].insert(uv.indices[i]);
+        }
+        EXPECT_LE(worst, 1e-6);
+        size_t split = 0;
+        double seamZ = 0.0, seamShift = 0.0;
+        for (size_t v = 0; v < entries.size(); ++v) {
+            ASSERT_LE(entries[v].size(), 2u);
+            if (entries[v].size() < 2) continue;
+            ++split;
+            seamZ = std::max(seamZ, std::abs(m.positions[v].z));
+            const uint32_t a = *entries[v].begin(), b = *entries[v].rbegin();
+            const double du = std::abs(uv.values[2 * size_t(a)] - uv.values[2 * size_t(b)]);
+            seamShift = std::max({seamShift, std::abs(du - 1.0), std::abs(uv.values[2 * size_t(a) + 1] - uv.values[2 * size_t(b) + 1])});
+        }
+        std::printf("[ figures  ] octahedron uv level %zu: %zu vertices, %zu texture coordinates, %zu split, "
+                    "|tex - CPU| <= %.2g\n", n, m.positions.size(), uv.values.size() / 2, split, worst);
+        EXPECT_EQ(split, 4 * n);
+        EXPECT_LE(seamZ, 1e-6) << "a split vertex off the equator";
+        EXPECT_LE(seamShift, 1e-6);
+    }
+}
+
 } // namespace
 } // namespace quintess::test

@@ -2,11 +2,15 @@
 //
 // Tessellates the patches on the GPU (vk_tessellation.h: the same pipelines a renderer draws
 // with, plus a geometry stage that captures the triangles) and writes the mesh with positions
-// and normals. The patches share their corner and edge vertices by topology (tessellateToMesh),
-// so a closed patch table gives a closed mesh at every level. BB curves are written as line
+// and normals, and the patch table's texture coordinates ("uv": OBJ `vt`, PLY `s t`) and
+// colours ("color": OBJ `v x y z r g b`, PLY `red green blue alpha`). The patches share their
+// corner and edge vertices by topology (tessellateToMesh), so a closed patch table gives a
+// closed mesh at every level; attributes split a vertex only at their seams. BB curves are written as line
 // segments (OBJ `l`, PLY `edge`).
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -27,47 +31,114 @@ struct TessellateArgs {
     std::vector<uint32_t> viewport = {1024, 1024};
 };
 
-std::string toObj(const TessellatedMesh& m, const std::string& what) {
+// The attributes a file can carry: texture coordinates ("uv", 2 components) and colours
+// ("color", RGBA) when the patch table has them.
+struct WrittenAttributes {
+    const TessellatedAttribute* uv = nullptr;
+    const TessellatedAttribute* color = nullptr;
+};
+
+WrittenAttributes writtenAttributes(const std::vector<TessellatedAttribute>& all) {
+    WrittenAttributes w;
+    for (const TessellatedAttribute& a : all) {
+        if (a.name == "uv" && a.components == 2 && !w.uv) w.uv = &a;
+        if (a.name == "color" && a.components >= 3 && !w.color) w.color = &a;
+    }
+    return w;
+}
+
+// Per-vertex output (PLY vertices, OBJ `v` with colours): a mesh vertex is written once per
+// distinct combination of the given attributes' entries at it, so it is split only at their seams.
+struct SplitVertices {
+    std::vector<uint32_t> source;                    // per written vertex: its mesh vertex
+    std::vector<std::array<uint32_t, 2>> entries;    // per written vertex: entry of each attribute
+    std::vector<uint32_t> indices;                   // per mesh index: its written vertex
+};
+
+SplitVertices splitVertices(const TessellatedMesh& m, const std::array<const TessellatedAttribute*, 2>& by) {
+    SplitVertices s;
+    if (!by[0] && !by[1]) { // nothing to split by: the mesh's own vertices
+        s.source.resize(m.positions.size());
+        for (uint32_t v = 0; v < s.source.size(); ++v) s.source[v] = v;
+        s.entries.assign(s.source.size(), {0u, 0u});
+        s.indices = m.indices;
+        return s;
+    }
+    std::map<std::array<uint32_t, 3>, uint32_t> seen; // (mesh vertex, entries) -> written vertex
+    for (size_t i = 0; i < m.indices.size(); ++i) {
+        const std::array<uint32_t, 2> e = {by[0] ? by[0]->indices[i] : 0u, by[1] ? by[1]->indices[i] : 0u};
+        auto [it, inserted] = seen.try_emplace({m.indices[i], e[0], e[1]}, uint32_t(s.source.size()));
+        if (inserted) {
+            s.source.push_back(m.indices[i]);
+            s.entries.push_back(e);
+        }
+        s.indices.push_back(it->second);
+    }
+    return s;
+}
+
+std::string toObj(const TessellatedMesh& m, const WrittenAttributes& w, const std::string& what) {
     std::ostringstream out;
     out.precision(9);
     out << "# quintess tessellate: " << what << "\n";
-    for (const glm::dvec3& p : m.positions) out << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+    // Colours are per `v` (r g b after x y z); texture coordinates have their own indices.
+    const SplitVertices s = splitVertices(m, {w.color, nullptr});
+    for (size_t i = 0; i < s.source.size(); ++i) {
+        const glm::dvec3& p = m.positions[s.source[i]];
+        out << "v " << p.x << ' ' << p.y << ' ' << p.z;
+        if (w.color)
+            for (int k = 0; k < 3; ++k) out << ' ' << w.color->values[size_t(s.entries[i][0]) * w.color->components + k];
+        out << '\n';
+    }
+    if (w.uv)
+        for (size_t i = 0; i + 2 <= w.uv->values.size(); i += 2) out << "vt " << w.uv->values[i] << ' ' << w.uv->values[i + 1] << '\n';
     if (!m.lines)
         for (const glm::dvec3& n : m.normals) out << "vn " << n.x << ' ' << n.y << ' ' << n.z << '\n';
     const size_t k = m.lines ? 2 : 3;
     for (size_t i = 0; i + k <= m.indices.size(); i += k) {
         out << (m.lines ? 'l' : 'f');
         for (size_t j = 0; j < k; ++j) {
-            const uint32_t v = m.indices[i + j] + 1;
-            out << ' ' << v;
-            if (!m.lines) out << "//" << v;
+            out << ' ' << s.indices[i + j] + 1;
+            if (w.uv) out << '/' << w.uv->indices[i + j] + 1;
+            if (!m.lines) out << (w.uv ? "/" : "//") << m.indices[i + j] + 1;
         }
         out << '\n';
     }
     return out.str();
 }
 
-std::string toPly(const TessellatedMesh& m, const std::string& what) {
+std::string toPly(const TessellatedMesh& m, const WrittenAttributes& w, const std::string& what) {
     std::ostringstream out;
     out.precision(9);
     const size_t k = m.lines ? 2 : 3;
+    const SplitVertices s = splitVertices(m, {w.uv, w.color});
     out << "ply\nformat ascii 1.0\ncomment quintess tessellate: " << what << "\nelement vertex "
-        << m.positions.size() << "\nproperty float x\nproperty float y\nproperty float z\n";
+        << s.source.size() << "\nproperty float x\nproperty float y\nproperty float z\n";
     if (!m.lines) out << "property float nx\nproperty float ny\nproperty float nz\n";
+    if (w.uv) out << "property float s\nproperty float t\n";
+    if (w.color) out << "property float red\nproperty float green\nproperty float blue\nproperty float alpha\n";
     if (m.lines)
         out << "element edge " << m.indices.size() / 2 << "\nproperty int vertex1\nproperty int vertex2\n";
     else
         out << "element face " << m.indices.size() / 3 << "\nproperty list uchar int vertex_indices\n";
     out << "end_header\n";
-    for (size_t i = 0; i < m.positions.size(); ++i) {
-        const glm::dvec3& p = m.positions[i];
+    for (size_t i = 0; i < s.source.size(); ++i) {
+        const glm::dvec3& p = m.positions[s.source[i]];
         out << p.x << ' ' << p.y << ' ' << p.z;
-        if (!m.lines) out << ' ' << m.normals[i].x << ' ' << m.normals[i].y << ' ' << m.normals[i].z;
+        if (!m.lines) {
+            const glm::dvec3& n = m.normals[s.source[i]];
+            out << ' ' << n.x << ' ' << n.y << ' ' << n.z;
+        }
+        if (w.uv) out << ' ' << w.uv->values[2 * size_t(s.entries[i][0])] << ' ' << w.uv->values[2 * size_t(s.entries[i][0]) + 1];
+        if (w.color) {
+            const size_t at = size_t(s.entries[i][1]) * w.color->components;
+            for (uint32_t c = 0; c < 4; ++c) out << ' ' << (c < w.color->components ? w.color->values[at + c] : 1.0);
+        }
         out << '\n';
     }
     for (size_t i = 0; i + k <= m.indices.size(); i += k) {
         if (!m.lines) out << "3";
-        for (size_t j = 0; j < k; ++j) out << (j || !m.lines ? " " : "") << m.indices[i + j];
+        for (size_t j = 0; j < k; ++j) out << (j || !m.lines ? " " : "") << s.indices[i + j];
         out << '\n';
     }
     return out.str();
@@ -156,7 +227,10 @@ int runTessellate(const TessellateArgs& a) {
     else what << "adaptive " << a.adaptive << " px";
     what << ", " << mesh->positions.size() << " vertices, " << prims << (mesh->lines ? " segments" : " triangles")
          << ", device '" << (*ctx)->info.name << "'";
-    Status written = io::writeFileAtomically(a.output, obj ? toObj(*mesh, what.str()) : toPly(*mesh, what.str()));
+    const std::vector<TessellatedAttribute> attributes = tessellatedAttributes(*mesh, *table);
+    const WrittenAttributes w = writtenAttributes(attributes);
+    if (w.uv) what << ", " << w.uv->values.size() / 2 << " texture coordinates";
+    Status written = io::writeFileAtomically(a.output, obj ? toObj(*mesh, w, what.str()) : toPly(*mesh, w, what.str()));
     if (!written) return fail("tessellate", written.error().message);
     std::printf("wrote %s: %s\n", a.output.c_str(), what.str().c_str());
     return std::fflush(stdout) == 0 ? 0 : fail("tessellate", "cannot write to standard output");
@@ -167,7 +241,8 @@ int runTessellate(const TessellateArgs& a) {
 void addTessellateCommand(CLI::App& app, int& exitCode) {
     auto args = std::make_shared<TessellateArgs>();
     CLI::App* cmd = app.add_subcommand(
-        "tessellate", "Tessellate patches on the GPU and write the mesh (positions, normals; vertices shared along patch edges)");
+        "tessellate", "Tessellate patches on the GPU and write the mesh (positions, normals, texture coordinates and "
+        "colours; vertices shared along patch edges)");
     cmd->add_option("PATCHES", args->patches, "Patch file (from `quintess bb` or `quintess g1`)")->required();
     cmd->add_option("-o,--output", args->output, "OUT.obj or OUT.ply")->required();
     cmd->add_option("--level", args->level, "Uniform tessellation level in [1, 64] (fractional odd spacing)");

@@ -20,10 +20,12 @@
 // GpuTessParams (quintess_shared.h), stages VERTEX|TESS_CONTROL|TESS_EVALUATION|FRAGMENT.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "quintess/evaluate.h"
 #include "quintess/vk_buffers.h"
 #include "quintess/vk_patch_table.h"
 #include "quintess/vk_pipelines.h"
@@ -133,6 +135,10 @@ struct TessellatedMesh {
     std::vector<glm::dvec3> positions;
     std::vector<glm::dvec3> normals;    ///< unit; zero for curves
     std::vector<uint32_t> indices;      ///< 3 per triangle (or 2 per segment)
+    /// Per index: the patch and the (u, v) of that primitive corner in it, as the evaluation
+    /// stage had them (float gl_TessCoord). A vertex shared by patches has one coordinate per
+    /// patch, which is what its face-varying attributes are evaluated at (tessellatedAttributes).
+    std::vector<PatchCoord> cornerCoords;
     size_t capturedPrimitives = 0;      ///< what the geometry stage saw
     size_t duplicatePrimitives = 0;     ///< primitives seen more than once (dropped)
 };
@@ -152,5 +158,24 @@ struct TessellatedMesh {
 Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellator& tessellator,
                                          const PatchTable& table, TessellationParams params,
                                          double weldTolerance);
+
+/// One attribute of a tessellated mesh, face-varying: `values` holds `components` values per
+/// entry, `indices` one entry per mesh index (TessellatedMesh::indices). Every entry belongs to
+/// one mesh vertex, and a vertex has several entries only where its primitives' values differ
+/// (a seam: OBJ writes them as several `vt` of one `v`).
+struct TessellatedAttribute {
+    std::string name;
+    uint32_t components = 0;
+    std::vector<double> values;
+    std::vector<uint32_t> indices;
+};
+
+/// The attributes of `table` on a mesh that tessellateToMesh made from it, in the table's
+/// order: each corner's values are evaluateAttribute at its cornerCoords (the interpolation
+/// the GPU stage does, evaluated on the CPU in double). Two corners of one vertex share an
+/// entry when their values agree within 1e-6 of the attribute's largest magnitude (at least 1):
+/// the two patches of an edge see its points at float coordinates that differ by a rounding,
+/// so their values differ by ~1e-7 where the attribute is continuous; a seam differs by more.
+std::vector<TessellatedAttribute> tessellatedAttributes(const TessellatedMesh& mesh, const PatchTable& table);
 
 } // namespace quintess

@@ -209,6 +209,8 @@ TessellatedMesh shareTessellatedVertices(const std::vector<gpu::GpuTessPrimitive
         }
         bucket.push_back(sorted);
         mesh.indices.insert(mesh.indices.end(), v, v + corners);
+        for (int i = 0; i < corners; ++i)
+            mesh.cornerCoords.push_back({p.patchIndex, double(p.tessCoord[i].x), mesh.lines ? 0.0 : double(p.tessCoord[i].y)});
     }
     return mesh;
 }
