@@ -35,6 +35,7 @@ set(QUINTESS_GLSL_INCLUDES
   quintess_compute_main.glsl
   quintess_tess.glsl
   quintess_tese_main.glsl
+  quintess_attributes.glsl
   quintess_capture_geom.glsl
   render_shared.glsl
   render_push.glsl

@@ -22,6 +22,10 @@ layout(location = 1) out vec3 qtWorldNormal;
 layout(location = 2) out vec3 qtCaptureTessCoord;
 layout(location = 3) flat out uint qtCapturePatch;
 #endif
+// A caller's stage adds outputs of its own (attributes: docs/RENDERER.md) from location
+// QT_TESE_FIRST_FREE_LOCATION on: it defines QT_TESE_OUTPUTS as the name of a function
+// void (uint patchIndex, vec2 uv) declared before including this file; main calls it last.
+#define QT_TESE_FIRST_FREE_LOCATION 4
 
 void main() {
     vec2 uv = QT_TESE_UV;
@@ -50,4 +54,7 @@ void main() {
     qtWorldPosition = s.position;
     qtWorldNormal = s.normal;
     gl_Position = qtClip(s.position);
+#ifdef QT_TESE_OUTPUTS
+    QT_TESE_OUTPUTS(patchIndex, uv);
+#endif
 }

@@ -15,6 +15,8 @@ layout(location = 0) out vec3 qtWorldPosition;
 layout(location = 1) out vec3 qtWorldNormal;
 layout(location = 2) out vec2 qtPatchUV;
 layout(location = 3) flat out uint qtPatchIndex;
+layout(location = 4) out vec2 qtAttributeUv;    // render_surface.frag's inputs; unused here
+layout(location = 5) out vec4 qtAttributeColor;
 
 void main() {
     vec4 h = qtLineVertices[gl_VertexIndex];
@@ -23,6 +25,8 @@ void main() {
     qtWorldNormal = vec3(0.0);
     qtPatchUV = vec2(0.0);
     qtPatchIndex = 0u;
+    qtAttributeUv = vec2(0.0);
+    qtAttributeColor = vec4(0.0);
     vec4 clip = qtClip(p);
     clip.z -= qtRender.depthOffset * clip.w;
     gl_Position = clip;

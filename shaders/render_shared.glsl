@@ -12,6 +12,9 @@
 //                                 each edge, from the CPU reference evaluator; < 0: no
 //                                 neighbour (boundary) or a crease
 //   3 QT_RENDER_BINDING_LINES     vec4 lineVertices[] (control net, LINE_LIST, homogeneous)
+//   4 QT_RENDER_BINDING_ATTRIBUTES float attributeValues[] (GpuPatchTable::attributeValues;
+//                                 quintess_attributes.glsl)
+//   5 QT_RENDER_BINDING_TEXTURE   uint texels[] (RGBA8, r in the low byte, rows top to bottom)
 #ifndef QUINTESS_RENDER_SHARED_GLSL
 #define QUINTESS_RENDER_SHARED_GLSL
 
@@ -21,7 +24,9 @@ namespace quintess::gpu {
 
 #define QT_RENDER_BINDING_EDGE_JUMP 2
 #define QT_RENDER_BINDING_LINES 3
-#define QT_RENDER_BINDING_COUNT 4
+#define QT_RENDER_BINDING_ATTRIBUTES 4
+#define QT_RENDER_BINDING_TEXTURE 5
+#define QT_RENDER_BINDING_COUNT 6
 
 // Samples of the normal jump along each triangle patch edge (edge parameter t = i / (N - 1)
 // from corner e to corner (e+1)%3, patch_table.h numbering).
@@ -37,6 +42,9 @@ namespace quintess::gpu {
 #define QT_SHADE_G1_ERROR 6
 #define QT_SHADE_PATCH_ID 7
 #define QT_SHADE_FLAT_COLOR 8 // overlays: GpuRenderParams::color, unlit
+#define QT_SHADE_UV 9         // a checker of the attribute "uv", lit
+#define QT_SHADE_COLOR 10     // the attribute "color", lit
+#define QT_SHADE_TEXTURE 11   // the texture's colour through "uv", lit
 
 // GpuRenderParams::flags
 #define QT_RENDER_FLAG_PATCH_EDGES 1u // darken the patch boundaries (the mesh edges)
@@ -53,7 +61,9 @@ namespace quintess::gpu {
 struct GpuRenderParams {
     vec4 value;        // QT_SHADE_FLAT_COLOR: rgba; curvature modes: (value at the map's low
                        // end, at its high end, 0, 0); g1-error: (log10 angle at the low end,
-                       // at the high end, band width in pixels, 0)
+                       // at the high end, band width in pixels, 0); uv, color, texture:
+                       // uint bits of (uv offset, colour offset, colour components,
+                       // texture width | height << 16), offsets into attributeValues
     uint shading;      // QT_SHADE_*
     uint flags;        // QT_RENDER_FLAG_*
     float depthOffset; // subtracted from clip z * w: pulls overlays towards the eye

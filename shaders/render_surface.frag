@@ -17,11 +17,43 @@
 layout(std430, set = 0, binding = QT_RENDER_BINDING_EDGE_JUMP) readonly buffer QtEdgeJump {
     float qtEdgeJump[];
 };
+layout(std430, set = 0, binding = QT_RENDER_BINDING_TEXTURE) readonly buffer QtTexture {
+    uint qtTexels[];
+};
+
+// Texel (x, y) of the texture, wrapped (repeat).
+vec3 texel(ivec2 p, ivec2 size) {
+    p = ((p % size) + size) % size;
+    return unpackUnorm4x8(qtTexels[p.y * size.x + p.x]).rgb;
+}
+
+// The texture at uv, bilinear, repeating; v = 0 is the image's bottom row (as OBJ's vt).
+vec3 sampleTexture(vec2 uv) {
+    uint packedSize = floatBitsToUint(qtRender.value.w);
+    ivec2 size = ivec2(int(packedSize & 0xFFFFu), int(packedSize >> 16));
+    vec2 x = vec2(uv.x, 1.0 - uv.y) * vec2(size) - 0.5;
+    ivec2 p = ivec2(floor(x));
+    vec2 f = x - vec2(p);
+    vec3 a = mix(texel(p, size), texel(p + ivec2(1, 0), size), f.x);
+    vec3 b = mix(texel(p + ivec2(0, 1), size), texel(p + ivec2(1, 1), size), f.x);
+    return mix(a, b, f.y);
+}
+
+// A checker of 8 squares per unit of u and v, box-filtered over the pixel's footprint
+// (derivatives of the interpolated attribute, so no aliasing at grazing angles).
+float uvChecker(vec2 uv) {
+    vec2 p = uv * 8.0;
+    vec2 w = max(fwidth(p), vec2(1e-4));
+    vec2 i = 2.0 * (abs(fract((p - 0.5 * w) * 0.5) - 0.5) - abs(fract((p + 0.5 * w) * 0.5) - 0.5)) / w;
+    return 0.5 - 0.5 * i.x * i.y;
+}
 
 layout(location = 0) in vec3 qtWorldPosition;
 layout(location = 1) in vec3 qtWorldNormal;
 layout(location = 2) in vec2 qtPatchUV;
 layout(location = 3) flat in uint qtPatchIndex;
+layout(location = 4) in vec2 qtAttributeUv;
+layout(location = 5) in vec4 qtAttributeColor;
 layout(location = 0) out vec4 outColor;
 
 vec3 litColor(vec3 base, vec3 n, vec3 V) {
@@ -84,6 +116,7 @@ void main() {
     float zebraV = acos(clamp(dot(reflect(-Vv, nv), qtCameraUp()), -1.0, 1.0)) / 3.14159265 * QT_ZEBRA_STRIPES;
     float isoV = acos(clamp(dot(nv, qtKeyLight()), -1.0, 1.0)) / 3.14159265 * QT_ISOPHOTE_LINES;
     float zebraW = clamp(fwidth(zebraV), 1e-4, 0.5), isoW = clamp(fwidth(isoV), 1e-5, 0.5);
+    float checker = uvChecker(qtAttributeUv);
 
     uint shading = qtRender.shading;
     if (shading == QT_SHADE_FLAT_COLOR) {
@@ -123,6 +156,15 @@ void main() {
         color = qtTurbo(t) * (0.75 + 0.25 * ndv);
     } else if (shading == QT_SHADE_PATCH_ID) {
         color = litColor(qtIdColor(qtPatchIndex), n, V);
+    } else if (shading == QT_SHADE_UV) {
+        // Dark and light squares, tinted by the position in the unit square (orientation, seams).
+        vec2 f = fract(qtAttributeUv);
+        vec3 tint = vec3(0.55 + 0.45 * f.x, 0.55 + 0.45 * f.y, 0.75);
+        color = litColor(mix(vec3(0.12), vec3(0.95), checker) * tint, n, V);
+    } else if (shading == QT_SHADE_COLOR) {
+        color = litColor(clamp(qtAttributeColor.rgb, 0.0, 1.0), n, V);
+    } else if (shading == QT_SHADE_TEXTURE) {
+        color = litColor(sampleTexture(qtAttributeUv), n, V);
     } else {
         color = litColor(base, n, V);
     }

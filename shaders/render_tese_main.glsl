@@ -11,12 +11,17 @@
 #include "quintess_eval.glsl"
 #include "render_push.glsl"
 #include "quintess_tess.glsl"
+#define QT_ATTRIBUTE_VALUES_BINDING QT_RENDER_BINDING_ATTRIBUTES
+#include "quintess_attributes.glsl"
 
 layout(location = 0) out vec3 qtWorldPosition;
 layout(location = 1) out vec3 qtWorldNormal;
 layout(location = 2) out vec2 qtPatchUV;
 layout(location = 3) flat out uint qtPatchIndex;
 layout(location = 4) patch in uint qtControlPatch;
+// The attributes the uv, color and texture modes shade with (0 in the other modes).
+layout(location = 4) out vec2 qtAttributeUv;
+layout(location = 5) out vec4 qtAttributeColor;
 
 void main() {
     vec2 uv = QT_TESE_UV;
@@ -28,6 +33,12 @@ void main() {
     qtWorldNormal = s.normal;
     qtPatchUV = uv;
     qtPatchIndex = patchIndex;
+    uint shading = qtRender.shading;
+    uvec4 at = floatBitsToUint(qtRender.value);
+    qtAttributeUv = (shading == QT_SHADE_UV || shading == QT_SHADE_TEXTURE) && at.x != 0xFFFFFFFFu
+                        ? qtEvaluateAttribute(qtParams.patchType, patchIndex, uv, at.x, 2u).xy : vec2(0.0);
+    qtAttributeColor = shading == QT_SHADE_COLOR ? qtEvaluateAttribute(qtParams.patchType, patchIndex, uv, at.y, at.z)
+                                                 : vec4(0.0);
     vec4 clip = qtClip(s.position);
     clip.z -= qtRender.depthOffset * clip.w;
     gl_Position = clip;

@@ -45,7 +45,7 @@ using Clock = std::chrono::steady_clock;
 
 struct Args {
     std::string input, size = "800x600", shading = "lit", patches = "g1", screenshot, resizeTo, keys;
-    std::string animate, poseDevice = "vulkan";
+    std::string animate, poseDevice = "vulkan", texture;
     bool patchesGiven = false;
     double yaw = 30.0, pitch = 20.0, distance = 0.0, fov = 35.0;
     float level = 0.0f, adaptive = 8.0f;
@@ -104,6 +104,11 @@ Result<Settings> checkArgs(const Args& a) {
     }
     s.frameLimit = a.frames > 0 ? a.frames : (a.screenshot.empty() ? 0u : 1u);
     s.view.shading = *shading;
+    if (!a.texture.empty()) {
+        if (*shading != RenderShading::Lit && *shading != RenderShading::Texture)
+            return Error{"--texture shades lit with the texture's colour; it does not combine with --shading " + a.shading};
+        s.view.shading = RenderShading::Texture;
+    }
     s.view.level = a.level;
     if (a.level > 0.0f) s.view.lastUniform = a.level;
     s.view.adaptivePixels = a.adaptive;
@@ -145,6 +150,7 @@ struct App {
     FrameLoop frames;
     Scene scene;
     std::optional<AnimateRequest> animate; ///< --animate: every mesh loaded is animated
+    std::optional<Image> texture;          ///< --texture: the texture mode's image
 };
 
 /// Returns the number of validation messages seen before the context went away.
@@ -202,7 +208,7 @@ Status createSwapchainAndFrames(App& app, const Args& a) {
 Status load(App& app, const std::string& path, const std::string& meshPatches) {
     vkDeviceWaitIdle(app.ctx->device); // the old renderer's buffers may be in flight
     QT_TRY(loadScene(*app.ctx, path, meshPatches, app.swapchain.format, app.swapchain.depthFormat, app.scene,
-                     app.animate));
+                     app.animate, app.texture ? &*app.texture : nullptr));
     std::printf("loaded %s: %u %s patches (%.3f s build, %.3f s renderer)\n", path.c_str(),
                 app.scene.table.patchCount(), patchTypeName(app.scene.table.type), app.scene.loadSeconds,
                 app.scene.rendererSeconds);
@@ -382,13 +388,22 @@ int run(const Args& a) {
         return fail(e.message);
     };
     app.animate = settings->animate;
+    if (!a.texture.empty()) {
+        Result<Image> texture = readPng(a.texture);
+        if (!texture) return fail("--texture: " + texture.error().message);
+        app.texture = std::move(*texture);
+    }
     if (settings->animate && a.input.empty()) return fail("--animate needs a mesh INPUT");
     if (Status s = createWindow(app.window, int(settings->width), int(settings->height), "quintess-viewer"); !s)
         return failAndShutdown(s.error());
     if (Status s = createPresentingContext(app, a.validation); !s) return failAndShutdown(s.error());
     if (Status s = createSwapchainAndFrames(app, a); !s) return failAndShutdown(s.error());
-    if (!a.input.empty())
+    if (!a.input.empty()) {
         if (Status s = load(app, a.input, a.patches); !s) return failAndShutdown(s.error());
+        const RenderShading shading = settings->view.shading;
+        if (Status s = checkShadingAttributes(app.scene.table, shading, app.texture.has_value()); !s)
+            return failAndShutdown(Error{a.input + ": " + s.error().message});
+    }
     if (settings->frameLimit == 0) std::printf("%s", helpText());
     if (Status s = queueKeys(a.keys, app.window.input); !s) return failAndShutdown(s.error());
 
@@ -426,8 +441,9 @@ int main(int argc, char** argv) {
     app.add_option("--distance", a.distance, "Eye distance from the bounding-box centre (default: auto-framed)");
     app.add_option("--fov", a.fov, "Vertical field of view in degrees")->capture_default_str();
     app.add_option("--shading", a.shading,
-                   "lit|normals|zebra|isophotes|mean-curvature|gaussian-curvature|g1-error|patch-id")
+                   "lit|normals|zebra|isophotes|mean-curvature|gaussian-curvature|g1-error|patch-id|uv|color|texture")
         ->capture_default_str();
+    app.add_option("--texture", a.texture, "PNG shaded through the texture coordinates (attribute uv), lit");
     CLI::Option* level = app.add_option("--level", a.level, "Uniform tessellation level (1-64)")->check(CLI::Range(1.0f, 64.0f));
     CLI::Option* adaptive = app.add_option("--adaptive", a.adaptive, "Adaptive tessellation: segment length in pixels (default 8)")
                                 ->check(CLI::PositiveNumber);

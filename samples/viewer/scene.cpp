@@ -27,7 +27,7 @@ Result<std::unique_ptr<Animation>> loadAnimation(VulkanContext& ctx, const std::
 
 Status loadScene(VulkanContext& ctx, const std::string& path, const std::string& meshPatches,
                            VkFormat colorFormat, VkFormat depthFormat, Scene& scene,
-                           const std::optional<AnimateRequest>& animate) {
+                           const std::optional<AnimateRequest>& animate, const Image* texture) {
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     std::unique_ptr<Animation> animation;
@@ -48,6 +48,9 @@ Status loadScene(VulkanContext& ctx, const std::string& path, const std::string&
     desc.depthFormat = depthFormat;
     desc.wireframe = true;
     desc.controlNet = !animation;
+    desc.texture = texture;
+    if (texture)
+        if (Status s = checkShadingAttributes(*table, RenderShading::Texture, true); !s) return Error{"'" + path + "': " + s.error().message};
     Result<PatchRendererPtr> renderer = createPatchRenderer(ctx, *table, desc);
     if (!renderer) return Error{"'" + path + "': " + renderer.error().message};
     scene.path = path;

@@ -149,6 +149,41 @@ TEST_F(CliRender, BadArgumentsFailWithAClearErrorAndNoFile) {
     EXPECT_FALSE(fs::exists(dir / "no_such_dir"));
 }
 
+// The attribute modes' errors name what is wrong: a texture that is not a readable PNG (the
+// file), one larger than the device allows (the file, its size and the limit), and uv, color or
+// texture shading of a table without that attribute (the attribute and the input).
+TEST_F(CliRender, AttributeShadingErrorsNameTheFileOrTheMissingAttribute) {
+    const std::string out = (dir / "bad.png").string();
+    const std::string plain = mesh("loop_toroidal_tet.obj");
+    const std::string uv = std::string(QUINTESS_TEST_DATA_DIR) + "/attributes/octahedron_uv.obj";
+    const fs::path notPng = dir / "not_a_png.png", wide = dir / "too_wide.png";
+    {
+        std::ofstream f(notPng);
+        f << "not a PNG\n";
+    }
+    Image big;
+    big.width = 17000; // lavapipe's maxImageDimension2D is 16384
+    big.height = 1;
+    big.rgba.assign(size_t(big.width) * 4, 200);
+    ASSERT_TRUE(writePng(big, wide.string()).ok());
+    const BadCase cases[] = {
+        {uv + " -o " + out + " --texture " + notPng.string(), "not_a_png.png"},
+        {uv + " -o " + out + " --texture " + (dir / "missing.png").string(), "missing.png"},
+        {uv + " -o " + out + " --texture " + wide.string(), "too_wide.png': the texture is 17000x1 pixels, larger than"},
+        {uv + " -o " + out + " --texture " + notPng.string() + " --shading zebra", "does not combine with --shading zebra"},
+        {uv + " -o " + out + " --shading texture", "needs a texture image"},
+        {plain + " -o " + out + " --shading uv", "loop_toroidal_tet.obj: shading 'uv' needs the attribute 'uv'"},
+        {plain + " -o " + out + " --shading color", "shading 'color' needs the attribute 'color'"},
+        {plain + " -o " + out + " --texture " + wide.string(), "shading 'texture' needs the attribute 'uv'"},
+    };
+    for (const BadCase& c : cases) {
+        CliResult r = runQuintess("render " + c.args);
+        EXPECT_EQ(r.exitCode, 2) << c.args << "\n" << r.err;
+        EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.args << ": stderr was: " << r.err;
+        EXPECT_FALSE(fs::exists(out)) << c.args;
+    }
+}
+
 TEST_F(CliRender, UnreadableMeshIsAnError) {
     const fs::path bad = dir / "bad.obj";
     {

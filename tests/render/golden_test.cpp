@@ -23,14 +23,15 @@ RenderOptions overlayOptions() {
 
 class Golden : public test::VulkanTest {
 protected:
-    void render(const std::string& name, const PatchTable& table, const RenderOptions& o) {
+    /// maxBadPixels 0: the default bound of expectMatchesGolden.
+    void render(const std::string& name, const PatchTable& table, const RenderOptions& o, size_t maxBadPixels = 0) {
         ASSERT_GT(table.patchCount(), 0u);
         RenderStats stats;
         Result<Image> image = renderPatchesToImage(*ctx, table, o, &stats);
         ASSERT_TRUE(image.ok()) << image.error().message;
         std::printf("%s: %u patches, %.3f s setup + %.3f s draw on %s\n", name.c_str(), stats.patches,
                     stats.setupSeconds, stats.drawSeconds, stats.device.c_str());
-        test::expectMatchesGolden(*ctx, name, *image);
+        test::expectMatchesGolden(*ctx, name, *image, maxBadPixels);
     }
 };
 
@@ -107,6 +108,27 @@ TEST_F(Golden, BBTorusIsophotes) {
     o.shading = RenderShading::Isophotes;
     o.pitchDegrees = 40.0;
     render("bb_torus_isophotes", s->table, o);
+}
+
+// The attribute modes on the octahedron of the attribute tests (a UV seam at its equator,
+// vertex colours): the uv checker, the colours, and a texture of four coloured quadrants with
+// a grid (through uv, lit). The checker's many edges get a looser bound than the other modes.
+TEST_F(Golden, OctahedronUvColorTexture) {
+    Result<TriangleMesh> mesh = readMesh(std::string(QUINTESS_TEST_DATA_DIR) + "/attributes/octahedron_uv.obj");
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+    const PatchTable table = test::g1Table(*mesh);
+    Result<Image> texture = readPng(std::string(QUINTESS_TEST_DATA_DIR) + "/attributes/texture_quadrants.png");
+    ASSERT_TRUE(texture.ok()) << texture.error().message;
+    const std::pair<RenderShading, const char*> modes[] = {
+        {RenderShading::Uv, "uv"}, {RenderShading::Color, "color"}, {RenderShading::Texture, "texture"}};
+    for (const auto& [shading, name] : modes) {
+        RenderOptions o = test::smallOptions();
+        o.shading = shading;
+        o.texture = &*texture;
+        o.msaa = 4;
+        render(std::string("octahedron_uv_") + name, table, o,
+               shading == RenderShading::Uv ? size_t(o.width) * o.height / 200 : 0);
+    }
 }
 
 // Isolines: a BB helix curve.

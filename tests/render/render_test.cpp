@@ -142,6 +142,47 @@ TEST_F(Render, BadOptionsAreErrors) {
     EXPECT_FALSE(renderPatchesToImage(*ctx, PatchTable{}, test::smallOptions()).ok());
 }
 
+// Texture mode: a 0x0 texture, one over the device's storage-buffer range or its image side,
+// and a table without "uv" are errors naming the size, the limit or the attribute.
+TEST_F(Render, TextureAndAttributeErrors) {
+    Result<TriangleMesh> mesh = readMesh(std::string(QUINTESS_TEST_DATA_DIR) + "/attributes/octahedron_uv.obj");
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+    const PatchTable table = test::g1Table(*mesh);
+    RenderOptions o = test::smallOptions();
+    o.shading = RenderShading::Texture;
+    Image empty;
+    o.texture = &empty;
+    Result<Image> r = renderPatchesToImage(*ctx, table, o);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("0x0 pixels"), std::string::npos) << r.error().message;
+    Image small;
+    small.width = small.height = 64;
+    small.rgba.assign(64 * 64 * 4, 128);
+    o.texture = &small;
+    EXPECT_TRUE(renderPatchesToImage(*ctx, table, o).ok());
+    const VkPhysicalDeviceLimits real = ctx->info.limits;
+    ctx->info.limits.maxStorageBufferRange = 64 * 64 * 4 - 4;
+    r = renderPatchesToImage(*ctx, table, o);
+    ctx->info.limits.maxImageDimension2D = 32;
+    Result<Image> r2 = renderPatchesToImage(*ctx, table, o);
+    ctx->info.limits = real;
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("64x64 pixels (16384 bytes), larger than"), std::string::npos) << r.error().message;
+    ASSERT_FALSE(r2.ok());
+    EXPECT_NE(r2.error().message.find("(32 per side)"), std::string::npos) << r2.error().message;
+    o.texture = nullptr;
+    r = renderPatchesToImage(*ctx, table, o);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("needs a texture"), std::string::npos) << r.error().message;
+    const PatchTable plain = test::g1Table(makeIcosahedron());
+    for (RenderShading m : {RenderShading::Uv, RenderShading::Color}) {
+        o.shading = m;
+        r = renderPatchesToImage(*ctx, plain, o);
+        ASSERT_FALSE(r.ok()) << renderShadingName(m);
+        EXPECT_NE(r.error().message.find("its attributes: none"), std::string::npos) << r.error().message;
+    }
+}
+
 TEST(RenderCpu, EdgeJumpsAreSmallForG1AndLargeForPn) {
     const TriangleMesh sphere = makeIcosphere(1);
     auto maxJump = [](const PatchTable& t) {

@@ -76,7 +76,9 @@ inline RenderOptions smallOptions() {
 
 /// Compares `image` with its golden (or writes it with QUINTESS_UPDATE_GOLDENS=1, and fails). A channel
 /// may differ by 16 on at most 0.2% of the pixels (driver updates move a few edge pixels).
-inline void expectMatchesGolden(const VulkanContext& ctx, const std::string& name, const Image& image) {
+/// `maxBadPixels` > 0 replaces the 0.2% for modes with many high-contrast edges.
+inline void expectMatchesGolden(const VulkanContext& ctx, const std::string& name, const Image& image,
+                                size_t maxBadPixels = 0) {
     namespace fs = std::filesystem;
     const fs::path dir = fs::path(QUINTESS_GOLDEN_DIR) / deviceKey(ctx);
     const fs::path golden = dir / (name + ".png");
@@ -96,7 +98,7 @@ inline void expectMatchesGolden(const VulkanContext& ctx, const std::string& nam
                                << " (QUINTESS_UPDATE_GOLDENS=1 writes it; see render_test_util.h)";
     ImageDiffOptions opt;
     opt.threshold = 16;
-    opt.maxBadPixels = size_t(image.width) * image.height / 500;
+    opt.maxBadPixels = maxBadPixels > 0 ? maxBadPixels : size_t(image.width) * image.height / 500;
     const ImageDiffResult r = diffImages(*expected, image, opt);
     if (!r.same) {
         const fs::path out = fs::temp_directory_path() / ("quintess_render_" + name);

@@ -137,6 +137,20 @@ TEST_F(Viewer, PatchFileScreenshotMatchesHeadlessRender) {
     EXPECT_LE(f.bad, kMaxBad);
 }
 
+// The attribute modes: --texture and --shading uv as `quintess render` draws them, and uv
+// shading of a mesh without texture coordinates is an error naming the attribute.
+TEST_F(Viewer, TextureAndUvScreenshotsMatchHeadlessRender) {
+    const std::string mesh = data("attributes/octahedron_uv.obj");
+    for (const std::string& view : {"--texture " + data("attributes/texture_quadrants.png"), std::string("--shading uv")}) {
+        const DiffFigures f = compare(mesh, "--size 240x180 --yaw 20 --pitch 30 --level 6 " + view);
+        EXPECT_EQ(f.exitCode, 0) << view;
+        EXPECT_LE(f.bad, kMaxBad) << view;
+    }
+    CliResult bad = runViewer(data("meshes/loop_toroidal_tet.obj") + " --size 160x120 --frames 1 --shading uv");
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("needs the attribute 'uv'"), std::string::npos) << bad.err;
+}
+
 // Gregory triangles (the local construction) with both overlays: the control net shows the
 // 24-point nets.
 TEST_F(Viewer, GregoryPatchFileScreenshotMatchesHeadlessRender) {

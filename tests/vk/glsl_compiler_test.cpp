@@ -25,6 +25,43 @@ TEST(GlslCompilerTest, EmbeddedStagesCompileAtRunTime) {
     EXPECT_FALSE(findEmbeddedGlsl("quintess_shared.h").empty());
 }
 
+// docs/RENDERER.md's evaluation stage that hands texture coordinates and colours to the
+// caller's fragment stage (the QT_TESE_OUTPUTS hook of quintess_tese_main.glsl and
+// quintess_attributes.glsl), with its fragment stage, as the document writes them.
+TEST(GlslCompilerTest, AttributeOutputsOfTheDocumentedEvaluationStageCompile) {
+    const char* tese = R"(#version 450
+#extension GL_GOOGLE_include_directive : require
+layout(triangles, fractional_odd_spacing, ccw) in;
+#define QT_TESE_UV gl_TessCoord.xy
+#define QT_TESE_OUTPUTS myAttributes
+void myAttributes(uint patchIndex, vec2 uv);
+#include "quintess_tese_main.glsl"
+#define QT_ATTRIBUTE_VALUES_BINDING 4
+#include "quintess_attributes.glsl"
+layout(location = QT_TESE_FIRST_FREE_LOCATION) out vec2 texCoord;
+layout(location = QT_TESE_FIRST_FREE_LOCATION + 1) out vec4 vertexColor;
+void myAttributes(uint patchIndex, vec2 uv) {
+    texCoord = qtEvaluateAttribute(qtParams.patchType, patchIndex, uv, UV_OFFSET, 2u).xy;
+    vertexColor = qtEvaluateAttribute(qtParams.patchType, patchIndex, uv, COLOR_OFFSET, 4u);
+}
+)";
+    const char* frag = R"(#version 450
+layout(location = 0) in vec3 qtWorldPosition;
+layout(location = 1) in vec3 qtWorldNormal;
+layout(location = 4) in vec2 texCoord;
+layout(location = 5) in vec4 vertexColor;
+layout(location = 0) out vec4 outColor;
+void main() { outColor = vec4(vertexColor.rgb * fract(texCoord.x * 8.0), 1.0); }
+)";
+    GlslCompileOptions o;
+    o.defines.push_back({"UV_OFFSET", "0u"});
+    o.defines.push_back({"COLOR_OFFSET", "48u"});
+    Result<std::vector<uint32_t>> t = compileGlsl(ShaderStage::TessEvaluation, tese, "attributes.tese", o);
+    ASSERT_TRUE(t.ok()) << t.error().message;
+    Result<std::vector<uint32_t>> f = compileGlsl(ShaderStage::Fragment, frag, "attributes.frag");
+    ASSERT_TRUE(f.ok()) << f.error().message;
+}
+
 TEST(GlslCompilerTest, ErrorsNameTheFileAndLine) {
     const char* broken = "#version 450\nvoid main() {\n    int x = ;\n}\n";
     Result<std::vector<uint32_t>> r = compileGlsl(ShaderStage::Fragment, broken, "broken.frag");

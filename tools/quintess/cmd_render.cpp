@@ -2,6 +2,7 @@
 //   [--level N | --adaptive PIXELS] [--msaa N] [--background R,G,B] [--shading MODE]
 //   [--wireframe] [--control-net] [--mesh-edges] [--patches g1|pn|flat]
 //   [--curvature-range MIN,MAX] [--no-legend] [--validation] [--strict] [--weld EPS]
+//   [--texture IMG.png]
 //
 // INPUT: a mesh (.obj/.off/.ply/.stl/.gltf/.glb, repaired unless --strict; patches built with
 // default options: G1, or --patches pn / flat),
@@ -24,7 +25,7 @@ namespace quintess::cli {
 namespace {
 
 struct RenderArgs {
-    std::string input, output, size = "800x600", background, shading = "lit", patches = "g1", curvatureRange;
+    std::string input, output, size = "800x600", background, shading = "lit", patches = "g1", curvatureRange, texture;
     double yaw = 30.0, pitch = 20.0, distance = 0.0, fov = 35.0;
     float level = 0.0f, adaptive = 8.0f;
     uint32_t msaa = 1;
@@ -114,6 +115,12 @@ int runRender(const RenderArgs& a, bool patchesGiven) {
     o.controlNet = a.controlNet;
     o.meshEdges = a.meshEdges;
     o.legend = !a.noLegend;
+    if (!a.texture.empty()) {
+        if (o.shading != RenderShading::Lit && o.shading != RenderShading::Texture)
+            return fail("render", "--texture shades lit with the texture's colour; it does not combine with --shading " +
+                                      a.shading);
+        o.shading = RenderShading::Texture;
+    }
     if (fileExtension(a.output) != ".png") return fail("render", "-o '" + a.output + "': the output must be a .png file");
     if (patchesGiven && !isMeshPath(a.input))
         return fail("render", "--patches applies to mesh inputs (.obj, .off, .ply, .stl, .gltf, .glb) only");
@@ -121,10 +128,20 @@ int runRender(const RenderArgs& a, bool patchesGiven) {
     std::string repaired;
     Result<PatchTable> table = loadInput(a, repaired);
     if (!table) return fail("render", table.error().message);
+    if (Status s = checkShadingAttributes(*table, o.shading, !a.texture.empty()); !s)
+        return fail("render", a.input + ": " + s.error().message);
+    Result<Image> texture = Image{};
+    if (!a.texture.empty()) {
+        texture = readPng(a.texture);
+        if (!texture) return fail("render", "--texture: " + texture.error().message);
+        o.texture = &*texture;
+    }
     VulkanContextOptions co;
     co.validation = a.validation;
     Result<std::unique_ptr<VulkanContext>> ctx = createVulkanContext(co);
     if (!ctx) return fail("render", ctx.error().message);
+    if (o.texture)
+        if (Status s = checkTexture(**ctx, *o.texture); !s) return fail("render", "--texture '" + a.texture + "': " + s.error().message);
     RenderStats stats;
     Result<Image> image = renderPatchesToImage(**ctx, *table, o, &stats);
     if (!image) return fail("render", image.error().message);
@@ -165,8 +182,11 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
     cmd->add_option("--background", a->background,
                     "Background R,G,B: integers 0-255, or 0-1 with a decimal point (default 255,255,255)");
     cmd->add_option("--shading", a->shading,
-                    "lit|normals|zebra|isophotes|mean-curvature|gaussian-curvature|g1-error|patch-id")
+                    "lit|normals|zebra|isophotes|mean-curvature|gaussian-curvature|g1-error|patch-id|uv|color|texture "
+                    "(uv: a checker of the texture coordinates; color: the vertex colours)")
         ->capture_default_str();
+    cmd->add_option("--texture", a->texture,
+                    "PNG shaded through the texture coordinates (attribute uv), lit (--shading texture)");
     cmd->add_flag("--wireframe", a->wireframe, "Overlay the tessellation");
     cmd->add_flag("--control-net", a->controlNet, "Overlay the control nets");
     cmd->add_flag("--mesh-edges", a->meshEdges, "Overlay the patch boundaries (the mesh edges)");

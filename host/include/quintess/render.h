@@ -46,10 +46,17 @@ enum class RenderShading : uint32_t {
     GaussianCurvature = 5, ///< K, Turbo map + legend
     G1Error = 6,           ///< lit, with a log-scale heat map of the normal jump along edges
     PatchId = 7,           ///< one colour per patch, lit
+    /// A checker of the attribute "uv" (8 squares per unit, tinted by the position in the
+    /// unit square), lit: shows the mapping's distortion and its seams.
+    Uv = 9,
+    Color = 10,            ///< the attribute "color" (RGB), lit
+    /// The texture (RenderOptions::texture, PatchRendererDesc::texture) through the attribute
+    /// "uv", bilinear and repeating, v = 0 at the image's bottom row (as OBJ `vt`), lit.
+    Texture = 11,
 };
 
 /// The CLI spelling: "lit", "normals", "zebra", "isophotes", "mean-curvature",
-/// "gaussian-curvature", "g1-error", "patch-id".
+/// "gaussian-curvature", "g1-error", "patch-id", "uv", "color", "texture".
 const char* renderShadingName(RenderShading shading);
 /// The mode of a CLI spelling; the error names the spelling and lists the valid ones.
 Result<RenderShading> parseRenderShading(std::string_view name);
@@ -101,6 +108,9 @@ struct RenderOptions {
     /// Curvature map range; min == max: automatic (2nd to 98th percentile of CPU samples).
     double curvatureMin = 0.0;
     double curvatureMax = 0.0; ///< see curvatureMin
+    /// RenderShading::Texture's image (not owned; read during the call). Its size must be
+    /// within the device's maxImageDimension2D per side and maxStorageBufferRange in bytes.
+    const Image* texture = nullptr;
 };
 
 /// Auto-framing: the camera renderPatchesToImage uses for `options` on this bounding box.
@@ -117,8 +127,10 @@ struct RenderStats {
 };
 
 /// Renders `table` offscreen and reads the image back (RGBA8, alpha 255). Errors: invalid
-/// options (size 0 or > 16384, unsupported MSAA count, bad fov), an invalid table, Vulkan
-/// failures. Identical inputs give identical images on the same device.
+/// options (size 0 or > 16384, unsupported MSAA count, bad fov), an invalid table, a shading
+/// mode whose attribute the table lacks (uv and texture: "uv" with 2 components; color:
+/// "color" with 3 or 4), texture mode without a texture, a texture of 0 pixels or larger than
+/// the device allows, Vulkan failures. Identical inputs give identical images on the same device.
 Result<Image> renderPatchesToImage(VulkanContext& ctx, const PatchTable& table,
                                    const RenderOptions& options, RenderStats* stats = nullptr);
 
@@ -138,6 +150,9 @@ struct PatchRendererDesc {
     /// Which overlay pipelines to build (each is a pipeline compile; lavapipe compiles slowly).
     bool wireframe = true;
     bool controlNet = true; ///< see wireframe
+    /// The image RenderShading::Texture draws with, uploaded at creation (not kept); null: none
+    /// (texture mode then draws black). Size limits as RenderOptions::texture.
+    const Image* texture = nullptr;
 };
 
 /// Per-draw parameters of recordPatchDraw.
@@ -168,7 +183,8 @@ struct PatchRendererDeleter {
 /// Owning handle of a PatchRenderer.
 using PatchRendererPtr = std::unique_ptr<PatchRenderer, PatchRendererDeleter>;
 
-/// Uploads the table and builds the pipelines. The context must outlive the renderer.
+/// Uploads the table and builds the pipelines. The context must outlive the renderer. Draws in
+/// the uv, color and texture modes of a table without the attribute draw it as 0 (black).
 Result<PatchRendererPtr> createPatchRenderer(VulkanContext& ctx, const PatchTable& table,
                                              const PatchRendererDesc& desc = {});
 
@@ -187,6 +203,14 @@ const GpuPatchTable& patchRendererTable(const PatchRenderer& renderer);
 /// The automatic colour-map range of a curvature mode (2nd and 98th percentiles of the CPU
 /// reference evaluator's values on a grid of every patch), widened if it is (nearly) empty.
 void autoCurvatureRange(const PatchRenderer& renderer, RenderShading shading, double* lo, double* hi);
+
+/// Whether `shading` can draw `table`: Ok, or an Error naming the missing attribute (and the
+/// ones the table has) or the missing texture. Modes without attributes are always Ok.
+Status checkShadingAttributes(const PatchTable& table, RenderShading shading, bool haveTexture);
+
+/// Whether `texture` fits the device (RenderOptions::texture): an Error giving its size and
+/// the limit it exceeds.
+Status checkTexture(const VulkanContext& ctx, const Image& texture);
 
 /// log10 of the normal-jump angle (radians) at the ends of the g1-error heat map.
 constexpr double kG1ErrorLog10Min = -7.0;

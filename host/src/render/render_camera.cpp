@@ -8,19 +8,21 @@
 
 namespace quintess {
 namespace {
-constexpr const char* kShadingNames[] = {"lit",           "normals",  "zebra",
-                                         "isophotes",     "mean-curvature",
-                                         "gaussian-curvature", "g1-error", "patch-id"};
+// Index QT_SHADE_FLAT_COLOR (8) is the overlays' internal mode, not a RenderShading.
+constexpr const char* kShadingNames[] = {"lit",       "normals",  "zebra",    "isophotes", "mean-curvature",
+                                         "gaussian-curvature", "g1-error", "patch-id", nullptr, "uv",
+                                         "color",     "texture"};
 } // namespace
 
 const char* renderShadingName(RenderShading shading) {
     const uint32_t i = uint32_t(shading);
-    return i < std::size(kShadingNames) ? kShadingNames[i] : "unknown";
+    return i < std::size(kShadingNames) && kShadingNames[i] ? kShadingNames[i] : "unknown";
 }
 
 Result<RenderShading> parseRenderShading(std::string_view name) {
     std::string expected;
     for (uint32_t i = 0; i < std::size(kShadingNames); ++i) {
+        if (!kShadingNames[i]) continue;
         if (name == kShadingNames[i]) return RenderShading(i);
         expected += std::string(i == 0 ? "" : i + 1 == std::size(kShadingNames) ? " or " : ", ") + kShadingNames[i];
     }

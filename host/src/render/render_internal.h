@@ -10,6 +10,9 @@
 
 namespace quintess {
 
+/// PatchRenderer::uvOffset of a table without "uv" (render_tese_main.glsl tests for it).
+constexpr uint32_t kNoAttribute = 0xFFFFFFFFu;
+
 struct PatchRenderer {
     VulkanContext* ctx = nullptr;
     BoundingBox box;
@@ -17,6 +20,13 @@ struct PatchRenderer {
     GpuPatchTable patches;
     uint32_t netVertexCount = 0;
     GpuBuffer edgeJump, netLines;
+    /// Bindings QT_RENDER_BINDING_ATTRIBUTES and _TEXTURE where the table has no attributes
+    /// or no texture was given: one zero word, so that the set is complete.
+    GpuBuffer emptyAttributes, texture;
+    /// Where "uv" and "color" are in patches.attributeValues: uvOffset kNoAttribute and
+    /// colorComponents 0 where absent.
+    uint32_t uvOffset = kNoAttribute, colorOffset = 0, colorComponents = 0;
+    uint32_t textureWidth = 0, textureHeight = 0;
     StorageLayout layout;
     StorageSet set;
     VkPipeline surface = VK_NULL_HANDLE;   ///< fill (isolines for curves)
@@ -38,6 +48,10 @@ std::vector<glm::vec4> controlNetLines(const PatchTable& table);
 
 /// Percentile range of H (mean) or K (Gaussian) over a grid on every patch.
 void curvaturePercentiles(const PatchTable& table, bool gaussian, double* lo, double* hi);
+
+/// Finds the attributes of the uv, color and texture modes (PatchRenderer::uvOffset, ...) and
+/// uploads the placeholder buffer and `texture` (checked: checkTexture; null: none).
+Status uploadShadingData(VulkanContext& ctx, PatchRenderer& r, const PatchTable& table, const Image* texture);
 
 /// Turbo colour map (the same polynomial as shaders/render_colormap.glsl).
 glm::vec3 turbo(double t);

@@ -40,6 +40,7 @@ PatchRendererDesc rendererDesc(const RenderOptions& o) {
     desc.wireframe = o.wireframe;
     desc.controlNet = o.controlNet;
     desc.cullBackFaces = o.cullBackFaces;
+    desc.texture = o.shading == RenderShading::Texture ? o.texture : nullptr;
     return desc;
 }
 
@@ -88,6 +89,7 @@ Result<Image> renderPatchesToImage(VulkanContext& ctx, const PatchTable& table, 
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     QT_TRY(checkOptions(ctx, o));
+    QT_TRY(checkShadingAttributes(table, o.shading, o.texture != nullptr));
     Result<PatchRendererPtr> renderer = createPatchRenderer(ctx, table, rendererDesc(o));
     if (!renderer) return renderer.error();
     const auto t1 = Clock::now();

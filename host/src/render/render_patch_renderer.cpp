@@ -26,6 +26,9 @@ static_assert(uint32_t(RenderShading::MeanCurvature) == QT_SHADE_MEAN_CURVATURE)
 static_assert(uint32_t(RenderShading::GaussianCurvature) == QT_SHADE_GAUSSIAN_CURVATURE);
 static_assert(uint32_t(RenderShading::G1Error) == QT_SHADE_G1_ERROR);
 static_assert(uint32_t(RenderShading::PatchId) == QT_SHADE_PATCH_ID);
+static_assert(uint32_t(RenderShading::Uv) == QT_SHADE_UV);
+static_assert(uint32_t(RenderShading::Color) == QT_SHADE_COLOR);
+static_assert(uint32_t(RenderShading::Texture) == QT_SHADE_TEXTURE);
 
 namespace {
 
@@ -87,6 +90,7 @@ Status buildRenderer(VulkanContext& ctx, PatchRenderer& r, const PatchTable& tab
     const std::vector<glm::vec4> net = desc.controlNet ? render::controlNetLines(table) : std::vector<glm::vec4>{};
     r.netVertexCount = uint32_t(net.size());
     QT_TRY(uploadVector(ctx, r.netLines, net, "control net lines"));
+    QT_TRY(render::uploadShadingData(ctx, r, table, desc.texture));
 
     Result<StorageLayout> layout = createStorageLayout(ctx, QT_RENDER_BINDING_COUNT, kStages, kPushBytes);
     if (!layout) return layout.error();
@@ -96,6 +100,9 @@ Status buildRenderer(VulkanContext& ctx, PatchRenderer& r, const PatchTable& tab
     buffers[QT_BINDING_CONTROL_INDICES] = r.patches.controlIndices.buffer;
     buffers[QT_RENDER_BINDING_EDGE_JUMP] = r.edgeJump.buffer;
     buffers[QT_RENDER_BINDING_LINES] = r.netLines.buffer;
+    buffers[QT_RENDER_BINDING_ATTRIBUTES] =
+        r.patches.attributeValues.buffer ? r.patches.attributeValues.buffer : r.emptyAttributes.buffer;
+    buffers[QT_RENDER_BINDING_TEXTURE] = r.texture.buffer ? r.texture.buffer : r.emptyAttributes.buffer;
     Result<StorageSet> set = createStorageSet(ctx, r.layout, buffers);
     if (!set) return set.error();
     r.set = *set;
@@ -133,7 +140,7 @@ void destroyPatchRenderer(PatchRenderer* r) {
     destroyStorageSet(ctx, r->set);
     destroyStorageLayout(ctx, r->layout);
     destroyGpuPatchTable(ctx, r->patches);
-    for (GpuBuffer* b : {&r->edgeJump, &r->netLines})
+    for (GpuBuffer* b : {&r->edgeJump, &r->netLines, &r->emptyAttributes, &r->texture})
         if (b->buffer) destroyBuffer(ctx, *b);
     delete r;
 }
@@ -183,6 +190,10 @@ void recordPatchDraw(const PatchRenderer& r, VkCommandBuffer cmd, const PatchDra
         rp.value = gpu::vec4(float(lo), float(hi), 0.0f, 0.0f);
     } else if (p.shading == RenderShading::G1Error) {
         rp.value = gpu::vec4(float(kG1ErrorLog10Min), float(kG1ErrorLog10Max), 3.0f, 0.0f);
+    } else if (p.shading == RenderShading::Uv || p.shading == RenderShading::Color || p.shading == RenderShading::Texture) {
+        // Offsets, not numbers: the shaders read the bits (render_shared.glsl).
+        const uint32_t at[4] = {r.uvOffset, r.colorOffset, r.colorComponents, r.textureWidth | (r.textureHeight << 16)};
+        std::memcpy(&rp.value, at, sizeof at);
     }
 
     auto push = [&] {

@@ -6,5 +6,6 @@ set(AREA_SOURCES
   render_analysis.cpp
   render_legend.cpp
   render_patch_renderer.cpp
+  render_attributes.cpp
   render_offscreen.cpp)
 set(AREA_DEPS qt_vk qt_eval qt_patch qt_image qt_mesh qt_pn Vulkan::Vulkan)
