@@ -1,7 +1,8 @@
 #!/bin/bash
 # Renders the README pictures (docs/images/*.png) with `quintess render` on lavapipe or any
 # Vulkan device: a real mesh as the flat input, as PN triangles (C0) and as G1 quintic patches,
-# each lit and with reflection lines (zebra), plus the G1-error heat map of PN vs G1.
+# each lit and with reflection lines (zebra), plus the G1-error heat map of PN vs G1, and the
+# attribute test octahedron textured and with its UV checker (its equator is a UV seam).
 #   tools/demo-images.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -19,4 +20,9 @@ done
 for kind in pn g1; do
   "$q" render "$mesh" --patches "$kind" -o "$out/toroidal_tet_${kind}_g1_error.png" "${common[@]}" --shading g1-error
 done
+attr=$root/tests/data/attributes
+"$q" render "$attr/octahedron_uv.obj" --texture "$attr/texture_quadrants.png" -o "$out/octahedron_textured.png" \
+  --size 360x270 --msaa 4 --yaw 35 --pitch 25
+"$q" render "$attr/octahedron_uv.obj" --shading uv -o "$out/octahedron_uv_checker.png" --size 360x270 --msaa 4 \
+  --yaw 35 --pitch 25
 ls -l "$out"
