@@ -9,6 +9,7 @@ add_executable(quintess_cli
   quintess/cmd_eval.cpp
   quintess/cmd_check.cpp
   quintess/cmd_tessellate.cpp
+  quintess/cpu_tessellate.cpp
   quintess/cmd_diff.cpp
   quintess/cmd_render.cpp
   quintess/mesh_input.cpp)

@@ -1,5 +1,7 @@
-// quintess tessellate PATCHES (--level N | --adaptive PIXELS [--camera ...]) -o OUT.obj|OUT.ply
+// quintess tessellate PATCHES (--level N | --adaptive PIXELS [--camera ...]) [--device vulkan|cpu]
+//   [--displace HEIGHT.png --displace-scale S [--displace-mid M]] -o OUT.obj|OUT.ply
 //
+// --device cpu: the CPU reference path (cpu_tessellate.h), the only one that displaces so far.
 // Tessellates the patches on the GPU (vk_tessellation.h: the same pipelines a renderer draws
 // with, plus a geometry stage that captures the triangles) and writes the mesh with positions
 // and normals, and the patch table's texture coordinates ("uv": OBJ `vt`, PLY `s t`) and
@@ -17,6 +19,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "commands.h"
+#include "cpu_tessellate.h"
+#include "quintess/image.h"
 #include "quintess/vk_tessellation.h"
 #include "../../host/src/io/file_io.h"
 
@@ -29,6 +33,8 @@ struct TessellateArgs {
     std::vector<double> camera; // eye x y z, target x y z
     double fov = 45.0;
     std::vector<uint32_t> viewport = {1024, 1024};
+    std::string device = "vulkan", displace;
+    double displaceScale = 0.0, displaceMid = 0.5;
 };
 
 // The attributes a file can carry: texture coordinates ("uv", 2 components) and colours
@@ -169,6 +175,36 @@ bool endsWith(const std::string& s, const std::string& suffix) {
     return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// Writes the mesh as OBJ or PLY with its attributes; `what` is the comment and summary line.
+int writeMesh(const TessellateArgs& a, const PatchTable& table, const TessellatedMesh& mesh, std::ostringstream& what) {
+    const std::vector<TessellatedAttribute> attributes = tessellatedAttributes(mesh, table);
+    const WrittenAttributes w = writtenAttributes(attributes);
+    if (w.uv) what << ", " << w.uv->values.size() / 2 << " texture coordinates";
+    const bool obj = endsWith(a.output, ".obj");
+    Status written = io::writeFileAtomically(a.output, obj ? toObj(mesh, w, what.str()) : toPly(mesh, w, what.str()));
+    if (!written) return fail("tessellate", written.error().message);
+    std::printf("wrote %s: %s\n", a.output.c_str(), what.str().c_str());
+    return std::fflush(stdout) == 0 ? 0 : fail("tessellate", "cannot write to standard output");
+}
+
+// --device cpu: the reference path (cpu_tessellate.h), optionally displaced.
+int runCpu(const TessellateArgs& a, const PatchTable& table) {
+    Result<Image> height = Image{};
+    Displacement d;
+    if (!a.displace.empty()) {
+        height = readPng(a.displace);
+        if (!height) return fail("tessellate", "--displace: " + height.error().message);
+        d = {&*height, a.displaceScale, a.displaceMid};
+    }
+    Result<TessellatedMesh> mesh = tessellateOnCpu(table, uint32_t(a.level), a.displace.empty() ? nullptr : &d);
+    if (!mesh) return fail("tessellate", mesh.error().message);
+    std::ostringstream what;
+    what << table.patchCount() << " patches, level " << a.level << ", " << mesh->positions.size() << " vertices, "
+         << mesh->indices.size() / (mesh->lines ? 2 : 3) << (mesh->lines ? " segments" : " triangles") << ", device 'cpu'";
+    if (!a.displace.empty()) what << ", displaced by " << a.displace << " (scale " << a.displaceScale << ", mid " << a.displaceMid << ")";
+    return writeMesh(a, table, *mesh, what);
+}
+
 int runTessellate(const TessellateArgs& a) {
     const bool obj = endsWith(a.output, ".obj"), ply = endsWith(a.output, ".ply");
     if (!obj && !ply) return fail("tessellate", "output '" + a.output + "' must end in .obj or .ply");
@@ -178,8 +214,18 @@ int runTessellate(const TessellateArgs& a) {
         return fail("tessellate", "--camera takes 6 numbers: eye x y z, target x y z");
     if (a.viewport.size() != 2 || a.viewport[0] == 0 || a.viewport[1] == 0)
         return fail("tessellate", "--viewport takes 2 positive numbers: width height");
+    if (a.device != "vulkan" && a.device != "cpu")
+        return fail("tessellate", "--device '" + a.device + "': expected vulkan or cpu");
+    const bool cpu = a.device == "cpu";
+    if (cpu && (a.adaptive > 0 || a.level != std::floor(a.level)))
+        return fail("tessellate", "--device cpu takes a uniform integer --level (no --adaptive)");
+    if (!a.displace.empty() && !cpu)
+        return fail("tessellate", "--displace is computed on the CPU reference path only so far: give --device cpu");
+    if (!a.displace.empty() && !std::isfinite(a.displaceScale + a.displaceMid))
+        return fail("tessellate", "--displace-scale and --displace-mid must be finite");
     Result<PatchTable> table = readPatchFile(a.patches);
     if (!table) return fail("tessellate", table.error().message);
+    if (cpu) return runCpu(a, *table);
     if (a.level > 0) {
         const double need = hostBytesForLevel(*table, a.level), have = availableHostBytes();
         if (have > 0 && need > have) {
@@ -227,13 +273,7 @@ int runTessellate(const TessellateArgs& a) {
     else what << "adaptive " << a.adaptive << " px";
     what << ", " << mesh->positions.size() << " vertices, " << prims << (mesh->lines ? " segments" : " triangles")
          << ", device '" << (*ctx)->info.name << "'";
-    const std::vector<TessellatedAttribute> attributes = tessellatedAttributes(*mesh, *table);
-    const WrittenAttributes w = writtenAttributes(attributes);
-    if (w.uv) what << ", " << w.uv->values.size() / 2 << " texture coordinates";
-    Status written = io::writeFileAtomically(a.output, obj ? toObj(*mesh, w, what.str()) : toPly(*mesh, w, what.str()));
-    if (!written) return fail("tessellate", written.error().message);
-    std::printf("wrote %s: %s\n", a.output.c_str(), what.str().c_str());
-    return std::fflush(stdout) == 0 ? 0 : fail("tessellate", "cannot write to standard output");
+    return writeMesh(a, *table, *mesh, what);
 }
 
 } // namespace
@@ -253,6 +293,13 @@ void addTessellateCommand(CLI::App& app, int& exitCode) {
         ->expected(6);
     cmd->add_option("--fov", args->fov, "Vertical field of view in degrees (default 45)");
     cmd->add_option("--viewport", args->viewport, "Viewport width height in pixels (default 1024 1024)")->expected(2);
+    cmd->add_option("--device", args->device,
+                    "vulkan (the hardware tessellator, default) or cpu (the reference path: a regular grid at an "
+                    "integer --level, evaluated on the CPU)");
+    cmd->add_option("--displace", args->displace,
+                    "Height PNG: every vertex moves by (h(uv) - MID) * SCALE along the normal (--device cpu)");
+    cmd->add_option("--displace-scale", args->displaceScale, "SCALE of --displace (world units)");
+    cmd->add_option("--displace-mid", args->displaceMid, "MID of --displace: the height that does not move (default 0.5)");
     cmd->callback([args, &exitCode] { exitCode = runTessellate(*args); });
 }
 
