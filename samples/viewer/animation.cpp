@@ -54,16 +54,10 @@ Status createSlots(VulkanContext& ctx, Animation& a) {
         slot.buffer = *b;
     }
     if (!gpu) return {};
-    uint32_t familyCount = 0;
-    vkGetPhysicalDeviceQueueFamilyProperties(ctx.physicalDevice, &familyCount, nullptr);
-    std::vector<VkQueueFamilyProperties> families(familyCount);
-    vkGetPhysicalDeviceQueueFamilyProperties(ctx.physicalDevice, &familyCount, families.data());
-    if (ctx.queueFamily >= familyCount || families[ctx.queueFamily].timestampValidBits == 0) return {};
-    VkQueryPoolCreateInfo info = vkStruct<VkQueryPoolCreateInfo>(VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO);
-    info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    info.queryCount = 2 * kFramesInFlight;
-    QT_VK_CHECK(vkCreateQueryPool(ctx.device, &info, nullptr, &a.timestamps));
-    a.timestampPeriod = ctx.info.limits.timestampPeriod;
+    Result<VkQueryPool> pool = createTimestampQueryPool(ctx, 2 * kFramesInFlight);
+    if (!pool) return pool.error();
+    a.timestamps = *pool;
+    if (a.timestamps) a.timestampPeriod = ctx.info.limits.timestampPeriod;
     return {};
 }
 

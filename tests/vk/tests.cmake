@@ -2,7 +2,7 @@
 # no Vulkan device fails (never skips). The first lavapipe pipeline compile can take ~20 s.
 quintess_add_gtest(NAME test_vk TIMEOUT 600
   SOURCES vk/context_test.cpp vk/compute_test.cpp vk/tess_runtime_test.cpp vk/gpu_evaluator_test.cpp vk/tessellation_test.cpp vk/glsl_compiler_test.cpp
-          vk/memory_limit_test.cpp
+          vk/memory_limit_test.cpp vk/external_context_test.cpp
   LIBS qt_vk qt_shaders qt_eval qt_patch qt_io)
 # The same binary in a process that starts with a nonexistent ICD: a clear error, no crash.
 add_test(NAME vk_no_driver COMMAND test_vk --gtest_filter=NoDriver.*)

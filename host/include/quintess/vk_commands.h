@@ -22,4 +22,9 @@ void recordImageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags a
                         VkImageLayout to, VkPipelineStageFlags srcStage, VkAccessFlags srcAccess,
                         VkPipelineStageFlags dstStage, VkAccessFlags dstAccess);
 
+/// A pool of `count` timestamp queries on the context's queue, or VK_NULL_HANDLE where that
+/// queue family has no timestamps (timestampValidBits 0): timing is then simply unavailable.
+/// Ticks are VulkanDeviceInfo::limits.timestampPeriod nanoseconds. The caller destroys it.
+Result<VkQueryPool> createTimestampQueryPool(VulkanContext& ctx, uint32_t count);
+
 } // namespace quintess

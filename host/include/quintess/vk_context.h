@@ -19,10 +19,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <mutex>
 #include <string>
-#include <unordered_map>
-#include <utility>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -44,6 +41,15 @@ inline const std::vector<std::string> kDefaultOptionalFeatures = {
     "shaderFloat64", "geometryShader", "wideLines", "fragmentStoresAndAtomics",
     "pipelineStatisticsQuery"};
 
+/// One message of the validation layer (warnings and errors only).
+struct ValidationMessage {
+    /// Warning or error.
+    VkDebugUtilsMessageSeverityFlagBitsEXT severity;
+    std::string id; ///< pMessageIdName, e.g. "VUID-vkCmdDraw-None-02699"
+    /// The message text (pMessage).
+    std::string text;
+};
+
 /// Options of createVulkanContext.
 struct VulkanContextOptions {
     /// Enable VK_LAYER_KHRONOS_validation and a debug messenger that records every warning and
@@ -52,6 +58,11 @@ struct VulkanContextOptions {
     /// With validation: also enable synchronization validation. Also enabled by env
     /// QUINTESS_VALIDATION=sync.
     bool synchronizationValidation = false;
+    /// With validation: called with every warning and error of the validation layer as it
+    /// happens (after it is recorded for validationReport), on the thread of the Vulkan call
+    /// that caused it, so it must be thread-safe; a debugger breakpoint or the engine's log
+    /// goes here. Empty: messages are only recorded.
+    std::function<void(const ValidationMessage&)> onValidationMessage;
     /// Device index or name substring; empty: env QUINTESS_DEVICE, then automatic choice.
     std::string device;
     /// VkPhysicalDeviceFeatures member names that must be present (error otherwise).
@@ -103,17 +114,14 @@ struct VulkanDeviceInfo {
     VkDeviceSize maxBufferSize = 0;
 };
 
-/// One message of the validation layer (warnings and errors only).
-struct ValidationMessage {
-    /// Warning or error.
-    VkDebugUtilsMessageSeverityFlagBitsEXT severity;
-    std::string id; ///< pMessageIdName, e.g. "VUID-vkCmdDraw-None-02699"
-    /// The message text (pMessage).
-    std::string text;
-};
+/// What a context records beside its Vulkan objects (validation messages, device-memory
+/// accounting); internal to the library.
+struct VulkanContextState;
 
-/// The Vulkan objects quintess works with (createVulkanContext). Not copyable; the
-/// destructor waits for the device and destroys everything it created.
+/// The Vulkan objects quintess works with: created and owned (createVulkanContext) or the
+/// renderer's own (wrapVulkanContext). Not copyable; the destructor destroys what the context
+/// owns: everything for createVulkanContext (after waiting for the device), only its command
+/// pool for wrapVulkanContext.
 struct VulkanContext {
     /// The instance.
     VkInstance instance = VK_NULL_HANDLE;
@@ -131,35 +139,59 @@ struct VulkanContext {
     VkPhysicalDeviceMemoryProperties memoryProperties{};
     /// Properties of the chosen device and the enabled features.
     VulkanDeviceInfo info;
-    /// Whether the validation layer is enabled.
+    /// Whether the validation layer is enabled (and this context's messenger records it).
     bool validation = false;
-
-    /// Written by the messenger callback (any thread); read with the functions below.
-    std::mutex validationMutex;
-    /// Recorded validation messages; lock validationMutex to access.
-    std::vector<ValidationMessage> validationMessages;
+    /// Whether instance, device and messenger are this context's (createVulkanContext) or the
+    /// caller's (wrapVulkanContext).
+    bool ownsDevice = true;
 
     /// Simulated device-memory budget in bytes (VulkanContextOptions::deviceMemoryLimit or env
     /// QUINTESS_DEVICE_MEMORY_LIMIT); 0: none.
     VkDeviceSize deviceMemoryLimit = 0;
     /// Where deviceMemoryLimit came from (named in out-of-memory errors).
     std::string deviceMemoryLimitSource;
-    /// Guards the allocation records below (allocateDeviceMemory / freeDeviceMemory).
-    std::mutex memoryMutex;
-    /// Live allocations of allocateDeviceMemory: size in bytes and memory heap index.
-    std::unordered_map<VkDeviceMemory, std::pair<VkDeviceSize, uint32_t>> memoryAllocations;
-    /// Sum of memoryAllocations per memory heap, in bytes.
-    VkDeviceSize heapBytesInUse[VK_MAX_MEMORY_HEAPS] = {};
 
-    VulkanContext() = default;
+    /// Internal records (validation messages, live allocations); read through the functions
+    /// below (validationReport, deviceMemoryInUse).
+    std::unique_ptr<VulkanContextState> state;
+
+    VulkanContext();
     VulkanContext(const VulkanContext&) = delete;
     VulkanContext& operator=(const VulkanContext&) = delete;
-    ~VulkanContext(); ///< waits for the device to be idle, then destroys everything
+    ~VulkanContext();
 };
 
 /// Creates instance, messenger, device and queue. Heap-allocated because the messenger keeps
 /// a pointer to it.
 Result<std::unique_ptr<VulkanContext>> createVulkanContext(const VulkanContextOptions& options = {});
+
+/// A renderer's own Vulkan objects, for wrapVulkanContext.
+struct ExternalVulkanObjects {
+    VkInstance instance = VK_NULL_HANDLE; ///< the instance physicalDevice was enumerated from
+    VkPhysicalDevice physicalDevice = VK_NULL_HANDLE; ///< a Vulkan 1.3 device
+    VkDevice device = VK_NULL_HANDLE; ///< created from physicalDevice
+    /// A family with graphics and compute.
+    uint32_t queueFamily = 0;
+    /// A queue of queueFamily. quintess submits its one-shot work (uploads, readbacks) to it and
+    /// waits for it; the caller must not use the queue from another thread meanwhile (Vulkan's
+    /// external synchronisation rule for queues).
+    VkQueue queue = VK_NULL_HANDLE;
+    /// The features the device was created with (Vulkan cannot be asked afterwards).
+    VkPhysicalDeviceFeatures enabledFeatures{};
+    /// Whether VkPhysicalDeviceVulkan13Features::dynamicRendering was enabled: quintess's
+    /// pipelines render without render passes.
+    bool dynamicRenderingEnabled = false;
+    /// VkPhysicalDeviceFeatures member names that enabledFeatures must contain.
+    std::vector<std::string> requiredFeatures = kDefaultRequiredFeatures;
+};
+
+/// A context over the renderer's own instance, device and queue: properties, limits and memory
+/// types are queried, enabledFeatures is checked against requiredFeatures, and nothing of the
+/// caller's is ever destroyed (the context creates and destroys only its own command pool).
+/// Validation is the caller's: its instance's messenger sees quintess's calls like any other,
+/// and validationIssueCount of such a context is 0. Errors name the missing feature, the null
+/// handle or the unsuitable queue family.
+Result<std::unique_ptr<VulkanContext>> wrapVulkanContext(const ExternalVulkanObjects& objects);
 
 /// Every physical device the loader sees (for `quintess info --all` and error messages).
 Result<std::vector<VulkanDeviceInfo>> listVulkanDevices();

@@ -94,9 +94,9 @@ Result<DeviceAllocation> allocateDeviceMemory(VulkanContext& ctx, const VkMemory
     if (maxAlloc && req.size > maxAlloc)
         return Error{prefix + byteCount(req.size) + " in one allocation exceed maxMemoryAllocationSize (" +
                      byteCount(maxAlloc) + ") of device '" + ctx.info.name + "'"};
-    std::lock_guard<std::mutex> lock(ctx.memoryMutex);
+    std::lock_guard<std::mutex> lock(ctx.state->memoryMutex);
     VkDeviceSize inUse = 0;
-    for (VkDeviceSize h : ctx.heapBytesInUse) inUse += h;
+    for (VkDeviceSize h : ctx.state->heapBytesInUse) inUse += h;
     if (ctx.deviceMemoryLimit && req.size > ctx.deviceMemoryLimit - std::min(inUse, ctx.deviceMemoryLimit))
         return Error{prefix + byteCount(req.size) + " would exceed the device memory limit of " +
                      byteCount(ctx.deviceMemoryLimit) + " (" + ctx.deviceMemoryLimitSource + "), " +
@@ -108,23 +108,23 @@ Result<DeviceAllocation> allocateDeviceMemory(VulkanContext& ctx, const VkMemory
     const VkResult r = vkAllocateMemory(ctx.device, &alloc, nullptr, &a.memory);
     if (r != VK_SUCCESS)
         return Error{prefix + std::string(vkResultName(r)) + " from vkAllocateMemory of " + byteCount(req.size) +
-                     " from " + heapName(ctx, heap) + ", " + byteCount(ctx.heapBytesInUse[heap]) +
+                     " from " + heapName(ctx, heap) + ", " + byteCount(ctx.state->heapBytesInUse[heap]) +
                      " of that heap allocated by quintess"};
     a.memoryType = *type;
     a.size = req.size;
-    ctx.memoryAllocations[a.memory] = {req.size, heap};
-    ctx.heapBytesInUse[heap] += req.size;
+    ctx.state->memoryAllocations[a.memory] = {req.size, heap};
+    ctx.state->heapBytesInUse[heap] += req.size;
     return a;
 }
 
 void freeDeviceMemory(VulkanContext& ctx, VkDeviceMemory memory) {
     if (!memory) return;
     {
-        std::lock_guard<std::mutex> lock(ctx.memoryMutex);
-        auto it = ctx.memoryAllocations.find(memory);
-        if (it != ctx.memoryAllocations.end()) {
-            ctx.heapBytesInUse[it->second.second] -= it->second.first;
-            ctx.memoryAllocations.erase(it);
+        std::lock_guard<std::mutex> lock(ctx.state->memoryMutex);
+        auto it = ctx.state->memoryAllocations.find(memory);
+        if (it != ctx.state->memoryAllocations.end()) {
+            ctx.state->heapBytesInUse[it->second.second] -= it->second.first;
+            ctx.state->memoryAllocations.erase(it);
         }
     }
     vkFreeMemory(ctx.device, memory, nullptr); // unmaps implicitly

@@ -2,6 +2,8 @@
 #include "quintess/vk_commands.h"
 #include "quintess/vk_check.h"
 
+#include <vector>
+
 namespace quintess {
 
 Status submitOneShot(VulkanContext& ctx, const std::function<void(VkCommandBuffer)>& record) {
@@ -57,6 +59,21 @@ void recordImageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags a
     b.image = image;
     b.subresourceRange = {aspect, 0, 1, 0, 1};
     vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 0, nullptr, 1, &b);
+}
+
+Result<VkQueryPool> createTimestampQueryPool(VulkanContext& ctx, uint32_t count) {
+    uint32_t familyCount = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(ctx.physicalDevice, &familyCount, nullptr);
+    std::vector<VkQueueFamilyProperties> families(familyCount);
+    vkGetPhysicalDeviceQueueFamilyProperties(ctx.physicalDevice, &familyCount, families.data());
+    if (ctx.queueFamily >= familyCount || families[ctx.queueFamily].timestampValidBits == 0)
+        return VkQueryPool(VK_NULL_HANDLE);
+    VkQueryPoolCreateInfo info = vkStruct<VkQueryPoolCreateInfo>(VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO);
+    info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    info.queryCount = count;
+    VkQueryPool pool = VK_NULL_HANDLE;
+    QT_VK_CHECK(vkCreateQueryPool(ctx.device, &info, nullptr, &pool));
+    return pool;
 }
 
 } // namespace quintess

@@ -13,28 +13,7 @@
 #include "quintess/vk_context.h"
 #include "vk_internal.h"
 
-namespace quintess {
-namespace {
-
-constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
-constexpr uint32_t kRequiredApi = VK_API_VERSION_1_3;
-
-bool envFlag(const char* name) {
-    const char* v = std::getenv(name);
-    return v && *v && std::strcmp(v, "0") != 0;
-}
-
-// QUINTESS_VALIDATION=sync: validation with synchronization validation, for programs that do
-// not set the option themselves (the CLI under test).
-bool syncValidationFromEnv() {
-    const char* v = std::getenv("QUINTESS_VALIDATION");
-    return v && std::strcmp(v, "sync") == 0;
-}
-
-std::string lower(std::string s) {
-    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
+namespace quintess::vk {
 
 VulkanDeviceInfo queryDevice(VkPhysicalDevice pd, uint32_t index) {
     VulkanDeviceInfo info;
@@ -78,6 +57,54 @@ VulkanDeviceInfo queryDevice(VkPhysicalDevice pd, uint32_t index) {
             info.memoryHostCoherentOnly = false;
     }
     return info;
+}
+
+Status createCommandPool(VulkanContext& ctx) {
+    VkCommandPoolCreateInfo pool = vkStruct<VkCommandPoolCreateInfo>(VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO);
+    pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT | VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
+    pool.queueFamilyIndex = ctx.queueFamily;
+    QT_VK_CHECK(vkCreateCommandPool(ctx.device, &pool, nullptr, &ctx.commandPool));
+    return {};
+}
+
+Status setDeviceMemoryLimit(VulkanContext& ctx, VkDeviceSize optionLimit) {
+    if (optionLimit) {
+        ctx.deviceMemoryLimit = optionLimit;
+        ctx.deviceMemoryLimitSource = "VulkanContextOptions::deviceMemoryLimit";
+    } else if (const char* env = std::getenv("QUINTESS_DEVICE_MEMORY_LIMIT"); env && *env) {
+        Result<VkDeviceSize> limit = parseByteCount(env);
+        if (!limit) return Error{"QUINTESS_DEVICE_MEMORY_LIMIT: " + limit.error().message};
+        ctx.deviceMemoryLimit = *limit;
+        ctx.deviceMemoryLimitSource = "QUINTESS_DEVICE_MEMORY_LIMIT=" + std::string(env);
+    }
+    return {};
+}
+
+} // namespace quintess::vk
+
+namespace quintess {
+namespace {
+
+using vk::queryDevice;
+
+constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+constexpr uint32_t kRequiredApi = VK_API_VERSION_1_3;
+
+bool envFlag(const char* name) {
+    const char* v = std::getenv(name);
+    return v && *v && std::strcmp(v, "0") != 0;
+}
+
+// QUINTESS_VALIDATION=sync: validation with synchronization validation, for programs that do
+// not set the option themselves (the CLI under test).
+bool syncValidationFromEnv() {
+    const char* v = std::getenv("QUINTESS_VALIDATION");
+    return v && std::strcmp(v, "sync") == 0;
+}
+
+std::string lower(std::string s) {
+    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
 }
 
 /// A queue family with graphics and compute (graphics families also do transfers) that passes
@@ -323,12 +350,7 @@ Status createDevice(VulkanContext& ctx, const VulkanContextOptions& o) {
     info.ppEnabledExtensionNames = extensions.data();
     QT_VK_CHECK(vkCreateDevice(ctx.physicalDevice, &info, nullptr, &ctx.device));
     vkGetDeviceQueue(ctx.device, ctx.queueFamily, 0, &ctx.queue);
-
-    VkCommandPoolCreateInfo pool = vkStruct<VkCommandPoolCreateInfo>(VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO);
-    pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT | VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
-    pool.queueFamilyIndex = ctx.queueFamily;
-    QT_VK_CHECK(vkCreateCommandPool(ctx.device, &pool, nullptr, &ctx.commandPool));
-    return {};
+    return vk::createCommandPool(ctx);
 }
 
 } // namespace
@@ -348,7 +370,15 @@ const char* deviceTypeName(VkPhysicalDeviceType type) {
     }
 }
 
+VulkanContext::VulkanContext() : state(std::make_unique<VulkanContextState>()) {}
+
 VulkanContext::~VulkanContext() {
+    if (!ownsDevice) {
+        // The renderer's objects: only the pool is ours, and no work of it is pending (one-shot
+        // submissions wait for their fence).
+        if (device && commandPool) vkDestroyCommandPool(device, commandPool, nullptr);
+        return;
+    }
     if (device) {
         vkDeviceWaitIdle(device);
         if (commandPool) vkDestroyCommandPool(device, commandPool, nullptr);
@@ -361,9 +391,9 @@ VulkanContext::~VulkanContext() {
 }
 
 VkDeviceSize deviceMemoryInUse(VulkanContext& ctx) {
-    std::lock_guard<std::mutex> lock(ctx.memoryMutex);
+    std::lock_guard<std::mutex> lock(ctx.state->memoryMutex);
     VkDeviceSize total = 0;
-    for (VkDeviceSize h : ctx.heapBytesInUse) total += h;
+    for (VkDeviceSize h : ctx.state->heapBytesInUse) total += h;
     return total;
 }
 
@@ -387,15 +417,8 @@ Result<VkDeviceSize> parseByteCount(const std::string& text) {
 Result<std::unique_ptr<VulkanContext>> createVulkanContext(const VulkanContextOptions& options) {
     auto ctx = std::make_unique<VulkanContext>();
     ctx->validation = options.validation || envFlag("QUINTESS_VALIDATION");
-    if (options.deviceMemoryLimit) {
-        ctx->deviceMemoryLimit = options.deviceMemoryLimit;
-        ctx->deviceMemoryLimitSource = "VulkanContextOptions::deviceMemoryLimit";
-    } else if (const char* env = std::getenv("QUINTESS_DEVICE_MEMORY_LIMIT"); env && *env) {
-        Result<VkDeviceSize> limit = parseByteCount(env);
-        if (!limit) return Error{"QUINTESS_DEVICE_MEMORY_LIMIT: " + limit.error().message};
-        ctx->deviceMemoryLimit = *limit;
-        ctx->deviceMemoryLimitSource = "QUINTESS_DEVICE_MEMORY_LIMIT=" + std::string(env);
-    }
+    ctx->state->onValidationMessage = options.onValidationMessage;
+    QT_TRY(vk::setDeviceMemoryLimit(*ctx, options.deviceMemoryLimit));
     QT_TRY(createInstance(*ctx, options));
     QT_TRY(selectDevice(*ctx, options));
     QT_TRY(createDevice(*ctx, options));

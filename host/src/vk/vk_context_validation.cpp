@@ -27,9 +27,13 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBit
         (types & (VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                   VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT)) != 0;
     if (fromLoader || !fromValidation) return VK_FALSE;
-    auto* ctx = static_cast<VulkanContext*>(user);
-    std::lock_guard<std::mutex> lock(ctx->validationMutex);
-    ctx->validationMessages.push_back({severity, id, text});
+    auto* state = static_cast<VulkanContextState*>(user);
+    const ValidationMessage message{severity, id, text};
+    {
+        std::lock_guard<std::mutex> lock(state->validationMutex);
+        state->validationMessages.push_back(message);
+    }
+    if (state->onValidationMessage) state->onValidationMessage(message);
     return VK_FALSE; // never abort the call: the test decides
 }
 
@@ -43,7 +47,7 @@ VkDebugUtilsMessengerCreateInfoEXT debugMessengerCreateInfo(VulkanContext* ctx) 
                        VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                        VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
     info.pfnUserCallback = onDebugMessage;
-    info.pUserData = ctx;
+    info.pUserData = ctx->state.get();
     return info;
 }
 
@@ -69,14 +73,14 @@ void destroyDebugMessenger(VulkanContext& ctx) {
 namespace quintess {
 
 size_t validationIssueCount(VulkanContext& ctx) {
-    std::lock_guard<std::mutex> lock(ctx.validationMutex);
-    return ctx.validationMessages.size();
+    std::lock_guard<std::mutex> lock(ctx.state->validationMutex);
+    return ctx.state->validationMessages.size();
 }
 
 std::string validationReport(VulkanContext& ctx) {
-    std::lock_guard<std::mutex> lock(ctx.validationMutex);
+    std::lock_guard<std::mutex> lock(ctx.state->validationMutex);
     std::string out;
-    for (const ValidationMessage& m : ctx.validationMessages) {
+    for (const ValidationMessage& m : ctx.state->validationMessages) {
         out += m.severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT ? "error " : "warning ";
         out += m.id + ": " + m.text + "\n";
     }
@@ -84,8 +88,8 @@ std::string validationReport(VulkanContext& ctx) {
 }
 
 void clearValidationMessages(VulkanContext& ctx) {
-    std::lock_guard<std::mutex> lock(ctx.validationMutex);
-    ctx.validationMessages.clear();
+    std::lock_guard<std::mutex> lock(ctx.state->validationMutex);
+    ctx.state->validationMessages.clear();
 }
 
 } // namespace quintess

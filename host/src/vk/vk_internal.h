@@ -1,15 +1,46 @@
 // Internal: what the files of host/src/vk share beyond the public headers.
 #pragma once
 
+#include <functional>
+#include <mutex>
 #include <string>
 #include <string_view>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "quintess/vk_check.h"
 #include "quintess/vk_context.h"
 #include "quintess/vk_tessellation.h"
 
+namespace quintess {
+
+struct VulkanContextState {
+    /// Guards validationMessages: the messenger callback runs on any thread.
+    std::mutex validationMutex;
+    std::vector<ValidationMessage> validationMessages;
+    std::function<void(const ValidationMessage&)> onValidationMessage;
+
+    /// Guards the allocation records below (allocateDeviceMemory / freeDeviceMemory).
+    std::mutex memoryMutex;
+    /// Live allocations of allocateDeviceMemory: size in bytes and memory heap index.
+    std::unordered_map<VkDeviceMemory, std::pair<VkDeviceSize, uint32_t>> memoryAllocations;
+    /// Sum of memoryAllocations per memory heap, in bytes.
+    VkDeviceSize heapBytesInUse[VK_MAX_MEMORY_HEAPS] = {};
+};
+
+} // namespace quintess
+
 namespace quintess::vk {
+
+// vk_context.cpp
+/// Properties, limits, features and memory facts of `pd`, enumerated as device `index`.
+VulkanDeviceInfo queryDevice(VkPhysicalDevice pd, uint32_t index);
+/// The context's own pool for one-shot submissions, on ctx.queueFamily.
+Status createCommandPool(VulkanContext& ctx);
+/// The simulated device-memory budget: `optionLimit` if nonzero, else env
+/// QUINTESS_DEVICE_MEMORY_LIMIT (an error if it does not parse), else none.
+Status setDeviceMemoryLimit(VulkanContext& ctx, VkDeviceSize optionLimit);
 
 // vk_context_validation.cpp
 /// Create-info whose callback records validation-layer warnings and errors into `ctx`.

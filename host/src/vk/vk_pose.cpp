@@ -8,6 +8,7 @@
 
 #include "g1/g1_local.h"
 #include "pose/pose_internal.h"
+#include "quintess/vk_commands.h"
 #include "quintess/vk_pose.h"
 #include "vk_internal.h"
 
@@ -134,16 +135,10 @@ Status createPipelines(VulkanContext& ctx, const g1::LocalPlan& local, GpuPosePl
 
 // Timestamp queries for posePatchesGpu, where the queue has them.
 Status createTimestamps(VulkanContext& ctx, GpuPosePlan& g) {
-    uint32_t familyCount = 0;
-    vkGetPhysicalDeviceQueueFamilyProperties(ctx.physicalDevice, &familyCount, nullptr);
-    std::vector<VkQueueFamilyProperties> families(familyCount);
-    vkGetPhysicalDeviceQueueFamilyProperties(ctx.physicalDevice, &familyCount, families.data());
-    if (ctx.queueFamily >= familyCount || families[ctx.queueFamily].timestampValidBits == 0) return {};
-    VkQueryPoolCreateInfo info = vkStruct<VkQueryPoolCreateInfo>(VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO);
-    info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    info.queryCount = 2;
-    QT_VK_CHECK(vkCreateQueryPool(ctx.device, &info, nullptr, &g.timestamps));
-    g.timestampPeriod = ctx.info.limits.timestampPeriod;
+    Result<VkQueryPool> pool = createTimestampQueryPool(ctx, 2);
+    if (!pool) return pool.error();
+    g.timestamps = *pool;
+    if (g.timestamps) g.timestampPeriod = ctx.info.limits.timestampPeriod;
     return {};
 }
 
