@@ -121,12 +121,8 @@ TEST_F(GpuEvaluatorTest, StorageBufferPathMatchesTexelPath) {
         std::vector<double> texel, storage, cpu(n * 21);
         run(*g, texel);
         run(storageOnly, storage);
-        const size_t texelPipelines = std::count_if(evaluator.specialized.begin(), evaluator.specialized.end(),
-                                                    [&](const GpuEvalPipeline& p) { return p.type == t.type && p.texel; });
-        const size_t storagePipelines = std::count_if(evaluator.specialized.begin(), evaluator.specialized.end(),
-                                                      [&](const GpuEvalPipeline& p) { return p.type == t.type && !p.texel; });
-        EXPECT_EQ(texelPipelines, 1u);
-        EXPECT_EQ(storagePipelines, 1u);
+        EXPECT_EQ(gpuEvaluatorPipelineCount(evaluator, t.type, true), 1u);
+        EXPECT_EQ(gpuEvaluatorPipelineCount(evaluator, t.type, false), 1u);
         evaluatePatches(t, coords.data(), n, test::wireAllOutputs(cpu));
         // Per output (3 values each): the largest |CPU| value and the largest difference of the paths.
         double scale[7] = {}, diff[7] = {};

@@ -17,6 +17,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "quintess/evaluate.h"
@@ -70,32 +71,20 @@ struct GpuEvalOutputs {
     ///@}
 };
 
-/// One compute pipeline specialized for a patch type and a set of outputs (GpuEvaluator).
-struct GpuEvalPipeline {
-    /// The patch type it evaluates (specialization constant QT_SPEC_PATCH_TYPE).
-    PatchType type = PatchType::QuinticTriangle;
-    /// The outputs it writes, bit i = output i of quintess_shared.h (QT_SPEC_OUTPUT_MASK).
-    uint32_t outputMask = 0;
-    /// True: evaluate_texel.comp (GpuEvaluator::texelLayout); false: evaluate.comp (layout).
-    bool texel = false;
-    /// The pipeline.
-    VkPipeline pipeline = VK_NULL_HANDLE;
-};
+/// The evaluator's pipelines, made on first use (internal to the library).
+struct GpuEvaluatorPipelines;
 
 /// The compute pipelines and a descriptor pool for the sets that recordEvaluatePatches allocates.
 struct GpuEvaluator {
     /// Descriptor set and pipeline layout of evaluate.comp.
     StorageLayout layout;
-    /// evaluate.comp unspecialized: the patch type and the outputs are read at run time. Not
-    /// used by recordEvaluatePatches, which binds the specialized pipelines below.
-    VkPipeline pipeline = VK_NULL_HANDLE;
     /// Descriptor set and pipeline layout of evaluate_texel.comp: bindings 0 and 1 uniform texel
     /// buffers (GpuPatchTable::controlPointTexels, controlIndexTexels), the others as in layout.
     StorageLayout texelLayout;
-    /// Pipelines specialized per patch type and output mask (CPU implementations such as
-    /// lavapipe execute every branch, so an unspecialized kernel pays for all patch types and
-    /// outputs). recordEvaluatePatches creates each on first use (lavapipe: tens of ms each).
-    std::vector<GpuEvalPipeline> specialized;
+    /// Pipelines specialized per patch type and output mask, and the attribute pipeline, each
+    /// created by the first recordEvaluatePatches that needs it (lavapipe: tens of ms each).
+    /// Shared by copies of the evaluator; destroyGpuEvaluator destroys them.
+    std::shared_ptr<GpuEvaluatorPipelines> pipelines;
     /// Pool of the descriptor sets of recordEvaluatePatches (maxBatches sets).
     VkDescriptorPool pool = VK_NULL_HANDLE;
     /// Sets allocated since the last resetGpuEvaluator.
@@ -103,8 +92,6 @@ struct GpuEvaluator {
     GpuBuffer dummy; ///< bound to disabled outputs (no nullDescriptor feature needed)
     /// Descriptor set and pipeline layout of evaluate_attributes.comp (all storage buffers).
     StorageLayout attributeLayout;
-    /// evaluate_attributes.comp, created by the first recordEvaluatePatches with attributes.
-    VkPipeline attributePipeline = VK_NULL_HANDLE;
     /// Pool of the attribute outputs' descriptor sets (maxBatches * kMaxGpuAttributeOutputs).
     VkDescriptorPool attributePool = VK_NULL_HANDLE;
 };
@@ -112,6 +99,10 @@ struct GpuEvaluator {
 /// maxBatches: how many recordEvaluatePatches calls may be outstanding between resets.
 Result<GpuEvaluator> createGpuEvaluator(VulkanContext& ctx, uint32_t maxBatches = 64);
 void destroyGpuEvaluator(VulkanContext& ctx, GpuEvaluator& evaluator);
+/// How many pipelines the evaluator has made so far for patches of `type` on one path
+/// (`texel`: through the table's texel views; else through its storage buffers): one per
+/// output mask used. For statistics and tests.
+size_t gpuEvaluatorPipelineCount(const GpuEvaluator& evaluator, PatchType type, bool texel);
 
 /// Records the evaluation of `count` coordinates into `cmd` (a compute-capable command buffer
 /// in the recording state), followed by nothing: the caller adds the barrier its consumer needs

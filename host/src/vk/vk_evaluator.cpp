@@ -14,6 +14,18 @@
 
 namespace quintess {
 
+struct GpuEvalPipeline {
+    PatchType type = PatchType::QuinticTriangle;
+    uint32_t outputMask = 0; ///< bit i = output i of quintess_shared.h (QT_SPEC_OUTPUT_MASK)
+    bool texel = false;      ///< evaluate_texel.comp (texelLayout) rather than evaluate.comp
+    VkPipeline pipeline = VK_NULL_HANDLE;
+};
+
+struct GpuEvaluatorPipelines {
+    std::vector<GpuEvalPipeline> specialized;
+    VkPipeline attribute = VK_NULL_HANDLE; ///< evaluate_attributes.comp
+};
+
 namespace {
 
 /// Checks coords[first, first + n) against the table and converts them to GpuPatchCoord.
@@ -71,13 +83,13 @@ Result<VkPipeline> createSpecializedPipeline(VulkanContext& ctx, VkPipelineLayou
 // The evaluator's pipeline for (type, outputMask, texel), created on first use.
 Result<VkPipeline> specializedPipeline(VulkanContext& ctx, GpuEvaluator& e, PatchType type, uint32_t outputMask,
                                        bool texel) {
-    for (const GpuEvalPipeline& p : e.specialized)
+    for (const GpuEvalPipeline& p : e.pipelines->specialized)
         if (p.type == type && p.outputMask == outputMask && p.texel == texel) return p.pipeline;
     Result<VkPipeline> made = createSpecializedPipeline(ctx, texel ? e.texelLayout.layout : e.layout.layout,
                                                         texel ? "evaluate_texel.comp" : "evaluate.comp",
                                                         uint32_t(type), outputMask);
     if (!made) return made.error();
-    e.specialized.push_back({type, outputMask, texel, *made});
+    e.pipelines->specialized.push_back({type, outputMask, texel, *made});
     return *made;
 }
 
@@ -107,10 +119,10 @@ Status recordAttributeOutputs(VulkanContext& ctx, GpuEvaluator& e, VkCommandBuff
     for (uint32_t i = 0; i < out.attributeCount; ++i) {
         const GpuAttributeOutput& a = out.attributes[i];
         if (!a.desc.buffer) continue;
-        if (!e.attributePipeline) {
+        if (!e.pipelines->attribute) {
             Result<VkPipeline> made = createComputePipeline(ctx, e.attributeLayout.layout, "evaluate_attributes.comp");
             if (!made) return made.error();
-            e.attributePipeline = *made;
+            e.pipelines->attribute = *made;
         }
         VkDescriptorSetAllocateInfo alloc = vkStruct<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
         alloc.descriptorPool = e.attributePool;
@@ -139,7 +151,7 @@ Status recordAttributeOutputs(VulkanContext& ctx, GpuEvaluator& e, VkCommandBuff
         const GpuPatchTable::Attribute& layout = table.attributes[a.attribute];
         const gpu::GpuAttributeParams params{count, uint32_t(table.type), layout.components, layout.offset,
                                              a.desc.offset, a.desc.stride, 0, 0};
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, e.attributePipeline);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, e.pipelines->attribute);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, e.attributeLayout.layout, 0, 1, &set, 0, nullptr);
         vkCmdPushConstants(cmd, e.attributeLayout.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
         vkCmdDispatch(cmd, (count + QT_EVAL_WORKGROUP_SIZE - 1) / QT_EVAL_WORKGROUP_SIZE, 1, 1);
@@ -167,9 +179,7 @@ Result<GpuEvaluator> createGpuEvaluator(VulkanContext& ctx, uint32_t maxBatches)
                                                        sizeof(gpu::GpuEvalParams));
     if (!layout) return fail(layout.error());
     e.layout = *layout;
-    Result<VkPipeline> pipeline = createComputePipeline(ctx, e.layout.layout, "evaluate.comp");
-    if (!pipeline) return fail(pipeline.error());
-    e.pipeline = *pipeline;
+    e.pipelines = std::make_shared<GpuEvaluatorPipelines>();
     Result<StorageLayout> texelLayout = createTexelLayout(ctx);
     if (!texelLayout) return fail(texelLayout.error());
     e.texelLayout = *texelLayout;
@@ -201,16 +211,24 @@ Result<GpuEvaluator> createGpuEvaluator(VulkanContext& ctx, uint32_t maxBatches)
 }
 
 void destroyGpuEvaluator(VulkanContext& ctx, GpuEvaluator& e) {
-    if (e.pipeline) vkDestroyPipeline(ctx.device, e.pipeline, nullptr);
-    for (const GpuEvalPipeline& p : e.specialized) vkDestroyPipeline(ctx.device, p.pipeline, nullptr);
+    if (e.pipelines) {
+        for (const GpuEvalPipeline& p : e.pipelines->specialized) vkDestroyPipeline(ctx.device, p.pipeline, nullptr);
+        if (e.pipelines->attribute) vkDestroyPipeline(ctx.device, e.pipelines->attribute, nullptr);
+        *e.pipelines = {};
+    }
     if (e.pool) vkDestroyDescriptorPool(ctx.device, e.pool, nullptr);
-    if (e.attributePipeline) vkDestroyPipeline(ctx.device, e.attributePipeline, nullptr);
     if (e.attributePool) vkDestroyDescriptorPool(ctx.device, e.attributePool, nullptr);
     destroyStorageLayout(ctx, e.attributeLayout);
     destroyStorageLayout(ctx, e.layout);
     destroyStorageLayout(ctx, e.texelLayout);
     destroyBuffer(ctx, e.dummy);
     e = GpuEvaluator{};
+}
+
+size_t gpuEvaluatorPipelineCount(const GpuEvaluator& e, PatchType type, bool texel) {
+    if (!e.pipelines) return 0;
+    return size_t(std::count_if(e.pipelines->specialized.begin(), e.pipelines->specialized.end(),
+                                [&](const GpuEvalPipeline& p) { return p.type == type && p.texel == texel; }));
 }
 
 Status resetGpuEvaluator(VulkanContext& ctx, GpuEvaluator& e) {
@@ -223,6 +241,7 @@ Status resetGpuEvaluator(VulkanContext& ctx, GpuEvaluator& e) {
 Status recordEvaluatePatches(VulkanContext& ctx, GpuEvaluator& e, VkCommandBuffer cmd,
                              const GpuPatchTable& table, VkBuffer coords, uint32_t count,
                              const GpuEvalOutputs& out) {
+    if (!e.pipelines) return Error{"recordEvaluatePatches: the evaluator was not made by createGpuEvaluator (or was destroyed)"};
     const GpuBufferDescriptor* descs[QT_OUTPUT_COUNT] = {};
     descs[QT_OUTPUT_POSITION] = &out.position;
     descs[QT_OUTPUT_DU] = &out.du;
