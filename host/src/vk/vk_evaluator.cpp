@@ -136,18 +136,7 @@ Status recordAttributeOutputs(VulkanContext& ctx, GpuEvaluator& e, VkCommandBuff
         QT_VK_CHECK(r);
         const VkBuffer buffers[QT_ATTRIBUTE_BINDING_COUNT] = {table.controlPoints.buffer, table.controlIndices.buffer,
                                                               coords, table.attributeValues.buffer, a.desc.buffer};
-        VkDescriptorBufferInfo infos[QT_ATTRIBUTE_BINDING_COUNT];
-        VkWriteDescriptorSet writes[QT_ATTRIBUTE_BINDING_COUNT];
-        for (uint32_t b = 0; b < QT_ATTRIBUTE_BINDING_COUNT; ++b) {
-            infos[b] = {buffers[b], 0, VK_WHOLE_SIZE};
-            writes[b] = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
-            writes[b].dstSet = set;
-            writes[b].dstBinding = b;
-            writes[b].descriptorCount = 1;
-            writes[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-            writes[b].pBufferInfo = &infos[b];
-        }
-        vkUpdateDescriptorSets(ctx.device, QT_ATTRIBUTE_BINDING_COUNT, writes, 0, nullptr);
+        vk::writeStorageBuffers(ctx.device, set, buffers, QT_ATTRIBUTE_BINDING_COUNT);
         const GpuPatchTable::Attribute& layout = table.attributes[a.attribute];
         const gpu::GpuAttributeParams params{count, uint32_t(table.type), layout.components, layout.offset,
                                              a.desc.offset, a.desc.stride, 0, 0};

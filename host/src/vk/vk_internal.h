@@ -57,6 +57,10 @@ Status checkStorageBufferRange(const VulkanContext& ctx, VkDeviceSize bytes, std
 /// "uploading <what>: <message>": an upload's error, naming the buffer.
 Error uploadError(std::string_view what, const Error& error);
 
+// vk_pipelines.cpp
+/// Writes buffers[i], whole, as the storage buffer of binding i of `set`, for i < count.
+void writeStorageBuffers(VkDevice device, VkDescriptorSet set, const VkBuffer* buffers, uint32_t count);
+
 // vk_targets.cpp
 /// A 2D image (one mip level, one layer, optimal tiling) in device-local memory, and a view of
 /// `aspect`. The allocation error names `what`. On failure the caller destroys what was made.

@@ -3,6 +3,7 @@
 #include "quintess/vk_pipelines.h"
 #include "quintess/vk_check.h"
 #include "quintess/vk_shaders.h"
+#include "vk_internal.h"
 
 namespace quintess {
 
@@ -50,19 +51,23 @@ Result<StorageSet> createStorageSet(VulkanContext& ctx, const StorageLayout& lay
     const VkResult r = vkAllocateDescriptorSets(ctx.device, &alloc, &s.set);
     if (r != VK_SUCCESS) destroyStorageSet(ctx, s);
     QT_VK_CHECK(r);
-    std::vector<VkDescriptorBufferInfo> infos(buffers.size());
-    std::vector<VkWriteDescriptorSet> writes(buffers.size());
-    for (size_t i = 0; i < buffers.size(); ++i) {
+    vk::writeStorageBuffers(ctx.device, s.set, buffers.data(), uint32_t(buffers.size()));
+    return s;
+}
+
+void vk::writeStorageBuffers(VkDevice device, VkDescriptorSet set, const VkBuffer* buffers, uint32_t count) {
+    std::vector<VkDescriptorBufferInfo> infos(count);
+    std::vector<VkWriteDescriptorSet> writes(count);
+    for (uint32_t i = 0; i < count; ++i) {
         infos[i] = {buffers[i], 0, VK_WHOLE_SIZE};
         writes[i] = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
-        writes[i].dstSet = s.set;
-        writes[i].dstBinding = uint32_t(i);
+        writes[i].dstSet = set;
+        writes[i].dstBinding = i;
         writes[i].descriptorCount = 1;
         writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
         writes[i].pBufferInfo = &infos[i];
     }
-    vkUpdateDescriptorSets(ctx.device, uint32_t(writes.size()), writes.data(), 0, nullptr);
-    return s;
+    vkUpdateDescriptorSets(device, count, writes.data(), 0, nullptr);
 }
 
 void destroyStorageSet(VulkanContext& ctx, StorageSet& s) {
