@@ -34,6 +34,7 @@ set(QUINTESS_GLSL_INCLUDES
   quintess_eval.glsl
   quintess_compute_main.glsl
   quintess_tess.glsl
+  quintess_edges.glsl
   quintess_tese_main.glsl
   quintess_capture_geom.glsl
   render_shared.glsl

@@ -61,6 +61,16 @@ using vec4 = glm::vec4;
 #define QT_BINDING_COUNT_COMPUTE (QT_BINDING_OUTPUT0 + QT_OUTPUT_COUNT)
 #define QT_BINDING_PRIMITIVES 3       // GpuTessPrimitives (tessellation, geometry-stage capture)
 #define QT_INDEX_TEXEL_PADDING 8
+// The edge table (shared edges, quintess_edges.glsl) follows the control indices and their
+// padding in the same buffer, at the first multiple of 4 from patchCount * pointsPerPatch +
+// QT_INDEX_TEXEL_PADDING: 4 entries per patch, one per local edge (triangles use 3), each
+// neighbour patch << QT_EDGE_PATCH_SHIFT | QT_EDGE_CREASE (C0 join) | the neighbour's local edge,
+// or QT_EDGE_NONE. The buffer's last two indices are QT_EDGE_TABLE_MAGIC and the table's first
+// index, so that a stage finds it from the buffer's length alone.
+#define QT_EDGE_NONE 0xffffffffu
+#define QT_EDGE_CREASE 4u
+#define QT_EDGE_PATCH_SHIFT 3
+#define QT_EDGE_TABLE_MAGIC 0x45444745u
 
 // Degenerate-normal test on the GPU: cross(du, dv) counts as vanishing when
 // |du x dv|^2 <= QT_DEGENERATE_NORMAL_EPS * (|du|^2 + |dv|^2)^2. The CPU uses 1e-28, below

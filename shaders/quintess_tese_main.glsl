@@ -6,6 +6,7 @@
 #include "quintess_eval.glsl"
 layout(push_constant) uniform QtTessPush { GpuTessParams qtParams; };
 #include "quintess_tess.glsl"
+#include "quintess_edges.glsl"
 
 layout(std430, set = 0, binding = QT_BINDING_CAPTURE) buffer QtCapture {
     uint qtCaptureCount;
@@ -26,9 +27,15 @@ layout(location = 3) flat out uint qtCapturePatch;
 void main() {
     vec2 uv = QT_TESE_UV;
     uint patchIndex = qtControlPatch;
+    // Edge and corner vertices: bit-identical from every patch that has them (quintess_edges.glsl).
+    QtSharedPoint sharedPoint = qtSharedPoint(qtParams.patchType, patchIndex, gl_TessCoord);
     vec4 cp[QT_MAX_POINTS_PER_PATCH];
     qtFetchPatch(qtParams.patchType, patchIndex, cp);
     QtSample s = qtEvaluate(qtParams.patchType, cp, uv.x, uv.y);
+    if (sharedPoint.kind != QT_POINT_INTERIOR) {
+        s.position = sharedPoint.position;
+        s.normal = sharedPoint.normal;
+    }
     if (qtParams.captureCapacity > 0u) {
         uint slot = atomicAdd(qtCaptureCount, 1u);
         if (slot < qtParams.captureCapacity) {

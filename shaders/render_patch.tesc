@@ -27,19 +27,19 @@ void main() {
         float e0 = qtEdgeLevel6(Q(0, 0), Q(1, 0), Q(2, 0), Q(3, 0), Q(4, 0), Q(5, 0)); // v = 0
         float e1 = qtEdgeLevel6(Q(5, 0), Q(4, 1), Q(3, 2), Q(2, 3), Q(1, 4), Q(0, 5)); // u + v = 1
         float e2 = qtEdgeLevel6(Q(0, 5), Q(0, 4), Q(0, 3), Q(0, 2), Q(0, 1), Q(0, 0)); // u = 0
-        gl_TessLevelOuter[0] = e2;
-        gl_TessLevelOuter[1] = e0;
-        gl_TessLevelOuter[2] = e1;
+        gl_TessLevelOuter[0] = qtOddLevel(e2);
+        gl_TessLevelOuter[1] = qtOddLevel(e0);
+        gl_TessLevelOuter[2] = qtOddLevel(e1);
         gl_TessLevelInner[0] = max(e0, max(e1, e2));
     } else if (qtParams.patchType == QT_PATCH_BB_SURFACE) {
         float u0 = qtEdgeLevel4(P(1), P(5), P(9), P(13));
         float v0 = qtEdgeLevel4(P(4), P(5), P(6), P(7));
         float u1 = qtEdgeLevel4(P(2), P(6), P(10), P(14));
         float v1 = qtEdgeLevel4(P(8), P(9), P(10), P(11));
-        gl_TessLevelOuter[0] = u0;
-        gl_TessLevelOuter[1] = v0;
-        gl_TessLevelOuter[2] = u1;
-        gl_TessLevelOuter[3] = v1;
+        gl_TessLevelOuter[0] = qtOddLevel(u0);
+        gl_TessLevelOuter[1] = qtOddLevel(v0);
+        gl_TessLevelOuter[2] = qtOddLevel(u1);
+        gl_TessLevelOuter[3] = qtOddLevel(v1);
         gl_TessLevelInner[0] = max(v0, v1);
         gl_TessLevelInner[1] = max(u0, u1);
     } else {

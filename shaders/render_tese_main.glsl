@@ -11,6 +11,7 @@
 #include "quintess_eval.glsl"
 #include "render_push.glsl"
 #include "quintess_tess.glsl"
+#include "quintess_edges.glsl"
 
 layout(location = 0) out vec3 qtWorldPosition;
 layout(location = 1) out vec3 qtWorldNormal;
@@ -21,9 +22,15 @@ layout(location = 4) patch in uint qtControlPatch;
 void main() {
     vec2 uv = QT_TESE_UV;
     uint patchIndex = qtControlPatch; // not gl_PrimitiveID: see render_patch.vert
+    // Edge and corner vertices: bit-identical from every patch that has them (quintess_edges.glsl).
+    QtSharedPoint sharedPoint = qtSharedPoint(qtParams.patchType, patchIndex, gl_TessCoord);
     vec4 cp[QT_MAX_POINTS_PER_PATCH];
     qtFetchPatch(qtParams.patchType, patchIndex, cp);
     QtSample s = qtEvaluate(qtParams.patchType, cp, uv.x, uv.y);
+    if (sharedPoint.kind != QT_POINT_INTERIOR) {
+        s.position = sharedPoint.position;
+        s.normal = sharedPoint.normal;
+    }
     qtWorldPosition = s.position;
     qtWorldNormal = s.normal;
     qtPatchUV = uv;

@@ -10,6 +10,7 @@ set(AREA_SOURCES
   vk_shaders.cpp
   vk_pipelines.cpp
   vk_patch_table.cpp
+  vk_edge_table.cpp
   vk_evaluator.cpp
   vk_tessellation.cpp
   vk_tessellation_mesh.cpp

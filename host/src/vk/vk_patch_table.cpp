@@ -72,8 +72,11 @@ Result<GpuPatchTable> uploadPatchTable(VulkanContext& ctx, const PatchTable& tab
     g.patchCount = table.patchCount();
     // Zero-sized buffers are invalid: keep at least one element.
     const VkDeviceSize pointBytes = std::max<size_t>(1, table.controlPoints.size()) * sizeof(glm::vec4);
-    // Indices padded for the texel view (quintess_shared.h), whole texels of four.
-    const size_t indexCount = (table.controlIndices.size() + QT_INDEX_TEXEL_PADDING + 3) / 4 * 4;
+    // Indices padded for the texel view (quintess_shared.h), whole texels of four, then the edge
+    // table and its trailer (magic, first index), also whole texels.
+    const std::vector<uint32_t> edgeTable = vk::patchEdgeTable(table);
+    const size_t edgeBase = (table.controlIndices.size() + QT_INDEX_TEXEL_PADDING + 3) / 4 * 4;
+    const size_t indexCount = edgeBase + edgeTable.size() + 4;
     const VkDeviceSize indexBytes = indexCount * sizeof(uint32_t);
     // The compute evaluator reads through texel views where the device allows them.
     const uint64_t maxTexels = ctx.info.limits.maxTexelBufferElements;
@@ -104,6 +107,9 @@ Result<GpuPatchTable> uploadPatchTable(VulkanContext& ctx, const PatchTable& tab
     if (s) {
         std::vector<uint32_t> indices(indexCount, 0u);
         std::copy(table.controlIndices.begin(), table.controlIndices.end(), indices.begin());
+        std::copy(edgeTable.begin(), edgeTable.end(), indices.begin() + ptrdiff_t(edgeBase));
+        indices[indexCount - 2] = QT_EDGE_TABLE_MAGIC;
+        indices[indexCount - 1] = uint32_t(edgeBase);
         s = uploadBuffer(ctx, g.controlIndices, indices.data(), indexBytes);
         if (!s) s = vk::uploadError(indicesWhat, s.error());
     }

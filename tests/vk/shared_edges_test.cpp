@@ -1,0 +1,232 @@
+// Bit-exact shared edges (quintess_edges.glsl): every vertex the tessellation evaluation stage
+// produces on a patch edge or corner has the same position and normal, bit for bit, from every
+// patch that has it, at uniform and adaptive levels, for quintic, Gregory and BB patches.
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <set>
+
+#include "quintess/g1_quintic.h"
+#include "quintess/mesh.h"
+#include "quintess/vk_tessellation.h"
+#include "vk_test_util.h"
+
+namespace quintess::test {
+namespace {
+
+glm::mat4 orthoScale(float s) {
+    glm::mat4 m(1.0f);
+    m[0][0] = s;
+    m[1][1] = s;
+    m[2][2] = 0.05f;
+    m[3] = glm::vec4(0.0f, 0.0f, 0.5f, 1.0f);
+    return m;
+}
+
+// A closed BB torus grid: every edge and corner is shared (4 patches around each corner).
+PatchTable bbTorus(uint32_t R, uint32_t C) {
+    PatchTable t;
+    t.type = PatchType::BBSurface;
+    for (uint32_t r = 0; r < R; ++r)
+        for (uint32_t c = 0; c < C; ++c) {
+            const double a = 2 * M_PI * r / R, b = 2 * M_PI * c / C;
+            const glm::dvec3 p((2 + std::cos(a)) * std::cos(b), (2 + std::cos(a)) * std::sin(b), std::sin(a));
+            const double w = 1.0 + 0.3 * ((r + c) % 2);
+            t.controlPoints.push_back({w * p / 3.2, w});
+        }
+    for (uint32_t r = 0; r < R; ++r)
+        for (uint32_t c = 0; c < C; ++c)
+            for (uint32_t i = 0; i < 4; ++i)
+                for (uint32_t j = 0; j < 4; ++j) t.controlIndices.push_back(((r + i) % R) * C + (c + j) % C);
+    return t;
+}
+
+Result<PatchTable> meshPatches(const char* name, G1Options options) {
+    Result<TriangleMesh> mesh = readMesh(std::string(QUINTESS_TEST_DATA_DIR) + "/meshes/" + name);
+    if (!mesh) return mesh.error();
+    return buildG1Patches(*mesh, options);
+}
+
+bool sameBits(const glm::vec4& a, const glm::vec4& b) { return std::memcmp(&a, &b, 3 * sizeof(float)) == 0; }
+
+// Where a captured vertex lies (the tessellator's exact boundary coordinates; a triangle's third
+// coordinate may be 1 - u - v rounded).
+struct Where {
+    int kind = 0; // 0 interior, 1 edge, 2 corner
+    int index = 0;
+    float along = 0;
+};
+
+Where classify(PatchType type, const glm::vec3& c) {
+    if (type == PatchType::BBSurface) {
+        const bool u0 = c.x <= 0, u1 = c.x >= 1, v0 = c.y <= 0, v1 = c.y >= 1;
+        if ((u0 || u1) && (v0 || v1)) return {2, v0 ? (u0 ? 0 : 1) : (u0 ? 3 : 2), 0};
+        if (v0) return {1, 0, c.x};
+        if (u1) return {1, 1, c.y};
+        if (v1) return {1, 2, 1 - c.x};
+        if (u0) return {1, 3, 1 - c.y};
+        return {};
+    }
+    const bool u0 = c.x <= 0, v0 = c.y <= 0, w0 = c.z <= 0 || c.x + c.y >= 1;
+    if (u0 && v0) return {2, 0, 0};
+    if (v0 && w0) return {2, 1, 0};
+    if (w0 && u0) return {2, 2, 0};
+    if (v0) return {1, 0, c.x};
+    if (w0) return {1, 1, c.y};
+    if (u0) return {1, 2, 1 - c.y};
+    return {};
+}
+
+uint32_t cornerKey(const PatchTable& t, uint32_t patch, int c) {
+    static constexpr uint32_t kTriangle[3] = {0, 5, 20};
+    static constexpr uint32_t kQuad[4] = {5, 6, 10, 9};
+    return t.controlIndices[size_t(patch) * pointsPerPatch(t.type) + (isTrianglePatch(t.type) ? kTriangle[c] : kQuad[c])];
+}
+
+struct SharedFigures {
+    size_t edges = 0, edgePoints = 0, edgeDiffers = 0, countMismatches = 0;
+    size_t corners = 0, cornerPoints = 0, cornerDiffers = 0;
+    size_t differs() const { return edgeDiffers + cornerDiffers + countMismatches; }
+};
+
+// Matches the two sides of every edge by (edge, step index from its lower corner) and every
+// patch corner of a vertex, and counts the vertices whose position or normal bits differ.
+// Across crease edges (and at vertices on one) only positions must agree.
+SharedFigures compareSides(const PatchTable& t, const std::vector<gpu::GpuTessVertex>& vs) {
+    const int corners = isTrianglePatch(t.type) ? 3 : 4;
+    std::set<uint64_t> creaseEdges;
+    std::set<uint32_t> creaseCorners;
+    for (size_t h = 0; h < t.edges.size(); ++h)
+        if (t.edges[h].flags & kEdgeCrease) {
+            const uint32_t p = uint32_t(h / 3), e = uint32_t(h % 3);
+            const uint32_t a = cornerKey(t, p, int(e)), b = cornerKey(t, p, int(e + 1) % 3);
+            creaseEdges.insert((uint64_t(std::min(a, b)) << 32) | std::max(a, b));
+            creaseCorners.insert(a);
+            creaseCorners.insert(b);
+        }
+    // edge key -> patch -> along (from the lower corner key) -> vertex
+    std::map<uint64_t, std::map<uint32_t, std::map<float, gpu::GpuTessVertex>>> edges;
+    std::map<uint32_t, std::vector<gpu::GpuTessVertex>> cornerPoints;
+    for (const gpu::GpuTessVertex& r : vs) {
+        const Where w = classify(t.type, glm::vec3(r.tessCoord));
+        if (w.kind == 2) cornerPoints[cornerKey(t, r.patchIndex, w.index)].push_back(r);
+        if (w.kind != 1) continue;
+        const uint32_t a = cornerKey(t, r.patchIndex, w.index), b = cornerKey(t, r.patchIndex, (w.index + 1) % corners);
+        const uint64_t key = (uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+        edges[key][r.patchIndex].emplace(a < b ? w.along : 1.0f - w.along, r);
+    }
+    SharedFigures f;
+    for (const auto& [key, sides] : edges) {
+        if (sides.size() != 2) continue; // a boundary edge
+        ++f.edges;
+        const auto& A = sides.begin()->second;
+        const auto& B = std::next(sides.begin())->second;
+        if (A.size() != B.size()) {
+            ++f.countMismatches;
+            continue;
+        }
+        const bool crease = creaseEdges.count(key) != 0;
+        for (auto a = A.begin(), b = B.begin(); a != A.end(); ++a, ++b) {
+            ++f.edgePoints;
+            const bool same = sameBits(a->second.position, b->second.position) &&
+                              (crease || sameBits(a->second.normal, b->second.normal));
+            if (!same) ++f.edgeDiffers;
+        }
+    }
+    for (const auto& [key, list] : cornerPoints) {
+        ++f.corners;
+        const bool crease = creaseCorners.count(key) != 0;
+        for (const gpu::GpuTessVertex& r : list) {
+            ++f.cornerPoints;
+            if (!sameBits(r.position, list[0].position) || (!crease && !sameBits(r.normal, list[0].normal)))
+                ++f.cornerDiffers;
+        }
+    }
+    return f;
+}
+
+class SharedEdgesTest : public VulkanTest {
+protected:
+    void SetUp() override {
+        VulkanTest::SetUp();
+        ASSERT_NE(ctx, nullptr);
+        Result<OffscreenTarget> t = createOffscreenTarget(*ctx, 64, 64);
+        ASSERT_TRUE(t.ok()) << t.error().message;
+        target = *t;
+    }
+    void TearDown() override {
+        if (ctx) destroyOffscreenTarget(*ctx, target);
+        VulkanTest::TearDown();
+    }
+
+    // Captures `table` at uniform levels 1, 2, 5, 16 and adaptive 8 px (512 px viewport) and
+    // expects 0 differing vertices at each.
+    void expectBitExact(const PatchTable& table, const char* what, float scale) {
+        TessellationPipelineOptions o;
+        o.type = table.type;
+        o.polygonMode = VK_POLYGON_MODE_LINE;
+        Result<GpuTessellator> tess = createGpuTessellator(*ctx, o);
+        ASSERT_TRUE(tess.ok()) << tess.error().message;
+        Result<GpuPatchTable> g = uploadPatchTable(*ctx, table);
+        ASSERT_TRUE(g.ok()) << g.error().message;
+        const float levels[5] = {1, 2, 5, 16, 0};
+        for (float level : levels) {
+            TessellationParams p;
+            p.viewProjection = orthoScale(scale);
+            p.viewport = {512, 512};
+            p.uniformLevel = level;
+            p.adaptivePixels = level > 0 ? 0.0f : 8.0f;
+            Result<std::vector<gpu::GpuTessVertex>> vs = tessellateAndCapture(*ctx, *tess, *g, target, p);
+            ASSERT_TRUE(vs.ok()) << vs.error().message;
+            const SharedFigures f = compareSides(table, *vs);
+            std::printf("[ figures  ] %s, %s %g: %zu shared edges, %zu edge vertices (%zu differ, %zu edges "
+                        "with unequal counts); %zu corners, %zu corner vertices (%zu differ)\n",
+                        what, level > 0 ? "uniform" : "adaptive px", level > 0 ? level : 8.0, f.edges, f.edgePoints,
+                        f.edgeDiffers, f.countMismatches, f.corners, f.cornerPoints, f.cornerDiffers);
+            EXPECT_GT(level == 1 ? f.cornerPoints : f.edgePoints, 0u); // level 1: corners only
+            EXPECT_EQ(f.differs(), 0u) << what << " level " << level;
+        }
+        destroyGpuPatchTable(*ctx, *g);
+        destroyGpuTessellator(*ctx, *tess);
+    }
+
+    OffscreenTarget target;
+};
+
+TEST_F(SharedEdgesTest, QuinticSphere966EdgesAreBitIdentical) {
+    Result<PatchTable> t = meshPatches("cgal_sphere966.obj", {});
+    ASSERT_TRUE(t.ok()) << t.error().message;
+    ASSERT_GE(t->patchCount(), 1000u);
+    expectBitExact(*t, "sphere966 quintic", 0.8f);
+}
+
+TEST_F(SharedEdgesTest, GregorySphere966EdgesAreBitIdentical) {
+    G1Options local;
+    local.construction = G1Construction::Local;
+    Result<PatchTable> t = meshPatches("cgal_sphere966.obj", local);
+    ASSERT_TRUE(t.ok()) << t.error().message;
+    ASSERT_EQ(t->type, PatchType::GregoryTriangle);
+    expectBitExact(*t, "sphere966 Gregory", 0.8f);
+}
+
+// Creases (CGAL's joint at 40 degrees): positions agree across them, normals only where smooth.
+TEST_F(SharedEdgesTest, QuinticJointWithCreasesEdgesAreBitIdentical) {
+    G1Options creased;
+    creased.creaseAngleDegrees = 40.0;
+    Result<PatchTable> t = meshPatches("cgal_joint.off", creased);
+    ASSERT_TRUE(t.ok()) << t.error().message;
+    size_t creases = 0;
+    for (const PatchEdge& e : t->edges) creases += (e.flags & kEdgeCrease) ? 1 : 0;
+    EXPECT_GT(creases, 0u);
+    const double diag = boundingBox(*t).diagonal();
+    expectBitExact(*t, "joint quintic, creases", float(1.6 / diag));
+}
+
+TEST_F(SharedEdgesTest, BBSurfaceGridEdgesAreBitIdentical) {
+    expectBitExact(bbTorus(16, 24), "BB torus 16x24", 0.9f);
+    expectBitExact(randomBBSurfaceTable(9, 9, 7), "BB open grid 6x6", 0.2f);
+}
+
+} // namespace
+} // namespace quintess::test
