@@ -23,7 +23,9 @@ TEST_F(ZoomedEdge, SharedEdgeShowsNoBackgroundWhenTheCameraIsClose) {
     const glm::dvec3 onEdge = evaluatePatch(table, {0, 0.5, 0.0}, 0).position;
     const glm::dvec3 dir = glm::normalize(onEdge - centre);
     const double r = glm::length(onEdge - centre);
-    const ZoomCase cases[] = {{2.0f, 0.0f}, {16.0f, 0.0f}, {0.0f, 8.0f}};
+    // Uniform levels only: this close, adaptive levels are the maximum on every patch (a level 63
+    // draw of all 1,848 patches, minutes on lavapipe); the capture test covers adaptive levels.
+    const ZoomCase cases[] = {{2.0f, 0.0f}, {5.0f, 0.0f}, {16.0f, 0.0f}};
     for (const ZoomCase& c : cases) {
         RenderOptions o = test::smallOptions();
         o.cullBackFaces = true;
