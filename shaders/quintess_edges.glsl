@@ -1,9 +1,9 @@
 // quintess — shared edges and corners in the tessellation evaluation stages: a vertex on a patch
 // edge or corner gets the same position and normal, bit for bit, from every patch that has it.
 // Include in a tessellation evaluation stage after quintess_buffers.glsl, quintess_eval.glsl and
-// quintess_tess.glsl. qtSharedPoint's position and normal replace the patch's own at edges and
-// corners; the patch's own evaluation at gl_TessCoord (derivatives, parameters) stays as it is:
-// it differs from the shared point by rounding only.
+// quintess_tess.glsl; evaluate the patch at qtSharedPoint's uv (for its derivatives) and, at
+// edges and corners, take its position and normal instead of the patch's own, which differ from
+// them by rounding only.
 //
 // Why: the tessellator's coordinates along a shared edge are not bit-symmetric (1 - j/n in float
 // is not i/n), and the two patches evaluate the edge from their own control points in opposite
@@ -31,6 +31,8 @@
 
 struct QtSharedPoint {
     uint kind;     // QT_POINT_*
+    vec2 uv;       // where this patch is evaluated: edges at step i / n exactly, not the
+                   // tessellator's coordinate (lavapipe's is fixed point, ~1e-5 off)
     vec3 position; // edges and corners: the shared position
     vec3 normal;   // edges and corners: the shared normal
 };
@@ -145,9 +147,10 @@ float qtEdgeOuterLevel(uint patchType, uint e) {
     return gl_TessLevelOuter[patchType == QT_PATCH_BB_SURFACE ? (e + 1u) % 4u : (e + 1u) % 3u];
 }
 
-QtSharedPoint qtSharedPoint(uint patchType, uint patchIndex, vec3 tessCoord) {
+QtSharedPoint qtSharedPoint(uint patchType, uint patchIndex, vec2 uv, vec3 tessCoord) {
     QtSharedPoint r;
     r.kind = QT_POINT_INTERIOR;
+    r.uv = uv;
     r.position = r.normal = vec3(0.0);
     float along;
     uvec2 where = qtClassify(patchType, tessCoord, along);
@@ -174,6 +177,7 @@ QtSharedPoint qtSharedPoint(uint patchType, uint patchIndex, vec3 tessCoord) {
         bool reversed = qtEdgeReversed(patchType, patchIndex, e);
         uint k = reversed ? n - i : i; // steps from the lower end
         r.kind = QT_POINT_EDGE;
+        r.uv = qtEdgeUV(patchType, e, float(i) / float(n));
         r.position = qtEdgeCurve(patchType, patchIndex, e, reversed, float(k) / float(n));
         uint entry = qtEdgeEntry(base, patchIndex, e);
         owner = patchIndex;
@@ -190,6 +194,7 @@ QtSharedPoint qtSharedPoint(uint patchType, uint patchIndex, vec3 tessCoord) {
         uint quadCorners[4] = uint[4](5u, 6u, 10u, 9u);
         vec4 h = qtControlPoints[qtGlobalPoint(patchType, patchIndex, patchType == QT_PATCH_BB_SURFACE ? quadCorners[c] : corners[c])];
         r.kind = QT_POINT_CORNER;
+        r.uv = qtCornerUV(patchType, c);
         r.position = h.xyz / h.w;
         uvec2 o = qtCornerOwner(patchType, base, patchIndex, c);
         owner = o.x;

@@ -60,9 +60,11 @@ float qtEdgeLevel6(vec4 a, vec4 b, vec4 c, vec4 d, vec4 e, vec4 f) {
     return clamp(len / qtParams.adaptivePixels, 1.0, QT_TESS_MAX_LEVEL);
 }
 
-// The outer level of a surface edge, rounded up to the odd integer that fractional_odd_spacing
-// uses anyway: the edge keeps its segment count, but its segments become equal, so that the
-// evaluation stage can recover each vertex's step index (quintess_edges.glsl).
+// A surface patch's level, rounded up to the odd integer that fractional_odd_spacing uses
+// anyway: an edge keeps its segment count, but its segments become equal, so that the
+// evaluation stage can recover each vertex's step index (quintess_edges.glsl). Inner levels
+// too: with fractional inner and integer outer levels lavapipe's tessellator left open edges
+// (docs/CONCEPTS.md).
 float qtOddLevel(float level) {
     float l = clamp(level, 1.0, QT_TESS_MAX_LEVEL - 1.0);
     return 2.0 * ceil((l - 1.0) * 0.5) + 1.0;

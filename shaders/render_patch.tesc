@@ -30,7 +30,7 @@ void main() {
         gl_TessLevelOuter[0] = qtOddLevel(e2);
         gl_TessLevelOuter[1] = qtOddLevel(e0);
         gl_TessLevelOuter[2] = qtOddLevel(e1);
-        gl_TessLevelInner[0] = max(e0, max(e1, e2));
+        gl_TessLevelInner[0] = qtOddLevel(max(e0, max(e1, e2)));
     } else if (qtParams.patchType == QT_PATCH_BB_SURFACE) {
         float u0 = qtEdgeLevel4(P(1), P(5), P(9), P(13));
         float v0 = qtEdgeLevel4(P(4), P(5), P(6), P(7));
@@ -40,8 +40,8 @@ void main() {
         gl_TessLevelOuter[1] = qtOddLevel(v0);
         gl_TessLevelOuter[2] = qtOddLevel(u1);
         gl_TessLevelOuter[3] = qtOddLevel(v1);
-        gl_TessLevelInner[0] = max(v0, v1);
-        gl_TessLevelInner[1] = max(u0, u1);
+        gl_TessLevelInner[0] = qtOddLevel(max(v0, v1));
+        gl_TessLevelInner[1] = qtOddLevel(max(u0, u1));
     } else {
         gl_TessLevelOuter[0] = 1.0;
         gl_TessLevelOuter[1] = qtEdgeLevel4(P(0), P(1), P(2), P(3));

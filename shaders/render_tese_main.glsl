@@ -23,7 +23,8 @@ void main() {
     vec2 uv = QT_TESE_UV;
     uint patchIndex = qtControlPatch; // not gl_PrimitiveID: see render_patch.vert
     // Edge and corner vertices: bit-identical from every patch that has them (quintess_edges.glsl).
-    QtSharedPoint sharedPoint = qtSharedPoint(qtParams.patchType, patchIndex, gl_TessCoord);
+    QtSharedPoint sharedPoint = qtSharedPoint(qtParams.patchType, patchIndex, uv, gl_TessCoord);
+    uv = sharedPoint.uv;
     vec4 cp[QT_MAX_POINTS_PER_PATCH];
     qtFetchPatch(qtParams.patchType, patchIndex, cp);
     QtSample s = qtEvaluate(qtParams.patchType, cp, uv.x, uv.y);

@@ -37,7 +37,7 @@ void main() {
         gl_TessLevelOuter[0] = qtOddLevel(e2);
         gl_TessLevelOuter[1] = qtOddLevel(e0);
         gl_TessLevelOuter[2] = qtOddLevel(e1);
-        gl_TessLevelInner[0] = max(e0, max(e1, e2));
+        gl_TessLevelInner[0] = qtOddLevel(max(e0, max(e1, e2)));
     } else if (qtParams.patchType == QT_PATCH_BB_SURFACE) {
         // A BB patch's boundary curve v = 0 is row 1 of its 4x4 points (BB(0) = (0,1,0,0)),
         // v = 1 is row 2, u = 0 column 1, u = 1 column 2: exactly the points the neighbour's
@@ -50,8 +50,8 @@ void main() {
         gl_TessLevelOuter[1] = qtOddLevel(v0);
         gl_TessLevelOuter[2] = qtOddLevel(u1);
         gl_TessLevelOuter[3] = qtOddLevel(v1);
-        gl_TessLevelInner[0] = max(v0, v1);
-        gl_TessLevelInner[1] = max(u0, u1);
+        gl_TessLevelInner[0] = qtOddLevel(max(v0, v1));
+        gl_TessLevelInner[1] = qtOddLevel(max(u0, u1));
     } else {
         gl_TessLevelOuter[0] = 1.0;
         gl_TessLevelOuter[1] = qtEdgeLevel4(P(0), P(1), P(2), P(3));

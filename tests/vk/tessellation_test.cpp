@@ -25,6 +25,20 @@ Result<PatchTable> localToroidalTet() {
     return buildG1Patches(*mesh, local);
 }
 
+/// Interior vertices are evaluated at the tessellator's coordinate; edge and corner vertices at
+/// step i / n exactly (quintess_edges.glsl), within 2^-14 of it (lavapipe's tessellator is fixed
+/// point). Triangle domain.
+void expectParametersAtTessCoord(const gpu::GpuTessVertex& r) {
+    const glm::vec3 c(r.tessCoord);
+    if (c.x <= 0.0f || c.y <= 0.0f || c.z <= 0.0f || c.x + c.y >= 1.0f) {
+        EXPECT_NEAR(r.u, c.x, 1.0 / 16384);
+        EXPECT_NEAR(r.v, c.y, 1.0 / 16384);
+    } else {
+        EXPECT_EQ(r.u, c.x);
+        EXPECT_EQ(r.v, c.y);
+    }
+}
+
 struct TessFigures {
     size_t vertices = 0;
     double position = 0, normalAngle = 0;
@@ -105,10 +119,7 @@ TEST_F(TessellationTest, QuinticTrianglesUniformMatchCpu) {
     EXPECT_EQ(f.vertices, 6u * 75u);
     EXPECT_LE(f.position, 1e-5);
     EXPECT_LE(f.normalAngle, 1e-4);
-    for (const auto& r : vs) {
-        EXPECT_EQ(r.u, r.tessCoord.x);
-        EXPECT_EQ(r.v, r.tessCoord.y);
-    }
+    for (const auto& r : vs) expectParametersAtTessCoord(r);
 }
 
 // Gregory triangles on the triangle pipeline: random nets (each corner's twist copies far apart)
@@ -126,10 +137,7 @@ TEST_F(TessellationTest, GregoryTrianglesUniformAndAdaptiveMatchCpu) {
     EXPECT_EQ(f.vertices, 6u * 75u); // as for quintics: 75 vertices per level-9 triangle
     EXPECT_LE(f.position, 1e-5);
     EXPECT_LE(f.normalAngle, 1e-4);
-    for (const auto& r : vs) {
-        EXPECT_EQ(r.u, r.tessCoord.x);
-        EXPECT_EQ(r.v, r.tessCoord.y);
-    }
+    for (const auto& r : vs) expectParametersAtTessCoord(r);
     p.viewProjection = orthoScale(0.25f);
     p.adaptivePixels = 2.0f;
     const TessFigures a = compareWithCpu(*tet, run(*tet, p), "Gregory, local toroidal tet, adaptive 2 px");

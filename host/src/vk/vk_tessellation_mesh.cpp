@@ -1,10 +1,10 @@
 // The primitives of tessellateToMesh joined into an indexed mesh by topology (vk_tessellation.h):
 // one vertex per patch corner, one per (patch edge, position along it), one per patch-interior
-// tessellation coordinate. The two patches of an edge evaluate it from their own sides, so their
-// float positions may differ by a few ulps; welding by distance then leaves cracks where two
-// vertices fall just outside the tolerance. Sharing by topology cannot: both sides tessellate an
-// edge with the same level (it depends only on the edge's boundary control points), so they
-// produce the same number of vertices along it, and the k-th of one side is the k-th of the other.
+// tessellation coordinate. No weld by distance: both sides tessellate an edge with the same level
+// (it depends only on the edge's boundary control points), so they produce the same number of
+// vertices along it, and the k-th of one side is the k-th of the other; the evaluation stage
+// computes those two bit-identically (quintess_edges.glsl), so taking the canonical side's loses
+// nothing.
 #include <algorithm>
 #include <array>
 #include <cstring>
