@@ -138,6 +138,8 @@ struct GpuTessVertex {
     vec4 position;  // xyz, w = 1
     vec4 normal;    // unit geometric normal xyz, w = 0
     vec4 tessCoord; // gl_TessCoord xyz as the hardware gave it, w unused
+    vec4 du, dv;        // first partial derivatives xyz (dv = 0 for curves), w = 0
+    vec4 duu, duv, dvv; // second partial derivatives xyz (duv, dvv = 0 for curves), w = 0
     uint patchIndex;// gl_PrimitiveID
     float u;        // our patch parameters (patch_table.h convention)
     float v;
@@ -265,7 +267,8 @@ static_assert(sizeof(GpuEvalParams) == 80 && offsetof(GpuEvalParams, outputOffse
 static_assert(sizeof(GpuAttributeParams) == 32);
 static_assert(sizeof(GpuTessParams) == 96 && offsetof(GpuTessParams, viewport) == 64 &&
               offsetof(GpuTessParams, uniformLevel) == 80);
-static_assert(sizeof(GpuTessVertex) == 64 && offsetof(GpuTessVertex, patchIndex) == 48);
+static_assert(sizeof(GpuTessVertex) == 144 && offsetof(GpuTessVertex, du) == 48 &&
+              offsetof(GpuTessVertex, dvv) == 112 && offsetof(GpuTessVertex, patchIndex) == 128);
 static_assert(sizeof(vec4) == 16);
 static_assert(QT_POINTS_QUINTIC_TRIANGLE == 21 && QT_POINTS_BB_SURFACE == 16 && QT_POINTS_BB_CURVE == 4 &&
               QT_POINTS_GREGORY_TRIANGLE == 24);

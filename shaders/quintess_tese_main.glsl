@@ -1,6 +1,7 @@
 // quintess — body of the three tessellation evaluation stages (tess_*.tese define the domain
 // and QT_TESE_UV, then include this). Evaluates position and the true geometric normal from
-// analytic derivatives, optionally records them in the capture buffer, and projects.
+// analytic derivatives, optionally records them (and the derivatives) in the capture buffer,
+// and projects.
 #include "quintess_shared.h"
 #include "quintess_buffers.glsl"
 #include "quintess_eval.glsl"
@@ -40,6 +41,11 @@ void main() {
             r.u = uv.x;
             r.v = uv.y;
             r.pad0 = 0u;
+            r.du = vec4(s.du, 0.0);
+            r.dv = vec4(s.dv, 0.0);
+            r.duu = vec4(s.duu, 0.0);
+            r.duv = vec4(s.duv, 0.0);
+            r.dvv = vec4(s.dvv, 0.0);
             qtCaptured[slot] = r;
         }
     }

@@ -1,5 +1,6 @@
 // Tessellation pipelines against the CPU evaluator: every vertex the TES produced is compared
-// with evaluatePatch at the same (patch, u, v); edge-level order; watertight shared edges.
+// with evaluatePatch at the same (patch, u, v) (position, normal, first and second derivatives);
+// edge-level order; watertight shared edges.
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -28,7 +29,18 @@ Result<PatchTable> localToroidalTet() {
 struct TessFigures {
     size_t vertices = 0;
     double position = 0, normalAngle = 0;
+    // Largest derivative error, of each point against the CPU, over the same patch's largest
+    // CPU derivative of that order (first: du, dv; second: duu, duv, dvv) at the captured points.
+    double firstDerivative = 0, secondDerivative = 0;
 };
+
+double largestLength(std::initializer_list<glm::dvec3> vs) {
+    double m = 0;
+    for (const glm::dvec3& v : vs) m = std::max(m, glm::length(v));
+    return m;
+}
+
+glm::dvec3 xyz(const gpu::vec4& v) { return glm::dvec3(v.x, v.y, v.z); }
 
 /// World [-1,1]^2-ish -> clip: x, y scaled by `s`, z mapped into [0, 1].
 glm::mat4 orthoScale(float s, glm::vec2 shift = glm::vec2(0.0f)) {
@@ -77,16 +89,32 @@ protected:
         TessFigures f;
         f.vertices = vs.size();
         const double diag = boundingBox(table).diagonal();
-        for (const gpu::GpuTessVertex& r : vs) {
+        std::vector<PatchSample> cpu(vs.size());
+        std::vector<double> first(table.patchCount(), 0.0), second(table.patchCount(), 0.0);
+        for (size_t i = 0; i < vs.size(); ++i) {
+            const gpu::GpuTessVertex& r = vs[i];
             EXPECT_LT(r.patchIndex, table.patchCount());
             if (r.patchIndex >= table.patchCount()) continue;
-            const PatchSample s = evaluatePatch(table, {r.patchIndex, double(r.u), double(r.v)}, 1);
+            cpu[i] = evaluatePatch(table, {r.patchIndex, double(r.u), double(r.v)}, 2);
+            const PatchSample& s = cpu[i];
+            first[r.patchIndex] = std::max(first[r.patchIndex], largestLength({s.du, s.dv}));
+            second[r.patchIndex] = std::max(second[r.patchIndex], largestLength({s.duu, s.duv, s.dvv}));
+        }
+        for (size_t i = 0; i < vs.size(); ++i) {
+            const gpu::GpuTessVertex& r = vs[i];
+            if (r.patchIndex >= table.patchCount()) continue;
+            const PatchSample& s = cpu[i];
             f.position = std::max(f.position, glm::length(s.position - glm::dvec3(glm::vec3(r.position))) / diag);
             if (table.type != PatchType::BBCurve)
                 f.normalAngle = std::max(f.normalAngle, test::angleBetween(s.normal, glm::dvec3(glm::vec3(r.normal))));
+            const double e1 = largestLength({s.du - xyz(r.du), s.dv - xyz(r.dv)});
+            const double e2 = largestLength({s.duu - xyz(r.duu), s.duv - xyz(r.duv), s.dvv - xyz(r.dvv)});
+            f.firstDerivative = std::max(f.firstDerivative, e1 / std::max(first[r.patchIndex], 1e-300));
+            f.secondDerivative = std::max(f.secondDerivative, e2 / std::max(second[r.patchIndex], 1e-300));
         }
         std::printf("[ figures  ] %s: %zu TES vertices, max position error %.3g of bbox diag, max normal "
-                    "angle %.3g rad\n", what, f.vertices, f.position, f.normalAngle);
+                    "angle %.3g rad, derivative errors per patch: first %.3g, second %.3g\n",
+                    what, f.vertices, f.position, f.normalAngle, f.firstDerivative, f.secondDerivative);
         return f;
     }
 
@@ -105,6 +133,8 @@ TEST_F(TessellationTest, QuinticTrianglesUniformMatchCpu) {
     EXPECT_EQ(f.vertices, 6u * 75u);
     EXPECT_LE(f.position, 1e-5);
     EXPECT_LE(f.normalAngle, 1e-4);
+    EXPECT_LE(f.firstDerivative, 1e-6);  // measured 1.44e-7 (lavapipe)
+    EXPECT_LE(f.secondDerivative, 1e-6); // measured 1.48e-7
     for (const auto& r : vs) {
         EXPECT_EQ(r.u, r.tessCoord.x);
         EXPECT_EQ(r.v, r.tessCoord.y);
@@ -126,6 +156,8 @@ TEST_F(TessellationTest, GregoryTrianglesUniformAndAdaptiveMatchCpu) {
     EXPECT_EQ(f.vertices, 6u * 75u); // as for quintics: 75 vertices per level-9 triangle
     EXPECT_LE(f.position, 1e-5);
     EXPECT_LE(f.normalAngle, 1e-4);
+    EXPECT_LE(f.firstDerivative, 1e-6);  // measured 1.88e-7 (lavapipe)
+    EXPECT_LE(f.secondDerivative, 1e-6); // measured 1.54e-7
     for (const auto& r : vs) {
         EXPECT_EQ(r.u, r.tessCoord.x);
         EXPECT_EQ(r.v, r.tessCoord.y);
@@ -136,6 +168,8 @@ TEST_F(TessellationTest, GregoryTrianglesUniformAndAdaptiveMatchCpu) {
     EXPECT_GT(a.vertices, tet->patchCount() * 3u);
     EXPECT_LE(a.position, 1e-5);
     EXPECT_LE(a.normalAngle, 1e-4);
+    EXPECT_LE(a.firstDerivative, 2e-6);  // measured 3.24e-7
+    EXPECT_LE(a.secondDerivative, 2e-6); // measured 4.57e-7
 }
 
 TEST_F(TessellationTest, RationalBBSurfaceUniformAndAdaptiveMatchCpu) {
@@ -148,11 +182,16 @@ TEST_F(TessellationTest, RationalBBSurfaceUniformAndAdaptiveMatchCpu) {
     EXPECT_EQ(u.vertices, t.patchCount() * 64u); // 8 x 8 grid per quad
     EXPECT_LE(u.position, 1e-5);
     EXPECT_LE(u.normalAngle, 1e-4);
+    // The rational quotient in float: larger than for the polynomial triangles.
+    EXPECT_LE(u.firstDerivative, 1e-5);  // measured 1.63e-6 (lavapipe)
+    EXPECT_LE(u.secondDerivative, 1e-5); // measured 1.68e-6
     p.adaptivePixels = 2.0f;
     const TessFigures a = compareWithCpu(t, run(t, p), "BB surface, adaptive 2 px");
     EXPECT_GT(a.vertices, 0u);
     EXPECT_LE(a.position, 1e-5);
     EXPECT_LE(a.normalAngle, 1e-4);
+    EXPECT_LE(a.firstDerivative, 1e-5);  // measured 2.0e-6
+    EXPECT_LE(a.secondDerivative, 1e-5); // measured 2.57e-6
 }
 
 TEST_F(TessellationTest, RationalBBCurveIsolinesMatchCpu) {
@@ -164,6 +203,8 @@ TEST_F(TessellationTest, RationalBBCurveIsolinesMatchCpu) {
     const TessFigures f = compareWithCpu(t, run(t, p), "BB curve isolines, level 9");
     EXPECT_EQ(f.vertices, t.patchCount() * 10u);
     EXPECT_LE(f.position, 1e-5);
+    EXPECT_LE(f.firstDerivative, 1e-5);  // measured 1.6e-6 (lavapipe)
+    EXPECT_LE(f.secondDerivative, 1.5e-5); // measured 3.53e-6
 }
 
 /// Expected vertex count on an edge of level `level` with fractional_odd_spacing:
