@@ -30,7 +30,7 @@ protected:
         ASSERT_TRUE(image.ok()) << image.error().message;
         std::printf("%s: %u patches, %.3f s setup + %.3f s draw on %s\n", name.c_str(), stats.patches,
                     stats.setupSeconds, stats.drawSeconds, stats.device.c_str());
-        test::expectMatchesGolden(*ctx, name, *image);
+        test::expectMatchesGolden(*ctx, name, *image, o.shading);
     }
 };
 

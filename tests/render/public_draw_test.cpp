@@ -184,7 +184,7 @@ TEST_F(PublicDraw, GoldenLargeMeshAtLevels1_7_16AndAdaptive8) {
                                     {"adaptive8", 0.0f, 8.0f}};
     for (const DrawSetting& d : settings) {
         const Image image = publicDraw(table, normalsOptions(256, d), d);
-        test::expectMatchesGolden(*ctx, std::string("public_draw_sphere966_") + d.name, image);
+        test::expectMatchesGolden(*ctx, std::string("public_draw_sphere966_") + d.name, image, RenderShading::Normals);
     }
 }
 

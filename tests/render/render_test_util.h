@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -74,9 +75,35 @@ inline RenderOptions smallOptions() {
     return o;
 }
 
-/// Compares `image` with its golden (or writes it with QUINTESS_UPDATE_GOLDENS=1, and fails). A channel
-/// may differ by 16 on at most 0.2% of the pixels (driver updates move a few edge pixels).
-inline void expectMatchesGolden(const VulkanContext& ctx, const std::string& name, const Image& image) {
+/// How far a render may drift from its golden: a pixel is bad when a channel differs by more
+/// than `threshold` (of 255), and at most `badPixelsPerMillion` of the pixels may be bad.
+struct GoldenTolerance {
+    int threshold;
+    size_t badPixelsPerMillion;
+};
+
+/// Per shading mode. lavapipe reproduces every golden bit for bit (docs/TESTING.md), so the
+/// tolerance only absorbs rounding (2 of 255) and a few pixels that flip when a driver update
+/// moves a silhouette by a fraction of a pixel: more in the modes of thin lines and steep colour
+/// maps (stripes, curvature, the G1 heat map) than in the smooth ones.
+inline GoldenTolerance goldenTolerance(RenderShading shading) {
+    switch (shading) {
+    case RenderShading::Lit:
+    case RenderShading::Normals:
+    case RenderShading::PatchId: return {2, 100};
+    case RenderShading::Zebra:
+    case RenderShading::Isophotes:
+    case RenderShading::MeanCurvature:
+    case RenderShading::GaussianCurvature:
+    case RenderShading::G1Error: return {2, 300};
+    }
+    return {2, 100};
+}
+
+/// Compares `image`, rendered in `shading`, with its golden at goldenTolerance(shading) (or
+/// writes it with QUINTESS_UPDATE_GOLDENS=1, and fails).
+inline void expectMatchesGolden(const VulkanContext& ctx, const std::string& name, const Image& image,
+                                RenderShading shading) {
     namespace fs = std::filesystem;
     const fs::path dir = fs::path(QUINTESS_GOLDEN_DIR) / deviceKey(ctx);
     const fs::path golden = dir / (name + ".png");
@@ -94,10 +121,15 @@ inline void expectMatchesGolden(const VulkanContext& ctx, const std::string& nam
     ASSERT_TRUE(expected.ok()) << "no golden image for device '" << ctx.info.name << "': "
                                << expected.error().message
                                << " (QUINTESS_UPDATE_GOLDENS=1 writes it; see render_test_util.h)";
+    const GoldenTolerance tolerance = goldenTolerance(shading);
     ImageDiffOptions opt;
-    opt.threshold = 16;
-    opt.maxBadPixels = size_t(image.width) * image.height / 500;
+    opt.threshold = tolerance.threshold;
+    opt.maxBadPixels = size_t(image.width) * image.height * tolerance.badPixelsPerMillion / 1000000;
     const ImageDiffResult r = diffImages(*expected, image, opt);
+    const ImageDiffResult any = diffImages(*expected, image, {0, 0});
+    std::printf("[ figures  ] golden %s (%s): max channel difference %d, %zu pixels differ, %zu over %d "
+                "(%zu allowed)\n", name.c_str(), renderShadingName(shading), r.maxDifference, any.badPixels,
+                r.badPixels, opt.threshold, opt.maxBadPixels);
     if (!r.same) {
         const fs::path out = fs::temp_directory_path() / ("quintess_render_" + name);
         (void)writePng(image, out.string() + "_actual.png");
