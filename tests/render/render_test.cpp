@@ -110,6 +110,9 @@ TEST_F(Render, AdaptiveLevelsFollowThePixelSize) {
     EXPECT_GT(fine, coarse * 2) << "coarse " << coarse << " fine " << fine;
 }
 
+// Each mode by its values: the normals mode's colours decode to unit vectors, and every pair of
+// modes differs on a good part of the surface (at least a sixth of the covered pixels; the least
+// different pair measured 0.48).
 TEST_F(Render, ShadingModesDiffer) {
     const PatchTable table = test::g1Table(test::loadMesh("loop_toroidal_tet.obj"));
     std::vector<Image> images;
@@ -120,10 +123,30 @@ TEST_F(Render, ShadingModesDiffer) {
         ASSERT_TRUE(im.ok()) << renderShadingName(RenderShading(m)) << ": " << im.error().message;
         images.push_back(*im);
     }
+    // The background is white (smallOptions), which no unit normal encodes to.
+    const Image& normals = images[size_t(RenderShading::Normals)];
+    size_t covered = 0;
+    double worstLength = 0.0;
+    for (size_t i = 0; i < normals.rgba.size(); i += 4) {
+        const uint8_t* c = &normals.rgba[i];
+        if (c[0] == 255 && c[1] == 255 && c[2] == 255) continue;
+        ++covered;
+        const glm::dvec3 n = glm::dvec3(c[0], c[1], c[2]) / 127.5 - 1.0;
+        worstLength = std::max(worstLength, std::abs(glm::length(n) - 1.0));
+    }
+    size_t leastPair = covered;
     for (size_t a = 0; a < images.size(); ++a)
-        for (size_t b = a + 1; b < images.size(); ++b)
-            EXPECT_GT(diffImages(images[a], images[b], {8, 0}).badPixels, 200u)
-                << renderShadingName(RenderShading(a)) << " vs " << renderShadingName(RenderShading(b));
+        for (size_t b = a + 1; b < images.size(); ++b) {
+            const size_t bad = diffImages(images[a], images[b], {8, 0}).badPixels;
+            leastPair = std::min(leastPair, bad);
+            EXPECT_GT(bad, covered / 6) << renderShadingName(RenderShading(a)) << " vs "
+                                         << renderShadingName(RenderShading(b));
+        }
+    std::printf("[ figures  ] %zu pixels covered; normals: worst | |n| - 1 | %.4f; least pair of modes "
+                "differs on %zu pixels (%.3f of the covered)\n", covered, worstLength, leastPair,
+                double(leastPair) / double(covered));
+    EXPECT_GT(covered, normals.rgba.size() / 4 / 10);
+    EXPECT_LE(worstLength, 0.02); // measured 0.0065 (8-bit quantisation)
 }
 
 TEST_F(Render, BadOptionsAreErrors) {
