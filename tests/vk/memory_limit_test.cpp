@@ -369,12 +369,14 @@ TEST_F(SmallDeviceTest, CaptureBufferOverMaxStorageBufferRangeIsAClearError) {
     p.viewport = {64, 64};
     p.uniformLevel = 9; // 75 vertices per patch, 450 in all
     // Room for 200 captured vertices per binding: the first draw overflows, the second would
-    // need 450 * 64 + 16 bytes.
-    ctx->info.limits.maxStorageBufferRange = 16 + 200 * sizeof(gpu::GpuTessVertex);
+    // need 450 records and the 16-byte header.
+    const size_t record = sizeof(gpu::GpuTessVertex);
+    ctx->info.limits.maxStorageBufferRange = uint32_t(16 + 200 * record);
     Result<std::vector<gpu::GpuTessVertex>> v = tessellateAndCapture(*ctx, *tess, *g, *target, p);
     ASSERT_FALSE(v.ok());
-    EXPECT_CONTAINS(v.error().message, "tessellateAndCapture: vertex capture buffer (450 vertices): 28816 bytes");
-    EXPECT_CONTAINS(v.error().message, "exceed maxStorageBufferRange (12816 bytes");
+    EXPECT_CONTAINS(v.error().message, "tessellateAndCapture: vertex capture buffer (450 vertices): " +
+                                           std::to_string(16 + 450 * record) + " bytes");
+    EXPECT_CONTAINS(v.error().message, "exceed maxStorageBufferRange (" + std::to_string(16 + 200 * record) + " bytes");
     ctx->info = real;
     v = tessellateAndCapture(*ctx, *tess, *g, *target, p);
     ASSERT_TRUE(v.ok()) << v.error().message;
