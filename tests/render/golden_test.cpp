@@ -109,6 +109,26 @@ TEST_F(Golden, BBTorusIsophotes) {
     render("bb_torus_isophotes", s->table, o);
 }
 
+// The attribute modes on the octahedron of the attribute tests (a UV seam at its equator,
+// vertex colours): the uv checker, the colours, and a texture of four coloured quadrants with
+// a grid (through uv, lit). The checker's many edges get a looser bound (goldenTolerance).
+TEST_F(Golden, OctahedronUvColorTexture) {
+    Result<TriangleMesh> mesh = readMesh(std::string(QUINTESS_TEST_DATA_DIR) + "/attributes/octahedron_uv.obj");
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+    const PatchTable table = test::g1Table(*mesh);
+    Result<Image> texture = readPng(std::string(QUINTESS_TEST_DATA_DIR) + "/attributes/texture_quadrants.png");
+    ASSERT_TRUE(texture.ok()) << texture.error().message;
+    const std::pair<RenderShading, const char*> modes[] = {
+        {RenderShading::Uv, "uv"}, {RenderShading::Color, "color"}, {RenderShading::Texture, "texture"}};
+    for (const auto& [shading, name] : modes) {
+        RenderOptions o = test::smallOptions();
+        o.shading = shading;
+        o.texture = &*texture;
+        o.msaa = 4;
+        render(std::string("octahedron_uv_") + name, table, o);
+    }
+}
+
 // Isolines: a BB helix curve.
 TEST_F(Golden, BBCurveHelix) {
     std::vector<glm::dvec3> points;

@@ -96,6 +96,10 @@ inline GoldenTolerance goldenTolerance(RenderShading shading) {
     case RenderShading::MeanCurvature:
     case RenderShading::GaussianCurvature:
     case RenderShading::G1Error: return {2, 300};
+    // Not measured yet against their drift: the former bound, and 0.5% for the checker's many edges.
+    case RenderShading::Uv: return {16, 5000};
+    case RenderShading::Color:
+    case RenderShading::Texture: return {16, 2000};
     }
     return {2, 100};
 }

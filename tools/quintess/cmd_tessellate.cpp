@@ -1,18 +1,26 @@
-// quintess tessellate PATCHES (--level N | --adaptive PIXELS [--camera ...]) -o OUT.obj|OUT.ply
+// quintess tessellate PATCHES (--level N | --adaptive PIXELS [--camera ...]) [--device vulkan|cpu]
+//   [--displace HEIGHT.png --displace-scale S [--displace-mid M]] -o OUT.obj|OUT.ply
 //
+// --device cpu: the CPU reference path (cpu_tessellate.h), the only one that displaces so far.
 // Tessellates the patches on the GPU (vk_tessellation.h: the same pipelines a renderer draws
 // with, plus a geometry stage that captures the triangles) and writes the mesh with positions
-// and normals. The patches share their corner and edge vertices by topology (tessellateToMesh),
-// so a closed patch table gives a closed mesh at every level. BB curves are written as line
+// and normals, and the patch table's texture coordinates ("uv": OBJ `vt`, PLY `s t`) and
+// colours ("color": OBJ `v x y z r g b`, PLY `red green blue alpha`). The patches share their
+// corner and edge vertices by topology (tessellateToMesh), so a closed patch table gives a
+// closed mesh at every level; attributes split a vertex only at their seams. BB curves are written as line
 // segments (OBJ `l`, PLY `edge`).
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 #include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "commands.h"
+#include "cpu_tessellate.h"
+#include "quintess/image.h"
 #include "quintess/vk_tessellation.h"
 #include "../../host/src/io/file_io.h"
 
@@ -25,49 +33,118 @@ struct TessellateArgs {
     std::vector<double> camera; // eye x y z, target x y z
     double fov = 45.0;
     std::vector<uint32_t> viewport = {1024, 1024};
+    std::string device = "vulkan", displace;
+    double displaceScale = 0.0, displaceMid = 0.5;
 };
 
-std::string toObj(const TessellatedMesh& m, const std::string& what) {
+// The attributes a file can carry: texture coordinates ("uv", 2 components) and colours
+// ("color", RGBA) when the patch table has them.
+struct WrittenAttributes {
+    const TessellatedAttribute* uv = nullptr;
+    const TessellatedAttribute* color = nullptr;
+};
+
+WrittenAttributes writtenAttributes(const std::vector<TessellatedAttribute>& all) {
+    WrittenAttributes w;
+    for (const TessellatedAttribute& a : all) {
+        if (a.name == "uv" && a.components == 2 && !w.uv) w.uv = &a;
+        if (a.name == "color" && a.components >= 3 && !w.color) w.color = &a;
+    }
+    return w;
+}
+
+// Per-vertex output (PLY vertices, OBJ `v` with colours): a mesh vertex is written once per
+// distinct combination of the given attributes' entries at it, so it is split only at their seams.
+struct SplitVertices {
+    std::vector<uint32_t> source;                    // per written vertex: its mesh vertex
+    std::vector<std::array<uint32_t, 2>> entries;    // per written vertex: entry of each attribute
+    std::vector<uint32_t> indices;                   // per mesh index: its written vertex
+};
+
+SplitVertices splitVertices(const TessellatedMesh& m, const std::array<const TessellatedAttribute*, 2>& by) {
+    SplitVertices s;
+    if (!by[0] && !by[1]) { // nothing to split by: the mesh's own vertices
+        s.source.resize(m.positions.size());
+        for (uint32_t v = 0; v < s.source.size(); ++v) s.source[v] = v;
+        s.entries.assign(s.source.size(), {0u, 0u});
+        s.indices = m.indices;
+        return s;
+    }
+    std::map<std::array<uint32_t, 3>, uint32_t> seen; // (mesh vertex, entries) -> written vertex
+    for (size_t i = 0; i < m.indices.size(); ++i) {
+        const std::array<uint32_t, 2> e = {by[0] ? by[0]->indices[i] : 0u, by[1] ? by[1]->indices[i] : 0u};
+        auto [it, inserted] = seen.try_emplace({m.indices[i], e[0], e[1]}, uint32_t(s.source.size()));
+        if (inserted) {
+            s.source.push_back(m.indices[i]);
+            s.entries.push_back(e);
+        }
+        s.indices.push_back(it->second);
+    }
+    return s;
+}
+
+std::string toObj(const TessellatedMesh& m, const WrittenAttributes& w, const std::string& what) {
     std::ostringstream out;
     out.precision(9);
     out << "# quintess tessellate: " << what << "\n";
-    for (const glm::dvec3& p : m.positions) out << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+    // Colours are per `v` (r g b after x y z); texture coordinates have their own indices.
+    const SplitVertices s = splitVertices(m, {w.color, nullptr});
+    for (size_t i = 0; i < s.source.size(); ++i) {
+        const glm::dvec3& p = m.positions[s.source[i]];
+        out << "v " << p.x << ' ' << p.y << ' ' << p.z;
+        if (w.color)
+            for (int k = 0; k < 3; ++k) out << ' ' << w.color->values[size_t(s.entries[i][0]) * w.color->components + k];
+        out << '\n';
+    }
+    if (w.uv)
+        for (size_t i = 0; i + 2 <= w.uv->values.size(); i += 2) out << "vt " << w.uv->values[i] << ' ' << w.uv->values[i + 1] << '\n';
     if (!m.lines)
         for (const glm::dvec3& n : m.normals) out << "vn " << n.x << ' ' << n.y << ' ' << n.z << '\n';
     const size_t k = m.lines ? 2 : 3;
     for (size_t i = 0; i + k <= m.indices.size(); i += k) {
         out << (m.lines ? 'l' : 'f');
         for (size_t j = 0; j < k; ++j) {
-            const uint32_t v = m.indices[i + j] + 1;
-            out << ' ' << v;
-            if (!m.lines) out << "//" << v;
+            out << ' ' << s.indices[i + j] + 1;
+            if (w.uv) out << '/' << w.uv->indices[i + j] + 1;
+            if (!m.lines) out << (w.uv ? "/" : "//") << m.indices[i + j] + 1;
         }
         out << '\n';
     }
     return out.str();
 }
 
-std::string toPly(const TessellatedMesh& m, const std::string& what) {
+std::string toPly(const TessellatedMesh& m, const WrittenAttributes& w, const std::string& what) {
     std::ostringstream out;
     out.precision(9);
     const size_t k = m.lines ? 2 : 3;
+    const SplitVertices s = splitVertices(m, {w.uv, w.color});
     out << "ply\nformat ascii 1.0\ncomment quintess tessellate: " << what << "\nelement vertex "
-        << m.positions.size() << "\nproperty float x\nproperty float y\nproperty float z\n";
+        << s.source.size() << "\nproperty float x\nproperty float y\nproperty float z\n";
     if (!m.lines) out << "property float nx\nproperty float ny\nproperty float nz\n";
+    if (w.uv) out << "property float s\nproperty float t\n";
+    if (w.color) out << "property float red\nproperty float green\nproperty float blue\nproperty float alpha\n";
     if (m.lines)
         out << "element edge " << m.indices.size() / 2 << "\nproperty int vertex1\nproperty int vertex2\n";
     else
         out << "element face " << m.indices.size() / 3 << "\nproperty list uchar int vertex_indices\n";
     out << "end_header\n";
-    for (size_t i = 0; i < m.positions.size(); ++i) {
-        const glm::dvec3& p = m.positions[i];
+    for (size_t i = 0; i < s.source.size(); ++i) {
+        const glm::dvec3& p = m.positions[s.source[i]];
         out << p.x << ' ' << p.y << ' ' << p.z;
-        if (!m.lines) out << ' ' << m.normals[i].x << ' ' << m.normals[i].y << ' ' << m.normals[i].z;
+        if (!m.lines) {
+            const glm::dvec3& n = m.normals[s.source[i]];
+            out << ' ' << n.x << ' ' << n.y << ' ' << n.z;
+        }
+        if (w.uv) out << ' ' << w.uv->values[2 * size_t(s.entries[i][0])] << ' ' << w.uv->values[2 * size_t(s.entries[i][0]) + 1];
+        if (w.color) {
+            const size_t at = size_t(s.entries[i][1]) * w.color->components;
+            for (uint32_t c = 0; c < 4; ++c) out << ' ' << (c < w.color->components ? w.color->values[at + c] : 1.0);
+        }
         out << '\n';
     }
     for (size_t i = 0; i + k <= m.indices.size(); i += k) {
         if (!m.lines) out << "3";
-        for (size_t j = 0; j < k; ++j) out << (j || !m.lines ? " " : "") << m.indices[i + j];
+        for (size_t j = 0; j < k; ++j) out << (j || !m.lines ? " " : "") << s.indices[i + j];
         out << '\n';
     }
     return out.str();
@@ -98,6 +175,36 @@ bool endsWith(const std::string& s, const std::string& suffix) {
     return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// Writes the mesh as OBJ or PLY with its attributes; `what` is the comment and summary line.
+int writeMesh(const TessellateArgs& a, const PatchTable& table, const TessellatedMesh& mesh, std::ostringstream& what) {
+    const std::vector<TessellatedAttribute> attributes = tessellatedAttributes(mesh, table);
+    const WrittenAttributes w = writtenAttributes(attributes);
+    if (w.uv) what << ", " << w.uv->values.size() / 2 << " texture coordinates";
+    const bool obj = endsWith(a.output, ".obj");
+    Status written = io::writeFileAtomically(a.output, obj ? toObj(mesh, w, what.str()) : toPly(mesh, w, what.str()));
+    if (!written) return fail("tessellate", written.error().message);
+    std::printf("wrote %s: %s\n", a.output.c_str(), what.str().c_str());
+    return std::fflush(stdout) == 0 ? 0 : fail("tessellate", "cannot write to standard output");
+}
+
+// --device cpu: the reference path (cpu_tessellate.h), optionally displaced.
+int runCpu(const TessellateArgs& a, const PatchTable& table) {
+    Result<Image> height = Image{};
+    Displacement d;
+    if (!a.displace.empty()) {
+        height = readPng(a.displace);
+        if (!height) return fail("tessellate", "--displace: " + height.error().message);
+        d = {&*height, a.displaceScale, a.displaceMid};
+    }
+    Result<TessellatedMesh> mesh = tessellateOnCpu(table, uint32_t(a.level), a.displace.empty() ? nullptr : &d);
+    if (!mesh) return fail("tessellate", mesh.error().message);
+    std::ostringstream what;
+    what << table.patchCount() << " patches, level " << a.level << ", " << mesh->positions.size() << " vertices, "
+         << mesh->indices.size() / (mesh->lines ? 2 : 3) << (mesh->lines ? " segments" : " triangles") << ", device 'cpu'";
+    if (!a.displace.empty()) what << ", displaced by " << a.displace << " (scale " << a.displaceScale << ", mid " << a.displaceMid << ")";
+    return writeMesh(a, table, *mesh, what);
+}
+
 int runTessellate(const TessellateArgs& a) {
     const bool obj = endsWith(a.output, ".obj"), ply = endsWith(a.output, ".ply");
     if (!obj && !ply) return fail("tessellate", "output '" + a.output + "' must end in .obj or .ply");
@@ -107,8 +214,18 @@ int runTessellate(const TessellateArgs& a) {
         return fail("tessellate", "--camera takes 6 numbers: eye x y z, target x y z");
     if (a.viewport.size() != 2 || a.viewport[0] == 0 || a.viewport[1] == 0)
         return fail("tessellate", "--viewport takes 2 positive numbers: width height");
+    if (a.device != "vulkan" && a.device != "cpu")
+        return fail("tessellate", "--device '" + a.device + "': expected vulkan or cpu");
+    const bool cpu = a.device == "cpu";
+    if (cpu && (a.adaptive > 0 || a.level != std::floor(a.level)))
+        return fail("tessellate", "--device cpu takes a uniform integer --level (no --adaptive)");
+    if (!a.displace.empty() && !cpu)
+        return fail("tessellate", "--displace is computed on the CPU reference path only so far: give --device cpu");
+    if (!a.displace.empty() && !std::isfinite(a.displaceScale + a.displaceMid))
+        return fail("tessellate", "--displace-scale and --displace-mid must be finite");
     Result<PatchTable> table = readPatchFile(a.patches);
     if (!table) return fail("tessellate", table.error().message);
+    if (cpu) return runCpu(a, *table);
     if (a.level > 0) {
         const double need = hostBytesForLevel(*table, a.level), have = availableHostBytes();
         if (have > 0 && need > have) {
@@ -156,10 +273,7 @@ int runTessellate(const TessellateArgs& a) {
     else what << "adaptive " << a.adaptive << " px";
     what << ", " << mesh->positions.size() << " vertices, " << prims << (mesh->lines ? " segments" : " triangles")
          << ", device '" << (*ctx)->info.name << "'";
-    Status written = io::writeFileAtomically(a.output, obj ? toObj(*mesh, what.str()) : toPly(*mesh, what.str()));
-    if (!written) return fail("tessellate", written.error().message);
-    std::printf("wrote %s: %s\n", a.output.c_str(), what.str().c_str());
-    return std::fflush(stdout) == 0 ? 0 : fail("tessellate", "cannot write to standard output");
+    return writeMesh(a, *table, *mesh, what);
 }
 
 } // namespace
@@ -167,7 +281,8 @@ int runTessellate(const TessellateArgs& a) {
 void addTessellateCommand(CLI::App& app, int& exitCode) {
     auto args = std::make_shared<TessellateArgs>();
     CLI::App* cmd = app.add_subcommand(
-        "tessellate", "Tessellate patches on the GPU and write the mesh (positions, normals; vertices shared along patch edges)");
+        "tessellate", "Tessellate patches on the GPU and write the mesh (positions, normals, texture coordinates and "
+        "colours; vertices shared along patch edges)");
     cmd->add_option("PATCHES", args->patches, "Patch file (from `quintess bb` or `quintess g1`)")->required();
     cmd->add_option("-o,--output", args->output, "OUT.obj or OUT.ply")->required();
     cmd->add_option("--level", args->level, "Uniform tessellation level in [1, 64] (fractional odd spacing)");
@@ -178,6 +293,13 @@ void addTessellateCommand(CLI::App& app, int& exitCode) {
         ->expected(6);
     cmd->add_option("--fov", args->fov, "Vertical field of view in degrees (default 45)");
     cmd->add_option("--viewport", args->viewport, "Viewport width height in pixels (default 1024 1024)")->expected(2);
+    cmd->add_option("--device", args->device,
+                    "vulkan (the hardware tessellator, default) or cpu (the reference path: a regular grid at an "
+                    "integer --level, evaluated on the CPU)");
+    cmd->add_option("--displace", args->displace,
+                    "Height PNG: every vertex moves by (h(uv) - MID) * SCALE along the normal (--device cpu)");
+    cmd->add_option("--displace-scale", args->displaceScale, "SCALE of --displace (world units)");
+    cmd->add_option("--displace-mid", args->displaceMid, "MID of --displace: the height that does not move (default 0.5)");
     cmd->callback([args, &exitCode] { exitCode = runTessellate(*args); });
 }
 
