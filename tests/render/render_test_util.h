@@ -95,11 +95,10 @@ inline GoldenTolerance goldenTolerance(RenderShading shading) {
     case RenderShading::Isophotes:
     case RenderShading::MeanCurvature:
     case RenderShading::GaussianCurvature:
-    case RenderShading::G1Error: return {2, 300};
-    // Not measured yet against their drift: the former bound, and 0.5% for the checker's many edges.
-    case RenderShading::Uv: return {16, 5000};
+    case RenderShading::G1Error:
+    case RenderShading::Uv: return {2, 300}; // the uv checker: many edges
     case RenderShading::Color:
-    case RenderShading::Texture: return {16, 2000};
+    case RenderShading::Texture: return {2, 100};
     }
     return {2, 100};
 }
