@@ -23,15 +23,14 @@ RenderOptions overlayOptions() {
 
 class Golden : public test::VulkanTest {
 protected:
-    /// maxBadPixels 0: the default bound of expectMatchesGolden.
-    void render(const std::string& name, const PatchTable& table, const RenderOptions& o, size_t maxBadPixels = 0) {
+    void render(const std::string& name, const PatchTable& table, const RenderOptions& o) {
         ASSERT_GT(table.patchCount(), 0u);
         RenderStats stats;
         Result<Image> image = renderPatchesToImage(*ctx, table, o, &stats);
         ASSERT_TRUE(image.ok()) << image.error().message;
         std::printf("%s: %u patches, %.3f s setup + %.3f s draw on %s\n", name.c_str(), stats.patches,
                     stats.setupSeconds, stats.drawSeconds, stats.device.c_str());
-        test::expectMatchesGolden(*ctx, name, *image, maxBadPixels);
+        test::expectMatchesGolden(*ctx, name, *image, o.shading);
     }
 };
 
@@ -112,7 +111,7 @@ TEST_F(Golden, BBTorusIsophotes) {
 
 // The attribute modes on the octahedron of the attribute tests (a UV seam at its equator,
 // vertex colours): the uv checker, the colours, and a texture of four coloured quadrants with
-// a grid (through uv, lit). The checker's many edges get a looser bound than the other modes.
+// a grid (through uv, lit). The checker's many edges get a looser bound (goldenTolerance).
 TEST_F(Golden, OctahedronUvColorTexture) {
     Result<TriangleMesh> mesh = readMesh(std::string(QUINTESS_TEST_DATA_DIR) + "/attributes/octahedron_uv.obj");
     ASSERT_TRUE(mesh.ok()) << mesh.error().message;
@@ -126,8 +125,7 @@ TEST_F(Golden, OctahedronUvColorTexture) {
         o.shading = shading;
         o.texture = &*texture;
         o.msaa = 4;
-        render(std::string("octahedron_uv_") + name, table, o,
-               shading == RenderShading::Uv ? size_t(o.width) * o.height / 200 : 0);
+        render(std::string("octahedron_uv_") + name, table, o);
     }
 }
 
