@@ -160,7 +160,7 @@ protected:
         VulkanTest::TearDown();
     }
 
-    // Captures `table` at uniform levels 1, 2, 5, 16 and adaptive 8 px (512 px viewport) and
+    // Captures `table` at uniform levels 1, 2, 5, 16 and adaptive 8 px (512 px viewport; 256 px for adaptive) and
     // expects 0 differing vertices at each.
     void expectBitExact(const PatchTable& table, const char* what, float scale) {
         TessellationPipelineOptions o;
@@ -174,7 +174,9 @@ protected:
         for (float level : levels) {
             TessellationParams p;
             p.viewProjection = orthoScale(scale);
-            p.viewport = {512, 512};
+            // Adaptive at 256 px: at 512 the per-vertex capture (144 bytes a record) of sphere966
+            // would exceed lavapipe's 128 MiB storage-buffer range.
+            p.viewport = level > 0 ? glm::vec2(512.0f) : glm::vec2(256.0f);
             p.uniformLevel = level;
             p.adaptivePixels = level > 0 ? 0.0f : 8.0f;
             Result<std::vector<gpu::GpuTessVertex>> vs = tessellateAndCapture(*ctx, *tess, *g, target, p);

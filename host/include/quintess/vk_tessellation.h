@@ -164,10 +164,10 @@ Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellato
 /// one mesh vertex, and a vertex has several entries only where its primitives' values differ
 /// (a seam: OBJ writes them as several `vt` of one `v`).
 struct TessellatedAttribute {
-    std::string name;
-    uint32_t components = 0;
-    std::vector<double> values;
-    std::vector<uint32_t> indices;
+    std::string name;             ///< the patch table's attribute name ("uv", "color", ...)
+    uint32_t components = 0;      ///< values per entry
+    std::vector<double> values;   ///< components values per entry
+    std::vector<uint32_t> indices;///< per mesh index: its entry
 };
 
 /// The attributes of `table` on a mesh that tessellateToMesh made from it, in the table's
