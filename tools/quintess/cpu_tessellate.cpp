@@ -1,7 +1,4 @@
-// See cpu_tessellate.h. Displacement follows the usual displacement-mapping construction:
-// P' = P + d N with d = (h(uv) - M) S, and the normal of P' from P'_u = P_u + d_u N,
-// P'_v = P_v + d_v N (the terms d N_u, d N_v are dropped, as displacement shaders do), d_u and
-// d_v by the chain rule through the uv attribute and the bilinear height field.
+// See cpu_tessellate.h; the displacement of each vertex is the library's (displacement.h).
 #include "cpu_tessellate.h"
 
 #include <algorithm>
@@ -9,6 +6,7 @@
 #include <cmath>
 #include <map>
 
+#include "quintess/displacement.h"
 #include "quintess/evaluate.h"
 
 namespace quintess::cli {
@@ -21,32 +19,6 @@ uint32_t cornerKey(const PatchTable& t, uint32_t patch, int c) {
     static constexpr uint32_t kCurve[2] = {1, 2};
     const uint32_t local = isTrianglePatch(t.type) ? kTriangle[c] : t.type == PatchType::BBSurface ? kQuad[c] : kCurve[c];
     return t.controlIndices[size_t(patch) * pointsPerPatch(t.type) + local];
-}
-
-// Bilinear height with its derivatives in (s, t).
-struct Height {
-    double h = 0, hs = 0, ht = 0;
-};
-
-Height sampleHeight(const Image& image, double s, double t) {
-    const int w = int(image.width), hgt = int(image.height);
-    const double x = s * w - 0.5, y = (1.0 - t) * hgt - 0.5;
-    const double fx = std::floor(x), fy = std::floor(y);
-    const double ax = x - fx, ay = y - fy;
-    auto texel = [&](int i, int j) {
-        i = ((i % w) + w) % w;
-        j = ((j % hgt) + hgt) % hgt;
-        const uint8_t* p = image.pixel(uint32_t(i), uint32_t(j));
-        return (double(p[0]) + p[1] + p[2]) / (3.0 * 255.0);
-    };
-    const int i = int(fx), j = int(fy);
-    const double h00 = texel(i, j), h10 = texel(i + 1, j), h01 = texel(i, j + 1), h11 = texel(i + 1, j + 1);
-    Height r;
-    r.h = (h00 * (1 - ax) + h10 * ax) * (1 - ay) + (h01 * (1 - ax) + h11 * ax) * ay;
-    const double hx = (h10 - h00) * (1 - ay) + (h11 - h01) * ay, hy = (h01 - h00) * (1 - ax) + (h11 - h10) * ax;
-    r.hs = hx * w;
-    r.ht = -hy * hgt;
-    return r;
 }
 
 class CpuTessellation {
@@ -142,45 +114,12 @@ private:
         const PatchSample s = evaluatePatch(t_, c, 1);
         glm::dvec3 position = s.position, normal = mesh_.lines ? glm::dvec3(0.0) : s.normal;
         if (d_) {
-            double uv[2], du[2], dv[2];
-            evaluateAttribute(t_, uv_, c, uv);
-            derivatives(c, du, dv);
-            const Height h = sampleHeight(*d_->height, uv[0], uv[1]);
-            const double d = (h.h - d_->mid) * d_->scale;
-            const double dU = d_->scale * (h.hs * du[0] + h.ht * du[1]), dV = d_->scale * (h.hs * dv[0] + h.ht * dv[1]);
-            position += d * s.normal;
-            const glm::dvec3 n = glm::cross(s.du + dU * s.normal, s.dv + dV * s.normal);
-            normal = glm::length(n) > 0.0 ? glm::normalize(n) : s.normal;
+            const DisplacedPoint moved = displacePoint(t_, uv_, c, s, *d_);
+            position = moved.position;
+            normal = moved.normal;
         }
         mesh_.positions.push_back(position);
         mesh_.normals.push_back(normal);
-    }
-
-    // d(uv)/du and d(uv)/dv of the "uv" attribute at c: exact differences for the linear
-    // triangle interpolation, central (one-sided at the border) for BB patches.
-    void derivatives(const PatchCoord& c, double du[2], double dv[2]) {
-        const double h = isTrianglePatch(t_.type) ? 0.5 : 1e-5;
-        auto diff = [&](bool alongU, double out[2]) {
-            PatchCoord lo = c, hi = c;
-            double& l = alongU ? lo.u : lo.v;
-            double& r = alongU ? hi.u : hi.v;
-            if (isTrianglePatch(t_.type)) {
-                l = 0.0; // linear: any two points on the line give the slope
-                r = h;
-                (alongU ? lo.v : lo.u) = 0.0;
-                (alongU ? hi.v : hi.u) = 0.0;
-            } else {
-                l = std::max(0.0, l - h);
-                r = std::min(1.0, r + h);
-            }
-            double a[2], b[2];
-            evaluateAttribute(t_, uv_, lo, a);
-            evaluateAttribute(t_, uv_, hi, b);
-            const double span = (alongU ? hi.u - lo.u : hi.v - lo.v);
-            for (int k = 0; k < 2; ++k) out[k] = (b[k] - a[k]) / span;
-        };
-        diff(true, du);
-        diff(false, dv);
     }
 
     const PatchTable& t_;
@@ -195,13 +134,10 @@ private:
 
 Result<TessellatedMesh> tessellateOnCpu(const PatchTable& table, uint32_t level, const Displacement* displace) {
     uint32_t uv = UINT32_MAX;
-    for (uint32_t k = 0; k < table.attributes.size() && uv == UINT32_MAX; ++k)
-        if (table.attributes[k].name == "uv" && table.attributes[k].components == 2) uv = k;
     if (displace) {
-        if (table.type == PatchType::BBCurve) return Error{"--displace: curves have no normal to displace along"};
-        if (uv == UINT32_MAX) return Error{"--displace needs the attribute 'uv' (texture coordinates), which the patch table does not have"};
-        if (!displace->height || displace->height->width == 0 || displace->height->height == 0)
-            return Error{"--displace: the height texture has no pixels"};
+        Result<uint32_t> found = displacementAttribute(table, *displace);
+        if (!found) return found.error();
+        uv = *found;
     }
     return CpuTessellation(table, level, displace, uv).run();
 }

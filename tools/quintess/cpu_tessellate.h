@@ -5,18 +5,11 @@
 
 #include <cstdint>
 
-#include "quintess/image.h"
+#include "quintess/displacement.h"
 #include "quintess/status.h"
 #include "quintess/vk_tessellation.h"
 
 namespace quintess::cli {
-
-/// --displace HEIGHT.png --displace-scale S --displace-mid M.
-struct Displacement {
-    const Image* height = nullptr; ///< h = (R + G + B) / (3 * 255), bilinear, repeating, v = 0 at the bottom row
-    double scale = 0.0;            ///< S
-    double mid = 0.5;              ///< M
-};
 
 /// Every patch tessellated regularly with `level` segments per edge (triangles: level^2
 /// triangles of the barycentric grid (i, j) / level; BB surfaces: a level x level grid of
@@ -26,7 +19,7 @@ struct Displacement {
 /// `displace`, every vertex moves by (h(uv) - M) * S along the unit normal, uv being the
 /// attribute "uv" of that first patch (so a seam vertex moves once and the seam stays closed),
 /// and its normal is the displaced surface's (from the height field's derivatives).
-/// Errors: displacement of curves, or of a table without "uv" (2 components).
+/// Errors: those of displacementAttribute.
 Result<TessellatedMesh> tessellateOnCpu(const PatchTable& table, uint32_t level, const Displacement* displace);
 
 } // namespace quintess::cli
