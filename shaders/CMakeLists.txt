@@ -37,6 +37,7 @@ set(QUINTESS_GLSL_INCLUDES
   quintess_edges.glsl
   quintess_tese_main.glsl
   quintess_attributes.glsl
+  quintess_displace.glsl
   quintess_capture_geom.glsl
   render_shared.glsl
   render_push.glsl

@@ -35,6 +35,11 @@ struct QtSharedPoint {
                    // tessellator's coordinate (lavapipe's is fixed point, ~1e-5 off)
     vec3 position; // edges and corners: the shared position
     vec3 normal;   // edges and corners: the shared normal
+    // Edges and corners: the patch whose evaluation gave the normal, where (ownerUV), and its
+    // derivatives there (what displacement evaluates from, quintess_displace.glsl).
+    uint owner;
+    vec2 ownerUV;
+    vec3 ownerDu, ownerDv;
 };
 
 // First index of the edge table in the control-index buffer, or QT_EDGE_NONE without one.
@@ -151,7 +156,9 @@ QtSharedPoint qtSharedPoint(uint patchType, uint patchIndex, vec2 uv, vec3 tessC
     QtSharedPoint r;
     r.kind = QT_POINT_INTERIOR;
     r.uv = uv;
-    r.position = r.normal = vec3(0.0);
+    r.position = r.normal = r.ownerDu = r.ownerDv = vec3(0.0);
+    r.owner = patchIndex;
+    r.ownerUV = uv;
     float along;
     uvec2 where = qtClassify(patchType, tessCoord, along);
     if (patchType == QT_PATCH_BB_CURVE) {
@@ -203,7 +210,12 @@ QtSharedPoint qtSharedPoint(uint patchType, uint patchIndex, vec2 uv, vec3 tessC
     // One evaluation for every side, on the owner's data: the same operations on the same inputs.
     vec4 cp[QT_MAX_POINTS_PER_PATCH];
     qtFetchPatch(patchType, owner, cp);
-    r.normal = qtEvaluate(patchType, cp, ownerUV.x, ownerUV.y).normal;
+    QtSample o = qtEvaluate(patchType, cp, ownerUV.x, ownerUV.y);
+    r.normal = o.normal;
+    r.owner = owner;
+    r.ownerUV = ownerUV;
+    r.ownerDu = o.du;
+    r.ownerDv = o.dv;
     return r;
 }
 

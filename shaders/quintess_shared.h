@@ -135,11 +135,32 @@ struct GpuTessParams {
     vec4 viewProjRow1;
     vec4 viewProjRow2;
     vec4 viewProjRow3;
-    vec4 viewport;       // width, height in pixels, frustum culling (> 0: on), 0
+    vec4 viewport;       // width, height in pixels, frustum culling (> 0: on), displacement bound
+                         // (world units, 0: none; GpuDisplacementHeader::bound)
     float uniformLevel;  // used when adaptivePixels <= 0
     float adaptivePixels;// target edge length in pixels; > 0 selects adaptive levels
     uint patchType;
     uint captureCapacity;// records the capture buffer holds; 0 disables capture
+};
+
+// Displacement mapping (quintess_displace.glsl) in the tessellation pipelines: set 0 binding
+// QT_BINDING_TESS_ATTRIBUTES holds GpuPatchTable::attributeValues, binding
+// QT_BINDING_DISPLACEMENT a GpuDisplacementHeader followed by width * height float heights
+// (rows top to bottom, h = (R + G + B) / (3 * 255)); enabled = 0 draws undisplaced.
+#define QT_BINDING_TESS_ATTRIBUTES 4
+#define QT_BINDING_DISPLACEMENT 5
+
+/// The header of the displacement buffer (displacement.h: a point moves by (h(uv) - mid) *
+/// scale along its normal; uv is the attribute at uvOffset in the attribute values).
+struct GpuDisplacementHeader {
+    float scale;
+    float mid;
+    uint width;    // texels
+    uint height;
+    uint uvOffset; // first float of the attribute "uv" in the attribute values
+    uint enabled;  // 0: no displacement
+    float bound;   // |scale| * max |h - mid|: no point moves farther (adaptive levels)
+    uint pad0;
 };
 
 /// What the tessellation evaluation stage produced for one vertex (one record per TES
@@ -279,6 +300,7 @@ static_assert(sizeof(GpuTessParams) == 96 && offsetof(GpuTessParams, viewport) =
               offsetof(GpuTessParams, uniformLevel) == 80);
 static_assert(sizeof(GpuTessVertex) == 144 && offsetof(GpuTessVertex, du) == 48 &&
               offsetof(GpuTessVertex, dvv) == 112 && offsetof(GpuTessVertex, patchIndex) == 128);
+static_assert(sizeof(GpuDisplacementHeader) == 32);
 static_assert(sizeof(vec4) == 16);
 static_assert(QT_POINTS_QUINTIC_TRIANGLE == 21 && QT_POINTS_BB_SURFACE == 16 && QT_POINTS_BB_CURVE == 4 &&
               QT_POINTS_GREGORY_TRIANGLE == 24);

@@ -8,6 +8,18 @@
 layout(push_constant) uniform QtTessPush { GpuTessParams qtParams; };
 #include "quintess_tess.glsl"
 #include "quintess_edges.glsl"
+#ifdef QT_TESE_DISPLACE
+// The library's stages displace (quintess_displace.glsl); a caller's stage defines
+// QT_TESE_DISPLACE and the two bindings to do the same.
+#ifndef QT_ATTRIBUTE_VALUES_BINDING
+#define QT_ATTRIBUTE_VALUES_BINDING QT_BINDING_TESS_ATTRIBUTES
+#endif
+#ifndef QT_DISPLACEMENT_BINDING
+#define QT_DISPLACEMENT_BINDING QT_BINDING_DISPLACEMENT
+#endif
+#include "quintess_attributes.glsl"
+#include "quintess_displace.glsl"
+#endif
 
 layout(std430, set = 0, binding = QT_BINDING_CAPTURE) buffer QtCapture {
     uint qtCaptureCount;
@@ -42,6 +54,9 @@ void main() {
         s.position = sharedPoint.position;
         s.normal = sharedPoint.normal;
     }
+#ifdef QT_TESE_DISPLACE
+    qtDisplace(qtParams.patchType, patchIndex, uv, sharedPoint, s);
+#endif
     if (qtParams.captureCapacity > 0u) {
         uint slot = atomicAdd(qtCaptureCount, 1u);
         if (slot < qtParams.captureCapacity) {

@@ -14,6 +14,11 @@
 #ifndef QUINTESS_TESS_GLSL
 #define QUINTESS_TESS_GLSL
 
+// GpuTessParams::viewport.w: the displacement bound B in world units (0: none; quintess_displace.glsl,
+// GpuDisplacementHeader::bound): culling then keeps patches within B of the frustum, and
+// adaptive levels count up to 2B more per edge.
+#define QT_TESS_DISPLACEMENT_BOUND qtParams.viewport.w
+
 vec4 qtClip(vec3 p) {
     vec4 p1 = vec4(p, 1.0);
     return vec4(dot(qtParams.viewProjRow0, p1), dot(qtParams.viewProjRow1, p1),
@@ -28,6 +33,17 @@ vec4 qtClip(vec3 p) {
 uint qtOutsideClipPlanes(vec4 h) {
     vec4 c = vec4(dot(qtParams.viewProjRow0, h), dot(qtParams.viewProjRow1, h), dot(qtParams.viewProjRow2, h),
                   dot(qtParams.viewProjRow3, h));
+    float bound = QT_TESS_DISPLACEMENT_BOUND;
+    if (bound > 0.0) {
+        // A point within B of p has clip coordinates within r_i = B |row_i.xyz| of p's: outside
+        // a plane only when all of them are.
+        c /= h.w;
+        vec4 r = bound * vec4(length(qtParams.viewProjRow0.xyz), length(qtParams.viewProjRow1.xyz),
+                              length(qtParams.viewProjRow2.xyz), length(qtParams.viewProjRow3.xyz));
+        return (c.x + c.w + r.x + r.w < 0.0 ? 1u : 0u) | (c.x - c.w - r.x - r.w > 0.0 ? 2u : 0u) |
+               (c.y + c.w + r.y + r.w < 0.0 ? 4u : 0u) | (c.y - c.w - r.y - r.w > 0.0 ? 8u : 0u) |
+               (c.z + r.z < 0.0 ? 16u : 0u) | (c.z - c.w - r.z - r.w > 0.0 ? 32u : 0u);
+    }
     return (c.x < -c.w ? 1u : 0u) | (c.x > c.w ? 2u : 0u) | (c.y < -c.w ? 4u : 0u) | (c.y > c.w ? 8u : 0u) |
            (c.z < 0.0 ? 16u : 0u) | (c.z > c.w ? 32u : 0u);
 }
@@ -40,6 +56,19 @@ vec2 qtScreen(vec4 h) {
     return (c.xy / c.w * 0.5 + 0.5) * qtParams.viewport.xy;
 }
 
+// Pixels per world unit at homogeneous point h (at its depth), 0 behind the eye.
+float qtPixelsPerUnit(vec4 h) {
+    float w = qtClip(h.xyz / h.w).w;
+    return w <= 1e-6 ? 0.0 : 0.5 * qtParams.viewport.y * length(qtParams.viewProjRow1.xyz) / w;
+}
+
+// The length a displaced edge may add: B at each end, in pixels at the end's depth (symmetric
+// in the ends, so both patches of the edge add the same).
+float qtDisplacedLength(vec4 first, vec4 last) {
+    float bound = QT_TESS_DISPLACEMENT_BOUND;
+    return bound > 0.0 ? bound * (qtPixelsPerUnit(first) + qtPixelsPerUnit(last)) : 0.0;
+}
+
 // Tessellation level of an edge from the projected length of its boundary control polygon.
 // Crack-free: both patches sharing the edge see the same control points (stored once, patch
 // table invariant), and the sum below is symmetric in the point order, so the two patches
@@ -48,6 +77,7 @@ float qtEdgeLevel4(vec4 a, vec4 b, vec4 c, vec4 d) {
     if (qtParams.adaptivePixels <= 0.0) return qtParams.uniformLevel;
     vec2 p0 = qtScreen(a), p1 = qtScreen(b), p2 = qtScreen(c), p3 = qtScreen(d);
     precise float len = (distance(p0, p1) + distance(p2, p3)) + distance(p1, p2);
+    if (QT_TESS_DISPLACEMENT_BOUND > 0.0) len += qtDisplacedLength(a, d);
     return clamp(len / qtParams.adaptivePixels, 1.0, QT_TESS_MAX_LEVEL);
 }
 
@@ -57,6 +87,7 @@ float qtEdgeLevel6(vec4 a, vec4 b, vec4 c, vec4 d, vec4 e, vec4 f) {
          p5 = qtScreen(f);
     precise float len = ((distance(p0, p1) + distance(p4, p5)) + (distance(p1, p2) + distance(p3, p4))) +
                         distance(p2, p3);
+    if (QT_TESS_DISPLACEMENT_BOUND > 0.0) len += qtDisplacedLength(a, f);
     return clamp(len / qtParams.adaptivePixels, 1.0, QT_TESS_MAX_LEVEL);
 }
 

@@ -15,6 +15,7 @@
 //   4 QT_RENDER_BINDING_ATTRIBUTES float attributeValues[] (GpuPatchTable::attributeValues;
 //                                 quintess_attributes.glsl)
 //   5 QT_RENDER_BINDING_TEXTURE   uint texels[] (RGBA8, r in the low byte, rows top to bottom)
+//   6 QT_RENDER_BINDING_DISPLACEMENT GpuDisplacementHeader, float heights[] (quintess_displace.glsl)
 #ifndef QUINTESS_RENDER_SHARED_GLSL
 #define QUINTESS_RENDER_SHARED_GLSL
 
@@ -26,7 +27,8 @@ namespace quintess::gpu {
 #define QT_RENDER_BINDING_LINES 3
 #define QT_RENDER_BINDING_ATTRIBUTES 4
 #define QT_RENDER_BINDING_TEXTURE 5
-#define QT_RENDER_BINDING_COUNT 6
+#define QT_RENDER_BINDING_DISPLACEMENT 6
+#define QT_RENDER_BINDING_COUNT 7
 
 // Samples of the normal jump along each triangle patch edge (edge parameter t = i / (N - 1)
 // from corner e to corner (e+1)%3, patch_table.h numbering).

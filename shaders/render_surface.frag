@@ -101,6 +101,12 @@ void main() {
         uv = clamp(uv, vec2(0.0), vec2(1.0));
     }
     QtSample s = qtEvaluate(qtParams.patchType, cp, uv.x, uv.y);
+    if (qtParams.viewport.w > 0.0 && dot(qtWorldNormal, qtWorldNormal) > 0.0) {
+        // Displaced (the bound > 0): the evaluation stage's displaced point and normal,
+        // interpolated; the curvature and g1-error modes keep the undisplaced surface's values.
+        s.position = qtWorldPosition;
+        s.normal = normalize(qtWorldNormal);
+    }
     vec3 ng = s.normal; // oriented geometric normal: curvature signs follow it
     if (dot(ng, ng) == 0.0) ng = dot(qtWorldNormal, qtWorldNormal) > 0.0 ? normalize(qtWorldNormal) : vec3(0.0, 0.0, 1.0);
     vec3 V = normalize(qtEyePosition() - s.position);

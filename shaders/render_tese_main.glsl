@@ -14,6 +14,8 @@
 #include "quintess_edges.glsl"
 #define QT_ATTRIBUTE_VALUES_BINDING QT_RENDER_BINDING_ATTRIBUTES
 #include "quintess_attributes.glsl"
+#define QT_DISPLACEMENT_BINDING QT_RENDER_BINDING_DISPLACEMENT
+#include "quintess_displace.glsl"
 
 layout(location = 0) out vec3 qtWorldPosition;
 layout(location = 1) out vec3 qtWorldNormal;
@@ -37,6 +39,7 @@ void main() {
         s.position = sharedPoint.position;
         s.normal = sharedPoint.normal;
     }
+    qtDisplace(qtParams.patchType, patchIndex, uv, sharedPoint, s);
     qtWorldPosition = s.position;
     qtWorldNormal = s.normal;
     qtPatchUV = uv;

@@ -5,4 +5,5 @@
 layout(quads, fractional_odd_spacing, ccw) in;
 #define QT_TESE_UV gl_TessCoord.xy
 #define QT_TESE_CAPTURE_COORDS
+#define QT_TESE_DISPLACE
 #include "quintess_tese_main.glsl"

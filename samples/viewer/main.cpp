@@ -45,7 +45,8 @@ using Clock = std::chrono::steady_clock;
 
 struct Args {
     std::string input, size = "800x600", shading = "lit", patches = "g1", screenshot, resizeTo, keys;
-    std::string animate, poseDevice = "vulkan", texture;
+    std::string animate, poseDevice = "vulkan", texture, displace;
+    double displaceScale = 0.0, displaceMid = 0.5;
     bool patchesGiven = false;
     double yaw = 30.0, pitch = 20.0, distance = 0.0, fov = 35.0;
     float level = 0.0f, adaptive = 8.0f;
@@ -151,6 +152,8 @@ struct App {
     Scene scene;
     std::optional<AnimateRequest> animate; ///< --animate: every mesh loaded is animated
     std::optional<Image> texture;          ///< --texture: the texture mode's image
+    std::optional<Image> height;           ///< --displace: the height texture
+    Displacement displacement;             ///< --displace, --displace-scale, --displace-mid
 };
 
 /// Returns the number of validation messages seen before the context went away.
@@ -208,7 +211,8 @@ Status createSwapchainAndFrames(App& app, const Args& a) {
 Status load(App& app, const std::string& path, const std::string& meshPatches) {
     vkDeviceWaitIdle(app.ctx->device); // the old renderer's buffers may be in flight
     QT_TRY(loadScene(*app.ctx, path, meshPatches, app.swapchain.format, app.swapchain.depthFormat, app.scene,
-                     app.animate, app.texture ? &*app.texture : nullptr));
+                     app.animate, app.texture ? &*app.texture : nullptr,
+                     app.height ? &app.displacement : nullptr));
     std::printf("loaded %s: %u %s patches (%.3f s build, %.3f s renderer)\n", path.c_str(),
                 app.scene.table.patchCount(), patchTypeName(app.scene.table.type), app.scene.loadSeconds,
                 app.scene.rendererSeconds);
@@ -393,6 +397,12 @@ int run(const Args& a) {
         if (!texture) return fail("--texture: " + texture.error().message);
         app.texture = std::move(*texture);
     }
+    if (!a.displace.empty()) {
+        Result<Image> height = readPng(a.displace);
+        if (!height) return fail("--displace: " + height.error().message);
+        app.height = std::move(*height);
+        app.displacement = {&*app.height, a.displaceScale, a.displaceMid};
+    }
     if (settings->animate && a.input.empty()) return fail("--animate needs a mesh INPUT");
     if (Status s = createWindow(app.window, int(settings->width), int(settings->height), "quintess-viewer"); !s)
         return failAndShutdown(s.error());
@@ -444,6 +454,10 @@ int main(int argc, char** argv) {
                    "lit|normals|zebra|isophotes|mean-curvature|gaussian-curvature|g1-error|patch-id|uv|color|texture")
         ->capture_default_str();
     app.add_option("--texture", a.texture, "PNG shaded through the texture coordinates (attribute uv), lit");
+    app.add_option("--displace", a.displace,
+                   "Height PNG: the surface moves by (h(uv) - MID) * SCALE along its normal (attribute uv)");
+    app.add_option("--displace-scale", a.displaceScale, "SCALE of --displace (world units)");
+    app.add_option("--displace-mid", a.displaceMid, "MID of --displace: the height that does not move (default 0.5)");
     CLI::Option* level = app.add_option("--level", a.level, "Uniform tessellation level (1-64)")->check(CLI::Range(1.0f, 64.0f));
     CLI::Option* adaptive = app.add_option("--adaptive", a.adaptive, "Adaptive tessellation: segment length in pixels (default 8)")
                                 ->check(CLI::PositiveNumber);

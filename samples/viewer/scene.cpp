@@ -27,7 +27,8 @@ Result<std::unique_ptr<Animation>> loadAnimation(VulkanContext& ctx, const std::
 
 Status loadScene(VulkanContext& ctx, const std::string& path, const std::string& meshPatches,
                            VkFormat colorFormat, VkFormat depthFormat, Scene& scene,
-                           const std::optional<AnimateRequest>& animate, const Image* texture) {
+                           const std::optional<AnimateRequest>& animate, const Image* texture,
+                           const Displacement* displacement) {
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     std::unique_ptr<Animation> animation;
@@ -51,10 +52,17 @@ Status loadScene(VulkanContext& ctx, const std::string& path, const std::string&
     desc.texture = texture;
     if (texture)
         if (Status s = checkShadingAttributes(*table, RenderShading::Texture, true); !s) return Error{"'" + path + "': " + s.error().message};
+    desc.displacement = displacement;
+    if (displacement)
+        if (Result<uint32_t> uv = displacementAttribute(*table, *displacement); !uv) return Error{"'" + path + "': " + uv.error().message};
     Result<PatchRendererPtr> renderer = createPatchRenderer(ctx, *table, desc);
     if (!renderer) return Error{"'" + path + "': " + renderer.error().message};
     scene.path = path;
     scene.box = boundingBox(*table);
+    if (displacement) { // framing: no point moves farther than the bound
+        scene.box.min -= glm::dvec3(displacementBound(*displacement));
+        scene.box.max += glm::dvec3(displacementBound(*displacement));
+    }
     scene.table = std::move(*table);
     scene.renderer = std::move(*renderer); // the old renderer goes here (device idle: caller)
     scene.animation = std::move(animation);

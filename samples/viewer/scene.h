@@ -36,12 +36,12 @@ struct AnimateRequest {
 /// surface, wireframe and control-net pipelines for `colorFormat` + `depthFormat`. With
 /// `animate`, `path` must be a mesh: its local construction is planned (the patches are Gregory
 /// triangles whatever `meshPatches` says) and the renderer has no control-net overlay, which
-/// would show the rest pose. `texture`: the texture mode's image (PatchRendererDesc::texture).
-/// On error `scene` is left as it was.
+/// would show the rest pose. `texture`: the texture mode's image (PatchRendererDesc::texture);
+/// `displacement`: --displace (PatchRendererDesc::displacement). On error `scene` is left as it was.
 Status loadScene(VulkanContext& ctx, const std::string& path, const std::string& meshPatches,
                            VkFormat colorFormat, VkFormat depthFormat, Scene& scene,
                            const std::optional<AnimateRequest>& animate = std::nullopt,
-                           const Image* texture = nullptr);
+                           const Image* texture = nullptr, const Displacement* displacement = nullptr);
 
 /// "G1 quintic triangle", "BB surface", "BB curve".
 const char* patchTypeName(PatchType type);

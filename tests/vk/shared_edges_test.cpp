@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "quintess/displacement.h"
 #include "quintess/g1_quintic.h"
 #include "quintess/mesh.h"
 #include "quintess/vk_tessellation.h"
@@ -162,7 +163,8 @@ protected:
 
     // Captures `table` at uniform levels 1, 2, 5, 16 and adaptive 8 px (512 px viewport; 256 px for adaptive) and
     // expects 0 differing vertices at each.
-    void expectBitExact(const PatchTable& table, const char* what, float scale) {
+    // With `displace`: the displaced points and normals (quintess_displace.glsl).
+    void expectBitExact(const PatchTable& table, const char* what, float scale, const Displacement* displace = nullptr) {
         TessellationPipelineOptions o;
         o.type = table.type;
         o.polygonMode = VK_POLYGON_MODE_LINE;
@@ -170,6 +172,8 @@ protected:
         ASSERT_TRUE(tess.ok()) << tess.error().message;
         Result<GpuPatchTable> g = uploadPatchTable(*ctx, table);
         ASSERT_TRUE(g.ok()) << g.error().message;
+        Result<GpuBuffer> heights = displace ? uploadDisplacement(*ctx, table, *displace) : Result<GpuBuffer>(GpuBuffer{});
+        ASSERT_TRUE(heights.ok()) << heights.error().message;
         const float levels[5] = {1, 2, 5, 16, 0};
         for (float level : levels) {
             TessellationParams p;
@@ -179,7 +183,7 @@ protected:
             p.viewport = level > 0 ? glm::vec2(512.0f) : glm::vec2(256.0f);
             p.uniformLevel = level;
             p.adaptivePixels = level > 0 ? 0.0f : 8.0f;
-            Result<std::vector<gpu::GpuTessVertex>> vs = tessellateAndCapture(*ctx, *tess, *g, target, p);
+            Result<std::vector<gpu::GpuTessVertex>> vs = tessellateAndCapture(*ctx, *tess, *g, target, p, heights->buffer);
             ASSERT_TRUE(vs.ok()) << vs.error().message;
             const SharedFigures f = compareSides(table, *vs);
             std::printf("[ figures  ] %s, %s %g: %zu shared edges, %zu edge vertices (%zu differ, %zu edges "
@@ -189,6 +193,7 @@ protected:
             EXPECT_GT(level == 1 ? f.cornerPoints : f.edgePoints, 0u); // level 1: corners only
             EXPECT_EQ(f.differs(), 0u) << what << " level " << level;
         }
+        destroyBuffer(*ctx, *heights);
         destroyGpuPatchTable(*ctx, *g);
         destroyGpuTessellator(*ctx, *tess);
     }
@@ -228,6 +233,51 @@ TEST_F(SharedEdgesTest, QuinticJointWithCreasesEdgesAreBitIdentical) {
 TEST_F(SharedEdgesTest, BBSurfaceGridEdgesAreBitIdentical) {
     expectBitExact(bbTorus(16, 24), "BB torus 16x24", 0.9f);
     expectBitExact(randomBBSurfaceTable(9, 9, 7), "BB open grid 6x6", 0.2f);
+}
+
+// A "uv" attribute from each corner's position (planar: x, y), shifted by 1 in u on the patches
+// whose first corner has z < 0: a UV seam between them and the others (the height texture
+// repeats, so the heights agree across it, but the two sides' uv values differ).
+void addPlanarUv(PatchTable& t) {
+    PatchAttribute uv{"uv", 2, {}};
+    const uint32_t n = isTrianglePatch(t.type) ? 3 : 16;
+    for (uint32_t p = 0; p < t.patchCount(); ++p) {
+        const glm::dvec4 first = t.controlPoints[isTrianglePatch(t.type) ? cornerKey(t, p, 0) : t.controlIndices[16 * p]];
+        const double shift = first.z / first.w < 0 ? 1.0 : 0.0;
+        for (uint32_t i = 0; i < n; ++i) {
+            const uint32_t k = isTrianglePatch(t.type) ? cornerKey(t, p, int(i)) : t.controlIndices[16 * p + i];
+            const glm::dvec3 x = glm::dvec3(t.controlPoints[k]) / t.controlPoints[k].w;
+            uv.values.push_back(0.5 + 0.4 * x.x + shift);
+            uv.values.push_back(0.5 + 0.4 * x.y);
+        }
+    }
+    t.attributes.push_back(uv);
+}
+
+// A smooth bumpy 16 x 16 height texture (not constant along any texel row or column).
+Image bumpyHeight() {
+    Image image;
+    image.width = image.height = 16;
+    for (uint32_t y = 0; y < 16; ++y)
+        for (uint32_t x = 0; x < 16; ++x) {
+            const uint8_t g = uint8_t(127.5 + 120 * std::sin(0.9 * x) * std::cos(0.7 * y + 0.3 * x));
+            image.rgba.insert(image.rgba.end(), {g, g, g, 255});
+        }
+    return image;
+}
+
+// Displaced edges and corners are computed from the owner patch's data (quintess_displace.glsl),
+// so both sides agree bit for bit, across the UV seam too.
+TEST_F(SharedEdgesTest, DisplacedEdgesAreBitIdenticalAlsoAcrossUvSeams) {
+    const Image height = bumpyHeight();
+    Result<PatchTable> t = meshPatches("cgal_sphere966.obj", {});
+    ASSERT_TRUE(t.ok()) << t.error().message;
+    addPlanarUv(*t);
+    const Displacement d{&height, 0.05, 0.5};
+    expectBitExact(*t, "sphere966 quintic displaced", 0.8f, &d);
+    PatchTable torus = bbTorus(16, 24);
+    addPlanarUv(torus);
+    expectBitExact(torus, "BB torus 16x24 displaced", 0.9f, &d);
 }
 
 } // namespace

@@ -2,7 +2,7 @@
 //   [--level N | --adaptive PIXELS] [--msaa N] [--background R,G,B] [--shading MODE]
 //   [--wireframe] [--control-net] [--mesh-edges] [--patches g1|pn|flat]
 //   [--curvature-range MIN,MAX] [--no-legend] [--validation] [--strict] [--weld EPS]
-//   [--texture IMG.png]
+//   [--texture IMG.png] [--displace H.png --displace-scale S [--displace-mid M]]
 //
 // INPUT: a mesh (.obj/.off/.ply/.stl/.gltf/.glb, repaired unless --strict; patches built with
 // default options: G1, or --patches pn / flat),
@@ -26,6 +26,8 @@ namespace {
 
 struct RenderArgs {
     std::string input, output, size = "800x600", background, shading = "lit", patches = "g1", curvatureRange, texture;
+    std::string displace;
+    double displaceScale = 0.0, displaceMid = 0.5;
     double yaw = 30.0, pitch = 20.0, distance = 0.0, fov = 35.0;
     float level = 0.0f, adaptive = 8.0f;
     uint32_t msaa = 1;
@@ -136,6 +138,16 @@ int runRender(const RenderArgs& a, bool patchesGiven) {
         if (!texture) return fail("render", "--texture: " + texture.error().message);
         o.texture = &*texture;
     }
+    Result<Image> height = Image{};
+    Displacement displacement;
+    if (!a.displace.empty()) {
+        height = readPng(a.displace);
+        if (!height) return fail("render", "--displace: " + height.error().message);
+        displacement = {&*height, a.displaceScale, a.displaceMid};
+        if (Result<uint32_t> uv = displacementAttribute(*table, displacement); !uv)
+            return fail("render", a.input + ": " + uv.error().message);
+        o.displacement = &displacement;
+    }
     VulkanContextOptions co;
     co.validation = a.validation;
     Result<std::unique_ptr<VulkanContext>> ctx = createVulkanContext(co);
@@ -187,6 +199,10 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
         ->capture_default_str();
     cmd->add_option("--texture", a->texture,
                     "PNG shaded through the texture coordinates (attribute uv), lit (--shading texture)");
+    cmd->add_option("--displace", a->displace,
+                    "Height PNG: the surface moves by (h(uv) - MID) * SCALE along its normal (needs the attribute uv)");
+    cmd->add_option("--displace-scale", a->displaceScale, "SCALE of --displace (world units)");
+    cmd->add_option("--displace-mid", a->displaceMid, "MID of --displace: the height that does not move (default 0.5)");
     cmd->add_flag("--wireframe", a->wireframe, "Overlay the tessellation");
     cmd->add_flag("--control-net", a->controlNet, "Overlay the control nets");
     cmd->add_flag("--mesh-edges", a->meshEdges, "Overlay the patch boundaries (the mesh edges)");

@@ -1,7 +1,7 @@
 // quintess tessellate PATCHES (--level N | --adaptive PIXELS [--camera ...]) [--device vulkan|cpu]
 //   [--displace HEIGHT.png --displace-scale S [--displace-mid M]] -o OUT.obj|OUT.ply
 //
-// --device cpu: the CPU reference path (cpu_tessellate.h), the only one that displaces so far.
+// --device cpu: the CPU reference path (cpu_tessellate.h); --displace on either device.
 // Tessellates the patches on the GPU (vk_tessellation.h: the same pipelines a renderer draws
 // with, plus a geometry stage that captures the triangles) and writes the mesh with positions
 // and normals, and the patch table's texture coordinates ("uv": OBJ `vt`, PLY `s t`) and
@@ -219,8 +219,6 @@ int runTessellate(const TessellateArgs& a) {
     const bool cpu = a.device == "cpu";
     if (cpu && (a.adaptive > 0 || a.level != std::floor(a.level)))
         return fail("tessellate", "--device cpu takes a uniform integer --level (no --adaptive)");
-    if (!a.displace.empty() && !cpu)
-        return fail("tessellate", "--displace is computed on the CPU reference path only so far: give --device cpu");
     if (!a.displace.empty() && !std::isfinite(a.displaceScale + a.displaceMid))
         return fail("tessellate", "--displace-scale and --displace-mid must be finite");
     Result<PatchTable> table = readPatchFile(a.patches);
@@ -263,7 +261,14 @@ int runTessellate(const TessellateArgs& a) {
     o.capturePrimitives = true;
     Result<GpuTessellator> tess = createGpuTessellator(**ctx, o);
     if (!tess) return fail("tessellate", tess.error().message);
-    Result<TessellatedMesh> mesh = tessellateToMesh(**ctx, *tess, *table, params, 1e-6 * diag);
+    Result<Image> height = Image{};
+    Displacement d;
+    if (!a.displace.empty()) {
+        height = readPng(a.displace);
+        if (!height) return fail("tessellate", "--displace: " + height.error().message);
+        d = {&*height, a.displaceScale, a.displaceMid};
+    }
+    Result<TessellatedMesh> mesh = tessellateToMesh(**ctx, *tess, *table, params, a.displace.empty() ? nullptr : &d);
     destroyGpuTessellator(**ctx, *tess);
     if (!mesh) return fail("tessellate", mesh.error().message);
     const size_t prims = mesh->indices.size() / (mesh->lines ? 2 : 3);
@@ -273,6 +278,7 @@ int runTessellate(const TessellateArgs& a) {
     else what << "adaptive " << a.adaptive << " px";
     what << ", " << mesh->positions.size() << " vertices, " << prims << (mesh->lines ? " segments" : " triangles")
          << ", device '" << (*ctx)->info.name << "'";
+    if (!a.displace.empty()) what << ", displaced by " << a.displace << " (scale " << a.displaceScale << ", mid " << a.displaceMid << ")";
     return writeMesh(a, *table, *mesh, what);
 }
 
@@ -297,7 +303,7 @@ void addTessellateCommand(CLI::App& app, int& exitCode) {
                     "vulkan (the hardware tessellator, default) or cpu (the reference path: a regular grid at an "
                     "integer --level, evaluated on the CPU)");
     cmd->add_option("--displace", args->displace,
-                    "Height PNG: every vertex moves by (h(uv) - MID) * SCALE along the normal (--device cpu)");
+                    "Height PNG: every vertex moves by (h(uv) - MID) * SCALE along the normal (needs the attribute uv)");
     cmd->add_option("--displace-scale", args->displaceScale, "SCALE of --displace (world units)");
     cmd->add_option("--displace-mid", args->displaceMid, "MID of --displace: the height that does not move (default 0.5)");
     cmd->callback([args, &exitCode] { exitCode = runTessellate(*args); });

@@ -26,6 +26,7 @@
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
 
+#include "quintess/displacement.h"
 #include "quintess/image.h"
 #include "quintess/patch_table.h"
 #include "quintess/pn_triangles.h" // buildFlatPatches: the flat mesh, a render input of its own
@@ -111,6 +112,9 @@ struct RenderOptions {
     /// RenderShading::Texture's image (not owned; read during the call). Its size must be
     /// within the device's maxImageDimension2D per side and maxStorageBufferRange in bytes.
     const Image* texture = nullptr;
+    /// Displacement mapping of the surface (displacement.h; not owned; read during the call);
+    /// null: none. Errors as displacementAttribute and uploadDisplacement.
+    const Displacement* displacement = nullptr;
 };
 
 /// Auto-framing: the camera renderPatchesToImage uses for `options` on this bounding box.
@@ -153,6 +157,9 @@ struct PatchRendererDesc {
     /// The image RenderShading::Texture draws with, uploaded at creation (not kept); null: none
     /// (texture mode then draws black). Size limits as RenderOptions::texture.
     const Image* texture = nullptr;
+    /// Displacement mapping of the surface in every mode, uploaded at creation (not kept);
+    /// null: none. The overlays (control net) stay undisplaced.
+    const Displacement* displacement = nullptr;
 };
 
 /// Per-draw parameters of recordPatchDraw.

@@ -16,7 +16,8 @@
 //
 // The (u, v) <-> gl_TessCoord mapping and gl_TessLevelOuter edge order are documented in
 // shaders/quintess_tess.glsl. Descriptor set 0: binding 0 control points, 1 control indices,
-// 2 capture buffer ({uint count; uint pad[3]; GpuTessVertex v[];}); push constants
+// 2 capture buffer ({uint count; uint pad[3]; GpuTessVertex v[];}), 3 primitive capture, 4 the
+// attribute values, 5 the displacement buffer (uploadDisplacement); push constants
 // GpuTessParams (quintess_shared.h), stages VERTEX|TESS_CONTROL|TESS_EVALUATION|FRAGMENT.
 #pragma once
 
@@ -25,6 +26,7 @@
 
 #include <glm/glm.hpp>
 
+#include "quintess/displacement.h"
 #include "quintess/evaluate.h"
 #include "quintess/vk_buffers.h"
 #include "quintess/vk_patch_table.h"
@@ -73,10 +75,18 @@ Result<GpuTessellator> createGpuTessellator(VulkanContext& ctx, const Tessellati
 void destroyGpuTessellator(VulkanContext& ctx, GpuTessellator& tessellator);
 
 /// Binds a patch table (and optionally a vertex capture buffer and a primitive capture buffer,
-/// each >= 16 bytes) for drawing.
+/// each >= 16 bytes, and a displacement buffer from uploadDisplacement) for drawing. Without a
+/// displacement buffer the surface is drawn undisplaced.
 Result<StorageSet> createTessellationSet(VulkanContext& ctx, const GpuTessellator& tessellator,
                                          const GpuPatchTable& table, VkBuffer capture = VK_NULL_HANDLE,
-                                         VkBuffer primitives = VK_NULL_HANDLE);
+                                         VkBuffer primitives = VK_NULL_HANDLE, VkBuffer displacement = VK_NULL_HANDLE);
+
+/// The displacement buffer of `d` for `table` (binding QT_BINDING_DISPLACEMENT: a
+/// gpu::GpuDisplacementHeader and the float heights): the evaluation stages then move every
+/// point by (h(uv) - M) S along its normal and give the displaced normal, as displacePoint
+/// (displacement.h) does in double. Errors: those of displacementAttribute, a texture larger
+/// than maxStorageBufferRange, Vulkan failures.
+Result<GpuBuffer> uploadDisplacement(VulkanContext& ctx, const PatchTable& table, const Displacement& d);
 
 /// Per-draw parameters of recordTessellatedDraw (sent as push constants).
 struct TessellationParams {
@@ -89,6 +99,10 @@ struct TessellationParams {
     /// the view frustum (conservative: such a patch is invisible). tessellateAndCapture and
     /// tessellateToMesh capture every patch and ignore it.
     bool cullOutsideFrustum = true;
+    /// With a displacement buffer bound: displacementBound of its Displacement (world units), so
+    /// that culling and adaptive levels allow for it; 0: no displacement. tessellateToMesh sets
+    /// it itself.
+    float displacementBound = 0.0f;
 };
 
 /// The push constants for `params` (exposed for renderers that compose their own stages).
@@ -120,12 +134,14 @@ void recordTessellatedDraw(VkCommandBuffer cmd, const GpuTessellator& tessellato
 /// stage produced (one record per TES invocation; implementations may repeat vertices).
 /// Grows the capture buffer and redraws if it overflowed. The capture buffer is bound whole, so it
 /// holds at most maxStorageBufferRange bytes: more vertices than that is an Error naming the
-/// buffer, its size and the limit, as is running out of device memory.
+/// buffer, its size and the limit, as is running out of device memory. `displacement`: a buffer
+/// of uploadDisplacement (the vertices are then the displaced ones), or none.
 Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx,
                                                             const GpuTessellator& tessellator,
                                                             const GpuPatchTable& table,
                                                             const OffscreenTarget& target,
-                                                            TessellationParams params);
+                                                            TessellationParams params,
+                                                            VkBuffer displacement = VK_NULL_HANDLE);
 
 /// A tessellated mesh: triangles (surfaces) or segments (curves), indexed, vertices shared.
 struct TessellatedMesh {
@@ -158,6 +174,13 @@ struct TessellatedMesh {
 Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellator& tessellator,
                                          const PatchTable& table, TessellationParams params,
                                          double weldTolerance);
+/// The same, displaced by `displacement` (null: not displaced; errors: uploadDisplacement's).
+/// Edge and corner vertices are displaced from their owner patch's data (the patch of lower
+/// index across a smooth edge), so the displaced mesh stays closed wherever the undisplaced
+/// one does, UV seams included; across a crease the two normals differ and so do the points.
+Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellator& tessellator,
+                                         const PatchTable& table, TessellationParams params,
+                                         const Displacement* displacement);
 
 /// One attribute of a tessellated mesh, face-varying: `values` holds `components` values per
 /// entry, `indices` one entry per mesh index (TessellatedMesh::indices). Every entry belongs to

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "quintess/vk_check.h"
+#include "quintess/vk_tessellation.h"
 #include "render_internal.h"
 
 namespace quintess {
@@ -80,6 +81,21 @@ Status uploadShadingData(VulkanContext& ctx, PatchRenderer& r, const PatchTable&
     r.texture = *t;
     r.textureWidth = texture->width;
     r.textureHeight = texture->height;
+    return {};
+}
+
+Status uploadDisplacementData(VulkanContext& ctx, PatchRenderer& r, const PatchTable& table,
+                              const Displacement* displacement) {
+    Result<GpuBuffer> b = Result<GpuBuffer>(GpuBuffer{});
+    if (displacement) {
+        b = uploadDisplacement(ctx, table, *displacement);
+        r.displacementBound = float(displacementBound(*displacement));
+    } else {
+        const gpu::GpuDisplacementHeader off{};
+        b = createStorageBuffer(ctx, &off, sizeof off, "renderer placeholder (no displacement)");
+    }
+    if (!b) return b.error();
+    r.displacement = *b;
     return {};
 }
 

@@ -23,6 +23,10 @@ struct PatchRenderer {
     /// Bindings QT_RENDER_BINDING_ATTRIBUTES and _TEXTURE where the table has no attributes
     /// or no texture was given: one zero word, so that the set is complete.
     GpuBuffer emptyAttributes, texture;
+    /// Binding QT_RENDER_BINDING_DISPLACEMENT: uploadDisplacement's buffer, or a zero header
+    /// (displacement off).
+    GpuBuffer displacement;
+    float displacementBound = 0.0f; ///< displacementBound of the displacement (adaptive levels)
     /// Where "uv" and "color" are in patches.attributeValues: uvOffset kNoAttribute and
     /// colorComponents 0 where absent.
     uint32_t uvOffset = kNoAttribute, colorOffset = 0, colorComponents = 0;
@@ -52,6 +56,10 @@ void curvaturePercentiles(const PatchTable& table, bool gaussian, double* lo, do
 /// Finds the attributes of the uv, color and texture modes (PatchRenderer::uvOffset, ...) and
 /// uploads the placeholder buffer and `texture` (checked: checkTexture; null: none).
 Status uploadShadingData(VulkanContext& ctx, PatchRenderer& r, const PatchTable& table, const Image* texture);
+
+/// Uploads `displacement` (null: a header that turns displacement off) into r.displacement.
+Status uploadDisplacementData(VulkanContext& ctx, PatchRenderer& r, const PatchTable& table,
+                              const Displacement* displacement);
 
 /// Turbo colour map (the same polynomial as shaders/render_colormap.glsl).
 glm::vec3 turbo(double t);

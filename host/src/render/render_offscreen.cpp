@@ -41,6 +41,7 @@ PatchRendererDesc rendererDesc(const RenderOptions& o) {
     desc.controlNet = o.controlNet;
     desc.cullBackFaces = o.cullBackFaces;
     desc.texture = o.shading == RenderShading::Texture ? o.texture : nullptr;
+    desc.displacement = o.displacement;
     return desc;
 }
 

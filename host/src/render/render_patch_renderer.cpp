@@ -91,6 +91,7 @@ Status buildRenderer(VulkanContext& ctx, PatchRenderer& r, const PatchTable& tab
     r.netVertexCount = uint32_t(net.size());
     QT_TRY(uploadVector(ctx, r.netLines, net, "control net lines"));
     QT_TRY(render::uploadShadingData(ctx, r, table, desc.texture));
+    QT_TRY(render::uploadDisplacementData(ctx, r, table, desc.displacement));
 
     Result<StorageLayout> layout = createStorageLayout(ctx, QT_RENDER_BINDING_COUNT, kStages, kPushBytes);
     if (!layout) return layout.error();
@@ -103,6 +104,7 @@ Status buildRenderer(VulkanContext& ctx, PatchRenderer& r, const PatchTable& tab
     buffers[QT_RENDER_BINDING_ATTRIBUTES] =
         r.patches.attributeValues.buffer ? r.patches.attributeValues.buffer : r.emptyAttributes.buffer;
     buffers[QT_RENDER_BINDING_TEXTURE] = r.texture.buffer ? r.texture.buffer : r.emptyAttributes.buffer;
+    buffers[QT_RENDER_BINDING_DISPLACEMENT] = r.displacement.buffer;
     Result<StorageSet> set = createStorageSet(ctx, r.layout, buffers);
     if (!set) return set.error();
     r.set = *set;
@@ -140,7 +142,7 @@ void destroyPatchRenderer(PatchRenderer* r) {
     destroyStorageSet(ctx, r->set);
     destroyStorageLayout(ctx, r->layout);
     destroyGpuPatchTable(ctx, r->patches);
-    for (GpuBuffer* b : {&r->edgeJump, &r->netLines, &r->emptyAttributes, &r->texture})
+    for (GpuBuffer* b : {&r->edgeJump, &r->netLines, &r->emptyAttributes, &r->texture, &r->displacement})
         if (b->buffer) destroyBuffer(ctx, *b);
     delete r;
 }
@@ -151,6 +153,12 @@ Result<PatchRendererPtr> createPatchRenderer(VulkanContext& ctx, const PatchTabl
     PatchRendererPtr r(new PatchRenderer);
     r->ctx = &ctx;
     r->box = boundingBox(table);
+    if (desc.displacement) {
+        // Framing: no point moves farther than the bound.
+        const double bound = displacementBound(*desc.displacement);
+        r->box.min -= glm::dvec3(bound);
+        r->box.max += glm::dvec3(bound);
+    }
     if (Status s = buildRenderer(ctx, *r, table, desc); !s) return s.error();
     return r;
 }
@@ -171,7 +179,7 @@ void recordPatchDraw(const PatchRenderer& r, VkCommandBuffer cmd, const PatchDra
     tess.viewProjRow1 = row(m, 1);
     tess.viewProjRow2 = row(m, 2);
     tess.viewProjRow3 = row(m, 3);
-    tess.viewport = {float(p.viewport.width), float(p.viewport.height), 0.0f, 0.0f};
+    tess.viewport = {float(p.viewport.width), float(p.viewport.height), 0.0f, r.displacementBound};
     tess.uniformLevel = std::clamp(p.level > 0.0f ? p.level : 1.0f, 1.0f, float(QT_TESS_MAX_LEVEL));
     tess.adaptivePixels = p.level > 0.0f ? 0.0f : std::max(p.adaptivePixels, 0.25f);
     tess.patchType = uint32_t(r.patches.type);

@@ -14,7 +14,7 @@ namespace {
 constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT |
                                        VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT | VK_SHADER_STAGE_GEOMETRY_BIT |
                                        VK_SHADER_STAGE_FRAGMENT_BIT;
-constexpr uint32_t kBindings = QT_BINDING_PRIMITIVES + 1;
+constexpr uint32_t kBindings = QT_BINDING_DISPLACEMENT + 1;
 constexpr VkDeviceSize kCaptureHeader = 16;
 // Tessellated vertices per draw: below the 65,536 past which lavapipe corrupts a draw.
 constexpr uint32_t kVerticesPerDraw = 60000;
@@ -94,11 +94,14 @@ void destroyGpuTessellator(VulkanContext& ctx, GpuTessellator& t) {
 }
 
 Result<StorageSet> createTessellationSet(VulkanContext& ctx, const GpuTessellator& t, const GpuPatchTable& table,
-                                         VkBuffer capture, VkBuffer primitives) {
+                                         VkBuffer capture, VkBuffer primitives, VkBuffer displacement) {
     if (table.type != t.type) return Error{"createTessellationSet: the patch table's type differs from the pipeline's"};
+    // The placeholder is zero: a displacement header with enabled = 0.
     const VkBuffer buffers[kBindings] = {table.controlPoints.buffer, table.controlIndices.buffer,
                                          capture ? capture : t.dummyCapture.buffer,
-                                         primitives ? primitives : t.dummyCapture.buffer};
+                                         primitives ? primitives : t.dummyCapture.buffer,
+                                         table.attributeValues.buffer ? table.attributeValues.buffer : t.dummyCapture.buffer,
+                                         displacement ? displacement : t.dummyCapture.buffer};
     return createStorageSet(ctx, t.layout, buffers);
 }
 
@@ -110,7 +113,7 @@ gpu::GpuTessParams tessellationPushConstants(const TessellationParams& p, PatchT
     g.viewProjRow1 = rows[1];
     g.viewProjRow2 = rows[2];
     g.viewProjRow3 = rows[3];
-    g.viewport = {p.viewport.x, p.viewport.y, p.cullOutsideFrustum ? 1.0f : 0.0f, 0.0f};
+    g.viewport = {p.viewport.x, p.viewport.y, p.cullOutsideFrustum ? 1.0f : 0.0f, p.displacementBound};
     g.uniformLevel = p.uniformLevel;
     g.adaptivePixels = p.adaptivePixels;
     g.patchType = uint32_t(type);
@@ -149,7 +152,7 @@ void recordPatchDraws(VkCommandBuffer cmd, uint32_t firstPatch, uint32_t patchCo
 Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx, const GpuTessellator& t,
                                                             const GpuPatchTable& table,
                                                             const OffscreenTarget& target,
-                                                            TessellationParams params) {
+                                                            TessellationParams params, VkBuffer displacement) {
     params.cullOutsideFrustum = false; // every vertex, seen or not
     if (params.captureCapacity == 0) {
         // Level 64 everywhere: a triangle has at most ~3.2k distinct vertices, a quad ~4.3k.
@@ -168,7 +171,7 @@ Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx,
         Result<GpuBuffer> capture = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible,
                                                  what);
         if (!capture) return capture.error();
-        Result<StorageSet> set = createTessellationSet(ctx, t, table, capture->buffer);
+        Result<StorageSet> set = createTessellationSet(ctx, t, table, capture->buffer, VK_NULL_HANDLE, displacement);
         if (!set) {
             destroyBuffer(ctx, *capture);
             return set.error();
@@ -224,7 +227,8 @@ uint32_t primitivesPerPatch(const TessellationParams& params) {
 // captured in groups whose primitives fit one storage-buffer binding, one submission per group.
 Result<std::vector<gpu::GpuTessPrimitive>> drawAndCapturePrimitives(VulkanContext& ctx, const GpuTessellator& t,
                                                                     const PatchTable& table,
-                                                                    TessellationParams params) {
+                                                                    TessellationParams params,
+                                                                    const Displacement* displacement) {
     params.captureCapacity = 0; // no per-vertex capture
     params.cullOutsideFrustum = false; // every patch, seen or not
     const uint32_t patches = table.patchCount();
@@ -235,8 +239,14 @@ Result<std::vector<gpu::GpuTessPrimitive>> drawAndCapturePrimitives(VulkanContex
     uint32_t group = std::clamp(capacity / perPatch, 1u, patches);
     Result<GpuPatchTable> gpuTable = uploadPatchTable(ctx, table);
     if (!gpuTable) return gpuTable.error();
+    Result<GpuBuffer> heights = displacement ? uploadDisplacement(ctx, table, *displacement) : Result<GpuBuffer>(GpuBuffer{});
+    if (!heights) {
+        destroyGpuPatchTable(ctx, *gpuTable);
+        return heights.error();
+    }
     Result<OffscreenTarget> target = createOffscreenTarget(ctx, 1, 1);
     if (!target) {
+        destroyBuffer(ctx, *heights);
         destroyGpuPatchTable(ctx, *gpuTable);
         return target.error();
     }
@@ -245,7 +255,7 @@ Result<std::vector<gpu::GpuTessPrimitive>> drawAndCapturePrimitives(VulkanContex
     Status s = vk::checkStorageBufferRange(ctx, bytes, what);
     Result<GpuBuffer> buf = s ? createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible, what)
                               : Result<GpuBuffer>(s.error());
-    Result<StorageSet> set = buf ? createTessellationSet(ctx, t, *gpuTable, VK_NULL_HANDLE, buf->buffer)
+    Result<StorageSet> set = buf ? createTessellationSet(ctx, t, *gpuTable, VK_NULL_HANDLE, buf->buffer, heights->buffer)
                                  : Result<StorageSet>(buf.error());
     std::vector<gpu::GpuTessPrimitive> prims;
     s = set ? Status{} : Status(set.error());
@@ -283,6 +293,7 @@ Result<std::vector<gpu::GpuTessPrimitive>> drawAndCapturePrimitives(VulkanContex
     }
     if (set) destroyStorageSet(ctx, *set);
     if (buf) destroyBuffer(ctx, *buf);
+    destroyBuffer(ctx, *heights);
     destroyGpuPatchTable(ctx, *gpuTable);
     destroyOffscreenTarget(ctx, *target);
     if (!s) return s.error();
@@ -293,9 +304,15 @@ Result<std::vector<gpu::GpuTessPrimitive>> drawAndCapturePrimitives(VulkanContex
 
 Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellator& t, const PatchTable& table,
                                          TessellationParams params, double /*weldTolerance: unused*/) {
+    return tessellateToMesh(ctx, t, table, params, nullptr);
+}
+
+Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellator& t, const PatchTable& table,
+                                         TessellationParams params, const Displacement* displacement) {
     if (!t.capturePrimitives) return Error{"tessellateToMesh needs a tessellator created with capturePrimitives"};
     if (table.type != t.type) return Error{"tessellateToMesh: the patch table's type differs from the pipeline's"};
-    Result<std::vector<gpu::GpuTessPrimitive>> prims = drawAndCapturePrimitives(ctx, t, table, params);
+    params.displacementBound = displacement ? float(displacementBound(*displacement)) : 0.0f;
+    Result<std::vector<gpu::GpuTessPrimitive>> prims = drawAndCapturePrimitives(ctx, t, table, params, displacement);
     if (!prims) return prims.error();
     return vk::shareTessellatedVertices(*prims, table);
 }
