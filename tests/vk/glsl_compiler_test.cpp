@@ -1,6 +1,8 @@
 // Renderer integration: quintess's GLSL as composable text, compiled at run time through
 // glslang's library (errors with line numbers), and a renderer's own fragment stage drawing
 // the patches inside the renderer's own render pass and command buffer.
+#include "quintess/g1_quintic.h"
+#include "quintess/mesh.h"
 #include "quintess/vk_glsl_compiler.h"
 #include "quintess/vk_tessellation.h"
 #include "vk_test_util.h"
@@ -196,6 +198,137 @@ void main() { color = vec4(MY_RED, 0.0, float(QT_PATCH_QUINTIC_TRIANGLE), 1.0); 
     vkDestroyRenderPass(ctx->device, renderPass, nullptr);
     vkDestroyShaderModule(ctx->device, *module, nullptr);
     destroyOffscreenTarget(*ctx, *target);
+}
+
+// At run time: docs/RENDERER.md's composition (QT_TESE_OUTPUTS, qtEvaluateAttribute at binding
+// 4) hands the attribute "uv" to a caller's own fragment stage. Two draws of the uv octahedron:
+// one writes (u / 2, v, patch / 7) (u is in [0, 2]: the lower half is shifted by 1), the other
+// the patch parameters (u, v, patch / 7); at every covered pixel the first must be the CPU's
+// evaluateAttribute at the second's patch and parameters, within the 8-bit quantization of
+// both (the uv of a triangle patch is linear in its parameters, so interpolating either across
+// a tessellated triangle gives the same point).
+TEST_F(RendererIntegrationTest, OwnFragmentStageReceivesTheAttributes) {
+    Result<TriangleMesh> mesh = readMesh(std::string(QUINTESS_TEST_DATA_DIR) + "/attributes/octahedron_uv.obj");
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+    Result<PatchTable> table = buildG1Patches(*mesh, {});
+    ASSERT_TRUE(table.ok()) << table.error().message;
+    ASSERT_EQ(table->patchCount(), 8u);
+    Result<GpuPatchTable> g = uploadPatchTable(*ctx, *table);
+    ASSERT_TRUE(g.ok()) << g.error().message;
+    uint32_t uv = 0;
+    while (uv < table->attributes.size() && table->attributes[uv].name != "uv") ++uv;
+    ASSERT_LT(uv, table->attributes.size());
+    const char* tese = R"(#version 450
+#extension GL_GOOGLE_include_directive : require
+layout(triangles, fractional_odd_spacing, ccw) in;
+#define QT_TESE_UV gl_TessCoord.xy
+#define QT_TESE_OUTPUTS myAttributes
+void myAttributes(uint patchIndex, vec2 uv);
+#include "quintess_tese_main.glsl"
+#define QT_ATTRIBUTE_VALUES_BINDING 4
+#include "quintess_attributes.glsl"
+layout(location = QT_TESE_FIRST_FREE_LOCATION) out vec2 texCoord;
+layout(location = QT_TESE_FIRST_FREE_LOCATION + 1) out vec2 patchCoord;
+layout(location = QT_TESE_FIRST_FREE_LOCATION + 2) flat out uint patchId;
+void myAttributes(uint patchIndex, vec2 uv) {
+    texCoord = qtEvaluateAttribute(qtParams.patchType, patchIndex, uv, UV_OFFSET, 2u).xy;
+    patchCoord = uv;
+    patchId = patchIndex;
+}
+)";
+    const char* frag = R"(#version 450
+layout(location = 0) in vec3 qtWorldPosition;
+layout(location = 1) in vec3 qtWorldNormal;
+layout(location = 4) in vec2 texCoord;
+layout(location = 5) in vec2 patchCoord;
+layout(location = 6) flat in uint patchId;
+layout(location = 0) out vec4 color;
+void main() { color = WRITE_UV ? vec4(texCoord.x * 0.5, texCoord.y, float(patchId) / 7.0, 1.0)
+                               : vec4(patchCoord, float(patchId) / 7.0, 1.0); }
+)";
+    GlslCompileOptions to;
+    to.defines.push_back({"UV_OFFSET", std::to_string(g->attributes[uv].offset) + "u"});
+    Result<std::vector<uint32_t>> t = compileGlsl(ShaderStage::TessEvaluation, tese, "attributes.tese", to);
+    ASSERT_TRUE(t.ok()) << t.error().message;
+    Result<VkShaderModule> teseModule = createShaderModule(*ctx, *t);
+    ASSERT_TRUE(teseModule.ok());
+    Result<StorageLayout> layout = createStorageLayout(*ctx, 5, VK_SHADER_STAGE_ALL_GRAPHICS, sizeof(gpu::GpuTessParams));
+    ASSERT_TRUE(layout.ok()) << layout.error().message;
+    const std::vector<uint8_t> zeros(256, 0);
+    Result<GpuBuffer> none = createStorageBuffer(*ctx, zeros.data(), zeros.size(), "no capture");
+    ASSERT_TRUE(none.ok());
+    const VkBuffer buffers[5] = {g->controlPoints.buffer, g->controlIndices.buffer, none->buffer, none->buffer,
+                                 g->attributeValues.buffer};
+    Result<StorageSet> set = createStorageSet(*ctx, *layout, buffers);
+    ASSERT_TRUE(set.ok()) << set.error().message;
+    Result<OffscreenTarget> target = createOffscreenTarget(*ctx, 96, 96);
+    ASSERT_TRUE(target.ok());
+    TessellationParams p;
+    p.viewProjection = glm::mat4(0.45f); // orthographic, looking along -z at the upper half
+    p.viewProjection[2][2] = -0.2f;
+    p.viewProjection[3] = glm::vec4(0.0f, 0.0f, 0.5f, 1.0f);
+    p.viewport = {96.0f, 96.0f};
+    p.uniformLevel = 7;
+    p.cullOutsideFrustum = false;
+    const gpu::GpuTessParams push = tessellationPushConstants(p, table->type);
+    std::vector<uint8_t> images[2];
+    for (int writeUv = 0; writeUv < 2; ++writeUv) {
+        GlslCompileOptions fo;
+        fo.defines.push_back({"WRITE_UV", writeUv ? "true" : "false"});
+        Result<std::vector<uint32_t>> f = compileGlsl(ShaderStage::Fragment, frag, "attributes.frag", fo);
+        ASSERT_TRUE(f.ok()) << f.error().message;
+        Result<VkShaderModule> fragModule = createShaderModule(*ctx, *f);
+        ASSERT_TRUE(fragModule.ok());
+        TessellationPipelineDesc d;
+        d.layout = layout->layout;
+        d.vertexShader = "tess.vert";
+        d.controlShader = "tess.tesc";
+        d.evaluationModule = *teseModule;
+        d.fragmentModule = *fragModule;
+        d.colorFormat = target->colorFormat;
+        d.depthFormat = target->depthFormat;
+        Result<VkPipeline> pipeline = createTessellationPipeline(*ctx, d);
+        ASSERT_TRUE(pipeline.ok()) << pipeline.error().message;
+        const float clear[4] = {0, 0, 0, 0};
+        ASSERT_TRUE(submitOneShot(*ctx, [&](VkCommandBuffer cmd) {
+            recordBeginRendering(cmd, *target, clear);
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, *pipeline);
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout->layout, 0, 1, &set->set, 0, nullptr);
+            vkCmdPushConstants(cmd, layout->layout, VK_SHADER_STAGE_ALL_GRAPHICS, 0, sizeof(push), &push);
+            recordPatchDraws(cmd, 0, g->patchCount, 64);
+            vkCmdEndRendering(cmd);
+        }).ok());
+        Result<std::vector<uint8_t>> pixels = readbackColor(*ctx, *target);
+        ASSERT_TRUE(pixels.ok());
+        images[writeUv] = *pixels;
+        vkDestroyPipeline(ctx->device, *pipeline, nullptr);
+        vkDestroyShaderModule(ctx->device, *fragModule, nullptr);
+    }
+    size_t covered = 0, wrong = 0;
+    double worst = 0.0;
+    for (size_t i = 0; i < images[0].size(); i += 4) {
+        const uint8_t* param = &images[0][i];
+        const uint8_t* attr = &images[1][i];
+        if (param[3] == 0) continue; // background
+        ++covered;
+        const uint32_t patch = uint32_t(std::lround(param[2] / 255.0 * 7.0));
+        if (patch != uint32_t(std::lround(attr[2] / 255.0 * 7.0))) continue; // a patch border pixel
+        double expected[2];
+        evaluateAttribute(*table, uv, {patch, param[0] / 255.0, param[1] / 255.0}, expected);
+        const double e = std::max(std::abs(attr[0] / 255.0 * 2.0 - expected[0]), std::abs(attr[1] / 255.0 - expected[1]));
+        worst = std::max(worst, e);
+        if (e > 4.0 / 255.0) ++wrong;
+    }
+    std::printf("[ figures  ] caller's fragment stage: %zu covered pixels, uv against the CPU within %.4f (%zu over "
+                "4/255)\n", covered, worst, wrong);
+    EXPECT_GT(covered, 1000u);
+    EXPECT_EQ(wrong, 0u);
+    destroyOffscreenTarget(*ctx, *target);
+    destroyStorageSet(*ctx, *set);
+    destroyBuffer(*ctx, *none);
+    destroyStorageLayout(*ctx, *layout);
+    vkDestroyShaderModule(ctx->device, *teseModule, nullptr);
+    destroyGpuPatchTable(*ctx, *g);
 }
 
 } // namespace
