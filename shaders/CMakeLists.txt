@@ -11,6 +11,8 @@ set(QUINTESS_SHADER_STAGES
   tess_quad_capture.tese
   tess_isoline_capture.tese
   tess_quad.tese
+  tess_triangle_displace.tese
+  tess_quad_displace.tese
   tess_isoline.tese
   tess.frag
   tess_capture.geom

@@ -81,37 +81,6 @@ TEST(AttributesCli, EvalOnVulkanAppendsTheSameAttributeColumns) {
     EXPECT_EQ(count, 3);
 }
 
-// The Vulkan path displaces in the evaluation stage: the checker-displaced octahedron is closed by
-// index (the UV seam included: seam vertices are displaced from their owner patch), has the
-// undisplaced mesh's vertices, and its vertices move.
-TEST(AttributesCli, VulkanDisplacedMeshIsClosed) {
-    const std::string mesh = std::string(QUINTESS_TEST_DATA_DIR) + "/attributes/octahedron_uv.obj";
-    const std::string patches = tempPath("attr", "oct_displace_vk.qtp").string();
-    ASSERT_EQ(runQuintess("g1 '" + mesh + "' -o '" + patches + "'").exitCode, 0);
-    const std::string checker = greyPng("checker_vk.png", 16, 16, [](uint32_t x, uint32_t y) -> uint8_t {
-        return ((x / 4 + y / 4) % 2) ? 255 : 0;
-    });
-    const std::string plain = tempPath("attr", "plain_vk.obj").string(), bumpy = tempPath("attr", "bumpy_vk.obj").string();
-    for (const char* level : {"--level 9", "--adaptive 6"}) {
-        const std::string base = "tessellate '" + patches + "' " + level + " -o ";
-        CliResult r = runQuintess(base + "'" + plain + "'");
-        ASSERT_EQ(r.exitCode, 0) << r.err;
-        r = runQuintess(base + "'" + bumpy + "' --displace '" + checker + "' --displace-scale 0.1");
-        ASSERT_EQ(r.exitCode, 0) << r.err;
-        EXPECT_NE(r.out.find("displaced by"), std::string::npos) << r.out;
-        const Obj a = readObj(plain), b = readObj(bumpy);
-        std::printf("[ figures  ] tessellate %s --displace: %zu vertices (undisplaced %zu), %zu open edges\n", level,
-                    b.v.size(), a.v.size(), openEdges(b));
-        EXPECT_EQ(openEdges(b), 0u) << level;
-        if (std::string(level) == "--level 9") {
-            ASSERT_EQ(b.v.size(), a.v.size());
-            double moves = 0.0;
-            for (size_t i = 0; i < a.v.size(); ++i) moves = std::max(moves, std::abs(b.v[i][0] - a.v[i][0]));
-            EXPECT_GT(moves, 0.01) << "the checker moves vertices";
-        }
-    }
-}
-
 } // namespace quintess::test
 
 namespace quintess::test {

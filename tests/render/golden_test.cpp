@@ -129,6 +129,27 @@ TEST_F(Golden, OctahedronUvColorTexture) {
     }
 }
 
+// Displacement mapping: a checker height map (4 x 4 squares of 0 and 1) on the octahedron,
+// lit, level 21 (the checker's steps show as walls).
+TEST_F(Golden, OctahedronDisplacedChecker) {
+    Result<TriangleMesh> mesh = readMesh(std::string(QUINTESS_TEST_DATA_DIR) + "/attributes/octahedron_uv.obj");
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+    const PatchTable table = test::g1Table(*mesh);
+    Image checker;
+    checker.width = checker.height = 16;
+    for (uint32_t y = 0; y < 16; ++y)
+        for (uint32_t x = 0; x < 16; ++x) {
+            const uint8_t g = ((x / 4 + y / 4) % 2) ? 255 : 0;
+            checker.rgba.insert(checker.rgba.end(), {g, g, g, 255});
+        }
+    const Displacement d{&checker, 0.08, 0.5};
+    RenderOptions o = test::smallOptions();
+    o.level = 21.0f;
+    o.msaa = 4;
+    o.displacement = &d;
+    render("octahedron_displaced_checker", table, o);
+}
+
 // Isolines: a BB helix curve.
 TEST_F(Golden, BBCurveHelix) {
     std::vector<glm::dvec3> points;

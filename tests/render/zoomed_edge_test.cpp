@@ -47,5 +47,50 @@ TEST_F(ZoomedEdge, SharedEdgeShowsNoBackgroundWhenTheCameraIsClose) {
     }
 }
 
+// The same on the displaced octahedron (a smooth height, S 0.1): at a non-seam edge and at the
+// UV seam (the equator), both displaced from the edge's owner patch (quintess_displace.glsl).
+TEST_F(ZoomedEdge, DisplacedEdgeShowsNoBackground) {
+    Result<TriangleMesh> mesh = readMesh(std::string(QUINTESS_TEST_DATA_DIR) + "/attributes/octahedron_uv.obj");
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+    const PatchTable table = test::g1Table(*mesh);
+    Image height;
+    height.width = height.height = 16;
+    for (uint32_t y = 0; y < 16; ++y)
+        for (uint32_t x = 0; x < 16; ++x) {
+            const uint8_t g = uint8_t(127.5 + 120 * std::sin(0.9 * x) * std::cos(0.7 * y + 0.3 * x));
+            height.rgba.insert(height.rgba.end(), {g, g, g, 255});
+        }
+    const Displacement d{&height, 0.1, 0.5};
+    Result<uint32_t> uv = displacementAttribute(table, d);
+    ASSERT_TRUE(uv.ok()) << uv.error().message;
+    const BoundingBox box = boundingBox(table);
+    const glm::dvec3 centre = 0.5 * (box.min + box.max);
+    // Patch 0's edge 1 (u + v = 1) is shared with an upper face (no seam); its edge 0 (v = 0) is
+    // on the equator, the seam.
+    const std::pair<PatchCoord, const char*> points[] = {{{0, 0.5, 0.5}, "non-seam"}, {{0, 0.5, 0.0}, "seam"}};
+    for (const auto& [at, what] : points) {
+        const PatchSample s = evaluatePatch(table, at, 1);
+        const glm::dvec3 onEdge = displacePoint(table, *uv, at, s, d).position;
+        const glm::dvec3 dir = glm::normalize(onEdge - centre);
+        const double r = glm::length(onEdge - centre);
+        for (float level : {5.0f, 16.0f}) {
+            RenderOptions o = test::smallOptions();
+            o.cullBackFaces = true;
+            o.level = level;
+            o.displacement = &d;
+            o.yawDegrees = glm::degrees(std::atan2(dir.x, dir.z));
+            o.pitchDegrees = glm::degrees(std::asin(dir.y));
+            o.distance = r * (1.0 + 2e-3);
+            o.fovDegrees = 0.2;
+            const std::vector<uint8_t> covered = test::coverageMask(*ctx, table, o);
+            ASSERT_FALSE(covered.empty());
+            const size_t background = covered.size() - test::countCovered(covered);
+            std::printf("[ figures  ] zoomed displaced %s edge, level %g: %zu background pixels of %zu\n", what, level,
+                        background, covered.size());
+            EXPECT_EQ(background, 0u) << what << " level " << level;
+        }
+    }
+}
+
 } // namespace
 } // namespace quintess::test

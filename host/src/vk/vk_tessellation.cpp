@@ -20,12 +20,13 @@ constexpr VkDeviceSize kCaptureHeader = 16;
 constexpr uint32_t kVerticesPerDraw = 60000;
 constexpr uint32_t kMaxPatchesPerDraw = 64;
 
-// `capture`: the variant that passes each vertex's coordinates on to the capture stage.
+// `capture`: the variant that passes each vertex's coordinates on to the capture stage. Both
+// displace (bindings 4 and 5); tess_{triangle,quad}.tese are the same without displacement.
 const char* evaluationShader(PatchType type, bool capture) {
     switch (type) {
     case PatchType::QuinticTriangle:
-    case PatchType::GregoryTriangle: return capture ? "tess_triangle_capture.tese" : "tess_triangle.tese";
-    case PatchType::BBSurface: return capture ? "tess_quad_capture.tese" : "tess_quad.tese";
+    case PatchType::GregoryTriangle: return capture ? "tess_triangle_capture.tese" : "tess_triangle_displace.tese";
+    case PatchType::BBSurface: return capture ? "tess_quad_capture.tese" : "tess_quad_displace.tese";
     case PatchType::BBCurve: return capture ? "tess_isoline_capture.tese" : "tess_isoline.tese";
     }
     return "";

@@ -1,0 +1,9 @@
+// quintess — the library tessellator's variant of tess_quad.tese (createGpuTessellator): displaces
+// when a displacement buffer is bound (quintess_displace.glsl; bindings 4 and 5, which
+// tess_quad.tese does not declare, so that layouts of three bindings keep working with it).
+#version 450
+#extension GL_GOOGLE_include_directive : require
+layout(quads, fractional_odd_spacing, ccw) in;
+#define QT_TESE_UV gl_TessCoord.xy
+#define QT_TESE_DISPLACE
+#include "quintess_tese_main.glsl"
