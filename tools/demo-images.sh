@@ -2,7 +2,8 @@
 # Renders the README pictures (docs/images/*.png) with `quintess render` on lavapipe or any
 # Vulkan device: a real mesh as the flat input, as PN triangles (C0) and as G1 quintic patches,
 # each lit and with reflection lines (zebra), plus the G1-error heat map of PN vs G1, and the
-# attribute test octahedron textured and with its UV checker (its equator is a UV seam).
+# attribute test octahedron textured, with its UV checker (its equator is a UV seam) and
+# displaced by a height map of bumps.
 #   tools/demo-images.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -25,4 +26,6 @@ attr=$root/tests/data/attributes
   --size 360x270 --msaa 4 --yaw 35 --pitch 25
 "$q" render "$attr/octahedron_uv.obj" --shading uv -o "$out/octahedron_uv_checker.png" --size 360x270 --msaa 4 \
   --yaw 35 --pitch 25
+"$q" render "$attr/octahedron_uv.obj" --displace "$attr/height_bumps.png" --displace-scale 0.12 --level 31 \
+  -o "$out/octahedron_displaced.png" --size 360x270 --msaa 4 --yaw 35 --pitch 25
 ls -l "$out"

@@ -48,8 +48,8 @@ double displacementBound(const Displacement& d);
 
 /// A displaced point and the unit normal of the displaced surface.
 struct DisplacedPoint {
-    glm::dvec3 position{0.0};
-    glm::dvec3 normal{0.0};
+    glm::dvec3 position{0.0}; ///< P + d N
+    glm::dvec3 normal{0.0};   ///< unit normal of the displaced surface
 };
 
 /// `sample` (evaluatePatch at `coord`, derivatives >= 1) displaced: position + d N with
