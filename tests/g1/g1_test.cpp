@@ -469,6 +469,65 @@ TEST(G1Build, Valence3WithANearlyFlatCornerIsNotSnapped) {
     EXPECT_EQ(b.build.xVertices, 0u);
 }
 
+// A flat boundary fan that nearly closes (350 deg in three corners) with a corner of 179.98 deg:
+// its projected corner is degenerate, so its free direction is spread out, but the 350 deg
+// between its two boundary edges is within a spread fan's reach (below 360 - 1 deg). The
+// boundary edges' directions must stay where their projections are (here the chords, the
+// mesh being flat), so the boundary curves leave the vertex along the boundary edges.
+TEST(G1Build, NearlyClosedBoundaryFanKeepsItsBoundaryDirections) {
+    const double degrees[] = {0.0, 179.98, 270.0, 350.0};
+    TriangleMesh mesh;
+    mesh.positions = {{0, 0, 0}};
+    for (const double a : degrees)
+        mesh.positions.push_back({std::cos(a * M_PI / 180.0), std::sin(a * M_PI / 180.0), 0.0});
+    mesh.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}};
+    const Built b = buildOrDie(mesh);
+    EXPECT_EQ(b.build.spreadFans, 3u);  // vertex 0, and the sliver's other two corners
+    expectExactG1(b, 3.0);
+    // the patch corners at vertex 0 on its boundary edges (to 1 and to 4): the boundary curve's
+    // second control point must lie on the edge's line
+    const PatchTable& t = b.table;
+    const uint32_t corners[3] = {quinticIndex(0, 0), quinticIndex(5, 0), quinticIndex(0, 5)};
+    const uint32_t nextAlong[3][3] = {{0, quinticIndex(1, 0), quinticIndex(0, 1)},
+                                      {quinticIndex(4, 0), 0, quinticIndex(4, 1)},
+                                      {quinticIndex(0, 4), quinticIndex(1, 4), 0}};
+    int checked = 0;
+    for (uint32_t p = 0; p < t.patchCount(); ++p)
+        for (int a = 0; a < 3; ++a) {
+            if (glm::length(glm::dvec3(t.point(p, corners[a]))) != 0.0) continue;  // not vertex 0
+            for (int c = 0; c < 3; ++c) {
+                if (c == a) continue;
+                const glm::dvec3 end(t.point(p, corners[c]));
+                const bool boundary = glm::length(end - mesh.positions[1]) == 0.0 ||
+                                      glm::length(end - mesh.positions[4]) == 0.0;
+                if (!boundary) continue;
+                const glm::dvec3 next(t.point(p, nextAlong[a][c]));
+                const double offLine = glm::length(glm::cross(next, glm::normalize(end)));
+                EXPECT_LE(offLine, 1e-12) << "patch " << p << " towards " << glm::length(end);
+                EXPECT_GT(glm::dot(next, end), 0.0) << "patch " << p;
+                ++checked;
+            }
+        }
+    EXPECT_EQ(checked, 2);
+}
+
+// A closed triangular prism 1e7 times longer than it is thick (regr01.obj's sliver, pushed
+// further): the solve ends with a relative residual of ~2e-4, nowhere near G1 but small. The
+// builder must refuse it with an error naming an edge and the residual, not return the surface.
+TEST(G1Build, RefusesASolveThatEndsShortOfG1) {
+    TriangleMesh mesh;
+    const double length = 1e7;
+    mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0.5, 0.8, 0}, {0, 0, length}, {1, 0, length}, {0.5, 0.8, length}};
+    mesh.triangles = {{0, 2, 1}, {3, 4, 5}, {0, 1, 4}, {0, 4, 3}, {1, 2, 5}, {1, 5, 4}, {2, 0, 3}, {2, 3, 5}};
+    G1BuildReport report;
+    const Result<PatchTable> r = buildG1Patches(mesh, {}, &report);
+    ASSERT_FALSE(r.ok()) << "accepted a solve with relative residual " << report.g1Residual;
+    const std::string& message = r.error().message;
+    EXPECT_NE(message.find("the G1 equations of the edge between vertices"), std::string::npos) << message;
+    EXPECT_NE(message.find("could not be satisfied (relative residual"), std::string::npos) << message;
+    EXPECT_NE(message.find("1e-09 needed"), std::string::npos) << message;
+}
+
 // The check counts a singular patch corner (du x dv = 0) as a normal error of pi, not as the
 // atan2(0, 0) = 0 of a perfect one: a flat-snapped corner passed as exact before.
 TEST(G1Check, SingularCornerIsAWrongNormal) {
