@@ -70,4 +70,14 @@ float qtOddLevel(float level) {
     return 2.0 * ceil((l - 1.0) * 0.5) + 1.0;
 }
 
+// Inner levels of a quad patch from its odd outer levels (u = 0, v = 0, u = 1, v = 1 edges).
+// An inner level of 1 next to any level above 1 is treated as 1 + eps (Vulkan's quad rule):
+// an inner ring eps from the boundary, whose points round onto the boundary in float and become
+// extra points on an edge that its neighbour does not have. Such a level is raised to 3.
+vec2 qtQuadInnerLevels(float u0, float v0, float u1, float v1) {
+    vec2 inner = vec2(max(v0, v1), max(u0, u1));
+    if (max(inner.x, inner.y) > 1.0) inner = max(inner, vec2(3.0));
+    return inner;
+}
+
 #endif // QUINTESS_TESS_GLSL

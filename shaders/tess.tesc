@@ -50,8 +50,9 @@ void main() {
         gl_TessLevelOuter[1] = qtOddLevel(v0);
         gl_TessLevelOuter[2] = qtOddLevel(u1);
         gl_TessLevelOuter[3] = qtOddLevel(v1);
-        gl_TessLevelInner[0] = qtOddLevel(max(v0, v1));
-        gl_TessLevelInner[1] = qtOddLevel(max(u0, u1));
+        const vec2 inner = qtQuadInnerLevels(gl_TessLevelOuter[0], gl_TessLevelOuter[1], gl_TessLevelOuter[2], gl_TessLevelOuter[3]);
+        gl_TessLevelInner[0] = inner.x;
+        gl_TessLevelInner[1] = inner.y;
     } else {
         gl_TessLevelOuter[0] = 1.0;
         gl_TessLevelOuter[1] = qtEdgeLevel4(P(0), P(1), P(2), P(3));

@@ -553,9 +553,7 @@ TEST_F(TessellatedMeshTest, ClosedMeshesStayClosedByIndexAtEveryLevel) {
     g1("cgal_joint.off", G1Construction::Global, -2);
     g1("cgal_anchor.off", G1Construction::Local, -6);
     g1("cgal_fandisk.off", G1Construction::Local, 2, false);
-    // 512 px: in 256 px the BB torus at adaptive 40 px (levels just above 1) leaves open edges,
-    // reproduced by DISABLED_BBTorusAtLevelsJustAboveOneStaysClosed.
-    inputs.push_back({"BB torus", closedBBTorus(8, 12), 0, true, 512});
+    inputs.push_back({"BB torus", closedBBTorus(8, 12), 0, true, 256});
     struct Setting {
         float level, adaptive;
     };
@@ -583,9 +581,11 @@ TEST_F(TessellatedMeshTest, ClosedMeshesStayClosedByIndexAtEveryLevel) {
     }
 }
 
-// Known failure, not fixed yet: the BB torus at adaptive levels just above 1 (40 px in 256 px)
-// gives 228 open edges (1,464 triangles, 768 vertices instead of 732).
-TEST_F(TessellatedMeshTest, DISABLED_BBTorusAtLevelsJustAboveOneStaysClosed) {
+// The BB torus at adaptive levels just above 1 (40 px in 256 px): where a quad patch's inner
+// level in one direction came out 1 and the other above 1, the tessellator (treating 1 as
+// 1 + eps) put an inner ring on the boundary in float, extra points along an edge that its
+// neighbour did not have: 144 open edges, before the control stage raised such inner levels to 3.
+TEST_F(TessellatedMeshTest, BBTorusAtLevelsJustAboveOneStaysClosed) {
     const PatchTable t = closedBBTorus(8, 12);
     const BoundingBox box = boundingBox(t);
     TessellationParams p;
