@@ -12,6 +12,9 @@ set(QUINTESS_SHADER_STAGES
   tess_isoline_capture.tese
   tess_quad.tese
   tess_isoline.tese
+  tess_triangle_varyings.tese
+  tess_quad_varyings.tese
+  tess_isoline_varyings.tese
   tess.frag
   tess_capture.geom
   tess_capture_lines.geom
@@ -36,6 +39,7 @@ set(QUINTESS_GLSL_INCLUDES
   quintess_tess.glsl
   quintess_edges.glsl
   quintess_tese_main.glsl
+  quintess_instances.glsl
   quintess_attributes.glsl
   quintess_capture_geom.glsl
   render_shared.glsl

@@ -14,6 +14,7 @@
 namespace quintess::gpu {
 using uint = uint32_t;
 using vec4 = glm::vec4;
+using mat4 = glm::mat4;
 #endif
 
 // Points per patch, and patch type ids: the same numbers as PatchType in patch_table.h.
@@ -60,6 +61,7 @@ using vec4 = glm::vec4;
 #define QT_BINDING_OUTPUT0 3          // float out_i[] for i < QT_OUTPUT_COUNT (compute)
 #define QT_BINDING_COUNT_COMPUTE (QT_BINDING_OUTPUT0 + QT_OUTPUT_COUNT)
 #define QT_BINDING_PRIMITIVES 3       // GpuTessPrimitives (tessellation, geometry-stage capture)
+#define QT_BINDING_INSTANCES 4        // GpuTessInstance instances[] (tessellation; gl_InstanceIndex)
 #define QT_INDEX_TEXEL_PADDING 8
 // The edge table (shared edges, quintess_edges.glsl) follows the control indices and their
 // padding in the same buffer, at the first multiple of 4 from patchCount * pointsPerPatch +
@@ -135,12 +137,35 @@ struct GpuTessParams {
     vec4 viewProjRow1;
     vec4 viewProjRow2;
     vec4 viewProjRow3;
-    vec4 viewport;       // width, height in pixels, frustum culling (> 0: on), 0
+    vec4 viewport;       // width, height in pixels, frustum culling (> 0: on), QT_TESS_FLAG_* bits (as a float)
     float uniformLevel;  // used when adaptivePixels <= 0
     float adaptivePixels;// target edge length in pixels; > 0 selects adaptive levels
     uint patchType;
     uint captureCapacity;// records the capture buffer holds; 0 disables capture
 };
+
+// GpuTessParams::viewport.w bits (an exact small integer in a float).
+#define QT_TESS_FLAG_INSTANCES 1u   // transform by instances[gl_InstanceIndex] (else: identity)
+#define QT_TESS_FLAG_BACK_FACES 2u  // the control stage culls patches facing away from the eye
+
+/// One instance of a tessellated draw (binding QT_BINDING_INSTANCES, indexed by
+/// gl_InstanceIndex): object -> world, and the matrix that maps object normals to world normals
+/// (the inverse transpose of model's upper 3x3, in the upper 3x3 of `normal`; the rest unused).
+/// Column-major, as glm and GLSL store a mat4.
+struct GpuTessInstance {
+    mat4 model;
+    mat4 normal;
+};
+
+// The evaluation stages' outputs to a caller's fragment stage (docs/RENDERER.md). 0 and 1 are
+// the world position and unit normal, 4 onwards the caller's own (QT_TESE_FIRST_FREE_LOCATION),
+// these the tangent frame and the patch coordinate (2 and 3 belong to the capture stages).
+#define QT_TESE_LOCATION_POSITION 0     // vec3 world position
+#define QT_TESE_LOCATION_NORMAL 1       // vec3 world unit normal
+#define QT_TESE_LOCATION_DU 12          // vec3 world dP/du
+#define QT_TESE_LOCATION_DV 13          // vec3 world dP/dv (0 for curves)
+#define QT_TESE_LOCATION_PATCH 14       // flat uint patch index
+#define QT_TESE_LOCATION_UV 15          // vec2 (u, v) in the patch (patch_table.h convention)
 
 /// What the tessellation evaluation stage produced for one vertex (one record per TES
 /// invocation; an implementation may run the TES more than once per vertex).
@@ -277,6 +302,7 @@ static_assert(sizeof(GpuEvalParams) == 80 && offsetof(GpuEvalParams, outputOffse
 static_assert(sizeof(GpuAttributeParams) == 32);
 static_assert(sizeof(GpuTessParams) == 96 && offsetof(GpuTessParams, viewport) == 64 &&
               offsetof(GpuTessParams, uniformLevel) == 80);
+static_assert(sizeof(GpuTessInstance) == 128 && offsetof(GpuTessInstance, normal) == 64);
 static_assert(sizeof(GpuTessVertex) == 144 && offsetof(GpuTessVertex, du) == 48 &&
               offsetof(GpuTessVertex, dvv) == 112 && offsetof(GpuTessVertex, patchIndex) == 128);
 static_assert(sizeof(vec4) == 16);

@@ -8,6 +8,7 @@
 layout(push_constant) uniform QtTessPush { GpuTessParams qtParams; };
 #include "quintess_tess.glsl"
 #include "quintess_edges.glsl"
+#include "quintess_instances.glsl"
 
 layout(std430, set = 0, binding = QT_BINDING_CAPTURE) buffer QtCapture {
     uint qtCaptureCount;
@@ -16,8 +17,18 @@ layout(std430, set = 0, binding = QT_BINDING_CAPTURE) buffer QtCapture {
 };
 
 layout(location = 0) patch in uint qtControlPatch; // the patch index, from tess.tesc
-layout(location = 0) out vec3 qtWorldPosition;
-layout(location = 1) out vec3 qtWorldNormal;
+layout(location = 1) patch in uint qtControlInstance; // the instance (gl_InstanceIndex)
+layout(location = QT_TESE_LOCATION_POSITION) out vec3 qtWorldPosition;
+layout(location = QT_TESE_LOCATION_NORMAL) out vec3 qtWorldNormal;
+#ifdef QT_TESE_VARYINGS
+// The tangent frame and patch coordinate for a caller's fragment stage (docs/RENDERER.md; the
+// tess_*_varyings.tese stages, TessellationPipelineOptions::varyings). Opt-in: outputs that no
+// fragment stage reads cost interpolation and draw validation's performance warnings.
+layout(location = QT_TESE_LOCATION_DU) out vec3 qtWorldDu;
+layout(location = QT_TESE_LOCATION_DV) out vec3 qtWorldDv;
+layout(location = QT_TESE_LOCATION_PATCH) flat out uint qtPatchIndex;
+layout(location = QT_TESE_LOCATION_UV) out vec2 qtPatchUv;
+#endif
 #ifdef QT_TESE_CAPTURE_COORDS
 // For the geometry capture stage only (tess_*_capture.tese): where each vertex lies in its patch,
 // so that tessellateToMesh can share the vertices of patch edges by topology.
@@ -41,6 +52,19 @@ void main() {
     if (sharedPoint.kind != QT_POINT_INTERIOR) {
         s.position = sharedPoint.position;
         s.normal = sharedPoint.normal;
+    }
+    // The instance transform after the canonical evaluation, so that shared edge points stay
+    // bit-identical per instance (one instance's patches apply the same matrix to the same point).
+    if (qtInstanced()) {
+        GpuTessInstance inst = qtInstances[qtControlInstance];
+        mat3 linear = mat3(inst.model);
+        s.position = (inst.model * vec4(s.position, 1.0)).xyz;
+        s.normal = normalize(mat3(inst.normal) * s.normal);
+        s.du = linear * s.du;
+        s.dv = linear * s.dv;
+        s.duu = linear * s.duu;
+        s.duv = linear * s.duv;
+        s.dvv = linear * s.dvv;
     }
     if (qtParams.captureCapacity > 0u) {
         uint slot = atomicAdd(qtCaptureCount, 1u);
@@ -67,6 +91,12 @@ void main() {
 #endif
     qtWorldPosition = s.position;
     qtWorldNormal = s.normal;
+#ifdef QT_TESE_VARYINGS
+    qtWorldDu = s.du;
+    qtWorldDv = s.dv;
+    qtPatchIndex = patchIndex;
+    qtPatchUv = uv;
+#endif
     gl_Position = qtClip(s.position);
 #ifdef QT_TESE_OUTPUTS
     QT_TESE_OUTPUTS(patchIndex, uv);

@@ -7,27 +7,44 @@
 #include "quintess_buffers.glsl"
 layout(push_constant) uniform QtTessPush { GpuTessParams qtParams; };
 #include "quintess_tess.glsl"
+#include "quintess_instances.glsl"
 
 layout(vertices = 1) out;
 layout(location = 0) flat in uint qtVertexPatch[];
+layout(location = 1) flat in uint qtVertexInstance[];
 layout(location = 0) patch out uint qtControlPatch;
+layout(location = 1) patch out uint qtControlInstance;
 
-vec4 P(uint i) { return qtControlPoints[qtControlIndices[qtVertexPatch[0] * qtPointsPerPatch(qtParams.patchType) + i]]; }
+// Control point i in world space (the instance's model matrix applied): culling and adaptive
+// levels see each instance where it is drawn.
+vec4 P(uint i) {
+    return qtInstancePoint(qtVertexInstance[0],
+                           qtControlPoints[qtControlIndices[qtVertexPatch[0] * qtPointsPerPatch(qtParams.patchType) + i]]);
+}
 // Quintic b_ijk with i = 5 - j - k (patch_table.h order).
 vec4 Q(int j, int k) { return P(uint(k * (13 - k) / 2 + j)); }
 
 void main() {
     gl_out[gl_InvocationID].gl_Position = vec4(0.0);
     qtControlPatch = qtVertexPatch[0];
+    qtControlInstance = qtVertexInstance[0];
     if (gl_InvocationID != 0) return;
+    bool culled = false;
     if (qtParams.viewport.z > 0.0) {
         uint outside = 63u;
         for (uint i = 0u; i < qtPointsPerPatch(qtParams.patchType); ++i) outside &= qtOutsideClipPlanes(P(i));
-        if (outside != 0u) { // culled: outer level 0 discards the patch
-            gl_TessLevelOuter[0] = gl_TessLevelOuter[1] = gl_TessLevelOuter[2] = gl_TessLevelOuter[3] = 0.0;
-            gl_TessLevelInner[0] = gl_TessLevelInner[1] = 0.0;
-            return;
-        }
+        culled = outside != 0u;
+    }
+    // Back faces: tested in object space (the eye brought there), on the raw control points.
+    if (!culled && (qtTessFlags() & QT_TESS_FLAG_BACK_FACES) != 0u && qtParams.patchType == QT_PATCH_QUINTIC_TRIANGLE) {
+        vec4 cp[QT_MAX_POINTS_PER_PATCH];
+        qtFetchPatch(qtParams.patchType, qtVertexPatch[0], cp);
+        culled = qtBackFacingQuintic(cp, qtObjectEye(qtVertexInstance[0]));
+    }
+    if (culled) { // outer level 0 discards the patch
+        gl_TessLevelOuter[0] = gl_TessLevelOuter[1] = gl_TessLevelOuter[2] = gl_TessLevelOuter[3] = 0.0;
+        gl_TessLevelInner[0] = gl_TessLevelInner[1] = 0.0;
+        return;
     }
     // Gregory triangles have the quintic's boundary curves (points 0..20 in the same order).
     if (qtParams.patchType == QT_PATCH_QUINTIC_TRIANGLE || qtParams.patchType == QT_PATCH_GREGORY_TRIANGLE) {

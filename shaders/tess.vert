@@ -4,7 +4,9 @@
 // includes firstVertex.
 #version 450
 layout(location = 0) flat out uint qtVertexPatch;
+layout(location = 1) flat out uint qtVertexInstance; // gl_InstanceIndex: the instance (quintess_instances.glsl)
 void main() {
     qtVertexPatch = uint(gl_VertexIndex);
+    qtVertexInstance = uint(gl_InstanceIndex);
     gl_Position = vec4(0.0);
 }

@@ -3,6 +3,7 @@
 # with QUINTESS_UPDATE_GOLDENS=1 (tools/update-goldens.sh is not needed: see render_test_util.h).
 quintess_add_gtest(NAME test_render TIMEOUT 900
   SOURCES render/golden_test.cpp render/render_test.cpp render/cli_render_test.cpp render/public_draw_test.cpp
+          render/instancing_test.cpp
           render/zoomed_edge_test.cpp
   LIBS qt_render qt_vk qt_shaders qt_image qt_mesh qt_pn qt_g1 qt_bb qt_eval qt_patch qt_io Eigen3::Eigen)
 target_compile_definitions(test_render PRIVATE

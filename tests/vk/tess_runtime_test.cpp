@@ -43,9 +43,11 @@ TEST_F(TessRuntimeTest, OneQuinticPatchCapturedVerticesMatchCpu) {
 
     const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT |
                                       VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-    Result<StorageLayout> layout = createStorageLayout(*ctx, 3, stages, sizeof(gpu::GpuTessParams));
+    // The tessellation stages' set 0: control points, indices, capture, primitives, instances
+    // (the last two unused here: no geometry stage, no QT_TESS_FLAG_INSTANCES).
+    Result<StorageLayout> layout = createStorageLayout(*ctx, QT_BINDING_INSTANCES + 1, stages, sizeof(gpu::GpuTessParams));
     ASSERT_TRUE(layout.ok()) << layout.error().message;
-    const VkBuffer bind[3] = {cp->buffer, idx->buffer, cap->buffer};
+    const VkBuffer bind[QT_BINDING_INSTANCES + 1] = {cp->buffer, idx->buffer, cap->buffer, cap->buffer, cap->buffer};
     Result<StorageSet> set = createStorageSet(*ctx, *layout, bind);
     ASSERT_TRUE(set.ok()) << set.error().message;
     TessellationPipelineDesc desc;

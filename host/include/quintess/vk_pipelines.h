@@ -71,8 +71,15 @@ struct TessellationPipelineDesc {
     VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
     /// Rasterization samples (must match the attachments).
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
-    /// Depth test (LESS_OR_EQUAL) and depth write when true.
+    /// Depth test with depthCompare; false: no test and no write.
     bool depthTest = true;
+    /// Depth write (with depthTest).
+    bool depthWrite = true;
+    /// Depth comparison of the test.
+    VkCompareOp depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
+    /// The colour attachment's blend state (default: no blending, every channel written).
+    VkPipelineColorBlendAttachmentState blend{VK_FALSE, VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_ZERO, VK_BLEND_OP_ADD,
+                                              VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_ZERO, VK_BLEND_OP_ADD, 0xF};
     /// Colour attachment format for dynamic rendering.
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
     /// Depth attachment format for dynamic rendering.

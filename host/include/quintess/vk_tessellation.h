@@ -16,7 +16,8 @@
 //
 // The (u, v) <-> gl_TessCoord mapping and gl_TessLevelOuter edge order are documented in
 // shaders/quintess_tess.glsl. Descriptor set 0: binding 0 control points, 1 control indices,
-// 2 capture buffer ({uint count; uint pad[3]; GpuTessVertex v[];}); push constants
+// 2 capture buffer ({uint count; uint pad[3]; GpuTessVertex v[];}), 3 primitive capture buffer,
+// 4 instances (GpuTessInstance[]); push constants
 // GpuTessParams (quintess_shared.h), stages VERTEX|TESS_CONTROL|TESS_EVALUATION|FRAGMENT.
 #pragma once
 
@@ -34,6 +35,12 @@
 
 namespace quintess {
 
+/// The stages of the tessellation pipelines' push-constant range (GpuTessParams and the
+/// caller's ranges after it): vkCmdPushConstants on a tessellator's layout takes exactly these.
+inline constexpr VkShaderStageFlags kTessellationPushConstantStages =
+    VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT | VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT |
+    VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+
 /// Options of createGpuTessellator.
 struct TessellationPipelineOptions {
     /// Patch type the pipeline draws (one pipeline per type).
@@ -41,8 +48,12 @@ struct TessellationPipelineOptions {
     /// Fill or wireframe (LINE needs fillModeNonSolid).
     VkPolygonMode polygonMode = VK_POLYGON_MODE_FILL;
     /// A renderer's own fragment stage (inputs: location 0 vec3 world position, location 1
-    /// vec3 world normal); VK_NULL_HANDLE: shaders/tess.frag (colour from the normal).
+    /// vec3 world unit normal; with `varyings` also the QT_TESE_LOCATION_* of quintess_shared.h);
+    /// VK_NULL_HANDLE: shaders/tess.frag (colour from the normal).
     VkShaderModule fragmentShader = VK_NULL_HANDLE;
+    /// The evaluation stage also writes the world tangent frame dP/du, dP/dv, the patch index
+    /// and (u, v) for the fragment stage (quintess_shared.h QT_TESE_LOCATION_DU .. _UV).
+    bool varyings = false;
     /// Dynamic rendering formats, or a caller's render pass (then the formats are ignored).
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
     /// Depth format for dynamic rendering.
@@ -54,6 +65,36 @@ struct TessellationPipelineOptions {
     /// Add the geometry capture stage (tess_capture*.geom; needs geometryShader): every
     /// tessellated triangle / segment is appended to the primitive buffer (binding 3).
     bool capturePrimitives = false;
+    /// Rasterization samples (MSAA): must match the attachments (OffscreenTarget::samples).
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    /// Rasterizer face culling of the tessellated triangles, and which winding is front (the
+    /// evaluation stages emit triangles counter-clockwise in (u, v); what that is on screen
+    /// depends on the projection's handedness).
+    ///@{
+    VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
+    VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    ///@}
+    /// Depth test (false: neither test nor write), write, and comparison.
+    ///@{
+    bool depthTest = true;
+    bool depthWrite = true;
+    VkCompareOp depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
+    ///@}
+    /// The colour attachment's blend state, as Vulkan takes it (default: opaque, RGBA written;
+    /// e.g. premultiplied alpha: blendEnable, ONE, ONE_MINUS_SRC_ALPHA).
+    VkPipelineColorBlendAttachmentState blend{VK_FALSE, VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_ZERO, VK_BLEND_OP_ADD,
+                                              VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_ZERO, VK_BLEND_OP_ADD, 0xF};
+    /// The caller's descriptor set layouts, bound as sets 1, 2, ... of the pipeline layout
+    /// (set 0 is the library's): uniforms, textures, lights of its own fragment stage. The
+    /// caller keeps them alive while the tessellator exists and binds its sets itself
+    /// (vkCmdBindDescriptorSets with GpuTessellator::layout.layout, firstSet 1).
+    std::vector<VkDescriptorSetLayout> setLayouts;
+    /// The caller's push constants, after the library's GpuTessParams (offset >=
+    /// sizeof(gpu::GpuTessParams); they share the device's maxPushConstantsSize, 128 bytes on
+    /// lavapipe, so 32 bytes are left), for stages among kTessellationPushConstantStages.
+    /// Vulkan allows one range per stage, so the layout has one range of those stages from 0 to
+    /// the end of the last range: push with stageFlags = kTessellationPushConstantStages.
+    std::vector<VkPushConstantRange> pushConstantRanges;
 };
 
 /// A tessellation pipeline for one patch type (createGpuTessellator / destroyGpuTessellator).
@@ -73,10 +114,15 @@ Result<GpuTessellator> createGpuTessellator(VulkanContext& ctx, const Tessellati
 void destroyGpuTessellator(VulkanContext& ctx, GpuTessellator& tessellator);
 
 /// Binds a patch table (and optionally a vertex capture buffer and a primitive capture buffer,
-/// each >= 16 bytes) for drawing.
+/// each >= 16 bytes, and an instance buffer of gpu::GpuTessInstance, one per instance drawn,
+/// read when TessellationParams::instanceTransforms is set) for drawing.
 Result<StorageSet> createTessellationSet(VulkanContext& ctx, const GpuTessellator& tessellator,
                                          const GpuPatchTable& table, VkBuffer capture = VK_NULL_HANDLE,
-                                         VkBuffer primitives = VK_NULL_HANDLE);
+                                         VkBuffer primitives = VK_NULL_HANDLE, VkBuffer instances = VK_NULL_HANDLE);
+
+/// The instance record of an object -> world matrix: `model` and its normal matrix (the
+/// inverse transpose of its upper 3x3). `model` must be affine and invertible.
+gpu::GpuTessInstance tessellationInstance(const glm::mat4& model);
 
 /// Per-draw parameters of recordTessellatedDraw (sent as push constants).
 struct TessellationParams {
@@ -89,6 +135,22 @@ struct TessellationParams {
     /// the view frustum (conservative: such a patch is invisible). tessellateAndCapture and
     /// tessellateToMesh capture every patch and ignore it.
     bool cullOutsideFrustum = true;
+    /// The control stage discards quintic triangles that face away from the eye at every point
+    /// (a cone bound of the patch's normals, quintess_instances.glsl: conservative). Such a
+    /// patch is hidden when the surface is closed, its normals point outwards and the eye is
+    /// outside; on an open surface its back side would be visible, so leave it off there.
+    /// Other patch types (and rational quintics) are never culled by it.
+    bool cullBackFaces = false;
+    /// Draw `instanceCount` instances from `firstInstance`: instance i uses the set's instance
+    /// buffer entry i (gl_InstanceIndex) for its model and normal matrices, when
+    /// instanceTransforms is set; otherwise every instance is drawn untransformed (identity).
+    /// Levels, culling and the outputs (positions, normals, derivatives, captures) are per
+    /// instance, in world space.
+    ///@{
+    bool instanceTransforms = false;
+    uint32_t instanceCount = 1;
+    uint32_t firstInstance = 0;
+    ///@}
 };
 
 /// The push constants for `params` (exposed for renderers that compose their own stages).
@@ -102,17 +164,21 @@ uint32_t tessellationPatchesPerDraw(const TessellationParams& params);
 /// The same for a uniform level (`level` > 0) or adaptive levels (`level` <= 0).
 uint32_t tessellationPatchesPerDraw(float level);
 
-/// Draws patches [firstPatch, firstPatch + patchCount) with vkCmdDraw(count, 1, first, 0) in
-/// batches of `patchesPerDraw`, the patch index being gl_VertexIndex (which includes `first`). This is
-/// what recordTessellatedDraw does after binding; stages of your own read the patch index from
+/// Draws patches [firstPatch, firstPatch + patchCount) of instances [firstInstance,
+/// firstInstance + instanceCount) with vkCmdDraw(count, instances, first, firstInstance) in
+/// batches of at most `patchesPerDraw` patch instances per draw, the patch index being
+/// gl_VertexIndex (which includes `first`) and the instance gl_InstanceIndex. This is what
+/// recordTessellatedDraw does after binding; stages of your own read the patch index from
 /// gl_VertexIndex in the vertex stage (tess.vert), never from gl_PrimitiveID, which restarts at 0
 /// in every draw.
-void recordPatchDraws(VkCommandBuffer cmd, uint32_t firstPatch, uint32_t patchCount, uint32_t patchesPerDraw);
+void recordPatchDraws(VkCommandBuffer cmd, uint32_t firstPatch, uint32_t patchCount, uint32_t patchesPerDraw,
+                      uint32_t instanceCount = 1, uint32_t firstInstance = 0);
 
 /// Records the draw into the caller's command buffer, inside its render pass / dynamic
 /// rendering, with viewport and scissor already set (dynamic state): binds the pipeline and the
 /// set, pushes the constants and draws every patch of `table` in batches (recordPatchDraws with
-/// tessellationPatchesPerDraw(params)).
+/// tessellationPatchesPerDraw(params) and params' instances). The caller's own sets (1 and up)
+/// and push constants (TessellationPipelineOptions) may be bound before or after.
 void recordTessellatedDraw(VkCommandBuffer cmd, const GpuTessellator& tessellator, VkDescriptorSet set,
                            const GpuPatchTable& table, const TessellationParams& params);
 

@@ -160,10 +160,9 @@ Result<VkPipeline> createTessellationPipeline(VulkanContext& ctx, const Tessella
     multisample.rasterizationSamples = d.samples;
     VkPipelineDepthStencilStateCreateInfo depth = vkStruct<VkPipelineDepthStencilStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO);
     depth.depthTestEnable = d.depthTest;
-    depth.depthWriteEnable = d.depthTest;
-    depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
-    VkPipelineColorBlendAttachmentState blendAttachment{};
-    blendAttachment.colorWriteMask = 0xF;
+    depth.depthWriteEnable = d.depthTest && d.depthWrite;
+    depth.depthCompareOp = d.depthCompare;
+    const VkPipelineColorBlendAttachmentState blendAttachment = d.blend;
     VkPipelineColorBlendStateCreateInfo blend = vkStruct<VkPipelineColorBlendStateCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO);
     blend.attachmentCount = 1;
     blend.pAttachments = &blendAttachment;

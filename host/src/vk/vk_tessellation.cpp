@@ -11,24 +11,58 @@
 namespace quintess {
 namespace {
 
-constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT |
-                                       VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT | VK_SHADER_STAGE_GEOMETRY_BIT |
-                                       VK_SHADER_STAGE_FRAGMENT_BIT;
-constexpr uint32_t kBindings = QT_BINDING_PRIMITIVES + 1;
+constexpr VkShaderStageFlags kStages = kTessellationPushConstantStages;
+constexpr uint32_t kBindings = QT_BINDING_INSTANCES + 1;
 constexpr VkDeviceSize kCaptureHeader = 16;
 // Tessellated vertices per draw: below the 65,536 past which lavapipe corrupts a draw.
 constexpr uint32_t kVerticesPerDraw = 60000;
 constexpr uint32_t kMaxPatchesPerDraw = 64;
 
-// `capture`: the variant that passes each vertex's coordinates on to the capture stage.
-const char* evaluationShader(PatchType type, bool capture) {
+// `capture`: the variant that passes each vertex's coordinates on to the capture stage;
+// `varyings`: the one with the tangent frame and patch coordinate outputs.
+const char* evaluationShader(PatchType type, bool capture, bool varyings) {
     switch (type) {
     case PatchType::QuinticTriangle:
-    case PatchType::GregoryTriangle: return capture ? "tess_triangle_capture.tese" : "tess_triangle.tese";
-    case PatchType::BBSurface: return capture ? "tess_quad_capture.tese" : "tess_quad.tese";
-    case PatchType::BBCurve: return capture ? "tess_isoline_capture.tese" : "tess_isoline.tese";
+    case PatchType::GregoryTriangle:
+        return capture ? "tess_triangle_capture.tese" : varyings ? "tess_triangle_varyings.tese" : "tess_triangle.tese";
+    case PatchType::BBSurface:
+        return capture ? "tess_quad_capture.tese" : varyings ? "tess_quad_varyings.tese" : "tess_quad.tese";
+    case PatchType::BBCurve:
+        return capture ? "tess_isoline_capture.tese" : varyings ? "tess_isoline_varyings.tese" : "tess_isoline.tese";
     }
     return "";
+}
+
+// Replaces `layout`'s pipeline layout by one with the caller's sets after set 0 and its push
+// constants after the library's (one range for all: Vulkan allows one range per stage).
+Status addCallerLayout(VulkanContext& ctx, StorageLayout& layout, const TessellationPipelineOptions& o) {
+    if (o.setLayouts.empty() && o.pushConstantRanges.empty()) return {};
+    std::vector<VkDescriptorSetLayout> sets{layout.setLayout};
+    sets.insert(sets.end(), o.setLayouts.begin(), o.setLayouts.end());
+    VkPushConstantRange range{kStages, 0, sizeof(gpu::GpuTessParams)};
+    for (const VkPushConstantRange& r : o.pushConstantRanges) {
+        if ((r.stageFlags & ~kStages) != 0)
+            return Error{"createGpuTessellator: a push-constant range's stages (" + std::to_string(r.stageFlags) +
+                         ") must be among kTessellationPushConstantStages (" + std::to_string(kStages) + ")"};
+        if (r.offset < sizeof(gpu::GpuTessParams) || r.size == 0 ||
+            r.offset + r.size > ctx.info.limits.maxPushConstantsSize)
+            return Error{"createGpuTessellator: push-constant range [" + std::to_string(r.offset) + ", " +
+                         std::to_string(r.offset + r.size) + ") must lie in [" +
+                         std::to_string(sizeof(gpu::GpuTessParams)) + ", " +
+                         std::to_string(ctx.info.limits.maxPushConstantsSize) +
+                         ") (after GpuTessParams, within maxPushConstantsSize)"};
+        range.size = std::max(range.size, r.offset + r.size);
+    }
+    VkPipelineLayoutCreateInfo info = vkStruct<VkPipelineLayoutCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO);
+    info.setLayoutCount = uint32_t(sets.size());
+    info.pSetLayouts = sets.data();
+    info.pushConstantRangeCount = 1;
+    info.pPushConstantRanges = &range;
+    VkPipelineLayout made = VK_NULL_HANDLE;
+    QT_VK_CHECK(vkCreatePipelineLayout(ctx.device, &info, nullptr, &made));
+    vkDestroyPipelineLayout(ctx.device, layout.layout, nullptr);
+    layout.layout = made;
+    return {};
 }
 
 } // namespace
@@ -43,11 +77,15 @@ Result<GpuTessellator> createGpuTessellator(VulkanContext& ctx, const Tessellati
     Result<StorageLayout> layout = createStorageLayout(ctx, kBindings, kStages, sizeof(gpu::GpuTessParams));
     if (!layout) return layout.error();
     t.layout = *layout;
+    if (Status s = addCallerLayout(ctx, t.layout, o); !s) {
+        destroyGpuTessellator(ctx, t);
+        return s.error();
+    }
     TessellationPipelineDesc d;
     d.layout = t.layout.layout;
     d.vertexShader = "tess.vert";
     d.controlShader = "tess.tesc";
-    d.evaluationShader = evaluationShader(o.type, o.capturePrimitives);
+    d.evaluationShader = evaluationShader(o.type, o.capturePrimitives, o.varyings);
     d.fragmentShader = "tess.frag";
     if (o.capturePrimitives) {
         // Capture only: the geometry stage emits nothing, so no fragment stage (whose inputs
@@ -62,6 +100,13 @@ Result<GpuTessellator> createGpuTessellator(VulkanContext& ctx, const Tessellati
     d.depthFormat = o.depthFormat;
     d.renderPass = o.renderPass;
     d.subpass = o.subpass;
+    d.samples = o.samples;
+    d.cullMode = o.cullMode;
+    d.frontFace = o.frontFace;
+    d.depthTest = o.depthTest;
+    d.depthWrite = o.depthWrite;
+    d.depthCompare = o.depthCompare;
+    d.blend = o.blend;
     Result<VkPipeline> pipeline = createTessellationPipeline(ctx, d);
     if (!pipeline) {
         destroyGpuTessellator(ctx, t);
@@ -94,12 +139,21 @@ void destroyGpuTessellator(VulkanContext& ctx, GpuTessellator& t) {
 }
 
 Result<StorageSet> createTessellationSet(VulkanContext& ctx, const GpuTessellator& t, const GpuPatchTable& table,
-                                         VkBuffer capture, VkBuffer primitives) {
+                                         VkBuffer capture, VkBuffer primitives, VkBuffer instances) {
     if (table.type != t.type) return Error{"createTessellationSet: the patch table's type differs from the pipeline's"};
+    // Without instances nothing reads binding 4 (QT_TESS_FLAG_INSTANCES off): any buffer does.
     const VkBuffer buffers[kBindings] = {table.controlPoints.buffer, table.controlIndices.buffer,
                                          capture ? capture : t.dummyCapture.buffer,
-                                         primitives ? primitives : t.dummyCapture.buffer};
+                                         primitives ? primitives : t.dummyCapture.buffer,
+                                         instances ? instances : t.dummyCapture.buffer};
     return createStorageSet(ctx, t.layout, buffers);
+}
+
+gpu::GpuTessInstance tessellationInstance(const glm::mat4& model) {
+    gpu::GpuTessInstance i{};
+    i.model = model;
+    i.normal = glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))));
+    return i;
 }
 
 gpu::GpuTessParams tessellationPushConstants(const TessellationParams& p, PatchType type) {
@@ -110,7 +164,9 @@ gpu::GpuTessParams tessellationPushConstants(const TessellationParams& p, PatchT
     g.viewProjRow1 = rows[1];
     g.viewProjRow2 = rows[2];
     g.viewProjRow3 = rows[3];
-    g.viewport = {p.viewport.x, p.viewport.y, p.cullOutsideFrustum ? 1.0f : 0.0f, 0.0f};
+    const uint32_t flags = (p.instanceTransforms ? QT_TESS_FLAG_INSTANCES : 0u) |
+                           (p.cullBackFaces ? QT_TESS_FLAG_BACK_FACES : 0u);
+    g.viewport = {p.viewport.x, p.viewport.y, p.cullOutsideFrustum ? 1.0f : 0.0f, float(flags)};
     g.uniformLevel = p.uniformLevel;
     g.adaptivePixels = p.adaptivePixels;
     g.patchType = uint32_t(type);
@@ -124,7 +180,8 @@ void recordTessellatedDraw(VkCommandBuffer cmd, const GpuTessellator& t, VkDescr
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, t.pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, t.layout.layout, 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(cmd, t.layout.layout, kStages, 0, sizeof(push), &push);
-    recordPatchDraws(cmd, 0, table.patchCount, tessellationPatchesPerDraw(params));
+    recordPatchDraws(cmd, 0, table.patchCount, tessellationPatchesPerDraw(params), params.instanceCount,
+                     params.firstInstance);
 }
 
 uint32_t tessellationPatchesPerDraw(float level) {
@@ -140,10 +197,16 @@ uint32_t tessellationPatchesPerDraw(const TessellationParams& params) {
     return tessellationPatchesPerDraw(params.adaptivePixels > 0.0f ? 0.0f : params.uniformLevel);
 }
 
-void recordPatchDraws(VkCommandBuffer cmd, uint32_t firstPatch, uint32_t patchCount, uint32_t patchesPerDraw) {
-    const uint32_t batch = std::max(1u, patchesPerDraw);
-    for (uint32_t done = 0; done < patchCount; done += batch)
-        vkCmdDraw(cmd, std::min(batch, patchCount - done), 1, firstPatch + done, 0);
+void recordPatchDraws(VkCommandBuffer cmd, uint32_t firstPatch, uint32_t patchCount, uint32_t patchesPerDraw,
+                      uint32_t instanceCount, uint32_t firstInstance) {
+    // The driver limit is on the vertices of one draw, all its instances together.
+    const uint32_t perDraw = std::max(1u, patchesPerDraw);
+    const uint32_t instances = std::clamp(instanceCount, 1u, perDraw);
+    const uint32_t batch = std::max(1u, perDraw / instances);
+    for (uint32_t i = 0; i < instanceCount; i += instances)
+        for (uint32_t done = 0; done < patchCount; done += batch)
+            vkCmdDraw(cmd, std::min(batch, patchCount - done), std::min(instances, instanceCount - i),
+                      firstPatch + done, firstInstance + i);
 }
 
 Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx, const GpuTessellator& t,

@@ -1,0 +1,7 @@
+// quintess — tess_quad.tese with the tangent-frame and patch-coordinate outputs (QT_TESE_VARYINGS).
+#version 450
+#extension GL_GOOGLE_include_directive : require
+layout(quads, fractional_odd_spacing, ccw) in;
+#define QT_TESE_UV gl_TessCoord.xy
+#define QT_TESE_VARYINGS
+#include "quintess_tese_main.glsl"
