@@ -13,7 +13,7 @@
 //      objects on the surface) and compare them with the CPU evaluator
 //
 // Usage: quintess-embed-sample MESH OUT.png [--size N] [--construction global|local] [--validation]
-//                              [--min-pixels N] [--animate [--frames N]]
+//                              [--min-pixels N] [--animate [--frames N]] [--second MESH2]
 //   --construction  the G1 construction (g1_quintic.h): global (quintic triangles, the default)
 //                   or local (Gregory triangles); everything after step 1 is the same for both
 //   --validation    enable the Vulkan validation layer (+ synchronization validation); any
@@ -22,6 +22,9 @@
 //   --animate       the animated walkthrough instead (animate.cpp): skinning pass -> construction
 //                   pass -> tessellated draw in one command buffer per frame, for --frames N
 //                   (default 8); exit 5 if the last frame's control points differ from the CPU's
+//   --second MESH2  a scene instead of one object: three instances of MESH and two of MESH2, each
+//                   with its own model matrix (one instance buffer per mesh), in one render pass;
+//                   the rightmost instance lies partly outside the view (frustum-culled per instance)
 // Exit codes: 0 ok, 1 runtime error, 2 usage, 3 validation messages, 4 too few object pixels,
 // 5 (--animate) GPU and CPU poses differ.
 #include <algorithm>
@@ -78,6 +81,7 @@ struct Args {
     long minPixels = -1;
     bool animate = false;
     uint32_t frames = 8;
+    std::string secondPath; ///< --second: the scene of two meshes
 };
 
 int fail(const std::string& what, const std::string& message) {
@@ -108,6 +112,7 @@ int parseArgs(int argc, char** argv, Args& args) {
         else if (a == "--min-pixels" && i + 1 < argc) args.minPixels = std::strtol(argv[++i], nullptr, 10);
         else if (a == "--animate") args.animate = true;
         else if (a == "--frames" && i + 1 < argc) args.frames = uint32_t(std::strtoul(argv[++i], nullptr, 10));
+        else if (a == "--second" && i + 1 < argc) args.secondPath = argv[++i];
         else if (!a.empty() && a[0] != '-' && args.meshPath.empty()) args.meshPath = a;
         else if (!a.empty() && a[0] != '-' && args.pngPath.empty()) args.pngPath = a;
         else {
@@ -119,7 +124,7 @@ int parseArgs(int argc, char** argv, Args& args) {
         args.frames > 10000) {
         std::fprintf(stderr, "usage: quintess-embed-sample MESH OUT.png [--size N (16..4096)] "
                              "[--construction global|local] [--validation] [--min-pixels N] "
-                             "[--animate [--frames N (1..10000)]]\n");
+                             "[--animate [--frames N (1..10000)]] [--second MESH2]\n");
         return 2;
     }
     return 0;
@@ -231,9 +236,15 @@ Status createOwnCommands(VulkanContext& ctx, OwnCommands& own) {
     return check(vkCreateFence(ctx.device, &fenceInfo, nullptr, &own.fence), "vkCreateFence");
 }
 
+// One recordTessellatedDraw: a patch table's set (with its instance buffer) and its parameters.
+struct OwnDraw {
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    const GpuPatchTable* patches = nullptr;
+    TessellationParams params;
+};
+
 Status drawAndWait(VulkanContext& ctx, const OwnCommands& own, const OwnPass& pass, VkExtent2D extent,
-                   const GpuTessellator& tessellator, VkDescriptorSet patchSet, const GpuPatchTable& patches,
-                   const TessellationParams& params) {
+                   const GpuTessellator& tessellator, const std::vector<OwnDraw>& draws) {
     VkCommandBufferBeginInfo beginInfo{};
     beginInfo.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
     beginInfo.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
@@ -254,7 +265,7 @@ Status drawAndWait(VulkanContext& ctx, const OwnCommands& own, const OwnPass& pa
     vkCmdSetViewport(own.cmd, 0, 1, &viewport);
     vkCmdSetScissor(own.cmd, 0, 1, &scissor);
     // (A renderer would draw its other objects here, in the same pass.)
-    recordTessellatedDraw(own.cmd, tessellator, patchSet, patches, params);
+    for (const OwnDraw& d : draws) recordTessellatedDraw(own.cmd, tessellator, d.set, *d.patches, d.params);
     vkCmdEndRenderPass(own.cmd);
     if (Status s = check(vkEndCommandBuffer(own.cmd), "vkEndCommandBuffer"); !s) return s;
     VkSubmitInfo submit{};
@@ -322,6 +333,83 @@ int checkObjectPixels(const Args& args) {
     return object < args.minPixels ? 4 : 0;
 }
 
+// ---- --second: several instances of two meshes, each with its own model matrix ----------------
+// Each mesh's model matrices go into one storage buffer of gpu::GpuTessInstance (object -> world
+// and the normal matrix), bound with the mesh's patch table in its descriptor set; one
+// recordTessellatedDraw per mesh draws all its instances (gl_InstanceIndex picks the matrix).
+glm::mat4 fitUnitSphere(const BoundingBox& box) { // the mesh centred, radius 1
+    const glm::dvec3 c = 0.5 * (box.min + box.max);
+    return glm::mat4(glm::scale(glm::dmat4(1.0), glm::dvec3(2.0 / box.diagonal())) * glm::translate(glm::dmat4(1.0), -c));
+}
+
+glm::mat4 place(glm::vec3 at, glm::vec3 scale, float degreesAboutZ = 0.0f) {
+    return glm::scale(glm::rotate(glm::translate(glm::mat4(1.0f), at), glm::radians(degreesAboutZ), {0, 0, 1}), scale);
+}
+
+int drawScene(VulkanContext& ctx, const Args& args, const PatchTable& first, const GpuPatchTable& firstGpu,
+              const GpuTessellator& tessellator, const OwnCommands& own, const OwnPass& pass, VkExtent2D extent) {
+    Result<TriangleMesh> mesh = readMesh(args.secondPath);
+    if (!mesh) return fail("reading the second mesh", mesh.error().message);
+    G1Options g1;
+    g1.construction = args.construction;
+    Result<PatchTable> second = buildG1Patches(*mesh, g1);
+    if (!second) return fail("building the second mesh's patches", second.error().message);
+    if (second->type != first.type) return fail("the scene", "both meshes need the same patch type (one pipeline)");
+    Result<GpuPatchTable> secondGpu = uploadPatchTable(ctx, *second);
+    if (!secondGpu) return fail("uploading the second patch table", secondGpu.error().message);
+    const glm::mat4 fitA = fitUnitSphere(boundingBox(first)), fitB = fitUnitSphere(boundingBox(*second));
+    // The view spans x in [-2.6, 2.6] at y = 0: the instance at x = 3 is cut by its right edge.
+    const std::vector<gpu::GpuTessInstance> instancesA = {
+        tessellationInstance(place({-1.4f, 0, 0}, glm::vec3(1.0f)) * fitA),
+        tessellationInstance(place({1.2f, 0, 0.2f}, {1.0f, 1.0f, 0.6f}, 45.0f) * fitA),
+        tessellationInstance(place({3.0f, 0, 0}, glm::vec3(1.0f)) * fitA)};
+    const std::vector<gpu::GpuTessInstance> instancesB = {
+        tessellationInstance(place({0, 0.5f, 1.3f}, glm::vec3(0.7f)) * fitB),
+        tessellationInstance(place({0, -0.5f, -1.3f}, glm::vec3(0.7f), 90.0f) * fitB)};
+    std::vector<GpuBuffer> buffers;
+    std::vector<StorageSet> sets;
+    auto cleanup = [&] {
+        for (StorageSet& set : sets) destroyStorageSet(ctx, set);
+        for (GpuBuffer& b : buffers) destroyBuffer(ctx, b);
+        destroyGpuPatchTable(ctx, *secondGpu);
+    };
+    std::vector<OwnDraw> draws;
+    const double distance = 2.6 / std::tan(glm::radians(20.0)); // 40-degree field of view
+    glm::dmat4 projection = glm::perspectiveRH_ZO(glm::radians(40.0), 1.0, 0.2 * distance, 2.0 * distance);
+    projection[1][1] *= -1.0; // Vulkan's framebuffer y points down
+    const glm::dvec3 eye(0.0, -distance, 0.35 * distance);
+    const glm::mat4 viewProjection(projection * glm::lookAtRH(eye, glm::dvec3(0.0), glm::dvec3(0, 0, 1)));
+    using MeshInstances = std::pair<const GpuPatchTable*, const std::vector<gpu::GpuTessInstance>*>;
+    for (const auto& [table, instances] : {MeshInstances{&firstGpu, &instancesA}, MeshInstances{&*secondGpu, &instancesB}}) {
+        const VkDeviceSize bytes = instances->size() * sizeof(gpu::GpuTessInstance);
+        Result<GpuBuffer> buffer = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal,
+                                                "instance buffer");
+        Status s = buffer ? uploadBuffer(ctx, *buffer, instances->data(), bytes) : Status(buffer.error());
+        if (buffer) buffers.push_back(*buffer);
+        Result<StorageSet> set = s ? createTessellationSet(ctx, tessellator, *table, VK_NULL_HANDLE, VK_NULL_HANDLE,
+                                                           buffer->buffer)
+                                   : Result<StorageSet>(s.error());
+        if (!set) {
+            cleanup();
+            return fail("creating the scene's descriptor sets", set.error().message);
+        }
+        sets.push_back(*set);
+        OwnDraw d{set->set, table, {}};
+        d.params.viewProjection = viewProjection;
+        d.params.viewport = {float(args.size), float(args.size)};
+        d.params.adaptivePixels = 4.0f;       // per instance: its own screen size
+        d.params.instanceTransforms = true;   // instances[gl_InstanceIndex]
+        d.params.instanceCount = uint32_t(instances->size());
+        draws.push_back(d);
+    }
+    Status s = drawAndWait(ctx, own, pass, extent, tessellator, draws);
+    vkDeviceWaitIdle(ctx.device);
+    cleanup();
+    if (!s) return fail("drawing the scene", s.error().message);
+    std::printf("scene: %zu + %zu instances of two meshes\n", instancesA.size(), instancesB.size());
+    return 0;
+}
+
 int run(const Args& args) {
     // ---- 1. mesh -> G1 patches (CPU) ------------------------------------------------------------
     // One patch per mesh triangle, G1 across interior edges: a 21-point quintic triangle (global
@@ -382,7 +470,13 @@ int run(const Args& args) {
     OwnCommands own;
     if (Status s = createOwnCommands(ctx, own); !s) return fail("creating the command buffer", s.error().message);
     const TessellationParams params = frameTheBox(boundingBox(*patches), args.size);
-    if (Status s = drawAndWait(ctx, own, pass, target->extent, *tessellator, patchSet->set, *gpuPatches, params); !s)
+    if (!args.secondPath.empty()) {
+        // The scene of two meshes replaces the single draw (--second).
+        const int code = drawScene(ctx, args, *patches, *gpuPatches, *tessellator, own, pass, target->extent);
+        if (code) return code;
+    } else if (Status s = drawAndWait(ctx, own, pass, target->extent, *tessellator,
+                                      {OwnDraw{patchSet->set, &*gpuPatches, params}});
+               !s)
         return fail("drawing", s.error().message);
 
     // ---- 7. read back and write the PNG -----------------------------------------------------------

@@ -41,6 +41,15 @@ if(TARGET quintess-embed-sample)
               ${CMAKE_CURRENT_BINARY_DIR}/embed_sample_sphere966.png $<TARGET_FILE:quintess_cli>
               ${PROJECT_SOURCE_DIR}/tests/data/golden/llvmpipe/embed_sample_sphere966.png)
     set_tests_properties(vk_embed_sample_sphere966 PROPERTIES TIMEOUT 240 ENVIRONMENT "${QUINTESS_TEST_ENV}")
+    # --second: three instances of one mesh and two of another, each with its own model matrix,
+    # one partly outside the view, in one render pass, against its golden image (regenerate as
+    # above with embed_sample_scene.png).
+    add_test(NAME vk_embed_sample_scene
+      COMMAND sh -c "\"$1\" \"$2\" \"$3\" --size 256 --second \"$4\" --validation && \"$5\" diff \"$3\" \"$6\" --threshold 16 --max-bad 100"
+              sh $<TARGET_FILE:quintess-embed-sample> ${PROJECT_SOURCE_DIR}/tests/data/meshes/loop_toroidal_tet.obj
+              ${CMAKE_CURRENT_BINARY_DIR}/embed_sample_scene.png ${PROJECT_SOURCE_DIR}/tests/data/meshes/cgal_sphere966.obj
+              $<TARGET_FILE:quintess_cli> ${PROJECT_SOURCE_DIR}/tests/data/golden/llvmpipe/embed_sample_scene.png)
+    set_tests_properties(vk_embed_sample_scene PROPERTIES TIMEOUT 240 ENVIRONMENT "${QUINTESS_TEST_ENV}")
   endif()
   # --animate: skinning -> construction -> draw per frame in one command buffer; exit 5 when the
   # last frame's control points differ from PosePlan::update of the same pose by > 1e-5 of the
