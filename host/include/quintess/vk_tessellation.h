@@ -145,7 +145,9 @@ struct TessellationParams {
     /// buffer entry i (gl_InstanceIndex) for its model and normal matrices, when
     /// instanceTransforms is set; otherwise every instance is drawn untransformed (identity).
     /// Levels, culling and the outputs (positions, normals, derivatives, captures) are per
-    /// instance, in world space.
+    /// instance, in world space. instanceTransforms needs a set made with an instance buffer of
+    /// at least firstInstance + instanceCount entries. tessellateAndCapture and tessellateToMesh
+    /// draw one untransformed instance and ignore these (and cullBackFaces).
     ///@{
     bool instanceTransforms = false;
     uint32_t instanceCount = 1;

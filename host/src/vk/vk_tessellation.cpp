@@ -214,6 +214,10 @@ Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx,
                                                             const OffscreenTarget& target,
                                                             TessellationParams params) {
     params.cullOutsideFrustum = false; // every vertex, seen or not
+    params.cullBackFaces = false;
+    params.instanceTransforms = false; // one untransformed instance: the set has no instance buffer
+    params.instanceCount = 1;
+    params.firstInstance = 0;
     if (params.captureCapacity == 0) {
         // Level 64 everywhere: a triangle has at most ~3.2k distinct vertices, a quad ~4.3k.
         const float level = params.adaptivePixels > 0 ? 64.0f : std::min(64.0f, params.uniformLevel);
@@ -290,6 +294,10 @@ Result<std::vector<gpu::GpuTessPrimitive>> drawAndCapturePrimitives(VulkanContex
                                                                     TessellationParams params) {
     params.captureCapacity = 0; // no per-vertex capture
     params.cullOutsideFrustum = false; // every patch, seen or not
+    params.cullBackFaces = false;
+    params.instanceTransforms = false; // one untransformed instance: the set has no instance buffer
+    params.instanceCount = 1;
+    params.firstInstance = 0;
     const uint32_t patches = table.patchCount();
     const VkDeviceSize fit = (ctx.info.limits.maxStorageBufferRange - kCaptureHeader) / sizeof(gpu::GpuTessPrimitive);
     const uint32_t maxCapacity = uint32_t(std::min<VkDeviceSize>(fit, 1u << 24));
