@@ -2,9 +2,11 @@
 // depth, blending, the caller's own descriptor sets and push constants), model and normal
 // matrices per instance, back-face culling in the control stage and the varyings a caller's
 // fragment stage reads (world position, normal, tangent frame, patch and (u, v)).
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <set>
 
 #include "render_test_util.h"
 
@@ -415,6 +417,24 @@ TEST_F(EngineDraw, TransformedCaptureMatchesTheCpu) {
     EXPECT_LT(derivative, 1e-3);
     EXPECT_LT(normal, 1e-3);
     EXPECT_GT(naive, 0.1);
+
+    // Shared edges stay bit-identical per instance: the transformed draw has exactly as many
+    // distinct positions (bit patterns) as the untransformed one, whose edge vertices are shared.
+    scene.draws[0].firstInstance = 0;
+    const SceneResult identity = draw(table, scene);
+    auto distinct = [](const std::vector<gpu::GpuTessVertex>& vertices) {
+        std::set<std::array<uint32_t, 3>> bits;
+        for (const gpu::GpuTessVertex& v : vertices) {
+            std::array<uint32_t, 3> b{};
+            std::memcpy(b.data(), &v.position, sizeof(b));
+            bits.insert(b);
+        }
+        return bits.size();
+    };
+    std::printf("[ figures  ] distinct positions: %zu untransformed, %zu transformed (of %zu records)\n",
+                distinct(identity.captured), distinct(r.captured), r.captured.size());
+    EXPECT_EQ(distinct(r.captured), distinct(identity.captured));
+    EXPECT_LT(distinct(r.captured), r.captured.size());
 }
 
 // Back-face culling in the control stage drops patches and no visible pixel, on a convex and
