@@ -14,6 +14,9 @@ set(QUINTESS_SHADER_STAGES
   tess_triangle_displace.tese
   tess_quad_displace.tese
   tess_isoline.tese
+  tess_triangle_varyings.tese
+  tess_quad_varyings.tese
+  tess_isoline_varyings.tese
   tess.frag
   tess_capture.geom
   tess_capture_lines.geom
@@ -38,6 +41,7 @@ set(QUINTESS_GLSL_INCLUDES
   quintess_tess.glsl
   quintess_edges.glsl
   quintess_tese_main.glsl
+  quintess_instances.glsl
   quintess_attributes.glsl
   quintess_displace.glsl
   quintess_capture_geom.glsl

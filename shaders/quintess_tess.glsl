@@ -25,7 +25,7 @@ vec4 qtClip(vec3 p) {
                 dot(qtParams.viewProjRow2, p1), dot(qtParams.viewProjRow3, p1));
 }
 
-// GpuTessParams::viewport.z > 0: the control stage culls patches outside the view frustum.
+// QT_TESS_FLAG_FRUSTUM in GpuTessParams::viewport.z: the control stage culls patches outside the view frustum.
 // Bits of the clip planes (x, y in [-w, w], z in [0, w]) a homogeneous control point lies
 // outside of. Clip coordinates are linear in the homogeneous point and the weights are
 // positive, so when every control point lies outside one plane the whole patch does (convex

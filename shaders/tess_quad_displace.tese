@@ -1,5 +1,5 @@
 // quintess — the library tessellator's variant of tess_quad.tese (createGpuTessellator): displaces
-// when a displacement buffer is bound (quintess_displace.glsl; bindings 4 and 5, which
+// when a displacement buffer is bound (quintess_displace.glsl; bindings 5 and 6, which
 // tess_quad.tese does not declare, so that layouts of three bindings keep working with it).
 #version 450
 #extension GL_GOOGLE_include_directive : require

@@ -38,7 +38,7 @@ layout(triangles, fractional_odd_spacing, ccw) in;
 #define QT_TESE_OUTPUTS myAttributes
 void myAttributes(uint patchIndex, vec2 uv);
 #include "quintess_tese_main.glsl"
-#define QT_ATTRIBUTE_VALUES_BINDING 4
+#define QT_ATTRIBUTE_VALUES_BINDING 5
 #include "quintess_attributes.glsl"
 layout(location = QT_TESE_FIRST_FREE_LOCATION) out vec2 texCoord;
 layout(location = QT_TESE_FIRST_FREE_LOCATION + 1) out vec4 vertexColor;
@@ -225,7 +225,7 @@ layout(triangles, fractional_odd_spacing, ccw) in;
 #define QT_TESE_OUTPUTS myAttributes
 void myAttributes(uint patchIndex, vec2 uv);
 #include "quintess_tese_main.glsl"
-#define QT_ATTRIBUTE_VALUES_BINDING 4
+#define QT_ATTRIBUTE_VALUES_BINDING 5
 #include "quintess_attributes.glsl"
 layout(location = QT_TESE_FIRST_FREE_LOCATION) out vec2 texCoord;
 layout(location = QT_TESE_FIRST_FREE_LOCATION + 1) out vec2 patchCoord;
@@ -252,13 +252,15 @@ void main() { color = WRITE_UV ? vec4(texCoord.x * 0.5, texCoord.y, float(patchI
     ASSERT_TRUE(t.ok()) << t.error().message;
     Result<VkShaderModule> teseModule = createShaderModule(*ctx, *t);
     ASSERT_TRUE(teseModule.ok());
-    Result<StorageLayout> layout = createStorageLayout(*ctx, 5, VK_SHADER_STAGE_ALL_GRAPHICS, sizeof(gpu::GpuTessParams));
+    // bindings 0..3 as the library's, 4 the instances (declared by quintess_tese_main.glsl; not
+    // read without QT_TESS_FLAG_INSTANCES), 5 the attribute values
+    Result<StorageLayout> layout = createStorageLayout(*ctx, 6, VK_SHADER_STAGE_ALL_GRAPHICS, sizeof(gpu::GpuTessParams));
     ASSERT_TRUE(layout.ok()) << layout.error().message;
     const std::vector<uint8_t> zeros(256, 0);
     Result<GpuBuffer> none = createStorageBuffer(*ctx, zeros.data(), zeros.size(), "no capture");
     ASSERT_TRUE(none.ok());
-    const VkBuffer buffers[5] = {g->controlPoints.buffer, g->controlIndices.buffer, none->buffer, none->buffer,
-                                 g->attributeValues.buffer};
+    const VkBuffer buffers[6] = {g->controlPoints.buffer, g->controlIndices.buffer, none->buffer, none->buffer,
+                                 none->buffer, g->attributeValues.buffer};
     Result<StorageSet> set = createStorageSet(*ctx, *layout, buffers);
     ASSERT_TRUE(set.ok()) << set.error().message;
     Result<OffscreenTarget> target = createOffscreenTarget(*ctx, 96, 96);

@@ -11,25 +11,59 @@
 namespace quintess {
 namespace {
 
-constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT |
-                                       VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT | VK_SHADER_STAGE_GEOMETRY_BIT |
-                                       VK_SHADER_STAGE_FRAGMENT_BIT;
+constexpr VkShaderStageFlags kStages = kTessellationPushConstantStages;
 constexpr uint32_t kBindings = QT_BINDING_DISPLACEMENT + 1;
 constexpr VkDeviceSize kCaptureHeader = 16;
 // Tessellated vertices per draw: below the 65,536 past which lavapipe corrupts a draw.
 constexpr uint32_t kVerticesPerDraw = 60000;
 constexpr uint32_t kMaxPatchesPerDraw = 64;
 
-// `capture`: the variant that passes each vertex's coordinates on to the capture stage. Both
-// displace (bindings 4 and 5); tess_{triangle,quad}.tese are the same without displacement.
-const char* evaluationShader(PatchType type, bool capture) {
+// `capture`: the variant that passes each vertex's coordinates on to the capture stage;
+// `varyings`: the one with the tangent frame and patch coordinate outputs. All surface variants
+// displace (bindings 5 and 6); tess_{triangle,quad}.tese are the same without displacement.
+const char* evaluationShader(PatchType type, bool capture, bool varyings) {
     switch (type) {
     case PatchType::QuinticTriangle:
-    case PatchType::GregoryTriangle: return capture ? "tess_triangle_capture.tese" : "tess_triangle_displace.tese";
-    case PatchType::BBSurface: return capture ? "tess_quad_capture.tese" : "tess_quad_displace.tese";
-    case PatchType::BBCurve: return capture ? "tess_isoline_capture.tese" : "tess_isoline.tese";
+    case PatchType::GregoryTriangle:
+        return capture ? "tess_triangle_capture.tese" : varyings ? "tess_triangle_varyings.tese" : "tess_triangle_displace.tese";
+    case PatchType::BBSurface:
+        return capture ? "tess_quad_capture.tese" : varyings ? "tess_quad_varyings.tese" : "tess_quad_displace.tese";
+    case PatchType::BBCurve:
+        return capture ? "tess_isoline_capture.tese" : varyings ? "tess_isoline_varyings.tese" : "tess_isoline.tese";
     }
     return "";
+}
+
+// Replaces `layout`'s pipeline layout by one with the caller's sets after set 0 and its push
+// constants after the library's (one range for all: Vulkan allows one range per stage).
+Status addCallerLayout(VulkanContext& ctx, StorageLayout& layout, const TessellationPipelineOptions& o) {
+    if (o.setLayouts.empty() && o.pushConstantRanges.empty()) return {};
+    std::vector<VkDescriptorSetLayout> sets{layout.setLayout};
+    sets.insert(sets.end(), o.setLayouts.begin(), o.setLayouts.end());
+    VkPushConstantRange range{kStages, 0, sizeof(gpu::GpuTessParams)};
+    for (const VkPushConstantRange& r : o.pushConstantRanges) {
+        if ((r.stageFlags & ~kStages) != 0)
+            return Error{"createGpuTessellator: a push-constant range's stages (" + std::to_string(r.stageFlags) +
+                         ") must be among kTessellationPushConstantStages (" + std::to_string(kStages) + ")"};
+        if (r.offset < sizeof(gpu::GpuTessParams) || r.size == 0 ||
+            r.offset + r.size > ctx.info.limits.maxPushConstantsSize)
+            return Error{"createGpuTessellator: push-constant range [" + std::to_string(r.offset) + ", " +
+                         std::to_string(r.offset + r.size) + ") must lie in [" +
+                         std::to_string(sizeof(gpu::GpuTessParams)) + ", " +
+                         std::to_string(ctx.info.limits.maxPushConstantsSize) +
+                         ") (after GpuTessParams, within maxPushConstantsSize)"};
+        range.size = std::max(range.size, r.offset + r.size);
+    }
+    VkPipelineLayoutCreateInfo info = vkStruct<VkPipelineLayoutCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO);
+    info.setLayoutCount = uint32_t(sets.size());
+    info.pSetLayouts = sets.data();
+    info.pushConstantRangeCount = 1;
+    info.pPushConstantRanges = &range;
+    VkPipelineLayout made = VK_NULL_HANDLE;
+    QT_VK_CHECK(vkCreatePipelineLayout(ctx.device, &info, nullptr, &made));
+    vkDestroyPipelineLayout(ctx.device, layout.layout, nullptr);
+    layout.layout = made;
+    return {};
 }
 
 } // namespace
@@ -44,11 +78,15 @@ Result<GpuTessellator> createGpuTessellator(VulkanContext& ctx, const Tessellati
     Result<StorageLayout> layout = createStorageLayout(ctx, kBindings, kStages, sizeof(gpu::GpuTessParams));
     if (!layout) return layout.error();
     t.layout = *layout;
+    if (Status s = addCallerLayout(ctx, t.layout, o); !s) {
+        destroyGpuTessellator(ctx, t);
+        return s.error();
+    }
     TessellationPipelineDesc d;
     d.layout = t.layout.layout;
     d.vertexShader = "tess.vert";
     d.controlShader = "tess.tesc";
-    d.evaluationShader = evaluationShader(o.type, o.capturePrimitives);
+    d.evaluationShader = evaluationShader(o.type, o.capturePrimitives, o.varyings);
     d.fragmentShader = "tess.frag";
     if (o.capturePrimitives) {
         // Capture only: the geometry stage emits nothing, so no fragment stage (whose inputs
@@ -63,6 +101,13 @@ Result<GpuTessellator> createGpuTessellator(VulkanContext& ctx, const Tessellati
     d.depthFormat = o.depthFormat;
     d.renderPass = o.renderPass;
     d.subpass = o.subpass;
+    d.samples = o.samples;
+    d.cullMode = o.cullMode;
+    d.frontFace = o.frontFace;
+    d.depthTest = o.depthTest;
+    d.depthWrite = o.depthWrite;
+    d.depthCompare = o.depthCompare;
+    d.blend = o.blend;
     Result<VkPipeline> pipeline = createTessellationPipeline(ctx, d);
     if (!pipeline) {
         destroyGpuTessellator(ctx, t);
@@ -95,15 +140,25 @@ void destroyGpuTessellator(VulkanContext& ctx, GpuTessellator& t) {
 }
 
 Result<StorageSet> createTessellationSet(VulkanContext& ctx, const GpuTessellator& t, const GpuPatchTable& table,
-                                         VkBuffer capture, VkBuffer primitives, VkBuffer displacement) {
+                                         VkBuffer capture, VkBuffer primitives, VkBuffer instances,
+                                         VkBuffer displacement) {
     if (table.type != t.type) return Error{"createTessellationSet: the patch table's type differs from the pipeline's"};
-    // The placeholder is zero: a displacement header with enabled = 0.
+    // Without instances nothing reads binding 4 (QT_TESS_FLAG_INSTANCES off): any buffer does.
+    // The displacement placeholder is zero: a displacement header with enabled = 0.
     const VkBuffer buffers[kBindings] = {table.controlPoints.buffer, table.controlIndices.buffer,
                                          capture ? capture : t.dummyCapture.buffer,
                                          primitives ? primitives : t.dummyCapture.buffer,
+                                         instances ? instances : t.dummyCapture.buffer,
                                          table.attributeValues.buffer ? table.attributeValues.buffer : t.dummyCapture.buffer,
                                          displacement ? displacement : t.dummyCapture.buffer};
     return createStorageSet(ctx, t.layout, buffers);
+}
+
+gpu::GpuTessInstance tessellationInstance(const glm::mat4& model) {
+    gpu::GpuTessInstance i{};
+    i.model = model;
+    i.normal = glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))));
+    return i;
 }
 
 gpu::GpuTessParams tessellationPushConstants(const TessellationParams& p, PatchType type) {
@@ -114,7 +169,10 @@ gpu::GpuTessParams tessellationPushConstants(const TessellationParams& p, PatchT
     g.viewProjRow1 = rows[1];
     g.viewProjRow2 = rows[2];
     g.viewProjRow3 = rows[3];
-    g.viewport = {p.viewport.x, p.viewport.y, p.cullOutsideFrustum ? 1.0f : 0.0f, p.displacementBound};
+    const uint32_t flags = (p.cullOutsideFrustum ? QT_TESS_FLAG_FRUSTUM : 0u) |
+                           (p.instanceTransforms ? QT_TESS_FLAG_INSTANCES : 0u) |
+                           (p.cullBackFaces ? QT_TESS_FLAG_BACK_FACES : 0u);
+    g.viewport = {p.viewport.x, p.viewport.y, float(flags), p.displacementBound};
     g.uniformLevel = p.uniformLevel;
     g.adaptivePixels = p.adaptivePixels;
     g.patchType = uint32_t(type);
@@ -128,7 +186,8 @@ void recordTessellatedDraw(VkCommandBuffer cmd, const GpuTessellator& t, VkDescr
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, t.pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, t.layout.layout, 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(cmd, t.layout.layout, kStages, 0, sizeof(push), &push);
-    recordPatchDraws(cmd, 0, table.patchCount, tessellationPatchesPerDraw(params));
+    recordPatchDraws(cmd, 0, table.patchCount, tessellationPatchesPerDraw(params), params.instanceCount,
+                     params.firstInstance);
 }
 
 uint32_t tessellationPatchesPerDraw(float level) {
@@ -144,10 +203,16 @@ uint32_t tessellationPatchesPerDraw(const TessellationParams& params) {
     return tessellationPatchesPerDraw(params.adaptivePixels > 0.0f ? 0.0f : params.uniformLevel);
 }
 
-void recordPatchDraws(VkCommandBuffer cmd, uint32_t firstPatch, uint32_t patchCount, uint32_t patchesPerDraw) {
-    const uint32_t batch = std::max(1u, patchesPerDraw);
-    for (uint32_t done = 0; done < patchCount; done += batch)
-        vkCmdDraw(cmd, std::min(batch, patchCount - done), 1, firstPatch + done, 0);
+void recordPatchDraws(VkCommandBuffer cmd, uint32_t firstPatch, uint32_t patchCount, uint32_t patchesPerDraw,
+                      uint32_t instanceCount, uint32_t firstInstance) {
+    // The driver limit is on the vertices of one draw, all its instances together.
+    const uint32_t perDraw = std::max(1u, patchesPerDraw);
+    const uint32_t instances = std::clamp(instanceCount, 1u, perDraw);
+    const uint32_t batch = std::max(1u, perDraw / instances);
+    for (uint32_t i = 0; i < instanceCount; i += instances)
+        for (uint32_t done = 0; done < patchCount; done += batch)
+            vkCmdDraw(cmd, std::min(batch, patchCount - done), std::min(instances, instanceCount - i),
+                      firstPatch + done, firstInstance + i);
 }
 
 Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx, const GpuTessellator& t,
@@ -155,6 +220,10 @@ Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx,
                                                             const OffscreenTarget& target,
                                                             TessellationParams params, VkBuffer displacement) {
     params.cullOutsideFrustum = false; // every vertex, seen or not
+    params.cullBackFaces = false;
+    params.instanceTransforms = false; // one untransformed instance: the set has no instance buffer
+    params.instanceCount = 1;
+    params.firstInstance = 0;
     if (params.captureCapacity == 0) {
         // Level 64 everywhere: a triangle has at most ~3.2k distinct vertices, a quad ~4.3k.
         const float level = params.adaptivePixels > 0 ? 64.0f : std::min(64.0f, params.uniformLevel);
@@ -172,7 +241,7 @@ Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx,
         Result<GpuBuffer> capture = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible,
                                                  what);
         if (!capture) return capture.error();
-        Result<StorageSet> set = createTessellationSet(ctx, t, table, capture->buffer, VK_NULL_HANDLE, displacement);
+        Result<StorageSet> set = createTessellationSet(ctx, t, table, capture->buffer, VK_NULL_HANDLE, VK_NULL_HANDLE, displacement);
         if (!set) {
             destroyBuffer(ctx, *capture);
             return set.error();
@@ -232,6 +301,10 @@ Result<std::vector<gpu::GpuTessPrimitive>> drawAndCapturePrimitives(VulkanContex
                                                                     const Displacement* displacement) {
     params.captureCapacity = 0; // no per-vertex capture
     params.cullOutsideFrustum = false; // every patch, seen or not
+    params.cullBackFaces = false;
+    params.instanceTransforms = false; // one untransformed instance: the set has no instance buffer
+    params.instanceCount = 1;
+    params.firstInstance = 0;
     const uint32_t patches = table.patchCount();
     const VkDeviceSize fit = (ctx.info.limits.maxStorageBufferRange - kCaptureHeader) / sizeof(gpu::GpuTessPrimitive);
     const uint32_t maxCapacity = uint32_t(std::min<VkDeviceSize>(fit, 1u << 24));
@@ -256,7 +329,7 @@ Result<std::vector<gpu::GpuTessPrimitive>> drawAndCapturePrimitives(VulkanContex
     Status s = vk::checkStorageBufferRange(ctx, bytes, what);
     Result<GpuBuffer> buf = s ? createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible, what)
                               : Result<GpuBuffer>(s.error());
-    Result<StorageSet> set = buf ? createTessellationSet(ctx, t, *gpuTable, VK_NULL_HANDLE, buf->buffer, heights->buffer)
+    Result<StorageSet> set = buf ? createTessellationSet(ctx, t, *gpuTable, VK_NULL_HANDLE, buf->buffer, VK_NULL_HANDLE, heights->buffer)
                                  : Result<StorageSet>(buf.error());
     std::vector<gpu::GpuTessPrimitive> prims;
     s = set ? Status{} : Status(set.error());
