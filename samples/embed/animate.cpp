@@ -117,24 +117,24 @@ Status createSkinning(VulkanContext& ctx, const TriangleMesh& mesh, Resources& r
     for (const glm::dvec3& p : mesh.positions) rest.insert(rest.end(), {float(p.x), float(p.y), float(p.z)});
     Result<GpuBuffer> restBuffer = createStorageBuffer(ctx, rest.data(), rest.size() * sizeof(float), "rest positions");
     if (!restBuffer) return restBuffer.error();
-    r.restPositions = *restBuffer;
+    r.restPositions = std::move(*restBuffer);
     // The posed vertices: device-local, written by the skinning pass, read by the construction.
     Result<GpuBuffer> posed = createBuffer(ctx, mesh.positions.size() * 4 * sizeof(float),
                                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal, "posed vertices");
     if (!posed) return posed.error();
-    r.posedVertices = *posed;
+    r.posedVertices = std::move(*posed);
     Result<std::vector<uint32_t>> spirv = compileGlsl(ShaderStage::Compute, kSkinningShader, "skinning.comp");
     if (!spirv) return spirv.error();
     Result<StorageLayout> layout = createStorageLayout(ctx, 2, VK_SHADER_STAGE_COMPUTE_BIT, sizeof(TwistConstants));
     if (!layout) return layout.error();
-    r.skinningLayout = *layout;
+    r.skinningLayout = std::move(*layout);
     const VkBuffer buffers[2] = {r.restPositions.buffer, r.posedVertices.buffer};
     Result<StorageSet> set = createStorageSet(ctx, r.skinningLayout, buffers);
     if (!set) return set.error();
-    r.skinningSet = *set;
+    r.skinningSet = std::move(*set);
     Result<VkPipeline> pipeline = createComputePipeline(ctx, r.skinningLayout.layout, *spirv);
     if (!pipeline) return pipeline.error();
-    r.skinning = *pipeline;
+    r.skinning = std::move(*pipeline);
     return {};
 }
 
@@ -142,21 +142,21 @@ Status createDraw(VulkanContext& ctx, const PosePlan& plan, uint32_t size, Resou
     // The rest pose's table: its indices never change, every frame rewrites its control points.
     Result<GpuPatchTable> patches = uploadPatchTable(ctx, plan.restTable());
     if (!patches) return patches.error();
-    r.patches = *patches;
+    r.patches = std::move(*patches);
     Result<GpuPosePlan> posePlan = createGpuPosePlan(ctx, plan);
     if (!posePlan) return posePlan.error();
     r.posePlan = std::move(*posePlan);
     Result<OffscreenTarget> target = createOffscreenTarget(ctx, size, size);
     if (!target) return target.error();
-    r.target = *target;
+    r.target = std::move(*target);
     TessellationPipelineOptions options;
     options.type = plan.restTable().type; // Gregory triangles
     Result<GpuTessellator> tessellator = createGpuTessellator(ctx, options);
     if (!tessellator) return tessellator.error();
-    r.tessellator = *tessellator;
+    r.tessellator = std::move(*tessellator);
     Result<StorageSet> drawSet = createTessellationSet(ctx, r.tessellator, r.patches);
     if (!drawSet) return drawSet.error();
-    r.drawSet = *drawSet;
+    r.drawSet = std::move(*drawSet);
     VkCommandPoolCreateInfo poolInfo{};
     poolInfo.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO;
     poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;

@@ -51,12 +51,12 @@ Status createSlots(VulkanContext& ctx, Animation& a) {
         Result<GpuBuffer> b = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible,
                                            gpu ? "animated vertex positions" : "animated control points");
         if (!b) return b.error();
-        slot.buffer = *b;
+        slot.buffer = std::move(*b);
     }
     if (!gpu) return {};
     Result<VkQueryPool> pool = createTimestampQueryPool(ctx, 2 * kFramesInFlight);
     if (!pool) return pool.error();
-    a.timestamps = *pool;
+    a.timestamps = std::move(*pool);
     if (a.timestamps) a.timestampPeriod = ctx.info.limits.timestampPeriod;
     return {};
 }

@@ -46,7 +46,7 @@ Status ensureCaptureBuffer(VulkanContext& ctx, FrameLoop& loop, VkDeviceSize byt
     if (loop.capture.buffer) return {};
     Result<GpuBuffer> b = createBuffer(ctx, bytes, 0, MemoryUsage::HostVisible);
     if (!b) return b.error();
-    loop.capture = *b;
+    loop.capture = std::move(*b);
     return {};
 }
 

@@ -192,7 +192,7 @@ Status createSwapchainAndFrames(App& app, const Args& a) {
     VulkanContext& vk = *app.ctx;
     Result<VkSurfaceKHR> surface = createSurface(app.window, vk.instance);
     if (!surface) return surface.error();
-    app.surface = *surface;
+    app.surface = std::move(*surface);
     app.swapchainOptions.extent = framebufferExtent(app.window);
     app.swapchainOptions.vsync = !a.noVsync;
     app.swapchainOptions.needCopy = !a.screenshot.empty();

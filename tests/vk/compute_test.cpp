@@ -21,17 +21,18 @@ TEST_F(ComputeRuntimeTest, QuinticTrianglePositionsMatchCpu) {
     for (const PatchCoord& c : coords) gcoords.push_back({c.patch, float(c.u), float(c.v), 0});
 
     std::vector<GpuBuffer> buffers;
-    auto make = [&](VkDeviceSize bytes, MemoryUsage m) {
+    buffers.reserve(5); // the references below stay valid
+    auto make = [&](VkDeviceSize bytes, MemoryUsage m) -> GpuBuffer& {
         Result<GpuBuffer> b = createBuffer(*ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, m);
         EXPECT_TRUE(b.ok()) << (b.ok() ? "" : b.error().message);
-        buffers.push_back(b.ok() ? *b : GpuBuffer{});
+        buffers.push_back(b.ok() ? std::move(*b) : GpuBuffer{});
         return buffers.back();
     };
-    GpuBuffer cp = make(points.size() * 16, MemoryUsage::DeviceLocal);
-    GpuBuffer idx = make(table.controlIndices.size() * 4, MemoryUsage::DeviceLocal);
-    GpuBuffer crd = make(gcoords.size() * 16, MemoryUsage::DeviceLocal);
-    GpuBuffer out = make(size_t(n) * 4 * 4, MemoryUsage::HostVisible); // position, stride 4 floats
-    GpuBuffer dummy = make(16, MemoryUsage::DeviceLocal);
+    GpuBuffer& cp = make(points.size() * 16, MemoryUsage::DeviceLocal);
+    GpuBuffer& idx = make(table.controlIndices.size() * 4, MemoryUsage::DeviceLocal);
+    GpuBuffer& crd = make(gcoords.size() * 16, MemoryUsage::DeviceLocal);
+    GpuBuffer& out = make(size_t(n) * 4 * 4, MemoryUsage::HostVisible); // position, stride 4 floats
+    GpuBuffer& dummy = make(16, MemoryUsage::DeviceLocal);
     ASSERT_FALSE(HasFailure());
     ASSERT_TRUE(uploadBuffer(*ctx, cp, points.data(), points.size() * 16).ok());
     ASSERT_TRUE(uploadBuffer(*ctx, idx, table.controlIndices.data(), table.controlIndices.size() * 4).ok());

@@ -3,6 +3,7 @@
 // patch's largest of that order, normals as angles).
 #include <algorithm>
 #include <chrono>
+#include <utility>
 
 #include "quintess/vk_buffers.h"
 #include "quintess/vk_commands.h"
@@ -108,8 +109,6 @@ TEST_F(GpuEvaluatorTest, StorageBufferPathMatchesTexelPath) {
         ASSERT_TRUE(g.ok()) << g.error().message;
         ASSERT_NE(g->controlPointTexels, VK_NULL_HANDLE) << "lavapipe and every desktop GPU have texel buffers";
         ASSERT_NE(g->controlIndexTexels, VK_NULL_HANDLE);
-        GpuPatchTable storageOnly = *g;
-        storageOnly.controlPointTexels = storageOnly.controlIndexTexels = VK_NULL_HANDLE;
         const std::vector<PatchCoord> coords = test::randomCoords(t, 37, 8);
         const size_t n = coords.size();
         // All seven outputs, interleaved (21 doubles per coordinate).
@@ -120,7 +119,12 @@ TEST_F(GpuEvaluatorTest, StorageBufferPathMatchesTexelPath) {
         };
         std::vector<double> texel, storage, cpu(n * 21);
         run(*g, texel);
-        run(storageOnly, storage);
+        // The same table without its views (put back afterwards: the table releases them).
+        const VkBufferView pointTexels = std::exchange(g->controlPointTexels, VK_NULL_HANDLE);
+        const VkBufferView indexTexels = std::exchange(g->controlIndexTexels, VK_NULL_HANDLE);
+        run(*g, storage);
+        g->controlPointTexels = pointTexels;
+        g->controlIndexTexels = indexTexels;
         EXPECT_EQ(gpuEvaluatorPipelineCount(evaluator, t.type, true), 1u);
         EXPECT_EQ(gpuEvaluatorPipelineCount(evaluator, t.type, false), 1u);
         evaluatePatches(t, coords.data(), n, test::wireAllOutputs(cpu));

@@ -8,6 +8,7 @@
 // goes through); smaller devices are simulated by lowering the limits and heap sizes the context
 // reports (ctx->info.limits, ctx->memoryProperties), which quintess checks against up front. The
 // real device's limits are larger, so the validation layer still sees valid usage.
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -127,7 +128,7 @@ protected:
         ASSERT_EQ(ctx->deviceMemoryLimit, kLimit);
         Result<GpuEvaluator> e = createGpuEvaluator(*ctx);
         ASSERT_TRUE(e.ok()) << e.error().message;
-        evaluator = *e;
+        evaluator = std::move(*e);
         baseline = deviceMemoryInUse(*ctx);
         EXPECT_GT(baseline, 0u); // the evaluator's placeholder buffer is counted
         EXPECT_LT(baseline, 4096u);
@@ -354,7 +355,9 @@ TEST_F(SmallDeviceTest, LargeEvaluationsGoInBatchesThatFitTheDeviceLimits) {
     destroyGpuPatchTable(*ctx, *g);
 }
 
-TEST_F(SmallDeviceTest, CaptureBufferOverMaxStorageBufferRangeIsAClearError) {
+// The capture buffer is bound whole: with room for 200 vertices per binding, the 450 vertices of
+// six patches at level 9 come in several submissions, and they are the vertices of one.
+TEST_F(SmallDeviceTest, CaptureBeyondMaxStorageBufferRangeGoesInBatches) {
     const PatchTable t = test::randomQuinticTable(6, 17);
     Result<OffscreenTarget> target = createOffscreenTarget(*ctx, 64, 64);
     ASSERT_TRUE(target.ok()) << target.error().message;
@@ -368,19 +371,34 @@ TEST_F(SmallDeviceTest, CaptureBufferOverMaxStorageBufferRangeIsAClearError) {
     TessellationParams p;
     p.viewport = {64, 64};
     p.uniformLevel = 9; // 75 vertices per patch, 450 in all
-    // Room for 200 captured vertices per binding: the first draw overflows, the second would
-    // need 450 records and the 16-byte header.
-    const size_t record = sizeof(gpu::GpuTessVertex);
-    ctx->info.limits.maxStorageBufferRange = uint32_t(16 + 200 * record);
-    Result<std::vector<gpu::GpuTessVertex>> v = tessellateAndCapture(*ctx, *tess, *g, *target, p);
-    ASSERT_FALSE(v.ok());
-    EXPECT_CONTAINS(v.error().message, "tessellateAndCapture: vertex capture buffer (450 vertices): " +
-                                           std::to_string(16 + 450 * record) + " bytes");
-    EXPECT_CONTAINS(v.error().message, "exceed maxStorageBufferRange (" + std::to_string(16 + 200 * record) + " bytes");
+    Result<std::vector<gpu::GpuTessVertex>> one = tessellateAndCapture(*ctx, *tess, *g, *target, p);
+    ASSERT_TRUE(one.ok()) << one.error().message;
+    ASSERT_EQ(one->size(), 450u);
+    // The test hook: a smaller maxStorageBufferRange, as a device with less would have.
+    ctx->info.limits.maxStorageBufferRange = uint32_t(16 + 200 * sizeof(gpu::GpuTessVertex));
+    Result<std::vector<gpu::GpuTessVertex>> batched = tessellateAndCapture(*ctx, *tess, *g, *target, p);
     ctx->info = real;
-    v = tessellateAndCapture(*ctx, *tess, *g, *target, p);
-    ASSERT_TRUE(v.ok()) << v.error().message;
-    EXPECT_EQ(v->size(), 450u);
+    ASSERT_TRUE(batched.ok()) << batched.error().message;
+    ASSERT_EQ(batched->size(), one->size());
+    // The same records, in any order (the order within one submission is the atomics').
+    auto sorted = [](std::vector<gpu::GpuTessVertex> v) {
+        std::vector<std::vector<uint8_t>> bytes;
+        for (const gpu::GpuTessVertex& r : v) {
+            const auto* b = reinterpret_cast<const uint8_t*>(&r);
+            bytes.emplace_back(b, b + sizeof(r));
+        }
+        std::sort(bytes.begin(), bytes.end());
+        return bytes;
+    };
+    EXPECT_TRUE(sorted(*one) == sorted(*batched)) << "batched capture differs from one submission";
+    // A single patch that does not fit is an error naming the patch and the sizes.
+    ctx->info.limits.maxStorageBufferRange = uint32_t(16 + 50 * sizeof(gpu::GpuTessVertex));
+    p.captureCapacity = 0;
+    Result<std::vector<gpu::GpuTessVertex>> tooSmall = tessellateAndCapture(*ctx, *tess, *g, *target, p);
+    ctx->info = real;
+    ASSERT_FALSE(tooSmall.ok());
+    EXPECT_CONTAINS(tooSmall.error().message, "tessellateAndCapture: patch 0 alone produced 75 vertices, more than "
+                                              "the 50 the capture buffer holds");
     destroyGpuPatchTable(*ctx, *g);
     destroyGpuTessellator(*ctx, *tess);
     destroyOffscreenTarget(*ctx, *target);

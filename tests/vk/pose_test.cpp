@@ -99,7 +99,7 @@ class GpuPoseTest : public VulkanTest {
         gpuPlan = std::move(*g);
         Result<GpuPatchTable> t = uploadPatchTable(*ctx, plan->restTable());
         ASSERT_TRUE(t.ok()) << t.error().message;
-        gpuTable = *t;
+        gpuTable = std::move(*t);
     }
 
     // Plans `rest`, poses every pose on the CPU and the GPU, checks and prints the differences.
@@ -255,7 +255,7 @@ TEST_F(GpuPoseTest, RecordedBetweenTheCallersWritesAndAnEvaluation) {
             for (int c = 0; c < 3; ++c) data[4 + 4 * v + c] = float(poses[k][v][c]);
         Result<GpuBuffer> b = createBuffer(*ctx, vertexBytes, 0, MemoryUsage::HostVisible);
         ASSERT_TRUE(b.ok()) << b.error().message;
-        staging[k] = *b;
+        staging[k] = std::move(*b);
         ASSERT_TRUE(uploadBuffer(*ctx, staging[k], data.data(), vertexBytes).ok());
     }
     const std::vector<PatchCoord> coords = samples(patches);
@@ -267,7 +267,7 @@ TEST_F(GpuPoseTest, RecordedBetweenTheCallersWritesAndAnEvaluation) {
         Result<GpuBuffer> b = createBuffer(*ctx, VkDeviceSize(count) * 6 * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                            MemoryUsage::HostVisible);
         ASSERT_TRUE(b.ok()) << b.error().message;
-        o = *b;
+        o = std::move(*b);
     }
 
     Status recorded;

@@ -15,33 +15,6 @@
 namespace quintess::test {
 namespace {
 
-glm::mat4 orthoScale(float s) {
-    glm::mat4 m(1.0f);
-    m[0][0] = s;
-    m[1][1] = s;
-    m[2][2] = 0.05f;
-    m[3] = glm::vec4(0.0f, 0.0f, 0.5f, 1.0f);
-    return m;
-}
-
-// A closed BB torus grid: every edge and corner is shared (4 patches around each corner).
-PatchTable bbTorus(uint32_t R, uint32_t C) {
-    PatchTable t;
-    t.type = PatchType::BBSurface;
-    for (uint32_t r = 0; r < R; ++r)
-        for (uint32_t c = 0; c < C; ++c) {
-            const double a = 2 * M_PI * r / R, b = 2 * M_PI * c / C;
-            const glm::dvec3 p((2 + std::cos(a)) * std::cos(b), (2 + std::cos(a)) * std::sin(b), std::sin(a));
-            const double w = 1.0 + 0.3 * ((r + c) % 2);
-            t.controlPoints.push_back({w * p / 3.2, w});
-        }
-    for (uint32_t r = 0; r < R; ++r)
-        for (uint32_t c = 0; c < C; ++c)
-            for (uint32_t i = 0; i < 4; ++i)
-                for (uint32_t j = 0; j < 4; ++j) t.controlIndices.push_back(((r + i) % R) * C + (c + j) % C);
-    return t;
-}
-
 Result<PatchTable> meshPatches(const char* name, G1Options options) {
     Result<TriangleMesh> mesh = readMesh(std::string(QUINTESS_TEST_DATA_DIR) + "/meshes/" + name);
     if (!mesh) return mesh.error();
@@ -160,26 +133,19 @@ protected:
         VulkanTest::TearDown();
     }
 
-    // Captures `table` at uniform levels 1, 2, 5, 16 and adaptive 8 px (512 px viewport; 256 px for adaptive) and
+    // Captures `table` at uniform levels 1, 2, 5, 16 and adaptive 8 px (512 px viewport) and
     // expects 0 differing vertices at each.
     void expectBitExact(const PatchTable& table, const char* what, float scale) {
-        TessellationPipelineOptions o;
-        o.type = table.type;
-        o.polygonMode = VK_POLYGON_MODE_LINE;
-        Result<GpuTessellator> tess = createGpuTessellator(*ctx, o);
-        ASSERT_TRUE(tess.ok()) << tess.error().message;
-        Result<GpuPatchTable> g = uploadPatchTable(*ctx, table);
-        ASSERT_TRUE(g.ok()) << g.error().message;
+        Result<TessCapture> c = prepareCapture(*ctx, table);
+        ASSERT_TRUE(c.ok()) << c.error().message;
         const float levels[5] = {1, 2, 5, 16, 0};
         for (float level : levels) {
             TessellationParams p;
             p.viewProjection = orthoScale(scale);
-            // Adaptive at 256 px: at 512 the per-vertex capture (144 bytes a record) of sphere966
-            // would exceed lavapipe's 128 MiB storage-buffer range.
-            p.viewport = level > 0 ? glm::vec2(512.0f) : glm::vec2(256.0f);
+            p.viewport = glm::vec2(512.0f);
             p.uniformLevel = level;
             p.adaptivePixels = level > 0 ? 0.0f : 8.0f;
-            Result<std::vector<gpu::GpuTessVertex>> vs = tessellateAndCapture(*ctx, *tess, *g, target, p);
+            Result<std::vector<gpu::GpuTessVertex>> vs = c->capture(*ctx, target, p);
             ASSERT_TRUE(vs.ok()) << vs.error().message;
             const SharedFigures f = compareSides(table, *vs);
             std::printf("[ figures  ] %s, %s %g: %zu shared edges, %zu edge vertices (%zu differ, %zu edges "
@@ -189,8 +155,6 @@ protected:
             EXPECT_GT(level == 1 ? f.cornerPoints : f.edgePoints, 0u); // level 1: corners only
             EXPECT_EQ(f.differs(), 0u) << what << " level " << level;
         }
-        destroyGpuPatchTable(*ctx, *g);
-        destroyGpuTessellator(*ctx, *tess);
     }
 
     OffscreenTarget target;
@@ -226,7 +190,7 @@ TEST_F(SharedEdgesTest, QuinticJointWithCreasesEdgesAreBitIdentical) {
 }
 
 TEST_F(SharedEdgesTest, BBSurfaceGridEdgesAreBitIdentical) {
-    expectBitExact(bbTorus(16, 24), "BB torus 16x24", 0.9f);
+    expectBitExact(closedBBTorus(16, 24, 3.2), "BB torus 16x24", 0.9f);
     expectBitExact(randomBBSurfaceTable(9, 9, 7), "BB open grid 6x6", 0.2f);
 }
 

@@ -9,20 +9,6 @@
 namespace quintess::test {
 namespace {
 
-/// Interior vertices are evaluated at the tessellator's coordinate; edge and corner vertices at
-/// step i / n exactly (quintess_edges.glsl), within 2^-14 of it (lavapipe's tessellator is fixed
-/// point).
-void expectParametersAtTessCoord(const gpu::GpuTessVertex& r) {
-    const glm::vec3 c(r.tessCoord);
-    if (c.x <= 0.0f || c.y <= 0.0f || c.z <= 0.0f || c.x + c.y >= 1.0f) {
-        EXPECT_NEAR(r.u, c.x, 1.0 / 16384);
-        EXPECT_NEAR(r.v, c.y, 1.0 / 16384);
-    } else {
-        EXPECT_EQ(r.u, c.x);
-        EXPECT_EQ(r.v, c.y);
-    }
-}
-
 class TessRuntimeTest : public test::VulkanTest {};
 
 TEST_F(TessRuntimeTest, OneQuinticPatchCapturedVerticesMatchCpu) {
@@ -91,7 +77,7 @@ TEST_F(TessRuntimeTest, OneQuinticPatchCapturedVerticesMatchCpu) {
     double maxPos = 0, maxAngle = 0;
     for (const gpu::GpuTessVertex& r : records) {
         EXPECT_EQ(r.patchIndex, 0u);
-        expectParametersAtTessCoord(r);
+        test::expectParametersAtTessCoord(r);
         distinct.insert({r.u, r.v});
         const PatchSample s = evaluatePatch(table, {0, double(r.u), double(r.v)}, 1);
         maxPos = std::max(maxPos, glm::length(s.position - glm::dvec3(glm::vec3(r.position))));

@@ -26,20 +26,6 @@ Result<PatchTable> localToroidalTet() {
     return buildG1Patches(*mesh, local);
 }
 
-/// Interior vertices are evaluated at the tessellator's coordinate; edge and corner vertices at
-/// step i / n exactly (quintess_edges.glsl), within 2^-14 of it (lavapipe's tessellator is fixed
-/// point). Triangle domain.
-void expectParametersAtTessCoord(const gpu::GpuTessVertex& r) {
-    const glm::vec3 c(r.tessCoord);
-    if (c.x <= 0.0f || c.y <= 0.0f || c.z <= 0.0f || c.x + c.y >= 1.0f) {
-        EXPECT_NEAR(r.u, c.x, 1.0 / 16384);
-        EXPECT_NEAR(r.v, c.y, 1.0 / 16384);
-    } else {
-        EXPECT_EQ(r.u, c.x);
-        EXPECT_EQ(r.v, c.y);
-    }
-}
-
 struct TessFigures {
     size_t vertices = 0;
     double position = 0, normalAngle = 0;
@@ -56,16 +42,6 @@ double largestLength(std::initializer_list<glm::dvec3> vs) {
 
 glm::dvec3 xyz(const gpu::vec4& v) { return glm::dvec3(v.x, v.y, v.z); }
 
-/// World [-1,1]^2-ish -> clip: x, y scaled by `s`, z mapped into [0, 1].
-glm::mat4 orthoScale(float s, glm::vec2 shift = glm::vec2(0.0f)) {
-    glm::mat4 m(1.0f);
-    m[0][0] = s;
-    m[1][1] = s;
-    m[2][2] = 0.05f;
-    m[3] = glm::vec4(shift, 0.5f, 1.0f);
-    return m;
-}
-
 class TessellationTest : public test::VulkanTest {
 protected:
     void SetUp() override {
@@ -73,7 +49,7 @@ protected:
         ASSERT_NE(ctx, nullptr);
         Result<OffscreenTarget> t = createOffscreenTarget(*ctx, 128, 128);
         ASSERT_TRUE(t.ok()) << t.error().message;
-        target = *t;
+        target = std::move(*t);
     }
     void TearDown() override {
         if (ctx) destroyOffscreenTarget(*ctx, target);
@@ -81,22 +57,12 @@ protected:
     }
 
     std::vector<gpu::GpuTessVertex> run(const PatchTable& table, const TessellationParams& params) {
-        std::vector<gpu::GpuTessVertex> out;
-        TessellationPipelineOptions o;
-        o.type = table.type;
-        o.polygonMode = table.type == PatchType::BBCurve ? VK_POLYGON_MODE_FILL : VK_POLYGON_MODE_LINE;
-        Result<GpuTessellator> tess = createGpuTessellator(*ctx, o);
-        EXPECT_TRUE(tess.ok()) << (tess.ok() ? "" : tess.error().message);
-        Result<GpuPatchTable> g = uploadPatchTable(*ctx, table);
-        EXPECT_TRUE(g.ok());
-        if (tess && g) {
-            Result<std::vector<gpu::GpuTessVertex>> v = tessellateAndCapture(*ctx, *tess, *g, target, params);
-            EXPECT_TRUE(v.ok()) << (v.ok() ? "" : v.error().message);
-            if (v) out = *v;
-        }
-        if (g) destroyGpuPatchTable(*ctx, *g);
-        if (tess) destroyGpuTessellator(*ctx, *tess);
-        return out;
+        Result<TessCapture> c = prepareCapture(*ctx, table);
+        EXPECT_TRUE(c.ok()) << (c.ok() ? "" : c.error().message);
+        if (!c) return {};
+        Result<std::vector<gpu::GpuTessVertex>> v = c->capture(*ctx, target, params);
+        EXPECT_TRUE(v.ok()) << (v.ok() ? "" : v.error().message);
+        return v ? std::move(*v) : std::vector<gpu::GpuTessVertex>{};
     }
 
     TessFigures compareWithCpu(const PatchTable& table, const std::vector<gpu::GpuTessVertex>& vs, const char* what) {
@@ -390,24 +356,6 @@ TEST_F(TessellationTest, AdaptiveQuinticSharedEdgeIsWatertight) {
 namespace quintess::test {
 namespace {
 
-/// A closed (periodic in u and v) rational BB torus: R x C control points, R*C patches.
-PatchTable closedBBTorus(uint32_t R, uint32_t C) {
-    PatchTable t;
-    t.type = PatchType::BBSurface;
-    for (uint32_t r = 0; r < R; ++r)
-        for (uint32_t c = 0; c < C; ++c) {
-            const double a = 2 * M_PI * r / R, b = 2 * M_PI * c / C;
-            const glm::dvec3 p((2 + std::cos(a)) * std::cos(b), (2 + std::cos(a)) * std::sin(b), std::sin(a));
-            const double w = 1.0 + 0.3 * ((r + c) % 2);
-            t.controlPoints.push_back({w * p, w});
-        }
-    for (uint32_t r = 0; r < R; ++r)
-        for (uint32_t c = 0; c < C; ++c)
-            for (uint32_t i = 0; i < 4; ++i)
-                for (uint32_t j = 0; j < 4; ++j) t.controlIndices.push_back(((r + i) % R) * C + (c + j) % C);
-    return t;
-}
-
 /// A tetrahedron of four flat quintic patches whose boundary control points are stored once.
 PatchTable closedQuinticTetrahedron() {
     const glm::dvec3 V[4] = {{1, 1, 1}, {-1, -1, 1}, {-1, 1, -1}, {1, -1, -1}};
@@ -463,7 +411,7 @@ protected:
         if (tess && g) {
             Result<TessellatedMesh> m = tessellateToMesh(*ctx, *tess, table, p, 1e-6 * boundingBox(table).diagonal());
             EXPECT_TRUE(m.ok()) << (m.ok() ? "" : m.error().message);
-            if (m) mesh = *m;
+            if (m) mesh = std::move(*m);
         }
         if (g) destroyGpuPatchTable(*ctx, *g);
         if (tess) destroyGpuTessellator(*ctx, *tess);

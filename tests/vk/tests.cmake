@@ -17,7 +17,7 @@ add_dependencies(test_vk_cli quintess_cli)
 # Compute evaluator vs CPU on real data (G1 patches of every mesh, BB grids with every end
 # condition, the shipped BB documents): added to test_vk, which then also needs the builders.
 target_sources(test_vk PRIVATE vk/real_data_compute_test.cpp vk/gregory_compute_test.cpp
-  vk/attribute_compute_test.cpp vk/shared_edges_test.cpp)
+  vk/attribute_compute_test.cpp vk/shared_edges_test.cpp vk/ownership_test.cpp vk/control_points_test.cpp)
 target_link_libraries(test_vk PRIVATE qt_g1 qt_mesh qt_bb)
 # The embed sample end to end (headless, validation on): exit 0 (3 = validation messages) and the
 # PNG it wrote shows the object (>= 2000 of 256x256 pixels differ from the background).

@@ -14,6 +14,7 @@
 #include "quintess/vk_evaluator.h"
 #include "quintess/vk_resources.h"
 #include "quintess/vk_context.h"
+#include "quintess/vk_tessellation.h"
 
 namespace quintess::test {
 
@@ -52,7 +53,7 @@ protected:
         ASSERT_NE(ctx, nullptr);
         Result<GpuEvaluator> e = createGpuEvaluator(*ctx);
         ASSERT_TRUE(e.ok()) << e.error().message;
-        evaluator = *e;
+        evaluator = std::move(*e);
         haveEvaluator = true;
     }
     void TearDown() override {
@@ -121,6 +122,75 @@ inline PatchTable randomBBCurveTable(uint32_t points, uint32_t seed) {
     for (uint32_t s = 0; s + 3 < points; ++s)
         for (uint32_t i = 0; i < 4; ++i) t.controlIndices.push_back(s + i);
     return t;
+}
+
+/// A closed (periodic in u and v) rational BB torus: R x C control points, R*C patches, every
+/// edge and corner shared (4 patches around each corner); points divided by `shrink`.
+inline PatchTable closedBBTorus(uint32_t R, uint32_t C, double shrink = 1.0) {
+    PatchTable t;
+    t.type = PatchType::BBSurface;
+    for (uint32_t r = 0; r < R; ++r)
+        for (uint32_t c = 0; c < C; ++c) {
+            const double a = 2 * M_PI * r / R, b = 2 * M_PI * c / C;
+            const glm::dvec3 p((2 + std::cos(a)) * std::cos(b), (2 + std::cos(a)) * std::sin(b), std::sin(a));
+            const double w = 1.0 + 0.3 * ((r + c) % 2);
+            t.controlPoints.push_back({w * p / shrink, w});
+        }
+    for (uint32_t r = 0; r < R; ++r)
+        for (uint32_t c = 0; c < C; ++c)
+            for (uint32_t i = 0; i < 4; ++i)
+                for (uint32_t j = 0; j < 4; ++j) t.controlIndices.push_back(((r + i) % R) * C + (c + j) % C);
+    return t;
+}
+
+/// World [-1,1]^2-ish -> clip: x, y scaled by `s` and moved by `shift`, z mapped into [0, 1].
+inline glm::mat4 orthoScale(float s, glm::vec2 shift = glm::vec2(0.0f)) {
+    glm::mat4 m(1.0f);
+    m[0][0] = s;
+    m[1][1] = s;
+    m[2][2] = 0.05f;
+    m[3] = glm::vec4(shift, 0.5f, 1.0f);
+    return m;
+}
+
+/// Interior vertices are evaluated at the tessellator's coordinate; edge and corner vertices at
+/// step i / n exactly (quintess_edges.glsl), within 2^-14 of it (lavapipe's tessellator is fixed
+/// point). Triangle domain.
+inline void expectParametersAtTessCoord(const gpu::GpuTessVertex& r) {
+    const glm::vec3 c(r.tessCoord);
+    if (c.x <= 0.0f || c.y <= 0.0f || c.z <= 0.0f || c.x + c.y >= 1.0f) {
+        EXPECT_NEAR(r.u, c.x, 1.0 / 16384);
+        EXPECT_NEAR(r.v, c.y, 1.0 / 16384);
+    } else {
+        EXPECT_EQ(r.u, c.x);
+        EXPECT_EQ(r.v, c.y);
+    }
+}
+
+/// What capturing a patch table's tessellated vertices needs: a tessellator of its type (no
+/// fragment output worth reading: wireframe for surfaces) and the table on the GPU.
+struct TessCapture {
+    GpuTessellator tessellator;
+    GpuPatchTable table;
+    /// tessellateAndCapture of the table into `target` with `params`.
+    Result<std::vector<gpu::GpuTessVertex>> capture(VulkanContext& ctx, const OffscreenTarget& target,
+                                                    const TessellationParams& params) const {
+        return tessellateAndCapture(ctx, tessellator, table, target, params);
+    }
+};
+
+inline Result<TessCapture> prepareCapture(VulkanContext& ctx, const PatchTable& table) {
+    TessellationPipelineOptions o;
+    o.type = table.type;
+    o.polygonMode = table.type == PatchType::BBCurve ? VK_POLYGON_MODE_FILL : VK_POLYGON_MODE_LINE;
+    Result<GpuTessellator> tess = createGpuTessellator(ctx, o);
+    if (!tess) return tess.error();
+    Result<GpuPatchTable> g = uploadPatchTable(ctx, table);
+    if (!g) return g.error();
+    TessCapture c;
+    c.tessellator = std::move(*tess);
+    c.table = std::move(*g);
+    return c;
 }
 
 /// Random coordinates in each patch's domain, plus its corners.

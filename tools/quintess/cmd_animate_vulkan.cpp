@@ -35,7 +35,7 @@ Result<PoseUpdate> vulkanPoseUpdate(const PosePlan& plan) {
     state->plan = std::move(*gpuPlan);
     Result<GpuPatchTable> table = uploadPatchTable(*state->ctx, plan.restTable());
     if (!table) return table.error();
-    state->table = *table;
+    state->table = std::move(*table);
     std::printf("device: %s\n", state->ctx->info.name.c_str());
     return PoseUpdate([state](const TriangleMesh& pose, PatchTable& out, PoseReport& report, double& gpuMicroseconds) {
         VulkanContext& c = *state->ctx;

@@ -1,6 +1,6 @@
 // quintess — Vulkan buffers and device memory on top of VulkanContext: allocation (checked
 // against the heap, maxMemoryAllocationSize and the context's simulated budget), upload and
-// readback. Plain structs with free create/destroy functions; every failure is an Error value.
+// readback. GpuBuffer is a move-only owner (see below); every failure is an Error value.
 #pragma once
 
 #include <cstdint>
@@ -15,7 +15,14 @@ enum class MemoryUsage {
     HostVisible, ///< mapped for the buffer's lifetime (upload, readback, small dynamic data)
 };
 
-/// A VkBuffer with its own memory allocation (createBuffer / destroyBuffer).
+/// A VkBuffer with its own memory allocation (createBuffer). A move-only owner, like every
+/// quintess object that holds Vulkan handles (GpuPatchTable, StorageLayout, StorageSet,
+/// GpuTessellator, GpuEvaluator, GpuPosePlan): it remembers the context that made it and
+/// releases its handles in its destructor; a moved-from owner holds nothing and destroys
+/// nothing. destroyBuffer releases early (idempotent; the destructor then does nothing).
+/// The context must outlive every owner it made: destroying the context first leaves the owner
+/// pointing at a destroyed device (undefined behaviour; the validation layer reports the objects
+/// still alive at vkDestroyDevice).
 struct GpuBuffer {
     /// The buffer handle.
     VkBuffer buffer = VK_NULL_HANDLE;
@@ -25,6 +32,18 @@ struct GpuBuffer {
     VkDeviceSize size = 0;
     void* mapped = nullptr;       ///< HostVisible only
     bool hostCoherent = false;    ///< HostVisible: no flush / invalidate needed
+    /// The context that releases it; null: owns nothing (default-constructed, moved from or
+    /// destroyed).
+    VulkanContext* context = nullptr;
+
+    GpuBuffer() = default;
+    GpuBuffer(const GpuBuffer&) = delete;
+    GpuBuffer& operator=(const GpuBuffer&) = delete;
+    GpuBuffer(GpuBuffer&& other) noexcept { swap(other); }
+    GpuBuffer& operator=(GpuBuffer&& other) noexcept;
+    ~GpuBuffer();
+    /// Exchanges the two owners' handles (and contexts).
+    void swap(GpuBuffer& other) noexcept;
 };
 
 /// One allocation of allocateDeviceMemory.
@@ -56,6 +75,7 @@ void freeDeviceMemory(VulkanContext& ctx, VkDeviceMemory memory);
 /// and the size; nothing is left allocated then.
 Result<GpuBuffer> createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage,
                                MemoryUsage memory, std::string_view what = "buffer");
+/// Releases the buffer now (also what its destructor does); an empty buffer: nothing.
 void destroyBuffer(VulkanContext& ctx, GpuBuffer& buffer);
 
 /// A device-local storage buffer of max(size, 16) bytes holding the `size` bytes of `data`

@@ -75,6 +75,7 @@ struct GpuEvalOutputs {
 struct GpuEvaluatorPipelines;
 
 /// The compute pipelines and a descriptor pool for the sets that recordEvaluatePatches allocates.
+/// A move-only owner (GpuBuffer says what that means): it releases everything in its destructor.
 struct GpuEvaluator {
     /// Descriptor set and pipeline layout of evaluate.comp.
     StorageLayout layout;
@@ -83,7 +84,6 @@ struct GpuEvaluator {
     StorageLayout texelLayout;
     /// Pipelines specialized per patch type and output mask, and the attribute pipeline, each
     /// created by the first recordEvaluatePatches that needs it (lavapipe: tens of ms each).
-    /// Shared by copies of the evaluator; destroyGpuEvaluator destroys them.
     std::shared_ptr<GpuEvaluatorPipelines> pipelines;
     /// Pool of the descriptor sets of recordEvaluatePatches (maxBatches sets).
     VkDescriptorPool pool = VK_NULL_HANDLE;
@@ -94,10 +94,24 @@ struct GpuEvaluator {
     StorageLayout attributeLayout;
     /// Pool of the attribute outputs' descriptor sets (maxBatches * kMaxGpuAttributeOutputs).
     VkDescriptorPool attributePool = VK_NULL_HANDLE;
+    /// The context that releases the pools and pipelines (the buffer and layouts release
+    /// themselves); null: owns none.
+    VulkanContext* context = nullptr;
+
+    GpuEvaluator() = default;
+    GpuEvaluator(const GpuEvaluator&) = delete;
+    GpuEvaluator& operator=(const GpuEvaluator&) = delete;
+    GpuEvaluator(GpuEvaluator&& other) noexcept { swap(other); }
+    GpuEvaluator& operator=(GpuEvaluator&& other) noexcept;
+    ~GpuEvaluator();
+    /// Exchanges the two owners' contents.
+    void swap(GpuEvaluator& other) noexcept;
 };
 
 /// maxBatches: how many recordEvaluatePatches calls may be outstanding between resets.
 Result<GpuEvaluator> createGpuEvaluator(VulkanContext& ctx, uint32_t maxBatches = 64);
+/// Releases the evaluator now (also what its destructor does); idempotent. Precondition (as for
+/// the destructor): no pending command buffer uses its pipelines or sets.
 void destroyGpuEvaluator(VulkanContext& ctx, GpuEvaluator& evaluator);
 /// How many pipelines the evaluator has made so far for patches of `type` on one path
 /// (`texel`: through the table's texel views; else through its storage buffers): one per

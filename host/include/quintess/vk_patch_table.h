@@ -17,7 +17,8 @@
 
 namespace quintess {
 
-/// A PatchTable on the GPU (device-local, float).
+/// A PatchTable on the GPU (device-local, float). A move-only owner (GpuBuffer says what that
+/// means): it releases its buffers and views in its destructor.
 struct GpuPatchTable {
     /// Patch type of the uploaded table.
     PatchType type = PatchType::QuinticTriangle;
@@ -49,6 +50,18 @@ struct GpuPatchTable {
     };
     /// One per PatchTable::attributes entry, in its order.
     std::vector<Attribute> attributes;
+    /// The context that releases the texel views (the buffers release themselves); null: owns
+    /// no views.
+    VulkanContext* context = nullptr;
+
+    GpuPatchTable() = default;
+    GpuPatchTable(const GpuPatchTable&) = delete;
+    GpuPatchTable& operator=(const GpuPatchTable&) = delete;
+    GpuPatchTable(GpuPatchTable&& other) noexcept { swap(other); }
+    GpuPatchTable& operator=(GpuPatchTable&& other) noexcept;
+    ~GpuPatchTable();
+    /// Exchanges the two owners' contents.
+    void swap(GpuPatchTable& other) noexcept;
 };
 
 /// Uploads the table's control points (converted to float) and indices. The table must be
@@ -57,6 +70,7 @@ struct GpuPatchTable {
 /// anything is allocated; out of device memory is an error naming the buffer, its size and the
 /// heap or limit (allocateDeviceMemory). Nothing stays allocated after an error.
 Result<GpuPatchTable> uploadPatchTable(VulkanContext& ctx, const PatchTable& table);
+/// Releases the table now (also what its destructor does); idempotent.
 void destroyGpuPatchTable(VulkanContext& ctx, GpuPatchTable& table);
 
 } // namespace quintess

@@ -17,9 +17,21 @@ struct StorageLayout {
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
     /// Pipeline layout: setLayout plus the push-constant range.
     VkPipelineLayout layout = VK_NULL_HANDLE;
+    /// The context that releases it (a move-only owner like GpuBuffer); null: owns nothing.
+    VulkanContext* context = nullptr;
+
+    StorageLayout() = default;
+    StorageLayout(const StorageLayout&) = delete;
+    StorageLayout& operator=(const StorageLayout&) = delete;
+    StorageLayout(StorageLayout&& other) noexcept { swap(other); }
+    StorageLayout& operator=(StorageLayout&& other) noexcept;
+    ~StorageLayout();
+    /// Exchanges the two owners' handles (and contexts).
+    void swap(StorageLayout& other) noexcept;
 };
 Result<StorageLayout> createStorageLayout(VulkanContext& ctx, uint32_t storageBufferCount,
                                           VkShaderStageFlags stages, uint32_t pushConstantBytes);
+/// Releases the layouts now (also what the destructor does); idempotent.
 void destroyStorageLayout(VulkanContext& ctx, StorageLayout& layout);
 
 /// A descriptor pool + one set of `layout` whose binding i is buffers[i] (whole range).
@@ -28,9 +40,22 @@ struct StorageSet {
     VkDescriptorPool pool = VK_NULL_HANDLE;
     /// The descriptor set to bind.
     VkDescriptorSet set = VK_NULL_HANDLE;
+    /// The context that releases it (a move-only owner like GpuBuffer); null: owns nothing.
+    VulkanContext* context = nullptr;
+
+    StorageSet() = default;
+    StorageSet(const StorageSet&) = delete;
+    StorageSet& operator=(const StorageSet&) = delete;
+    StorageSet(StorageSet&& other) noexcept { swap(other); }
+    StorageSet& operator=(StorageSet&& other) noexcept;
+    ~StorageSet();
+    /// Exchanges the two owners' handles (and contexts).
+    void swap(StorageSet& other) noexcept;
 };
 Result<StorageSet> createStorageSet(VulkanContext& ctx, const StorageLayout& layout,
                                     std::span<const VkBuffer> buffers);
+/// Releases the pool and set now (also what the destructor does); idempotent. Precondition (as
+/// for the destructor): no pending command buffer uses the set.
 void destroyStorageSet(VulkanContext& ctx, StorageSet& set);
 
 /// A compute pipeline of an embedded shader (findEmbeddedSpirv), or of caller-given SPIR-V

@@ -69,7 +69,9 @@ struct GpuPoseBinding {
     StorageSet set;
 };
 
-/// A PosePlan of the local construction on the GPU (createGpuPosePlan / destroyGpuPosePlan).
+/// A PosePlan of the local construction on the GPU (createGpuPosePlan). A move-only owner
+/// (GpuBuffer says what that means): it releases its buffers, pipelines, descriptor sets and
+/// queries in its destructor.
 struct GpuPosePlan {
     /// The plan's sizes: vertices, triangles, edges, sectors and control points.
     ///@{
@@ -110,6 +112,18 @@ struct GpuPosePlan {
     ///@}
     /// Nanoseconds per timestamp tick (0: the queue has no timestamps).
     double timestampPeriod = 0.0;
+    /// The context that releases the pipelines and queries (buffers, layout and sets release
+    /// themselves); null: owns none.
+    VulkanContext* context = nullptr;
+
+    GpuPosePlan() = default;
+    GpuPosePlan(const GpuPosePlan&) = delete;
+    GpuPosePlan& operator=(const GpuPosePlan&) = delete;
+    GpuPosePlan(GpuPosePlan&& other) noexcept { swap(other); }
+    GpuPosePlan& operator=(GpuPosePlan&& other) noexcept;
+    ~GpuPosePlan();
+    /// Exchanges the two owners' contents.
+    void swap(GpuPosePlan& other) noexcept;
 };
 
 /// Uploads the arrays of `plan` and creates the pipelines of its passes (lavapipe: tens of ms
@@ -118,6 +132,8 @@ struct GpuPosePlan {
 /// QT_POSE_BINDING_COUNT storage buffers per stage, buffers larger than maxStorageBufferRange,
 /// out of device memory; nothing stays allocated then. `maxBindings`: see GpuPosePlan::bindings.
 Result<GpuPosePlan> createGpuPosePlan(VulkanContext& ctx, const PosePlan& plan, uint32_t maxBindings = 8);
+/// Releases the plan now (also what its destructor does); idempotent. Precondition (as for the
+/// destructor): no pending command buffer uses it.
 void destroyGpuPosePlan(VulkanContext& ctx, GpuPosePlan& plan);
 
 /// Records the construction of one pose into `cmd` (a compute-capable command buffer in the

@@ -56,7 +56,8 @@ struct TessellationPipelineOptions {
     bool capturePrimitives = false;
 };
 
-/// A tessellation pipeline for one patch type (createGpuTessellator / destroyGpuTessellator).
+/// A tessellation pipeline for one patch type (createGpuTessellator). A move-only owner (GpuBuffer
+/// says what that means): it releases the pipeline, layout and buffer in its destructor.
 struct GpuTessellator {
     /// Patch type it draws.
     PatchType type = PatchType::QuinticTriangle;
@@ -67,9 +68,21 @@ struct GpuTessellator {
     /// The geometry capture stage is present.
     bool capturePrimitives = false;
     GpuBuffer dummyCapture; ///< bound when the caller captures nothing
+    /// The context that releases the pipeline; null: owns none.
+    VulkanContext* context = nullptr;
+
+    GpuTessellator() = default;
+    GpuTessellator(const GpuTessellator&) = delete;
+    GpuTessellator& operator=(const GpuTessellator&) = delete;
+    GpuTessellator(GpuTessellator&& other) noexcept { swap(other); }
+    GpuTessellator& operator=(GpuTessellator&& other) noexcept;
+    ~GpuTessellator();
+    /// Exchanges the two owners' contents.
+    void swap(GpuTessellator& other) noexcept;
 };
 
 Result<GpuTessellator> createGpuTessellator(VulkanContext& ctx, const TessellationPipelineOptions& options);
+/// Releases the tessellator now (also what its destructor does); idempotent.
 void destroyGpuTessellator(VulkanContext& ctx, GpuTessellator& tessellator);
 
 /// Binds a patch table (and optionally a vertex capture buffer and a primitive capture buffer,
@@ -117,10 +130,14 @@ void recordTessellatedDraw(VkCommandBuffer cmd, const GpuTessellator& tessellato
                            const GpuPatchTable& table, const TessellationParams& params);
 
 /// Convenience (blocking): draws `table` into `target` and returns every vertex the evaluation
-/// stage produced (one record per TES invocation; implementations may repeat vertices).
-/// Grows the capture buffer and redraws if it overflowed. The capture buffer is bound whole, so it
-/// holds at most maxStorageBufferRange bytes: more vertices than that is an Error naming the
-/// buffer, its size and the limit, as is running out of device memory.
+/// stage produced (one record per TES invocation; implementations may repeat vertices), every
+/// patch whether in view or not. params.captureCapacity (0: enough for every patch at the
+/// highest level `params` can produce, at least one patch's worth) sizes the capture buffer,
+/// which is bound whole and so holds at most maxStorageBufferRange bytes: the patches are
+/// captured in as many submissions as that needs (tessellateToMesh does the same), the vertices
+/// come back in patch-group order, and a group that overflows is captured again in smaller
+/// groups. Errors: a single patch that produces more vertices than the buffer holds, running out
+/// of device memory (naming the buffer and its size).
 Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx,
                                                             const GpuTessellator& tessellator,
                                                             const GpuPatchTable& table,

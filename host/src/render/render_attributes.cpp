@@ -70,14 +70,14 @@ Status uploadShadingData(VulkanContext& ctx, PatchRenderer& r, const PatchTable&
     const uint32_t zero = 0;
     Result<GpuBuffer> empty = createStorageBuffer(ctx, &zero, sizeof zero, "renderer placeholder (no attributes or texture)");
     if (!empty) return empty.error();
-    r.emptyAttributes = *empty;
+    r.emptyAttributes = std::move(*empty);
     if (!texture) return {};
     QT_TRY(checkTexture(ctx, *texture));
     Result<GpuBuffer> t = createStorageBuffer(ctx, texture->rgba.data(), texture->rgba.size(),
                                               "renderer texture (" + std::to_string(texture->width) + "x" +
                                                   std::to_string(texture->height) + ")");
     if (!t) return t.error();
-    r.texture = *t;
+    r.texture = std::move(*t);
     r.textureWidth = texture->width;
     r.textureHeight = texture->height;
     return {};

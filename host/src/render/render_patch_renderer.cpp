@@ -75,7 +75,7 @@ Status uploadVector(VulkanContext& ctx, GpuBuffer& buffer, const std::vector<T>&
     Result<GpuBuffer> b = createStorageBuffer(ctx, data.data(), data.size() * sizeof(T),
                                               std::string("renderer ") + what + " (" + std::to_string(data.size()) + ")");
     if (!b) return b.error();
-    buffer = *b;
+    buffer = std::move(*b);
     return {};
 }
 
@@ -85,7 +85,7 @@ Status buildRenderer(VulkanContext& ctx, PatchRenderer& r, const PatchTable& tab
                      " bytes of push constants; the renderer needs " + std::to_string(kPushBytes)};
     Result<GpuPatchTable> patches = uploadPatchTable(ctx, table);
     if (!patches) return patches.error();
-    r.patches = *patches;
+    r.patches = std::move(*patches);
     QT_TRY(uploadVector(ctx, r.edgeJump, render::computeEdgeJumps(table), "edge normal jumps"));
     const std::vector<glm::vec4> net = desc.controlNet ? render::controlNetLines(table) : std::vector<glm::vec4>{};
     r.netVertexCount = uint32_t(net.size());
@@ -94,7 +94,7 @@ Status buildRenderer(VulkanContext& ctx, PatchRenderer& r, const PatchTable& tab
 
     Result<StorageLayout> layout = createStorageLayout(ctx, QT_RENDER_BINDING_COUNT, kStages, kPushBytes);
     if (!layout) return layout.error();
-    r.layout = *layout;
+    r.layout = std::move(*layout);
     VkBuffer buffers[QT_RENDER_BINDING_COUNT] = {};
     buffers[QT_BINDING_CONTROL_POINTS] = r.patches.controlPoints.buffer;
     buffers[QT_BINDING_CONTROL_INDICES] = r.patches.controlIndices.buffer;
@@ -105,18 +105,18 @@ Status buildRenderer(VulkanContext& ctx, PatchRenderer& r, const PatchTable& tab
     buffers[QT_RENDER_BINDING_TEXTURE] = r.texture.buffer ? r.texture.buffer : r.emptyAttributes.buffer;
     Result<StorageSet> set = createStorageSet(ctx, r.layout, buffers);
     if (!set) return set.error();
-    r.set = *set;
+    r.set = std::move(*set);
 
     const char* tese = isTrianglePatch(table.type)        ? "render_triangle.tese"
                      : table.type == PatchType::BBSurface ? "render_quad.tese"
                                                           : "render_isoline.tese";
     Result<VkPipeline> surface = createPipeline(ctx, r.layout.layout, desc, {"render_patch.vert", "render_patch.tesc", tese, VK_POLYGON_MODE_FILL});
     if (!surface) return surface.error();
-    r.surface = *surface;
+    r.surface = std::move(*surface);
     if (desc.wireframe && table.type != PatchType::BBCurve) {
         Result<VkPipeline> wire = createPipeline(ctx, r.layout.layout, desc, {"render_patch.vert", "render_patch.tesc", tese, VK_POLYGON_MODE_LINE});
         if (!wire) return wire.error();
-        r.wireframe = *wire;
+        r.wireframe = std::move(*wire);
     }
     if (desc.controlNet && r.netVertexCount) {
         Result<VkPipeline> net2 = createPipeline(ctx, r.layout.layout, desc, {"render_lines.vert", nullptr, nullptr, VK_POLYGON_MODE_FILL});

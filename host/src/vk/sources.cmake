@@ -11,6 +11,7 @@ set(AREA_SOURCES
   vk_shaders.cpp
   vk_pipelines.cpp
   vk_patch_table.cpp
+  vk_control_points.cpp
   vk_edge_table.cpp
   vk_evaluator.cpp
   vk_tessellation.cpp

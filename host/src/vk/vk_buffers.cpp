@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <utility>
 
 #include "quintess/vk_buffers.h"
 #include "quintess/vk_commands.h"
@@ -139,6 +140,7 @@ Result<GpuBuffer> createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUs
                      " exceed maxBufferSize (" + byteCount(ctx.info.maxBufferSize) + ") of device '" +
                      ctx.info.name + "'"};
     GpuBuffer b;
+    b.context = &ctx;
     b.size = size;
     VkBufferCreateInfo info = vkStruct<VkBufferCreateInfo>(VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO);
     info.size = size;
@@ -174,7 +176,27 @@ Result<GpuBuffer> createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUs
 void destroyBuffer(VulkanContext& ctx, GpuBuffer& b) {
     if (b.buffer) vkDestroyBuffer(ctx.device, b.buffer, nullptr);
     freeDeviceMemory(ctx, b.memory);
+    b.context = nullptr; // the emptied state below then releases nothing
     b = GpuBuffer{};
+}
+
+void GpuBuffer::swap(GpuBuffer& o) noexcept {
+    std::swap(buffer, o.buffer);
+    std::swap(memory, o.memory);
+    std::swap(size, o.size);
+    std::swap(mapped, o.mapped);
+    std::swap(hostCoherent, o.hostCoherent);
+    std::swap(context, o.context);
+}
+
+GpuBuffer& GpuBuffer::operator=(GpuBuffer&& o) noexcept {
+    GpuBuffer old(std::move(o)); // then holds what o had
+    swap(old);                   // and now what this had, released at its end
+    return *this;
+}
+
+GpuBuffer::~GpuBuffer() {
+    if (context) destroyBuffer(*context, *this);
 }
 
 Result<GpuBuffer> createStorageBuffer(VulkanContext& ctx, const void* data, VkDeviceSize size,

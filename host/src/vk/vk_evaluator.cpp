@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "quintess/vk_evaluator.h"
@@ -160,6 +161,7 @@ Result<GpuBuffer> uploadPatchCoords(VulkanContext& ctx, const GpuPatchTable& tab
 
 Result<GpuEvaluator> createGpuEvaluator(VulkanContext& ctx, uint32_t maxBatches) {
     GpuEvaluator e;
+    e.context = &ctx;
     auto fail = [&](const Error& err) -> Result<GpuEvaluator> {
         destroyGpuEvaluator(ctx, e);
         return err;
@@ -167,11 +169,11 @@ Result<GpuEvaluator> createGpuEvaluator(VulkanContext& ctx, uint32_t maxBatches)
     Result<StorageLayout> layout = createStorageLayout(ctx, QT_BINDING_COUNT_COMPUTE, VK_SHADER_STAGE_COMPUTE_BIT,
                                                        sizeof(gpu::GpuEvalParams));
     if (!layout) return fail(layout.error());
-    e.layout = *layout;
+    e.layout = std::move(*layout);
     e.pipelines = std::make_shared<GpuEvaluatorPipelines>();
     Result<StorageLayout> texelLayout = createTexelLayout(ctx);
     if (!texelLayout) return fail(texelLayout.error());
-    e.texelLayout = *texelLayout;
+    e.texelLayout = std::move(*texelLayout);
     // Each set is either layout's (all storage buffers) or texelLayout's (two texel buffers).
     const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, maxBatches * QT_BINDING_COUNT_COMPUTE},
                                            {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, maxBatches * 2}};
@@ -184,11 +186,11 @@ Result<GpuEvaluator> createGpuEvaluator(VulkanContext& ctx, uint32_t maxBatches)
     Result<GpuBuffer> dummy = createBuffer(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal,
                                            "the evaluator's placeholder output buffer");
     if (!dummy) return fail(dummy.error());
-    e.dummy = *dummy;
+    e.dummy = std::move(*dummy);
     Result<StorageLayout> attributeLayout = createStorageLayout(ctx, QT_ATTRIBUTE_BINDING_COUNT, VK_SHADER_STAGE_COMPUTE_BIT,
                                                                 sizeof(gpu::GpuAttributeParams));
     if (!attributeLayout) return fail(attributeLayout.error());
-    e.attributeLayout = *attributeLayout;
+    e.attributeLayout = std::move(*attributeLayout);
     const VkDescriptorPoolSize attributeSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                                              maxBatches * kMaxGpuAttributeOutputs * QT_ATTRIBUTE_BINDING_COUNT};
     poolInfo.maxSets = maxBatches * kMaxGpuAttributeOutputs;
@@ -211,7 +213,30 @@ void destroyGpuEvaluator(VulkanContext& ctx, GpuEvaluator& e) {
     destroyStorageLayout(ctx, e.layout);
     destroyStorageLayout(ctx, e.texelLayout);
     destroyBuffer(ctx, e.dummy);
+    e.context = nullptr; // the emptied state below then releases nothing
     e = GpuEvaluator{};
+}
+
+void GpuEvaluator::swap(GpuEvaluator& o) noexcept {
+    layout.swap(o.layout);
+    texelLayout.swap(o.texelLayout);
+    pipelines.swap(o.pipelines);
+    std::swap(pool, o.pool);
+    std::swap(setsInUse, o.setsInUse);
+    dummy.swap(o.dummy);
+    attributeLayout.swap(o.attributeLayout);
+    std::swap(attributePool, o.attributePool);
+    std::swap(context, o.context);
+}
+
+GpuEvaluator& GpuEvaluator::operator=(GpuEvaluator&& o) noexcept {
+    GpuEvaluator old(std::move(o));
+    swap(old); // old releases what this held
+    return *this;
+}
+
+GpuEvaluator::~GpuEvaluator() {
+    if (context) destroyGpuEvaluator(*context, *this);
 }
 
 size_t gpuEvaluatorPipelineCount(const GpuEvaluator& e, PatchType type, bool texel) {

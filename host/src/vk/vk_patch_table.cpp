@@ -2,6 +2,7 @@
 // for the texel views, and the texel views where the device has them.
 #include <algorithm>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "quintess/vk_patch_table.h"
@@ -57,7 +58,7 @@ Status uploadAttributes(VulkanContext& ctx, const PatchTable& table, GpuPatchTab
     QT_TRY(vk::checkStorageBufferRange(ctx, bytes, what));
     Result<GpuBuffer> buffer = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal, what);
     if (!buffer) return buffer.error();
-    g.attributeValues = *buffer;
+    g.attributeValues = std::move(*buffer);
     Status s = uploadBuffer(ctx, g.attributeValues, values.data(), values.size() * sizeof(float));
     if (!s) return vk::uploadError(what, s.error());
     return {};
@@ -68,6 +69,7 @@ Status uploadAttributes(VulkanContext& ctx, const PatchTable& table, GpuPatchTab
 Result<GpuPatchTable> uploadPatchTable(VulkanContext& ctx, const PatchTable& table) {
     QT_TRY(validatePatchTable(table));
     GpuPatchTable g;
+    g.context = &ctx;
     g.type = table.type;
     g.patchCount = table.patchCount();
     // Zero-sized buffers are invalid: keep at least one element.
@@ -93,13 +95,13 @@ Result<GpuPatchTable> uploadPatchTable(VulkanContext& ctx, const PatchTable& tab
     QT_TRY(vk::checkStorageBufferRange(ctx, indexBytes, indicesWhat));
     Result<GpuBuffer> cp = createBuffer(ctx, pointBytes, usage, MemoryUsage::DeviceLocal, pointsWhat);
     if (!cp) return cp.error();
-    g.controlPoints = *cp;
+    g.controlPoints = std::move(*cp);
     Result<GpuBuffer> idx = createBuffer(ctx, indexBytes, usage, MemoryUsage::DeviceLocal, indicesWhat);
     if (!idx) {
         destroyGpuPatchTable(ctx, g);
         return idx.error();
     }
-    g.controlIndices = *idx;
+    g.controlIndices = std::move(*idx);
     std::vector<glm::vec4> points(table.controlPoints.size());
     for (size_t i = 0; i < points.size(); ++i) points[i] = glm::vec4(table.controlPoints[i]);
     Status s = uploadBuffer(ctx, g.controlPoints, points.data(), points.size() * sizeof(glm::vec4));
@@ -134,7 +136,30 @@ void destroyGpuPatchTable(VulkanContext& ctx, GpuPatchTable& t) {
     destroyBuffer(ctx, t.controlPoints);
     destroyBuffer(ctx, t.controlIndices);
     destroyBuffer(ctx, t.attributeValues);
+    t.context = nullptr; // the emptied state below then releases nothing
     t = GpuPatchTable{};
+}
+
+void GpuPatchTable::swap(GpuPatchTable& o) noexcept {
+    std::swap(type, o.type);
+    std::swap(patchCount, o.patchCount);
+    controlPoints.swap(o.controlPoints);
+    controlIndices.swap(o.controlIndices);
+    std::swap(controlPointTexels, o.controlPointTexels);
+    std::swap(controlIndexTexels, o.controlIndexTexels);
+    attributeValues.swap(o.attributeValues);
+    attributes.swap(o.attributes);
+    std::swap(context, o.context);
+}
+
+GpuPatchTable& GpuPatchTable::operator=(GpuPatchTable&& o) noexcept {
+    GpuPatchTable old(std::move(o));
+    swap(old); // old releases what this held
+    return *this;
+}
+
+GpuPatchTable::~GpuPatchTable() {
+    if (context) destroyGpuPatchTable(*context, *this);
 }
 
 } // namespace quintess

@@ -1,5 +1,7 @@
 // Descriptor layouts, descriptor sets and pipelines (vk_pipelines.h). Every quintess shader
 // binds only storage buffers in set 0 plus one push-constant block, so one layout shape fits all.
+#include <utility>
+
 #include "quintess/vk_pipelines.h"
 #include "quintess/vk_check.h"
 #include "quintess/vk_shaders.h"
@@ -13,6 +15,7 @@ Result<StorageLayout> createStorageLayout(VulkanContext& ctx, uint32_t count, Vk
     for (uint32_t i = 0; i < count; ++i)
         bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr};
     StorageLayout l;
+    l.context = &ctx;
     VkDescriptorSetLayoutCreateInfo setInfo = vkStruct<VkDescriptorSetLayoutCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
     setInfo.bindingCount = count;
     setInfo.pBindings = bindings.data();
@@ -32,12 +35,30 @@ Result<StorageLayout> createStorageLayout(VulkanContext& ctx, uint32_t count, Vk
 void destroyStorageLayout(VulkanContext& ctx, StorageLayout& l) {
     if (l.layout) vkDestroyPipelineLayout(ctx.device, l.layout, nullptr);
     if (l.setLayout) vkDestroyDescriptorSetLayout(ctx.device, l.setLayout, nullptr);
+    l.context = nullptr; // the emptied state below then releases nothing
     l = StorageLayout{};
+}
+
+void StorageLayout::swap(StorageLayout& o) noexcept {
+    std::swap(setLayout, o.setLayout);
+    std::swap(layout, o.layout);
+    std::swap(context, o.context);
+}
+
+StorageLayout& StorageLayout::operator=(StorageLayout&& o) noexcept {
+    StorageLayout old(std::move(o));
+    swap(old); // old releases what this held
+    return *this;
+}
+
+StorageLayout::~StorageLayout() {
+    if (context) destroyStorageLayout(*context, *this);
 }
 
 Result<StorageSet> createStorageSet(VulkanContext& ctx, const StorageLayout& layout,
                                     std::span<const VkBuffer> buffers) {
     StorageSet s;
+    s.context = &ctx;
     const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, uint32_t(buffers.size())};
     VkDescriptorPoolCreateInfo poolInfo = vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
     poolInfo.maxSets = 1;
@@ -72,7 +93,24 @@ void vk::writeStorageBuffers(VkDevice device, VkDescriptorSet set, const VkBuffe
 
 void destroyStorageSet(VulkanContext& ctx, StorageSet& s) {
     if (s.pool) vkDestroyDescriptorPool(ctx.device, s.pool, nullptr); // frees the set
+    s.context = nullptr; // the emptied state below then releases nothing
     s = StorageSet{};
+}
+
+void StorageSet::swap(StorageSet& o) noexcept {
+    std::swap(pool, o.pool);
+    std::swap(set, o.set);
+    std::swap(context, o.context);
+}
+
+StorageSet& StorageSet::operator=(StorageSet&& o) noexcept {
+    StorageSet old(std::move(o));
+    swap(old); // old releases what this held
+    return *this;
+}
+
+StorageSet::~StorageSet() {
+    if (context) destroyStorageSet(*context, *this);
 }
 
 Result<VkPipeline> createComputePipeline(VulkanContext& ctx, VkPipelineLayout layout,

@@ -4,6 +4,7 @@
 // link the pose folder.
 #include <algorithm>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "g1/g1_local.h"
@@ -87,29 +88,29 @@ Status uploadArrays(VulkanContext& ctx, const g1::LocalPlan& local, GpuPosePlan&
     Result<GpuBuffer> plan = createStorageBuffer(ctx, words.data(), words.size() * sizeof(uint32_t),
                                                  "pose plan: index arrays (" + std::to_string(words.size()) + " uints)");
     if (!plan) return plan.error();
-    g.plan = *plan;
+    g.plan = std::move(*plan);
     std::vector<glm::vec4> tilts(local.sectorTilt.begin(), local.sectorTilt.end());
     Result<GpuBuffer> tiltBuffer = createStorageBuffer(ctx, tilts.data(), tilts.size() * sizeof(glm::vec4),
                                                        "pose plan: sector tilts (" + std::to_string(tilts.size()) + ")");
     if (!tiltBuffer) return tiltBuffer.error();
-    g.tilts = *tiltBuffer;
+    g.tilts = std::move(*tiltBuffer);
     const std::vector<gpu::GpuPoseEnd> ends = packEnds(local);
     Result<GpuBuffer> endBuffer = createStorageBuffer(ctx, ends.data(), ends.size() * sizeof(gpu::GpuPoseEnd),
                                                       "pose plan: edge ends (" + std::to_string(ends.size()) + ")");
     if (!endBuffer) return endBuffer.error();
-    g.ends = *endBuffer;
+    g.ends = std::move(*endBuffer);
     Result<GpuBuffer> sectors = createScratch(ctx, VkDeviceSize(local.sectorCount) * sizeof(gpu::GpuPoseSector),
                                               "pose scratch: sectors (" + std::to_string(local.sectorCount) + ")");
     if (!sectors) return sectors.error();
-    g.sectors = *sectors;
+    g.sectors = std::move(*sectors);
     Result<GpuBuffer> fit = createScratch(ctx, local.fitted ? VkDeviceSize(local.vertexCount) * sizeof(glm::vec2) : 0,
                                           "pose scratch: vertex fit (" + std::to_string(local.vertexCount) + ")");
     if (!fit) return fit.error();
-    g.vertexFit = *fit;
+    g.vertexFit = std::move(*fit);
     Result<GpuBuffer> tangents = createScratch(ctx, VkDeviceSize(local.ends.size()) * sizeof(glm::vec4),
                                                "pose scratch: tangents (" + std::to_string(local.ends.size()) + ")");
     if (!tangents) return tangents.error();
-    g.tangents = *tangents;
+    g.tangents = std::move(*tangents);
     return {};
 }
 
@@ -117,7 +118,7 @@ Status createPipelines(VulkanContext& ctx, const g1::LocalPlan& local, GpuPosePl
     Result<StorageLayout> layout = createStorageLayout(ctx, QT_POSE_BINDING_COUNT, VK_SHADER_STAGE_COMPUTE_BIT,
                                                        sizeof(gpu::GpuPoseParams));
     if (!layout) return layout.error();
-    g.layout = *layout;
+    g.layout = std::move(*layout);
     static constexpr const char* kStages[QT_POSE_PASS_COUNT] = {
         "quintess_pose_sectors.comp", "quintess_pose_vertices.comp", "quintess_pose_ends.comp",
         "quintess_pose_curves.comp", "quintess_pose_rows.comp"};
@@ -171,7 +172,7 @@ Result<VkDescriptorSet> bindingFor(VulkanContext& ctx, GpuPosePlan& g, VkBuffer 
     buffers[QT_POSE_BINDING_CONTROL_POINTS] = controlPoints;
     Result<StorageSet> set = createStorageSet(ctx, g.layout, buffers);
     if (!set) return set.error();
-    g.bindings.push_back({positions, normals, controlPoints, *set});
+    g.bindings.push_back({positions, normals, controlPoints, std::move(*set)});
     return set->set;
 }
 
@@ -183,15 +184,6 @@ void recordBarrier(VkCommandBuffer cmd, VkPipelineStageFlags srcStages, VkAccess
     vkCmdPipelineBarrier(cmd, srcStages, dstStages, 0, 1, &barrier, 0, nullptr, 0, nullptr);
 }
 
-// Every stage that may read the control points on this context (GpuPoseBarriers::outputStages = 0).
-VkPipelineStageFlags readerStages(const VulkanContext& ctx) {
-    VkPipelineStageFlags stages = VK_PIPELINE_STAGE_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT |
-                                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT;
-    if (ctx.info.enabled.tessellationShader)
-        stages |= VK_PIPELINE_STAGE_TESSELLATION_CONTROL_SHADER_BIT | VK_PIPELINE_STAGE_TESSELLATION_EVALUATION_SHADER_BIT;
-    if (ctx.info.enabled.geometryShader) stages |= VK_PIPELINE_STAGE_GEOMETRY_SHADER_BIT;
-    return stages;
-}
 
 } // namespace
 
@@ -200,6 +192,7 @@ Result<GpuPosePlan> createGpuPosePlan(VulkanContext& ctx, const PosePlan& plan, 
     const PosePlan::Impl& m = plan.impl();
     const g1::LocalPlan& local = m.local;
     GpuPosePlan g;
+    g.context = &ctx;
     g.vertexCount = local.vertexCount;
     g.triangleCount = local.faceCount;
     g.edgeCount = local.edgeCount;
@@ -230,12 +223,56 @@ void destroyGpuPosePlan(VulkanContext& ctx, GpuPosePlan& g) {
     for (GpuBuffer* b : {&g.plan, &g.tilts, &g.ends, &g.sectors, &g.vertexFit, &g.tangents, &g.hostPositions,
                          &g.hostNormals, &g.hostPoints, &g.hostSectors})
         destroyBuffer(ctx, *b);
+    g.context = nullptr; // the emptied state below then releases nothing
     g = GpuPosePlan{};
+}
+
+void GpuPosePlan::swap(GpuPosePlan& o) noexcept {
+    std::swap(vertexCount, o.vertexCount);
+    std::swap(triangleCount, o.triangleCount);
+    std::swap(edgeCount, o.edgeCount);
+    std::swap(sectorCount, o.sectorCount);
+    std::swap(controlPointCount, o.controlPointCount);
+    std::swap(needsNormals, o.needsNormals);
+    for (GpuBuffer GpuPosePlan::*b : {&GpuPosePlan::plan, &GpuPosePlan::tilts, &GpuPosePlan::ends,
+                                      &GpuPosePlan::sectors, &GpuPosePlan::vertexFit, &GpuPosePlan::tangents,
+                                      &GpuPosePlan::hostPositions, &GpuPosePlan::hostNormals,
+                                      &GpuPosePlan::hostPoints, &GpuPosePlan::hostSectors})
+        (this->*b).swap(o.*b);
+    std::swap(params, o.params);
+    layout.swap(o.layout);
+    std::swap(pipelines, o.pipelines);
+    bindings.swap(o.bindings);
+    std::swap(maxBindings, o.maxBindings);
+    cornerSector.swap(o.cornerSector);
+    triangles.swap(o.triangles);
+    std::swap(timestamps, o.timestamps);
+    std::swap(timestampPeriod, o.timestampPeriod);
+    std::swap(context, o.context);
+}
+
+GpuPosePlan& GpuPosePlan::operator=(GpuPosePlan&& o) noexcept {
+    GpuPosePlan old(std::move(o));
+    swap(old); // old releases what this held
+    return *this;
+}
+
+GpuPosePlan::~GpuPosePlan() {
+    if (context) destroyGpuPosePlan(*context, *this);
 }
 
 void resetGpuPosePlan(VulkanContext& ctx, GpuPosePlan& g) {
     for (GpuPoseBinding& b : g.bindings) destroyStorageSet(ctx, b.set);
     g.bindings.clear();
+}
+
+VkPipelineStageFlags vk::controlPointReaderStages(const VulkanContext& ctx) {
+    VkPipelineStageFlags stages = VK_PIPELINE_STAGE_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT |
+                                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT;
+    if (ctx.info.enabled.tessellationShader)
+        stages |= VK_PIPELINE_STAGE_TESSELLATION_CONTROL_SHADER_BIT | VK_PIPELINE_STAGE_TESSELLATION_EVALUATION_SHADER_BIT;
+    if (ctx.info.enabled.geometryShader) stages |= VK_PIPELINE_STAGE_GEOMETRY_SHADER_BIT;
+    return stages;
 }
 
 Status recordPosePatches(VulkanContext& ctx, GpuPosePlan& g, VkCommandBuffer cmd, const GpuPoseInputs& inputs,
@@ -254,7 +291,7 @@ Status recordPosePatches(VulkanContext& ctx, GpuPosePlan& g, VkCommandBuffer cmd
     Result<VkDescriptorSet> set = bindingFor(ctx, g, inputs.positions.buffer, normals, table.controlPoints.buffer);
     if (!set) return set.error();
 
-    const VkPipelineStageFlags readers = barriers.outputStages ? barriers.outputStages : readerStages(ctx);
+    const VkPipelineStageFlags readers = barriers.outputStages ? barriers.outputStages : vk::controlPointReaderStages(ctx);
     const VkAccessFlags reads = barriers.outputAccess ? barriers.outputAccess
                                                       : VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT;
     constexpr VkAccessFlags kPassAccess = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;

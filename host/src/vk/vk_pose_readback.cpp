@@ -43,7 +43,7 @@ Status ensureHostBuffers(VulkanContext& ctx, GpuPosePlan& g) {
             for (const Wanted& made : wanted) destroyBuffer(ctx, *made.buffer);
             return b.error();
         }
-        *w.buffer = *b;
+        *w.buffer = std::move(*b);
     }
     return {};
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include "quintess/vk_tessellation.h"
 #include "quintess/vk_commands.h"
@@ -35,6 +36,7 @@ const char* evaluationShader(PatchType type, bool capture) {
 
 Result<GpuTessellator> createGpuTessellator(VulkanContext& ctx, const TessellationPipelineOptions& o) {
     GpuTessellator t;
+    t.context = &ctx;
     t.type = o.type;
     t.capturePrimitives = o.capturePrimitives;
     if (o.capturePrimitives && !ctx.info.enabled.geometryShader)
@@ -42,7 +44,7 @@ Result<GpuTessellator> createGpuTessellator(VulkanContext& ctx, const Tessellati
                      "' lacks"};
     Result<StorageLayout> layout = createStorageLayout(ctx, kBindings, kStages, sizeof(gpu::GpuTessParams));
     if (!layout) return layout.error();
-    t.layout = *layout;
+    t.layout = std::move(*layout);
     TessellationPipelineDesc d;
     d.layout = t.layout.layout;
     d.vertexShader = "tess.vert";
@@ -75,7 +77,7 @@ Result<GpuTessellator> createGpuTessellator(VulkanContext& ctx, const Tessellati
         destroyGpuTessellator(ctx, t);
         return dummy.error();
     }
-    t.dummyCapture = *dummy;
+    t.dummyCapture = std::move(*dummy);
     // Zero: a primitive capture stage bound to the dummy then sees capacity 0 and writes nothing.
     const std::vector<uint8_t> zeros(size_t(t.dummyCapture.size), 0);
     Status zeroed = uploadBuffer(ctx, t.dummyCapture, zeros.data(), zeros.size());
@@ -90,7 +92,27 @@ void destroyGpuTessellator(VulkanContext& ctx, GpuTessellator& t) {
     if (t.pipeline) vkDestroyPipeline(ctx.device, t.pipeline, nullptr);
     destroyStorageLayout(ctx, t.layout);
     destroyBuffer(ctx, t.dummyCapture);
+    t.context = nullptr; // the emptied state below then releases nothing
     t = GpuTessellator{};
+}
+
+void GpuTessellator::swap(GpuTessellator& o) noexcept {
+    std::swap(type, o.type);
+    layout.swap(o.layout);
+    std::swap(pipeline, o.pipeline);
+    std::swap(capturePrimitives, o.capturePrimitives);
+    dummyCapture.swap(o.dummyCapture);
+    std::swap(context, o.context);
+}
+
+GpuTessellator& GpuTessellator::operator=(GpuTessellator&& o) noexcept {
+    GpuTessellator old(std::move(o));
+    swap(old); // old releases what this held
+    return *this;
+}
+
+GpuTessellator::~GpuTessellator() {
+    if (context) destroyGpuTessellator(*context, *this);
 }
 
 Result<StorageSet> createTessellationSet(VulkanContext& ctx, const GpuTessellator& t, const GpuPatchTable& table,
@@ -146,118 +168,58 @@ void recordPatchDraws(VkCommandBuffer cmd, uint32_t firstPatch, uint32_t patchCo
         vkCmdDraw(cmd, std::min(batch, patchCount - done), 1, firstPatch + done, 0);
 }
 
-Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx, const GpuTessellator& t,
-                                                            const GpuPatchTable& table,
-                                                            const OffscreenTarget& target,
-                                                            TessellationParams params) {
-    params.cullOutsideFrustum = false; // every vertex, seen or not
-    if (params.captureCapacity == 0) {
-        // Level 64 everywhere: a triangle has at most ~3.2k distinct vertices, a quad ~4.3k.
-        const float level = params.adaptivePixels > 0 ? 64.0f : std::min(64.0f, params.uniformLevel);
-        const uint32_t perPatch = uint32_t((level + 3) * (level + 3));
-        params.captureCapacity = std::max(1024u, std::min(table.patchCount * perPatch, 1u << 24));
-        // The capture buffer is bound whole: no more than one storage-buffer binding holds.
-        const VkDeviceSize fit = (ctx.info.limits.maxStorageBufferRange - kCaptureHeader) / sizeof(gpu::GpuTessVertex);
-        params.captureCapacity = uint32_t(std::min<VkDeviceSize>(params.captureCapacity, fit));
-    }
-    for (int attempt = 0; attempt < 2; ++attempt) {
-        const VkDeviceSize bytes = kCaptureHeader + VkDeviceSize(params.captureCapacity) * sizeof(gpu::GpuTessVertex);
-        const std::string what = "tessellateAndCapture: vertex capture buffer (" +
-                                 std::to_string(params.captureCapacity) + " vertices)";
-        QT_TRY(vk::checkStorageBufferRange(ctx, bytes, what));
-        Result<GpuBuffer> capture = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible,
-                                                 what);
-        if (!capture) return capture.error();
-        Result<StorageSet> set = createTessellationSet(ctx, t, table, capture->buffer);
-        if (!set) {
-            destroyBuffer(ctx, *capture);
-            return set.error();
-        }
-        auto cleanup = [&] {
-            destroyStorageSet(ctx, *set);
-            destroyBuffer(ctx, *capture);
-        };
-        const float clear[4] = {0, 0, 0, 1};
-        Status s = submitOneShot(ctx, [&](VkCommandBuffer cmd) {
-            vkCmdFillBuffer(cmd, capture->buffer, 0, kCaptureHeader, 0);
-            VkMemoryBarrier b = vkStruct<VkMemoryBarrier>(VK_STRUCTURE_TYPE_MEMORY_BARRIER);
-            b.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-            b.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
-            vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TESSELLATION_EVALUATION_SHADER_BIT,
-                                 0, 1, &b, 0, nullptr, 0, nullptr);
-            recordBeginRendering(cmd, target, clear);
-            recordTessellatedDraw(cmd, t, set->set, table, params);
-            vkCmdEndRendering(cmd);
-            recordHostReadBarrier(cmd);
-        });
-        uint32_t count = 0;
-        if (s) s = readbackBuffer(ctx, *capture, &count, sizeof(count));
-        if (!s) {
-            cleanup();
-            return s.error();
-        }
-        if (count > params.captureCapacity) {
-            cleanup();
-            params.captureCapacity = count;
-            continue;
-        }
-        std::vector<gpu::GpuTessVertex> vertices(count);
-        s = readbackBuffer(ctx, *capture, vertices.data(), count * sizeof(gpu::GpuTessVertex), kCaptureHeader);
-        cleanup();
-        if (!s) return s.error();
-        return vertices;
-    }
-    return Error{"tessellateAndCapture: the capture buffer overflowed twice"};
-}
-
 namespace {
 
-// Primitives a patch can produce at `params`' highest level (triangles: fewer than two per
-// vertex of the (L + 3)^2 bound).
-uint32_t primitivesPerPatch(const TessellationParams& params) {
-    const float level = params.adaptivePixels > 0 ? float(QT_TESS_MAX_LEVEL) : std::clamp(params.uniformLevel, 1.0f, 64.0f);
-    return 2 * uint32_t((level + 3) * (level + 3));
+// One capture: records of type Record (GpuTessVertex: vertex capture at binding 2, capacity in
+// the push constants; GpuTessPrimitive: primitive capture at binding 3, capacity in the header).
+template <class Record>
+struct CaptureJob {
+    const char* who;               // names the caller in errors ("tessellateAndCapture")
+    const char* what;              // the buffer ("vertex capture buffer")
+    const char* records;           // "vertices", "primitives"
+    bool primitives = false;
+    uint32_t perPatch = 0;         // the most records one patch can produce at the job's level
+};
+
+// Records of `job` that one capture buffer holds: the buffer is bound whole, so no more than
+// one storage-buffer binding, and at most 2^24.
+template <class Record>
+uint32_t captureCapacityLimit(const VulkanContext& ctx) {
+    const VkDeviceSize fit = (ctx.info.limits.maxStorageBufferRange - kCaptureHeader) / sizeof(Record);
+    return uint32_t(std::min<VkDeviceSize>(fit, 1u << 24));
 }
 
-// Every primitive the geometry stage captured while drawing `table` (tessellateToMesh). The
-// draws are batched (recordPatchDraws); the capture buffer is bound whole, so the patches are
-// captured in groups whose primitives fit one storage-buffer binding, one submission per group.
-Result<std::vector<gpu::GpuTessPrimitive>> drawAndCapturePrimitives(VulkanContext& ctx, const GpuTessellator& t,
-                                                                    const PatchTable& table,
-                                                                    TessellationParams params) {
-    params.captureCapacity = 0; // no per-vertex capture
+// Draws every patch of `table` with `params` and returns what the capture stage recorded: in
+// groups of patches whose records fit one capture buffer of `capacity` records, one submission
+// per group (the draws of a group batched by recordPatchDraws). A group that overflows the
+// buffer is drawn again as smaller groups; a single patch that overflows it is an error.
+template <class Record>
+Result<std::vector<Record>> captureInGroups(VulkanContext& ctx, const GpuTessellator& t, const GpuPatchTable& table,
+                                            const OffscreenTarget& target, TessellationParams params,
+                                            const CaptureJob<Record>& job, uint32_t capacity) {
     params.cullOutsideFrustum = false; // every patch, seen or not
-    const uint32_t patches = table.patchCount();
-    const VkDeviceSize fit = (ctx.info.limits.maxStorageBufferRange - kCaptureHeader) / sizeof(gpu::GpuTessPrimitive);
-    const uint32_t maxCapacity = uint32_t(std::min<VkDeviceSize>(fit, 1u << 24));
-    const uint32_t perPatch = primitivesPerPatch(params);
-    uint32_t capacity = uint32_t(std::clamp<uint64_t>(uint64_t(patches) * perPatch, 1024u, maxCapacity));
-    uint32_t group = std::clamp(capacity / perPatch, 1u, patches);
-    Result<GpuPatchTable> gpuTable = uploadPatchTable(ctx, table);
-    if (!gpuTable) return gpuTable.error();
-    Result<OffscreenTarget> target = createOffscreenTarget(ctx, 1, 1);
-    if (!target) {
-        destroyGpuPatchTable(ctx, *gpuTable);
-        return target.error();
-    }
-    const std::string what = "tessellateToMesh: primitive capture buffer (" + std::to_string(capacity) + " primitives)";
-    const VkDeviceSize bytes = kCaptureHeader + VkDeviceSize(capacity) * sizeof(gpu::GpuTessPrimitive);
-    Status s = vk::checkStorageBufferRange(ctx, bytes, what);
-    Result<GpuBuffer> buf = s ? createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible, what)
-                              : Result<GpuBuffer>(s.error());
-    Result<StorageSet> set = buf ? createTessellationSet(ctx, t, *gpuTable, VK_NULL_HANDLE, buf->buffer)
-                                 : Result<StorageSet>(buf.error());
-    std::vector<gpu::GpuTessPrimitive> prims;
-    s = set ? Status{} : Status(set.error());
+    params.captureCapacity = job.primitives ? 0 : capacity;
+    const uint32_t patches = table.patchCount;
+    uint32_t group = std::clamp(capacity / std::max(1u, job.perPatch), 1u, std::max(1u, patches));
+    const std::string what = std::string(job.who) + ": " + job.what + " (" + std::to_string(capacity) + " " +
+                             job.records + ")";
+    const VkDeviceSize bytes = kCaptureHeader + VkDeviceSize(capacity) * sizeof(Record);
+    QT_TRY(vk::checkStorageBufferRange(ctx, bytes, what));
+    Result<GpuBuffer> buf = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible, what);
+    if (!buf) return buf.error();
+    Result<StorageSet> set = job.primitives ? createTessellationSet(ctx, t, table, VK_NULL_HANDLE, buf->buffer)
+                                            : createTessellationSet(ctx, t, table, buf->buffer);
+    if (!set) return set.error();
+    std::vector<Record> out;
     const gpu::GpuTessParams push = tessellationPushConstants(params, t.type);
     const uint32_t perDraw = tessellationPatchesPerDraw(params);
-    for (uint32_t first = 0; first < patches && s;) {
+    for (uint32_t first = 0; first < patches;) {
         const uint32_t count = std::min(group, patches - first);
-        const uint32_t header[4] = {0, capacity, 0, 0};
-        s = uploadBuffer(ctx, *buf, header, sizeof(header));
+        const uint32_t header[4] = {0, job.primitives ? capacity : 0u, 0, 0};
+        Status s = uploadBuffer(ctx, *buf, header, sizeof(header));
         const float clear[4] = {0, 0, 0, 0};
         if (s) s = submitOneShot(ctx, [&](VkCommandBuffer cmd) {
-            recordBeginRendering(cmd, *target, clear);
+            recordBeginRendering(cmd, target, clear);
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, t.pipeline);
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, t.layout.layout, 0, 1, &set->set, 0, nullptr);
             vkCmdPushConstants(cmd, t.layout.layout, kStages, 0, sizeof(push), &push);
@@ -267,25 +229,68 @@ Result<std::vector<gpu::GpuTessPrimitive>> drawAndCapturePrimitives(VulkanContex
         });
         uint32_t captured = 0;
         if (s) s = readbackBuffer(ctx, *buf, &captured, sizeof(captured));
-        if (!s) break;
+        if (!s) return s.error();
         if (captured > capacity) {
             // More than the estimate: capture fewer patches per submission.
-            if (count == 1) s = Error{"tessellateToMesh: patch " + std::to_string(first) + " alone produced " +
-                                      std::to_string(captured) + " primitives, more than the " +
-                                      std::to_string(capacity) + " the capture buffer holds"};
+            if (count == 1)
+                return Error{std::string(job.who) + ": patch " + std::to_string(first) + " alone produced " +
+                             std::to_string(captured) + " " + job.records + ", more than the " +
+                             std::to_string(capacity) + " the capture buffer holds"};
             group = std::max(1u, uint32_t(uint64_t(count) * capacity / captured / 2));
             continue;
         }
-        const size_t at = prims.size();
-        prims.resize(at + captured);
-        s = readbackBuffer(ctx, *buf, prims.data() + at, captured * sizeof(gpu::GpuTessPrimitive), kCaptureHeader);
+        const size_t at = out.size();
+        out.resize(at + captured);
+        s = readbackBuffer(ctx, *buf, out.data() + at, captured * sizeof(Record), kCaptureHeader);
+        if (!s) return s.error();
         first += count;
     }
-    if (set) destroyStorageSet(ctx, *set);
-    if (buf) destroyBuffer(ctx, *buf);
-    destroyGpuPatchTable(ctx, *gpuTable);
+    return out;
+}
+
+// Primitives a patch can produce at `params`' highest level (triangles: fewer than two per
+// vertex of the (L + 3)^2 bound).
+uint32_t primitivesPerPatch(const TessellationParams& params) {
+    const float level = params.adaptivePixels > 0 ? float(QT_TESS_MAX_LEVEL) : std::clamp(params.uniformLevel, 1.0f, 64.0f);
+    return 2 * uint32_t((level + 3) * (level + 3));
+}
+
+} // namespace
+
+Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx, const GpuTessellator& t,
+                                                            const GpuPatchTable& table,
+                                                            const OffscreenTarget& target,
+                                                            TessellationParams params) {
+    // Level 64 everywhere: a triangle has at most ~3.2k distinct vertices, a quad ~4.3k.
+    const float level = params.adaptivePixels > 0 ? 64.0f : std::min(64.0f, params.uniformLevel);
+    const uint32_t perPatch = uint32_t((level + 3) * (level + 3));
+    uint32_t capacity = params.captureCapacity;
+    if (capacity == 0)
+        capacity = std::max(1024u, uint32_t(std::min<uint64_t>(uint64_t(table.patchCount) * perPatch, 1u << 24)));
+    // At least one patch's worth, so that every group of one patch fits.
+    capacity = std::min(std::max(capacity, perPatch), captureCapacityLimit<gpu::GpuTessVertex>(ctx));
+    const CaptureJob<gpu::GpuTessVertex> job{"tessellateAndCapture", "vertex capture buffer", "vertices", false, perPatch};
+    return captureInGroups(ctx, t, table, target, params, job, capacity);
+}
+
+namespace {
+
+// Every primitive the geometry stage captured while drawing `table` (tessellateToMesh), in as
+// many submissions as one storage-buffer binding of primitives needs (captureInGroups).
+Result<std::vector<gpu::GpuTessPrimitive>> drawAndCapturePrimitives(VulkanContext& ctx, const GpuTessellator& t,
+                                                                    const PatchTable& table,
+                                                                    TessellationParams params) {
+    const uint32_t perPatch = primitivesPerPatch(params);
+    const uint32_t capacity = uint32_t(std::clamp<uint64_t>(uint64_t(table.patchCount()) * perPatch, 1024u,
+                                                            captureCapacityLimit<gpu::GpuTessPrimitive>(ctx)));
+    Result<GpuPatchTable> gpuTable = uploadPatchTable(ctx, table);
+    if (!gpuTable) return gpuTable.error();
+    Result<OffscreenTarget> target = createOffscreenTarget(ctx, 1, 1);
+    if (!target) return target.error();
+    const CaptureJob<gpu::GpuTessPrimitive> job{"tessellateToMesh", "primitive capture buffer", "primitives", true,
+                                                perPatch};
+    Result<std::vector<gpu::GpuTessPrimitive>> prims = captureInGroups(ctx, t, *gpuTable, *target, params, job, capacity);
     destroyOffscreenTarget(ctx, *target);
-    if (!s) return s.error();
     return prims;
 }
 
