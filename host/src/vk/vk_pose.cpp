@@ -173,7 +173,7 @@ Result<VkDescriptorSet> bindingFor(VulkanContext& ctx, GpuPosePlan& g, VkBuffer 
     Result<StorageSet> set = createStorageSet(ctx, g.layout, buffers);
     if (!set) return set.error();
     g.bindings.push_back({positions, normals, controlPoints, std::move(*set)});
-    return set->set;
+    return g.bindings.back().set.set;
 }
 
 void recordBarrier(VkCommandBuffer cmd, VkPipelineStageFlags srcStages, VkAccessFlags srcAccess,
