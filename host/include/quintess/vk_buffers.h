@@ -39,7 +39,9 @@ struct GpuBuffer {
     GpuBuffer() = default;
     GpuBuffer(const GpuBuffer&) = delete;
     GpuBuffer& operator=(const GpuBuffer&) = delete;
+    /// Takes other's handles; other is left empty.
     GpuBuffer(GpuBuffer&& other) noexcept { swap(other); }
+    /// Releases what this held, then takes other's handles.
     GpuBuffer& operator=(GpuBuffer&& other) noexcept;
     ~GpuBuffer();
     /// Exchanges the two owners' handles (and contexts).

@@ -101,7 +101,9 @@ struct GpuEvaluator {
     GpuEvaluator() = default;
     GpuEvaluator(const GpuEvaluator&) = delete;
     GpuEvaluator& operator=(const GpuEvaluator&) = delete;
+    /// Takes other's handles; other is left empty.
     GpuEvaluator(GpuEvaluator&& other) noexcept { swap(other); }
+    /// Releases what this held, then takes other's handles.
     GpuEvaluator& operator=(GpuEvaluator&& other) noexcept;
     ~GpuEvaluator();
     /// Exchanges the two owners' contents.

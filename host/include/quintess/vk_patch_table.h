@@ -57,7 +57,9 @@ struct GpuPatchTable {
     GpuPatchTable() = default;
     GpuPatchTable(const GpuPatchTable&) = delete;
     GpuPatchTable& operator=(const GpuPatchTable&) = delete;
+    /// Takes other's handles; other is left empty.
     GpuPatchTable(GpuPatchTable&& other) noexcept { swap(other); }
+    /// Releases what this held, then takes other's handles.
     GpuPatchTable& operator=(GpuPatchTable&& other) noexcept;
     ~GpuPatchTable();
     /// Exchanges the two owners' contents.

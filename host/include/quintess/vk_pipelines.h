@@ -23,7 +23,9 @@ struct StorageLayout {
     StorageLayout() = default;
     StorageLayout(const StorageLayout&) = delete;
     StorageLayout& operator=(const StorageLayout&) = delete;
+    /// Takes other's handles; other is left empty.
     StorageLayout(StorageLayout&& other) noexcept { swap(other); }
+    /// Releases what this held, then takes other's handles.
     StorageLayout& operator=(StorageLayout&& other) noexcept;
     ~StorageLayout();
     /// Exchanges the two owners' handles (and contexts).
@@ -46,7 +48,9 @@ struct StorageSet {
     StorageSet() = default;
     StorageSet(const StorageSet&) = delete;
     StorageSet& operator=(const StorageSet&) = delete;
+    /// Takes other's handles; other is left empty.
     StorageSet(StorageSet&& other) noexcept { swap(other); }
+    /// Releases what this held, then takes other's handles.
     StorageSet& operator=(StorageSet&& other) noexcept;
     ~StorageSet();
     /// Exchanges the two owners' handles (and contexts).

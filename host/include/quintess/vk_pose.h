@@ -119,7 +119,9 @@ struct GpuPosePlan {
     GpuPosePlan() = default;
     GpuPosePlan(const GpuPosePlan&) = delete;
     GpuPosePlan& operator=(const GpuPosePlan&) = delete;
+    /// Takes other's handles; other is left empty.
     GpuPosePlan(GpuPosePlan&& other) noexcept { swap(other); }
+    /// Releases what this held, then takes other's handles.
     GpuPosePlan& operator=(GpuPosePlan&& other) noexcept;
     ~GpuPosePlan();
     /// Exchanges the two owners' contents.

@@ -74,7 +74,9 @@ struct GpuTessellator {
     GpuTessellator() = default;
     GpuTessellator(const GpuTessellator&) = delete;
     GpuTessellator& operator=(const GpuTessellator&) = delete;
+    /// Takes other's handles; other is left empty.
     GpuTessellator(GpuTessellator&& other) noexcept { swap(other); }
+    /// Releases what this held, then takes other's handles.
     GpuTessellator& operator=(GpuTessellator&& other) noexcept;
     ~GpuTessellator();
     /// Exchanges the two owners' contents.
