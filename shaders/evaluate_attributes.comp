@@ -7,18 +7,18 @@
 #include "quintess_shared.h"
 #include "quintess_buffers.glsl"
 #include "quintess_eval.glsl"
-#define QT_ATTRIBUTE_VALUES_BINDING QT_ATTRIBUTE_BINDING_VALUES
+#define QUINTESS_ATTRIBUTE_VALUES_BINDING QUINTESS_ATTRIBUTE_BINDING_VALUES
 #include "quintess_attributes.glsl"
 
-layout(local_size_x = QT_EVAL_WORKGROUP_SIZE) in;
+layout(local_size_x = QUINTESS_EVAL_WORKGROUP_SIZE) in;
 
 layout(push_constant) uniform QtAttributePush {
     GpuAttributeParams params;
 };
 
 // GpuPatchCoord {uint patchIndex; float u, v; uint pad;} read as one uvec4.
-layout(std430, set = 0, binding = QT_BINDING_COORDS) readonly buffer QtCoords { uvec4 qtCoords[]; };
-layout(std430, set = 0, binding = QT_ATTRIBUTE_BINDING_OUTPUT) writeonly buffer QtOut { float qtOut[]; };
+layout(std430, set = 0, binding = QUINTESS_BINDING_COORDS) readonly buffer QtCoords { uvec4 qtCoords[]; };
+layout(std430, set = 0, binding = QUINTESS_ATTRIBUTE_BINDING_OUTPUT) writeonly buffer QtOut { float qtOut[]; };
 
 void main() {
     uint k = gl_GlobalInvocationID.x;

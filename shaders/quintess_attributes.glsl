@@ -6,18 +6,18 @@
 //
 // Include after quintess_shared.h, quintess_buffers.glsl and quintess_eval.glsl. The values
 // (GpuPatchTable::attributeValues, float, attribute after attribute) are read from set 0,
-// binding QT_ATTRIBUTE_VALUES_BINDING, which the includer defines (the compute evaluator:
-// QT_ATTRIBUTE_BINDING_VALUES; the renderer: QT_RENDER_BINDING_ATTRIBUTES).
+// binding QUINTESS_ATTRIBUTE_VALUES_BINDING, which the includer defines (the compute evaluator:
+// QUINTESS_ATTRIBUTE_BINDING_VALUES; the renderer: QUINTESS_RENDER_BINDING_ATTRIBUTES).
 #ifndef QUINTESS_ATTRIBUTES_GLSL
 #define QUINTESS_ATTRIBUTES_GLSL
 
-layout(std430, set = 0, binding = QT_ATTRIBUTE_VALUES_BINDING) readonly buffer QtAttributeValues {
+layout(std430, set = 0, binding = QUINTESS_ATTRIBUTE_VALUES_BINDING) readonly buffer QtAttributeValues {
     float qtAttributeValues[];
 };
 
 // The weights of a patch's attribute points at (u, v); returns their count (3, 16 or 4).
 uint qtAttributeWeights(uint patchType, uint patchIndex, float u, float v, out float weights[16]) {
-    if (patchType == QT_PATCH_QUINTIC_TRIANGLE || patchType == QT_PATCH_GREGORY_TRIANGLE) {
+    if (patchType == QUINTESS_PATCH_QUINTIC_TRIANGLE || patchType == QUINTESS_PATCH_GREGORY_TRIANGLE) {
         weights[0] = 1.0 - u - v;
         weights[1] = u;
         weights[2] = v;
@@ -25,7 +25,7 @@ uint qtAttributeWeights(uint patchType, uint patchIndex, float u, float v, out f
     }
     vec4 bu, bu1, bu2, bv, bv1, bv2;
     qtBBBasis(u, bu, bu1, bu2);
-    uint n = patchType == QT_PATCH_BB_CURVE ? 4u : 16u;
+    uint n = patchType == QUINTESS_PATCH_BB_CURVE ? 4u : 16u;
     if (n == 4u) {
         for (int i = 0; i < 4; ++i) weights[i] = bu[i];
     } else {

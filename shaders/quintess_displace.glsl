@@ -12,11 +12,11 @@
 // seam (the owner's side of the seam decides the height there).
 //
 // Include after quintess_attributes.glsl and quintess_edges.glsl; the includer defines
-// QT_DISPLACEMENT_BINDING (set 0).
+// QUINTESS_DISPLACEMENT_BINDING (set 0).
 #ifndef QUINTESS_DISPLACE_GLSL
 #define QUINTESS_DISPLACE_GLSL
 
-layout(std430, set = 0, binding = QT_DISPLACEMENT_BINDING) readonly buffer QtDisplacementMap {
+layout(std430, set = 0, binding = QUINTESS_DISPLACEMENT_BINDING) readonly buffer QtDisplacementMap {
     GpuDisplacementHeader qtDisplacement;
     float qtHeights[];
 };
@@ -47,7 +47,7 @@ vec3 qtSampleHeight(vec2 st) {
 // linear in the corners, BB patches by the quotient rule of their rational basis.
 void qtAttributeWithDerivatives(uint patchType, uint patchIndex, vec2 at, uint valueOffset, out vec2 value,
                                 out vec2 du, out vec2 dv) {
-    if (patchType == QT_PATCH_QUINTIC_TRIANGLE || patchType == QT_PATCH_GREGORY_TRIANGLE) {
+    if (patchType == QUINTESS_PATCH_QUINTIC_TRIANGLE || patchType == QUINTESS_PATCH_GREGORY_TRIANGLE) {
         uint base = valueOffset + patchIndex * 6u;
         vec2 a0 = vec2(qtAttributeValues[base], qtAttributeValues[base + 1u]);
         vec2 a1 = vec2(qtAttributeValues[base + 2u], qtAttributeValues[base + 3u]);
@@ -88,7 +88,7 @@ void qtDisplace(uint patchType, uint patchIndex, vec2 uv, QtSharedPoint point, i
     uint owner = patchIndex;
     vec2 at = uv;
     vec3 pu = s.du, pv = s.dv;
-    if (point.kind != QT_POINT_INTERIOR) {
+    if (point.kind != QUINTESS_POINT_INTERIOR) {
         owner = point.owner;
         at = point.ownerUV;
         pu = point.ownerDu;

@@ -23,14 +23,14 @@
 #ifndef QUINTESS_EDGES_GLSL
 #define QUINTESS_EDGES_GLSL
 
-#define QT_POINT_INTERIOR 0u
-#define QT_POINT_EDGE 1u
-#define QT_POINT_CORNER 2u
+#define QUINTESS_POINT_INTERIOR 0u
+#define QUINTESS_POINT_EDGE 1u
+#define QUINTESS_POINT_CORNER 2u
 // Patches visited around a corner in each direction (valences above this keep own normals).
-#define QT_MAX_RING 32
+#define QUINTESS_MAX_RING 32
 
 struct QtSharedPoint {
-    uint kind;     // QT_POINT_*
+    uint kind;     // QUINTESS_POINT_*
     vec2 uv;       // where this patch is evaluated: edges at step i / n exactly, not the
                    // tessellator's coordinate (lavapipe's is fixed point, ~1e-5 off)
     vec3 position; // edges and corners: the shared position
@@ -42,22 +42,22 @@ struct QtSharedPoint {
     vec3 ownerDu, ownerDv;
 };
 
-// First index of the edge table in the control-index buffer, or QT_EDGE_NONE without one.
+// First index of the edge table in the control-index buffer, or QUINTESS_EDGE_NONE without one.
 uint qtEdgeTableBase() {
     uint len = uint(qtControlIndices.length());
-    if (len < 2u || qtControlIndices[len - 2u] != QT_EDGE_TABLE_MAGIC) return QT_EDGE_NONE;
+    if (len < 2u || qtControlIndices[len - 2u] != QUINTESS_EDGE_TABLE_MAGIC) return QUINTESS_EDGE_NONE;
     return qtControlIndices[len - 1u];
 }
 
 uint qtEdgeEntry(uint base, uint patchIndex, uint edge) {
-    return base == QT_EDGE_NONE ? QT_EDGE_NONE : qtControlIndices[base + 4u * patchIndex + edge];
+    return base == QUINTESS_EDGE_NONE ? QUINTESS_EDGE_NONE : qtControlIndices[base + 4u * patchIndex + edge];
 }
 
 // Local control point of the m-th point of edge e's boundary curve, in the edge's direction
 // (corner e to corner e + 1; patch_table.h PatchEdge). Quads: corners (0,0) (1,0) (1,1) (0,1),
 // the boundary row or column of BB(0) = (0,1,0,0) / BB(1) = (0,0,1,0), ends at m = 1 and 2.
 uint qtEdgePoint(uint patchType, uint e, uint m) {
-    if (patchType == QT_PATCH_BB_SURFACE) return e == 0u ? 4u + m : e == 1u ? 2u + 4u * m : e == 2u ? 11u - m : 13u - 4u * m;
+    if (patchType == QUINTESS_PATCH_BB_SURFACE) return e == 0u ? 4u + m : e == 1u ? 2u + 4u * m : e == 2u ? 11u - m : 13u - 4u * m;
     uint j = e == 0u ? m : e == 1u ? 5u - m : 0u;
     uint k = e == 0u ? 0u : e == 1u ? m : 5u - m;
     return k * (13u - k) / 2u + j;
@@ -70,7 +70,7 @@ uint qtGlobalPoint(uint patchType, uint patchIndex, uint local) {
 // Whether edge e runs from its higher end (control index) to its lower one: then the canonical
 // direction is the reverse of the patch's.
 bool qtEdgeReversed(uint patchType, uint patchIndex, uint e) {
-    bool quad = patchType == QT_PATCH_BB_SURFACE;
+    bool quad = patchType == QUINTESS_PATCH_BB_SURFACE;
     uint a = qtGlobalPoint(patchType, patchIndex, qtEdgePoint(patchType, e, quad ? 1u : 0u));
     uint b = qtGlobalPoint(patchType, patchIndex, qtEdgePoint(patchType, e, quad ? 2u : 5u));
     return a > b;
@@ -78,18 +78,18 @@ bool qtEdgeReversed(uint patchType, uint patchIndex, uint e) {
 
 // (u, v) of the point at s along edge e (from corner e), and of corner c.
 vec2 qtEdgeUV(uint patchType, uint e, float s) {
-    if (patchType == QT_PATCH_BB_SURFACE)
+    if (patchType == QUINTESS_PATCH_BB_SURFACE)
         return e == 0u ? vec2(s, 0.0) : e == 1u ? vec2(1.0, s) : e == 2u ? vec2(1.0 - s, 1.0) : vec2(0.0, 1.0 - s);
     return e == 0u ? vec2(s, 0.0) : e == 1u ? vec2(1.0 - s, s) : vec2(0.0, 1.0 - s);
 }
 
 vec2 qtCornerUV(uint patchType, uint c) {
-    return c == 0u ? vec2(0.0) : c == 1u ? vec2(1.0, 0.0) : patchType == QT_PATCH_BB_SURFACE && c == 2u ? vec2(1.0) : vec2(0.0, 1.0);
+    return c == 0u ? vec2(0.0) : c == 1u ? vec2(1.0, 0.0) : patchType == QUINTESS_PATCH_BB_SURFACE && c == 2u ? vec2(1.0) : vec2(0.0, 1.0);
 }
 
 // Edge e's boundary curve at t from its lower end (reversed: the patch's direction reversed).
 vec3 qtEdgeCurve(uint patchType, uint patchIndex, uint e, bool reversed, float t) {
-    bool quad = patchType == QT_PATCH_BB_SURFACE;
+    bool quad = patchType == QUINTESS_PATCH_BB_SURFACE;
     uint last = quad ? 3u : 5u;
     vec4 p[6];
     for (uint m = 0u; m <= last; ++m)
@@ -112,15 +112,15 @@ vec3 qtEdgeCurve(uint patchType, uint patchIndex, uint e, bool reversed, float t
 // across the edge leaving the corner (e = c) the neighbour's corner is f + 1, across the edge
 // arriving (e = c - 1) it is f, for the neighbour's edge f.
 uvec2 qtCornerOwner(uint patchType, uint base, uint patchIndex, uint c) {
-    uint corners = patchType == QT_PATCH_BB_SURFACE ? 4u : 3u;
+    uint corners = patchType == QUINTESS_PATCH_BB_SURFACE ? 4u : 3u;
     uvec2 best = uvec2(patchIndex, c);
     for (uint dir = 0u; dir < 2u; ++dir) {
         uvec2 at = uvec2(patchIndex, c);
-        for (int i = 0; i < QT_MAX_RING; ++i) {
+        for (int i = 0; i < QUINTESS_MAX_RING; ++i) {
             uint entry = qtEdgeEntry(base, at.x, dir == 0u ? at.y : (at.y + corners - 1u) % corners);
-            if (entry == QT_EDGE_NONE || (entry & QT_EDGE_CREASE) != 0u) break;
+            if (entry == QUINTESS_EDGE_NONE || (entry & QUINTESS_EDGE_CREASE) != 0u) break;
             uint f = entry & 3u;
-            at = uvec2(entry >> QT_EDGE_PATCH_SHIFT, dir == 0u ? (f + 1u) % corners : f);
+            at = uvec2(entry >> QUINTESS_EDGE_PATCH_SHIFT, dir == 0u ? (f + 1u) % corners : f);
             if (at == uvec2(patchIndex, c)) return best; // the whole ring: no need to walk back
             if (at.x < best.x || (at.x == best.x && at.y < best.y)) best = at;
         }
@@ -133,47 +133,47 @@ uvec2 qtCornerOwner(uint patchType, uint base, uint patchIndex, uint c) {
 // may be 1 - u - v rounded, so u + v >= 1 also counts as on edge 1.
 uvec2 qtClassify(uint patchType, vec3 c, out float along) {
     along = 0.0;
-    if (patchType == QT_PATCH_BB_SURFACE) {
+    if (patchType == QUINTESS_PATCH_BB_SURFACE) {
         bool u0 = c.x <= 0.0, u1 = c.x >= 1.0, v0 = c.y <= 0.0, v1 = c.y >= 1.0;
-        if ((u0 || u1) && (v0 || v1)) return uvec2(QT_POINT_CORNER, v0 ? (u0 ? 0u : 1u) : (u0 ? 3u : 2u));
+        if ((u0 || u1) && (v0 || v1)) return uvec2(QUINTESS_POINT_CORNER, v0 ? (u0 ? 0u : 1u) : (u0 ? 3u : 2u));
         along = v0 ? c.x : u1 ? c.y : v1 ? 1.0 - c.x : 1.0 - c.y;
-        return u0 || u1 || v0 || v1 ? uvec2(QT_POINT_EDGE, v0 ? 0u : u1 ? 1u : v1 ? 2u : 3u) : uvec2(QT_POINT_INTERIOR, 0u);
+        return u0 || u1 || v0 || v1 ? uvec2(QUINTESS_POINT_EDGE, v0 ? 0u : u1 ? 1u : v1 ? 2u : 3u) : uvec2(QUINTESS_POINT_INTERIOR, 0u);
     }
     bool u0 = c.x <= 0.0, v0 = c.y <= 0.0, w0 = c.z <= 0.0 || c.x + c.y >= 1.0;
-    if (u0 && v0) return uvec2(QT_POINT_CORNER, 0u);
-    if (v0 && w0) return uvec2(QT_POINT_CORNER, 1u);
-    if (w0 && u0) return uvec2(QT_POINT_CORNER, 2u);
+    if (u0 && v0) return uvec2(QUINTESS_POINT_CORNER, 0u);
+    if (v0 && w0) return uvec2(QUINTESS_POINT_CORNER, 1u);
+    if (w0 && u0) return uvec2(QUINTESS_POINT_CORNER, 2u);
     along = v0 ? c.x : w0 ? c.y : 1.0 - c.y;
-    return u0 || v0 || w0 ? uvec2(QT_POINT_EDGE, v0 ? 0u : w0 ? 1u : 2u) : uvec2(QT_POINT_INTERIOR, 0u);
+    return u0 || v0 || w0 ? uvec2(QUINTESS_POINT_EDGE, v0 ? 0u : w0 ? 1u : 2u) : uvec2(QUINTESS_POINT_INTERIOR, 0u);
 }
 
 // The outer level that spaces local edge e (quintess_tess.glsl's convention).
 float qtEdgeOuterLevel(uint patchType, uint e) {
-    return gl_TessLevelOuter[patchType == QT_PATCH_BB_SURFACE ? (e + 1u) % 4u : (e + 1u) % 3u];
+    return gl_TessLevelOuter[patchType == QUINTESS_PATCH_BB_SURFACE ? (e + 1u) % 4u : (e + 1u) % 3u];
 }
 
 QtSharedPoint qtSharedPoint(uint patchType, uint patchIndex, vec2 uv, vec3 tessCoord) {
     QtSharedPoint r;
-    r.kind = QT_POINT_INTERIOR;
+    r.kind = QUINTESS_POINT_INTERIOR;
     r.uv = uv;
     r.position = r.normal = r.ownerDu = r.ownerDv = vec3(0.0);
     r.owner = patchIndex;
     r.ownerUV = uv;
     float along;
     uvec2 where = qtClassify(patchType, tessCoord, along);
-    if (patchType == QT_PATCH_BB_CURVE) {
+    if (patchType == QUINTESS_PATCH_BB_CURVE) {
         // Segments share only their end points (P1 at t = 0, P2 at t = 1).
         if (tessCoord.x > 0.0 && tessCoord.x < 1.0) return r;
         vec4 h = qtControlPoints[qtGlobalPoint(patchType, patchIndex, tessCoord.x <= 0.0 ? 1u : 2u)];
-        r.kind = QT_POINT_CORNER;
+        r.kind = QUINTESS_POINT_CORNER;
         r.position = h.xyz / h.w;
         return r;
     }
-    if (where.x == QT_POINT_INTERIOR) return r;
+    if (where.x == QUINTESS_POINT_INTERIOR) return r;
     uint base = qtEdgeTableBase();
     uint owner;
     vec2 ownerUV;
-    if (where.x == QT_POINT_EDGE) {
+    if (where.x == QUINTESS_POINT_EDGE) {
         uint e = where.y;
         float level = qtEdgeOuterLevel(patchType, e);
         // Not an odd integer (a caller's own control stage): the spacing is not uniform and
@@ -183,14 +183,14 @@ QtSharedPoint qtSharedPoint(uint patchType, uint patchIndex, vec2 uv, vec3 tessC
         uint i = uint(clamp(round(along * level), 0.0, level));
         bool reversed = qtEdgeReversed(patchType, patchIndex, e);
         uint k = reversed ? n - i : i; // steps from the lower end
-        r.kind = QT_POINT_EDGE;
+        r.kind = QUINTESS_POINT_EDGE;
         r.uv = qtEdgeUV(patchType, e, float(i) / float(n));
         r.position = qtEdgeCurve(patchType, patchIndex, e, reversed, float(k) / float(n));
         uint entry = qtEdgeEntry(base, patchIndex, e);
         owner = patchIndex;
         uint ownerEdge = e;
-        if (entry != QT_EDGE_NONE && (entry & QT_EDGE_CREASE) == 0u && (entry >> QT_EDGE_PATCH_SHIFT) < patchIndex) {
-            owner = entry >> QT_EDGE_PATCH_SHIFT;
+        if (entry != QUINTESS_EDGE_NONE && (entry & QUINTESS_EDGE_CREASE) == 0u && (entry >> QUINTESS_EDGE_PATCH_SHIFT) < patchIndex) {
+            owner = entry >> QUINTESS_EDGE_PATCH_SHIFT;
             ownerEdge = entry & 3u;
         }
         uint ownerStep = qtEdgeReversed(patchType, owner, ownerEdge) ? n - k : k;
@@ -199,8 +199,8 @@ QtSharedPoint qtSharedPoint(uint patchType, uint patchIndex, vec2 uv, vec3 tessC
         uint c = where.y;
         uint corners[4] = uint[4](0u, 5u, 20u, 0u);
         uint quadCorners[4] = uint[4](5u, 6u, 10u, 9u);
-        vec4 h = qtControlPoints[qtGlobalPoint(patchType, patchIndex, patchType == QT_PATCH_BB_SURFACE ? quadCorners[c] : corners[c])];
-        r.kind = QT_POINT_CORNER;
+        vec4 h = qtControlPoints[qtGlobalPoint(patchType, patchIndex, patchType == QUINTESS_PATCH_BB_SURFACE ? quadCorners[c] : corners[c])];
+        r.kind = QUINTESS_POINT_CORNER;
         r.uv = qtCornerUV(patchType, c);
         r.position = h.xyz / h.w;
         uvec2 o = qtCornerOwner(patchType, base, patchIndex, c);
@@ -208,7 +208,7 @@ QtSharedPoint qtSharedPoint(uint patchType, uint patchIndex, vec2 uv, vec3 tessC
         ownerUV = qtCornerUV(patchType, o.y);
     }
     // One evaluation for every side, on the owner's data: the same operations on the same inputs.
-    vec4 cp[QT_MAX_POINTS_PER_PATCH];
+    vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH];
     qtFetchPatch(patchType, owner, cp);
     QtSample o = qtEvaluate(patchType, cp, ownerUV.x, ownerUV.y);
     r.normal = o.normal;

@@ -40,7 +40,7 @@ void qtTriangleBernstein(int n, float w, float u, float v, out float basis[21]) 
     for (; idx < 21; ++idx) basis[idx] = 0.0;
 }
 
-QtHomogeneous qtEvalQuinticTriangle(vec4 cp[QT_MAX_POINTS_PER_PATCH], float u, float v, int order) {
+QtHomogeneous qtEvalQuinticTriangle(vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH], float u, float v, int order) {
     QtHomogeneous r;
     r.h = r.hu = r.hv = r.huu = r.huv = r.hvv = vec4(0.0);
     float w = 1.0 - u - v;
@@ -99,7 +99,7 @@ void qtBBBasis(float t, out vec4 value, out vec4 d1, out vec4 d2) {
     }
 }
 
-QtHomogeneous qtEvalBBSurface(vec4 cp[QT_MAX_POINTS_PER_PATCH], float u, float v, int order) {
+QtHomogeneous qtEvalBBSurface(vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH], float u, float v, int order) {
     vec4 bu, bu1, bu2, bv, bv1, bv2;
     qtBBBasis(u, bu, bu1, bu2);
     qtBBBasis(v, bv, bv1, bv2);
@@ -123,7 +123,7 @@ QtHomogeneous qtEvalBBSurface(vec4 cp[QT_MAX_POINTS_PER_PATCH], float u, float v
     return r;
 }
 
-QtHomogeneous qtEvalBBCurve(vec4 cp[QT_MAX_POINTS_PER_PATCH], float t) {
+QtHomogeneous qtEvalBBCurve(vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH], float t) {
     vec4 b, b1, b2;
     qtBBBasis(t, b, b1, b2);
     QtHomogeneous r;
@@ -143,7 +143,7 @@ QtHomogeneous qtEvalBBCurve(vec4 cp[QT_MAX_POINTS_PER_PATCH], float t) {
 //   H = d^2 s t (s - t),  H_y = d t (s^2 + 2 s t - t^2),  H_z = d s (s^2 - 2 s t - t^2),
 //   H_yy = 4 t^3,  H_yz = s^3 + 3 s^2 t - 3 s t^2 - t^3,  H_zz = -4 s^3.
 // That is the CPU's quotient form rewritten so that nothing grows as d -> 0 (its 1 / d^3
-// overflows float near a corner). Below QT_GREGORY_CORNER_EPS the terms are 0, the corner limit.
+// overflows float near a corner). Below QUINTESS_GREGORY_CORNER_EPS the terms are 0, the corner limit.
 
 struct QtTwistBlend {
     float g, gu, gv, guu, guv, gvv;
@@ -162,7 +162,7 @@ QtTwistBlend qtTwistBlend(int c, float u, float v, int order) {
     vec3 a = c == 0 ? vec3(-1.0, 1.0, 0.0) : c == 1 ? vec3(1.0, 0.0, -1.0) : vec3(0.0, -1.0, 1.0);
     vec3 b = c == 0 ? vec3(-1.0, 0.0, 1.0) : c == 1 ? vec3(0.0, 1.0, -1.0) : vec3(1.0, -1.0, 0.0);
     float d = y + z;
-    bool corner = !(d > float(QT_GREGORY_CORNER_EPS));
+    bool corner = !(d > float(QUINTESS_GREGORY_CORNER_EPS));
     float id = corner ? 0.0 : 1.0 / d;
     d = corner ? 0.0 : d;
     float s = y * id, t = z * id; // every term below has a factor s or t: 0 at the corner
@@ -195,7 +195,7 @@ QtTwistBlend qtTwistBlend(int c, float u, float v, int order) {
 
 // Replaces the twist copies in cp[7], cp[9], cp[16] (b_311, b_131, b_113) by the means of each
 // corner's two copies and returns the differences T_out - T_in (w = 0).
-void qtSplitGregory(inout vec4 cp[QT_MAX_POINTS_PER_PATCH], out vec4 delta[3]) {
+void qtSplitGregory(inout vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH], out vec4 delta[3]) {
     delta[0] = cp[7] - cp[21];
     delta[1] = cp[9] - cp[22];
     delta[2] = cp[16] - cp[23];
@@ -246,10 +246,10 @@ QtSample qtQuotient(uint patchType, QtHomogeneous H, int order, bool normal) {
         s.duv = (H.huv.xyz - s.du * H.hv.w - s.dv * H.hu.w - s.position * H.huv.w) * iw;
         s.dvv = (H.hvv.xyz - 2.0 * s.dv * H.hv.w - s.position * H.hvv.w) * iw;
     }
-    if (normal && order >= 2 && patchType != QT_PATCH_BB_CURVE) {
+    if (normal && order >= 2 && patchType != QUINTESS_PATCH_BB_CURVE) {
         vec3 n = cross(s.du, s.dv);
         float scale = dot(s.du, s.du) + dot(s.dv, s.dv);
-        if (dot(n, n) <= float(QT_DEGENERATE_NORMAL_EPS) * scale * scale)
+        if (dot(n, n) <= float(QUINTESS_DEGENERATE_NORMAL_EPS) * scale * scale)
             n = cross(s.duu, s.dv) + cross(s.du, s.duv) + cross(s.duv, s.dv) + cross(s.du, s.dvv);
         float len = length(n);
         s.normal = len > 0.0 ? n / len : vec3(0.0);
@@ -260,13 +260,13 @@ QtSample qtQuotient(uint patchType, QtHomogeneous H, int order, bool normal) {
 // Position, first and second derivatives and the unit geometric normal (qtQuotient).
 // Gregory triangles share the quintic's code (one copy of it in a stage that takes any type:
 // lavapipe's compile time grows with each).
-QtSample qtEvaluate(uint patchType, vec4 cp[QT_MAX_POINTS_PER_PATCH], float u, float v) {
+QtSample qtEvaluate(uint patchType, vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH], float u, float v) {
     QtHomogeneous H;
-    bool gregory = patchType == QT_PATCH_GREGORY_TRIANGLE;
+    bool gregory = patchType == QUINTESS_PATCH_GREGORY_TRIANGLE;
     vec4 delta[3];
     if (gregory) qtSplitGregory(cp, delta);
-    if (patchType == QT_PATCH_QUINTIC_TRIANGLE || gregory) H = qtEvalQuinticTriangle(cp, u, v, 2);
-    else if (patchType == QT_PATCH_BB_SURFACE) H = qtEvalBBSurface(cp, u, v, 2);
+    if (patchType == QUINTESS_PATCH_QUINTIC_TRIANGLE || gregory) H = qtEvalQuinticTriangle(cp, u, v, 2);
+    else if (patchType == QUINTESS_PATCH_BB_SURFACE) H = qtEvalBBSurface(cp, u, v, 2);
     else H = qtEvalBBCurve(cp, u);
     if (gregory) H = qtAddTwistBlends(H, delta, u, v, 2);
     return qtQuotient(patchType, H, 2, true);
@@ -283,7 +283,7 @@ QtSample qtEvaluate(uint patchType, vec4 cp[QT_MAX_POINTS_PER_PATCH], float u, f
 // (multinomial coefficient times the monomial, w = 1 - u - v), as fma chains (one rounding per
 // term; CPU implementations do not fuse a * b + c by themselves).
 
-QtHomogeneous qtEvalQuinticTriangleUnrolled(vec4 cp[QT_MAX_POINTS_PER_PATCH], float u, float v, int order) {
+QtHomogeneous qtEvalQuinticTriangleUnrolled(vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH], float u, float v, int order) {
     float w = 1.0 - u - v;
     float w1 = w, w2 = w * w, w3 = w2 * w, w4 = w2 * w2, w5 = w4 * w;
     float u1 = u, u2 = u * u, u3 = u2 * u, u4 = u2 * u2, u5 = u4 * u;
@@ -394,13 +394,13 @@ void qtBBBasisUnrolled(float t, int order, out vec4 value, out vec4 d1, out vec4
     if (order >= 2) d2 = ((20.0 * c5 * t + 12.0 * c4) * t + 6.0 * c3) * t + 2.0 * c2;
 }
 
-QtHomogeneous qtEvalBBSurfaceUnrolled(vec4 cp[QT_MAX_POINTS_PER_PATCH], float u, float v, int order) {
+QtHomogeneous qtEvalBBSurfaceUnrolled(vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH], float u, float v, int order) {
     vec4 bu, bu1, bu2, bv, bv1, bv2;
     qtBBBasisUnrolled(u, order, bu, bu1, bu2);
     qtBBBasisUnrolled(v, order, bv, bv1, bv2);
     QtHomogeneous r;
     r.h = r.hu = r.hv = r.huu = r.huv = r.hvv = vec4(0.0);
-#define QT_BB_ROW(row)                                                                            \
+#define QUINTESS_BB_ROW(row)                                                                            \
     {                                                                                             \
         vec4 q0 = cp[4 * row], q1 = cp[4 * row + 1], q2 = cp[4 * row + 2], q3 = cp[4 * row + 3];  \
         vec4 s = bu.x * q0 + bu.y * q1 + bu.z * q2 + bu.w * q3;                                   \
@@ -417,12 +417,12 @@ QtHomogeneous qtEvalBBSurfaceUnrolled(vec4 cp[QT_MAX_POINTS_PER_PATCH], float u,
             }                                                                                     \
         }                                                                                         \
     }
-    QT_BB_ROW(0) QT_BB_ROW(1) QT_BB_ROW(2) QT_BB_ROW(3)
-#undef QT_BB_ROW
+    QUINTESS_BB_ROW(0) QUINTESS_BB_ROW(1) QUINTESS_BB_ROW(2) QUINTESS_BB_ROW(3)
+#undef QUINTESS_BB_ROW
     return r;
 }
 
-QtHomogeneous qtEvalBBCurveUnrolled(vec4 cp[QT_MAX_POINTS_PER_PATCH], float t, int order) {
+QtHomogeneous qtEvalBBCurveUnrolled(vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH], float t, int order) {
     vec4 b, b1, b2;
     qtBBBasisUnrolled(t, order, b, b1, b2);
     QtHomogeneous r;
@@ -435,14 +435,14 @@ QtHomogeneous qtEvalBBCurveUnrolled(vec4 cp[QT_MAX_POINTS_PER_PATCH], float t, i
 
 // qtEvaluate with the work chosen by `order` (as above; the normal needs order 2) and `normal`
 // (false: s.normal = 0). Members not computed are 0.
-QtSample qtEvaluateUnrolled(uint patchType, vec4 cp[QT_MAX_POINTS_PER_PATCH], float u, float v, int order,
+QtSample qtEvaluateUnrolled(uint patchType, vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH], float u, float v, int order,
                             bool normal) {
     QtHomogeneous H;
-    bool gregory = patchType == QT_PATCH_GREGORY_TRIANGLE;
+    bool gregory = patchType == QUINTESS_PATCH_GREGORY_TRIANGLE;
     vec4 delta[3];
     if (gregory) qtSplitGregory(cp, delta);
-    if (patchType == QT_PATCH_QUINTIC_TRIANGLE || gregory) H = qtEvalQuinticTriangleUnrolled(cp, u, v, order);
-    else if (patchType == QT_PATCH_BB_SURFACE) H = qtEvalBBSurfaceUnrolled(cp, u, v, order);
+    if (patchType == QUINTESS_PATCH_QUINTIC_TRIANGLE || gregory) H = qtEvalQuinticTriangleUnrolled(cp, u, v, order);
+    else if (patchType == QUINTESS_PATCH_BB_SURFACE) H = qtEvalBBSurfaceUnrolled(cp, u, v, order);
     else H = qtEvalBBCurveUnrolled(cp, u, order);
     if (gregory) H = qtAddTwistBlends(H, delta, u, v, order);
     return qtQuotient(patchType, H, order, normal);

@@ -1,17 +1,17 @@
 // quintess — instance transforms and the back-face test of the tessellation stages.
 // Composable: include after quintess_shared.h, with GpuTessParams as push constants named
 // `qtParams`. Instance i of a draw is instances[i] (gl_InstanceIndex, firstInstance included);
-// without QT_TESS_FLAG_INSTANCES every instance is the identity, bit for bit.
+// without QUINTESS_TESS_FLAG_INSTANCES every instance is the identity, bit for bit.
 #ifndef QUINTESS_INSTANCES_GLSL
 #define QUINTESS_INSTANCES_GLSL
 #extension GL_EXT_control_flow_attributes : enable
 
-layout(std430, set = 0, binding = QT_BINDING_INSTANCES) readonly buffer QtInstances {
+layout(std430, set = 0, binding = QUINTESS_BINDING_INSTANCES) readonly buffer QtInstances {
     GpuTessInstance qtInstances[];
 };
 
 uint qtTessFlags() { return uint(qtParams.viewport.z); }
-bool qtInstanced() { return (qtTessFlags() & QT_TESS_FLAG_INSTANCES) != 0u; }
+bool qtInstanced() { return (qtTessFlags() & QUINTESS_TESS_FLAG_INSTANCES) != 0u; }
 
 // A homogeneous object-space point (w x, w y, w z, w) in world space.
 vec4 qtInstancePoint(uint instance, vec4 h) { return qtInstanced() ? qtInstances[instance].model * h : h; }
@@ -48,7 +48,7 @@ vec4 qtObjectEye(uint instance) {
 // dot(axis, e - p_i) < -|e - p_i| sin t, so has every hull point (that set is a convex cone), and
 // then the angle between any normal and any e - p exceeds 90 degrees: the whole patch faces
 // away from the eye. The cone is widened by 1e-3 in cos t against rounding. True: cull.
-bool qtBackFacingQuintic(vec4 cp[QT_MAX_POINTS_PER_PATCH], vec4 eye) {
+bool qtBackFacingQuintic(vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH], vec4 eye) {
     for (int i = 1; i < 21; ++i)
         if (cp[i].w != cp[0].w) return false; // rational: no bound here, never culled
     vec3 d1[15], d2[15];

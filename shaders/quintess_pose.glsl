@@ -1,7 +1,7 @@
 // quintess — the local G1 construction of one pose on the GPU (recordPosePatches, vk_pose.h):
 // the five passes of host/src/g1/g1_local_pose.cpp in float, transcribed line by line (its
 // comments explain them), one invocation per item of the pass. Each pass is its own stage,
-// quintess_pose_<pass>.comp, which defines QT_POSE_PASS and includes this: it declares the
+// quintess_pose_<pass>.comp, which defines QUINTESS_POSE_PASS and includes this: it declares the
 // buffers it writes writeonly and all others readonly, so that drivers and synchronization
 // validation see what each dispatch reads and writes. The normal mode and the length rule are
 // specialization constants, so that a CPU implementation (lavapipe runs both sides of every
@@ -16,50 +16,50 @@
 #include "quintess_shared.h"
 #include "quintess_pose_row.glsl"
 
-layout(local_size_x = QT_POSE_WORKGROUP_SIZE) in;
+layout(local_size_x = QUINTESS_POSE_WORKGROUP_SIZE) in;
 
-layout(constant_id = QT_SPEC_POSE_NORMALS) const uint kNormals = QT_POSE_NORMALS_ANGLE;
-layout(constant_id = QT_SPEC_POSE_FITTED) const uint kFitted = 0u;
+layout(constant_id = QUINTESS_SPEC_POSE_NORMALS) const uint kNormals = QUINTESS_POSE_NORMALS_ANGLE;
+layout(constant_id = QUINTESS_SPEC_POSE_FITTED) const uint kFitted = 0u;
 
 layout(push_constant) uniform QtPosePush {
     GpuPoseParams params;
 };
 
-layout(std430, set = 0, binding = QT_POSE_BINDING_PLAN) readonly buffer QtPosePlan { uint qtPlan[]; };
-layout(std430, set = 0, binding = QT_POSE_BINDING_TILTS) readonly buffer QtPoseTilts { vec4 qtSectorTilt[]; };
-layout(std430, set = 0, binding = QT_POSE_BINDING_ENDS) readonly buffer QtPoseEnds { GpuPoseEnd qtEnds[]; };
-layout(std430, set = 0, binding = QT_POSE_BINDING_POSITIONS) readonly buffer QtPosePositions { float qtPositions[]; };
-layout(std430, set = 0, binding = QT_POSE_BINDING_NORMALS) readonly buffer QtPoseNormals { float qtCornerNormals[]; };
-#if QT_POSE_PASS == QT_POSE_PASS_SECTORS
-#define QT_POSE_SECTORS_ACCESS writeonly
+layout(std430, set = 0, binding = QUINTESS_POSE_BINDING_PLAN) readonly buffer QtPosePlan { uint qtPlan[]; };
+layout(std430, set = 0, binding = QUINTESS_POSE_BINDING_TILTS) readonly buffer QtPoseTilts { vec4 qtSectorTilt[]; };
+layout(std430, set = 0, binding = QUINTESS_POSE_BINDING_ENDS) readonly buffer QtPoseEnds { GpuPoseEnd qtEnds[]; };
+layout(std430, set = 0, binding = QUINTESS_POSE_BINDING_POSITIONS) readonly buffer QtPosePositions { float qtPositions[]; };
+layout(std430, set = 0, binding = QUINTESS_POSE_BINDING_NORMALS) readonly buffer QtPoseNormals { float qtCornerNormals[]; };
+#if QUINTESS_POSE_PASS == QUINTESS_POSE_PASS_SECTORS
+#define QUINTESS_POSE_SECTORS_ACCESS writeonly
 #else
-#define QT_POSE_SECTORS_ACCESS readonly
+#define QUINTESS_POSE_SECTORS_ACCESS readonly
 #endif
-#if QT_POSE_PASS == QT_POSE_PASS_VERTICES
-#define QT_POSE_VERTEX_FIT_ACCESS writeonly
+#if QUINTESS_POSE_PASS == QUINTESS_POSE_PASS_VERTICES
+#define QUINTESS_POSE_VERTEX_FIT_ACCESS writeonly
 #else
-#define QT_POSE_VERTEX_FIT_ACCESS readonly
+#define QUINTESS_POSE_VERTEX_FIT_ACCESS readonly
 #endif
-#if QT_POSE_PASS == QT_POSE_PASS_ENDS
-#define QT_POSE_TANGENTS_ACCESS writeonly
+#if QUINTESS_POSE_PASS == QUINTESS_POSE_PASS_ENDS
+#define QUINTESS_POSE_TANGENTS_ACCESS writeonly
 #else
-#define QT_POSE_TANGENTS_ACCESS readonly
+#define QUINTESS_POSE_TANGENTS_ACCESS readonly
 #endif
-#if QT_POSE_PASS == QT_POSE_PASS_VERTICES || QT_POSE_PASS == QT_POSE_PASS_CURVES || QT_POSE_PASS == QT_POSE_PASS_ROWS
-#define QT_POSE_POINTS_ACCESS writeonly
+#if QUINTESS_POSE_PASS == QUINTESS_POSE_PASS_VERTICES || QUINTESS_POSE_PASS == QUINTESS_POSE_PASS_CURVES || QUINTESS_POSE_PASS == QUINTESS_POSE_PASS_ROWS
+#define QUINTESS_POSE_POINTS_ACCESS writeonly
 #else
-#define QT_POSE_POINTS_ACCESS readonly
+#define QUINTESS_POSE_POINTS_ACCESS readonly
 #endif
-layout(std430, set = 0, binding = QT_POSE_BINDING_SECTORS) QT_POSE_SECTORS_ACCESS buffer QtPoseSectors {
+layout(std430, set = 0, binding = QUINTESS_POSE_BINDING_SECTORS) QUINTESS_POSE_SECTORS_ACCESS buffer QtPoseSectors {
     GpuPoseSector qtSectors[];
 };
-layout(std430, set = 0, binding = QT_POSE_BINDING_VERTEX_FIT) QT_POSE_VERTEX_FIT_ACCESS buffer QtPoseVertexFit {
+layout(std430, set = 0, binding = QUINTESS_POSE_BINDING_VERTEX_FIT) QUINTESS_POSE_VERTEX_FIT_ACCESS buffer QtPoseVertexFit {
     vec2 qtVertexFit[];
 };
-layout(std430, set = 0, binding = QT_POSE_BINDING_TANGENTS) QT_POSE_TANGENTS_ACCESS buffer QtPoseTangents {
+layout(std430, set = 0, binding = QUINTESS_POSE_BINDING_TANGENTS) QUINTESS_POSE_TANGENTS_ACCESS buffer QtPoseTangents {
     vec4 qtTangent[];
 };
-layout(std430, set = 0, binding = QT_POSE_BINDING_CONTROL_POINTS) QT_POSE_POINTS_ACCESS buffer QtPosePoints {
+layout(std430, set = 0, binding = QUINTESS_POSE_BINDING_CONTROL_POINTS) QUINTESS_POSE_POINTS_ACCESS buffer QtPosePoints {
     vec4 qtPoints[];
 };
 
@@ -118,7 +118,7 @@ vec3 inPlane(vec3 chord, vec3 n) {
 vec3 tangentDirection(vec3 chord, vec3 n1, vec3 n2) {
     vec3 cr = cross(n1, n2);
     float crLen = length(cr);
-    if (crLen > QT_POSE_CREASE_CROSS) {
+    if (crLen > QUINTESS_POSE_CREASE_CROSS) {
         vec3 t = cr / crLen;
         return dot(t, chord) < 0.0 ? -t : t;
     }
@@ -147,7 +147,7 @@ float angleOf(float y, float x) {
 
 float angleBetween(vec3 a, vec3 b) { return angleOf(length(cross(a, b)), dot(a, b)); }
 
-#if QT_POSE_PASS == QT_POSE_PASS_SECTORS
+#if QUINTESS_POSE_PASS == QUINTESS_POSE_PASS_SECTORS
 // ---- 1. sectors (with poseFolds: the sector's corners that face away from its normal) ----
 void poseSector(uint sector) {
     vec3 sum = vec3(0.0), reference = vec3(0.0);
@@ -157,9 +157,9 @@ void poseSector(uint sector) {
         Corner k = cornerAt(h);
         vec3 e1 = k.next - k.p, e2 = k.prev - k.p;
         vec3 sphere = k.faceCross / (dot(e1, e1) * dot(e2, e2));
-        if (kNormals == QT_POSE_NORMALS_GIVEN) sum += givenNormal(h);
-        else if (kNormals == QT_POSE_NORMALS_AREA) sum += k.faceCross;
-        else if (kNormals == QT_POSE_NORMALS_SPHERE) sum += sphere;
+        if (kNormals == QUINTESS_POSE_NORMALS_GIVEN) sum += givenNormal(h);
+        else if (kNormals == QUINTESS_POSE_NORMALS_AREA) sum += k.faceCross;
+        else if (kNormals == QUINTESS_POSE_NORMALS_SPHERE) sum += sphere;
         else sum += angleOf(length(k.faceCross), dot(e1, e2)) * normalize(k.faceCross);  // |e1 x e2|
         reference += sphere;
     }
@@ -176,7 +176,7 @@ void poseSector(uint sector) {
     s.x = vec4(inPlane(k.next - k.p, n), 0.0);
     s.reference = vec4(kFitted != 0u ? safeNormalize(reference, n) : vec3(0.0), 0.0);
     s.foldedCorners = 0u;
-    s.firstFoldedCorner = QT_POSE_NO_CORNER;
+    s.firstFoldedCorner = QUINTESS_POSE_NO_CORNER;
     for (uint i = sectorStart(sector); i < sectorStart(sector + 1u); ++i) {
         uint h = sectorCorner(i);
         if (dot(cornerAt(h).faceCross, n) > 0.0) continue;
@@ -187,7 +187,7 @@ void poseSector(uint sector) {
     qtSectors[sector] = s;
 }
 
-#elif QT_POSE_PASS == QT_POSE_PASS_VERTICES
+#elif QUINTESS_POSE_PASS == QUINTESS_POSE_PASS_VERTICES
 // ---- 2. vertices: the copy into the control points, and the Fitted rule's data ----
 void poseVertex(uint v) {
     qtPoints[v] = vec4(position(v), 1.0);
@@ -210,21 +210,21 @@ void poseVertex(uint v) {
         }
         disagreement = max(disagreement, angleBetween(n, r));
     }
-    float eps = max(QT_POSE_EPS_FRACTION * sumAbs / float(count), QT_POSE_EPS_DISAGREEMENT * disagreement);
+    float eps = max(QUINTESS_POSE_EPS_FRACTION * sumAbs / float(count), QUINTESS_POSE_EPS_DISAGREEMENT * disagreement);
     float umbilic = 0.0;
     if (kMin * kMax > 0.0) {
         float spread = (kMax - kMin) / (abs(kMax) + abs(kMin));
-        umbilic = max(0.0, 1.0 - spread / QT_POSE_SPREAD_LIMIT);
+        umbilic = max(0.0, 1.0 - spread / QUINTESS_POSE_SPREAD_LIMIT);
     }
     qtVertexFit[v] = vec2(eps, umbilic);
 }
 
-#elif QT_POSE_PASS == QT_POSE_PASS_ENDS
+#elif QUINTESS_POSE_PASS == QUINTESS_POSE_PASS_ENDS
 // ---- 3. edge ends: the tangent vector c1 - c0 ----
 vec3 endDirection(uint i) {
     GpuPoseEnd e = qtEnds[i];
     vec3 n1 = qtSectors[e.sector].normal.xyz;
-    if ((e.flags & QT_POSE_END_FROZEN) != 0u) {
+    if ((e.flags & QUINTESS_POSE_END_FROZEN) != 0u) {
         vec3 x = qtSectors[e.sector].x.xyz, y = cross(n1, x);
         return safeNormalize(e.frozenX * x + e.frozenY * y, x);
     }
@@ -238,20 +238,20 @@ vec3 endTangent(uint i, vec3 dir) {
     float len = length(chord);
     float cosPhi = clamp(dot(dir, chord) / len, 0.0, 1.0);
     float factor = 1.0;
-    if (kFitted != 0u && (e.flags & QT_POSE_END_G1) != 0u && qtVertexFit[e.vertex].y != 0.0) {
+    if (kFitted != 0u && (e.flags & QUINTESS_POSE_END_G1) != 0u && qtVertexFit[e.vertex].y != 0.0) {
         float eps = qtVertexFit[e.vertex].x, umbilic = qtVertexFit[e.vertex].y;
         vec3 n1 = qtSectors[e.sector].normal.xyz;
         float el = elevation(chord, n1), ref = elevation(chord, qtSectors[e.sector].reference.xyz);
         float den = el * el + eps * eps;
         if (den > 0.0)
-            factor = 1.0 + umbilic * (clamp((ref * el + eps * eps) / den, 1.0 / QT_POSE_MAX_FACTOR, QT_POSE_MAX_FACTOR) - 1.0);
+            factor = 1.0 + umbilic * (clamp((ref * el + eps * eps) / den, 1.0 / QUINTESS_POSE_MAX_FACTOR, QUINTESS_POSE_MAX_FACTOR) - 1.0);
     }
     return (factor * 0.4 * len / (1.0 + cosPhi)) * dir;
 }
 
 void poseEnd(uint i) { qtTangent[i] = vec4(endTangent(i, endDirection(i)), 0.0); }
 
-#elif QT_POSE_PASS == QT_POSE_PASS_CURVES
+#elif QUINTESS_POSE_PASS == QUINTESS_POSE_PASS_CURVES
 // ---- 4. edges: the boundary curves ----
 void poseCurve(uint e) {
     uint h = canonical(e);
@@ -296,13 +296,13 @@ void poseRow(uint h) {
 void main() {
     if (gl_GlobalInvocationID.x >= params.count) return;
     uint i = params.first + gl_GlobalInvocationID.x;
-#if QT_POSE_PASS == QT_POSE_PASS_SECTORS
+#if QUINTESS_POSE_PASS == QUINTESS_POSE_PASS_SECTORS
     poseSector(i);
-#elif QT_POSE_PASS == QT_POSE_PASS_VERTICES
+#elif QUINTESS_POSE_PASS == QUINTESS_POSE_PASS_VERTICES
     poseVertex(i);
-#elif QT_POSE_PASS == QT_POSE_PASS_ENDS
+#elif QUINTESS_POSE_PASS == QUINTESS_POSE_PASS_ENDS
     poseEnd(i);
-#elif QT_POSE_PASS == QT_POSE_PASS_CURVES
+#elif QUINTESS_POSE_PASS == QUINTESS_POSE_PASS_CURVES
     poseCurve(i);
 #else
     poseRow(i);

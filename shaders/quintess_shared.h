@@ -18,76 +18,76 @@ using mat4 = glm::mat4;
 #endif
 
 // Points per patch, and patch type ids: the same numbers as PatchType in patch_table.h.
-#define QT_POINTS_QUINTIC_TRIANGLE 21
-#define QT_POINTS_BB_SURFACE 16
-#define QT_POINTS_BB_CURVE 4
-#define QT_POINTS_GREGORY_TRIANGLE 24
-#define QT_MAX_POINTS_PER_PATCH 24
-#define QT_PATCH_QUINTIC_TRIANGLE 1
-#define QT_PATCH_BB_SURFACE 2
-#define QT_PATCH_BB_CURVE 3
-#define QT_PATCH_GREGORY_TRIANGLE 4
+#define QUINTESS_POINTS_QUINTIC_TRIANGLE 21
+#define QUINTESS_POINTS_BB_SURFACE 16
+#define QUINTESS_POINTS_BB_CURVE 4
+#define QUINTESS_POINTS_GREGORY_TRIANGLE 24
+#define QUINTESS_MAX_POINTS_PER_PATCH 24
+#define QUINTESS_PATCH_QUINTIC_TRIANGLE 1
+#define QUINTESS_PATCH_BB_SURFACE 2
+#define QUINTESS_PATCH_BB_CURVE 3
+#define QUINTESS_PATCH_GREGORY_TRIANGLE 4
 
 // Compute evaluator workgroup size (x).
-#define QT_EVAL_WORKGROUP_SIZE 64
+#define QUINTESS_EVAL_WORKGROUP_SIZE 64
 
 // Specialization constant ids of evaluate.comp and evaluate_texel.comp (uint each). 0, the
 // default, means "read it from GpuEvalParams at run time" (one generic pipeline for everything);
 // the evaluator specializes one pipeline per patch type and output mask, so that a CPU
 // implementation does not execute the other patch types' code and the unrequested outputs.
-#define QT_SPEC_PATCH_TYPE 0   // a QT_PATCH_* id, or 0
-#define QT_SPEC_OUTPUT_MASK 1  // GpuEvalParams::outputMask, or 0
+#define QUINTESS_SPEC_PATCH_TYPE 0   // a QUINTESS_PATCH_* id, or 0
+#define QUINTESS_SPEC_OUTPUT_MASK 1  // GpuEvalParams::outputMask, or 0
 
 // Evaluator outputs: bit i of GpuEvalParams::outputMask enables output i, written to
-// descriptor binding QT_BINDING_OUTPUT0 + i.
-#define QT_OUTPUT_POSITION 0
-#define QT_OUTPUT_DU 1
-#define QT_OUTPUT_DV 2
-#define QT_OUTPUT_NORMAL 3
-#define QT_OUTPUT_DUU 4
-#define QT_OUTPUT_DUV 5
-#define QT_OUTPUT_DVV 6
-#define QT_OUTPUT_COUNT 7
+// descriptor binding QUINTESS_BINDING_OUTPUT0 + i.
+#define QUINTESS_OUTPUT_POSITION 0
+#define QUINTESS_OUTPUT_DU 1
+#define QUINTESS_OUTPUT_DV 2
+#define QUINTESS_OUTPUT_NORMAL 3
+#define QUINTESS_OUTPUT_DUU 4
+#define QUINTESS_OUTPUT_DUV 5
+#define QUINTESS_OUTPUT_DVV 6
+#define QUINTESS_OUTPUT_COUNT 7
 
 // Descriptor bindings (set 0) of the compute evaluator and the tessellation pipelines.
-#define QT_BINDING_CONTROL_POINTS 0   // vec4 controlPoints[]  (homogeneous w*x, w*y, w*z, w)
-#define QT_BINDING_CONTROL_INDICES 1  // uint controlIndices[] (pointsPerPatch per patch)
+#define QUINTESS_BINDING_CONTROL_POINTS 0   // vec4 controlPoints[]  (homogeneous w*x, w*y, w*z, w)
+#define QUINTESS_BINDING_CONTROL_INDICES 1  // uint controlIndices[] (pointsPerPatch per patch)
 // evaluate_texel.comp binds the same two buffers as uniform texel buffers instead: bindings 0
 // (R32G32B32A32_SFLOAT: one point per texel) and 1 (R32G32B32A32_UINT: four indices per texel;
-// the buffer holds QT_INDEX_TEXEL_PADDING zero indices more, rounded up to whole texels, so
+// the buffer holds QUINTESS_INDEX_TEXEL_PADDING zero indices more, rounded up to whole texels, so
 // that the six texels read for the last quintic patch exist).
-#define QT_BINDING_COORDS 2           // GpuPatchCoord coords[]       (compute)
-#define QT_BINDING_CAPTURE 2          // GpuTessCapture capture       (tessellation)
-#define QT_BINDING_OUTPUT0 3          // float out_i[] for i < QT_OUTPUT_COUNT (compute)
-#define QT_BINDING_COUNT_COMPUTE (QT_BINDING_OUTPUT0 + QT_OUTPUT_COUNT)
-#define QT_BINDING_PRIMITIVES 3       // GpuTessPrimitives (tessellation, geometry-stage capture)
-#define QT_BINDING_INSTANCES 4        // GpuTessInstance instances[] (tessellation; gl_InstanceIndex)
-#define QT_INDEX_TEXEL_PADDING 8
+#define QUINTESS_BINDING_COORDS 2           // GpuPatchCoord coords[]       (compute)
+#define QUINTESS_BINDING_CAPTURE 2          // GpuTessCapture capture       (tessellation)
+#define QUINTESS_BINDING_OUTPUT0 3          // float out_i[] for i < QUINTESS_OUTPUT_COUNT (compute)
+#define QUINTESS_BINDING_COUNT_COMPUTE (QUINTESS_BINDING_OUTPUT0 + QUINTESS_OUTPUT_COUNT)
+#define QUINTESS_BINDING_PRIMITIVES 3       // GpuTessPrimitives (tessellation, geometry-stage capture)
+#define QUINTESS_BINDING_INSTANCES 4        // GpuTessInstance instances[] (tessellation; gl_InstanceIndex)
+#define QUINTESS_INDEX_TEXEL_PADDING 8
 // The edge table (shared edges, quintess_edges.glsl) follows the control indices and their
 // padding in the same buffer, at the first multiple of 4 from patchCount * pointsPerPatch +
-// QT_INDEX_TEXEL_PADDING: 4 entries per patch, one per local edge (triangles use 3), each
-// neighbour patch << QT_EDGE_PATCH_SHIFT | QT_EDGE_CREASE (C0 join) | the neighbour's local edge,
-// or QT_EDGE_NONE. The buffer's last two indices are QT_EDGE_TABLE_MAGIC and the table's first
+// QUINTESS_INDEX_TEXEL_PADDING: 4 entries per patch, one per local edge (triangles use 3), each
+// neighbour patch << QUINTESS_EDGE_PATCH_SHIFT | QUINTESS_EDGE_CREASE (C0 join) | the neighbour's local edge,
+// or QUINTESS_EDGE_NONE. The buffer's last two indices are QUINTESS_EDGE_TABLE_MAGIC and the table's first
 // index, so that a stage finds it from the buffer's length alone.
-#define QT_EDGE_NONE 0xffffffffu
-#define QT_EDGE_CREASE 4u
-#define QT_EDGE_PATCH_SHIFT 3
-#define QT_EDGE_TABLE_MAGIC 0x45444745u
+#define QUINTESS_EDGE_NONE 0xffffffffu
+#define QUINTESS_EDGE_CREASE 4u
+#define QUINTESS_EDGE_PATCH_SHIFT 3
+#define QUINTESS_EDGE_TABLE_MAGIC 0x45444745u
 
 // Degenerate-normal test on the GPU: cross(du, dv) counts as vanishing when
-// |du x dv|^2 <= QT_DEGENERATE_NORMAL_EPS * (|du|^2 + |dv|^2)^2. The CPU uses 1e-28, below
+// |du x dv|^2 <= QUINTESS_DEGENERATE_NORMAL_EPS * (|du|^2 + |dv|^2)^2. The CPU uses 1e-28, below
 // float resolution; 1e-10 (sin of the angle between du and dv below ~1e-5) is the smallest
 // threshold that float cancellation noise at an exactly collapsed corner reliably stays under.
-#define QT_DEGENERATE_NORMAL_EPS 1e-10
+#define QUINTESS_DEGENERATE_NORMAL_EPS 1e-10
 
 // Gregory triangles: where l1 + l2 (the barycentric coordinates of the two other corners) is at
 // most this, corner c's blend terms are 0, their limit there (the second derivatives have none
 // and are 0 there by definition, as on the CPU). Far above float's smallest normal number, so
 // that nothing in the blend is denormal.
-#define QT_GREGORY_CORNER_EPS 1e-30
+#define QUINTESS_GREGORY_CORNER_EPS 1e-30
 
-// Tessellation levels are clamped to [1, QT_TESS_MAX_LEVEL] (further clamped by the device).
-#define QT_TESS_MAX_LEVEL 64.0
+// Tessellation levels are clamped to [1, QUINTESS_TESS_MAX_LEVEL] (further clamped by the device).
+#define QUINTESS_TESS_MAX_LEVEL 64.0
 
 /// One patch coordinate (evaluate.h PatchCoord, in float).
 struct GpuPatchCoord {
@@ -105,9 +105,9 @@ struct GpuEvalParams {
     uint patchType;
     uint outputMask;
     uint pad0;
-    uint outputOffset[QT_OUTPUT_COUNT];
+    uint outputOffset[QUINTESS_OUTPUT_COUNT];
     uint pad1;
-    uint outputStride[QT_OUTPUT_COUNT];
+    uint outputStride[QUINTESS_OUTPUT_COUNT];
     uint pad2;
 };
 
@@ -127,9 +127,9 @@ struct GpuAttributeParams {
 };
 
 // Descriptor bindings (set 0) of evaluate_attributes.comp; 0 to 2 as the compute evaluator's.
-#define QT_ATTRIBUTE_BINDING_VALUES 3  // float values[]: every attribute, GpuPatchTable::attributeValues
-#define QT_ATTRIBUTE_BINDING_OUTPUT 4  // float out[]
-#define QT_ATTRIBUTE_BINDING_COUNT 5
+#define QUINTESS_ATTRIBUTE_BINDING_VALUES 3  // float values[]: every attribute, GpuPatchTable::attributeValues
+#define QUINTESS_ATTRIBUTE_BINDING_OUTPUT 4  // float out[]
+#define QUINTESS_ATTRIBUTE_BINDING_COUNT 5
 
 /// Push constants of the tessellation pipelines (vertex/tess control/tess eval stages).
 struct GpuTessParams {
@@ -137,7 +137,7 @@ struct GpuTessParams {
     vec4 viewProjRow1;
     vec4 viewProjRow2;
     vec4 viewProjRow3;
-    vec4 viewport;       // width, height in pixels, QT_TESS_FLAG_* bits (an exact small integer in
+    vec4 viewport;       // width, height in pixels, QUINTESS_TESS_FLAG_* bits (an exact small integer in
                          // a float), displacement bound (world units, 0: none;
                          // GpuDisplacementHeader::bound)
     float uniformLevel;  // used when adaptivePixels <= 0
@@ -147,11 +147,11 @@ struct GpuTessParams {
 };
 
 // Displacement mapping (quintess_displace.glsl) in the tessellation pipelines: set 0 binding
-// QT_BINDING_TESS_ATTRIBUTES holds GpuPatchTable::attributeValues, binding
-// QT_BINDING_DISPLACEMENT a GpuDisplacementHeader followed by width * height float heights
+// QUINTESS_BINDING_TESS_ATTRIBUTES holds GpuPatchTable::attributeValues, binding
+// QUINTESS_BINDING_DISPLACEMENT a GpuDisplacementHeader followed by width * height float heights
 // (rows top to bottom, h = (R + G + B) / (3 * 255)); enabled = 0 draws undisplaced.
-#define QT_BINDING_TESS_ATTRIBUTES 5
-#define QT_BINDING_DISPLACEMENT 6
+#define QUINTESS_BINDING_TESS_ATTRIBUTES 5
+#define QUINTESS_BINDING_DISPLACEMENT 6
 
 /// The header of the displacement buffer (displacement.h: a point moves by (h(uv) - mid) *
 /// scale along its normal; uv is the attribute at uvOffset in the attribute values).
@@ -167,11 +167,11 @@ struct GpuDisplacementHeader {
 };
 
 // GpuTessParams::viewport.z bits (an exact small integer in a float).
-#define QT_TESS_FLAG_FRUSTUM 1u     // the control stage culls patches outside the view frustum
-#define QT_TESS_FLAG_INSTANCES 2u   // transform by instances[gl_InstanceIndex] (else: identity)
-#define QT_TESS_FLAG_BACK_FACES 4u  // the control stage culls patches facing away from the eye
+#define QUINTESS_TESS_FLAG_FRUSTUM 1u     // the control stage culls patches outside the view frustum
+#define QUINTESS_TESS_FLAG_INSTANCES 2u   // transform by instances[gl_InstanceIndex] (else: identity)
+#define QUINTESS_TESS_FLAG_BACK_FACES 4u  // the control stage culls patches facing away from the eye
 
-/// One instance of a tessellated draw (binding QT_BINDING_INSTANCES, indexed by
+/// One instance of a tessellated draw (binding QUINTESS_BINDING_INSTANCES, indexed by
 /// gl_InstanceIndex): object -> world, and the matrix that maps object normals to world normals
 /// (the inverse transpose of model's upper 3x3, in the upper 3x3 of `normal`; the rest unused).
 /// Column-major, as glm and GLSL store a mat4.
@@ -181,14 +181,14 @@ struct GpuTessInstance {
 };
 
 // The evaluation stages' outputs to a caller's fragment stage (docs/RENDERER.md). 0 and 1 are
-// the world position and unit normal, 4 onwards the caller's own (QT_TESE_FIRST_FREE_LOCATION),
+// the world position and unit normal, 4 onwards the caller's own (QUINTESS_TESE_FIRST_FREE_LOCATION),
 // these the tangent frame and the patch coordinate (2 and 3 belong to the capture stages).
-#define QT_TESE_LOCATION_POSITION 0     // vec3 world position
-#define QT_TESE_LOCATION_NORMAL 1       // vec3 world unit normal
-#define QT_TESE_LOCATION_DU 12          // vec3 world dP/du
-#define QT_TESE_LOCATION_DV 13          // vec3 world dP/dv (0 for curves)
-#define QT_TESE_LOCATION_PATCH 14       // flat uint patch index
-#define QT_TESE_LOCATION_UV 15          // vec2 (u, v) in the patch (patch_table.h convention)
+#define QUINTESS_TESE_LOCATION_POSITION 0     // vec3 world position
+#define QUINTESS_TESE_LOCATION_NORMAL 1       // vec3 world unit normal
+#define QUINTESS_TESE_LOCATION_DU 12          // vec3 world dP/du
+#define QUINTESS_TESE_LOCATION_DV 13          // vec3 world dP/dv (0 for curves)
+#define QUINTESS_TESE_LOCATION_PATCH 14       // flat uint patch index
+#define QUINTESS_TESE_LOCATION_UV 15          // vec2 (u, v) in the patch (patch_table.h convention)
 
 /// What the tessellation evaluation stage produced for one vertex (one record per TES
 /// invocation; an implementation may run the TES more than once per vertex).
@@ -220,48 +220,48 @@ struct GpuTessPrimitive {
 // each, in this order, one invocation per item: sectors, vertices (the Fitted rule's data and
 // the copy of the vertices into the control points), edge ends, edges (boundary curves),
 // half-edges (the rows next to the patch edges).
-#define QT_POSE_WORKGROUP_SIZE 64
-#define QT_POSE_PASS_SECTORS 0
-#define QT_POSE_PASS_VERTICES 1
-#define QT_POSE_PASS_ENDS 2
-#define QT_POSE_PASS_CURVES 3
-#define QT_POSE_PASS_ROWS 4
-#define QT_POSE_PASS_COUNT 5
+#define QUINTESS_POSE_WORKGROUP_SIZE 64
+#define QUINTESS_POSE_PASS_SECTORS 0
+#define QUINTESS_POSE_PASS_VERTICES 1
+#define QUINTESS_POSE_PASS_ENDS 2
+#define QUINTESS_POSE_PASS_CURVES 3
+#define QUINTESS_POSE_PASS_ROWS 4
+#define QUINTESS_POSE_PASS_COUNT 5
 // Specialization constant ids of the passes' stages (uint each).
-#define QT_SPEC_POSE_NORMALS 0  // a QT_POSE_NORMALS_* id
-#define QT_SPEC_POSE_FITTED 1   // 1: Fitted tangent lengths, 0: Arc
+#define QUINTESS_SPEC_POSE_NORMALS 0  // a QUINTESS_POSE_NORMALS_* id
+#define QUINTESS_SPEC_POSE_FITTED 1   // 1: Fitted tangent lengths, 0: Arc
 // How a pose's sector normals are obtained (the numbers of g1::PoseNormals).
-#define QT_POSE_NORMALS_ANGLE 0
-#define QT_POSE_NORMALS_AREA 1
-#define QT_POSE_NORMALS_SPHERE 2
-#define QT_POSE_NORMALS_GIVEN 3  // read from the corner normal buffer
+#define QUINTESS_POSE_NORMALS_ANGLE 0
+#define QUINTESS_POSE_NORMALS_AREA 1
+#define QUINTESS_POSE_NORMALS_SPHERE 2
+#define QUINTESS_POSE_NORMALS_GIVEN 3  // read from the corner normal buffer
 // GpuPoseEnd::flags (the bits of g1::EdgeEnd::flags).
-#define QT_POSE_END_G1 1u      // interior, not a crease: the Fitted rule applies
-#define QT_POSE_END_FROZEN 2u  // direction frozen in the sector frame (spread fans)
+#define QUINTESS_POSE_END_G1 1u      // interior, not a crease: the Fitted rule applies
+#define QUINTESS_POSE_END_FROZEN 2u  // direction frozen in the sector frame (spread fans)
 // GpuPoseSector::firstFoldedCorner of a sector without folds.
-#define QT_POSE_NO_CORNER 0xffffffffu
+#define QUINTESS_POSE_NO_CORNER 0xffffffffu
 // Constants of the construction, shared by the CPU passes (g1_local_pose.cpp) and the shader:
 // the Fitted rule's noise floor (a fraction of the mean elevation, a multiple of the angle
 // between the two normals), its umbilic spread limit and its largest factor; the cross product
 // of two unit normals below which an edge end takes the projected chord, not the crease line.
-#define QT_POSE_EPS_FRACTION 0.1
-#define QT_POSE_EPS_DISAGREEMENT 2.0
-#define QT_POSE_SPREAD_LIMIT 0.25
-#define QT_POSE_MAX_FACTOR 1.25
-#define QT_POSE_CREASE_CROSS 1e-10
+#define QUINTESS_POSE_EPS_FRACTION 0.1
+#define QUINTESS_POSE_EPS_DISAGREEMENT 2.0
+#define QUINTESS_POSE_SPREAD_LIMIT 0.25
+#define QUINTESS_POSE_MAX_FACTOR 1.25
+#define QUINTESS_POSE_CREASE_CROSS 1e-10
 
 // Descriptor bindings (set 0) of the passes: the plan (uploaded once), the pose's inputs,
 // the scratch of one pose, and the patch table's control points.
-#define QT_POSE_BINDING_PLAN 0            // uint plan[]: LocalPlan's index arrays (GpuPoseParams sections)
-#define QT_POSE_BINDING_TILTS 1           // vec4 sectorTilt[]
-#define QT_POSE_BINDING_ENDS 2            // GpuPoseEnd ends[]
-#define QT_POSE_BINDING_POSITIONS 3       // float positions[] (xyz at offset + i * stride)
-#define QT_POSE_BINDING_NORMALS 4         // float cornerNormals[] (QT_POSE_NORMALS_GIVEN only)
-#define QT_POSE_BINDING_SECTORS 5         // GpuPoseSector sectors[]
-#define QT_POSE_BINDING_VERTEX_FIT 6      // vec2 vertexFit[] (eps, umbilic weight; Fitted only)
-#define QT_POSE_BINDING_TANGENTS 7        // vec4 tangent[]: per edge end, c1 - c0 (w = 0)
-#define QT_POSE_BINDING_CONTROL_POINTS 8  // vec4 controlPoints[] of the GpuPatchTable
-#define QT_POSE_BINDING_COUNT 9
+#define QUINTESS_POSE_BINDING_PLAN 0            // uint plan[]: LocalPlan's index arrays (GpuPoseParams sections)
+#define QUINTESS_POSE_BINDING_TILTS 1           // vec4 sectorTilt[]
+#define QUINTESS_POSE_BINDING_ENDS 2            // GpuPoseEnd ends[]
+#define QUINTESS_POSE_BINDING_POSITIONS 3       // float positions[] (xyz at offset + i * stride)
+#define QUINTESS_POSE_BINDING_NORMALS 4         // float cornerNormals[] (QUINTESS_POSE_NORMALS_GIVEN only)
+#define QUINTESS_POSE_BINDING_SECTORS 5         // GpuPoseSector sectors[]
+#define QUINTESS_POSE_BINDING_VERTEX_FIT 6      // vec2 vertexFit[] (eps, umbilic weight; Fitted only)
+#define QUINTESS_POSE_BINDING_TANGENTS 7        // vec4 tangent[]: per edge end, c1 - c0 (w = 0)
+#define QUINTESS_POSE_BINDING_CONTROL_POINTS 8  // vec4 controlPoints[] of the GpuPatchTable
+#define QUINTESS_POSE_BINDING_COUNT 9
 
 /// An edge end of the plan (g1::EdgeEnd with its frozen direction).
 struct GpuPoseEnd {
@@ -269,8 +269,8 @@ struct GpuPoseEnd {
     uint other;        // the curve's other end
     uint sector;       // sector of the corner on the canonical half-edge's side
     uint otherSector;  // the twin's side (== sector unless the edge is a crease)
-    uint flags;        // QT_POSE_END_*
-    float frozenX;     // QT_POSE_END_FROZEN: the direction in the sector's frame
+    uint flags;        // QUINTESS_POSE_END_*
+    float frozenX;     // QUINTESS_POSE_END_FROZEN: the direction in the sector's frame
     float frozenY;
     uint pad0;
 };
@@ -281,7 +281,7 @@ struct GpuPoseSector {
     vec4 x;                  // xyz: the frame's first axis (the first chord, projected)
     vec4 reference;          // xyz: the sphere-exact normal (Fitted rule only)
     uint foldedCorners;      // corners whose triangle faces away from the normal
-    uint firstFoldedCorner;  // the first of them (QT_POSE_NO_CORNER: none)
+    uint firstFoldedCorner;  // the first of them (QUINTESS_POSE_NO_CORNER: none)
     uint pad0;
     uint pad1;
 };
@@ -330,8 +330,8 @@ static_assert(sizeof(GpuTessVertex) == 144 && offsetof(GpuTessVertex, du) == 48 
               offsetof(GpuTessVertex, dvv) == 112 && offsetof(GpuTessVertex, patchIndex) == 128);
 static_assert(sizeof(GpuDisplacementHeader) == 32);
 static_assert(sizeof(vec4) == 16);
-static_assert(QT_POINTS_QUINTIC_TRIANGLE == 21 && QT_POINTS_BB_SURFACE == 16 && QT_POINTS_BB_CURVE == 4 &&
-              QT_POINTS_GREGORY_TRIANGLE == 24);
+static_assert(QUINTESS_POINTS_QUINTIC_TRIANGLE == 21 && QUINTESS_POINTS_BB_SURFACE == 16 && QUINTESS_POINTS_BB_CURVE == 4 &&
+              QUINTESS_POINTS_GREGORY_TRIANGLE == 24);
 } // namespace quintess::gpu
 #endif
 

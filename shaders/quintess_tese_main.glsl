@@ -1,5 +1,5 @@
 // quintess — body of the three tessellation evaluation stages (tess_*.tese define the domain
-// and QT_TESE_UV, then include this). Evaluates position and the true geometric normal from
+// and QUINTESS_TESE_UV, then include this). Evaluates position and the true geometric normal from
 // analytic derivatives, optionally records them (and the derivatives) in the capture buffer,
 // and projects.
 #include "quintess_shared.h"
@@ -8,21 +8,21 @@
 layout(push_constant) uniform QtTessPush { GpuTessParams qtParams; };
 #include "quintess_tess.glsl"
 #include "quintess_edges.glsl"
-#ifdef QT_TESE_DISPLACE
+#ifdef QUINTESS_TESE_DISPLACE
 // The library's stages displace (quintess_displace.glsl); a caller's stage defines
-// QT_TESE_DISPLACE and the two bindings to do the same.
-#ifndef QT_ATTRIBUTE_VALUES_BINDING
-#define QT_ATTRIBUTE_VALUES_BINDING QT_BINDING_TESS_ATTRIBUTES
+// QUINTESS_TESE_DISPLACE and the two bindings to do the same.
+#ifndef QUINTESS_ATTRIBUTE_VALUES_BINDING
+#define QUINTESS_ATTRIBUTE_VALUES_BINDING QUINTESS_BINDING_TESS_ATTRIBUTES
 #endif
-#ifndef QT_DISPLACEMENT_BINDING
-#define QT_DISPLACEMENT_BINDING QT_BINDING_DISPLACEMENT
+#ifndef QUINTESS_DISPLACEMENT_BINDING
+#define QUINTESS_DISPLACEMENT_BINDING QUINTESS_BINDING_DISPLACEMENT
 #endif
 #include "quintess_attributes.glsl"
 #include "quintess_displace.glsl"
 #endif
 #include "quintess_instances.glsl"
 
-layout(std430, set = 0, binding = QT_BINDING_CAPTURE) buffer QtCapture {
+layout(std430, set = 0, binding = QUINTESS_BINDING_CAPTURE) buffer QtCapture {
     uint qtCaptureCount;
     uint qtCapturePad0, qtCapturePad1, qtCapturePad2;
     GpuTessVertex qtCaptured[];
@@ -30,43 +30,43 @@ layout(std430, set = 0, binding = QT_BINDING_CAPTURE) buffer QtCapture {
 
 layout(location = 0) patch in uint qtControlPatch; // the patch index, from tess.tesc
 layout(location = 1) patch in uint qtControlInstance; // the instance (gl_InstanceIndex)
-layout(location = QT_TESE_LOCATION_POSITION) out vec3 qtWorldPosition;
-layout(location = QT_TESE_LOCATION_NORMAL) out vec3 qtWorldNormal;
-#ifdef QT_TESE_VARYINGS
+layout(location = QUINTESS_TESE_LOCATION_POSITION) out vec3 qtWorldPosition;
+layout(location = QUINTESS_TESE_LOCATION_NORMAL) out vec3 qtWorldNormal;
+#ifdef QUINTESS_TESE_VARYINGS
 // The tangent frame and patch coordinate for a caller's fragment stage (docs/RENDERER.md; the
 // tess_*_varyings.tese stages, TessellationPipelineOptions::varyings). Opt-in: outputs that no
 // fragment stage reads cost interpolation and draw validation's performance warnings.
-layout(location = QT_TESE_LOCATION_DU) out vec3 qtWorldDu;
-layout(location = QT_TESE_LOCATION_DV) out vec3 qtWorldDv;
-layout(location = QT_TESE_LOCATION_PATCH) flat out uint qtPatchIndex;
-layout(location = QT_TESE_LOCATION_UV) out vec2 qtPatchUv;
+layout(location = QUINTESS_TESE_LOCATION_DU) out vec3 qtWorldDu;
+layout(location = QUINTESS_TESE_LOCATION_DV) out vec3 qtWorldDv;
+layout(location = QUINTESS_TESE_LOCATION_PATCH) flat out uint qtPatchIndex;
+layout(location = QUINTESS_TESE_LOCATION_UV) out vec2 qtPatchUv;
 #endif
-#ifdef QT_TESE_CAPTURE_COORDS
+#ifdef QUINTESS_TESE_CAPTURE_COORDS
 // For the geometry capture stage only (tess_*_capture.tese): where each vertex lies in its patch,
 // so that tessellateToMesh can share the vertices of patch edges by topology.
 layout(location = 2) out vec3 qtCaptureTessCoord;
 layout(location = 3) flat out uint qtCapturePatch;
 #endif
 // A caller's stage adds outputs of its own (attributes: docs/RENDERER.md) from location
-// QT_TESE_FIRST_FREE_LOCATION on: it defines QT_TESE_OUTPUTS as the name of a function
+// QUINTESS_TESE_FIRST_FREE_LOCATION on: it defines QUINTESS_TESE_OUTPUTS as the name of a function
 // void (uint patchIndex, vec2 uv) declared before including this file; main calls it last.
-#define QT_TESE_FIRST_FREE_LOCATION 4
+#define QUINTESS_TESE_FIRST_FREE_LOCATION 4
 
 void main() {
-    vec2 uv = QT_TESE_UV;
+    vec2 uv = QUINTESS_TESE_UV;
     uint patchIndex = qtControlPatch;
     // Edge and corner vertices: bit-identical from every patch that has them (quintess_edges.glsl).
     QtSharedPoint sharedPoint = qtSharedPoint(qtParams.patchType, patchIndex, uv, gl_TessCoord);
     uv = sharedPoint.uv;
-    vec4 cp[QT_MAX_POINTS_PER_PATCH];
+    vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH];
     qtFetchPatch(qtParams.patchType, patchIndex, cp);
     QtSample s = qtEvaluate(qtParams.patchType, cp, uv.x, uv.y);
-    if (sharedPoint.kind != QT_POINT_INTERIOR) {
+    if (sharedPoint.kind != QUINTESS_POINT_INTERIOR) {
         s.position = sharedPoint.position;
         s.normal = sharedPoint.normal;
     }
 // Displaced in object space, then transformed by the instance.
-#ifdef QT_TESE_DISPLACE
+#ifdef QUINTESS_TESE_DISPLACE
     qtDisplace(qtParams.patchType, patchIndex, uv, sharedPoint, s);
 #endif
     // The instance transform after the canonical evaluation, so that shared edge points stay
@@ -101,20 +101,20 @@ void main() {
             qtCaptured[slot] = r;
         }
     }
-#ifdef QT_TESE_CAPTURE_COORDS
+#ifdef QUINTESS_TESE_CAPTURE_COORDS
     qtCaptureTessCoord = gl_TessCoord;
     qtCapturePatch = patchIndex;
 #endif
     qtWorldPosition = s.position;
     qtWorldNormal = s.normal;
-#ifdef QT_TESE_VARYINGS
+#ifdef QUINTESS_TESE_VARYINGS
     qtWorldDu = s.du;
     qtWorldDv = s.dv;
     qtPatchIndex = patchIndex;
     qtPatchUv = uv;
 #endif
     gl_Position = qtClip(s.position);
-#ifdef QT_TESE_OUTPUTS
-    QT_TESE_OUTPUTS(patchIndex, uv);
+#ifdef QUINTESS_TESE_OUTPUTS
+    QUINTESS_TESE_OUTPUTS(patchIndex, uv);
 #endif
 }

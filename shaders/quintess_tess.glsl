@@ -17,7 +17,7 @@
 // GpuTessParams::viewport.w: the displacement bound B in world units (0: none; quintess_displace.glsl,
 // GpuDisplacementHeader::bound): culling then keeps patches within B of the frustum, and
 // adaptive levels count up to 2B more per edge.
-#define QT_TESS_DISPLACEMENT_BOUND qtParams.viewport.w
+#define QUINTESS_TESS_DISPLACEMENT_BOUND qtParams.viewport.w
 
 vec4 qtClip(vec3 p) {
     vec4 p1 = vec4(p, 1.0);
@@ -25,7 +25,7 @@ vec4 qtClip(vec3 p) {
                 dot(qtParams.viewProjRow2, p1), dot(qtParams.viewProjRow3, p1));
 }
 
-// QT_TESS_FLAG_FRUSTUM in GpuTessParams::viewport.z: the control stage culls patches outside the view frustum.
+// QUINTESS_TESS_FLAG_FRUSTUM in GpuTessParams::viewport.z: the control stage culls patches outside the view frustum.
 // Bits of the clip planes (x, y in [-w, w], z in [0, w]) a homogeneous control point lies
 // outside of. Clip coordinates are linear in the homogeneous point and the weights are
 // positive, so when every control point lies outside one plane the whole patch does (convex
@@ -33,7 +33,7 @@ vec4 qtClip(vec3 p) {
 uint qtOutsideClipPlanes(vec4 h) {
     vec4 c = vec4(dot(qtParams.viewProjRow0, h), dot(qtParams.viewProjRow1, h), dot(qtParams.viewProjRow2, h),
                   dot(qtParams.viewProjRow3, h));
-    float bound = QT_TESS_DISPLACEMENT_BOUND;
+    float bound = QUINTESS_TESS_DISPLACEMENT_BOUND;
     if (bound > 0.0) {
         // A point within B of p has clip coordinates within r_i = B |row_i.xyz| of p's: outside
         // a plane only when all of them are.
@@ -65,7 +65,7 @@ float qtPixelsPerUnit(vec4 h) {
 // The length a displaced edge may add: B at each end, in pixels at the end's depth (symmetric
 // in the ends, so both patches of the edge add the same).
 float qtDisplacedLength(vec4 first, vec4 last) {
-    float bound = QT_TESS_DISPLACEMENT_BOUND;
+    float bound = QUINTESS_TESS_DISPLACEMENT_BOUND;
     return bound > 0.0 ? bound * (qtPixelsPerUnit(first) + qtPixelsPerUnit(last)) : 0.0;
 }
 
@@ -77,8 +77,8 @@ float qtEdgeLevel4(vec4 a, vec4 b, vec4 c, vec4 d) {
     if (qtParams.adaptivePixels <= 0.0) return qtParams.uniformLevel;
     vec2 p0 = qtScreen(a), p1 = qtScreen(b), p2 = qtScreen(c), p3 = qtScreen(d);
     precise float len = (distance(p0, p1) + distance(p2, p3)) + distance(p1, p2);
-    if (QT_TESS_DISPLACEMENT_BOUND > 0.0) len += qtDisplacedLength(a, d);
-    return clamp(len / qtParams.adaptivePixels, 1.0, QT_TESS_MAX_LEVEL);
+    if (QUINTESS_TESS_DISPLACEMENT_BOUND > 0.0) len += qtDisplacedLength(a, d);
+    return clamp(len / qtParams.adaptivePixels, 1.0, QUINTESS_TESS_MAX_LEVEL);
 }
 
 float qtEdgeLevel6(vec4 a, vec4 b, vec4 c, vec4 d, vec4 e, vec4 f) {
@@ -87,8 +87,8 @@ float qtEdgeLevel6(vec4 a, vec4 b, vec4 c, vec4 d, vec4 e, vec4 f) {
          p5 = qtScreen(f);
     precise float len = ((distance(p0, p1) + distance(p4, p5)) + (distance(p1, p2) + distance(p3, p4))) +
                         distance(p2, p3);
-    if (QT_TESS_DISPLACEMENT_BOUND > 0.0) len += qtDisplacedLength(a, f);
-    return clamp(len / qtParams.adaptivePixels, 1.0, QT_TESS_MAX_LEVEL);
+    if (QUINTESS_TESS_DISPLACEMENT_BOUND > 0.0) len += qtDisplacedLength(a, f);
+    return clamp(len / qtParams.adaptivePixels, 1.0, QUINTESS_TESS_MAX_LEVEL);
 }
 
 // A surface patch's level, rounded up to the odd integer that fractional_odd_spacing uses
@@ -97,7 +97,7 @@ float qtEdgeLevel6(vec4 a, vec4 b, vec4 c, vec4 d, vec4 e, vec4 f) {
 // too: with fractional inner and integer outer levels lavapipe's tessellator left open edges
 // (docs/CONCEPTS.md).
 float qtOddLevel(float level) {
-    float l = clamp(level, 1.0, QT_TESS_MAX_LEVEL - 1.0);
+    float l = clamp(level, 1.0, QUINTESS_TESS_MAX_LEVEL - 1.0);
     return 2.0 * ceil((l - 1.0) * 0.5) + 1.0;
 }
 

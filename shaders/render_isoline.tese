@@ -2,5 +2,5 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 layout(isolines, fractional_odd_spacing) in;
-#define QT_TESE_UV vec2(gl_TessCoord.x, 0.0)
+#define QUINTESS_TESE_UV vec2(gl_TessCoord.x, 0.0)
 #include "render_tese_main.glsl"

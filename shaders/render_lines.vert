@@ -7,7 +7,7 @@
 #include "render_push.glsl"
 #include "quintess_tess.glsl"
 
-layout(std430, set = 0, binding = QT_RENDER_BINDING_LINES) readonly buffer QtLineVertices {
+layout(std430, set = 0, binding = QUINTESS_RENDER_BINDING_LINES) readonly buffer QtLineVertices {
     vec4 qtLineVertices[];
 };
 

@@ -23,7 +23,7 @@ void main() {
     gl_out[gl_InvocationID].gl_Position = vec4(0.0);
     qtControlPatch = gPatch;
     // Gregory triangles have the quintic's boundary curves (points 0..20 in the same order).
-    if (qtParams.patchType == QT_PATCH_QUINTIC_TRIANGLE || qtParams.patchType == QT_PATCH_GREGORY_TRIANGLE) {
+    if (qtParams.patchType == QUINTESS_PATCH_QUINTIC_TRIANGLE || qtParams.patchType == QUINTESS_PATCH_GREGORY_TRIANGLE) {
         float e0 = qtEdgeLevel6(Q(0, 0), Q(1, 0), Q(2, 0), Q(3, 0), Q(4, 0), Q(5, 0)); // v = 0
         float e1 = qtEdgeLevel6(Q(5, 0), Q(4, 1), Q(3, 2), Q(2, 3), Q(1, 4), Q(0, 5)); // u + v = 1
         float e2 = qtEdgeLevel6(Q(0, 5), Q(0, 4), Q(0, 3), Q(0, 2), Q(0, 1), Q(0, 0)); // u = 0
@@ -31,7 +31,7 @@ void main() {
         gl_TessLevelOuter[1] = qtOddLevel(e0);
         gl_TessLevelOuter[2] = qtOddLevel(e1);
         gl_TessLevelInner[0] = qtOddLevel(max(e0, max(e1, e2)));
-    } else if (qtParams.patchType == QT_PATCH_BB_SURFACE) {
+    } else if (qtParams.patchType == QUINTESS_PATCH_BB_SURFACE) {
         float u0 = qtEdgeLevel4(P(1), P(5), P(9), P(13));
         float v0 = qtEdgeLevel4(P(4), P(5), P(6), P(7));
         float u1 = qtEdgeLevel4(P(2), P(6), P(10), P(14));

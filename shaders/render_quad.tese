@@ -2,5 +2,5 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 layout(quads, fractional_odd_spacing, ccw) in;
-#define QT_TESE_UV gl_TessCoord.xy
+#define QUINTESS_TESE_UV gl_TessCoord.xy
 #include "render_tese_main.glsl"

@@ -14,10 +14,10 @@
 #include "render_colormap.glsl"
 #include "render_camera.glsl"
 
-layout(std430, set = 0, binding = QT_RENDER_BINDING_EDGE_JUMP) readonly buffer QtEdgeJump {
+layout(std430, set = 0, binding = QUINTESS_RENDER_BINDING_EDGE_JUMP) readonly buffer QtEdgeJump {
     float qtEdgeJump[];
 };
-layout(std430, set = 0, binding = QT_RENDER_BINDING_TEXTURE) readonly buffer QtTexture {
+layout(std430, set = 0, binding = QUINTESS_RENDER_BINDING_TEXTURE) readonly buffer QtTexture {
     uint qtTexels[];
 };
 
@@ -69,9 +69,9 @@ vec3 litColor(vec3 base, vec3 n, vec3 V) {
 // Normal jump along edge e of a triangle patch at edge parameter t (linear interpolation of
 // the CPU samples); < 0 where the edge has no G1 neighbour.
 float edgeJump(uint patchIndex, int e, float t) {
-    float x = clamp(t, 0.0, 1.0) * float(QT_RENDER_EDGE_SAMPLES - 1);
-    int i = min(int(x), QT_RENDER_EDGE_SAMPLES - 2);
-    uint base = (patchIndex * 3u + uint(e)) * uint(QT_RENDER_EDGE_SAMPLES);
+    float x = clamp(t, 0.0, 1.0) * float(QUINTESS_RENDER_EDGE_SAMPLES - 1);
+    int i = min(int(x), QUINTESS_RENDER_EDGE_SAMPLES - 2);
+    uint base = (patchIndex * 3u + uint(e)) * uint(QUINTESS_RENDER_EDGE_SAMPLES);
     float a = qtEdgeJump[base + uint(i)], b = qtEdgeJump[base + uint(i) + 1u];
     if (a < 0.0 || b < 0.0) return -1.0;
     return mix(a, b, x - float(i));
@@ -80,7 +80,7 @@ float edgeJump(uint patchIndex, int e, float t) {
 void main() {
     // Derivatives first (uniform control flow): distances to the patch boundary in pixels.
     vec2 uv = qtPatchUV;
-    bool triangle = qtParams.patchType == QT_PATCH_QUINTIC_TRIANGLE || qtParams.patchType == QT_PATCH_GREGORY_TRIANGLE;
+    bool triangle = qtParams.patchType == QUINTESS_PATCH_QUINTIC_TRIANGLE || qtParams.patchType == QUINTESS_PATCH_GREGORY_TRIANGLE;
     vec3 bary = vec3(1.0 - uv.x - uv.y, uv.x, uv.y); // (w, u, v)
     vec3 baryPixels = bary / max(fwidth(bary), vec3(1e-9));
     vec4 quadEdges = vec4(uv.x, 1.0 - uv.x, uv.y, 1.0 - uv.y);
@@ -91,7 +91,7 @@ void main() {
     // Stripe widths for antialiasing come from the interpolated TES normal, not from the exact
     // per-fragment one: lavapipe's helper invocations read zeros from storage buffers, so the
     // derivative of anything computed from the fetched control points is noise at triangle edges.
-    vec4 cp[QT_MAX_POINTS_PER_PATCH];
+    vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH];
     qtFetchPatch(qtParams.patchType, qtPatchIndex, cp);
     if (triangle) {
         uv = max(uv, vec2(0.0));
@@ -113,69 +113,69 @@ void main() {
     vec3 n = dot(ng, V) < 0.0 ? -ng : ng; // two-sided lighting
     float ndv = max(dot(n, V), 0.0);
     // Reflection lines: stripes of a fixed environment, looked up in the reflected direction.
-    float zebraX = acos(clamp(dot(reflect(-V, n), qtCameraUp()), -1.0, 1.0)) / 3.14159265 * QT_ZEBRA_STRIPES;
+    float zebraX = acos(clamp(dot(reflect(-V, n), qtCameraUp()), -1.0, 1.0)) / 3.14159265 * QUINTESS_ZEBRA_STRIPES;
     // Isophotes: lines of constant angle between the normal and the light.
-    float isoX = acos(clamp(dot(n, qtKeyLight()), -1.0, 1.0)) / 3.14159265 * QT_ISOPHOTE_LINES;
+    float isoX = acos(clamp(dot(n, qtKeyLight()), -1.0, 1.0)) / 3.14159265 * QUINTESS_ISOPHOTE_LINES;
     vec3 nv = dot(qtWorldNormal, qtWorldNormal) > 0.0 ? normalize(qtWorldNormal) : n;
     vec3 Vv = normalize(qtEyePosition() - qtWorldPosition);
     nv = dot(nv, Vv) < 0.0 ? -nv : nv;
-    float zebraV = acos(clamp(dot(reflect(-Vv, nv), qtCameraUp()), -1.0, 1.0)) / 3.14159265 * QT_ZEBRA_STRIPES;
-    float isoV = acos(clamp(dot(nv, qtKeyLight()), -1.0, 1.0)) / 3.14159265 * QT_ISOPHOTE_LINES;
+    float zebraV = acos(clamp(dot(reflect(-Vv, nv), qtCameraUp()), -1.0, 1.0)) / 3.14159265 * QUINTESS_ZEBRA_STRIPES;
+    float isoV = acos(clamp(dot(nv, qtKeyLight()), -1.0, 1.0)) / 3.14159265 * QUINTESS_ISOPHOTE_LINES;
     float zebraW = clamp(fwidth(zebraV), 1e-4, 0.5), isoW = clamp(fwidth(isoV), 1e-5, 0.5);
     float checker = uvChecker(qtAttributeUv);
 
     uint shading = qtRender.shading;
-    if (shading == QT_SHADE_FLAT_COLOR) {
+    if (shading == QUINTESS_SHADE_FLAT_COLOR) {
         outColor = qtRender.value;
         return;
     }
     vec3 base = unpackUnorm4x8(qtRender.baseColor).rgb;
-    if (qtParams.patchType == QT_PATCH_BB_CURVE) {
-        outColor = vec4(shading == QT_SHADE_PATCH_ID ? qtIdColor(qtPatchIndex) : base, 1.0);
+    if (qtParams.patchType == QUINTESS_PATCH_BB_CURVE) {
+        outColor = vec4(shading == QUINTESS_SHADE_PATCH_ID ? qtIdColor(qtPatchIndex) : base, 1.0);
         return;
     }
     vec3 color;
 
-    if (shading == QT_SHADE_NORMALS) {
+    if (shading == QUINTESS_SHADE_NORMALS) {
         color = ng * 0.5 + 0.5;
-    } else if (shading == QT_SHADE_ZEBRA) {
+    } else if (shading == QUINTESS_SHADE_ZEBRA) {
         // Reflection lines: stripes of a fixed environment, looked up in the reflected direction.
         float tri = abs(fract(zebraX) - 0.5) * 2.0;
         float stripe = smoothstep(0.5 - zebraW, 0.5 + zebraW, tri);
         color = mix(vec3(0.06), vec3(0.96), stripe) * (0.8 + 0.2 * ndv);
-    } else if (shading == QT_SHADE_ISOPHOTES) {
+    } else if (shading == QUINTESS_SHADE_ISOPHOTES) {
         // Lines of constant angle between the normal and the light.
         float d = abs(fract(isoX + 0.5) - 0.5) / isoW;
         float line = 1.0 - smoothstep(0.6, 1.6, d);
         color = mix(litColor(base, n, V), vec3(0.05), line);
-    } else if (shading == QT_SHADE_MEAN_CURVATURE || shading == QT_SHADE_GAUSSIAN_CURVATURE) {
+    } else if (shading == QUINTESS_SHADE_MEAN_CURVATURE || shading == QUINTESS_SHADE_GAUSSIAN_CURVATURE) {
         float E = dot(s.du, s.du), F = dot(s.du, s.dv), G = dot(s.dv, s.dv);
         float L = dot(s.duu, ng), M = dot(s.duv, ng), N = dot(s.dvv, ng);
         float det = E * G - F * F;
         float value = 0.0;
         if (det > 1e-30) {
             // Sign: a sphere with outward normals has H = +1/r.
-            value = shading == QT_SHADE_MEAN_CURVATURE ? -(E * N - 2.0 * F * M + G * L) / (2.0 * det)
+            value = shading == QUINTESS_SHADE_MEAN_CURVATURE ? -(E * N - 2.0 * F * M + G * L) / (2.0 * det)
                                                         : (L * N - M * M) / det;
         }
         float t = (value - qtRender.value.x) / (qtRender.value.y - qtRender.value.x);
         color = qtTurbo(t) * (0.75 + 0.25 * ndv);
-    } else if (shading == QT_SHADE_PATCH_ID) {
+    } else if (shading == QUINTESS_SHADE_PATCH_ID) {
         color = litColor(qtIdColor(qtPatchIndex), n, V);
-    } else if (shading == QT_SHADE_UV) {
+    } else if (shading == QUINTESS_SHADE_UV) {
         // Dark and light squares, tinted by the position in the unit square (orientation, seams).
         vec2 f = fract(qtAttributeUv);
         vec3 tint = vec3(0.55 + 0.45 * f.x, 0.55 + 0.45 * f.y, 0.75);
         color = litColor(mix(vec3(0.12), vec3(0.95), checker) * tint, n, V);
-    } else if (shading == QT_SHADE_COLOR) {
+    } else if (shading == QUINTESS_SHADE_COLOR) {
         color = litColor(clamp(qtAttributeColor.rgb, 0.0, 1.0), n, V);
-    } else if (shading == QT_SHADE_TEXTURE) {
+    } else if (shading == QUINTESS_SHADE_TEXTURE) {
         color = litColor(sampleTexture(qtAttributeUv), n, V);
     } else {
         color = litColor(base, n, V);
     }
 
-    if (shading == QT_SHADE_G1_ERROR && triangle) {
+    if (shading == QUINTESS_SHADE_G1_ERROR && triangle) {
         // Heat map of the normal jump in a band along every edge (log scale).
         float band = qtRender.value.z;
         // Edge e is opposite barycentric component: edge 0 (v = 0) <-> v, edge 1 <-> w,
@@ -192,7 +192,7 @@ void main() {
             color = mix(qtTurbo(x), color, smoothstep(band - 1.0, band, d[e]));
         }
     }
-    if ((qtRender.flags & QT_RENDER_FLAG_PATCH_EDGES) != 0u)
+    if ((qtRender.flags & QUINTESS_RENDER_FLAG_PATCH_EDGES) != 0u)
         color = mix(vec3(0.05, 0.05, 0.08), color, smoothstep(0.4, 1.4, edgePixels));
     outColor = vec4(color, 1.0);
 }

@@ -1,5 +1,5 @@
 // quintess — body of the render tessellation evaluation stages (render_*.tese define the
-// domain and QT_TESE_UV, then include this). The control stage is render_patch.tesc (tess.tesc's
+// domain and QUINTESS_TESE_UV, then include this). The control stage is render_patch.tesc (tess.tesc's
 // uniform or crack-free adaptive levels, quintess_tess.glsl).
 //
 // Position and the true geometric normal come from the analytic derivatives (qtEvaluate).
@@ -12,9 +12,9 @@
 #include "render_push.glsl"
 #include "quintess_tess.glsl"
 #include "quintess_edges.glsl"
-#define QT_ATTRIBUTE_VALUES_BINDING QT_RENDER_BINDING_ATTRIBUTES
+#define QUINTESS_ATTRIBUTE_VALUES_BINDING QUINTESS_RENDER_BINDING_ATTRIBUTES
 #include "quintess_attributes.glsl"
-#define QT_DISPLACEMENT_BINDING QT_RENDER_BINDING_DISPLACEMENT
+#define QUINTESS_DISPLACEMENT_BINDING QUINTESS_RENDER_BINDING_DISPLACEMENT
 #include "quintess_displace.glsl"
 
 layout(location = 0) out vec3 qtWorldPosition;
@@ -27,15 +27,15 @@ layout(location = 4) out vec2 qtAttributeUv;
 layout(location = 5) out vec4 qtAttributeColor;
 
 void main() {
-    vec2 uv = QT_TESE_UV;
+    vec2 uv = QUINTESS_TESE_UV;
     uint patchIndex = qtControlPatch; // not gl_PrimitiveID: see render_patch.vert
     // Edge and corner vertices: bit-identical from every patch that has them (quintess_edges.glsl).
     QtSharedPoint sharedPoint = qtSharedPoint(qtParams.patchType, patchIndex, uv, gl_TessCoord);
     uv = sharedPoint.uv;
-    vec4 cp[QT_MAX_POINTS_PER_PATCH];
+    vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH];
     qtFetchPatch(qtParams.patchType, patchIndex, cp);
     QtSample s = qtEvaluate(qtParams.patchType, cp, uv.x, uv.y);
-    if (sharedPoint.kind != QT_POINT_INTERIOR) {
+    if (sharedPoint.kind != QUINTESS_POINT_INTERIOR) {
         s.position = sharedPoint.position;
         s.normal = sharedPoint.normal;
     }
@@ -46,9 +46,9 @@ void main() {
     qtPatchIndex = patchIndex;
     uint shading = qtRender.shading;
     uvec4 at = floatBitsToUint(qtRender.value);
-    qtAttributeUv = (shading == QT_SHADE_UV || shading == QT_SHADE_TEXTURE) && at.x != 0xFFFFFFFFu
+    qtAttributeUv = (shading == QUINTESS_SHADE_UV || shading == QUINTESS_SHADE_TEXTURE) && at.x != 0xFFFFFFFFu
                         ? qtEvaluateAttribute(qtParams.patchType, patchIndex, uv, at.x, 2u).xy : vec2(0.0);
-    qtAttributeColor = shading == QT_SHADE_COLOR ? qtEvaluateAttribute(qtParams.patchType, patchIndex, uv, at.y, at.z)
+    qtAttributeColor = shading == QUINTESS_SHADE_COLOR ? qtEvaluateAttribute(qtParams.patchType, patchIndex, uv, at.y, at.z)
                                                  : vec4(0.0);
     vec4 clip = qtClip(s.position);
     clip.z -= qtRender.depthOffset * clip.w;

@@ -30,16 +30,16 @@ void main() {
     qtControlInstance = qtVertexInstance[0];
     if (gl_InvocationID != 0) return;
     bool culled = false;
-    if ((qtTessFlags() & QT_TESS_FLAG_FRUSTUM) != 0u) {
+    if ((qtTessFlags() & QUINTESS_TESS_FLAG_FRUSTUM) != 0u) {
         uint outside = 63u;
         for (uint i = 0u; i < qtPointsPerPatch(qtParams.patchType); ++i) outside &= qtOutsideClipPlanes(P(i));
         culled = outside != 0u;
     }
     // Back faces: tested in object space (the eye brought there), on the raw control points; not
     // on a displaced surface, whose normals the patch's cone does not bound.
-    if (!culled && (qtTessFlags() & QT_TESS_FLAG_BACK_FACES) != 0u && qtParams.patchType == QT_PATCH_QUINTIC_TRIANGLE &&
-        QT_TESS_DISPLACEMENT_BOUND <= 0.0) {
-        vec4 cp[QT_MAX_POINTS_PER_PATCH];
+    if (!culled && (qtTessFlags() & QUINTESS_TESS_FLAG_BACK_FACES) != 0u && qtParams.patchType == QUINTESS_PATCH_QUINTIC_TRIANGLE &&
+        QUINTESS_TESS_DISPLACEMENT_BOUND <= 0.0) {
+        vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH];
         qtFetchPatch(qtParams.patchType, qtVertexPatch[0], cp);
         culled = qtBackFacingQuintic(cp, qtObjectEye(qtVertexInstance[0]));
     }
@@ -49,7 +49,7 @@ void main() {
         return;
     }
     // Gregory triangles have the quintic's boundary curves (points 0..20 in the same order).
-    if (qtParams.patchType == QT_PATCH_QUINTIC_TRIANGLE || qtParams.patchType == QT_PATCH_GREGORY_TRIANGLE) {
+    if (qtParams.patchType == QUINTESS_PATCH_QUINTIC_TRIANGLE || qtParams.patchType == QUINTESS_PATCH_GREGORY_TRIANGLE) {
         float e0 = qtEdgeLevel6(Q(0, 0), Q(1, 0), Q(2, 0), Q(3, 0), Q(4, 0), Q(5, 0)); // v = 0
         float e1 = qtEdgeLevel6(Q(5, 0), Q(4, 1), Q(3, 2), Q(2, 3), Q(1, 4), Q(0, 5)); // u + v = 1
         float e2 = qtEdgeLevel6(Q(0, 5), Q(0, 4), Q(0, 3), Q(0, 2), Q(0, 1), Q(0, 0)); // u = 0
@@ -57,7 +57,7 @@ void main() {
         gl_TessLevelOuter[1] = qtOddLevel(e0);
         gl_TessLevelOuter[2] = qtOddLevel(e1);
         gl_TessLevelInner[0] = qtOddLevel(max(e0, max(e1, e2)));
-    } else if (qtParams.patchType == QT_PATCH_BB_SURFACE) {
+    } else if (qtParams.patchType == QUINTESS_PATCH_BB_SURFACE) {
         // A BB patch's boundary curve v = 0 is row 1 of its 4x4 points (BB(0) = (0,1,0,0)),
         // v = 1 is row 2, u = 0 column 1, u = 1 column 2: exactly the points the neighbour's
         // matching boundary uses.

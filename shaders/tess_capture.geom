@@ -3,5 +3,5 @@
 #extension GL_GOOGLE_include_directive : require
 layout(triangles) in;
 layout(points, max_vertices = 1) out;
-#define QT_CAPTURE_CORNERS 3
+#define QUINTESS_CAPTURE_CORNERS 3
 #include "quintess_capture_geom.glsl"

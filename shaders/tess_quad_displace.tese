@@ -4,6 +4,6 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 layout(quads, fractional_odd_spacing, ccw) in;
-#define QT_TESE_UV gl_TessCoord.xy
-#define QT_TESE_DISPLACE
+#define QUINTESS_TESE_UV gl_TessCoord.xy
+#define QUINTESS_TESE_DISPLACE
 #include "quintess_tese_main.glsl"

@@ -385,16 +385,16 @@ int drawScene(VulkanContext& ctx, const Args& args, const PatchTable& first, con
         Result<GpuBuffer> buffer = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal,
                                                 "instance buffer");
         Status s = buffer ? uploadBuffer(ctx, *buffer, instances->data(), bytes) : Status(buffer.error());
-        if (buffer) buffers.push_back(*buffer);
         Result<StorageSet> set = s ? createTessellationSet(ctx, tessellator, *table, VK_NULL_HANDLE, VK_NULL_HANDLE,
                                                            buffer->buffer)
                                    : Result<StorageSet>(s.error());
+        if (buffer) buffers.push_back(std::move(*buffer));
         if (!set) {
             cleanup();
             return fail("creating the scene's descriptor sets", set.error().message);
         }
-        sets.push_back(*set);
         OwnDraw d{set->set, table, {}};
+        sets.push_back(std::move(*set));
         d.params.viewProjection = viewProjection;
         d.params.viewport = {float(args.size), float(args.size)};
         d.params.adaptivePixels = 4.0f;       // per instance: its own screen size

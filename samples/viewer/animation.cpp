@@ -31,7 +31,7 @@ Status flushIfNeeded(VulkanContext& ctx, const GpuBuffer& b) {
     VkMappedMemoryRange range = vkStruct<VkMappedMemoryRange>(VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE);
     range.memory = b.memory;
     range.size = VK_WHOLE_SIZE;
-    QT_VK_CHECK(vkFlushMappedMemoryRanges(ctx.device, 1, &range));
+    QUINTESS_VK_CHECK(vkFlushMappedMemoryRanges(ctx.device, 1, &range));
     return {};
 }
 
@@ -68,7 +68,7 @@ Status recordGpuPose(Animation& a, uint32_t slotIndex, VkCommandBuffer cmd, cons
     float* dst = static_cast<float*>(slot.buffer.mapped);
     for (size_t i = 0; i < a.posed.size(); ++i)
         for (int k = 0; k < 3; ++k) dst[3 * i + k] = float(a.posed[i][k]);
-    QT_TRY(flushIfNeeded(ctx, slot.buffer));
+    QUINTESS_TRY(flushIfNeeded(ctx, slot.buffer));
     const uint32_t first = 2 * slotIndex;
     if (a.timestamps && slot.timed) {
         uint64_t ticks[2] = {};
@@ -82,7 +82,7 @@ Status recordGpuPose(Animation& a, uint32_t slotIndex, VkCommandBuffer cmd, cons
     }
     GpuPoseInputs inputs;
     inputs.positions = {slot.buffer.buffer, 0, 3, 3};
-    QT_TRY(recordPosePatches(ctx, a.gpuPlan, cmd, inputs, target));
+    QUINTESS_TRY(recordPosePatches(ctx, a.gpuPlan, cmd, inputs, target));
     if (a.timestamps) {
         vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, a.timestamps, first + 1);
         slot.timed = true;
@@ -95,13 +95,13 @@ Status recordGpuPose(Animation& a, uint32_t slotIndex, VkCommandBuffer cmd, cons
 Status recordCpuPose(Animation& a, uint32_t slotIndex, VkCommandBuffer cmd, const GpuPatchTable& target) {
     const auto t0 = std::chrono::steady_clock::now();
     PoseReport report;
-    QT_TRY(a.plan->update(a.posed, a.posedTable, &report));
+    QUINTESS_TRY(a.plan->update(a.posed, a.posedTable, &report));
     a.constructionMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     a.foldedCorners = report.foldedCorners;
     AnimationSlot& slot = a.slots[slotIndex];
     glm::vec4* dst = static_cast<glm::vec4*>(slot.buffer.mapped);
     for (size_t i = 0; i < a.posedTable.controlPoints.size(); ++i) dst[i] = glm::vec4(a.posedTable.controlPoints[i]);
-    QT_TRY(flushIfNeeded(*a.ctx, slot.buffer));
+    QUINTESS_TRY(flushIfNeeded(*a.ctx, slot.buffer));
     memoryBarrier(cmd, kDrawStages, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
     const VkBufferCopy copy{0, 0, VkDeviceSize(a.posedTable.controlPoints.size()) * sizeof(glm::vec4)};
     vkCmdCopyBuffer(cmd, slot.buffer.buffer, target.controlPoints.buffer, 1, &copy);
@@ -188,13 +188,13 @@ Result<std::unique_ptr<Animation>> createAnimation(VulkanContext& ctx, TriangleM
     } else {
         a->posedTable = a->plan->restTable();
     }
-    QT_TRY(createSlots(ctx, *a));
+    QUINTESS_TRY(createSlots(ctx, *a));
     return a;
 }
 
 Status recordAnimationFrame(Animation& a, uint32_t slot, VkCommandBuffer cmd, const GpuPatchTable& target) {
     poseVertices(a.motion, a.restBox, a.rest, a.frame * kAnimationStep, a.posed);
-    QT_TRY(a.device == PoseDevice::Vulkan ? recordGpuPose(a, slot, cmd, target) : recordCpuPose(a, slot, cmd, target));
+    QUINTESS_TRY(a.device == PoseDevice::Vulkan ? recordGpuPose(a, slot, cmd, target) : recordCpuPose(a, slot, cmd, target));
     ++a.frame;
     return {};
 }

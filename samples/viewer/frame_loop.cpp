@@ -13,17 +13,17 @@ Status createFrameLoop(VulkanContext& ctx, FrameLoop& loop) {
         VkCommandPoolCreateInfo pool = vkStruct<VkCommandPoolCreateInfo>(VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO);
         pool.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
         pool.queueFamilyIndex = ctx.queueFamily;
-        QT_VK_CHECK(vkCreateCommandPool(ctx.device, &pool, nullptr, &s.pool));
+        QUINTESS_VK_CHECK(vkCreateCommandPool(ctx.device, &pool, nullptr, &s.pool));
         VkCommandBufferAllocateInfo alloc = vkStruct<VkCommandBufferAllocateInfo>(VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO);
         alloc.commandPool = s.pool;
         alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
         alloc.commandBufferCount = 1;
-        QT_VK_CHECK(vkAllocateCommandBuffers(ctx.device, &alloc, &s.cmd));
+        QUINTESS_VK_CHECK(vkAllocateCommandBuffers(ctx.device, &alloc, &s.cmd));
         VkSemaphoreCreateInfo si = vkStruct<VkSemaphoreCreateInfo>(VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO);
-        QT_VK_CHECK(vkCreateSemaphore(ctx.device, &si, nullptr, &s.imageAcquired));
+        QUINTESS_VK_CHECK(vkCreateSemaphore(ctx.device, &si, nullptr, &s.imageAcquired));
         VkFenceCreateInfo fi = vkStruct<VkFenceCreateInfo>(VK_STRUCTURE_TYPE_FENCE_CREATE_INFO);
         fi.flags = VK_FENCE_CREATE_SIGNALED_BIT; // the first wait on each slot returns at once
-        QT_VK_CHECK(vkCreateFence(ctx.device, &fi, nullptr, &s.done));
+        QUINTESS_VK_CHECK(vkCreateFence(ctx.device, &fi, nullptr, &s.done));
     }
     return {};
 }
@@ -128,7 +128,7 @@ Result<VkResult> submitAndPresent(VulkanContext& ctx, Swapchain& sc, FrameSlot& 
     submit.pCommandBuffers = &slot.cmd;
     submit.signalSemaphoreCount = 1;
     submit.pSignalSemaphores = &sc.renderFinished[imageIndex];
-    QT_VK_CHECK(vkQueueSubmit(ctx.queue, 1, &submit, slot.done));
+    QUINTESS_VK_CHECK(vkQueueSubmit(ctx.queue, 1, &submit, slot.done));
 
     VkPresentInfoKHR present = vkStruct<VkPresentInfoKHR>(VK_STRUCTURE_TYPE_PRESENT_INFO_KHR);
     present.waitSemaphoreCount = 1;
@@ -142,12 +142,12 @@ Result<VkResult> submitAndPresent(VulkanContext& ctx, Swapchain& sc, FrameSlot& 
 /// After the slot's fence: the captured pixels as RGBA8, alpha 255.
 Status readCapture(VulkanContext& ctx, const Swapchain& sc, const FrameLoop& loop, const FrameSlot& slot,
                    Image& capture) {
-    QT_VK_CHECK(vkWaitForFences(ctx.device, 1, &slot.done, VK_TRUE, UINT64_MAX));
+    QUINTESS_VK_CHECK(vkWaitForFences(ctx.device, 1, &slot.done, VK_TRUE, UINT64_MAX));
     const VkDeviceSize bytes = VkDeviceSize(sc.extent.width) * sc.extent.height * 4;
     capture.width = sc.extent.width;
     capture.height = sc.extent.height;
     capture.rgba.resize(size_t(bytes));
-    QT_TRY(readbackBuffer(ctx, loop.capture, capture.rgba.data(), bytes));
+    QUINTESS_TRY(readbackBuffer(ctx, loop.capture, capture.rgba.data(), bytes));
     for (size_t i = 0; i < capture.rgba.size(); i += 4) {
         if (sc.bgra) std::swap(capture.rgba[i], capture.rgba[i + 2]);
         capture.rgba[i + 3] = 255;
@@ -161,7 +161,7 @@ Result<FrameOutcome> drawFrame(VulkanContext& ctx, Swapchain& sc, FrameLoop& loo
                                const std::function<void(VkCommandBuffer)>& record, Image* capture,
                                const std::function<Status(VkCommandBuffer)>& beforeRendering) {
     FrameSlot& slot = loop.slots[loop.current];
-    QT_VK_CHECK(vkWaitForFences(ctx.device, 1, &slot.done, VK_TRUE, UINT64_MAX));
+    QUINTESS_VK_CHECK(vkWaitForFences(ctx.device, 1, &slot.done, VK_TRUE, UINT64_MAX));
 
     uint32_t imageIndex = 0;
     const VkResult acquired =
@@ -170,16 +170,16 @@ Result<FrameOutcome> drawFrame(VulkanContext& ctx, Swapchain& sc, FrameLoop& loo
     if (acquired == VK_ERROR_OUT_OF_DATE_KHR) return FrameOutcome::SwapchainStale;
     if (acquired != VK_SUCCESS && acquired != VK_SUBOPTIMAL_KHR)
         return vkError(acquired, "vkAcquireNextImageKHR", __FILE__, __LINE__);
-    QT_VK_CHECK(vkResetFences(ctx.device, 1, &slot.done));
+    QUINTESS_VK_CHECK(vkResetFences(ctx.device, 1, &slot.done));
     if (capture) {
         if (!sc.canCopy) return Error{"screenshot: the swapchain images cannot be copied"};
-        QT_TRY(ensureCaptureBuffer(ctx, loop, VkDeviceSize(sc.extent.width) * sc.extent.height * 4));
+        QUINTESS_TRY(ensureCaptureBuffer(ctx, loop, VkDeviceSize(sc.extent.width) * sc.extent.height * 4));
     }
 
-    QT_VK_CHECK(vkResetCommandPool(ctx.device, slot.pool, 0));
+    QUINTESS_VK_CHECK(vkResetCommandPool(ctx.device, slot.pool, 0));
     VkCommandBufferBeginInfo begin = vkStruct<VkCommandBufferBeginInfo>(VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO);
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    QT_VK_CHECK(vkBeginCommandBuffer(slot.cmd, &begin));
+    QUINTESS_VK_CHECK(vkBeginCommandBuffer(slot.cmd, &begin));
     if (beforeRendering)
         if (Status s = beforeRendering(slot.cmd); !s) {
             vkEndCommandBuffer(slot.cmd); // not submitted; the pool is reset on the slot's next use
@@ -187,12 +187,12 @@ Result<FrameOutcome> drawFrame(VulkanContext& ctx, Swapchain& sc, FrameLoop& loo
         }
     recordRendering(slot.cmd, sc, imageIndex, background, record);
     recordPresentTransition(slot.cmd, sc, sc.images[imageIndex], capture ? &loop.capture : nullptr);
-    QT_VK_CHECK(vkEndCommandBuffer(slot.cmd));
+    QUINTESS_VK_CHECK(vkEndCommandBuffer(slot.cmd));
 
     Result<VkResult> presented = submitAndPresent(ctx, sc, slot, imageIndex);
     if (!presented) return presented.error();
     loop.current = (loop.current + 1) % kFramesInFlight;
-    if (capture) QT_TRY(readCapture(ctx, sc, loop, slot, *capture));
+    if (capture) QUINTESS_TRY(readCapture(ctx, sc, loop, slot, *capture));
     if (*presented == VK_ERROR_OUT_OF_DATE_KHR || *presented == VK_SUBOPTIMAL_KHR || acquired == VK_SUBOPTIMAL_KHR)
         return FrameOutcome::SwapchainStale;
     if (*presented != VK_SUCCESS) return vkError(*presented, "vkQueuePresentKHR", __FILE__, __LINE__);

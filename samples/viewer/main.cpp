@@ -199,8 +199,8 @@ Status createSwapchainAndFrames(App& app, const Args& a) {
     app.swapchainOptions.extent = framebufferExtent(app.window);
     app.swapchainOptions.vsync = !a.noVsync;
     app.swapchainOptions.needCopy = !a.screenshot.empty();
-    QT_TRY(createSwapchain(vk, app.surface, app.swapchainOptions, app.swapchain));
-    QT_TRY(createFrameLoop(vk, app.frames));
+    QUINTESS_TRY(createSwapchain(vk, app.surface, app.swapchainOptions, app.swapchain));
+    QUINTESS_TRY(createFrameLoop(vk, app.frames));
     std::printf("quintess-viewer: %s, swapchain %ux%u, %zu images, %s, format %d\n", vk.info.name.c_str(),
                 app.swapchain.extent.width, app.swapchain.extent.height, app.swapchain.images.size(),
                 presentModeName(app.swapchain.presentMode), int(app.swapchain.format));
@@ -210,7 +210,7 @@ Status createSwapchainAndFrames(App& app, const Args& a) {
 /// Loads `path` into the scene, for the swapchain's formats.
 Status load(App& app, const std::string& path, const std::string& meshPatches) {
     vkDeviceWaitIdle(app.ctx->device); // the old renderer's buffers may be in flight
-    QT_TRY(loadScene(*app.ctx, path, meshPatches, app.swapchain.format, app.swapchain.depthFormat, app.scene,
+    QUINTESS_TRY(loadScene(*app.ctx, path, meshPatches, app.swapchain.format, app.swapchain.depthFormat, app.scene,
                      app.animate, app.texture ? &*app.texture : nullptr,
                      app.height ? &app.displacement : nullptr));
     std::printf("loaded %s: %u %s patches (%.3f s build, %.3f s renderer)\n", path.c_str(),
@@ -232,7 +232,7 @@ Status recreateSwapchain(App& app, const std::string& meshPatches) {
     app.swapchainOptions.extent = extent;
     if (Status s = createSwapchain(*app.ctx, app.surface, app.swapchainOptions, app.swapchain); !s)
         return Error{"swapchain recreation: " + s.error().message};
-    if (app.swapchain.format != rendererFormat && app.scene.renderer) QT_TRY(load(app, app.scene.path, meshPatches));
+    if (app.swapchain.format != rendererFormat && app.scene.renderer) QUINTESS_TRY(load(app, app.scene.path, meshPatches));
     return {};
 }
 
@@ -331,7 +331,7 @@ Status runFrames(App& app, const Args& a, const Settings& settings, LoopState& l
         glfwPollEvents();
         applyInput(app, settings, a.patches, loop);
         if (loop.stale || app.window.input.framebufferResized) {
-            QT_TRY(recreateSwapchain(app, a.patches));
+            QUINTESS_TRY(recreateSwapchain(app, a.patches));
             app.window.input.framebufferResized = false;
             loop.stale = false;
             ++loop.recreations;

@@ -33,7 +33,7 @@ Status createDepth(VulkanContext& ctx, Swapchain& sc) {
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    QT_VK_CHECK(vkCreateImage(ctx.device, &info, nullptr, &sc.depth));
+    QUINTESS_VK_CHECK(vkCreateImage(ctx.device, &info, nullptr, &sc.depth));
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(ctx.device, sc.depth, &req);
     uint32_t type = UINT32_MAX;
@@ -45,14 +45,14 @@ Status createDepth(VulkanContext& ctx, Swapchain& sc) {
     VkMemoryAllocateInfo alloc = vkStruct<VkMemoryAllocateInfo>(VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO);
     alloc.allocationSize = req.size;
     alloc.memoryTypeIndex = type;
-    QT_VK_CHECK(vkAllocateMemory(ctx.device, &alloc, nullptr, &sc.depthMemory));
-    QT_VK_CHECK(vkBindImageMemory(ctx.device, sc.depth, sc.depthMemory, 0));
+    QUINTESS_VK_CHECK(vkAllocateMemory(ctx.device, &alloc, nullptr, &sc.depthMemory));
+    QUINTESS_VK_CHECK(vkBindImageMemory(ctx.device, sc.depth, sc.depthMemory, 0));
     VkImageViewCreateInfo view = vkStruct<VkImageViewCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO);
     view.image = sc.depth;
     view.viewType = VK_IMAGE_VIEW_TYPE_2D;
     view.format = sc.depthFormat;
     view.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
-    QT_VK_CHECK(vkCreateImageView(ctx.device, &view, nullptr, &sc.depthView));
+    QUINTESS_VK_CHECK(vkCreateImageView(ctx.device, &view, nullptr, &sc.depthView));
     return {};
 }
 
@@ -75,20 +75,20 @@ void destroyAttachments(VulkanContext& ctx, Swapchain& sc) {
 
 Status createSwapchain(VulkanContext& ctx, VkSurfaceKHR surface, const SwapchainOptions& o, Swapchain& sc) {
     VkBool32 presentable = VK_FALSE;
-    QT_VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(ctx.physicalDevice, ctx.queueFamily, surface, &presentable));
+    QUINTESS_VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(ctx.physicalDevice, ctx.queueFamily, surface, &presentable));
     if (!presentable)
         return Error{"no presentable surface: queue family " + std::to_string(ctx.queueFamily) + " of '" +
                      ctx.info.name + "' cannot present to this window"};
     VkSurfaceCapabilitiesKHR caps;
-    QT_VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(ctx.physicalDevice, surface, &caps));
+    QUINTESS_VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(ctx.physicalDevice, surface, &caps));
     uint32_t n = 0;
-    QT_VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(ctx.physicalDevice, surface, &n, nullptr));
+    QUINTESS_VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(ctx.physicalDevice, surface, &n, nullptr));
     std::vector<VkSurfaceFormatKHR> formats(n);
-    QT_VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(ctx.physicalDevice, surface, &n, formats.data()));
+    QUINTESS_VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(ctx.physicalDevice, surface, &n, formats.data()));
     if (formats.empty()) return Error{"no presentable surface: the surface offers no formats"};
-    QT_VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(ctx.physicalDevice, surface, &n, nullptr));
+    QUINTESS_VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(ctx.physicalDevice, surface, &n, nullptr));
     std::vector<VkPresentModeKHR> modes(n);
-    QT_VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(ctx.physicalDevice, surface, &n, modes.data()));
+    QUINTESS_VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(ctx.physicalDevice, surface, &n, modes.data()));
 
     const VkSurfaceFormatKHR format = chooseFormat(formats);
     VkExtent2D extent = caps.currentExtent;
@@ -121,7 +121,7 @@ Status createSwapchain(VulkanContext& ctx, VkSurfaceKHR surface, const Swapchain
     info.clipped = VK_TRUE;
     info.oldSwapchain = sc.swapchain;
     VkSwapchainKHR created = VK_NULL_HANDLE;
-    QT_VK_CHECK(vkCreateSwapchainKHR(ctx.device, &info, nullptr, &created));
+    QUINTESS_VK_CHECK(vkCreateSwapchainKHR(ctx.device, &info, nullptr, &created));
     // The old swapchain (retired by the create above) and its attachments go now: the caller
     // has waited for the device to be idle.
     destroySwapchain(ctx, sc);
@@ -132,9 +132,9 @@ Status createSwapchain(VulkanContext& ctx, VkSurfaceKHR surface, const Swapchain
     sc.canCopy = canCopy;
     sc.bgra = format.format == VK_FORMAT_B8G8R8A8_UNORM || format.format == VK_FORMAT_B8G8R8A8_SRGB;
 
-    QT_VK_CHECK(vkGetSwapchainImagesKHR(ctx.device, sc.swapchain, &n, nullptr));
+    QUINTESS_VK_CHECK(vkGetSwapchainImagesKHR(ctx.device, sc.swapchain, &n, nullptr));
     sc.images.resize(n);
-    QT_VK_CHECK(vkGetSwapchainImagesKHR(ctx.device, sc.swapchain, &n, sc.images.data()));
+    QUINTESS_VK_CHECK(vkGetSwapchainImagesKHR(ctx.device, sc.swapchain, &n, sc.images.data()));
     for (VkImage image : sc.images) {
         VkImageViewCreateInfo view = vkStruct<VkImageViewCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO);
         view.image = image;
@@ -142,11 +142,11 @@ Status createSwapchain(VulkanContext& ctx, VkSurfaceKHR surface, const Swapchain
         view.format = sc.format;
         view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
         VkImageView v = VK_NULL_HANDLE;
-        QT_VK_CHECK(vkCreateImageView(ctx.device, &view, nullptr, &v));
+        QUINTESS_VK_CHECK(vkCreateImageView(ctx.device, &view, nullptr, &v));
         sc.views.push_back(v);
         VkSemaphoreCreateInfo si = vkStruct<VkSemaphoreCreateInfo>(VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO);
         VkSemaphore s = VK_NULL_HANDLE;
-        QT_VK_CHECK(vkCreateSemaphore(ctx.device, &si, nullptr, &s));
+        QUINTESS_VK_CHECK(vkCreateSemaphore(ctx.device, &si, nullptr, &s));
         sc.renderFinished.push_back(s);
     }
     return createDepth(ctx, sc);

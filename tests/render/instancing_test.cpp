@@ -483,12 +483,12 @@ TEST_F(EngineDraw, VaryingsReachTheCallersFragmentStage) {
 #extension GL_GOOGLE_include_directive : require
 #include "quintess_shared.h"
 layout(set = 1, binding = 0) uniform Camera { mat4 viewProjection; vec4 viewport; } cam;
-layout(location = QT_TESE_LOCATION_POSITION) in vec3 position;
-layout(location = QT_TESE_LOCATION_NORMAL) in vec3 normal;
-layout(location = QT_TESE_LOCATION_DU) in vec3 du;
-layout(location = QT_TESE_LOCATION_DV) in vec3 dv;
-layout(location = QT_TESE_LOCATION_PATCH) flat in uint patchIndex;
-layout(location = QT_TESE_LOCATION_UV) in vec2 uv;
+layout(location = QUINTESS_TESE_LOCATION_POSITION) in vec3 position;
+layout(location = QUINTESS_TESE_LOCATION_NORMAL) in vec3 normal;
+layout(location = QUINTESS_TESE_LOCATION_DU) in vec3 du;
+layout(location = QUINTESS_TESE_LOCATION_DV) in vec3 dv;
+layout(location = QUINTESS_TESE_LOCATION_PATCH) flat in uint patchIndex;
+layout(location = QUINTESS_TESE_LOCATION_UV) in vec2 uv;
 layout(location = 0) out vec4 color;
 void main() {
 #ifdef CHECK_FRAME

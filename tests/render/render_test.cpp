@@ -227,7 +227,7 @@ TEST(RenderCpu, EdgeJumpsOfTheLocalConstructionAreRounding) {
     const PatchTable t = test::g1LocalTable(makeIcosphere(1));
     ASSERT_EQ(t.type, PatchType::GregoryTriangle);
     const std::vector<float> jumps = render::computeEdgeJumps(t);
-    ASSERT_EQ(jumps.size(), size_t(t.patchCount()) * 3 * QT_RENDER_EDGE_SAMPLES);
+    ASSERT_EQ(jumps.size(), size_t(t.patchCount()) * 3 * QUINTESS_RENDER_EDGE_SAMPLES);
     double m = 0.0;
     for (float j : jumps) m = std::max(m, double(j));
     EXPECT_GE(m, 0.0); // every edge has a neighbour: no -1

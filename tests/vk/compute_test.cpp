@@ -38,11 +38,11 @@ TEST_F(ComputeRuntimeTest, QuinticTrianglePositionsMatchCpu) {
     ASSERT_TRUE(uploadBuffer(*ctx, idx, table.controlIndices.data(), table.controlIndices.size() * 4).ok());
     ASSERT_TRUE(uploadBuffer(*ctx, crd, gcoords.data(), gcoords.size() * 16).ok());
 
-    Result<StorageLayout> layout = createStorageLayout(*ctx, QT_BINDING_COUNT_COMPUTE,
+    Result<StorageLayout> layout = createStorageLayout(*ctx, QUINTESS_BINDING_COUNT_COMPUTE,
                                                        VK_SHADER_STAGE_COMPUTE_BIT, sizeof(gpu::GpuEvalParams));
     ASSERT_TRUE(layout.ok()) << layout.error().message;
     std::vector<VkBuffer> bind = {cp.buffer, idx.buffer, crd.buffer, out.buffer};
-    while (bind.size() < QT_BINDING_COUNT_COMPUTE) bind.push_back(dummy.buffer);
+    while (bind.size() < QUINTESS_BINDING_COUNT_COMPUTE) bind.push_back(dummy.buffer);
     Result<StorageSet> set = createStorageSet(*ctx, *layout, bind);
     ASSERT_TRUE(set.ok()) << set.error().message;
     const auto t0 = std::chrono::steady_clock::now();
@@ -52,14 +52,14 @@ TEST_F(ComputeRuntimeTest, QuinticTrianglePositionsMatchCpu) {
 
     gpu::GpuEvalParams params{};
     params.coordCount = n;
-    params.patchType = QT_PATCH_QUINTIC_TRIANGLE;
-    params.outputMask = 1u << QT_OUTPUT_POSITION;
-    params.outputStride[QT_OUTPUT_POSITION] = 4;
+    params.patchType = QUINTESS_PATCH_QUINTIC_TRIANGLE;
+    params.outputMask = 1u << QUINTESS_OUTPUT_POSITION;
+    params.outputStride[QUINTESS_OUTPUT_POSITION] = 4;
     ASSERT_TRUE(submitOneShot(*ctx, [&](VkCommandBuffer cmd) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, *pipeline);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout->layout, 0, 1, &set->set, 0, nullptr);
         vkCmdPushConstants(cmd, layout->layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-        vkCmdDispatch(cmd, (n + QT_EVAL_WORKGROUP_SIZE - 1) / QT_EVAL_WORKGROUP_SIZE, 1, 1);
+        vkCmdDispatch(cmd, (n + QUINTESS_EVAL_WORKGROUP_SIZE - 1) / QUINTESS_EVAL_WORKGROUP_SIZE, 1, 1);
         recordHostReadBarrier(cmd);
     }).ok());
     std::vector<float> result(size_t(n) * 4);

@@ -28,20 +28,20 @@ TEST(GlslCompilerTest, EmbeddedStagesCompileAtRunTime) {
 }
 
 // docs/RENDERER.md's evaluation stage that hands texture coordinates and colours to the
-// caller's fragment stage (the QT_TESE_OUTPUTS hook of quintess_tese_main.glsl and
+// caller's fragment stage (the QUINTESS_TESE_OUTPUTS hook of quintess_tese_main.glsl and
 // quintess_attributes.glsl), with its fragment stage, as the document writes them.
 TEST(GlslCompilerTest, AttributeOutputsOfTheDocumentedEvaluationStageCompile) {
     const char* tese = R"(#version 450
 #extension GL_GOOGLE_include_directive : require
 layout(triangles, fractional_odd_spacing, ccw) in;
-#define QT_TESE_UV gl_TessCoord.xy
-#define QT_TESE_OUTPUTS myAttributes
+#define QUINTESS_TESE_UV gl_TessCoord.xy
+#define QUINTESS_TESE_OUTPUTS myAttributes
 void myAttributes(uint patchIndex, vec2 uv);
 #include "quintess_tese_main.glsl"
-#define QT_ATTRIBUTE_VALUES_BINDING 5
+#define QUINTESS_ATTRIBUTE_VALUES_BINDING 5
 #include "quintess_attributes.glsl"
-layout(location = QT_TESE_FIRST_FREE_LOCATION) out vec2 texCoord;
-layout(location = QT_TESE_FIRST_FREE_LOCATION + 1) out vec4 vertexColor;
+layout(location = QUINTESS_TESE_FIRST_FREE_LOCATION) out vec2 texCoord;
+layout(location = QUINTESS_TESE_FIRST_FREE_LOCATION + 1) out vec4 vertexColor;
 void myAttributes(uint patchIndex, vec2 uv) {
     texCoord = qtEvaluateAttribute(qtParams.patchType, patchIndex, uv, UV_OFFSET, 2u).xy;
     vertexColor = qtEvaluateAttribute(qtParams.patchType, patchIndex, uv, COLOR_OFFSET, 4u);
@@ -96,7 +96,7 @@ TEST_F(RendererIntegrationTest, OwnFragmentStageInOwnRenderPass) {
 layout(location = 0) in vec3 qtWorldPosition;
 layout(location = 1) in vec3 qtWorldNormal;
 layout(location = 0) out vec4 color;
-void main() { color = vec4(MY_RED, 0.0, float(QT_PATCH_QUINTIC_TRIANGLE), 1.0); }
+void main() { color = vec4(MY_RED, 0.0, float(QUINTESS_PATCH_QUINTIC_TRIANGLE), 1.0); }
 )";
     GlslCompileOptions co;
     co.defines.push_back({"MY_RED", "1.0"});
@@ -200,7 +200,7 @@ void main() { color = vec4(MY_RED, 0.0, float(QT_PATCH_QUINTIC_TRIANGLE), 1.0); 
     destroyOffscreenTarget(*ctx, *target);
 }
 
-// At run time: docs/RENDERER.md's composition (QT_TESE_OUTPUTS, qtEvaluateAttribute at binding
+// At run time: docs/RENDERER.md's composition (QUINTESS_TESE_OUTPUTS, qtEvaluateAttribute at binding
 // 4) hands the attribute "uv" to a caller's own fragment stage. Two draws of the uv octahedron:
 // one writes (u / 2, v, patch / 7) (u is in [0, 2]: the lower half is shifted by 1), the other
 // the patch parameters (u, v, patch / 7); at every covered pixel the first must be the CPU's
@@ -221,15 +221,15 @@ TEST_F(RendererIntegrationTest, OwnFragmentStageReceivesTheAttributes) {
     const char* tese = R"(#version 450
 #extension GL_GOOGLE_include_directive : require
 layout(triangles, fractional_odd_spacing, ccw) in;
-#define QT_TESE_UV gl_TessCoord.xy
-#define QT_TESE_OUTPUTS myAttributes
+#define QUINTESS_TESE_UV gl_TessCoord.xy
+#define QUINTESS_TESE_OUTPUTS myAttributes
 void myAttributes(uint patchIndex, vec2 uv);
 #include "quintess_tese_main.glsl"
-#define QT_ATTRIBUTE_VALUES_BINDING 5
+#define QUINTESS_ATTRIBUTE_VALUES_BINDING 5
 #include "quintess_attributes.glsl"
-layout(location = QT_TESE_FIRST_FREE_LOCATION) out vec2 texCoord;
-layout(location = QT_TESE_FIRST_FREE_LOCATION + 1) out vec2 patchCoord;
-layout(location = QT_TESE_FIRST_FREE_LOCATION + 2) flat out uint patchId;
+layout(location = QUINTESS_TESE_FIRST_FREE_LOCATION) out vec2 texCoord;
+layout(location = QUINTESS_TESE_FIRST_FREE_LOCATION + 1) out vec2 patchCoord;
+layout(location = QUINTESS_TESE_FIRST_FREE_LOCATION + 2) flat out uint patchId;
 void myAttributes(uint patchIndex, vec2 uv) {
     texCoord = qtEvaluateAttribute(qtParams.patchType, patchIndex, uv, UV_OFFSET, 2u).xy;
     patchCoord = uv;
@@ -253,7 +253,7 @@ void main() { color = WRITE_UV ? vec4(texCoord.x * 0.5, texCoord.y, float(patchI
     Result<VkShaderModule> teseModule = createShaderModule(*ctx, *t);
     ASSERT_TRUE(teseModule.ok());
     // bindings 0..3 as the library's, 4 the instances (declared by quintess_tese_main.glsl; not
-    // read without QT_TESS_FLAG_INSTANCES), 5 the attribute values
+    // read without QUINTESS_TESS_FLAG_INSTANCES), 5 the attribute values
     Result<StorageLayout> layout = createStorageLayout(*ctx, 6, VK_SHADER_STAGE_ALL_GRAPHICS, sizeof(gpu::GpuTessParams));
     ASSERT_TRUE(layout.ok()) << layout.error().message;
     const std::vector<uint8_t> zeros(256, 0);

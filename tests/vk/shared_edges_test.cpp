@@ -238,7 +238,7 @@ TEST_F(SharedEdgesTest, DisplacedEdgesAreBitIdenticalAlsoAcrossUvSeams) {
     addPlanarUv(*t);
     const Displacement d{&height, 0.05, 0.5};
     expectBitExact(*t, "sphere966 quintic displaced", 0.8f, &d);
-    PatchTable torus = bbTorus(16, 24);
+    PatchTable torus = closedBBTorus(16, 24, 3.2);
     addPlanarUv(torus);
     expectBitExact(torus, "BB torus 16x24 displaced", 0.9f, &d);
 }

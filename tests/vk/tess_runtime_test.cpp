@@ -30,10 +30,10 @@ TEST_F(TessRuntimeTest, OneQuinticPatchCapturedVerticesMatchCpu) {
     const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT |
                                       VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
     // The tessellation stages' set 0: control points, indices, capture, primitives, instances
-    // (the last two unused here: no geometry stage, no QT_TESS_FLAG_INSTANCES).
-    Result<StorageLayout> layout = createStorageLayout(*ctx, QT_BINDING_INSTANCES + 1, stages, sizeof(gpu::GpuTessParams));
+    // (the last two unused here: no geometry stage, no QUINTESS_TESS_FLAG_INSTANCES).
+    Result<StorageLayout> layout = createStorageLayout(*ctx, QUINTESS_BINDING_INSTANCES + 1, stages, sizeof(gpu::GpuTessParams));
     ASSERT_TRUE(layout.ok()) << layout.error().message;
-    const VkBuffer bind[QT_BINDING_INSTANCES + 1] = {cp->buffer, idx->buffer, cap->buffer, cap->buffer, cap->buffer};
+    const VkBuffer bind[QUINTESS_BINDING_INSTANCES + 1] = {cp->buffer, idx->buffer, cap->buffer, cap->buffer, cap->buffer};
     Result<StorageSet> set = createStorageSet(*ctx, *layout, bind);
     ASSERT_TRUE(set.ok()) << set.error().message;
     TessellationPipelineDesc desc;
@@ -54,7 +54,7 @@ TEST_F(TessRuntimeTest, OneQuinticPatchCapturedVerticesMatchCpu) {
     params.viewProjRow3 = {0, 0, 0, 1};
     params.viewport = {64, 64, 0, 0};
     params.uniformLevel = 5.0f; // odd: fractional_odd_spacing gives 5 equal segments
-    params.patchType = QT_PATCH_QUINTIC_TRIANGLE;
+    params.patchType = QUINTESS_PATCH_QUINTIC_TRIANGLE;
     params.captureCapacity = capacity;
     const float clear[4] = {0, 0, 0, 1};
     ASSERT_TRUE(submitOneShot(*ctx, [&](VkCommandBuffer cmd) {

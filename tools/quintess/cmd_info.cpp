@@ -39,10 +39,10 @@ void printDevice(const VulkanDeviceInfo& d, bool chosen) {
     std::printf("limits:\n");
     std::printf("  maxTessellationGenerationLevel   %u\n", l.maxTessellationGenerationLevel);
     std::printf("  maxTessellationPatchSize         %u (quintess fetches control points from storage "
-                "buffers; a quintic patch has %d)\n", l.maxTessellationPatchSize, QT_POINTS_QUINTIC_TRIANGLE);
+                "buffers; a quintic patch has %d)\n", l.maxTessellationPatchSize, QUINTESS_POINTS_QUINTIC_TRIANGLE);
     std::printf("  maxTessellationEvaluationOutputComponents %u\n", l.maxTessellationEvaluationOutputComponents);
     std::printf("  maxComputeWorkGroupInvocations   %u (evaluator uses %d)\n", l.maxComputeWorkGroupInvocations,
-                QT_EVAL_WORKGROUP_SIZE);
+                QUINTESS_EVAL_WORKGROUP_SIZE);
     std::printf("  maxComputeWorkGroupCount[0]      %u\n", l.maxComputeWorkGroupCount[0]);
     std::printf("  maxStorageBufferRange            %u\n", l.maxStorageBufferRange);
     std::printf("  maxPushConstantsSize             %u\n", l.maxPushConstantsSize);

@@ -36,7 +36,7 @@
 
 namespace quintess {
 
-/// Shading modes; the numbers are QT_SHADE_* of shaders/render_shared.glsl (checked at compile
+/// Shading modes; the numbers are QUINTESS_SHADE_* of shaders/render_shared.glsl (checked at compile
 /// time).
 enum class RenderShading : uint32_t {
     Lit = 0,               ///< key + fill light, Blinn-Phong, two-sided

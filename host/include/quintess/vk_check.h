@@ -1,5 +1,5 @@
-// quintess — error helpers for code that calls Vulkan: QT_VK_CHECK turns a failed call into an
-// Error value, QT_TRY passes a failed Status or Result on, vkStruct makes a zeroed create-info.
+// quintess — error helpers for code that calls Vulkan: QUINTESS_VK_CHECK turns a failed call into an
+// Error value, QUINTESS_TRY passes a failed Status or Result on, vkStruct makes a zeroed create-info.
 // They stay on in release builds; nothing asserts or exits.
 #pragma once
 
@@ -12,7 +12,7 @@
 
 namespace quintess {
 
-/// "VK_ERROR_DEVICE_LOST from vkQueueSubmit(...) (file.cpp:42)": what QT_VK_CHECK returns;
+/// "VK_ERROR_DEVICE_LOST from vkQueueSubmit(...) (file.cpp:42)": what QUINTESS_VK_CHECK returns;
 /// `file` is shortened to its last path component.
 inline Error vkError(VkResult result, const char* expr, const char* file, int line) {
     std::string f = file;
@@ -32,7 +32,7 @@ T vkStruct(VkStructureType type) {
 
 /// Returns vkError(...) from the enclosing function (which returns Status or Result<T>) when
 /// `expr` is not VK_SUCCESS.
-#define QT_VK_CHECK(expr)                                                                          \
+#define QUINTESS_VK_CHECK(expr)                                                                          \
     do {                                                                                           \
         const VkResult qt_vk_result_ = (expr);                                                     \
         if (qt_vk_result_ != VK_SUCCESS)                                                           \
@@ -40,7 +40,7 @@ T vkStruct(VkStructureType type) {
     } while (0)
 
 /// Returns the error of a failed Status or Result from the enclosing function.
-#define QT_TRY(expr)                                                                               \
+#define QUINTESS_TRY(expr)                                                                               \
     do {                                                                                           \
         auto&& qt_try_ = (expr);                                                                   \
         if (!qt_try_.ok()) return qt_try_.error();                                                 \

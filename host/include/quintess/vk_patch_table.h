@@ -25,7 +25,7 @@ struct GpuPatchTable {
     /// Number of patches.
     uint32_t patchCount = 0;
     GpuBuffer controlPoints;  ///< vec4 per control point
-    /// uint, pointsPerPatch(type) per patch, then QT_INDEX_TEXEL_PADDING zeros rounded up to a
+    /// uint, pointsPerPatch(type) per patch, then QUINTESS_INDEX_TEXEL_PADDING zeros rounded up to a
     /// multiple of 4 (quintess_shared.h; for the texel view), then the edge table that the
     /// tessellation evaluation stages read for bit-identical shared edges (its layout:
     /// quintess_shared.h). Bind it whole (VK_WHOLE_SIZE): the stages find the table from its end.

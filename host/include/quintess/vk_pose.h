@@ -94,7 +94,7 @@ struct GpuPosePlan {
     /// Descriptor set and pipeline layout of the passes' stages.
     StorageLayout layout;
     /// One pipeline per pass, specialized for the plan's normal mode and length rule.
-    VkPipeline pipelines[QT_POSE_PASS_COUNT] = {};
+    VkPipeline pipelines[QUINTESS_POSE_PASS_COUNT] = {};
     /// Descriptor sets made by recordPosePatches, one per combination of input and control-point
     /// buffers, reused while those buffers are the same; at most maxBindings.
     std::vector<GpuPoseBinding> bindings;
@@ -131,7 +131,7 @@ struct GpuPosePlan {
 /// Uploads the arrays of `plan` and creates the pipelines of its passes (lavapipe: tens of ms
 /// each). Errors: a plan of the global construction (the compute construction is the local
 /// one), a plan with Loop normals (computed per pose on the CPU only), a device with fewer than
-/// QT_POSE_BINDING_COUNT storage buffers per stage, buffers larger than maxStorageBufferRange,
+/// QUINTESS_POSE_BINDING_COUNT storage buffers per stage, buffers larger than maxStorageBufferRange,
 /// out of device memory; nothing stays allocated then. `maxBindings`: see GpuPosePlan::bindings.
 Result<GpuPosePlan> createGpuPosePlan(VulkanContext& ctx, const PosePlan& plan, uint32_t maxBindings = 8);
 /// Releases the plan now (also what its destructor does); idempotent. Precondition (as for the

@@ -50,11 +50,11 @@ struct TessellationPipelineOptions {
     /// Fill or wireframe (LINE needs fillModeNonSolid).
     VkPolygonMode polygonMode = VK_POLYGON_MODE_FILL;
     /// A renderer's own fragment stage (inputs: location 0 vec3 world position, location 1
-    /// vec3 world unit normal; with `varyings` also the QT_TESE_LOCATION_* of quintess_shared.h);
+    /// vec3 world unit normal; with `varyings` also the QUINTESS_TESE_LOCATION_* of quintess_shared.h);
     /// VK_NULL_HANDLE: shaders/tess.frag (colour from the normal).
     VkShaderModule fragmentShader = VK_NULL_HANDLE;
     /// The evaluation stage also writes the world tangent frame dP/du, dP/dv, the patch index
-    /// and (u, v) for the fragment stage (quintess_shared.h QT_TESE_LOCATION_DU .. _UV).
+    /// and (u, v) for the fragment stage (quintess_shared.h QUINTESS_TESE_LOCATION_DU .. _UV).
     bool varyings = false;
     /// Dynamic rendering formats, or a caller's render pass (then the formats are ignored).
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
@@ -144,7 +144,7 @@ Result<StorageSet> createTessellationSet(VulkanContext& ctx, const GpuTessellato
 /// inverse transpose of its upper 3x3). `model` must be affine and invertible.
 gpu::GpuTessInstance tessellationInstance(const glm::mat4& model);
 
-/// The displacement buffer of `d` for `table` (binding QT_BINDING_DISPLACEMENT: a
+/// The displacement buffer of `d` for `table` (binding QUINTESS_BINDING_DISPLACEMENT: a
 /// gpu::GpuDisplacementHeader and the float heights): the evaluation stages then move every
 /// point by (h(uv) - M) S along its normal and give the displaced normal, as displacePoint
 /// (displacement.h) does in double. Errors: those of displacementAttribute, a texture larger
@@ -190,7 +190,7 @@ struct TessellationParams {
 gpu::GpuTessParams tessellationPushConstants(const TessellationParams& params, PatchType type);
 
 /// Patches per vkCmdDraw such that one draw tessellates at most ~60,000 vertices at the highest
-/// level `params` can produce (adaptive: QT_TESS_MAX_LEVEL), and at most 64 patches. lavapipe
+/// level `params` can produce (adaptive: QUINTESS_TESS_MAX_LEVEL), and at most 64 patches. lavapipe
 /// draws larger tessellated draws wrongly (missing surface, other patches' triangles, aliased
 /// geometry-stage inputs); on other drivers the split costs a few draw calls.
 uint32_t tessellationPatchesPerDraw(const TessellationParams& params);

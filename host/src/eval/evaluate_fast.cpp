@@ -44,30 +44,30 @@
 #include "quintess/evaluate.h"
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(QUINTESS_PORTABLE_SIMD)
-#define QT_X86_LEVELS 1
+#define QUINTESS_X86_LEVELS 1
 #else
-#define QT_X86_LEVELS 0
+#define QUINTESS_X86_LEVELS 0
 #endif
 #if defined(__GNUC__)
-#define QT_INLINE inline __attribute__((always_inline))
-#define QT_INLINE_LAMBDA __attribute__((always_inline))
+#define QUINTESS_INLINE inline __attribute__((always_inline))
+#define QUINTESS_INLINE_LAMBDA __attribute__((always_inline))
 #else
-#define QT_INLINE inline
-#define QT_INLINE_LAMBDA
+#define QUINTESS_INLINE inline
+#define QUINTESS_INLINE_LAMBDA
 #endif
 #if defined(__GNUC__) && !defined(QUINTESS_PORTABLE_SIMD)
-#define QT_VECTOR_EXT 1
+#define QUINTESS_VECTOR_EXT 1
 #if defined(__has_builtin)
 #if __has_builtin(__builtin_shufflevector)
-#define QT_SHUFFLE 1
+#define QUINTESS_SHUFFLE 1
 #endif
 #endif
 #endif
-#ifndef QT_VECTOR_EXT
-#define QT_VECTOR_EXT 0
+#ifndef QUINTESS_VECTOR_EXT
+#define QUINTESS_VECTOR_EXT 0
 #endif
-#ifndef QT_SHUFFLE
-#define QT_SHUFFLE 0
+#ifndef QUINTESS_SHUFFLE
+#define QUINTESS_SHUFFLE 0
 #endif
 
 namespace quintess {
@@ -75,7 +75,7 @@ namespace {
 
 // ---- SIMD vectors of W doubles ---------------------------------------------------------------
 
-#if QT_VECTOR_EXT
+#if QUINTESS_VECTOR_EXT
 template <int W> struct VecOf {
     using type [[gnu::vector_size(8 * W)]] = double;
 };
@@ -89,7 +89,7 @@ template <int W> struct Vec {
     double a[W];
     double& operator[](int l) { return a[l]; }
     double operator[](int l) const { return a[l]; }
-#define QT_VEC_OP(op)                                                                             \
+#define QUINTESS_VEC_OP(op)                                                                             \
     friend Vec operator op(const Vec& x, const Vec& y) {                                          \
         Vec r;                                                                                    \
         for (int l = 0; l < W; ++l) r.a[l] = x.a[l] op y.a[l];                                    \
@@ -105,28 +105,28 @@ template <int W> struct Vec {
         for (int l = 0; l < W; ++l) r.a[l] = x op y.a[l];                                         \
         return r;                                                                                 \
     }
-    QT_VEC_OP(+)
-    QT_VEC_OP(-)
-    QT_VEC_OP(*)
-    QT_VEC_OP(/)
-#undef QT_VEC_OP
+    QUINTESS_VEC_OP(+)
+    QUINTESS_VEC_OP(-)
+    QUINTESS_VEC_OP(*)
+    QUINTESS_VEC_OP(/)
+#undef QUINTESS_VEC_OP
 };
 #endif
 
 // Broadcast. Written as (-0.0, ...) + s, which folds to a plain broadcast (x + -0.0 == x for
 // every x); a lane-by-lane loop makes GCC emit masked inserts.
-template <int W> QT_INLINE Vec<W> splat(double s) {
+template <int W> QUINTESS_INLINE Vec<W> splat(double s) {
     Vec<W> r;
     for (int l = 0; l < W; ++l) r[l] = -0.0;
     return r + s;
 }
-template <int W> QT_INLINE Vec<W> zero() { return Vec<W>{}; }
-template <int W> QT_INLINE Vec<W> loadu(const void* p) {
+template <int W> QUINTESS_INLINE Vec<W> zero() { return Vec<W>{}; }
+template <int W> QUINTESS_INLINE Vec<W> loadu(const void* p) {
     Vec<W> r;
     std::memcpy(&r, p, sizeof r);
     return r;
 }
-template <int W> QT_INLINE void storeu(void* p, const Vec<W>& x) { std::memcpy(p, &x, sizeof x); }
+template <int W> QUINTESS_INLINE void storeu(void* p, const Vec<W>& x) { std::memcpy(p, &x, sizeof x); }
 
 // Coordinates: u and v of W consecutive PatchCoords. The packed layout (patch, 4 bytes of
 // padding, u, v: 24 bytes) is read as 3W doubles and de-interleaved in registers.
@@ -134,8 +134,8 @@ constexpr bool kPackedCoords =
     sizeof(PatchCoord) == 24 && offsetof(PatchCoord, u) == 8 && offsetof(PatchCoord, v) == 16;
 
 template <int W>
-QT_INLINE void loadUV(const PatchCoord* c, int lanes, Vec<W>& u, Vec<W>& v) {
-#if QT_SHUFFLE
+QUINTESS_INLINE void loadUV(const PatchCoord* c, int lanes, Vec<W>& u, Vec<W>& v) {
+#if QUINTESS_SHUFFLE
     if constexpr (kPackedCoords && (W == 2 || W == 4 || W == 8)) {
         if (lanes == W) {
             const char* p = reinterpret_cast<const char*>(c);
@@ -176,11 +176,11 @@ struct Out {
 };
 
 template <int W>
-QT_INLINE void store3(const Out& o, size_t first, int lanes, const Vec<W>& x, const Vec<W>& y,
+QUINTESS_INLINE void store3(const Out& o, size_t first, int lanes, const Vec<W>& x, const Vec<W>& y,
                       const Vec<W>& z) {
     if (!o.p) return;
     double* dst = o.p + first * o.stride;
-#if QT_SHUFFLE
+#if QUINTESS_SHUFFLE
     if constexpr (W == 2 || W == 4 || W == 8) {
         if (o.stride == 3) {
             // x0 y0 z0 x1 y1 z1 ... in three registers.
@@ -251,7 +251,7 @@ constexpr double multinomial5(int j, int k) {
 
 // The power coefficients a (net order) of the patch whose 21 control points are
 // points[index[0..20]] (homogeneous, net order).
-QT_INLINE void trianglePowerForm(const glm::dvec4* points, const uint32_t* index, double (*a)[4]) {
+QUINTESS_INLINE void trianglePowerForm(const glm::dvec4* points, const uint32_t* index, double (*a)[4]) {
     using V4 = Vec<4>;
     V4 c[6][6]; // c[j][k] = Du^j b_{0k}
 #pragma GCC unroll 6
@@ -290,7 +290,7 @@ QT_INLINE void trianglePowerForm(const glm::dvec4* points, const uint32_t* index
 // terms of the three twist differences (a[21..23]; gregory_blend.h), lane by lane: the blend is
 // a rational function with a corner case, and its cost is small next to the quintic's.
 template <int W, int Order, int C>
-QT_INLINE void addTwistBlends(const double (*delta)[4], const Vec<W>& u, const Vec<W>& v, Homog<W>& r) {
+QUINTESS_INLINE void addTwistBlends(const double (*delta)[4], const Vec<W>& u, const Vec<W>& v, Homog<W>& r) {
     for (int l = 0; l < W; ++l)
         for (int c = 0; c < 3; ++c) {
             const eval::TwistBlend g = eval::twistBlend(c, u[l], v[l]);
@@ -305,7 +305,7 @@ QT_INLINE void addTwistBlends(const double (*delta)[4], const Vec<W>& u, const V
 
 // The prepared data of a Gregory patch: the power form of its mean-twist quintic, then the three
 // twist differences.
-QT_INLINE void gregoryPrepared(const glm::dvec4* points, const uint32_t* index, double (*a)[4]) {
+QUINTESS_INLINE void gregoryPrepared(const glm::dvec4* points, const uint32_t* index, double (*a)[4]) {
     glm::dvec4 patch[24], quintic[21], delta[3];
     for (int k = 0; k < 24; ++k) patch[k] = points[index[k]];
     eval::splitGregory(patch, quintic, delta);
@@ -315,7 +315,7 @@ QT_INLINE void gregoryPrepared(const glm::dvec4* points, const uint32_t* index, 
 }
 
 template <int W, int Order, int C>
-QT_INLINE void triangleKernel(const double (*a)[4], const Vec<W>& u, const Vec<W>& v, Homog<W>& r) {
+QUINTESS_INLINE void triangleKernel(const double (*a)[4], const Vec<W>& u, const Vec<W>& v, Homog<W>& r) {
     using V = Vec<W>;
 #pragma GCC unroll 4
     for (int c = 0; c < C; ++c) {
@@ -384,7 +384,7 @@ QT_INLINE void triangleKernel(const double (*a)[4], const Vec<W>& u, const Vec<W
 
 // BB_i(t), BB_i'(t), BB_i''(t) (bernstein.h's kBBMatrix, compile-time coefficients).
 template <int W, int Order>
-QT_INLINE void bbBasis(const Vec<W>& t, Vec<W> (&b0)[4], Vec<W> (&b1)[4], Vec<W> (&b2)[4]) {
+QUINTESS_INLINE void bbBasis(const Vec<W>& t, Vec<W> (&b0)[4], Vec<W> (&b1)[4], Vec<W> (&b2)[4]) {
     using V = Vec<W>;
 #pragma GCC unroll 4
     for (int i = 0; i < 4; ++i) {
@@ -411,25 +411,25 @@ QT_INLINE void bbBasis(const Vec<W>& t, Vec<W> (&b0)[4], Vec<W> (&b1)[4], Vec<W>
 // The control points of a block: one patch's, broadcast (a run), or one per lane (gathered).
 struct Broadcast {
     const double (*p)[4];
-    QT_INLINE double operator()(int k, int c) const { return p[k][c]; }
+    QUINTESS_INLINE double operator()(int k, int c) const { return p[k][c]; }
 };
 template <int W> struct Gathered {
     const double (*g)[4][W]; // [point][channel][lane]
-    QT_INLINE Vec<W> operator()(int k, int c) const { return loadu<W>(g[k][c]); }
+    QUINTESS_INLINE Vec<W> operator()(int k, int c) const { return loadu<W>(g[k][c]); }
 };
 
 template <int W, class Points>
-QT_INLINE Vec<W> dot4(const Vec<W> (&w)[4], const Points& p, int first, int step, int c) {
+QUINTESS_INLINE Vec<W> dot4(const Vec<W> (&w)[4], const Points& p, int first, int step, int c) {
     return w[0] * p(first, c) + w[1] * p(first + step, c) + w[2] * p(first + 2 * step, c) +
            w[3] * p(first + 3 * step, c);
 }
 template <int W>
-QT_INLINE Vec<W> dot4(const Vec<W> (&w)[4], const Vec<W> (&s)[4]) {
+QUINTESS_INLINE Vec<W> dot4(const Vec<W> (&w)[4], const Vec<W> (&s)[4]) {
     return w[0] * s[0] + w[1] * s[1] + w[2] * s[2] + w[3] * s[3];
 }
 
 template <int W, int Order, int C, class Points>
-QT_INLINE void bbSurfaceKernel(const Points& p, const Vec<W>& u, const Vec<W>& v, Homog<W>& r) {
+QUINTESS_INLINE void bbSurfaceKernel(const Points& p, const Vec<W>& u, const Vec<W>& v, Homog<W>& r) {
     using V = Vec<W>;
     V bu[3][4], bv[3][4];
     bbBasis<W, Order>(u, bu[0], bu[1], bu[2]);
@@ -457,7 +457,7 @@ QT_INLINE void bbSurfaceKernel(const Points& p, const Vec<W>& u, const Vec<W>& v
 }
 
 template <int W, int Order, int C, class Points>
-QT_INLINE void bbCurveKernel(const Points& p, const Vec<W>& u, Homog<W>& r) {
+QUINTESS_INLINE void bbCurveKernel(const Points& p, const Vec<W>& u, Homog<W>& r) {
     Vec<W> b[3][4];
     bbBasis<W, Order>(u, b[0], b[1], b[2]);
 #pragma GCC unroll 4
@@ -477,7 +477,7 @@ QT_INLINE void bbCurveKernel(const Points& p, const Vec<W>& u, Homog<W>& r) {
 // ---- quotient rule, normals, stores -----------------------------------------------------------
 
 template <PatchType T, int W, int Order, bool Rational>
-QT_INLINE void finish(const Job& job, const Homog<W>& r, size_t first, int lanes) {
+QUINTESS_INLINE void finish(const Job& job, const Homog<W>& r, size_t first, int lanes) {
     using V = Vec<W>;
     V P[3], Du[3], Dv[3];
     V iw = splat<W>(1.0);
@@ -555,8 +555,8 @@ QT_INLINE void finish(const Job& job, const Homog<W>& r, size_t first, int lanes
 // (W when all do). The packed layout's patch fields are compared in registers, so the run
 // boundaries cost no separate pass over the coordinates.
 template <int W>
-QT_INLINE int loadBlock(const PatchCoord* c, uint32_t patch, Vec<W>& u, Vec<W>& v) {
-#if QT_SHUFFLE && defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+QUINTESS_INLINE int loadBlock(const PatchCoord* c, uint32_t patch, Vec<W>& u, Vec<W>& v) {
+#if QUINTESS_SHUFFLE && defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
     if constexpr (kPackedCoords && (W == 2 || W == 4 || W == 8)) {
         using U = typename BitsOf<W>::type;
         const char* p = reinterpret_cast<const char*>(c);
@@ -609,7 +609,7 @@ QT_INLINE int loadBlock(const PatchCoord* c, uint32_t patch, Vec<W>& u, Vec<W>& 
 // The same pointer, but the compiler no longer knows what it points to: the kernels then read
 // the prepared coefficients from memory as broadcast operands of their FMAs, instead of
 // keeping them in (too few) registers as 4-wide vectors and shuffling lanes out every block.
-template <class P> QT_INLINE P* opaque(P* p) {
+template <class P> QUINTESS_INLINE P* opaque(P* p) {
 #if defined(__GNUC__)
     asm("" : "+r"(p));
 #endif
@@ -619,7 +619,7 @@ template <class P> QT_INLINE P* opaque(P* p) {
 // One block: coordinates [first, first + lanes) of one patch, prepared data `a` (triangle power
 // form or BB points), u and v already loaded.
 template <PatchType T, int W, int Order, bool Rational>
-QT_INLINE void evalBlock(const Job& job, const double (*a)[4], size_t first, int lanes,
+QUINTESS_INLINE void evalBlock(const Job& job, const double (*a)[4], size_t first, int lanes,
                          const Vec<W>& u, const Vec<W>& v) {
     constexpr int C = Rational ? 4 : 3;
     Homog<W> r;
@@ -647,7 +647,7 @@ QT_INLINE void evalBlock(const Job& job, const double (*a)[4], size_t first, int
 // `Narrow`: a last block of at most W/2 coordinates uses W/2 lanes (cheaper where the CPU
 // splits wide vectors). One kernel call site per width keeps the code (and compile time) small.
 template <PatchType T, int W, int Order, bool Rational, bool Narrow>
-QT_INLINE size_t evalRun(const Job& job, const double (*a)[4], uint32_t patch, size_t start,
+QUINTESS_INLINE size_t evalRun(const Job& job, const double (*a)[4], uint32_t patch, size_t start,
                          size_t end) {
     const PatchCoord* coords = job.coords;
     size_t i = start, j = 0;
@@ -693,7 +693,7 @@ QT_INLINE size_t evalRun(const Job& job, const double (*a)[4], uint32_t patch, s
 // gathered per lane (the missing lanes of a partial block repeat the first coordinate). For
 // short runs, where a broadcast block would leave most lanes idle.
 template <PatchType T, int W, int Order>
-QT_INLINE void evalGathered(const Job& job, size_t first, int lanes) {
+QUINTESS_INLINE void evalGathered(const Job& job, size_t first, int lanes) {
     constexpr int N = int(pointsPerPatch(T));
     constexpr uint64_t kOne = 0x3ff0000000000000ull; // bits of 1.0
     const glm::dvec4* cp = job.table->controlPoints.data();
@@ -713,7 +713,7 @@ QT_INLINE void evalGathered(const Job& job, size_t first, int lanes) {
     const uint32_t* pi[W];
     for (int l = 0; l < W; ++l) pi[l] = idx + size_t(job.coords[first + size_t(l < lanes ? l : 0)].patch) * N;
     uint64_t notOne = 0;
-#if QT_SHUFFLE
+#if QUINTESS_SHUFFLE
     if constexpr (W == 4 || W == 8) {
         // Point k of the W lanes, (x, y, z, w) each, transposed in registers to x, y, z and w
         // vectors over the lanes (a 4x4 transpose per half for W = 8).
@@ -791,7 +791,7 @@ QT_INLINE void evalGathered(const Job& job, size_t first, int lanes) {
 }
 
 template <PatchType T, int W, int Order>
-QT_INLINE void evalRange(const Job& job, size_t begin, size_t end) {
+QUINTESS_INLINE void evalRange(const Job& job, size_t begin, size_t end) {
     constexpr int N = int(pointsPerPatch(T));
     static_assert(sizeof(glm::dvec4) == 4 * sizeof(double), "dvec4 is 4 packed doubles");
     const glm::dvec4* cp = job.table->controlPoints.data();
@@ -857,7 +857,7 @@ using RangeFn = void (*)(const Job&, size_t, size_t);
 struct RangeFns {
     RangeFn f[4][3]; // [type - 1][order]
 };
-#define QT_RANGE_FNS(ATTR, NAME, W)                                                                \
+#define QUINTESS_RANGE_FNS(ATTR, NAME, W)                                                                \
     ATTR void NAME##T0(const Job& j, size_t b, size_t e) { evalRange<PatchType::QuinticTriangle, W, 0>(j, b, e); } \
     ATTR void NAME##T1(const Job& j, size_t b, size_t e) { evalRange<PatchType::QuinticTriangle, W, 1>(j, b, e); } \
     ATTR void NAME##T2(const Job& j, size_t b, size_t e) { evalRange<PatchType::QuinticTriangle, W, 2>(j, b, e); } \
@@ -873,15 +873,15 @@ struct RangeFns {
     constexpr RangeFns NAME = {{{NAME##T0, NAME##T1, NAME##T2}, {NAME##S0, NAME##S1, NAME##S2}, {NAME##C0, NAME##C1, NAME##C2}, \
                                 {NAME##G0, NAME##G1, NAME##G2}}};
 
-QT_RANGE_FNS(, kBaseline, 2)
-#if QT_X86_LEVELS
-QT_RANGE_FNS(__attribute__((target("arch=x86-64-v3"))), kAvx2, 4)
-QT_RANGE_FNS(__attribute__((target("arch=x86-64-v4"))), kAvx512, 8)
+QUINTESS_RANGE_FNS(, kBaseline, 2)
+#if QUINTESS_X86_LEVELS
+QUINTESS_RANGE_FNS(__attribute__((target("arch=x86-64-v3"))), kAvx2, 4)
+QUINTESS_RANGE_FNS(__attribute__((target("arch=x86-64-v4"))), kAvx512, 8)
 #endif
-#undef QT_RANGE_FNS
+#undef QUINTESS_RANGE_FNS
 
 SimdLevel bestSimdLevel() {
-#if QT_X86_LEVELS
+#if QUINTESS_X86_LEVELS
     if (__builtin_cpu_supports("x86-64-v4")) return SimdLevel::Avx512;
     if (__builtin_cpu_supports("x86-64-v3")) return SimdLevel::Avx2;
 #endif
@@ -890,7 +890,7 @@ SimdLevel bestSimdLevel() {
 
 RangeFn rangeFunction(SimdLevel level, PatchType type, int order) {
     const RangeFns* fns = &kBaseline;
-#if QT_X86_LEVELS
+#if QUINTESS_X86_LEVELS
     if (level == SimdLevel::Avx512) fns = &kAvx512;
     else if (level == SimdLevel::Avx2) fns = &kAvx2;
 #else

@@ -65,7 +65,7 @@ glm::dvec3 inPlane(const glm::dvec3& chord, const glm::dvec3& n) {
 glm::dvec3 tangentDirection(const glm::dvec3& chord, const glm::dvec3& n1, const glm::dvec3& n2) {
     const glm::dvec3 cr = glm::cross(n1, n2);
     const double crLen = glm::length(cr);
-    if (crLen > QT_POSE_CREASE_CROSS) {
+    if (crLen > QUINTESS_POSE_CREASE_CROSS) {
         const glm::dvec3 t = cr / crLen;
         return glm::dot(t, chord) < 0.0 ? -t : t;
     }
@@ -79,8 +79,8 @@ double elevation(const glm::dvec3& chord, const glm::dvec3& normal, double lengt
 }
 
 // The Fitted rule (g1_tangents.cpp, FittedLengths): its constants, shared with the shader.
-constexpr double kEpsFraction = QT_POSE_EPS_FRACTION, kEpsDisagreement = QT_POSE_EPS_DISAGREEMENT,
-                 kSpreadLimit = QT_POSE_SPREAD_LIMIT, kMaxFactor = QT_POSE_MAX_FACTOR;
+constexpr double kEpsFraction = QUINTESS_POSE_EPS_FRACTION, kEpsDisagreement = QUINTESS_POSE_EPS_DISAGREEMENT,
+                 kSpreadLimit = QUINTESS_POSE_SPREAD_LIMIT, kMaxFactor = QUINTESS_POSE_MAX_FACTOR;
 
 } // namespace
 

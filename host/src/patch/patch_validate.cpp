@@ -7,16 +7,16 @@
 namespace quintess {
 
 // Patch types and their sizes are numbers the shaders share (quintess_shared.h).
-static_assert(uint32_t(PatchType::QuinticTriangle) == QT_PATCH_QUINTIC_TRIANGLE &&
-              uint32_t(PatchType::BBSurface) == QT_PATCH_BB_SURFACE &&
-              uint32_t(PatchType::BBCurve) == QT_PATCH_BB_CURVE &&
-              uint32_t(PatchType::GregoryTriangle) == QT_PATCH_GREGORY_TRIANGLE);
-static_assert(pointsPerPatch(PatchType::QuinticTriangle) == QT_POINTS_QUINTIC_TRIANGLE &&
-              pointsPerPatch(PatchType::BBSurface) == QT_POINTS_BB_SURFACE &&
-              pointsPerPatch(PatchType::BBCurve) == QT_POINTS_BB_CURVE &&
-              pointsPerPatch(PatchType::GregoryTriangle) == QT_POINTS_GREGORY_TRIANGLE &&
-              QT_MAX_POINTS_PER_PATCH == QT_POINTS_GREGORY_TRIANGLE &&
-              kMaxPointsPerPatch == QT_MAX_POINTS_PER_PATCH);
+static_assert(uint32_t(PatchType::QuinticTriangle) == QUINTESS_PATCH_QUINTIC_TRIANGLE &&
+              uint32_t(PatchType::BBSurface) == QUINTESS_PATCH_BB_SURFACE &&
+              uint32_t(PatchType::BBCurve) == QUINTESS_PATCH_BB_CURVE &&
+              uint32_t(PatchType::GregoryTriangle) == QUINTESS_PATCH_GREGORY_TRIANGLE);
+static_assert(pointsPerPatch(PatchType::QuinticTriangle) == QUINTESS_POINTS_QUINTIC_TRIANGLE &&
+              pointsPerPatch(PatchType::BBSurface) == QUINTESS_POINTS_BB_SURFACE &&
+              pointsPerPatch(PatchType::BBCurve) == QUINTESS_POINTS_BB_CURVE &&
+              pointsPerPatch(PatchType::GregoryTriangle) == QUINTESS_POINTS_GREGORY_TRIANGLE &&
+              QUINTESS_MAX_POINTS_PER_PATCH == QUINTESS_POINTS_GREGORY_TRIANGLE &&
+              kMaxPointsPerPatch == QUINTESS_MAX_POINTS_PER_PATCH);
 
 namespace {
 

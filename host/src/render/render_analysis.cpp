@@ -36,7 +36,7 @@ double curvature(const PatchSample& s, bool gaussian) {
 } // namespace
 
 std::vector<float> computeEdgeJumps(const PatchTable& table) {
-    constexpr uint32_t S = QT_RENDER_EDGE_SAMPLES;
+    constexpr uint32_t S = QUINTESS_RENDER_EDGE_SAMPLES;
     if (!isTrianglePatch(table.type)) return {-1.0f};
     std::vector<float> jumps(size_t(table.patchCount()) * 3 * S, -1.0f);
     if (table.edges.size() != size_t(table.patchCount()) * 3) return jumps;

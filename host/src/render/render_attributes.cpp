@@ -73,7 +73,7 @@ Status uploadShadingData(VulkanContext& ctx, PatchRenderer& r, const PatchTable&
     if (!empty) return empty.error();
     r.emptyAttributes = std::move(*empty);
     if (!texture) return {};
-    QT_TRY(checkTexture(ctx, *texture));
+    QUINTESS_TRY(checkTexture(ctx, *texture));
     Result<GpuBuffer> t = createStorageBuffer(ctx, texture->rgba.data(), texture->rgba.size(),
                                               "renderer texture (" + std::to_string(texture->width) + "x" +
                                                   std::to_string(texture->height) + ")");
@@ -95,7 +95,7 @@ Status uploadDisplacementData(VulkanContext& ctx, PatchRenderer& r, const PatchT
         b = createStorageBuffer(ctx, &off, sizeof off, "renderer placeholder (no displacement)");
     }
     if (!b) return b.error();
-    r.displacement = *b;
+    r.displacement = std::move(*b);
     return {};
 }
 

@@ -8,7 +8,7 @@
 
 namespace quintess {
 namespace {
-// Index QT_SHADE_FLAT_COLOR (8) is the overlays' internal mode, not a RenderShading.
+// Index QUINTESS_SHADE_FLAT_COLOR (8) is the overlays' internal mode, not a RenderShading.
 constexpr const char* kShadingNames[] = {"lit",       "normals",  "zebra",    "isophotes", "mean-curvature",
                                          "gaussian-curvature", "g1-error", "patch-id", nullptr, "uv",
                                          "color",     "texture"};

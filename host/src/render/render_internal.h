@@ -16,14 +16,14 @@ constexpr uint32_t kNoAttribute = 0xFFFFFFFFu;
 struct PatchRenderer {
     VulkanContext* ctx = nullptr;
     BoundingBox box;
-    /// Bindings QT_BINDING_CONTROL_POINTS and QT_BINDING_CONTROL_INDICES of the render set.
+    /// Bindings QUINTESS_BINDING_CONTROL_POINTS and QUINTESS_BINDING_CONTROL_INDICES of the render set.
     GpuPatchTable patches;
     uint32_t netVertexCount = 0;
     GpuBuffer edgeJump, netLines;
-    /// Bindings QT_RENDER_BINDING_ATTRIBUTES and _TEXTURE where the table has no attributes
+    /// Bindings QUINTESS_RENDER_BINDING_ATTRIBUTES and _TEXTURE where the table has no attributes
     /// or no texture was given: one zero word, so that the set is complete.
     GpuBuffer emptyAttributes, texture;
-    /// Binding QT_RENDER_BINDING_DISPLACEMENT: uploadDisplacement's buffer, or a zero header
+    /// Binding QUINTESS_RENDER_BINDING_DISPLACEMENT: uploadDisplacement's buffer, or a zero header
     /// (displacement off).
     GpuBuffer displacement;
     float displacementBound = 0.0f; ///< displacementBound of the displacement (adaptive levels)
@@ -42,7 +42,7 @@ struct PatchRenderer {
 
 namespace render {
 
-/// Angle between the two patches' normals at QT_RENDER_EDGE_SAMPLES points along every edge of
+/// Angle between the two patches' normals at QUINTESS_RENDER_EDGE_SAMPLES points along every edge of
 /// every triangle patch ([patch][edge][sample]); -1 where there is no G1 neighbour.
 std::vector<float> computeEdgeJumps(const PatchTable& table);
 

@@ -89,8 +89,8 @@ Result<Image> renderPatchesToImage(VulkanContext& ctx, const PatchTable& table, 
                                    RenderStats* stats) {
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
-    QT_TRY(checkOptions(ctx, o));
-    QT_TRY(checkShadingAttributes(table, o.shading, o.texture != nullptr));
+    QUINTESS_TRY(checkOptions(ctx, o));
+    QUINTESS_TRY(checkShadingAttributes(table, o.shading, o.texture != nullptr));
     Result<PatchRendererPtr> renderer = createPatchRenderer(ctx, table, rendererDesc(o));
     if (!renderer) return renderer.error();
     const auto t1 = Clock::now();

@@ -18,17 +18,17 @@
 namespace quintess {
 
 // The shaders' shading numbers are RenderShading's.
-static_assert(uint32_t(RenderShading::Lit) == QT_SHADE_LIT);
-static_assert(uint32_t(RenderShading::Normals) == QT_SHADE_NORMALS);
-static_assert(uint32_t(RenderShading::Zebra) == QT_SHADE_ZEBRA);
-static_assert(uint32_t(RenderShading::Isophotes) == QT_SHADE_ISOPHOTES);
-static_assert(uint32_t(RenderShading::MeanCurvature) == QT_SHADE_MEAN_CURVATURE);
-static_assert(uint32_t(RenderShading::GaussianCurvature) == QT_SHADE_GAUSSIAN_CURVATURE);
-static_assert(uint32_t(RenderShading::G1Error) == QT_SHADE_G1_ERROR);
-static_assert(uint32_t(RenderShading::PatchId) == QT_SHADE_PATCH_ID);
-static_assert(uint32_t(RenderShading::Uv) == QT_SHADE_UV);
-static_assert(uint32_t(RenderShading::Color) == QT_SHADE_COLOR);
-static_assert(uint32_t(RenderShading::Texture) == QT_SHADE_TEXTURE);
+static_assert(uint32_t(RenderShading::Lit) == QUINTESS_SHADE_LIT);
+static_assert(uint32_t(RenderShading::Normals) == QUINTESS_SHADE_NORMALS);
+static_assert(uint32_t(RenderShading::Zebra) == QUINTESS_SHADE_ZEBRA);
+static_assert(uint32_t(RenderShading::Isophotes) == QUINTESS_SHADE_ISOPHOTES);
+static_assert(uint32_t(RenderShading::MeanCurvature) == QUINTESS_SHADE_MEAN_CURVATURE);
+static_assert(uint32_t(RenderShading::GaussianCurvature) == QUINTESS_SHADE_GAUSSIAN_CURVATURE);
+static_assert(uint32_t(RenderShading::G1Error) == QUINTESS_SHADE_G1_ERROR);
+static_assert(uint32_t(RenderShading::PatchId) == QUINTESS_SHADE_PATCH_ID);
+static_assert(uint32_t(RenderShading::Uv) == QUINTESS_SHADE_UV);
+static_assert(uint32_t(RenderShading::Color) == QUINTESS_SHADE_COLOR);
+static_assert(uint32_t(RenderShading::Texture) == QUINTESS_SHADE_TEXTURE);
 
 namespace {
 
@@ -86,25 +86,25 @@ Status buildRenderer(VulkanContext& ctx, PatchRenderer& r, const PatchTable& tab
     Result<GpuPatchTable> patches = uploadPatchTable(ctx, table);
     if (!patches) return patches.error();
     r.patches = std::move(*patches);
-    QT_TRY(uploadVector(ctx, r.edgeJump, render::computeEdgeJumps(table), "edge normal jumps"));
+    QUINTESS_TRY(uploadVector(ctx, r.edgeJump, render::computeEdgeJumps(table), "edge normal jumps"));
     const std::vector<glm::vec4> net = desc.controlNet ? render::controlNetLines(table) : std::vector<glm::vec4>{};
     r.netVertexCount = uint32_t(net.size());
-    QT_TRY(uploadVector(ctx, r.netLines, net, "control net lines"));
-    QT_TRY(render::uploadShadingData(ctx, r, table, desc.texture));
-    QT_TRY(render::uploadDisplacementData(ctx, r, table, desc.displacement));
+    QUINTESS_TRY(uploadVector(ctx, r.netLines, net, "control net lines"));
+    QUINTESS_TRY(render::uploadShadingData(ctx, r, table, desc.texture));
+    QUINTESS_TRY(render::uploadDisplacementData(ctx, r, table, desc.displacement));
 
-    Result<StorageLayout> layout = createStorageLayout(ctx, QT_RENDER_BINDING_COUNT, kStages, kPushBytes);
+    Result<StorageLayout> layout = createStorageLayout(ctx, QUINTESS_RENDER_BINDING_COUNT, kStages, kPushBytes);
     if (!layout) return layout.error();
     r.layout = std::move(*layout);
-    VkBuffer buffers[QT_RENDER_BINDING_COUNT] = {};
-    buffers[QT_BINDING_CONTROL_POINTS] = r.patches.controlPoints.buffer;
-    buffers[QT_BINDING_CONTROL_INDICES] = r.patches.controlIndices.buffer;
-    buffers[QT_RENDER_BINDING_EDGE_JUMP] = r.edgeJump.buffer;
-    buffers[QT_RENDER_BINDING_LINES] = r.netLines.buffer;
-    buffers[QT_RENDER_BINDING_ATTRIBUTES] =
+    VkBuffer buffers[QUINTESS_RENDER_BINDING_COUNT] = {};
+    buffers[QUINTESS_BINDING_CONTROL_POINTS] = r.patches.controlPoints.buffer;
+    buffers[QUINTESS_BINDING_CONTROL_INDICES] = r.patches.controlIndices.buffer;
+    buffers[QUINTESS_RENDER_BINDING_EDGE_JUMP] = r.edgeJump.buffer;
+    buffers[QUINTESS_RENDER_BINDING_LINES] = r.netLines.buffer;
+    buffers[QUINTESS_RENDER_BINDING_ATTRIBUTES] =
         r.patches.attributeValues.buffer ? r.patches.attributeValues.buffer : r.emptyAttributes.buffer;
-    buffers[QT_RENDER_BINDING_TEXTURE] = r.texture.buffer ? r.texture.buffer : r.emptyAttributes.buffer;
-    buffers[QT_RENDER_BINDING_DISPLACEMENT] = r.displacement.buffer;
+    buffers[QUINTESS_RENDER_BINDING_TEXTURE] = r.texture.buffer ? r.texture.buffer : r.emptyAttributes.buffer;
+    buffers[QUINTESS_RENDER_BINDING_DISPLACEMENT] = r.displacement.buffer;
     Result<StorageSet> set = createStorageSet(ctx, r.layout, buffers);
     if (!set) return set.error();
     r.set = std::move(*set);
@@ -180,7 +180,7 @@ void recordPatchDraw(const PatchRenderer& r, VkCommandBuffer cmd, const PatchDra
     tess.viewProjRow2 = row(m, 2);
     tess.viewProjRow3 = row(m, 3);
     tess.viewport = {float(p.viewport.width), float(p.viewport.height), 0.0f, r.displacementBound};
-    tess.uniformLevel = std::clamp(p.level > 0.0f ? p.level : 1.0f, 1.0f, float(QT_TESS_MAX_LEVEL));
+    tess.uniformLevel = std::clamp(p.level > 0.0f ? p.level : 1.0f, 1.0f, float(QUINTESS_TESS_MAX_LEVEL));
     tess.adaptivePixels = p.level > 0.0f ? 0.0f : std::max(p.adaptivePixels, 0.25f);
     tess.patchType = uint32_t(r.patches.type);
     tess.captureCapacity = 0;
@@ -189,7 +189,7 @@ void recordPatchDraw(const PatchRenderer& r, VkCommandBuffer cmd, const PatchDra
     // the matrix (shaders/render_camera.glsl).
     gpu::GpuRenderParams rp{};
     rp.shading = uint32_t(p.shading);
-    rp.flags = p.meshEdges ? QT_RENDER_FLAG_PATCH_EDGES : 0u;
+    rp.flags = p.meshEdges ? QUINTESS_RENDER_FLAG_PATCH_EDGES : 0u;
     rp.depthOffset = 0.0f;
     rp.baseColor = r.patches.type == PatchType::BBCurve ? 0xFF992A1Au : 0xFFB8A89Eu; // RGBA8, r low byte
     if (p.shading == RenderShading::MeanCurvature || p.shading == RenderShading::GaussianCurvature) {
@@ -207,7 +207,7 @@ void recordPatchDraw(const PatchRenderer& r, VkCommandBuffer cmd, const PatchDra
     auto push = [&] {
         uint8_t bytes[kPushBytes];
         std::memcpy(bytes, &tess, sizeof tess);
-        std::memcpy(bytes + QT_RENDER_PARAMS_OFFSET, &rp, sizeof rp);
+        std::memcpy(bytes + QUINTESS_RENDER_PARAMS_OFFSET, &rp, sizeof rp);
         vkCmdPushConstants(cmd, r.layout.layout, kStages, 0, kPushBytes, bytes);
     };
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout.layout, 0, 1, &r.set.set, 0, nullptr);
@@ -218,7 +218,7 @@ void recordPatchDraw(const PatchRenderer& r, VkCommandBuffer cmd, const PatchDra
     const uint32_t perDraw = tessellationPatchesPerDraw(tess.adaptivePixels > 0.0f ? 0.0f : tess.uniformLevel);
     recordPatchDraws(cmd, 0, r.patches.patchCount, perDraw);
     if (p.wireframe && r.wireframe) {
-        rp.shading = QT_SHADE_FLAT_COLOR;
+        rp.shading = QUINTESS_SHADE_FLAT_COLOR;
         rp.value = gpu::vec4(0.1f, 0.12f, 0.3f, 1.0f);
         rp.depthOffset = 2e-4f;
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.wireframe);
@@ -226,7 +226,7 @@ void recordPatchDraw(const PatchRenderer& r, VkCommandBuffer cmd, const PatchDra
         recordPatchDraws(cmd, 0, r.patches.patchCount, perDraw);
     }
     if (p.controlNet && r.net) {
-        rp.shading = QT_SHADE_FLAT_COLOR;
+        rp.shading = QUINTESS_SHADE_FLAT_COLOR;
         rp.value = gpu::vec4(0.85f, 0.3f, 0.05f, 1.0f);
         rp.depthOffset = 5e-4f;
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.net);

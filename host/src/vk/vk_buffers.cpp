@@ -202,7 +202,7 @@ GpuBuffer::~GpuBuffer() {
 Result<GpuBuffer> createStorageBuffer(VulkanContext& ctx, const void* data, VkDeviceSize size,
                                       std::string_view what) {
     const VkDeviceSize bytes = std::max<VkDeviceSize>(size, 16);
-    QT_TRY(vk::checkStorageBufferRange(ctx, bytes, what));
+    QUINTESS_TRY(vk::checkStorageBufferRange(ctx, bytes, what));
     Result<GpuBuffer> b = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal, what);
     if (!b) return b.error();
     if (Status s = uploadBuffer(ctx, *b, data, size); !s) {
@@ -220,7 +220,7 @@ Status uploadBuffer(VulkanContext& ctx, GpuBuffer& dst, const void* data, VkDevi
         std::memcpy(static_cast<char*>(dst.mapped) + offset, data, size_t(size));
         if (!dst.hostCoherent) {
             const VkMappedMemoryRange range = wholeRange(dst);
-            QT_VK_CHECK(vkFlushMappedMemoryRanges(ctx.device, 1, &range));
+            QUINTESS_VK_CHECK(vkFlushMappedMemoryRanges(ctx.device, 1, &range));
         }
         return {}; // host writes are visible to later submissions (implicit host-write guarantee)
     }
@@ -253,7 +253,7 @@ Status readbackBuffer(VulkanContext& ctx, const GpuBuffer& src, void* data, VkDe
     if (src.mapped) {
         if (!src.hostCoherent) {
             const VkMappedMemoryRange range = wholeRange(src);
-            QT_VK_CHECK(vkInvalidateMappedMemoryRanges(ctx.device, 1, &range));
+            QUINTESS_VK_CHECK(vkInvalidateMappedMemoryRanges(ctx.device, 1, &range));
         }
         std::memcpy(data, static_cast<const char*>(src.mapped) + offset, size_t(size));
         return {};

@@ -12,7 +12,7 @@ Status submitOneShot(VulkanContext& ctx, const std::function<void(VkCommandBuffe
     alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
     alloc.commandBufferCount = 1;
     VkCommandBuffer cmd = VK_NULL_HANDLE;
-    QT_VK_CHECK(vkAllocateCommandBuffers(ctx.device, &alloc, &cmd));
+    QUINTESS_VK_CHECK(vkAllocateCommandBuffers(ctx.device, &alloc, &cmd));
     VkFence fence = VK_NULL_HANDLE;
     auto cleanup = [&] {
         if (fence) vkDestroyFence(ctx.device, fence, nullptr);
@@ -21,16 +21,16 @@ Status submitOneShot(VulkanContext& ctx, const std::function<void(VkCommandBuffe
     auto run = [&]() -> Status {
         VkCommandBufferBeginInfo begin = vkStruct<VkCommandBufferBeginInfo>(VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO);
         begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-        QT_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+        QUINTESS_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
         record(cmd);
-        QT_VK_CHECK(vkEndCommandBuffer(cmd));
+        QUINTESS_VK_CHECK(vkEndCommandBuffer(cmd));
         VkFenceCreateInfo fenceInfo = vkStruct<VkFenceCreateInfo>(VK_STRUCTURE_TYPE_FENCE_CREATE_INFO);
-        QT_VK_CHECK(vkCreateFence(ctx.device, &fenceInfo, nullptr, &fence));
+        QUINTESS_VK_CHECK(vkCreateFence(ctx.device, &fenceInfo, nullptr, &fence));
         VkSubmitInfo submit = vkStruct<VkSubmitInfo>(VK_STRUCTURE_TYPE_SUBMIT_INFO);
         submit.commandBufferCount = 1;
         submit.pCommandBuffers = &cmd;
-        QT_VK_CHECK(vkQueueSubmit(ctx.queue, 1, &submit, fence));
-        QT_VK_CHECK(vkWaitForFences(ctx.device, 1, &fence, VK_TRUE, UINT64_MAX));
+        QUINTESS_VK_CHECK(vkQueueSubmit(ctx.queue, 1, &submit, fence));
+        QUINTESS_VK_CHECK(vkWaitForFences(ctx.device, 1, &fence, VK_TRUE, UINT64_MAX));
         return {};
     };
     Status s = run();
@@ -72,7 +72,7 @@ Result<VkQueryPool> createTimestampQueryPool(VulkanContext& ctx, uint32_t count)
     info.queryType = VK_QUERY_TYPE_TIMESTAMP;
     info.queryCount = count;
     VkQueryPool pool = VK_NULL_HANDLE;
-    QT_VK_CHECK(vkCreateQueryPool(ctx.device, &info, nullptr, &pool));
+    QUINTESS_VK_CHECK(vkCreateQueryPool(ctx.device, &info, nullptr, &pool));
     return pool;
 }
 

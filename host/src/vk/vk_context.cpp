@@ -63,7 +63,7 @@ Status createCommandPool(VulkanContext& ctx) {
     VkCommandPoolCreateInfo pool = vkStruct<VkCommandPoolCreateInfo>(VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO);
     pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT | VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
     pool.queueFamilyIndex = ctx.queueFamily;
-    QT_VK_CHECK(vkCreateCommandPool(ctx.device, &pool, nullptr, &ctx.commandPool));
+    QUINTESS_VK_CHECK(vkCreateCommandPool(ctx.device, &pool, nullptr, &ctx.commandPool));
     return {};
 }
 
@@ -237,16 +237,16 @@ Status createInstance(VulkanContext& ctx, const VulkanContextOptions& o) {
     if (r == VK_ERROR_INCOMPATIBLE_DRIVER)
         return Error{"no Vulkan driver: vkCreateInstance returned VK_ERROR_INCOMPATIBLE_DRIVER "
                      "(is an ICD installed? e.g. mesa-vulkan-drivers; check VK_DRIVER_FILES)"};
-    QT_VK_CHECK(r);
-    if (ctx.validation) QT_TRY(vk::createDebugMessenger(ctx));
+    QUINTESS_VK_CHECK(r);
+    if (ctx.validation) QUINTESS_TRY(vk::createDebugMessenger(ctx));
     return {};
 }
 
 Result<std::vector<VkPhysicalDevice>> physicalDevices(VkInstance instance) {
     uint32_t n = 0;
-    QT_VK_CHECK(vkEnumeratePhysicalDevices(instance, &n, nullptr));
+    QUINTESS_VK_CHECK(vkEnumeratePhysicalDevices(instance, &n, nullptr));
     std::vector<VkPhysicalDevice> devices(n);
-    if (n) QT_VK_CHECK(vkEnumeratePhysicalDevices(instance, &n, devices.data()));
+    if (n) QUINTESS_VK_CHECK(vkEnumeratePhysicalDevices(instance, &n, devices.data()));
     devices.resize(n);
     if (devices.empty())
         return Error{"no Vulkan device found: the loader enumerated 0 physical devices (is an ICD "
@@ -348,7 +348,7 @@ Status createDevice(VulkanContext& ctx, const VulkanContextOptions& o) {
     for (const std::string& e : o.deviceExtensions) extensions.push_back(e.c_str());
     info.enabledExtensionCount = uint32_t(extensions.size());
     info.ppEnabledExtensionNames = extensions.data();
-    QT_VK_CHECK(vkCreateDevice(ctx.physicalDevice, &info, nullptr, &ctx.device));
+    QUINTESS_VK_CHECK(vkCreateDevice(ctx.physicalDevice, &info, nullptr, &ctx.device));
     vkGetDeviceQueue(ctx.device, ctx.queueFamily, 0, &ctx.queue);
     return vk::createCommandPool(ctx);
 }
@@ -418,16 +418,16 @@ Result<std::unique_ptr<VulkanContext>> createVulkanContext(const VulkanContextOp
     auto ctx = std::make_unique<VulkanContext>();
     ctx->validation = options.validation || envFlag("QUINTESS_VALIDATION");
     ctx->state->onValidationMessage = options.onValidationMessage;
-    QT_TRY(vk::setDeviceMemoryLimit(*ctx, options.deviceMemoryLimit));
-    QT_TRY(createInstance(*ctx, options));
-    QT_TRY(selectDevice(*ctx, options));
-    QT_TRY(createDevice(*ctx, options));
+    QUINTESS_TRY(vk::setDeviceMemoryLimit(*ctx, options.deviceMemoryLimit));
+    QUINTESS_TRY(createInstance(*ctx, options));
+    QUINTESS_TRY(selectDevice(*ctx, options));
+    QUINTESS_TRY(createDevice(*ctx, options));
     return ctx;
 }
 
 Result<std::vector<VulkanDeviceInfo>> listVulkanDevices() {
     VulkanContext ctx; // instance only
-    QT_TRY(createInstance(ctx, {}));
+    QUINTESS_TRY(createInstance(ctx, {}));
     Result<std::vector<VkPhysicalDevice>> devices = physicalDevices(ctx.instance);
     if (!devices) return devices.error();
     std::vector<VulkanDeviceInfo> infos;

@@ -64,12 +64,12 @@ uint32_t enumerationIndex(VkInstance instance, VkPhysicalDevice pd) {
 } // namespace
 
 Result<std::unique_ptr<VulkanContext>> wrapVulkanContext(const ExternalVulkanObjects& objects) {
-    QT_TRY(checkHandles(objects));
+    QUINTESS_TRY(checkHandles(objects));
     auto ctx = std::make_unique<VulkanContext>();
     ctx->ownsDevice = false;
     ctx->info = vk::queryDevice(objects.physicalDevice, enumerationIndex(objects.instance, objects.physicalDevice));
-    QT_TRY(checkFeatures(ctx->info, objects));
-    QT_TRY(checkQueueFamily(ctx->info, objects.physicalDevice, objects.queueFamily));
+    QUINTESS_TRY(checkFeatures(ctx->info, objects));
+    QUINTESS_TRY(checkQueueFamily(ctx->info, objects.physicalDevice, objects.queueFamily));
     ctx->info.enabled = objects.enabledFeatures;
     ctx->instance = objects.instance;
     ctx->physicalDevice = objects.physicalDevice;
@@ -77,8 +77,8 @@ Result<std::unique_ptr<VulkanContext>> wrapVulkanContext(const ExternalVulkanObj
     ctx->queueFamily = objects.queueFamily;
     ctx->queue = objects.queue;
     vkGetPhysicalDeviceMemoryProperties(ctx->physicalDevice, &ctx->memoryProperties);
-    QT_TRY(vk::setDeviceMemoryLimit(*ctx, 0));
-    QT_TRY(vk::createCommandPool(*ctx));
+    QUINTESS_TRY(vk::setDeviceMemoryLimit(*ctx, 0));
+    QUINTESS_TRY(vk::createCommandPool(*ctx));
     return ctx;
 }
 

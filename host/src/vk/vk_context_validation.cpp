@@ -56,7 +56,7 @@ Status createDebugMessenger(VulkanContext& ctx) {
         vkGetInstanceProcAddr(ctx.instance, "vkCreateDebugUtilsMessengerEXT"));
     if (!create) return Error{"validation: vkCreateDebugUtilsMessengerEXT is not available"};
     const VkDebugUtilsMessengerCreateInfoEXT info = debugMessengerCreateInfo(&ctx);
-    QT_VK_CHECK(create(ctx.instance, &info, nullptr, &ctx.messenger));
+    QUINTESS_VK_CHECK(create(ctx.instance, &info, nullptr, &ctx.messenger));
     return {};
 }
 

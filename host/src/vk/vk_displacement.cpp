@@ -19,7 +19,7 @@ Result<GpuBuffer> uploadDisplacement(VulkanContext& ctx, const PatchTable& table
     const std::string what = "displacement height texture (" + std::to_string(image.width) + "x" +
                              std::to_string(image.height) + ")";
     const VkDeviceSize bytes = sizeof(gpu::GpuDisplacementHeader) + texels * sizeof(float);
-    QT_TRY(vk::checkStorageBufferRange(ctx, bytes, what));
+    QUINTESS_TRY(vk::checkStorageBufferRange(ctx, bytes, what));
     std::vector<float> data(bytes / sizeof(float));
     gpu::GpuDisplacementHeader header{};
     header.scale = float(d.scale);

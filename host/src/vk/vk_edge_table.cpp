@@ -15,7 +15,7 @@ namespace {
 constexpr uint32_t kEntriesPerPatch = 4;
 
 uint32_t entry(uint32_t patch, uint32_t edge, bool crease) {
-    return (patch << QT_EDGE_PATCH_SHIFT) | (crease ? QT_EDGE_CREASE : 0u) | edge;
+    return (patch << QUINTESS_EDGE_PATCH_SHIFT) | (crease ? QUINTESS_EDGE_CREASE : 0u) | edge;
 }
 
 // BB surface edge e in its direction (corner e to corner e + 1 of (0,0) (1,0) (1,1) (0,1)): the
@@ -44,8 +44,8 @@ void matchQuadEdges(const PatchTable& t, std::vector<uint32_t>& out) {
 
 std::vector<uint32_t> patchEdgeTable(const PatchTable& t) {
     const uint32_t n = t.patchCount();
-    std::vector<uint32_t> out(size_t(n) * kEntriesPerPatch, QT_EDGE_NONE);
-    if (n >= (1u << (32 - QT_EDGE_PATCH_SHIFT))) return out; // not encodable: no sharing of normals
+    std::vector<uint32_t> out(size_t(n) * kEntriesPerPatch, QUINTESS_EDGE_NONE);
+    if (n >= (1u << (32 - QUINTESS_EDGE_PATCH_SHIFT))) return out; // not encodable: no sharing of normals
     if (isTrianglePatch(t.type) && t.edges.size() == size_t(n) * 3) {
         for (uint32_t p = 0; p < n; ++p)
             for (uint32_t e = 0; e < 3; ++e) {

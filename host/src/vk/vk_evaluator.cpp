@@ -17,7 +17,7 @@ namespace quintess {
 
 struct GpuEvalPipeline {
     PatchType type = PatchType::QuinticTriangle;
-    uint32_t outputMask = 0; ///< bit i = output i of quintess_shared.h (QT_SPEC_OUTPUT_MASK)
+    uint32_t outputMask = 0; ///< bit i = output i of quintess_shared.h (QUINTESS_SPEC_OUTPUT_MASK)
     bool texel = false;      ///< evaluate_texel.comp (texelLayout) rather than evaluate.comp
     VkPipeline pipeline = VK_NULL_HANDLE;
 };
@@ -45,20 +45,20 @@ Status toGpuCoords(const GpuPatchTable& table, const PatchCoord* coords, size_t 
 
 // Descriptor types of evaluate_texel.comp's set 0.
 VkDescriptorType texelBindingType(uint32_t binding) {
-    return binding == QT_BINDING_CONTROL_POINTS || binding == QT_BINDING_CONTROL_INDICES
+    return binding == QUINTESS_BINDING_CONTROL_POINTS || binding == QUINTESS_BINDING_CONTROL_INDICES
                ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER
                : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 }
 
 Result<StorageLayout> createTexelLayout(VulkanContext& ctx) {
-    VkDescriptorSetLayoutBinding bindings[QT_BINDING_COUNT_COMPUTE];
-    for (uint32_t i = 0; i < QT_BINDING_COUNT_COMPUTE; ++i)
+    VkDescriptorSetLayoutBinding bindings[QUINTESS_BINDING_COUNT_COMPUTE];
+    for (uint32_t i = 0; i < QUINTESS_BINDING_COUNT_COMPUTE; ++i)
         bindings[i] = {i, texelBindingType(i), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
     StorageLayout l;
     VkDescriptorSetLayoutCreateInfo setInfo = vkStruct<VkDescriptorSetLayoutCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
-    setInfo.bindingCount = QT_BINDING_COUNT_COMPUTE;
+    setInfo.bindingCount = QUINTESS_BINDING_COUNT_COMPUTE;
     setInfo.pBindings = bindings;
-    QT_VK_CHECK(vkCreateDescriptorSetLayout(ctx.device, &setInfo, nullptr, &l.setLayout));
+    QUINTESS_VK_CHECK(vkCreateDescriptorSetLayout(ctx.device, &setInfo, nullptr, &l.setLayout));
     const VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::GpuEvalParams)};
     VkPipelineLayoutCreateInfo info = vkStruct<VkPipelineLayoutCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO);
     info.setLayoutCount = 1;
@@ -67,16 +67,16 @@ Result<StorageLayout> createTexelLayout(VulkanContext& ctx) {
     info.pPushConstantRanges = &range;
     const VkResult r = vkCreatePipelineLayout(ctx.device, &info, nullptr, &l.layout);
     if (r != VK_SUCCESS) destroyStorageLayout(ctx, l);
-    QT_VK_CHECK(r);
+    QUINTESS_VK_CHECK(r);
     return l;
 }
 
-// evaluate.comp or evaluate_texel.comp with QT_SPEC_PATCH_TYPE and QT_SPEC_OUTPUT_MASK set.
+// evaluate.comp or evaluate_texel.comp with QUINTESS_SPEC_PATCH_TYPE and QUINTESS_SPEC_OUTPUT_MASK set.
 Result<VkPipeline> createSpecializedPipeline(VulkanContext& ctx, VkPipelineLayout layout, std::string_view shader,
                                              uint32_t patchType, uint32_t outputMask) {
     const uint32_t values[2] = {patchType, outputMask};
-    const VkSpecializationMapEntry entries[2] = {{QT_SPEC_PATCH_TYPE, 0, sizeof(uint32_t)},
-                                                 {QT_SPEC_OUTPUT_MASK, sizeof(uint32_t), sizeof(uint32_t)}};
+    const VkSpecializationMapEntry entries[2] = {{QUINTESS_SPEC_PATCH_TYPE, 0, sizeof(uint32_t)},
+                                                 {QUINTESS_SPEC_OUTPUT_MASK, sizeof(uint32_t), sizeof(uint32_t)}};
     const VkSpecializationInfo spec{2, entries, sizeof(values), values};
     return createComputePipeline(ctx, layout, shader, &spec);
 }
@@ -134,17 +134,17 @@ Status recordAttributeOutputs(VulkanContext& ctx, GpuEvaluator& e, VkCommandBuff
         if (r == VK_ERROR_OUT_OF_POOL_MEMORY || r == VK_ERROR_FRAGMENTED_POOL)
             return Error{"recordEvaluatePatches: all attribute descriptor sets of the evaluator are in use; call "
                          "resetGpuEvaluator after the work completed"};
-        QT_VK_CHECK(r);
-        const VkBuffer buffers[QT_ATTRIBUTE_BINDING_COUNT] = {table.controlPoints.buffer, table.controlIndices.buffer,
+        QUINTESS_VK_CHECK(r);
+        const VkBuffer buffers[QUINTESS_ATTRIBUTE_BINDING_COUNT] = {table.controlPoints.buffer, table.controlIndices.buffer,
                                                               coords, table.attributeValues.buffer, a.desc.buffer};
-        vk::writeStorageBuffers(ctx.device, set, buffers, QT_ATTRIBUTE_BINDING_COUNT);
+        vk::writeStorageBuffers(ctx.device, set, buffers, QUINTESS_ATTRIBUTE_BINDING_COUNT);
         const GpuPatchTable::Attribute& layout = table.attributes[a.attribute];
         const gpu::GpuAttributeParams params{count, uint32_t(table.type), layout.components, layout.offset,
                                              a.desc.offset, a.desc.stride, 0, 0};
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, e.pipelines->attribute);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, e.attributeLayout.layout, 0, 1, &set, 0, nullptr);
         vkCmdPushConstants(cmd, e.attributeLayout.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-        vkCmdDispatch(cmd, (count + QT_EVAL_WORKGROUP_SIZE - 1) / QT_EVAL_WORKGROUP_SIZE, 1, 1);
+        vkCmdDispatch(cmd, (count + QUINTESS_EVAL_WORKGROUP_SIZE - 1) / QUINTESS_EVAL_WORKGROUP_SIZE, 1, 1);
     }
     return {};
 }
@@ -154,7 +154,7 @@ Status recordAttributeOutputs(VulkanContext& ctx, GpuEvaluator& e, VkCommandBuff
 Result<GpuBuffer> uploadPatchCoords(VulkanContext& ctx, const GpuPatchTable& table,
                                     const PatchCoord* coords, size_t count) {
     std::vector<gpu::GpuPatchCoord> g;
-    QT_TRY(toGpuCoords(table, coords, 0, count, g));
+    QUINTESS_TRY(toGpuCoords(table, coords, 0, count, g));
     return createStorageBuffer(ctx, g.data(), g.size() * sizeof(gpu::GpuPatchCoord),
                                "patch coordinates (" + std::to_string(count) + ")");
 }
@@ -166,7 +166,7 @@ Result<GpuEvaluator> createGpuEvaluator(VulkanContext& ctx, uint32_t maxBatches)
         destroyGpuEvaluator(ctx, e);
         return err;
     };
-    Result<StorageLayout> layout = createStorageLayout(ctx, QT_BINDING_COUNT_COMPUTE, VK_SHADER_STAGE_COMPUTE_BIT,
+    Result<StorageLayout> layout = createStorageLayout(ctx, QUINTESS_BINDING_COUNT_COMPUTE, VK_SHADER_STAGE_COMPUTE_BIT,
                                                        sizeof(gpu::GpuEvalParams));
     if (!layout) return fail(layout.error());
     e.layout = std::move(*layout);
@@ -175,7 +175,7 @@ Result<GpuEvaluator> createGpuEvaluator(VulkanContext& ctx, uint32_t maxBatches)
     if (!texelLayout) return fail(texelLayout.error());
     e.texelLayout = std::move(*texelLayout);
     // Each set is either layout's (all storage buffers) or texelLayout's (two texel buffers).
-    const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, maxBatches * QT_BINDING_COUNT_COMPUTE},
+    const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, maxBatches * QUINTESS_BINDING_COUNT_COMPUTE},
                                            {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, maxBatches * 2}};
     VkDescriptorPoolCreateInfo poolInfo = vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
     poolInfo.maxSets = maxBatches;
@@ -187,12 +187,12 @@ Result<GpuEvaluator> createGpuEvaluator(VulkanContext& ctx, uint32_t maxBatches)
                                            "the evaluator's placeholder output buffer");
     if (!dummy) return fail(dummy.error());
     e.dummy = std::move(*dummy);
-    Result<StorageLayout> attributeLayout = createStorageLayout(ctx, QT_ATTRIBUTE_BINDING_COUNT, VK_SHADER_STAGE_COMPUTE_BIT,
+    Result<StorageLayout> attributeLayout = createStorageLayout(ctx, QUINTESS_ATTRIBUTE_BINDING_COUNT, VK_SHADER_STAGE_COMPUTE_BIT,
                                                                 sizeof(gpu::GpuAttributeParams));
     if (!attributeLayout) return fail(attributeLayout.error());
     e.attributeLayout = std::move(*attributeLayout);
     const VkDescriptorPoolSize attributeSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                             maxBatches * kMaxGpuAttributeOutputs * QT_ATTRIBUTE_BINDING_COUNT};
+                                             maxBatches * kMaxGpuAttributeOutputs * QUINTESS_ATTRIBUTE_BINDING_COUNT};
     poolInfo.maxSets = maxBatches * kMaxGpuAttributeOutputs;
     poolInfo.poolSizeCount = 1;
     poolInfo.pPoolSizes = &attributeSize;
@@ -246,8 +246,8 @@ size_t gpuEvaluatorPipelineCount(const GpuEvaluator& e, PatchType type, bool tex
 }
 
 Status resetGpuEvaluator(VulkanContext& ctx, GpuEvaluator& e) {
-    QT_VK_CHECK(vkResetDescriptorPool(ctx.device, e.pool, 0));
-    QT_VK_CHECK(vkResetDescriptorPool(ctx.device, e.attributePool, 0));
+    QUINTESS_VK_CHECK(vkResetDescriptorPool(ctx.device, e.pool, 0));
+    QUINTESS_VK_CHECK(vkResetDescriptorPool(ctx.device, e.attributePool, 0));
     e.setsInUse = 0;
     return {};
 }
@@ -256,40 +256,40 @@ Status recordEvaluatePatches(VulkanContext& ctx, GpuEvaluator& e, VkCommandBuffe
                              const GpuPatchTable& table, VkBuffer coords, uint32_t count,
                              const GpuEvalOutputs& out) {
     if (!e.pipelines) return Error{"recordEvaluatePatches: the evaluator was not made by createGpuEvaluator (or was destroyed)"};
-    const GpuBufferDescriptor* descs[QT_OUTPUT_COUNT] = {};
-    descs[QT_OUTPUT_POSITION] = &out.position;
-    descs[QT_OUTPUT_DU] = &out.du;
-    descs[QT_OUTPUT_DV] = &out.dv;
-    descs[QT_OUTPUT_NORMAL] = &out.normal;
-    descs[QT_OUTPUT_DUU] = &out.duu;
-    descs[QT_OUTPUT_DUV] = &out.duv;
-    descs[QT_OUTPUT_DVV] = &out.dvv;
+    const GpuBufferDescriptor* descs[QUINTESS_OUTPUT_COUNT] = {};
+    descs[QUINTESS_OUTPUT_POSITION] = &out.position;
+    descs[QUINTESS_OUTPUT_DU] = &out.du;
+    descs[QUINTESS_OUTPUT_DV] = &out.dv;
+    descs[QUINTESS_OUTPUT_NORMAL] = &out.normal;
+    descs[QUINTESS_OUTPUT_DUU] = &out.duu;
+    descs[QUINTESS_OUTPUT_DUV] = &out.duv;
+    descs[QUINTESS_OUTPUT_DVV] = &out.dvv;
     gpu::GpuEvalParams params{};
     params.coordCount = count;
     params.patchType = uint32_t(table.type);
-    VkBuffer buffers[QT_BINDING_COUNT_COMPUTE] = {table.controlPoints.buffer, table.controlIndices.buffer, coords};
-    for (uint32_t i = 0; i < QT_OUTPUT_COUNT; ++i) {
+    VkBuffer buffers[QUINTESS_BINDING_COUNT_COMPUTE] = {table.controlPoints.buffer, table.controlIndices.buffer, coords};
+    for (uint32_t i = 0; i < QUINTESS_OUTPUT_COUNT; ++i) {
         const GpuBufferDescriptor& d = *descs[i];
-        buffers[QT_BINDING_OUTPUT0 + i] = d.buffer ? d.buffer : e.dummy.buffer;
+        buffers[QUINTESS_BINDING_OUTPUT0 + i] = d.buffer ? d.buffer : e.dummy.buffer;
         if (!d.buffer) continue;
         if (d.length != 3) return Error{"recordEvaluatePatches: output length must be 3, got " + std::to_string(d.length)};
         params.outputMask |= 1u << i;
         params.outputOffset[i] = d.offset;
         params.outputStride[i] = d.stride;
     }
-    QT_TRY(checkAttributeOutputs(table, out));
+    QUINTESS_TRY(checkAttributeOutputs(table, out));
     bool attributes = false;
     for (uint32_t i = 0; i < out.attributeCount; ++i) attributes = attributes || out.attributes[i].desc.buffer;
     if (count == 0 || (params.outputMask == 0 && !attributes)) return {};
-    const uint64_t groups = (uint64_t(count) + QT_EVAL_WORKGROUP_SIZE - 1) / QT_EVAL_WORKGROUP_SIZE;
+    const uint64_t groups = (uint64_t(count) + QUINTESS_EVAL_WORKGROUP_SIZE - 1) / QUINTESS_EVAL_WORKGROUP_SIZE;
     const uint32_t maxGroups = ctx.info.limits.maxComputeWorkGroupCount[0];
     if (groups > maxGroups)
         return Error{"recordEvaluatePatches: " + std::to_string(count) + " coordinates need " + std::to_string(groups) +
-                     " workgroups of " + std::to_string(QT_EVAL_WORKGROUP_SIZE) +
+                     " workgroups of " + std::to_string(QUINTESS_EVAL_WORKGROUP_SIZE) +
                      ", more than maxComputeWorkGroupCount[0] (" + std::to_string(maxGroups) + ") of device '" +
-                     ctx.info.name + "'; evaluate at most " + std::to_string(uint64_t(maxGroups) * QT_EVAL_WORKGROUP_SIZE) +
+                     ctx.info.name + "'; evaluate at most " + std::to_string(uint64_t(maxGroups) * QUINTESS_EVAL_WORKGROUP_SIZE) +
                      " per call (evaluatePatchesGpu splits by itself)"};
-    if (attributes) QT_TRY(recordAttributeOutputs(ctx, e, cmd, table, coords, count, out));
+    if (attributes) QUINTESS_TRY(recordAttributeOutputs(ctx, e, cmd, table, coords, count, out));
     if (params.outputMask == 0) return {};
 
     const bool texel = table.controlPointTexels && table.controlIndexTexels;
@@ -306,12 +306,12 @@ Status recordEvaluatePatches(VulkanContext& ctx, GpuEvaluator& e, VkCommandBuffe
     if (r == VK_ERROR_OUT_OF_POOL_MEMORY || r == VK_ERROR_FRAGMENTED_POOL)
         return Error{"recordEvaluatePatches: all descriptor sets of the evaluator are in use (" +
                      std::to_string(e.setsInUse) + "); call resetGpuEvaluator after the work completed"};
-    QT_VK_CHECK(r);
+    QUINTESS_VK_CHECK(r);
     ++e.setsInUse;
-    const VkBufferView views[QT_BINDING_COUNT_COMPUTE] = {table.controlPointTexels, table.controlIndexTexels};
-    VkDescriptorBufferInfo infos[QT_BINDING_COUNT_COMPUTE];
-    VkWriteDescriptorSet writes[QT_BINDING_COUNT_COMPUTE];
-    for (uint32_t i = 0; i < QT_BINDING_COUNT_COMPUTE; ++i) {
+    const VkBufferView views[QUINTESS_BINDING_COUNT_COMPUTE] = {table.controlPointTexels, table.controlIndexTexels};
+    VkDescriptorBufferInfo infos[QUINTESS_BINDING_COUNT_COMPUTE];
+    VkWriteDescriptorSet writes[QUINTESS_BINDING_COUNT_COMPUTE];
+    for (uint32_t i = 0; i < QUINTESS_BINDING_COUNT_COMPUTE; ++i) {
         infos[i] = {buffers[i], 0, VK_WHOLE_SIZE};
         writes[i] = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
         writes[i].dstSet = set;
@@ -323,11 +323,11 @@ Status recordEvaluatePatches(VulkanContext& ctx, GpuEvaluator& e, VkCommandBuffe
         else
             writes[i].pBufferInfo = &infos[i];
     }
-    vkUpdateDescriptorSets(ctx.device, QT_BINDING_COUNT_COMPUTE, writes, 0, nullptr);
+    vkUpdateDescriptorSets(ctx.device, QUINTESS_BINDING_COUNT_COMPUTE, writes, 0, nullptr);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, *pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout.layout, 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(cmd, layout.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-    vkCmdDispatch(cmd, (count + QT_EVAL_WORKGROUP_SIZE - 1) / QT_EVAL_WORKGROUP_SIZE, 1, 1);
+    vkCmdDispatch(cmd, (count + QUINTESS_EVAL_WORKGROUP_SIZE - 1) / QUINTESS_EVAL_WORKGROUP_SIZE, 1, 1);
     return {};
 }
 
@@ -339,8 +339,8 @@ Status evaluatePatchesGpu(VulkanContext& ctx, GpuEvaluator& e, const GpuPatchTab
             return Error{"coordinate " + std::to_string(i) + ": patch " + std::to_string(coords[i].patch) +
                          " out of range (" + std::to_string(table.patchCount) + " patches)"};
     // One host-visible buffer, the requested outputs side by side (3 floats each per coordinate).
-    double* const cpu[QT_OUTPUT_COUNT] = {out.position, out.du, out.dv, out.normal, out.duu, out.duv, out.dvv};
-    const BufferDescriptor* const cpuDesc[QT_OUTPUT_COUNT] = {&out.positionDesc, &out.duDesc, &out.dvDesc,
+    double* const cpu[QUINTESS_OUTPUT_COUNT] = {out.position, out.du, out.dv, out.normal, out.duu, out.duv, out.dvv};
+    const BufferDescriptor* const cpuDesc[QUINTESS_OUTPUT_COUNT] = {&out.positionDesc, &out.duDesc, &out.dvDesc,
                                                               &out.normalDesc, &out.duuDesc, &out.duvDesc, &out.dvvDesc};
     uint32_t used = 0;
     for (double* p : cpu) used += p ? 1 : 0;
@@ -363,7 +363,7 @@ Status evaluatePatchesGpu(VulkanContext& ctx, GpuEvaluator& e, const GpuPatchTab
     // outputs; the buffers are allocated once, for the largest batch.
     const VkPhysicalDeviceLimits& limits = ctx.info.limits;
     const size_t batch = std::max<size_t>(1, std::min<uint64_t>(
-        {uint64_t(count), uint64_t(limits.maxComputeWorkGroupCount[0]) * QT_EVAL_WORKGROUP_SIZE,
+        {uint64_t(count), uint64_t(limits.maxComputeWorkGroupCount[0]) * QUINTESS_EVAL_WORKGROUP_SIZE,
          limits.maxStorageBufferRange / sizeof(gpu::GpuPatchCoord), limits.maxStorageBufferRange / (stride * sizeof(float))}));
     const std::string batchNote = batch < count ? ", in batches of " + std::to_string(batch) : "";
     Result<GpuBuffer> coordBuffer =
@@ -381,9 +381,9 @@ Status evaluatePatchesGpu(VulkanContext& ctx, GpuEvaluator& e, const GpuPatchTab
         return result.error();
     }
     GpuEvalOutputs g;
-    GpuBufferDescriptor* const gd[QT_OUTPUT_COUNT] = {&g.position, &g.du, &g.dv, &g.normal, &g.duu, &g.duv, &g.dvv};
+    GpuBufferDescriptor* const gd[QUINTESS_OUTPUT_COUNT] = {&g.position, &g.du, &g.dv, &g.normal, &g.duu, &g.duv, &g.dvv};
     uint32_t offset = 0;
-    for (uint32_t i = 0; i < QT_OUTPUT_COUNT; ++i)
+    for (uint32_t i = 0; i < QUINTESS_OUTPUT_COUNT; ++i)
         if (cpu[i]) {
             *gd[i] = {result->buffer, offset, 3, stride};
             offset += 3;
@@ -416,7 +416,7 @@ Status evaluatePatchesGpu(VulkanContext& ctx, GpuEvaluator& e, const GpuPatchTab
         }
         if (s) {
             for (size_t k = 0; k < n; ++k)
-                for (uint32_t i = 0; i < QT_OUTPUT_COUNT; ++i) {
+                for (uint32_t i = 0; i < QUINTESS_OUTPUT_COUNT; ++i) {
                     if (!cpu[i]) continue;
                     const float* src = &values[k * stride + gd[i]->offset];
                     double* dst = cpu[i] + cpuDesc[i]->offset + (first + k) * cpuDesc[i]->stride;

@@ -78,7 +78,7 @@ TessellatedMesh shareTessellatedVertices(const std::vector<gpu::GpuTessPrimitive
 
 /// The edge table the tessellation evaluation stages read to compute shared edges and corners
 /// bit-identically from both sides (vk_edge_table.cpp; layout in quintess_shared.h): 4 entries
-/// per patch, from PatchTable::edges for triangles (QT_EDGE_NONE everywhere when it is empty), by
+/// per patch, from PatchTable::edges for triangles (QUINTESS_EDGE_NONE everywhere when it is empty), by
 /// matching boundary rows of shared control points for BB surfaces, none for curves.
 std::vector<uint32_t> patchEdgeTable(const PatchTable& table);
 

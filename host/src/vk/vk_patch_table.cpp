@@ -12,12 +12,12 @@
 namespace quintess {
 
 // The shaders' patch type numbers are PatchType's (GpuPatchTable::type goes to them as is).
-static_assert(uint32_t(PatchType::QuinticTriangle) == QT_PATCH_QUINTIC_TRIANGLE);
-static_assert(uint32_t(PatchType::BBSurface) == QT_PATCH_BB_SURFACE);
-static_assert(uint32_t(PatchType::BBCurve) == QT_PATCH_BB_CURVE);
-static_assert(uint32_t(PatchType::GregoryTriangle) == QT_PATCH_GREGORY_TRIANGLE);
+static_assert(uint32_t(PatchType::QuinticTriangle) == QUINTESS_PATCH_QUINTIC_TRIANGLE);
+static_assert(uint32_t(PatchType::BBSurface) == QUINTESS_PATCH_BB_SURFACE);
+static_assert(uint32_t(PatchType::BBCurve) == QUINTESS_PATCH_BB_CURVE);
+static_assert(uint32_t(PatchType::GregoryTriangle) == QUINTESS_PATCH_GREGORY_TRIANGLE);
 // evaluate_texel.comp reads a Gregory patch's 24 indices as six whole texels.
-static_assert(QT_POINTS_GREGORY_TRIANGLE % 4 == 0);
+static_assert(QUINTESS_POINTS_GREGORY_TRIANGLE % 4 == 0);
 
 namespace {
 
@@ -38,7 +38,7 @@ Result<VkBufferView> createTexelView(VulkanContext& ctx, VkBuffer buffer, VkForm
     info.offset = 0;
     info.range = VK_WHOLE_SIZE;
     VkBufferView view = VK_NULL_HANDLE;
-    QT_VK_CHECK(vkCreateBufferView(ctx.device, &info, nullptr, &view));
+    QUINTESS_VK_CHECK(vkCreateBufferView(ctx.device, &info, nullptr, &view));
     return view;
 }
 
@@ -55,7 +55,7 @@ Status uploadAttributes(VulkanContext& ctx, const PatchTable& table, GpuPatchTab
     const VkDeviceSize bytes = std::max<size_t>(1, values.size()) * sizeof(float);
     const std::string what = "patch table attributes (" + std::to_string(table.attributes.size()) + " attributes, " +
                              std::to_string(values.size()) + " values)";
-    QT_TRY(vk::checkStorageBufferRange(ctx, bytes, what));
+    QUINTESS_TRY(vk::checkStorageBufferRange(ctx, bytes, what));
     Result<GpuBuffer> buffer = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal, what);
     if (!buffer) return buffer.error();
     g.attributeValues = std::move(*buffer);
@@ -67,7 +67,7 @@ Status uploadAttributes(VulkanContext& ctx, const PatchTable& table, GpuPatchTab
 } // namespace
 
 Result<GpuPatchTable> uploadPatchTable(VulkanContext& ctx, const PatchTable& table) {
-    QT_TRY(validatePatchTable(table));
+    QUINTESS_TRY(validatePatchTable(table));
     GpuPatchTable g;
     g.context = &ctx;
     g.type = table.type;
@@ -77,7 +77,7 @@ Result<GpuPatchTable> uploadPatchTable(VulkanContext& ctx, const PatchTable& tab
     // Indices padded for the texel view (quintess_shared.h), whole texels of four, then the edge
     // table and its trailer (magic, first index), also whole texels.
     const std::vector<uint32_t> edgeTable = vk::patchEdgeTable(table);
-    const size_t edgeBase = (table.controlIndices.size() + QT_INDEX_TEXEL_PADDING + 3) / 4 * 4;
+    const size_t edgeBase = (table.controlIndices.size() + QUINTESS_INDEX_TEXEL_PADDING + 3) / 4 * 4;
     const size_t indexCount = edgeBase + edgeTable.size() + 4;
     const VkDeviceSize indexBytes = indexCount * sizeof(uint32_t);
     // The compute evaluator reads through texel views where the device allows them.
@@ -91,8 +91,8 @@ Result<GpuPatchTable> uploadPatchTable(VulkanContext& ctx, const PatchTable& tab
     const std::string indicesWhat = "patch table control indices (" + std::to_string(table.controlIndices.size()) +
                                     " indices of " + std::to_string(g.patchCount) + " patches)";
     // Up front, before any conversion or allocation: each is bound whole as one storage buffer.
-    QT_TRY(vk::checkStorageBufferRange(ctx, pointBytes, pointsWhat));
-    QT_TRY(vk::checkStorageBufferRange(ctx, indexBytes, indicesWhat));
+    QUINTESS_TRY(vk::checkStorageBufferRange(ctx, pointBytes, pointsWhat));
+    QUINTESS_TRY(vk::checkStorageBufferRange(ctx, indexBytes, indicesWhat));
     Result<GpuBuffer> cp = createBuffer(ctx, pointBytes, usage, MemoryUsage::DeviceLocal, pointsWhat);
     if (!cp) return cp.error();
     g.controlPoints = std::move(*cp);
@@ -110,7 +110,7 @@ Result<GpuPatchTable> uploadPatchTable(VulkanContext& ctx, const PatchTable& tab
         std::vector<uint32_t> indices(indexCount, 0u);
         std::copy(table.controlIndices.begin(), table.controlIndices.end(), indices.begin());
         std::copy(edgeTable.begin(), edgeTable.end(), indices.begin() + ptrdiff_t(edgeBase));
-        indices[indexCount - 2] = QT_EDGE_TABLE_MAGIC;
+        indices[indexCount - 2] = QUINTESS_EDGE_TABLE_MAGIC;
         indices[indexCount - 1] = uint32_t(edgeBase);
         s = uploadBuffer(ctx, g.controlIndices, indices.data(), indexBytes);
         if (!s) s = vk::uploadError(indicesWhat, s.error());

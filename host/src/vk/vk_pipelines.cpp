@@ -19,7 +19,7 @@ Result<StorageLayout> createStorageLayout(VulkanContext& ctx, uint32_t count, Vk
     VkDescriptorSetLayoutCreateInfo setInfo = vkStruct<VkDescriptorSetLayoutCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
     setInfo.bindingCount = count;
     setInfo.pBindings = bindings.data();
-    QT_VK_CHECK(vkCreateDescriptorSetLayout(ctx.device, &setInfo, nullptr, &l.setLayout));
+    QUINTESS_VK_CHECK(vkCreateDescriptorSetLayout(ctx.device, &setInfo, nullptr, &l.setLayout));
     const VkPushConstantRange range{stages, 0, pushConstantBytes};
     VkPipelineLayoutCreateInfo info = vkStruct<VkPipelineLayoutCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO);
     info.setLayoutCount = 1;
@@ -28,7 +28,7 @@ Result<StorageLayout> createStorageLayout(VulkanContext& ctx, uint32_t count, Vk
     info.pPushConstantRanges = &range;
     const VkResult r = vkCreatePipelineLayout(ctx.device, &info, nullptr, &l.layout);
     if (r != VK_SUCCESS) destroyStorageLayout(ctx, l);
-    QT_VK_CHECK(r);
+    QUINTESS_VK_CHECK(r);
     return l;
 }
 
@@ -64,14 +64,14 @@ Result<StorageSet> createStorageSet(VulkanContext& ctx, const StorageLayout& lay
     poolInfo.maxSets = 1;
     poolInfo.poolSizeCount = 1;
     poolInfo.pPoolSizes = &size;
-    QT_VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &s.pool));
+    QUINTESS_VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &s.pool));
     VkDescriptorSetAllocateInfo alloc = vkStruct<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
     alloc.descriptorPool = s.pool;
     alloc.descriptorSetCount = 1;
     alloc.pSetLayouts = &layout.setLayout;
     const VkResult r = vkAllocateDescriptorSets(ctx.device, &alloc, &s.set);
     if (r != VK_SUCCESS) destroyStorageSet(ctx, s);
-    QT_VK_CHECK(r);
+    QUINTESS_VK_CHECK(r);
     vk::writeStorageBuffers(ctx.device, s.set, buffers.data(), uint32_t(buffers.size()));
     return s;
 }
@@ -136,7 +136,7 @@ Result<VkPipeline> createComputePipeline(VulkanContext& ctx, VkPipelineLayout la
     VkPipeline pipeline = VK_NULL_HANDLE;
     const VkResult r = vkCreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
     vkDestroyShaderModule(ctx.device, *module, nullptr);
-    QT_VK_CHECK(r);
+    QUINTESS_VK_CHECK(r);
     return pipeline;
 }
 
@@ -232,7 +232,7 @@ Result<VkPipeline> createTessellationPipeline(VulkanContext& ctx, const Tessella
     VkPipeline pipeline = VK_NULL_HANDLE;
     const VkResult r = vkCreateGraphicsPipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
     cleanup();
-    QT_VK_CHECK(r);
+    QUINTESS_VK_CHECK(r);
     return pipeline;
 }
 

@@ -16,11 +16,11 @@
 namespace quintess {
 
 // The shader's numbers are the plan's.
-static_assert(uint32_t(g1::PoseNormals::Angle) == QT_POSE_NORMALS_ANGLE &&
-              uint32_t(g1::PoseNormals::Area) == QT_POSE_NORMALS_AREA &&
-              uint32_t(g1::PoseNormals::Sphere) == QT_POSE_NORMALS_SPHERE &&
-              uint32_t(g1::PoseNormals::Given) == QT_POSE_NORMALS_GIVEN);
-static_assert(g1::kEndG1 == QT_POSE_END_G1 && g1::kEndFrozen == QT_POSE_END_FROZEN);
+static_assert(uint32_t(g1::PoseNormals::Angle) == QUINTESS_POSE_NORMALS_ANGLE &&
+              uint32_t(g1::PoseNormals::Area) == QUINTESS_POSE_NORMALS_AREA &&
+              uint32_t(g1::PoseNormals::Sphere) == QUINTESS_POSE_NORMALS_SPHERE &&
+              uint32_t(g1::PoseNormals::Given) == QUINTESS_POSE_NORMALS_GIVEN);
+static_assert(g1::kEndG1 == QUINTESS_POSE_END_G1 && g1::kEndFrozen == QUINTESS_POSE_END_FROZEN);
 
 namespace {
 
@@ -62,8 +62,8 @@ Status checkPlan(const VulkanContext& ctx, const PosePlan& plan) {
         return Error{"createGpuPosePlan: the plan uses Loop normals, which only the CPU computes per pose "
                      "(PosePlan::update); plan with another normal mode for the GPU"};
     const VkPhysicalDeviceLimits& limits = ctx.info.limits;
-    if (limits.maxPerStageDescriptorStorageBuffers < QT_POSE_BINDING_COUNT)
-        return Error{"createGpuPosePlan: the construction binds " + std::to_string(QT_POSE_BINDING_COUNT) +
+    if (limits.maxPerStageDescriptorStorageBuffers < QUINTESS_POSE_BINDING_COUNT)
+        return Error{"createGpuPosePlan: the construction binds " + std::to_string(QUINTESS_POSE_BINDING_COUNT) +
                      " storage buffers, more than maxPerStageDescriptorStorageBuffers (" +
                      std::to_string(limits.maxPerStageDescriptorStorageBuffers) + ") of device '" + ctx.info.name + "'"};
     // the plan buffer's words (packPlan) and the control points, as 32-bit indices
@@ -79,7 +79,7 @@ Status checkPlan(const VulkanContext& ctx, const PosePlan& plan) {
 // A device-local buffer of `bytes` (one storage-buffer binding) that the passes write.
 Result<GpuBuffer> createScratch(VulkanContext& ctx, VkDeviceSize bytes, const std::string& what) {
     bytes = std::max<VkDeviceSize>(bytes, 16);
-    QT_TRY(vk::checkStorageBufferRange(ctx, bytes, what));
+    QUINTESS_TRY(vk::checkStorageBufferRange(ctx, bytes, what));
     return createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::DeviceLocal, what);
 }
 
@@ -115,18 +115,18 @@ Status uploadArrays(VulkanContext& ctx, const g1::LocalPlan& local, GpuPosePlan&
 }
 
 Status createPipelines(VulkanContext& ctx, const g1::LocalPlan& local, GpuPosePlan& g) {
-    Result<StorageLayout> layout = createStorageLayout(ctx, QT_POSE_BINDING_COUNT, VK_SHADER_STAGE_COMPUTE_BIT,
+    Result<StorageLayout> layout = createStorageLayout(ctx, QUINTESS_POSE_BINDING_COUNT, VK_SHADER_STAGE_COMPUTE_BIT,
                                                        sizeof(gpu::GpuPoseParams));
     if (!layout) return layout.error();
     g.layout = std::move(*layout);
-    static constexpr const char* kStages[QT_POSE_PASS_COUNT] = {
+    static constexpr const char* kStages[QUINTESS_POSE_PASS_COUNT] = {
         "quintess_pose_sectors.comp", "quintess_pose_vertices.comp", "quintess_pose_ends.comp",
         "quintess_pose_curves.comp", "quintess_pose_rows.comp"};
     const uint32_t values[2] = {uint32_t(local.normals), local.fitted ? 1u : 0u};
-    const VkSpecializationMapEntry entries[2] = {{QT_SPEC_POSE_NORMALS, 0, sizeof(uint32_t)},
-                                                 {QT_SPEC_POSE_FITTED, 4, sizeof(uint32_t)}};
+    const VkSpecializationMapEntry entries[2] = {{QUINTESS_SPEC_POSE_NORMALS, 0, sizeof(uint32_t)},
+                                                 {QUINTESS_SPEC_POSE_FITTED, 4, sizeof(uint32_t)}};
     const VkSpecializationInfo spec{2, entries, sizeof(values), values};
-    for (uint32_t pass = 0; pass < QT_POSE_PASS_COUNT; ++pass) {
+    for (uint32_t pass = 0; pass < QUINTESS_POSE_PASS_COUNT; ++pass) {
         Result<VkPipeline> pipeline = createComputePipeline(ctx, g.layout.layout, kStages[pass], &spec);
         if (!pipeline) return pipeline.error();
         g.pipelines[pass] = *pipeline;
@@ -160,16 +160,16 @@ Result<VkDescriptorSet> bindingFor(VulkanContext& ctx, GpuPosePlan& g, VkBuffer 
         return Error{"recordPosePatches: the plan's " + std::to_string(g.maxBindings) +
                      " descriptor sets (maxBindings) are in use by other buffers; call resetGpuPosePlan once the "
                      "command buffers that used them have completed"};
-    VkBuffer buffers[QT_POSE_BINDING_COUNT] = {};
-    buffers[QT_POSE_BINDING_PLAN] = g.plan.buffer;
-    buffers[QT_POSE_BINDING_TILTS] = g.tilts.buffer;
-    buffers[QT_POSE_BINDING_ENDS] = g.ends.buffer;
-    buffers[QT_POSE_BINDING_POSITIONS] = positions;
-    buffers[QT_POSE_BINDING_NORMALS] = normals;
-    buffers[QT_POSE_BINDING_SECTORS] = g.sectors.buffer;
-    buffers[QT_POSE_BINDING_VERTEX_FIT] = g.vertexFit.buffer;
-    buffers[QT_POSE_BINDING_TANGENTS] = g.tangents.buffer;
-    buffers[QT_POSE_BINDING_CONTROL_POINTS] = controlPoints;
+    VkBuffer buffers[QUINTESS_POSE_BINDING_COUNT] = {};
+    buffers[QUINTESS_POSE_BINDING_PLAN] = g.plan.buffer;
+    buffers[QUINTESS_POSE_BINDING_TILTS] = g.tilts.buffer;
+    buffers[QUINTESS_POSE_BINDING_ENDS] = g.ends.buffer;
+    buffers[QUINTESS_POSE_BINDING_POSITIONS] = positions;
+    buffers[QUINTESS_POSE_BINDING_NORMALS] = normals;
+    buffers[QUINTESS_POSE_BINDING_SECTORS] = g.sectors.buffer;
+    buffers[QUINTESS_POSE_BINDING_VERTEX_FIT] = g.vertexFit.buffer;
+    buffers[QUINTESS_POSE_BINDING_TANGENTS] = g.tangents.buffer;
+    buffers[QUINTESS_POSE_BINDING_CONTROL_POINTS] = controlPoints;
     Result<StorageSet> set = createStorageSet(ctx, g.layout, buffers);
     if (!set) return set.error();
     g.bindings.push_back({positions, normals, controlPoints, std::move(*set)});
@@ -188,7 +188,7 @@ void recordBarrier(VkCommandBuffer cmd, VkPipelineStageFlags srcStages, VkAccess
 } // namespace
 
 Result<GpuPosePlan> createGpuPosePlan(VulkanContext& ctx, const PosePlan& plan, uint32_t maxBindings) {
-    QT_TRY(checkPlan(ctx, plan));
+    QUINTESS_TRY(checkPlan(ctx, plan));
     const PosePlan::Impl& m = plan.impl();
     const g1::LocalPlan& local = m.local;
     GpuPosePlan g;
@@ -277,8 +277,8 @@ VkPipelineStageFlags vk::controlPointReaderStages(const VulkanContext& ctx) {
 
 Status recordPosePatches(VulkanContext& ctx, GpuPosePlan& g, VkCommandBuffer cmd, const GpuPoseInputs& inputs,
                          const GpuPatchTable& table, const GpuPoseBarriers& barriers) {
-    QT_TRY(checkDescriptor("positions", inputs.positions));
-    if (g.needsNormals) QT_TRY(checkDescriptor("corner normals", inputs.cornerNormals));
+    QUINTESS_TRY(checkDescriptor("positions", inputs.positions));
+    if (g.needsNormals) QUINTESS_TRY(checkDescriptor("corner normals", inputs.cornerNormals));
     if (table.type != PatchType::GregoryTriangle || table.patchCount != g.triangleCount ||
         table.controlPoints.size < VkDeviceSize(g.controlPointCount) * sizeof(glm::vec4))
         return Error{"recordPosePatches: the patch table (" + std::to_string(table.patchCount) + " patches, " +
@@ -305,14 +305,14 @@ Status recordPosePatches(VulkanContext& ctx, GpuPosePlan& g, VkCommandBuffer cmd
     params.positionStride = inputs.positions.stride;
     params.normalOffset = g.needsNormals ? inputs.cornerNormals.offset : 0;
     params.normalStride = g.needsNormals ? inputs.cornerNormals.stride : 3;
-    const uint32_t items[QT_POSE_PASS_COUNT] = {g.sectorCount, g.vertexCount, 2 * g.edgeCount, g.edgeCount,
+    const uint32_t items[QUINTESS_POSE_PASS_COUNT] = {g.sectorCount, g.vertexCount, 2 * g.edgeCount, g.edgeCount,
                                                 3 * g.triangleCount};
     const uint32_t perDispatch = uint32_t(std::min<uint64_t>(
-        UINT32_MAX / 2, uint64_t(ctx.info.limits.maxComputeWorkGroupCount[0]) * QT_POSE_WORKGROUP_SIZE));
+        UINT32_MAX / 2, uint64_t(ctx.info.limits.maxComputeWorkGroupCount[0]) * QUINTESS_POSE_WORKGROUP_SIZE));
     // Each pass reads what the passes before it wrote, except that the rows read only the edge
     // ends (and sectors), not the curves: those two share one barrier.
-    constexpr bool kBarrierBefore[QT_POSE_PASS_COUNT] = {false, true, true, true, false};
-    for (uint32_t pass = 0; pass < QT_POSE_PASS_COUNT; ++pass) {
+    constexpr bool kBarrierBefore[QUINTESS_POSE_PASS_COUNT] = {false, true, true, true, false};
+    for (uint32_t pass = 0; pass < QUINTESS_POSE_PASS_COUNT; ++pass) {
         if (kBarrierBefore[pass])
             recordBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
                           VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, kPassAccess);
@@ -320,7 +320,7 @@ Status recordPosePatches(VulkanContext& ctx, GpuPosePlan& g, VkCommandBuffer cmd
         for (params.first = 0; params.first < items[pass]; params.first += params.count) {
             params.count = std::min(items[pass] - params.first, perDispatch);
             vkCmdPushConstants(cmd, g.layout.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-            vkCmdDispatch(cmd, (params.count + QT_POSE_WORKGROUP_SIZE - 1) / QT_POSE_WORKGROUP_SIZE, 1, 1);
+            vkCmdDispatch(cmd, (params.count + QUINTESS_POSE_WORKGROUP_SIZE - 1) / QUINTESS_POSE_WORKGROUP_SIZE, 1, 1);
         }
     }
     // After: the readers of the control points; the caller's next writes of the inputs wait too.

@@ -16,7 +16,7 @@ namespace {
 
 Result<GpuBuffer> hostBuffer(VulkanContext& ctx, VkDeviceSize bytes, const std::string& what) {
     bytes = std::max<VkDeviceSize>(bytes, 16);
-    QT_TRY(vk::checkStorageBufferRange(ctx, bytes, what));
+    QUINTESS_TRY(vk::checkStorageBufferRange(ctx, bytes, what));
     return createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible, what);
 }
 
@@ -94,19 +94,19 @@ double gpuMicroseconds(VulkanContext& ctx, const GpuPosePlan& g) {
 Status posePatchesGpu(VulkanContext& ctx, GpuPosePlan& g, const GpuPatchTable& gpuTable,
                       std::span<const glm::dvec3> positions, std::span<const glm::dvec3> cornerNormals,
                       PatchTable& table, GpuPoseReport* report) {
-    QT_TRY(pose::checkPoseInputs(g.vertexCount, g.triangles, g.needsNormals, positions, cornerNormals));
+    QUINTESS_TRY(pose::checkPoseInputs(g.vertexCount, g.triangles, g.needsNormals, positions, cornerNormals));
     if (table.type != PatchType::GregoryTriangle || table.controlPoints.size() != g.controlPointCount ||
         table.controlIndices.size() != size_t(g.triangleCount) * pointsPerPatch(table.type) ||
         table.source.points.size() != g.vertexCount || table.source.cornerNormals.size() != 3 * size_t(g.triangleCount))
         return Error{"pose: the patch table does not come from this plan (use a copy of restTable())"};
-    QT_TRY(ensureHostBuffers(ctx, g));
-    QT_TRY(uploadFloats(ctx, g.hostPositions, positions));
-    if (g.needsNormals) QT_TRY(uploadFloats(ctx, g.hostNormals, cornerNormals));
-    QT_TRY(submitPose(ctx, g, gpuTable));
+    QUINTESS_TRY(ensureHostBuffers(ctx, g));
+    QUINTESS_TRY(uploadFloats(ctx, g.hostPositions, positions));
+    if (g.needsNormals) QUINTESS_TRY(uploadFloats(ctx, g.hostNormals, cornerNormals));
+    QUINTESS_TRY(submitPose(ctx, g, gpuTable));
     std::vector<glm::vec4> points(g.controlPointCount);
-    QT_TRY(readbackBuffer(ctx, g.hostPoints, points.data(), points.size() * sizeof(glm::vec4)));
+    QUINTESS_TRY(readbackBuffer(ctx, g.hostPoints, points.data(), points.size() * sizeof(glm::vec4)));
     std::vector<gpu::GpuPoseSector> sectors(g.sectorCount);
-    QT_TRY(readbackBuffer(ctx, g.hostSectors, sectors.data(), sectors.size() * sizeof(gpu::GpuPoseSector)));
+    QUINTESS_TRY(readbackBuffer(ctx, g.hostSectors, sectors.data(), sectors.size() * sizeof(gpu::GpuPoseSector)));
 
     for (size_t i = 0; i < points.size(); ++i) table.controlPoints[i] = glm::dvec4(points[i]);
     std::copy(positions.begin(), positions.end(), table.source.points.begin());

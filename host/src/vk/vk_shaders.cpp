@@ -34,7 +34,7 @@ Result<VkShaderModule> createShaderModule(VulkanContext& ctx, std::span<const ui
     info.codeSize = spirv.size() * sizeof(uint32_t);
     info.pCode = spirv.data();
     VkShaderModule module = VK_NULL_HANDLE;
-    QT_VK_CHECK(vkCreateShaderModule(ctx.device, &info, nullptr, &module));
+    QUINTESS_VK_CHECK(vkCreateShaderModule(ctx.device, &info, nullptr, &module));
     return module;
 }
 

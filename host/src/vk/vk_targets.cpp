@@ -23,19 +23,19 @@ Status createImage(VulkanContext& ctx, VkFormat format, VkExtent2D extent, VkSam
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = usage;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    QT_VK_CHECK(vkCreateImage(ctx.device, &info, nullptr, &image));
+    QUINTESS_VK_CHECK(vkCreateImage(ctx.device, &info, nullptr, &image));
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(ctx.device, image, &req);
     Result<DeviceAllocation> alloc = allocateDeviceMemory(ctx, req, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, what);
     if (!alloc) return alloc.error(); // the caller destroys the image
     memory = alloc->memory;
-    QT_VK_CHECK(vkBindImageMemory(ctx.device, image, memory, 0));
+    QUINTESS_VK_CHECK(vkBindImageMemory(ctx.device, image, memory, 0));
     VkImageViewCreateInfo viewInfo = vkStruct<VkImageViewCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO);
     viewInfo.image = image;
     viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
     viewInfo.format = format;
     viewInfo.subresourceRange = {aspect, 0, 1, 0, 1};
-    QT_VK_CHECK(vkCreateImageView(ctx.device, &viewInfo, nullptr, &view));
+    QUINTESS_VK_CHECK(vkCreateImageView(ctx.device, &viewInfo, nullptr, &view));
     return {};
 }
 
@@ -53,13 +53,13 @@ bool supportsSamples(const VulkanContext& ctx, VkSampleCountFlagBits samples) {
 Status createTargetImages(VulkanContext& ctx, OffscreenTarget& t) {
     const std::string size = "(" + std::to_string(t.extent.width) + "x" + std::to_string(t.extent.height);
     const std::string samples = t.samples > 1 ? ", " + std::to_string(int(t.samples)) + " samples)" : ")";
-    QT_TRY(vk::createImage(ctx, t.colorFormat, t.extent, VK_SAMPLE_COUNT_1_BIT,
+    QUINTESS_TRY(vk::createImage(ctx, t.colorFormat, t.extent, VK_SAMPLE_COUNT_1_BIT,
                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                                VK_IMAGE_USAGE_SAMPLED_BIT,
                            VK_IMAGE_ASPECT_COLOR_BIT, t.color, t.colorMemory, t.colorView,
                            "offscreen colour image " + size + ")"));
     if (t.samples > 1)
-        QT_TRY(vk::createImage(ctx, t.colorFormat, t.extent, t.samples, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
+        QUINTESS_TRY(vk::createImage(ctx, t.colorFormat, t.extent, t.samples, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
                                VK_IMAGE_ASPECT_COLOR_BIT, t.msaaColor, t.msaaColorMemory, t.msaaColorView,
                                "offscreen multisampled colour image " + size + samples));
     return vk::createImage(ctx, t.depthFormat, t.extent, t.samples, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,

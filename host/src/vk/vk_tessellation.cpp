@@ -13,7 +13,7 @@ namespace quintess {
 namespace {
 
 constexpr VkShaderStageFlags kStages = kTessellationPushConstantStages;
-constexpr uint32_t kBindings = QT_BINDING_DISPLACEMENT + 1;
+constexpr uint32_t kBindings = QUINTESS_BINDING_DISPLACEMENT + 1;
 constexpr VkDeviceSize kCaptureHeader = 16;
 // Tessellated vertices per draw: below the 65,536 past which lavapipe corrupts a draw.
 constexpr uint32_t kVerticesPerDraw = 60000;
@@ -61,7 +61,7 @@ Status addCallerLayout(VulkanContext& ctx, StorageLayout& layout, const Tessella
     info.pushConstantRangeCount = 1;
     info.pPushConstantRanges = &range;
     VkPipelineLayout made = VK_NULL_HANDLE;
-    QT_VK_CHECK(vkCreatePipelineLayout(ctx.device, &info, nullptr, &made));
+    QUINTESS_VK_CHECK(vkCreatePipelineLayout(ctx.device, &info, nullptr, &made));
     vkDestroyPipelineLayout(ctx.device, layout.layout, nullptr);
     layout.layout = made;
     return {};
@@ -162,7 +162,7 @@ Result<StorageSet> createTessellationSet(VulkanContext& ctx, const GpuTessellato
                                          VkBuffer capture, VkBuffer primitives, VkBuffer instances,
                                          VkBuffer displacement) {
     if (table.type != t.type) return Error{"createTessellationSet: the patch table's type differs from the pipeline's"};
-    // Without instances nothing reads binding 4 (QT_TESS_FLAG_INSTANCES off): any buffer does.
+    // Without instances nothing reads binding 4 (QUINTESS_TESS_FLAG_INSTANCES off): any buffer does.
     // The displacement placeholder is zero: a displacement header with enabled = 0.
     const VkBuffer buffers[kBindings] = {table.controlPoints.buffer, table.controlIndices.buffer,
                                          capture ? capture : t.dummyCapture.buffer,
@@ -188,9 +188,9 @@ gpu::GpuTessParams tessellationPushConstants(const TessellationParams& p, PatchT
     g.viewProjRow1 = rows[1];
     g.viewProjRow2 = rows[2];
     g.viewProjRow3 = rows[3];
-    const uint32_t flags = (p.cullOutsideFrustum ? QT_TESS_FLAG_FRUSTUM : 0u) |
-                           (p.instanceTransforms ? QT_TESS_FLAG_INSTANCES : 0u) |
-                           (p.cullBackFaces ? QT_TESS_FLAG_BACK_FACES : 0u);
+    const uint32_t flags = (p.cullOutsideFrustum ? QUINTESS_TESS_FLAG_FRUSTUM : 0u) |
+                           (p.instanceTransforms ? QUINTESS_TESS_FLAG_INSTANCES : 0u) |
+                           (p.cullBackFaces ? QUINTESS_TESS_FLAG_BACK_FACES : 0u);
     g.viewport = {p.viewport.x, p.viewport.y, float(flags), p.displacementBound};
     g.uniformLevel = p.uniformLevel;
     g.adaptivePixels = p.adaptivePixels;
@@ -213,7 +213,7 @@ uint32_t tessellationPatchesPerDraw(float level) {
     // Bound of the vertices of one patch at fractional odd level L: (L + 3)^2 (a quad's (n + 1)^2
     // with n <= L + 2 segments per edge; a triangle has fewer). The 64-patch cap is what the
     // library's renderer drew correctly on lavapipe at every level before (docs/LAVAPIPE.md).
-    const float l = level > 0.0f ? std::clamp(level, 1.0f, float(QT_TESS_MAX_LEVEL)) : float(QT_TESS_MAX_LEVEL);
+    const float l = level > 0.0f ? std::clamp(level, 1.0f, float(QUINTESS_TESS_MAX_LEVEL)) : float(QUINTESS_TESS_MAX_LEVEL);
     const uint32_t perPatch = uint32_t((l + 3.0f) * (l + 3.0f));
     return std::clamp(kVerticesPerDraw / perPatch, 1u, kMaxPatchesPerDraw);
 }
@@ -274,7 +274,7 @@ Result<std::vector<Record>> captureInGroups(VulkanContext& ctx, const GpuTessell
     const std::string what = std::string(job.who) + ": " + job.what + " (" + std::to_string(capacity) + " " +
                              job.records + ")";
     const VkDeviceSize bytes = kCaptureHeader + VkDeviceSize(capacity) * sizeof(Record);
-    QT_TRY(vk::checkStorageBufferRange(ctx, bytes, what));
+    QUINTESS_TRY(vk::checkStorageBufferRange(ctx, bytes, what));
     Result<GpuBuffer> buf = createBuffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::HostVisible, what);
     if (!buf) return buf.error();
     Result<StorageSet> set =
@@ -322,7 +322,7 @@ Result<std::vector<Record>> captureInGroups(VulkanContext& ctx, const GpuTessell
 // Primitives a patch can produce at `params`' highest level (triangles: fewer than two per
 // vertex of the (L + 3)^2 bound).
 uint32_t primitivesPerPatch(const TessellationParams& params) {
-    const float level = params.adaptivePixels > 0 ? float(QT_TESS_MAX_LEVEL) : std::clamp(params.uniformLevel, 1.0f, 64.0f);
+    const float level = params.adaptivePixels > 0 ? float(QUINTESS_TESS_MAX_LEVEL) : std::clamp(params.uniformLevel, 1.0f, 64.0f);
     return 2 * uint32_t((level + 3) * (level + 3));
 }
 
