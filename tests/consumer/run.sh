@@ -24,6 +24,9 @@ pkg-config --cflags quintess | grep -q -- "-std=c++20" || { echo "quintess.pc Cf
 # shellcheck disable=SC2046
 c++ "$src_dir/main.cpp" -o "$work/pc_consumer" $(pkg-config --cflags --libs quintess) $link_flags
 LD_LIBRARY_PATH="$work/prefix/lib:${LD_LIBRARY_PATH:-}" "$work/pc_consumer"
+# The header shared with GLSL lives with the other public headers, not in the include root.
+test -f "$work/prefix/include/quintess/quintess_shared.h" || { echo "missing include/quintess/quintess_shared.h" >&2; exit 1; }
+test ! -e "$work/prefix/include/quintess_shared.h" || { echo "quintess_shared.h installed into the include root" >&2; exit 1; }
 # The GLSL sources are installed for composition (shaders/CMakeLists.txt).
 for f in quintess_shared.h quintess_buffers.glsl quintess_eval.glsl quintess_tess.glsl tess.tesc; do
   test -f "$work/prefix/share/quintess/shaders/$f" || { echo "missing share/quintess/shaders/$f" >&2; exit 1; }
