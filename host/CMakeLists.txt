@@ -49,7 +49,7 @@ install(TARGETS quintess EXPORT quintessTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/quintess DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # The GPU buffer layouts shared by C++ and GLSL (included by vk_tessellation.h).
-install(FILES ${PROJECT_SOURCE_DIR}/shaders/quintess_shared.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/shaders/quintess_shared.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quintess)
 install(EXPORT quintessTargets NAMESPACE quintess::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quintess)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/quintessConfig.cmake.in
