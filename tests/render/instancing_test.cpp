@@ -173,6 +173,54 @@ protected:
         return diffImages(a, b, exact).badPixels;
     }
 
+    /// A caller's own descriptor set (set 1 of its pipelines): one uniform buffer at binding 0,
+    /// read by the fragment stage, holding `bytes` of `data`.
+    struct UniformSet {
+        VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+        VkDescriptorPool pool = VK_NULL_HANDLE;
+        VkDescriptorSet set = VK_NULL_HANDLE;
+        GpuBuffer buffer;
+    };
+    void makeUniformSet(const void* data, size_t bytes, const char* name, UniformSet& u) {
+        const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+                                                   nullptr};
+        VkDescriptorSetLayoutCreateInfo li{};
+        li.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
+        li.bindingCount = 1;
+        li.pBindings = &binding;
+        ASSERT_EQ(vkCreateDescriptorSetLayout(ctx->device, &li, nullptr, &u.layout), VK_SUCCESS);
+        const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1};
+        VkDescriptorPoolCreateInfo pi{};
+        pi.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
+        pi.maxSets = 1;
+        pi.poolSizeCount = 1;
+        pi.pPoolSizes = &poolSize;
+        ASSERT_EQ(vkCreateDescriptorPool(ctx->device, &pi, nullptr, &u.pool), VK_SUCCESS);
+        VkDescriptorSetAllocateInfo ai{};
+        ai.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
+        ai.descriptorPool = u.pool;
+        ai.descriptorSetCount = 1;
+        ai.pSetLayouts = &u.layout;
+        ASSERT_EQ(vkAllocateDescriptorSets(ctx->device, &ai, &u.set), VK_SUCCESS);
+        Result<GpuBuffer> ubo = createBuffer(*ctx, bytes, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUsage::HostVisible, name);
+        ASSERT_TRUE(ubo.ok()) << ubo.error().message;
+        u.buffer = std::move(*ubo);
+        ASSERT_TRUE(uploadBuffer(*ctx, u.buffer, data, bytes).ok());
+        VkDescriptorBufferInfo bi{u.buffer.buffer, 0, VK_WHOLE_SIZE};
+        VkWriteDescriptorSet w{};
+        w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+        w.dstSet = u.set;
+        w.descriptorCount = 1;
+        w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+        w.pBufferInfo = &bi;
+        vkUpdateDescriptorSets(ctx->device, 1, &w, 0, nullptr);
+    }
+    void destroyUniformSet(UniformSet& u) {
+        destroyBuffer(*ctx, u.buffer);
+        vkDestroyDescriptorPool(ctx->device, u.pool, nullptr);
+        vkDestroyDescriptorSetLayout(ctx->device, u.layout, nullptr);
+    }
+
     std::vector<VkShaderModule> modules;
 };
 
@@ -256,41 +304,12 @@ layout(location = 1) in vec3 qtWorldNormal;
 layout(location = 0) out vec4 color;
 void main() { color = vec4(material.color.rg, callerPush.blue, 1.0); }
 )";
-    const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-    VkDescriptorSetLayoutCreateInfo li{};
-    li.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
-    li.bindingCount = 1;
-    li.pBindings = &binding;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    ASSERT_EQ(vkCreateDescriptorSetLayout(ctx->device, &li, nullptr, &setLayout), VK_SUCCESS);
-    const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1};
-    VkDescriptorPoolCreateInfo pi{};
-    pi.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
-    pi.maxSets = 1;
-    pi.poolSizeCount = 1;
-    pi.pPoolSizes = &size;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    ASSERT_EQ(vkCreateDescriptorPool(ctx->device, &pi, nullptr, &pool), VK_SUCCESS);
-    VkDescriptorSetAllocateInfo ai{};
-    ai.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
-    ai.descriptorPool = pool;
-    ai.descriptorSetCount = 1;
-    ai.pSetLayouts = &setLayout;
-    VkDescriptorSet set = VK_NULL_HANDLE;
-    ASSERT_EQ(vkAllocateDescriptorSets(ctx->device, &ai, &set), VK_SUCCESS);
     const glm::vec4 material(0.8f, 0.4f, 0.0f, 1.0f);
-    Result<GpuBuffer> ubo = createBuffer(*ctx, sizeof(material), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                                         MemoryUsage::HostVisible, "material");
-    ASSERT_TRUE(ubo.ok());
-    ASSERT_TRUE(uploadBuffer(*ctx, *ubo, &material, sizeof(material)).ok());
-    VkDescriptorBufferInfo bi{ubo->buffer, 0, VK_WHOLE_SIZE};
-    VkWriteDescriptorSet w{};
-    w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-    w.dstSet = set;
-    w.descriptorCount = 1;
-    w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    w.pBufferInfo = &bi;
-    vkUpdateDescriptorSets(ctx->device, 1, &w, 0, nullptr);
+    UniformSet uniforms;
+    makeUniformSet(&material, sizeof(material), "material", uniforms);
+    if (HasFatalFailure()) return;
+    const VkDescriptorSetLayout setLayout = uniforms.layout;
+    const VkDescriptorSet set = uniforms.set;
 
     const PatchTable table = test::g1Table(test::loadMesh("loop_toroidal_tet.obj"));
     Scene scene;
@@ -321,9 +340,7 @@ void main() { color = vec4(material.color.rg, callerPush.blue, 1.0); }
     ASSERT_FALSE(refused.ok());
     EXPECT_NE(refused.error().message.find("[64, 80)"), std::string::npos) << refused.error().message;
 
-    destroyBuffer(*ctx, *ubo);
-    vkDestroyDescriptorPool(ctx->device, pool, nullptr);
-    vkDestroyDescriptorSetLayout(ctx->device, setLayout, nullptr);
+    destroyUniformSet(uniforms);
 }
 
 glm::mat4 translateScale(glm::vec3 t, glm::vec3 s) {
@@ -506,40 +523,11 @@ void main() {
     const uint32_t size = 128;
     const glm::mat4 vp = camera(table, size);
     struct CameraBlock { glm::mat4 viewProjection; glm::vec4 viewport; } block{vp, {float(size), float(size), 0, 0}};
-    const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-    VkDescriptorSetLayoutCreateInfo li{};
-    li.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
-    li.bindingCount = 1;
-    li.pBindings = &binding;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    ASSERT_EQ(vkCreateDescriptorSetLayout(ctx->device, &li, nullptr, &setLayout), VK_SUCCESS);
-    const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1};
-    VkDescriptorPoolCreateInfo pi{};
-    pi.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
-    pi.maxSets = 1;
-    pi.poolSizeCount = 1;
-    pi.pPoolSizes = &poolSize;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    ASSERT_EQ(vkCreateDescriptorPool(ctx->device, &pi, nullptr, &pool), VK_SUCCESS);
-    VkDescriptorSetAllocateInfo ai{};
-    ai.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
-    ai.descriptorPool = pool;
-    ai.descriptorSetCount = 1;
-    ai.pSetLayouts = &setLayout;
-    VkDescriptorSet set = VK_NULL_HANDLE;
-    ASSERT_EQ(vkAllocateDescriptorSets(ctx->device, &ai, &set), VK_SUCCESS);
-    Result<GpuBuffer> ubo = createBuffer(*ctx, sizeof(block), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                                         MemoryUsage::HostVisible, "camera");
-    ASSERT_TRUE(ubo.ok());
-    ASSERT_TRUE(uploadBuffer(*ctx, *ubo, &block, sizeof(block)).ok());
-    VkDescriptorBufferInfo bi{ubo->buffer, 0, VK_WHOLE_SIZE};
-    VkWriteDescriptorSet w{};
-    w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-    w.dstSet = set;
-    w.descriptorCount = 1;
-    w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    w.pBufferInfo = &bi;
-    vkUpdateDescriptorSets(ctx->device, 1, &w, 0, nullptr);
+    UniformSet uniforms;
+    makeUniformSet(&block, sizeof(block), "camera", uniforms);
+    if (HasFatalFailure()) return;
+    const VkDescriptorSetLayout setLayout = uniforms.layout;
+    const VkDescriptorSet set = uniforms.set;
 
     Scene scene;
     scene.size = size;
@@ -579,9 +567,7 @@ void main() {
     EXPECT_GE(double(here), 0.99 * covered);
     EXPECT_GE(double(framed), 0.99 * covered);
 
-    destroyBuffer(*ctx, *ubo);
-    vkDestroyDescriptorPool(ctx->device, pool, nullptr);
-    vkDestroyDescriptorSetLayout(ctx->device, setLayout, nullptr);
+    destroyUniformSet(uniforms);
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 // One-shot command submission with a fence, and the barriers quintess records (vk_commands.h).
 #include "quintess/vk_commands.h"
 #include "quintess/vk_check.h"
+#include "vk_internal.h"
 
 #include <vector>
 
@@ -76,4 +77,15 @@ Result<VkQueryPool> createTimestampQueryPool(VulkanContext& ctx, uint32_t count)
     return pool;
 }
 
+namespace vk {
+
+void recordMemoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags srcStages, VkAccessFlags srcAccess,
+                         VkPipelineStageFlags dstStages, VkAccessFlags dstAccess) {
+    VkMemoryBarrier barrier = vkStruct<VkMemoryBarrier>(VK_STRUCTURE_TYPE_MEMORY_BARRIER);
+    barrier.srcAccessMask = srcAccess;
+    barrier.dstAccessMask = dstAccess;
+    vkCmdPipelineBarrier(cmd, srcStages, dstStages, 0, 1, &barrier, 0, nullptr, 0, nullptr);
+}
+
+} // namespace vk
 } // namespace quintess

@@ -9,14 +9,6 @@
 namespace quintess {
 namespace {
 
-void recordBarrier(VkCommandBuffer cmd, VkPipelineStageFlags srcStages, VkAccessFlags srcAccess,
-                   VkPipelineStageFlags dstStages, VkAccessFlags dstAccess) {
-    VkMemoryBarrier barrier = vkStruct<VkMemoryBarrier>(VK_STRUCTURE_TYPE_MEMORY_BARRIER);
-    barrier.srcAccessMask = srcAccess;
-    barrier.dstAccessMask = dstAccess;
-    vkCmdPipelineBarrier(cmd, srcStages, dstStages, 0, 1, &barrier, 0, nullptr, 0, nullptr);
-}
-
 // Checks the range and reserves it in the ring's slot; returns the byte offset in the ring.
 Result<VkDeviceSize> reserve(const ControlPointRing& ring, const GpuPatchTable& table, size_t count,
                              uint32_t firstPoint) {
@@ -52,13 +44,13 @@ Status recordCopy(VulkanContext& ctx, VkCommandBuffer cmd, ControlPointRing& rin
     const VkPipelineStageFlags readers = vk::controlPointReaderStages(ctx);
     // Before: the readers of the old points (write after read) and any earlier write of them (a
     // previous update, a compute construction).
-    recordBarrier(cmd, readers | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+    vk::recordMemoryBarrier(cmd, readers | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
                   VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
                   VK_ACCESS_TRANSFER_WRITE_BIT);
     const VkBufferCopy region{ringOffset, VkDeviceSize(firstPoint) * sizeof(glm::vec4), bytes};
     vkCmdCopyBuffer(cmd, ring.buffer.buffer, table.controlPoints.buffer, 1, &region);
     // After: every later reader (and a later write, which waits on this barrier's stages too).
-    recordBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, readers,
+    vk::recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, readers,
                   VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT |
                       VK_ACCESS_TRANSFER_WRITE_BIT);
     return {};

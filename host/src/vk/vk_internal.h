@@ -59,11 +59,15 @@ Error uploadError(std::string_view what, const Error& error);
 
 // vk_pipelines.cpp
 /// Writes buffers[i], whole, as the storage buffer of binding i of `set`, for i < count.
-// Every stage that may read a patch table's control points on this context: vertex, fragment,
-// compute and transfer, plus tessellation and geometry where enabled.
+void writeStorageBuffers(VkDevice device, VkDescriptorSet set, const VkBuffer* buffers, uint32_t count);
+/// Every stage that may read a patch table's control points on this context: vertex, fragment,
+/// compute and transfer, plus tessellation and geometry where enabled.
 VkPipelineStageFlags controlPointReaderStages(const VulkanContext& ctx);
 
-void writeStorageBuffers(VkDevice device, VkDescriptorSet set, const VkBuffer* buffers, uint32_t count);
+// vk_commands.cpp
+/// One global memory barrier from (srcStages, srcAccess) to (dstStages, dstAccess).
+void recordMemoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags srcStages, VkAccessFlags srcAccess,
+                         VkPipelineStageFlags dstStages, VkAccessFlags dstAccess);
 
 // vk_targets.cpp
 /// A 2D image (one mip level, one layer, optimal tiling) in device-local memory, and a view of
