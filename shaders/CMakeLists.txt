@@ -42,6 +42,7 @@ set(QUINTESS_GLSL_INCLUDES
   quintess_edges.glsl
   quintess_tese_main.glsl
   quintess_instances.glsl
+  quintess_cull.glsl
   quintess_attributes.glsl
   quintess_displace.glsl
   quintess_capture_geom.glsl

@@ -17,16 +17,19 @@ bool qtInstanced() { return (qtTessFlags() & QUINTESS_TESS_FLAG_INSTANCES) != 0u
 vec4 qtInstancePoint(uint instance, vec4 h) { return qtInstanced() ? qtInstances[instance].model * h : h; }
 
 // The eye as a homogeneous world point: the null vector of the view-projection's rows 0, 1 and
-// 3 (clip x = y = w = 0), scaled to w = 1 for a perspective camera; for an orthographic one
-// (w = 0) the direction towards the viewer, taken as the one in which clip z decreases (depth 0
-// at the near plane, as Vulkan's usual projections have it).
+// 3 (clip x = y = w = 0), scaled to w = 1 for a perspective camera (whatever its depth mapping:
+// row 2 plays no part); for an orthographic one (w = 0) the direction towards the viewer: the
+// one in which depth decreases (depth 0 at the near plane), or increases with
+// QUINTESS_TESS_FLAG_REVERSE_DEPTH (depth 1 at the near plane). The matrix alone cannot tell
+// those two apart.
 vec4 qtEyeHomogeneous() {
     vec4 a = qtParams.viewProjRow0, b = qtParams.viewProjRow1, c = qtParams.viewProjRow3;
     vec4 e = vec4(dot(a.yzw, cross(b.yzw, c.yzw)), -dot(a.xzw, cross(b.xzw, c.xzw)),
                   dot(a.xyw, cross(b.xyw, c.xyw)), -dot(a.xyz, cross(b.xyz, c.xyz)));
     if (abs(e.w) > 1e-6 * length(e.xyz)) return vec4(e.xyz / e.w, 1.0);
     vec3 d = normalize(e.xyz);
-    return vec4(dot(qtParams.viewProjRow2.xyz, d) < 0.0 ? d : -d, 0.0);
+    bool nearerIsSmaller = (qtTessFlags() & QUINTESS_TESS_FLAG_REVERSE_DEPTH) == 0u;
+    return vec4((dot(qtParams.viewProjRow2.xyz, d) < 0.0) == nearerIsSmaller ? d : -d, 0.0);
 }
 
 // The eye in instance `instance`'s object space: model^-1 * eye, with model's inverse 3x3 the

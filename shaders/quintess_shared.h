@@ -170,6 +170,7 @@ struct GpuDisplacementHeader {
 #define QUINTESS_TESS_FLAG_FRUSTUM 1u     // the control stage culls patches outside the view frustum
 #define QUINTESS_TESS_FLAG_INSTANCES 2u   // transform by instances[gl_InstanceIndex] (else: identity)
 #define QUINTESS_TESS_FLAG_BACK_FACES 4u  // the control stage culls patches facing away from the eye
+#define QUINTESS_TESS_FLAG_REVERSE_DEPTH 8u // nearer points have larger depth (reverse Z)
 
 /// One instance of a tessellated draw (binding QUINTESS_BINDING_INSTANCES, indexed by
 /// gl_InstanceIndex): object -> world, and the matrix that maps object normals to world normals

@@ -8,6 +8,7 @@
 layout(push_constant) uniform QtTessPush { GpuTessParams qtParams; };
 #include "quintess_tess.glsl"
 #include "quintess_instances.glsl"
+#include "quintess_cull.glsl"
 
 layout(vertices = 1) out;
 layout(location = 0) flat in uint qtVertexPatch[];
@@ -37,11 +38,11 @@ void main() {
     }
     // Back faces: tested in object space (the eye brought there), on the raw control points; not
     // on a displaced surface, whose normals the patch's cone does not bound.
-    if (!culled && (qtTessFlags() & QUINTESS_TESS_FLAG_BACK_FACES) != 0u && qtParams.patchType == QUINTESS_PATCH_QUINTIC_TRIANGLE &&
+    if (!culled && (qtTessFlags() & QUINTESS_TESS_FLAG_BACK_FACES) != 0u &&
         QUINTESS_TESS_DISPLACEMENT_BOUND <= 0.0) {
         vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH];
         qtFetchPatch(qtParams.patchType, qtVertexPatch[0], cp);
-        culled = qtBackFacingQuintic(cp, qtObjectEye(qtVertexInstance[0]));
+        culled = qtBackFacing(qtParams.patchType, cp, qtObjectEye(qtVertexInstance[0]));
     }
     if (culled) { // outer level 0 discards the patch
         gl_TessLevelOuter[0] = gl_TessLevelOuter[1] = gl_TessLevelOuter[2] = gl_TessLevelOuter[3] = 0.0;

@@ -6,7 +6,10 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <random>
 #include <set>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "render_test_util.h"
 
@@ -38,6 +41,7 @@ struct Scene {
     std::vector<uint8_t> callerPush;             // pushed at offset sizeof(GpuTessParams), fragment stage
     uint32_t captureCapacity = 0;                // > 0: vertex capture of every draw
     int repetitions = 1;                         // > 1: time the fastest submission
+    float clearDepth = 1.0f;                     // 0 for reverse Z
 };
 
 struct SceneResult {
@@ -111,7 +115,7 @@ protected:
                                          VK_PIPELINE_STAGE_TESSELLATION_EVALUATION_SHADER_BIT, 0, 1, &b, 0, nullptr, 0,
                                          nullptr);
                     const float clear[4] = {0, 0, 0, 1};
-                    recordBeginRendering(cmd, *target, clear);
+                    recordBeginRendering(cmd, *target, clear, scene.clearDepth);
                     if (scene.callerSet)
                         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, tess->layout.layout, 1, 1,
                                                 &scene.callerSet, 0, nullptr);
@@ -568,6 +572,157 @@ void main() {
     EXPECT_GE(double(framed), 0.99 * covered);
 
     destroyUniformSet(uniforms);
+}
+
+
+// ---- Back-face culling of every patch type (quintess_cull.glsl) -----------------------------
+
+// Interior points reweighted: rational quintic triangles with the same boundary curves (so the
+// surface stays closed), weights in [0.6, 1.6].
+PatchTable rationalQuintics(PatchTable t, uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> weight(0.6, 1.6);
+    for (uint32_t p = 0; p < t.patchCount(); ++p)
+        for (uint32_t i : {7u, 8u, 9u, 12u, 13u, 16u}) { // b_ijk with i, j, k >= 1
+            uint32_t& index = t.controlIndices[size_t(p) * 21 + i];
+            t.controlPoints.push_back(t.controlPoints[index] * weight(rng));
+            index = uint32_t(t.controlPoints.size() - 1);
+        }
+    return t;
+}
+
+// The same torus with every weight 1.
+PatchTable polynomialBBTorus() {
+    PatchTable t = closedBBTorus(8, 12);
+    for (glm::dvec4& q : t.controlPoints) q /= q.w;
+    return t;
+}
+
+struct CullTable {
+    const char* name;
+    PatchTable table;
+    bool culled; // the type is back-face culled
+};
+
+std::vector<CullTable> cullTables() {
+    const TriangleMesh sphere = test::loadMesh("cgal_sphere966.obj");
+    return {{"rational BB torus", closedBBTorus(8, 12), true},
+            {"polynomial BB torus", polynomialBBTorus(), true},
+            {"rational quintic sphere966", rationalQuintics(test::g1Table(sphere), 7), true},
+            {"polynomial quintic sphere966", test::g1Table(sphere), true},
+            {"Gregory sphere966", test::g1LocalTable(sphere), false}};
+}
+
+/// A camera of each kind on the table's frame: view-projection and whether it is reverse Z.
+struct CameraKind {
+    const char* name;
+    glm::mat4 viewProjection;
+    bool reverseDepth;
+};
+
+std::vector<CameraKind> cameraKinds(const PatchTable& table) {
+    RenderOptions o;
+    o.width = o.height = 256;
+    const RenderCamera c = frameCamera(boundingBox(table), o);
+    const glm::dmat4 view = glm::lookAtRH(c.eye, c.target, c.up);
+    const double r = 0.55 * boundingBox(table).diagonal(), fov = glm::radians(c.fovYDegrees);
+    auto flipY = [&](glm::dmat4 proj) {
+        proj[1][1] *= -1.0;
+        return glm::mat4(proj * view);
+    };
+    return {{"perspective", flipY(glm::perspectiveRH_ZO(fov, 1.0, c.nearPlane, c.farPlane)), false},
+            {"perspective reverse Z", flipY(glm::perspectiveRH_ZO(fov, 1.0, c.farPlane, c.nearPlane)), true},
+            {"orthographic", flipY(glm::orthoRH_ZO(-r, r, -r, r, c.nearPlane, c.farPlane)), false},
+            {"orthographic reverse Z", flipY(glm::orthoRH_ZO(-r, r, -r, r, c.farPlane, c.nearPlane)), true}};
+}
+
+// Culling on and off give the same pixels, for every patch type and camera kind, and the
+// evaluation stage runs fewer vertices for each culled type (Gregory triangles: as many).
+TEST_F(EngineDraw, BackFaceCullingOfEveryPatchTypeKeepsThePicture) {
+    for (const CullTable& t : cullTables())
+        for (const CameraKind& cam : cameraKinds(t.table)) {
+            Scene scene;
+            scene.captureCapacity = 1;
+            scene.pipe.depthCompare = cam.reverseDepth ? VK_COMPARE_OP_GREATER_OR_EQUAL : VK_COMPARE_OP_LESS_OR_EQUAL;
+            scene.clearDepth = cam.reverseDepth ? 0.0f : 1.0f;
+            TessellationParams p = params(cam.viewProjection, scene.size, 5.0f);
+            p.reverseDepth = cam.reverseDepth;
+            scene.draws = {p};
+            const SceneResult none = draw(t.table, scene);
+            scene.draws[0].cullBackFaces = true;
+            const SceneResult back = draw(t.table, scene);
+            size_t covered = 0;
+            for (size_t i = 0; i < none.image.rgba.size(); i += 4) covered += none.image.rgba[i] != 0;
+            const double ratio = double(back.tesInvocations) / std::max(1u, none.tesInvocations);
+            std::printf("[ figures  ] %s, %s: TES vertices %u unculled, %u back faces culled (%.3f); %zu covered, %zu "
+                        "pixels differing\n", t.name, cam.name, none.tesInvocations, back.tesInvocations, ratio, covered,
+                        differingPixels(none.image, back.image));
+            EXPECT_GT(covered, none.image.rgba.size() / 4 / 10) << t.name << ", " << cam.name;
+            EXPECT_EQ(differingPixels(none.image, back.image), 0u) << t.name << ", " << cam.name;
+            if (t.culled) {
+                EXPECT_LT(ratio, 0.75) << t.name << ", " << cam.name;
+            } else {
+                EXPECT_EQ(back.tesInvocations, none.tesInvocations) << t.name << ", " << cam.name;
+            }
+        }
+}
+
+// Never a wrong cull: from random eyes (near and far, perspective and orthographic), no patch
+// the GPU culls has a sample (double, on a grid) whose normal cross(du, dv) faces the eye.
+TEST_F(EngineDraw, CulledPatchesFaceAwayAtEverySample) {
+    std::mt19937 rng(23);
+    std::normal_distribution<double> gauss;
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    for (const CullTable& t : cullTables()) {
+        const BoundingBox box = boundingBox(t.table);
+        const glm::dvec3 centre = 0.5 * (box.min + box.max);
+        const double radius = 0.5 * box.diagonal();
+        const bool quad = t.table.type == PatchType::BBSurface;
+        size_t culledTotal = 0, wrong = 0, samples = 0;
+        for (int trial = 0; trial < 6; ++trial) {
+            const glm::dvec3 d = glm::normalize(glm::dvec3(gauss(rng), gauss(rng), gauss(rng)));
+            const bool orthographic = trial >= 4;
+            const double distance = radius * (0.8 + 3.0 * uniform(rng));
+            const glm::dvec3 eye = centre + d * (orthographic ? 3.0 * radius : distance);
+            const glm::dvec3 up = std::abs(d.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(1, 0, 0);
+            const glm::dmat4 view = glm::lookAtRH(eye, centre, up);
+            const glm::dmat4 proj = orthographic ? glm::orthoRH_ZO(-radius, radius, -radius, radius, 0.1 * radius, 6.0 * radius)
+                                                 : glm::perspectiveRH_ZO(1.0, 1.0, 1e-3 * radius, 10.0 * radius);
+            Scene scene;
+            scene.size = 64;
+            scene.captureCapacity = t.table.patchCount() * 16;
+            TessellationParams p = params(glm::mat4(proj * view), scene.size, 1.0f);
+            p.cullOutsideFrustum = false;
+            p.cullBackFaces = true;
+            scene.draws = {p};
+            const SceneResult r = draw(t.table, scene);
+            ASSERT_LE(r.tesInvocations, scene.captureCapacity);
+            std::vector<bool> drawn(t.table.patchCount(), false);
+            for (const gpu::GpuTessVertex& v : r.captured) drawn[v.patchIndex] = true;
+            for (uint32_t patch = 0; patch < t.table.patchCount(); ++patch) {
+                if (drawn[patch]) continue;
+                ++culledTotal;
+                const int n = 8;
+                for (int i = 0; i <= n; ++i)
+                    for (int j = 0; j <= n; ++j) {
+                        if (!quad && i + j > n) continue;
+                        const PatchSample s = evaluatePatch(t.table, {patch, double(i) / n, double(j) / n}, 1);
+                        const glm::dvec3 normal = glm::cross(s.du, s.dv);
+                        const glm::dvec3 toEye = orthographic ? d : eye - s.position;
+                        ++samples;
+                        wrong += glm::dot(normal, toEye) > 1e-12 * glm::length(normal) * glm::length(toEye);
+                    }
+            }
+        }
+        std::printf("[ figures  ] %s: %zu patches culled over 6 eyes, %zu samples checked, %zu facing the eye\n",
+                    t.name, culledTotal, samples, wrong);
+        EXPECT_EQ(wrong, 0u) << t.name;
+        if (t.culled) {
+            EXPECT_GT(culledTotal, size_t(t.table.patchCount())) << t.name; // > 1/6 culled on average
+        } else {
+            EXPECT_EQ(culledTotal, 0u) << t.name;
+        }
+    }
 }
 
 } // namespace

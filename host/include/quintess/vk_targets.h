@@ -52,11 +52,12 @@ Result<OffscreenTarget> createOffscreenTarget(VulkanContext& ctx, uint32_t width
                                               VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 void destroyOffscreenTarget(VulkanContext& ctx, OffscreenTarget& target);
 
-/// Records vkCmdBeginRendering on the target, clearing colour to `clear` and depth to 1, with a
-/// full-target viewport and scissor set (pipelines use them as dynamic state). Multisampled:
-/// draws into msaaColor and resolves it into `color` at vkCmdEndRendering.
+/// Records vkCmdBeginRendering on the target, clearing colour to `clear` and depth to
+/// `clearDepth` (0 for reverse Z), with a full-target viewport and scissor set (pipelines use
+/// them as dynamic state). Multisampled: draws into msaaColor and resolves it into `color` at
+/// vkCmdEndRendering.
 void recordBeginRendering(VkCommandBuffer cmd, const OffscreenTarget& target,
-                          const float clear[4]);
+                          const float clear[4], float clearDepth = 1.0f);
 /// Reads the colour image back as tightly packed RGBA8 rows (width*height*4 bytes).
 Result<std::vector<uint8_t>> readbackColor(VulkanContext& ctx, const OffscreenTarget& target);
 

@@ -115,7 +115,7 @@ void destroyOffscreenTarget(VulkanContext& ctx, OffscreenTarget& t) {
     t = OffscreenTarget{};
 }
 
-void recordBeginRendering(VkCommandBuffer cmd, const OffscreenTarget& t, const float clear[4]) {
+void recordBeginRendering(VkCommandBuffer cmd, const OffscreenTarget& t, const float clear[4], float clearDepth) {
     VkRenderingAttachmentInfo color = vkStruct<VkRenderingAttachmentInfo>(VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO);
     color.imageView = t.colorView;
     color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
@@ -135,7 +135,7 @@ void recordBeginRendering(VkCommandBuffer cmd, const OffscreenTarget& t, const f
     depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
     depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    depth.clearValue.depthStencil = {1.0f, 0};
+    depth.clearValue.depthStencil = {clearDepth, 0};
     VkRenderingInfo info = vkStruct<VkRenderingInfo>(VK_STRUCTURE_TYPE_RENDERING_INFO);
     info.renderArea = {{0, 0}, t.extent};
     info.layerCount = 1;

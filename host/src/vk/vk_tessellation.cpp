@@ -190,7 +190,8 @@ gpu::GpuTessParams tessellationPushConstants(const TessellationParams& p, PatchT
     g.viewProjRow3 = rows[3];
     const uint32_t flags = (p.cullOutsideFrustum ? QUINTESS_TESS_FLAG_FRUSTUM : 0u) |
                            (p.instanceTransforms ? QUINTESS_TESS_FLAG_INSTANCES : 0u) |
-                           (p.cullBackFaces ? QUINTESS_TESS_FLAG_BACK_FACES : 0u);
+                           (p.cullBackFaces ? QUINTESS_TESS_FLAG_BACK_FACES : 0u) |
+                           (p.reverseDepth ? QUINTESS_TESS_FLAG_REVERSE_DEPTH : 0u);
     g.viewport = {p.viewport.x, p.viewport.y, float(flags), p.displacementBound};
     g.uniformLevel = p.uniformLevel;
     g.adaptivePixels = p.adaptivePixels;
