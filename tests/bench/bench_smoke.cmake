@@ -47,6 +47,29 @@ foreach(key build_time_ratio_vs_osd eval_d1_speedup_vs_osd eval_pos_fraction_of_
   endif()
   message(STATUS "${key} = ${value}")
 endforeach()
+# The culling stage's ratios (bench_cull.h), when the bench drew at all (GPU builds with a
+# tessellation device).
+string(JSON cull_available ERROR_VARIABLE e GET "${out}" cull_available)
+if(e OR NOT cull_available)
+  message(STATUS "culling figures unavailable")
+else()
+  foreach(key cull_none_draw_ms cull_none_half_draw_ms cull_back_time_ratio cull_frustum_half_time_ratio
+              cull_both_half_time_ratio cull_none_tes_vertices cull_back_vertex_ratio
+              cull_frustum_half_vertex_ratio cull_both_half_vertex_ratio)
+    string(JSON value ERROR_VARIABLE e GET "${out}" ${key})
+    if(e OR NOT value MATCHES "^[0-9]+(\\.[0-9]*)?([eE][-+]?[0-9]+)?$" OR value EQUAL 0)
+      message(FATAL_ERROR "key ${key} = ${value}: missing or not a finite positive number ${e}")
+    endif()
+    message(STATUS "${key} = ${value}")
+  endforeach()
+  # Culling can only drop vertices.
+  foreach(key cull_back_vertex_ratio cull_frustum_half_vertex_ratio cull_both_half_vertex_ratio)
+    string(JSON value GET "${out}" ${key})
+    if(value GREATER 1)
+      message(FATAL_ERROR "key ${key} = ${value} > 1")
+    endif()
+  endforeach()
+endif()
 # The per-pose rows: one per mesh, the flipped icosphere among them, with irregular vertices.
 string(JSON rows ERROR_VARIABLE e LENGTH "${out}" poses)
 if(e OR rows LESS 2)

@@ -10,7 +10,8 @@ add_executable(quintess-bench quintess_bench.cpp bench_memory.cpp bench_meshes.c
 target_link_libraries(quintess-bench PRIVATE qt_pose qt_g1 qt_mesh qt_bb qt_image qt_eval qt_patch qt_io quintess_opensubdiv
   nlohmann_json::nlohmann_json Eigen3::Eigen Threads::Threads quintess_build_flags)
 if(QUINTESS_BENCH_GPU)
-  target_link_libraries(quintess-bench PRIVATE qt_vk qt_shaders Vulkan::Vulkan)
+  target_sources(quintess-bench PRIVATE bench_cull.cpp)
+  target_link_libraries(quintess-bench PRIVATE qt_vk qt_render qt_shaders Vulkan::Vulkan)
   target_compile_definitions(quintess-bench PRIVATE QUINTESS_BENCH_GPU=1)
 endif()
 # Its smoke test (ctest quintess_bench_smoke) is registered in tests/bench/tests.cmake.

@@ -59,6 +59,7 @@
 #include "quintess/mesh_topology.h"
 
 #if QUINTESS_BENCH_GPU
+#include "bench_cull.h"
 #include "quintess/vk_commands.h"
 #include "quintess/vk_context.h"
 #include "quintess/vk_evaluator.h"
@@ -627,6 +628,9 @@ struct Results {
     double bbBuildSec = 0.0;
     uint32_t bbPatches = 0;
     GpuRow gpu;
+#if QUINTESS_BENCH_GPU
+    CullRow cull;
+#endif
     std::vector<PoseRow> poses;
 };
 
@@ -691,6 +695,7 @@ int measureBuilds(const Args& args, const std::vector<NamedMesh>& meshes, const 
 // The G1 table and coordinates the evaluators measure (the lavapipe evaluator too).
 struct G1EvalInput {
     const PatchTable* table = nullptr;
+    std::string name; // "G1 icosphere(n)"
     std::vector<PatchCoord> coords;
 };
 
@@ -724,6 +729,7 @@ G1EvalInput measureG1Evaluation(const Args& args, const std::vector<NamedMesh>& 
     measureOsdEval(mesh, args.osdLevel, samples, row);
     out.evals.push_back(row);
     input.table = &t;
+    input.name = row.name;
     return input;
 }
 
@@ -776,6 +782,21 @@ GpuRow measureLavapipe([[maybe_unused]] const Args& args, [[maybe_unused]] const
 #endif
     return gpu;
 }
+
+#if QUINTESS_BENCH_GPU
+// The control stage's culling on the G1 table the compute evaluator measured (a closed
+// icosphere), uniform level 8 (quick: 4), 512^2 pixels: 10-30 s on lavapipe.
+CullRow measureCullingStage(const Args& args, const G1EvalInput& input, const Say& say) {
+    CullRow row;
+    if (!args.gpu) row.why = "skipped (--no-gpu)";
+    else if (!input.table) row.why = "no G1 table to draw";
+    else {
+        say("lavapipe culling ...\n");
+        row = measureCulling(input.name, *input.table, args.quick ? 4.0f : 8.0f, 512);
+    }
+    return row;
+}
+#endif
 
 // The per-pose update on every mesh.
 void measurePoses(const Args& args, const std::vector<NamedMesh>& meshes, const Say& say, Results& out) {
@@ -875,6 +896,9 @@ Json summaryJson(const Args& args, const Results& r) {
     }
     j["evals"] = je;
     poseJson(r.poses, j);
+#if QUINTESS_BENCH_GPU
+    cullJson(r.cull, j);
+#endif
     return j;
 }
 
@@ -998,6 +1022,9 @@ int run(int argc, char** argv) {
     const G1EvalInput g1 = measureG1Evaluation(args, meshes, say, results);
     measureBBGrid(args, say, results);
     results.gpu = measureLavapipe(args, g1, say);
+#if QUINTESS_BENCH_GPU
+    results.cull = measureCullingStage(args, g1, say);
+#endif
     measurePoses(args, meshes, say, results);
 
     const Json j = summaryJson(args, results);
@@ -1017,6 +1044,9 @@ int run(int argc, char** argv) {
                     results.bbBuildSec / results.bbPatches * 1e6);
     printEvaluation(args, results, j["eval_simd"].get<std::string>());
     printLavapipe(results);
+#if QUINTESS_BENCH_GPU
+    printCulling(results.cull);
+#endif
     PoseArgs pa;
     pa.threads = args.threads;
     printPose(results.poses, pa);
