@@ -7,8 +7,9 @@
 // H_u and H_v, g is a nonnegative combination of det[b_c; D1_a; D2_b; E] over the homogeneous
 // Bernstein points b_c and forward differences D1_a, D2_b. When every weight is positive and
 // every such determinant is positive, g > 0 and w > 0 on the whole domain: the patch faces away
-// from the eye at every point. The determinants are bounded through a cone of the points b_c
-// (test below), in a frame centred on the patch and scaled to its size.
+// from the eye at every point. Polynomial BB surfaces bound the determinants through a cone of
+// the points b_c; rational patches sum them into g's exact Bernstein coefficients (single terms
+// take both signs there). Both in a frame centred on the patch and scaled to its size.
 #ifndef QUINTESS_CULL_GLSL
 #define QUINTESS_CULL_GLSL
 
