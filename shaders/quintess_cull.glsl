@@ -9,7 +9,8 @@
 // every such determinant is positive, g > 0 and w > 0 on the whole domain: the patch faces away
 // from the eye at every point. Polynomial BB surfaces bound the determinants through a cone of
 // the points b_c; rational patches sum them into g's exact Bernstein coefficients (single terms
-// take both signs there). Both in a frame centred on the patch and scaled to its size.
+// take both signs there); Gregory triangles first become polynomial (qtBackFacingGregory). All
+// in a frame centred on the patch and scaled to its size.
 #ifndef QUINTESS_CULL_GLSL
 #define QUINTESS_CULL_GLSL
 
@@ -208,15 +209,120 @@ bool qtBackFacingRationalBBSurface(vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH], vec4 
     return qtAllPositive(g, magnitude, 225);
 }
 
+// A Gregory triangle (positive weights). Its blend g_c = 10 l0^3 l1 l2 (l1 - l2) / (l1 + l2) is
+// rational, but D = (u + v)(v + w)(w + u) clears every denominator: H' = D H is a polynomial
+// triangle of degree 8 (D times the quintic with mean twists, plus D g_c times T_out - T_in,
+// whose Bernstein coefficients are the constants below), and det[H'; H'_u; H'_v; E] = D^3 g.
+// D > 0 inside the domain, so g > 0 there when every coefficient of D^3 g (degree 22, from
+// 45 x 36 x 36 terms) is positive, except those within 3 of a corner, which D^3 makes exactly 0
+// (skipped). At the corners the blends vanish to second order: g there is the quintic's corner
+// term, tested first.
+bool qtBackFacingGregory(vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH], vec4 eye) {
+    for (int i = 0; i < 24; ++i)
+        if (!(cp[i].w > 0.0)) return false;
+    if (!(qtTerm(cp[0], cp[1] - cp[0], cp[6] - cp[0], eye) > 0.0) ||
+        !(qtTerm(cp[5], cp[5] - cp[4], cp[10] - cp[4], eye) > 0.0) ||
+        !(qtTerm(cp[20], cp[19] - cp[18], cp[20] - cp[18], eye) > 0.0))
+        return false;
+    // The twist copies: their means in the quintic, their differences (weight 0) in the blends.
+    vec4 delta[3] = vec4[3](cp[7] - cp[21], cp[9] - cp[22], cp[16] - cp[23]);
+    if (delta[0].w != 0.0 || delta[1].w != 0.0 || delta[2].w != 0.0) return false;
+    cp[7] = 0.5 * (cp[7] + cp[21]);
+    cp[9] = 0.5 * (cp[9] + cp[22]);
+    cp[16] = 0.5 * (cp[16] + cp[23]);
+    const float factorial[9] = float[9](1.0, 1.0, 2.0, 6.0, 24.0, 120.0, 720.0, 5040.0, 40320.0);
+    const float dBernstein[10] = float[10](0.0, 1.0 / 3.0, 1.0 / 3.0, 0.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0,
+                                           1.0 / 3.0, 1.0 / 3.0, 0.0);
+    vec4 h[45]; // H' in qtTriangleIndex(8, j, k) order
+    for (int i = 0; i < 45; ++i) h[i] = vec4(0.0);
+    for (int ka = 0; ka <= 3; ++ka)
+        for (int ja = 0; ja + ka <= 3; ++ja) {
+            float da = dBernstein[ka * (9 - ka) / 2 + ja] * 6.0 / (factorial[3 - ja - ka] * factorial[ja] * factorial[ka]);
+            if (da == 0.0) continue;
+            for (int kb = 0; kb <= 5; ++kb)
+                for (int jb = 0; jb + kb <= 5; ++jb) {
+                    int j = ja + jb, k = ka + kb;
+                    float w = da * 120.0 / (factorial[5 - jb - kb] * factorial[jb] * factorial[kb]) *
+                              (factorial[8 - j - k] * factorial[j] * factorial[k]) / 40320.0;
+                    h[k * (19 - k) / 2 + j] += w * cp[kb * (13 - kb) / 2 + jb];
+                }
+        }
+    const float a = 5.0 / 84.0, b = 1.0 / 28.0, c = 1.0 / 56.0;
+    h[11] += a * delta[0]; h[12] += b * delta[0]; h[18] -= a * delta[0];
+    h[20] += c * delta[0]; h[25] -= b * delta[0]; h[26] -= c * delta[0];
+    h[13] -= b * delta[1]; h[14] -= a * delta[1]; h[20] -= c * delta[1];
+    h[22] += a * delta[1]; h[27] += c * delta[1]; h[28] += b * delta[1];
+    h[26] += c * delta[2]; h[27] -= c * delta[2]; h[31] += b * delta[2];
+    h[33] -= b * delta[2]; h[36] += a * delta[2]; h[37] -= a * delta[2];
+    // The centred frame from the points of positive weight (the corners of H' are 0).
+    vec3 centre = vec3(0.0);
+    float count = 0.0;
+    for (int i = 0; i < 45; ++i)
+        if (h[i].w > 0.0) {
+            centre += h[i].xyz / h[i].w;
+            count += 1.0;
+        }
+    centre /= count;
+    float radius = 0.0;
+    for (int i = 0; i < 45; ++i)
+        if (h[i].w > 0.0) radius = max(radius, distance(h[i].xyz / h[i].w, centre));
+    if (!(radius > 0.0)) return false;
+    const float scale = 1.0 / radius;
+    for (int i = 0; i < 45; ++i) h[i] = vec4((h[i].xyz - h[i].w * centre) * scale, h[i].w);
+    eye = vec4((eye.xyz - eye.w * centre) * scale, eye.w);
+    vec4 d1[36], d2[36];
+    ivec2 jk7[36], jk8[45];
+    float m7[36], m8[45];
+    int n = 0;
+    for (int k = 0; k <= 7; ++k)
+        for (int j = 0; j + k <= 7; ++j) {
+            vec4 b0 = h[k * (19 - k) / 2 + j];
+            d1[n] = h[k * (19 - k) / 2 + j + 1] - b0;
+            d2[n] = h[(k + 1) * (18 - k) / 2 + j] - b0;
+            jk7[n] = ivec2(j, k);
+            m7[n] = 5040.0 / (factorial[7 - j - k] * factorial[j] * factorial[k]);
+            ++n;
+        }
+    n = 0;
+    for (int k = 0; k <= 8; ++k)
+        for (int j = 0; j + k <= 8; ++j) {
+            jk8[n] = ivec2(j, k);
+            m8[n] = 40320.0 / (factorial[8 - j - k] * factorial[j] * factorial[k]);
+            ++n;
+        }
+    float g[276], magnitude[276];
+    for (int m = 0; m < 276; ++m) g[m] = magnitude[m] = 0.0;
+    [[dont_unroll]] for (int p = 0; p < 36; ++p)
+        [[dont_unroll]] for (int q = 0; q < 36; ++q) {
+            vec4 k = qtCross4(d1[p], d2[q], eye);
+            float weight = m7[p] * m7[q];
+            ivec2 jk = jk7[p] + jk7[q];
+            [[dont_unroll]] for (int r = 0; r < 45; ++r) {
+                float t = weight * m8[r] * dot(h[r], k);
+                ivec2 m = jk + jk8[r];
+                int index = m.y * (47 - m.y) / 2 + m.x; // qtTriangleIndex(22, j, k)
+                g[index] += t;
+                magnitude[index] += abs(t);
+            }
+        }
+    [[dont_unroll]] for (int k = 0; k <= 22; ++k)
+        [[dont_unroll]] for (int j = 0; j + k <= 22; ++j) {
+            if (j + k <= 2 || j >= 20 || k >= 20) continue; // within 3 of a corner: 0
+            int m = k * (47 - k) / 2 + j;
+            if (!(g[m] > 1e-4 * magnitude[m])) return false;
+        }
+    return true;
+}
+
 // The control stage's back-face test (true: cull). Polynomial quintics keep the cone of normals
-// (qtBackFacingQuintic, tighter for a near eye); Gregory triangles are never culled: the
-// derivative of their rational twist blend has no sign, so no nonnegative combination bounds it.
+// (qtBackFacingQuintic, the cheapest); curves are never culled.
 bool qtBackFacing(uint patchType, vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH], vec4 eye) {
     if (patchType == QUINTESS_PATCH_QUINTIC_TRIANGLE) {
         bool polynomial = true;
         for (int i = 1; i < 21; ++i) polynomial = polynomial && cp[i].w == cp[0].w;
         return polynomial ? qtBackFacingQuintic(cp, eye) : qtBackFacingRationalQuintic(cp, eye);
     }
+    if (patchType == QUINTESS_PATCH_GREGORY_TRIANGLE) return qtBackFacingGregory(cp, eye);
     if (patchType == QUINTESS_PATCH_BB_SURFACE) {
         bool polynomial = true;
         for (int i = 1; i < 16; ++i) polynomial = polynomial && cp[i].w == cp[0].w;

@@ -610,7 +610,7 @@ std::vector<CullTable> cullTables() {
             {"polynomial BB torus", polynomialBBTorus(), true},
             {"rational quintic sphere966", rationalQuintics(test::g1Table(sphere), 7), true},
             {"polynomial quintic sphere966", test::g1Table(sphere), true},
-            {"Gregory sphere966", test::g1LocalTable(sphere), false}};
+            {"Gregory sphere966", test::g1LocalTable(sphere), true}};
 }
 
 /// A camera of each kind on the table's frame: view-projection and whether it is reverse Z.
@@ -667,13 +667,36 @@ TEST_F(EngineDraw, BackFaceCullingOfEveryPatchTypeKeepsThePicture) {
         }
 }
 
+// Gregory triangles whose incoming twist copies are moved by up to 0.3 of the patch's first edge:
+// large twist differences, so that the rational blend matters (the boundary, and so the closed
+// surface, unchanged).
+PatchTable perturbedTwists(PatchTable t, uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> offset(-0.3, 0.3);
+    for (uint32_t p = 0; p < t.patchCount(); ++p) {
+        const glm::dvec4 a = t.point(p, 0), b = t.point(p, 5);
+        const double edge = glm::length(glm::dvec3(a) / a.w - glm::dvec3(b) / b.w);
+        for (uint32_t i : {21u, 22u, 23u}) {
+            uint32_t& index = t.controlIndices[size_t(p) * 24 + i];
+            glm::dvec4 q = t.controlPoints[index];
+            q += glm::dvec4(edge * q.w * glm::dvec3(offset(rng), offset(rng), offset(rng)), 0.0);
+            t.controlPoints.push_back(q);
+            index = uint32_t(t.controlPoints.size() - 1);
+        }
+    }
+    return t;
+}
+
 // Never a wrong cull: from random eyes (near and far, perspective and orthographic), no patch
 // the GPU culls has a sample (double, on a grid) whose normal cross(du, dv) faces the eye.
 TEST_F(EngineDraw, CulledPatchesFaceAwayAtEverySample) {
     std::mt19937 rng(23);
     std::normal_distribution<double> gauss;
     std::uniform_real_distribution<double> uniform(0.0, 1.0);
-    for (const CullTable& t : cullTables()) {
+    std::vector<CullTable> tables = cullTables();
+    tables.push_back({"Gregory sphere966, twists perturbed",
+                      perturbedTwists(test::g1LocalTable(test::loadMesh("cgal_sphere966.obj")), 5), true});
+    for (const CullTable& t : tables) {
         const BoundingBox box = boundingBox(t.table);
         const glm::dvec3 centre = 0.5 * (box.min + box.max);
         const double radius = 0.5 * box.diagonal();

@@ -166,12 +166,12 @@ struct TessellationParams {
     /// that culling and adaptive levels allow for it; 0: no displacement. tessellateToMesh sets
     /// it itself.
     float displacementBound = 0.0f;
-    /// The control stage discards quintic triangles (polynomial or rational) and BB surfaces
-    /// that face away from the eye at every point (a conservative bound, quintess_cull.glsl;
-    /// docs/RENDERER.md states it). Such a patch is hidden when the surface is closed, its
-    /// normals point outwards and the eye is outside; on an open surface its back side would be
-    /// visible, so leave it off there. Gregory triangles, curves and displaced surfaces are
-    /// never culled by it.
+    /// The control stage discards surface patches of every type (quintic triangles, polynomial
+    /// or rational, Gregory triangles, BB surfaces) that face away from the eye at every point
+    /// (a conservative bound, quintess_cull.glsl; docs/RENDERER.md states it). Such a patch is
+    /// hidden when the surface is closed, its normals point outwards and the eye is outside; on
+    /// an open surface its back side would be visible, so leave it off there. Curves and
+    /// displaced surfaces are never culled by it.
     bool cullBackFaces = false;
     /// viewProjection maps nearer points to larger depth (reverse Z, drawn with a GREATER depth
     /// compare). Only back-face culling with an orthographic viewProjection needs it: the
