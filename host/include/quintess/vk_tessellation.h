@@ -171,7 +171,9 @@ struct TessellationParams {
     /// (a conservative bound, quintess_cull.glsl; docs/RENDERER.md states it). Such a patch is
     /// hidden when the surface is closed, its normals point outwards and the eye is outside; on
     /// an open surface its back side would be visible, so leave it off there. Curves and
-    /// displaced surfaces are never culled by it.
+    /// displaced surfaces are never culled by it. Its cost per patch depends on the type: on
+    /// lavapipe it saves time for quintic triangles and polynomial BB surfaces, and costs more
+    /// than it saves for Gregory triangles (docs/PERFORMANCE.md).
     bool cullBackFaces = false;
     /// viewProjection maps nearer points to larger depth (reverse Z, drawn with a GREATER depth
     /// compare). Only back-face culling with an orthographic viewProjection needs it: the
