@@ -404,5 +404,97 @@ TEST_F(SmallDeviceTest, CaptureBeyondMaxStorageBufferRangeGoesInBatches) {
     destroyOffscreenTarget(*ctx, *target);
 }
 
+// Host memory: tessellateAndCapture and tessellateToMesh compare what their results need with
+// what the machine has (QUINTESS_HOST_MEMORY_LIMIT pretends a small machine) before any GPU work.
+TEST(HostMemoryLimit, EstimatesFollowTheOddLevelAndThePatchType) {
+    TessellationParams p;
+    p.uniformLevel = 8; // fractional odd: 9 segments per edge
+    // A triangle: rings of 9, 7, 5, 3 and 1 segments per side, 75 vertices and 121 triangles;
+    // a quad: a 10 x 10 grid of vertices, 162 triangles; a curve: 10 vertices, 9 segments.
+    EXPECT_EQ(tessellationHostBytes(PatchType::QuinticTriangle, 10, p, false), 10u * 75u * sizeof(gpu::GpuTessVertex));
+    EXPECT_EQ(tessellationHostBytes(PatchType::BBSurface, 10, p, false), 10u * 100u * sizeof(gpu::GpuTessVertex));
+    EXPECT_EQ(tessellationHostBytes(PatchType::BBCurve, 10, p, false), 10u * 10u * sizeof(gpu::GpuTessVertex));
+    const uint64_t triangles = tessellationHostBytes(PatchType::QuinticTriangle, 10, p, true);
+    EXPECT_GT(triangles, 10u * 121u * sizeof(gpu::GpuTessPrimitive)); // at least the captured primitives
+    EXPECT_EQ(tessellationHostBytes(PatchType::BBSurface, 10, p, true) * 121, triangles * 162);
+    EXPECT_EQ(tessellationHostBytes(PatchType::BBCurve, 10, p, true) * 121, triangles * 9);
+    p.uniformLevel = 9;
+    EXPECT_EQ(tessellationHostBytes(PatchType::QuinticTriangle, 10, p, true), triangles);
+    p.adaptivePixels = 8; // known only once drawn
+    EXPECT_EQ(tessellationHostBytes(PatchType::QuinticTriangle, 10, p, true), 0u);
+}
+
+TEST(HostMemoryLimit, EnvironmentVariablePretendsASmallMachine) {
+    {
+        ScopedEnv env("QUINTESS_HOST_MEMORY_LIMIT", "16K");
+        Result<uint64_t> have = availableHostMemory();
+        ASSERT_TRUE(have.ok()) << have.error().message;
+        EXPECT_EQ(*have, 16384u);
+        EXPECT_TRUE(checkHostMemory("who", "what", 16384).ok());
+        const Status s = checkHostMemory("who", "what", 16385);
+        ASSERT_FALSE(s.ok());
+        EXPECT_EQ(s.error().message, "who: what needs about 16385 bytes (16.00 KiB) of host memory, 16384 bytes "
+                                     "(16.00 KiB) are available (QUINTESS_HOST_MEMORY_LIMIT=16K)");
+    }
+    {
+        ScopedEnv env("QUINTESS_HOST_MEMORY_LIMIT", "lots");
+        const Status s = checkHostMemory("who", "what", 1);
+        ASSERT_FALSE(s.ok());
+        EXPECT_CONTAINS(s.error().message, "who: QUINTESS_HOST_MEMORY_LIMIT: ");
+    }
+    ScopedEnv env("QUINTESS_HOST_MEMORY_LIMIT", nullptr);
+    Result<uint64_t> real = availableHostMemory();
+    ASSERT_TRUE(real.ok()) << real.error().message;
+    EXPECT_GT(*real, 1u << 20); // this machine's MemAvailable
+}
+
+TEST_F(SmallDeviceTest, TessellationOverTheHostMemoryIsAnErrorBeforeAnyGpuWork) {
+    const PatchTable t = test::randomQuinticTable(6, 17);
+    Result<OffscreenTarget> target = createOffscreenTarget(*ctx, 64, 64);
+    ASSERT_TRUE(target.ok()) << target.error().message;
+    TessellationPipelineOptions o;
+    o.type = t.type;
+    o.polygonMode = VK_POLYGON_MODE_LINE;
+    Result<GpuTessellator> tess = createGpuTessellator(*ctx, o);
+    ASSERT_TRUE(tess.ok()) << tess.error().message;
+    o.capturePrimitives = true;
+    Result<GpuTessellator> meshTess = createGpuTessellator(*ctx, o);
+    ASSERT_TRUE(meshTess.ok()) << meshTess.error().message;
+    Result<GpuPatchTable> g = uploadPatchTable(*ctx, t);
+    ASSERT_TRUE(g.ok()) << g.error().message;
+    TessellationParams p;
+    p.viewport = {64, 64};
+    p.uniformLevel = 9; // 75 vertices and 121 triangles per patch
+    {
+        ScopedEnv env("QUINTESS_HOST_MEMORY_LIMIT", "16K");
+        const VkDeviceSize before = deviceMemoryInUse(*ctx);
+        Result<std::vector<gpu::GpuTessVertex>> v = tessellateAndCapture(*ctx, *tess, *g, *target, p);
+        ASSERT_FALSE(v.ok());
+        EXPECT_EQ(v.error().message, "tessellateAndCapture: level 9 on 6 patches (the captured vertices) needs about "
+                                     "64800 bytes (63.28 KiB) of host memory, 16384 bytes (16.00 KiB) are available "
+                                     "(QUINTESS_HOST_MEMORY_LIMIT=16K)");
+        Result<TessellatedMesh> m = tessellateToMesh(*ctx, *meshTess, t, p, nullptr);
+        ASSERT_FALSE(m.ok());
+        EXPECT_CONTAINS(m.error().message, "tessellateToMesh: level 9 on 6 patches (the captured primitives and the "
+                                           "mesh built from them) needs about ");
+        EXPECT_CONTAINS(m.error().message, "16384 bytes (16.00 KiB) are available (QUINTESS_HOST_MEMORY_LIMIT=16K)");
+        EXPECT_EQ(deviceMemoryInUse(*ctx), before); // nothing was allocated: no GPU work
+    }
+    {
+        // Enough: the same calls work.
+        ScopedEnv env("QUINTESS_HOST_MEMORY_LIMIT", "1G");
+        Result<std::vector<gpu::GpuTessVertex>> v = tessellateAndCapture(*ctx, *tess, *g, *target, p);
+        ASSERT_TRUE(v.ok()) << v.error().message;
+        EXPECT_EQ(v->size(), 6u * 75u);
+        Result<TessellatedMesh> m = tessellateToMesh(*ctx, *meshTess, t, p, nullptr);
+        ASSERT_TRUE(m.ok()) << m.error().message;
+        EXPECT_EQ(m->indices.size(), 6u * 121u * 3u);
+    }
+    destroyGpuPatchTable(*ctx, *g);
+    destroyGpuTessellator(*ctx, *tess);
+    destroyGpuTessellator(*ctx, *meshTess);
+    destroyOffscreenTarget(*ctx, *target);
+}
+
 } // namespace
 } // namespace quintess::test

@@ -150,27 +150,6 @@ std::string toPly(const TessellatedMesh& m, const WrittenAttributes& w, const st
     return out.str();
 }
 
-// Host memory a uniform level needs, about: the captured primitives (160 bytes each) and the
-// shared mesh with its edge maps, ~400 bytes per triangle (fandisk at level 16: 5.6M triangles,
-// 1.8 GB peak). Fractional odd spacing rounds the level up to the next odd integer.
-double hostBytesForLevel(const PatchTable& table, double level) {
-    const double n = 2.0 * std::ceil((level - 1.0) / 2.0) + 1.0;
-    const double perPatch = table.type == PatchType::BBSurface ? 2.0 * n * n : table.type == PatchType::BBCurve ? n : n * n;
-    return 400.0 * perPatch * table.patchCount();
-}
-
-// MemAvailable of /proc/meminfo in bytes; 0 where unknown.
-double availableHostBytes() {
-    std::FILE* f = std::fopen("/proc/meminfo", "r");
-    if (!f) return 0.0;
-    char line[256];
-    double kib = 0.0;
-    while (std::fgets(line, sizeof line, f))
-        if (std::sscanf(line, "MemAvailable: %lf kB", &kib) == 1) break;
-    std::fclose(f);
-    return kib * 1024.0;
-}
-
 bool endsWith(const std::string& s, const std::string& suffix) {
     return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
@@ -224,15 +203,6 @@ int runTessellate(const TessellateArgs& a) {
     Result<PatchTable> table = readPatchFile(a.patches);
     if (!table) return fail("tessellate", table.error().message);
     if (cpu) return runCpu(a, *table);
-    if (a.level > 0) {
-        const double need = hostBytesForLevel(*table, a.level), have = availableHostBytes();
-        if (have > 0 && need > have) {
-            char msg[256];
-            std::snprintf(msg, sizeof msg, "--level %g on %u patches needs about %.1f GiB of host memory, %.1f GiB "
-                          "are available", a.level, table->patchCount(), need / 1073741824.0, have / 1073741824.0);
-            return fail("tessellate", msg);
-        }
-    }
     const BoundingBox box = boundingBox(*table);
     const double diag = std::max(box.diagonal(), 1e-30);
     const glm::dvec3 center = 0.5 * (box.min + box.max);
@@ -253,6 +223,16 @@ int runTessellate(const TessellateArgs& a) {
     params.viewport = {float(a.viewport[0]), float(a.viewport[1])};
     params.uniformLevel = a.level;
     params.adaptivePixels = a.adaptive;
+    if (a.level > 0) {
+        // Before the device is opened: the mesh and its text (adaptive levels are known only once drawn).
+        // The OBJ or PLY text is built whole beside the mesh: an eighth more in all (measured on
+        // 52k patches at level 8: docs/PERFORMANCE.md, "Host memory").
+        std::ostringstream level;
+        level << "--level " << a.level;
+        const std::string what = std::to_string(table->patchCount()) + " patches (the mesh and its text)";
+        const uint64_t mesh = tessellationHostBytes(table->type, table->patchCount(), params, true);
+        if (Status s = checkHostMemory(level.str(), what, mesh + mesh / 8); !s) return fail("tessellate", s.error().message);
+    }
 
     Result<std::unique_ptr<VulkanContext>> ctx = createVulkanContext();
     if (!ctx) return fail("tessellate", ctx.error().message);

@@ -22,6 +22,7 @@
 // GpuTessParams (quintess_shared.h), stages VERTEX|TESS_CONTROL|TESS_EVALUATION|FRAGMENT.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -270,6 +271,24 @@ Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellato
 Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellator& tessellator,
                                          const PatchTable& table, TessellationParams params,
                                          const Displacement* displacement);
+
+/// Host memory the results of a tessellation at `params`' uniform level need, about, in bytes:
+/// for tessellateToMesh (`mesh`) the captured primitives and the indexed mesh built from them
+/// with its vertex maps, else tessellateAndCapture's captured vertices. 0 for adaptive levels,
+/// which are known only once drawn.
+uint64_t tessellationHostBytes(PatchType type, uint32_t patchCount, const TessellationParams& params, bool mesh);
+
+/// Host memory available to this process in bytes: env QUINTESS_HOST_MEMORY_LIMIT (a byte count
+/// as parseByteCount reads it, to pretend a smaller machine) when set, else /proc/meminfo's
+/// MemAvailable, else the available physical pages (sysconf); 0 where unknown. Errors: a
+/// malformed QUINTESS_HOST_MEMORY_LIMIT.
+Result<uint64_t> availableHostMemory();
+
+/// Error when `needBytes` exceed availableHostMemory(), naming `who`, `what` needs the memory,
+/// both sizes and where the available figure came from; ok when it fits or is unknown.
+/// tessellateAndCapture and tessellateToMesh check tessellationHostBytes this way before any
+/// GPU work.
+Status checkHostMemory(const std::string& who, const std::string& what, uint64_t needBytes);
 
 /// One attribute of a tessellated mesh, face-varying: `values` holds `components` values per
 /// entry, `indices` one entry per mesh index (TessellatedMesh::indices). Every entry belongs to

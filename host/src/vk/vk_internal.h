@@ -54,6 +54,10 @@ std::string byteCount(VkDeviceSize bytes);
 /// Error unless `bytes` fit in one storage-buffer binding (maxStorageBufferRange): quintess binds
 /// its storage buffers whole, and a larger range is invalid usage. The error names `what`.
 Status checkStorageBufferRange(const VulkanContext& ctx, VkDeviceSize bytes, std::string_view what);
+/// checkHostMemory for tessellationHostBytes(type, patchCount, params, mesh), naming the level
+/// and patch count: what tessellateAndCapture and tessellateToMesh call before any GPU work.
+Status checkTessellationHostMemory(const char* who, PatchType type, uint32_t patchCount, const TessellationParams& params,
+                                   bool mesh);
 /// "uploading <what>: <message>": an upload's error, naming the buffer.
 Error uploadError(std::string_view what, const Error& error);
 

@@ -332,6 +332,7 @@ Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx,
                                                             const GpuPatchTable& table,
                                                             const OffscreenTarget& target,
                                                             TessellationParams params, VkBuffer displacement) {
+    QUINTESS_TRY(vk::checkTessellationHostMemory("tessellateAndCapture", t.type, table.patchCount, params, false));
     // Level 64 everywhere: a triangle has at most ~3.2k distinct vertices, a quad ~4.3k.
     const float level = params.adaptivePixels > 0 ? 64.0f : std::min(64.0f, params.uniformLevel);
     const uint32_t perPatch = uint32_t((level + 3) * (level + 3));
@@ -379,6 +380,7 @@ Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellato
                                          TessellationParams params, const Displacement* displacement) {
     if (!t.capturePrimitives) return Error{"tessellateToMesh needs a tessellator created with capturePrimitives"};
     if (table.type != t.type) return Error{"tessellateToMesh: the patch table's type differs from the pipeline's"};
+    QUINTESS_TRY(vk::checkTessellationHostMemory("tessellateToMesh", t.type, table.patchCount(), params, true));
     params.displacementBound = displacement ? float(displacementBound(*displacement)) : 0.0f;
     Result<std::vector<gpu::GpuTessPrimitive>> prims = drawAndCapturePrimitives(ctx, t, table, params, displacement);
     if (!prims) return prims.error();
