@@ -19,8 +19,9 @@
 namespace quintess::test {
 namespace {
 
-std::string run(const std::string& args, int& rc) {
-    const std::string cmd = std::string(QUINTESS_CLI) + " " + args + " 2>&1";
+// `env`: variable assignments put before the command ("NAME=value ...").
+std::string run(const std::string& args, int& rc, const std::string& env = "") {
+    const std::string cmd = (env.empty() ? "" : env + " ") + std::string(QUINTESS_CLI) + " " + args + " 2>&1";
     FILE* p = popen(cmd.c_str(), "r");
     std::string out;
     char buf[4096];
@@ -146,6 +147,35 @@ TEST(VulkanCliTest, EvalOnVulkanMatchesCpu) {
     EXPECT_LE(worst[0], 1e-6);
     EXPECT_LE(worst[1], 1e-6);
     EXPECT_LE(worst[2], 1e-6);
+}
+
+// CGAL's 52k-face armadillo: the capture needs several submissions within lavapipe's 128 MiB
+// maxStorageBufferRange and the draws many batches, and the mesh is closed by index. Level 3
+// keeps the test near a minute on two cores; level 8 (6.3M triangles, about two minutes) is the
+// CLI check of docs/PERFORMANCE.md. A pretended small machine is refused before the device opens.
+TEST(VulkanCliTest, TessellateArmadillo52kFacesIsClosedAndChecksHostMemory) {
+    const std::string patches = tempPath("armadillo.qtp"), obj = tempPath("armadillo.obj");
+    int rc = -1;
+    const std::string built =
+        run("g1 " + std::string(QUINTESS_TEST_DATA_DIR) + "/meshes/cgal_armadillo.off -o " + patches, rc);
+    ASSERT_EQ(rc, 0) << built;
+    const std::string small = run("tessellate " + patches + " --level 8 -o " + obj, rc, "QUINTESS_HOST_MEMORY_LIMIT=1G");
+    EXPECT_EQ(rc, 2) << small;
+    EXPECT_NE(small.find("quintess tessellate: --level 8: 52000 patches (the mesh and its text) needs about "
+                         "2831400000 bytes (2.64 GiB) of host memory, 1073741824 bytes (1.00 GiB) are available "
+                         "(QUINTESS_HOST_MEMORY_LIMIT=1G)"),
+              std::string::npos)
+        << small;
+    const std::string out = run("tessellate " + patches + " --level 3 -o " + obj, rc);
+    ASSERT_EQ(rc, 0) << out;
+    const ObjCounts m = countObj(obj);
+    std::printf("[ figures  ] tessellate armadillo --level 3: %zu vertices, %zu triangles, %zu open edges\n", m.v, m.f,
+                m.open);
+    EXPECT_EQ(m.f, 52000u * 13u); // rings of 3 and 1 segments per side: 13 triangles per patch
+    EXPECT_EQ(m.open, 0u);
+    EXPECT_EQ(long(m.v) - long(m.f) / 2, 2); // Euler characteristic of a sphere
+    std::remove(obj.c_str());
+    std::remove(patches.c_str());
 }
 
 TEST(VulkanCliTest, TessellateClosedTorusGivesClosedObj) {
