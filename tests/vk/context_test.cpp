@@ -33,6 +33,53 @@ TEST(VulkanContextTest, CreatesValidatedContextOnSomeDevice) {
     EXPECT_EQ(validationIssueCount(*ctx), 0u) << validationReport(*ctx);
 }
 
+const DriverWorkaround* findWorkaround(const std::vector<DriverWorkaround>& all, const std::string& name) {
+    for (const DriverWorkaround& w : all)
+        if (w.name == name) return &w;
+    ADD_FAILURE() << "no workaround named '" << name << "'";
+    return nullptr;
+}
+
+// The lavapipe workarounds are named as needed on lavapipe (by driver id and limits) and not on a
+// device whose driver and limits do not call for them; every one says what it does there.
+TEST(VulkanContextTest, DriverWorkaroundsNameWhatThisDeviceNeeds) {
+    auto ctx = test::makeValidatedContext();
+    ASSERT_NE(ctx, nullptr);
+    const std::vector<DriverWorkaround> here = driverWorkarounds(ctx->info);
+    ASSERT_GE(here.size(), 5u);
+    const bool lavapipe = ctx->info.driverId == VK_DRIVER_ID_MESA_LLVMPIPE;
+    if (ctx->info.name.find("llvmpipe") != std::string::npos) {
+        EXPECT_TRUE(lavapipe) << "driverId " << ctx->info.driverId;
+    }
+    for (const char* name : {"batched tessellated draws", "stripe widths from the interpolated normal",
+                             "repeated captured primitives dropped"}) {
+        const DriverWorkaround* w = findWorkaround(here, name);
+        ASSERT_NE(w, nullptr);
+        EXPECT_EQ(w->needed, lavapipe) << name;
+        EXPECT_TRUE(w->active) << name;
+    }
+    if (lavapipe) {
+        EXPECT_TRUE(findWorkaround(here, "push constants within 128 bytes")->needed);
+        EXPECT_TRUE(findWorkaround(here, "compute evaluator unrolled per patch type")->needed);
+        EXPECT_NE(findWorkaround(here, "push constants within 128 bytes")->effect.find("128 here: 32 bytes"),
+                  std::string::npos);
+    }
+    // A made-up discrete GPU with larger limits needs none of the lavapipe ones.
+    VulkanDeviceInfo gpu = ctx->info;
+    gpu.driverId = VK_DRIVER_ID_NVIDIA_PROPRIETARY;
+    gpu.type = VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU;
+    gpu.limits.maxPushConstantsSize = 256;
+    gpu.limits.maxTessellationPatchSize = 32;
+    for (const DriverWorkaround& w : driverWorkarounds(gpu)) {
+        EXPECT_FALSE(w.effect.empty()) << w.name;
+        if (w.name != "displacement sampled by hand") {
+            EXPECT_FALSE(w.needed) << w.name;
+        }
+    }
+    EXPECT_NE(findWorkaround(driverWorkarounds(gpu), "push constants within 128 bytes")->effect.find("256 here: 160 bytes"),
+              std::string::npos);
+}
+
 TEST(VulkanContextTest, DeviceSelectorByIndexAndName) {
     Result<std::vector<VulkanDeviceInfo>> devices = listVulkanDevices();
     ASSERT_TRUE(devices.ok()) << devices.error().message;

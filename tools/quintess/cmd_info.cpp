@@ -2,7 +2,8 @@
 //
 // Prints the Vulkan device quintess would use (the same choice as the library: --device, else
 // env QUINTESS_DEVICE, else automatic), its driver and API version, and the features and
-// limits the tessellation and compute evaluators depend on. Errors go to stderr, exit 2.
+// limits the tessellation and compute evaluators depend on, and the driver workarounds (which this
+// device needs, which are applied). Errors go to stderr, exit 2.
 #include <cstdio>
 #include <string>
 
@@ -49,6 +50,10 @@ void printDevice(const VulkanDeviceInfo& d, bool chosen) {
     std::printf("  maxImageDimension2D              %u\n", l.maxImageDimension2D);
     std::printf("  subgroupSize                     %u\n", d.subgroupSize);
     std::printf("  host-visible memory all coherent %s\n", d.memoryHostCoherentOnly ? "yes" : "no");
+    std::printf("workarounds (needed here / applied):\n");
+    for (const DriverWorkaround& w : driverWorkarounds(d))
+        std::printf("  %-44s %-3s / %-3s  %s\n", w.name.c_str(), w.needed ? "yes" : "no", w.active ? "yes" : "no",
+                    w.effect.c_str());
 }
 
 int runInfo(const InfoArgs& a) {

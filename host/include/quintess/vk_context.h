@@ -99,6 +99,8 @@ struct VulkanDeviceInfo {
     ///@}
     /// VkPhysicalDeviceDriverProperties driverName and driverInfo.
     std::string driverName, driverInfo; ///< VkPhysicalDeviceDriverProperties
+    /// VkPhysicalDeviceDriverProperties::driverID (0: not reported, before Vulkan 1.2).
+    VkDriverId driverId{};
     VkPhysicalDeviceFeatures supported{}; ///< everything the device offers
     VkPhysicalDeviceFeatures enabled{};   ///< what the context enabled
     /// VkPhysicalDeviceProperties::limits.
@@ -209,6 +211,24 @@ size_t validationIssueCount(VulkanContext& ctx);
 /// All recorded validation messages, one per line ("" when none).
 std::string validationReport(VulkanContext& ctx);
 void clearValidationMessages(VulkanContext& ctx);
+
+/// A behaviour of quintess made for one driver's bug or a small device limit (docs/LAVAPIPE.md),
+/// as it applies to one device.
+struct DriverWorkaround {
+    std::string name;   ///< short name, e.g. "batched tessellated draws"
+    /// Whether this device needs it: its driver is the one with the bug (by driverId), or its
+    /// limits are that small.
+    bool needed = false;
+    /// Whether quintess applies it on this device (some apply on every device).
+    bool active = false;
+    /// What it does, and what it costs or changes on a device that does not need it.
+    std::string effect;
+};
+
+/// Every workaround of quintess, in a fixed order, with whether `device` needs it and whether
+/// it is applied there (`quintess info` prints them; tools/gpu-check.sh shows them with the
+/// figures of that device).
+std::vector<DriverWorkaround> driverWorkarounds(const VulkanDeviceInfo& device);
 
 /// "1.3.230" from a VK_MAKE_API_VERSION value.
 std::string apiVersionString(uint32_t version);

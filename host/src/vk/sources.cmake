@@ -5,6 +5,7 @@ set(AREA_SOURCES
   vk_context_names.cpp
   vk_context_validation.cpp
   vk_context_external.cpp
+  vk_context_workarounds.cpp
   vk_buffers.cpp
   vk_commands.cpp
   vk_targets.cpp

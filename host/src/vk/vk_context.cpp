@@ -35,6 +35,7 @@ VulkanDeviceInfo queryDevice(VkPhysicalDevice pd, uint32_t index) {
         vkGetPhysicalDeviceProperties2(pd, &props);
         info.driverName = driver.driverName;
         info.driverInfo = driver.driverInfo;
+        info.driverId = driver.driverID;
         info.subgroupSize = subgroup.subgroupSize;
         info.subgroupStages = subgroup.supportedStages;
         info.maxMemoryAllocationSize = maintenance3.maxMemoryAllocationSize;
