@@ -25,6 +25,7 @@ static_assert(kMoveOnlyOwner<GpuEvaluator>);
 static_assert(kMoveOnlyOwner<GpuPosePlan>);
 static_assert(kMoveOnlyOwner<GpuPoseBinding>);
 static_assert(kMoveOnlyOwner<ControlPointRing>);
+static_assert(kMoveOnlyOwner<OffscreenTarget>);
 
 using Ownership = VulkanTest;
 
@@ -90,6 +91,30 @@ TEST_F(Ownership, MovesAndDestroysReleaseEverythingOnce) {
         ControlPointRing r = std::move(*ring);
         EXPECT_EQ(ring->buffer.buffer, VK_NULL_HANDLE);
     }
+    {
+        Result<OffscreenTarget> a = createOffscreenTarget(*ctx, 16, 16);
+        ASSERT_TRUE(a.ok()) << a.error().message;
+        EXPECT_EQ(a->context, ctx.get());
+        OffscreenTarget b = std::move(*a);        // a is empty now
+        EXPECT_EQ(a->color, VK_NULL_HANDLE);
+        EXPECT_EQ(a->context, nullptr);
+        EXPECT_NE(b.colorView, VK_NULL_HANDLE);
+        Result<OffscreenTarget> c = createOffscreenTarget(*ctx, 8, 8, VK_SAMPLE_COUNT_4_BIT);
+        ASSERT_TRUE(c.ok()) << c.error().message;
+        b = std::move(*c);                        // releases b's first target
+        EXPECT_EQ(b.extent.width, 8u);
+        EXPECT_NE(b.msaaColor, VK_NULL_HANDLE);
+        destroyOffscreenTarget(*ctx, b);          // early
+        destroyOffscreenTarget(*ctx, b);          // idempotent
+        EXPECT_EQ(b.color, VK_NULL_HANDLE);
+        std::vector<OffscreenTarget> many;
+        for (int i = 0; i < 3; ++i) {
+            Result<OffscreenTarget> made = createOffscreenTarget(*ctx, 4, 4);
+            ASSERT_TRUE(made.ok()) << made.error().message;
+            many.push_back(std::move(*made));
+        }
+        many.erase(many.begin());
+    } // the scope exit releases the vector's targets once each
     EXPECT_EQ(deviceMemoryInUse(*ctx), before) << "every owner released its memory exactly once";
 }
 

@@ -127,7 +127,7 @@ protected:
         ASSERT_NE(ctx, nullptr);
         Result<OffscreenTarget> t = createOffscreenTarget(*ctx, 64, 64);
         ASSERT_TRUE(t.ok()) << t.error().message;
-        target = *t;
+        target = std::move(*t);
     }
     void TearDown() override {
         if (ctx) destroyOffscreenTarget(*ctx, target);

@@ -13,7 +13,9 @@ namespace quintess {
 /// for dynamic rendering. With more than one sample, drawing goes to a multisampled colour
 /// image (msaaColor) and depth image of that many samples, and recordBeginRendering resolves
 /// the colour into `color` (average) when the rendering ends. The images stay in the layouts
-/// of createOffscreenTarget between passes.
+/// of createOffscreenTarget between passes. A move-only owner like GpuBuffer: its destructor
+/// (or destroyOffscreenTarget, earlier) releases the images, views and memory once, through
+/// the context that created it, which must outlive it; a moved-from target owns nothing.
 struct OffscreenTarget {
     /// Size in pixels.
     VkExtent2D extent{};
@@ -42,6 +44,20 @@ struct OffscreenTarget {
     VkDeviceMemory msaaColorMemory = VK_NULL_HANDLE;
     VkImageView msaaColorView = VK_NULL_HANDLE;
     ///@}
+    /// The context that releases it; null: owns nothing (default-constructed, moved from or
+    /// destroyed).
+    VulkanContext* context = nullptr;
+
+    OffscreenTarget() = default;
+    OffscreenTarget(const OffscreenTarget&) = delete;
+    OffscreenTarget& operator=(const OffscreenTarget&) = delete;
+    /// Takes other's handles; other is left empty.
+    OffscreenTarget(OffscreenTarget&& other) noexcept { swap(other); }
+    /// Releases what this held, then takes other's handles.
+    OffscreenTarget& operator=(OffscreenTarget&& other) noexcept;
+    ~OffscreenTarget();
+    /// Exchanges the two owners' handles (and contexts).
+    void swap(OffscreenTarget& other) noexcept;
 };
 
 /// Creates the images; they are transitioned to COLOR_ATTACHMENT_OPTIMAL and
@@ -50,6 +66,8 @@ struct OffscreenTarget {
 /// support for colour and depth attachments, out of device memory (naming the image).
 Result<OffscreenTarget> createOffscreenTarget(VulkanContext& ctx, uint32_t width, uint32_t height,
                                               VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+/// Releases the target's images now (its destructor would later); idempotent: a destroyed or
+/// empty target is left as it is.
 void destroyOffscreenTarget(VulkanContext& ctx, OffscreenTarget& target);
 
 /// Records vkCmdBeginRendering on the target, clearing colour to `clear` and depth to 1, with a

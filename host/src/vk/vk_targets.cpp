@@ -1,6 +1,7 @@
 // Offscreen colour + depth targets for dynamic rendering, and colour readback (vk_targets.h).
 #include <cstring>
 #include <string>
+#include <utility>
 
 #include "quintess/vk_targets.h"
 #include "quintess/vk_buffers.h"
@@ -88,6 +89,7 @@ Result<OffscreenTarget> createOffscreenTarget(VulkanContext& ctx, uint32_t width
                      " samples per pixel are not supported for colour and depth attachments by device '" +
                      ctx.info.name + "'"};
     OffscreenTarget t;
+    t.context = &ctx;
     t.extent = {width, height};
     t.samples = samples;
     Status s = createTargetImages(ctx, t);
@@ -112,7 +114,35 @@ void destroyOffscreenTarget(VulkanContext& ctx, OffscreenTarget& t) {
     for (VkImage image : {t.color, t.msaaColor, t.depth})
         if (image) vkDestroyImage(ctx.device, image, nullptr);
     for (VkDeviceMemory memory : {t.colorMemory, t.msaaColorMemory, t.depthMemory}) freeDeviceMemory(ctx, memory);
+    t.context = nullptr; // the emptied state below then releases nothing
     t = OffscreenTarget{};
+}
+
+void OffscreenTarget::swap(OffscreenTarget& o) noexcept {
+    std::swap(extent, o.extent);
+    std::swap(samples, o.samples);
+    std::swap(colorFormat, o.colorFormat);
+    std::swap(depthFormat, o.depthFormat);
+    std::swap(color, o.color);
+    std::swap(depth, o.depth);
+    std::swap(colorMemory, o.colorMemory);
+    std::swap(depthMemory, o.depthMemory);
+    std::swap(colorView, o.colorView);
+    std::swap(depthView, o.depthView);
+    std::swap(msaaColor, o.msaaColor);
+    std::swap(msaaColorMemory, o.msaaColorMemory);
+    std::swap(msaaColorView, o.msaaColorView);
+    std::swap(context, o.context);
+}
+
+OffscreenTarget& OffscreenTarget::operator=(OffscreenTarget&& o) noexcept {
+    OffscreenTarget old(std::move(o)); // then holds what o had
+    swap(old);                         // and now what this had, released at its end
+    return *this;
+}
+
+OffscreenTarget::~OffscreenTarget() {
+    if (context) destroyOffscreenTarget(*context, *this);
 }
 
 void recordBeginRendering(VkCommandBuffer cmd, const OffscreenTarget& t, const float clear[4]) {
