@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "quintess/vk_check.h"
+#include "quintess/vk_commands.h"
 #include "quintess/vk_resources.h"
 
 namespace quintess::viewer {
@@ -33,14 +34,6 @@ Status flushIfNeeded(VulkanContext& ctx, const GpuBuffer& b) {
     range.size = VK_WHOLE_SIZE;
     QUINTESS_VK_CHECK(vkFlushMappedMemoryRanges(ctx.device, 1, &range));
     return {};
-}
-
-void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags srcStages, VkAccessFlags srcAccess,
-                   VkPipelineStageFlags dstStages, VkAccessFlags dstAccess) {
-    VkMemoryBarrier barrier = vkStruct<VkMemoryBarrier>(VK_STRUCTURE_TYPE_MEMORY_BARRIER);
-    barrier.srcAccessMask = srcAccess;
-    barrier.dstAccessMask = dstAccess;
-    vkCmdPipelineBarrier(cmd, srcStages, dstStages, 0, 1, &barrier, 0, nullptr, 0, nullptr);
 }
 
 Status createSlots(VulkanContext& ctx, Animation& a) {
@@ -102,10 +95,10 @@ Status recordCpuPose(Animation& a, uint32_t slotIndex, VkCommandBuffer cmd, cons
     glm::vec4* dst = static_cast<glm::vec4*>(slot.buffer.mapped);
     for (size_t i = 0; i < a.posedTable.controlPoints.size(); ++i) dst[i] = glm::vec4(a.posedTable.controlPoints[i]);
     QUINTESS_TRY(flushIfNeeded(*a.ctx, slot.buffer));
-    memoryBarrier(cmd, kDrawStages, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
+    recordMemoryBarrier(cmd, kDrawStages, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
     const VkBufferCopy copy{0, 0, VkDeviceSize(a.posedTable.controlPoints.size()) * sizeof(glm::vec4)};
     vkCmdCopyBuffer(cmd, slot.buffer.buffer, target.controlPoints.buffer, 1, &copy);
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, kDrawStages,
+    recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, kDrawStages,
                   VK_ACCESS_SHADER_READ_BIT);
     return {};
 }

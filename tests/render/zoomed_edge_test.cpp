@@ -14,6 +14,22 @@ struct ZoomCase {
     float level, adaptivePixels;
 };
 
+// Small render options with back faces culled and the eye on the line from `centre` through
+// the surface point `onEdge`, 2e-3 of its distance r above the surface (frameCamera's near plane
+// is 1e-3 of the distance), with a 0.2 degree field of view: a pixel is ~4e-8 r, the size of a
+// float ulp of the coordinates.
+RenderOptions closeUpOnEdge(const glm::dvec3& centre, const glm::dvec3& onEdge, float level) {
+    const glm::dvec3 dir = glm::normalize(onEdge - centre);
+    RenderOptions o = test::smallOptions();
+    o.cullBackFaces = true;
+    o.level = level;
+    o.yawDegrees = glm::degrees(std::atan2(dir.x, dir.z));
+    o.pitchDegrees = glm::degrees(std::asin(dir.y));
+    o.distance = glm::length(onEdge - centre) * (1.0 + 2e-3);
+    o.fovDegrees = 0.2;
+    return o;
+}
+
 TEST_F(ZoomedEdge, SharedEdgeShowsNoBackgroundWhenTheCameraIsClose) {
     const PatchTable table = test::g1Table(test::loadMesh("cgal_sphere966.obj"));
     ASSERT_GT(table.patchCount(), 1000u);
@@ -21,23 +37,12 @@ TEST_F(ZoomedEdge, SharedEdgeShowsNoBackgroundWhenTheCameraIsClose) {
     const glm::dvec3 centre = 0.5 * (box.min + box.max);
     // A point in the middle of an edge of patch 0 (v = 0), on the surface.
     const glm::dvec3 onEdge = evaluatePatch(table, {0, 0.5, 0.0}, 0).position;
-    const glm::dvec3 dir = glm::normalize(onEdge - centre);
-    const double r = glm::length(onEdge - centre);
     // Uniform levels only: this close, adaptive levels are the maximum on every patch (a level 63
     // draw of all 1,848 patches, minutes on lavapipe); the capture test covers adaptive levels.
     const ZoomCase cases[] = {{2.0f, 0.0f}, {5.0f, 0.0f}, {16.0f, 0.0f}};
     for (const ZoomCase& c : cases) {
-        RenderOptions o = test::smallOptions();
-        o.cullBackFaces = true;
-        o.level = c.level;
+        RenderOptions o = closeUpOnEdge(centre, onEdge, c.level);
         o.adaptivePixels = c.adaptivePixels;
-        // The eye on the line from the centre through the edge point, 2e-3 r above the surface
-        // (frameCamera's near plane is 1e-3 of the distance), with a 0.2 degree field of view:
-        // a pixel is ~4e-8 r, the size of a float ulp of the coordinates.
-        o.yawDegrees = glm::degrees(std::atan2(dir.x, dir.z));
-        o.pitchDegrees = glm::degrees(std::asin(dir.y));
-        o.distance = r * (1.0 + 2e-3);
-        o.fovDegrees = 0.2;
         const std::vector<uint8_t> covered = test::coverageMask(*ctx, table, o);
         ASSERT_FALSE(covered.empty());
         const size_t background = covered.size() - test::countCovered(covered);
@@ -71,17 +76,9 @@ TEST_F(ZoomedEdge, DisplacedEdgeShowsNoBackground) {
     for (const auto& [at, what] : points) {
         const PatchSample s = evaluatePatch(table, at, 1);
         const glm::dvec3 onEdge = displacePoint(table, *uv, at, s, d).position;
-        const glm::dvec3 dir = glm::normalize(onEdge - centre);
-        const double r = glm::length(onEdge - centre);
         for (float level : {5.0f, 16.0f}) {
-            RenderOptions o = test::smallOptions();
-            o.cullBackFaces = true;
-            o.level = level;
+            RenderOptions o = closeUpOnEdge(centre, onEdge, level);
             o.displacement = &d;
-            o.yawDegrees = glm::degrees(std::atan2(dir.x, dir.z));
-            o.pitchDegrees = glm::degrees(std::asin(dir.y));
-            o.distance = r * (1.0 + 2e-3);
-            o.fovDegrees = 0.2;
             const std::vector<uint8_t> covered = test::coverageMask(*ctx, table, o);
             ASSERT_FALSE(covered.empty());
             const size_t background = covered.size() - test::countCovered(covered);

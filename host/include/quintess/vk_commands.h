@@ -16,6 +16,13 @@ Status submitOneShot(VulkanContext& ctx, const std::function<void(VkCommandBuffe
 /// transfers (what readbackBuffer needs after a dispatch or draw).
 void recordHostReadBarrier(VkCommandBuffer cmd);
 
+/// Records one global memory barrier (vkCmdPipelineBarrier with one VkMemoryBarrier, no buffer
+/// or image barriers, no dependency flags): the writes of `srcAccess` in `srcStages` recorded
+/// before it become visible to the accesses `dstAccess` in `dstStages` recorded after it, in the
+/// same queue. `srcAccess` 0 orders execution only (a write after earlier reads).
+void recordMemoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags srcStages, VkAccessFlags srcAccess,
+                         VkPipelineStageFlags dstStages, VkAccessFlags dstAccess);
+
 /// Records one layout transition of mip level 0, array layer 0 of `image` (aspect `aspect`),
 /// from `from` to `to`, with the given source and destination stages and accesses.
 void recordImageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,

@@ -77,8 +77,6 @@ Result<VkQueryPool> createTimestampQueryPool(VulkanContext& ctx, uint32_t count)
     return pool;
 }
 
-namespace vk {
-
 void recordMemoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags srcStages, VkAccessFlags srcAccess,
                          VkPipelineStageFlags dstStages, VkAccessFlags dstAccess) {
     VkMemoryBarrier barrier = vkStruct<VkMemoryBarrier>(VK_STRUCTURE_TYPE_MEMORY_BARRIER);
@@ -87,5 +85,4 @@ void recordMemoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags srcStages, Vk
     vkCmdPipelineBarrier(cmd, srcStages, dstStages, 0, 1, &barrier, 0, nullptr, 0, nullptr);
 }
 
-} // namespace vk
 } // namespace quintess

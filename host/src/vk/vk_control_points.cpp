@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "quintess/vk_control_points.h"
+#include "quintess/vk_commands.h"
 #include "vk_internal.h"
 
 namespace quintess {
@@ -44,13 +45,13 @@ Status recordCopy(VulkanContext& ctx, VkCommandBuffer cmd, ControlPointRing& rin
     const VkPipelineStageFlags readers = vk::controlPointReaderStages(ctx);
     // Before: the readers of the old points (write after read) and any earlier write of them (a
     // previous update, a compute construction).
-    vk::recordMemoryBarrier(cmd, readers | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+    recordMemoryBarrier(cmd, readers | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
                   VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
                   VK_ACCESS_TRANSFER_WRITE_BIT);
     const VkBufferCopy region{ringOffset, VkDeviceSize(firstPoint) * sizeof(glm::vec4), bytes};
     vkCmdCopyBuffer(cmd, ring.buffer.buffer, table.controlPoints.buffer, 1, &region);
     // After: every later reader (and a later write, which waits on this barrier's stages too).
-    vk::recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, readers,
+    recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, readers,
                   VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT |
                       VK_ACCESS_TRANSFER_WRITE_BIT);
     return {};

@@ -68,11 +68,6 @@ void writeStorageBuffers(VkDevice device, VkDescriptorSet set, const VkBuffer* b
 /// compute and transfer, plus tessellation and geometry where enabled.
 VkPipelineStageFlags controlPointReaderStages(const VulkanContext& ctx);
 
-// vk_commands.cpp
-/// One global memory barrier from (srcStages, srcAccess) to (dstStages, dstAccess).
-void recordMemoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags srcStages, VkAccessFlags srcAccess,
-                         VkPipelineStageFlags dstStages, VkAccessFlags dstAccess);
-
 // vk_targets.cpp
 /// A 2D image (one mip level, one layer, optimal tiling) in device-local memory, and a view of
 /// `aspect`. The allocation error names `what`. On failure the caller destroys what was made.

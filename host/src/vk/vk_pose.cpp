@@ -288,7 +288,7 @@ Status recordPosePatches(VulkanContext& ctx, GpuPosePlan& g, VkCommandBuffer cmd
     constexpr VkAccessFlags kPassAccess = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
     // Before: the caller's writes of the inputs, the previous pose's readers of the control points
     // and the previous pose's passes (the scratch is shared).
-    vk::recordMemoryBarrier(cmd, barriers.inputStages | readers | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+    recordMemoryBarrier(cmd, barriers.inputStages | readers | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                   barriers.inputAccess | VK_ACCESS_SHADER_WRITE_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, kPassAccess);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, g.layout.layout, 0, 1, &*set, 0, nullptr);
     gpu::GpuPoseParams params = g.params;
@@ -305,7 +305,7 @@ Status recordPosePatches(VulkanContext& ctx, GpuPosePlan& g, VkCommandBuffer cmd
     constexpr bool kBarrierBefore[QUINTESS_POSE_PASS_COUNT] = {false, true, true, true, false};
     for (uint32_t pass = 0; pass < QUINTESS_POSE_PASS_COUNT; ++pass) {
         if (kBarrierBefore[pass])
-            vk::recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+            recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
                           VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, kPassAccess);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, g.pipelines[pass]);
         for (params.first = 0; params.first < items[pass]; params.first += params.count) {
@@ -315,7 +315,7 @@ Status recordPosePatches(VulkanContext& ctx, GpuPosePlan& g, VkCommandBuffer cmd
         }
     }
     // After: the readers of the control points; the caller's next writes of the inputs wait too.
-    vk::recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+    recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
                   readers | barriers.inputStages, reads);
     return {};
 }
