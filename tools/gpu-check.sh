@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The real-GPU check: run as it is on a machine with a GPU and its Vulkan driver. Builds (or
-# reuses) build/, prints the device and driver, runs the Vulkan test suites, the compute
-# construction of a pose, and `quintess-bench --quick --json` on that device, and prints every
-# figure. Under 8 minutes.
+# reuses) build/, prints the device and driver, the lavapipe workarounds and whether this device
+# needs them, runs the Vulkan test suites, the compute construction of a pose, and
+# `quintess-bench --quick --json` on that device, and prints every figure. Under 8 minutes.
 #   tools/gpu-check.sh [DEVICE]      DEVICE: index or name substring (QUINTESS_DEVICE); default:
 #                                    the first non-CPU device, else whatever the runtime picks
 # Works with or without lavapipe installed; nothing here needs network access when build/ exists.
@@ -41,6 +41,11 @@ step "Vulkan test suites"
 timeout 240 ctest --test-dir "$build_dir" -R "^(vk|Vulkan|Gpu|Tess|Render|Golden|Pose|GpuPose|PublicDraw)|vk_" --output-on-failure \
   -j "$(nproc)" 2>&1 | tail -40
 tests_rc=${PIPESTATUS[0]}
+
+step "driver workarounds on this device (needed here / applied; what each does where it is not needed)"
+# driverWorkarounds (vk_context.h): needed by driver id or limits; those applied everywhere say
+# what they cost elsewhere, and the steps below measure the one that could change the picture.
+"$build_dir/bin/quintess" info | sed -n '/^workarounds/,$p'
 
 step "lavapipe workaround: batched tessellated draws (the picture, and whether this driver needs them)"
 # The batched public draw against the library renderer, and how far one unbatched draw of the
