@@ -5,6 +5,7 @@ set(AREA_SOURCES
   vk_context_names.cpp
   vk_context_validation.cpp
   vk_context_external.cpp
+  vk_context_workarounds.cpp
   vk_buffers.cpp
   vk_commands.cpp
   vk_targets.cpp
@@ -17,6 +18,7 @@ set(AREA_SOURCES
   vk_tessellation.cpp
   vk_tessellation_mesh.cpp
   vk_tessellation_attributes.cpp
+  vk_tessellation_memory.cpp
   vk_displacement.cpp
   vk_glsl_compiler.cpp
   vk_pose.cpp

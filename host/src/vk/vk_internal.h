@@ -54,6 +54,10 @@ std::string byteCount(VkDeviceSize bytes);
 /// Error unless `bytes` fit in one storage-buffer binding (maxStorageBufferRange): quintess binds
 /// its storage buffers whole, and a larger range is invalid usage. The error names `what`.
 Status checkStorageBufferRange(const VulkanContext& ctx, VkDeviceSize bytes, std::string_view what);
+/// checkHostMemory for tessellationHostBytes(type, patchCount, params, mesh), naming the level
+/// and patch count: what tessellateAndCapture and tessellateToMesh call before any GPU work.
+Status checkTessellationHostMemory(const char* who, PatchType type, uint32_t patchCount, const TessellationParams& params,
+                                   bool mesh);
 /// "uploading <what>: <message>": an upload's error, naming the buffer.
 Error uploadError(std::string_view what, const Error& error);
 
@@ -63,11 +67,6 @@ void writeStorageBuffers(VkDevice device, VkDescriptorSet set, const VkBuffer* b
 /// Every stage that may read a patch table's control points on this context: vertex, fragment,
 /// compute and transfer, plus tessellation and geometry where enabled.
 VkPipelineStageFlags controlPointReaderStages(const VulkanContext& ctx);
-
-// vk_commands.cpp
-/// One global memory barrier from (srcStages, srcAccess) to (dstStages, dstAccess).
-void recordMemoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags srcStages, VkAccessFlags srcAccess,
-                         VkPipelineStageFlags dstStages, VkAccessFlags dstAccess);
 
 // vk_targets.cpp
 /// A 2D image (one mip level, one layer, optimal tiling) in device-local memory, and a view of
