@@ -40,6 +40,7 @@ set(QUINTESS_GLSL_INCLUDES
   quintess_compute_main.glsl
   quintess_tess.glsl
   quintess_edges.glsl
+  quintess_levels.glsl
   quintess_tese_main.glsl
   quintess_instances.glsl
   quintess_attributes.glsl

@@ -40,6 +40,9 @@ struct QtSharedPoint {
     uint owner;
     vec2 ownerUV;
     vec3 ownerDu, ownerDv;
+    // Where the point lies in the whole patch, in gl_TessCoord's layout (qtPatchCoord): the
+    // tessellator's coordinate when patches are not split.
+    vec3 patchCoord;
 };
 
 // First index of the edge table in the control-index buffer, or QUINTESS_EDGE_NONE without one.
@@ -152,13 +155,65 @@ float qtEdgeOuterLevel(uint patchType, uint e) {
     return gl_TessLevelOuter[patchType == QUINTESS_PATCH_BB_SURFACE ? (e + 1u) % 4u : (e + 1u) % 3u];
 }
 
-QtSharedPoint qtSharedPoint(uint patchType, uint patchIndex, vec2 uv, vec3 tessCoord) {
+// An interior point at uv (the patch's own evaluation).
+QtSharedPoint qtInteriorPoint(uint patchIndex, vec2 uv, vec3 patchCoord) {
     QtSharedPoint r;
     r.kind = QUINTESS_POINT_INTERIOR;
     r.uv = uv;
+    r.patchCoord = patchCoord;
     r.position = r.normal = r.ownerDu = r.ownerDv = vec3(0.0);
     r.owner = patchIndex;
     r.ownerUV = uv;
+    return r;
+}
+
+// One evaluation for every side, on the owner's data: the same operations on the same inputs.
+void qtOwnerNormal(uint patchType, uint owner, vec2 ownerUV, inout QtSharedPoint r) {
+    vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH];
+    qtFetchPatch(patchType, owner, cp);
+    QtSample o = qtEvaluate(patchType, cp, ownerUV.x, ownerUV.y);
+    r.normal = o.normal;
+    r.owner = owner;
+    r.ownerUV = ownerUV;
+    r.ownerDu = o.du;
+    r.ownerDv = o.dv;
+}
+
+// The point at step i of n along patch edge e (from corner e): its position from the edge's
+// boundary curve in the canonical direction, its normal from the edge's owner.
+QtSharedPoint qtSharedEdgePoint(uint patchType, uint patchIndex, uint e, uint i, uint n) {
+    bool reversed = qtEdgeReversed(patchType, patchIndex, e);
+    uint k = reversed ? n - i : i; // steps from the lower end
+    QtSharedPoint r = qtInteriorPoint(patchIndex, qtEdgeUV(patchType, e, float(i) / float(n)), vec3(0.0));
+    r.kind = QUINTESS_POINT_EDGE;
+    r.position = qtEdgeCurve(patchType, patchIndex, e, reversed, float(k) / float(n));
+    uint entry = qtEdgeEntry(qtEdgeTableBase(), patchIndex, e);
+    uint owner = patchIndex;
+    uint ownerEdge = e;
+    if (entry != QUINTESS_EDGE_NONE && (entry & QUINTESS_EDGE_CREASE) == 0u && (entry >> QUINTESS_EDGE_PATCH_SHIFT) < patchIndex) {
+        owner = entry >> QUINTESS_EDGE_PATCH_SHIFT;
+        ownerEdge = entry & 3u;
+    }
+    uint ownerStep = qtEdgeReversed(patchType, owner, ownerEdge) ? n - k : k;
+    qtOwnerNormal(patchType, owner, qtEdgeUV(patchType, ownerEdge, float(ownerStep) / float(n)), r);
+    return r;
+}
+
+// Corner c of the patch: its control point, the normal of its sector's owner.
+QtSharedPoint qtSharedCornerPoint(uint patchType, uint patchIndex, uint c) {
+    uint corners[4] = uint[4](0u, 5u, 20u, 0u);
+    uint quadCorners[4] = uint[4](5u, 6u, 10u, 9u);
+    vec4 h = qtControlPoints[qtGlobalPoint(patchType, patchIndex, patchType == QUINTESS_PATCH_BB_SURFACE ? quadCorners[c] : corners[c])];
+    QtSharedPoint r = qtInteriorPoint(patchIndex, qtCornerUV(patchType, c), vec3(0.0));
+    r.kind = QUINTESS_POINT_CORNER;
+    r.position = h.xyz / h.w;
+    uvec2 o = qtCornerOwner(patchType, qtEdgeTableBase(), patchIndex, c);
+    qtOwnerNormal(patchType, o.x, qtCornerUV(patchType, o.y), r);
+    return r;
+}
+
+QtSharedPoint qtSharedPoint(uint patchType, uint patchIndex, vec2 uv, vec3 tessCoord) {
+    QtSharedPoint r = qtInteriorPoint(patchIndex, uv, tessCoord);
     float along;
     uvec2 where = qtClassify(patchType, tessCoord, along);
     if (patchType == QUINTESS_PATCH_BB_CURVE) {
@@ -170,53 +225,105 @@ QtSharedPoint qtSharedPoint(uint patchType, uint patchIndex, vec2 uv, vec3 tessC
         return r;
     }
     if (where.x == QUINTESS_POINT_INTERIOR) return r;
-    uint base = qtEdgeTableBase();
-    uint owner;
-    vec2 ownerUV;
-    if (where.x == QUINTESS_POINT_EDGE) {
-        uint e = where.y;
-        float level = qtEdgeOuterLevel(patchType, e);
-        // Not an odd integer (a caller's own control stage): the spacing is not uniform and
-        // the step cannot be recovered, so the vertex stays the patch's own.
-        if (level != qtOddLevel(level)) return r;
-        uint n = uint(level);
-        uint i = uint(clamp(round(along * level), 0.0, level));
-        bool reversed = qtEdgeReversed(patchType, patchIndex, e);
-        uint k = reversed ? n - i : i; // steps from the lower end
-        r.kind = QUINTESS_POINT_EDGE;
-        r.uv = qtEdgeUV(patchType, e, float(i) / float(n));
-        r.position = qtEdgeCurve(patchType, patchIndex, e, reversed, float(k) / float(n));
-        uint entry = qtEdgeEntry(base, patchIndex, e);
-        owner = patchIndex;
-        uint ownerEdge = e;
-        if (entry != QUINTESS_EDGE_NONE && (entry & QUINTESS_EDGE_CREASE) == 0u && (entry >> QUINTESS_EDGE_PATCH_SHIFT) < patchIndex) {
-            owner = entry >> QUINTESS_EDGE_PATCH_SHIFT;
-            ownerEdge = entry & 3u;
-        }
-        uint ownerStep = qtEdgeReversed(patchType, owner, ownerEdge) ? n - k : k;
-        ownerUV = qtEdgeUV(patchType, ownerEdge, float(ownerStep) / float(n));
-    } else {
-        uint c = where.y;
-        uint corners[4] = uint[4](0u, 5u, 20u, 0u);
-        uint quadCorners[4] = uint[4](5u, 6u, 10u, 9u);
-        vec4 h = qtControlPoints[qtGlobalPoint(patchType, patchIndex, patchType == QUINTESS_PATCH_BB_SURFACE ? quadCorners[c] : corners[c])];
-        r.kind = QUINTESS_POINT_CORNER;
-        r.uv = qtCornerUV(patchType, c);
-        r.position = h.xyz / h.w;
-        uvec2 o = qtCornerOwner(patchType, base, patchIndex, c);
-        owner = o.x;
-        ownerUV = qtCornerUV(patchType, o.y);
+    if (where.x == QUINTESS_POINT_CORNER) {
+        QtSharedPoint c = qtSharedCornerPoint(patchType, patchIndex, where.y);
+        c.patchCoord = tessCoord;
+        return c;
     }
-    // One evaluation for every side, on the owner's data: the same operations on the same inputs.
-    vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH];
-    qtFetchPatch(patchType, owner, cp);
-    QtSample o = qtEvaluate(patchType, cp, ownerUV.x, ownerUV.y);
-    r.normal = o.normal;
-    r.owner = owner;
-    r.ownerUV = ownerUV;
-    r.ownerDu = o.du;
-    r.ownerDv = o.dv;
+    uint e = where.y;
+    float level = qtEdgeOuterLevel(patchType, e);
+    // Not an odd integer (a caller's own control stage): the spacing is not uniform and the
+    // step cannot be recovered, so the vertex stays the patch's own.
+    if (level != qtOddLevel(level)) return r;
+    uint n = uint(level);
+    QtSharedPoint s = qtSharedEdgePoint(patchType, patchIndex, e, uint(clamp(round(along * level), 0.0, level)), n);
+    s.patchCoord = tessCoord;
+    return s;
+}
+
+// The patch coordinate (gl_TessCoord's layout: triangles (u, v, 1 - u - v), quads (u, v, 0),
+// curves (t, 0, 0)) of a sub-patch point, exact at patch corners and edges (0 or 1 across the
+// edge), as tessellateToMesh's topological sharing reads it.
+vec3 qtPatchCoord(uint patchType, vec2 uv, uint kind, uint e) {
+    if (patchType != QUINTESS_PATCH_QUINTIC_TRIANGLE && patchType != QUINTESS_PATCH_GREGORY_TRIANGLE) return vec3(uv, 0.0);
+    if (kind == QUINTESS_POINT_EDGE && e == 1u) return vec3(uv, 0.0);
+    if (kind == QUINTESS_POINT_EDGE && e == 2u) return vec3(0.0, uv.y, 1.0 - uv.y);
+    if (kind == QUINTESS_POINT_EDGE && e == 0u) return vec3(uv.x, 0.0, 1.0 - uv.x);
+    return vec3(uv, 1.0 - uv.x - uv.y);
+}
+
+// A lattice point of the split patch (qtTessSplit): a patch corner, a point on a patch edge
+// (at step p of K along it, the same from every sub-patch and from the neighbour's), or an
+// interior point at p / K.
+QtSharedPoint qtLatticePoint(uint patchType, uint patchIndex, ivec2 p) {
+    int k = int(qtTessSplit());
+    bool quad = patchType == QUINTESS_PATCH_BB_SURFACE;
+    if (patchType == QUINTESS_PATCH_BB_CURVE) {
+        if (p.x > 0 && p.x < k) return qtInteriorPoint(patchIndex, vec2(float(p.x) / float(k), 0.0), vec3(float(p.x) / float(k), 0.0, 0.0));
+        QtSharedPoint r = qtInteriorPoint(patchIndex, vec2(p.x == 0 ? 0.0 : 1.0, 0.0), vec3(p.x == 0 ? 0.0 : 1.0, 0.0, 0.0));
+        vec4 h = qtControlPoints[qtGlobalPoint(patchType, patchIndex, p.x == 0 ? 1u : 2u)];
+        r.kind = QUINTESS_POINT_CORNER;
+        r.position = h.xyz / h.w;
+        return r;
+    }
+    int e = qtLatticeEdge(patchType, p, 0);
+    if (e < 0) {
+        vec2 uv = vec2(p) / float(k);
+        return qtInteriorPoint(patchIndex, uv, qtPatchCoord(patchType, uv, QUINTESS_POINT_INTERIOR, 0u));
+    }
+    int step = qtLatticeStep(patchType, e, p);
+    if (step == k || step == 0) {
+        // On two edges: the corner that ends edge e (step K) or starts it (step 0).
+        uint c = step == 0 ? uint(e) : (uint(e) + 1u) % (quad ? 4u : 3u);
+        QtSharedPoint r = qtSharedCornerPoint(patchType, patchIndex, c);
+        r.patchCoord = qtPatchCoord(patchType, r.uv, QUINTESS_POINT_CORNER, c);
+        return r;
+    }
+    QtSharedPoint r = qtSharedEdgePoint(patchType, patchIndex, uint(e), uint(step), uint(k));
+    r.patchCoord = qtPatchCoord(patchType, r.uv, QUINTESS_POINT_EDGE, uint(e));
     return r;
+}
+
+// The shared point of sub-patch `sub` at tessCoord (gl_TessCoord), or of the whole patch when
+// patches are not split (qtSharedPoint). A sub-patch maps its coordinate onto the patch's
+// lattice (qtSubPatchOf): its corners are lattice points; a point on one of its edges lies
+// either on a patch edge (step i of its segment j: step j l + i of K l along the patch edge) or
+// on an interior sub-edge shared with another sub-patch, where both compute (u, v) from the
+// same integers; other points are the patch's own.
+QtSharedPoint qtSharedSubPoint(uint patchType, uint patchIndex, uint sub, vec3 tessCoord, vec2 uv) {
+    uint k = qtTessSplit();
+    if (k == 1u) return qtSharedPoint(patchType, patchIndex, uv, tessCoord);
+    QtSubPatch s = qtSubPatchOf(patchType, sub);
+    if (patchType == QUINTESS_PATCH_BB_CURVE) {
+        if (tessCoord.x <= 0.0 || tessCoord.x >= 1.0) return qtLatticePoint(patchType, patchIndex, s.origin + (tessCoord.x <= 0.0 ? ivec2(0) : s.du));
+        float t = (float(s.origin.x) + tessCoord.x) / float(k);
+        return qtInteriorPoint(patchIndex, vec2(t, 0.0), vec3(t, 0.0, 0.0));
+    }
+    bool quad = patchType == QUINTESS_PATCH_BB_SURFACE;
+    float along;
+    uvec2 where = qtClassify(patchType, tessCoord, along);
+    if (where.x == QUINTESS_POINT_CORNER) return qtLatticePoint(patchType, patchIndex, qtSubCorner(patchType, s, where.y));
+    if (where.x == QUINTESS_POINT_INTERIOR) {
+        vec2 p = (vec2(s.origin) + tessCoord.x * vec2(s.du) + tessCoord.y * vec2(s.dv)) / float(k);
+        return qtInteriorPoint(patchIndex, p, qtPatchCoord(patchType, p, QUINTESS_POINT_INTERIOR, 0u));
+    }
+    uint f = where.y;
+    float level = qtEdgeOuterLevel(patchType, f);
+    uint l = uint(level);
+    uint i = uint(clamp(round(along * level), 0.0, level));
+    ivec2 a = qtSubCorner(patchType, s, f), b = qtSubCorner(patchType, s, (f + 1u) % (quad ? 4u : 3u));
+    int e = qtLatticeSegmentEdge(patchType, a, b);
+    if (e >= 0) {
+        int from = qtLatticeStep(patchType, e, a), to = qtLatticeStep(patchType, e, b);
+        uint step = to > from ? uint(from) * l + i : uint(from) * l - i;
+        QtSharedPoint r = qtSharedEdgePoint(patchType, patchIndex, uint(e), step, k * l);
+        r.patchCoord = qtPatchCoord(patchType, r.uv, QUINTESS_POINT_EDGE, uint(e));
+        return r;
+    }
+    // (a (l - i) + b i) / (K l): symmetric in the two ends, so both sub-patches get the same bits.
+    ivec2 num = a * int(l - i) + b * int(i);
+    vec2 p = vec2(num) / float(k * l);
+    return qtInteriorPoint(patchIndex, p, qtPatchCoord(patchType, p, QUINTESS_POINT_INTERIOR, 0u));
 }
 
 #endif // QUINTESS_EDGES_GLSL

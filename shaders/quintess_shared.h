@@ -170,6 +170,10 @@ struct GpuDisplacementHeader {
 #define QUINTESS_TESS_FLAG_FRUSTUM 1u     // the control stage culls patches outside the view frustum
 #define QUINTESS_TESS_FLAG_INSTANCES 2u   // transform by instances[gl_InstanceIndex] (else: identity)
 #define QUINTESS_TESS_FLAG_BACK_FACES 4u  // the control stage culls patches facing away from the eye
+// Bits 8..15 of GpuTessParams::viewport.z: K - 1, for edge levels past 64. Each patch is then
+// drawn as K x K sub-patches (K for curves) of level at most 63 each (quintess_tess.glsl).
+#define QUINTESS_TESS_SPLIT_SHIFT 8u
+#define QUINTESS_TESS_MAX_SPLIT 16u
 
 /// One instance of a tessellated draw (binding QUINTESS_BINDING_INSTANCES, indexed by
 /// gl_InstanceIndex): object -> world, and the matrix that maps object normals to world normals

@@ -30,6 +30,7 @@ layout(std430, set = 0, binding = QUINTESS_BINDING_CAPTURE) buffer QtCapture {
 
 layout(location = 0) patch in uint qtControlPatch; // the patch index, from tess.tesc
 layout(location = 1) patch in uint qtControlInstance; // the instance (gl_InstanceIndex)
+layout(location = 2) patch in uint qtControlSub; // the sub-patch, past level 64 (qtTessSplit)
 layout(location = QUINTESS_TESE_LOCATION_POSITION) out vec3 qtWorldPosition;
 layout(location = QUINTESS_TESE_LOCATION_NORMAL) out vec3 qtWorldNormal;
 #ifdef QUINTESS_TESE_VARYINGS
@@ -56,7 +57,7 @@ void main() {
     vec2 uv = QUINTESS_TESE_UV;
     uint patchIndex = qtControlPatch;
     // Edge and corner vertices: bit-identical from every patch that has them (quintess_edges.glsl).
-    QtSharedPoint sharedPoint = qtSharedPoint(qtParams.patchType, patchIndex, uv, gl_TessCoord);
+    QtSharedPoint sharedPoint = qtSharedSubPoint(qtParams.patchType, patchIndex, qtControlSub, gl_TessCoord, uv);
     uv = sharedPoint.uv;
     vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH];
     qtFetchPatch(qtParams.patchType, patchIndex, cp);
@@ -88,7 +89,7 @@ void main() {
             GpuTessVertex r;
             r.position = vec4(s.position, 1.0);
             r.normal = vec4(s.normal, 0.0);
-            r.tessCoord = vec4(gl_TessCoord, 0.0);
+            r.tessCoord = vec4(sharedPoint.patchCoord, 0.0);
             r.patchIndex = patchIndex;
             r.u = uv.x;
             r.v = uv.y;
@@ -102,7 +103,7 @@ void main() {
         }
     }
 #ifdef QUINTESS_TESE_CAPTURE_COORDS
-    qtCaptureTessCoord = gl_TessCoord;
+    qtCaptureTessCoord = sharedPoint.patchCoord;
     qtCapturePatch = patchIndex;
 #endif
     qtWorldPosition = s.position;

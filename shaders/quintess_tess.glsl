@@ -48,6 +48,82 @@ uint qtOutsideClipPlanes(vec4 h) {
            (c.z < 0.0 ? 16u : 0u) | (c.z > c.w ? 32u : 0u);
 }
 
+// K of QUINTESS_TESS_SPLIT_SHIFT: 1 draws every patch whole (levels up to 64); K > 1 draws it
+// as qtSubPatchCount sub-patches, each edge in K segments of level up to 63.
+uint qtTessSplit() { return min(((uint(qtParams.viewport.z) >> QUINTESS_TESS_SPLIT_SHIFT) & 0xFFu) + 1u, QUINTESS_TESS_MAX_SPLIT); }
+
+uint qtSubPatchCount(uint patchType) {
+    uint k = qtTessSplit();
+    return patchType == QUINTESS_PATCH_BB_CURVE ? k : k * k;
+}
+
+// The highest level of a whole patch edge (its K segments together).
+float qtTessMaxEdgeLevel() {
+    uint k = qtTessSplit();
+    return k == 1u ? QUINTESS_TESS_MAX_LEVEL : float(k) * (QUINTESS_TESS_MAX_LEVEL - 1.0);
+}
+
+// Sub-patch `sub` of a patch split K ways, on the lattice of (u, v) in K-ths: local (x, y) is
+// lattice point origin + x * du + y * dv. Triangles: row r (v from r/K) holds K - r upright
+// triangles (origin (i, r), axes (1, 0) (0, 1)) and then K - r - 1 inverted ones (origin
+// (i + 1, r + 1), axes (-1, 0) (0, -1)): K^2 in all, each with the patch's orientation. Quads:
+// (i, r) = (sub % K, sub / K), upright. Curves: segment sub of K.
+struct QtSubPatch {
+    ivec2 origin, du, dv;
+};
+
+QtSubPatch qtSubPatchOf(uint patchType, uint sub) {
+    int k = int(qtTessSplit());
+    int s = int(sub);
+    if (patchType != QUINTESS_PATCH_QUINTIC_TRIANGLE && patchType != QUINTESS_PATCH_GREGORY_TRIANGLE) {
+        if (patchType == QUINTESS_PATCH_BB_CURVE) return QtSubPatch(ivec2(s, 0), ivec2(1, 0), ivec2(0, 1));
+        return QtSubPatch(ivec2(s % k, s / k), ivec2(1, 0), ivec2(0, 1));
+    }
+    int r = 0;
+    while (r + 1 < k && s >= 2 * (k - r) - 1) {
+        s -= 2 * (k - r) - 1;
+        ++r;
+    }
+    if (s < k - r) return QtSubPatch(ivec2(s, r), ivec2(1, 0), ivec2(0, 1));
+    return QtSubPatch(ivec2(s - (k - r) + 1, r + 1), ivec2(-1, 0), ivec2(0, -1));
+}
+
+// Lattice point of local corner c (triangles (0,0) (1,0) (0,1); quads (0,0) (1,0) (1,1) (0,1)).
+ivec2 qtSubCorner(uint patchType, QtSubPatch s, uint c) {
+    bool quad = patchType == QUINTESS_PATCH_BB_SURFACE;
+    return c == 0u ? s.origin : c == 1u ? s.origin + s.du : quad && c == 2u ? s.origin + s.du + s.dv : s.origin + s.dv;
+}
+
+// The patch edge (PatchEdge numbering) that lattice point p lies on, starting the search at
+// edge `from`, or -1. Triangles: v = 0, u + v = K, u = 0; quads: v = 0, u = K, v = K, u = 0.
+int qtLatticeEdge(uint patchType, ivec2 p, int from) {
+    int k = int(qtTessSplit());
+    bool quad = patchType == QUINTESS_PATCH_BB_SURFACE;
+    int edges = quad ? 4 : 3;
+    for (int e = from; e < edges; ++e) {
+        bool on = e == 0 ? p.y == 0 : e == 1 ? (quad ? p.x == k : p.x + p.y == k) : e == 2 ? (quad ? p.y == k : p.x == 0) : p.x == 0;
+        if (on) return e;
+    }
+    return -1;
+}
+
+// The patch edge that holds the whole lattice segment a -> b, or -1 (an interior sub-edge).
+int qtLatticeSegmentEdge(uint patchType, ivec2 a, ivec2 b) {
+    for (int e = qtLatticeEdge(patchType, a, 0); e >= 0; e = qtLatticeEdge(patchType, a, e + 1))
+        if (qtLatticeEdge(patchType, b, e) == e) return e;
+    return -1;
+}
+
+// Lattice steps from patch edge e's first corner to point p on it.
+int qtLatticeStep(uint patchType, int e, ivec2 p) {
+    int k = int(qtTessSplit());
+    bool quad = patchType == QUINTESS_PATCH_BB_SURFACE;
+    if (e == 0) return p.x;
+    if (e == 1) return p.y;
+    if (e == 2) return quad ? k - p.x : k - p.y;
+    return k - p.y;
+}
+
 // Projected (pixel) position of a homogeneous control point; w <= 0 (behind the eye) gives
 // a far-away point so that the edge gets the maximum level.
 vec2 qtScreen(vec4 h) {
@@ -78,7 +154,7 @@ float qtEdgeLevel4(vec4 a, vec4 b, vec4 c, vec4 d) {
     vec2 p0 = qtScreen(a), p1 = qtScreen(b), p2 = qtScreen(c), p3 = qtScreen(d);
     precise float len = (distance(p0, p1) + distance(p2, p3)) + distance(p1, p2);
     if (QUINTESS_TESS_DISPLACEMENT_BOUND > 0.0) len += qtDisplacedLength(a, d);
-    return clamp(len / qtParams.adaptivePixels, 1.0, QUINTESS_TESS_MAX_LEVEL);
+    return clamp(len / qtParams.adaptivePixels, 1.0, qtTessMaxEdgeLevel());
 }
 
 float qtEdgeLevel6(vec4 a, vec4 b, vec4 c, vec4 d, vec4 e, vec4 f) {
@@ -88,7 +164,7 @@ float qtEdgeLevel6(vec4 a, vec4 b, vec4 c, vec4 d, vec4 e, vec4 f) {
     precise float len = ((distance(p0, p1) + distance(p4, p5)) + (distance(p1, p2) + distance(p3, p4))) +
                         distance(p2, p3);
     if (QUINTESS_TESS_DISPLACEMENT_BOUND > 0.0) len += qtDisplacedLength(a, f);
-    return clamp(len / qtParams.adaptivePixels, 1.0, QUINTESS_TESS_MAX_LEVEL);
+    return clamp(len / qtParams.adaptivePixels, 1.0, qtTessMaxEdgeLevel());
 }
 
 // A surface patch's level, rounded up to the odd integer that fractional_odd_spacing uses

@@ -22,6 +22,7 @@ layout(location = 1) out vec3 qtWorldNormal;
 layout(location = 2) out vec2 qtPatchUV;
 layout(location = 3) flat out uint qtPatchIndex;
 layout(location = 4) patch in uint qtControlPatch;
+layout(location = 5) patch in uint qtControlSub; // the sub-patch, past level 64 (qtTessSplit)
 // The attributes the uv, color and texture modes shade with (0 in the other modes).
 layout(location = 4) out vec2 qtAttributeUv;
 layout(location = 5) out vec4 qtAttributeColor;
@@ -30,7 +31,7 @@ void main() {
     vec2 uv = QUINTESS_TESE_UV;
     uint patchIndex = qtControlPatch; // not gl_PrimitiveID: see render_patch.vert
     // Edge and corner vertices: bit-identical from every patch that has them (quintess_edges.glsl).
-    QtSharedPoint sharedPoint = qtSharedPoint(qtParams.patchType, patchIndex, uv, gl_TessCoord);
+    QtSharedPoint sharedPoint = qtSharedSubPoint(qtParams.patchType, patchIndex, qtControlSub, gl_TessCoord, uv);
     uv = sharedPoint.uv;
     vec4 cp[QUINTESS_MAX_POINTS_PER_PATCH];
     qtFetchPatch(qtParams.patchType, patchIndex, cp);

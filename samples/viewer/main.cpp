@@ -285,7 +285,11 @@ PatchDrawParams drawParams(const App& app, const LoopState& loop) {
     draw.wireframe = loop.view.wireframe;
     draw.controlNet = loop.view.controlNet;
     draw.meshEdges = loop.view.meshEdges;
-    if (app.scene.renderer) draw.camera = cameraFor(loop.camera, app.scene.box, app.swapchain.extent);
+    if (app.scene.renderer) {
+        draw.camera = cameraFor(loop.camera, app.scene.box, app.swapchain.extent);
+        // Close up, adaptive edges go past level 64 (split patches) instead of coarsening.
+        if (draw.level <= 0.0f) draw.maxLevel = patchDrawLevelNeeded(*app.scene.renderer, app.scene.table, draw);
+    }
     return draw;
 }
 
@@ -458,7 +462,7 @@ int main(int argc, char** argv) {
                    "Height PNG: the surface moves by (h(uv) - MID) * SCALE along its normal (attribute uv)");
     app.add_option("--displace-scale", a.displaceScale, "SCALE of --displace (world units)");
     app.add_option("--displace-mid", a.displaceMid, "MID of --displace: the height that does not move (default 0.5)");
-    CLI::Option* level = app.add_option("--level", a.level, "Uniform tessellation level (1-64)")->check(CLI::Range(1.0f, 64.0f));
+    CLI::Option* level = app.add_option("--level", a.level, "Uniform tessellation level (1-1008; above 64 split patches)")->check(CLI::Range(1.0f, 1008.0f));
     CLI::Option* adaptive = app.add_option("--adaptive", a.adaptive, "Adaptive tessellation: segment length in pixels (default 8)")
                                 ->check(CLI::PositiveNumber);
     level->excludes(adaptive);

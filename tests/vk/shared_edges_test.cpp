@@ -10,6 +10,7 @@
 #include "quintess/displacement.h"
 #include "quintess/g1_quintic.h"
 #include "quintess/mesh.h"
+#include "quintess/mesh_generators.h"
 #include "quintess/vk_tessellation.h"
 #include "vk_test_util.h"
 
@@ -60,6 +61,7 @@ uint32_t cornerKey(const PatchTable& t, uint32_t patch, int c) {
 
 struct SharedFigures {
     size_t edges = 0, edgePoints = 0, edgeDiffers = 0, countMismatches = 0;
+    size_t maxSegments = 0; // the most segments on one shared edge
     size_t corners = 0, cornerPoints = 0, cornerDiffers = 0;
     size_t differs() const { return edgeDiffers + cornerDiffers + countMismatches; }
 };
@@ -100,6 +102,7 @@ SharedFigures compareSides(const PatchTable& t, const std::vector<gpu::GpuTessVe
             ++f.countMismatches;
             continue;
         }
+        f.maxSegments = std::max(f.maxSegments, A.size() + 1);
         const bool crease = creaseEdges.count(key) != 0;
         for (auto a = A.begin(), b = B.begin(); a != A.end(); ++a, ++b) {
             ++f.edgePoints;
@@ -201,6 +204,86 @@ TEST_F(SharedEdgesTest, BBSurfaceGridEdgesAreBitIdentical) {
 // A "uv" attribute from each corner's position (planar: x, y), shifted by 1 in u on the patches
 // whose first corner has z < 0: a UV seam between them and the others (the height texture
 // repeats, so the heights agree across it, but the two sides' uv values differ).
+// Levels past 64: patches drawn as K x K sub-patches (quintess_levels.glsl, qtSharedSubPoint).
+// Besides the patch edges and corners (compareSides), the points on the sub-patches' shared
+// edges inside a patch come from two sub-patches at the same (u, v) bits and must agree too;
+// and every vertex is the CPU's evaluation of its patch at its (u, v).
+struct SplitFigures {
+    size_t interiorShared = 0, interiorDiffers = 0;
+    double maxError = 0; // of the bounding-box diagonal
+    bool uvInDomain = true;
+};
+
+SplitFigures compareSplit(const PatchTable& t, const std::vector<gpu::GpuTessVertex>& vs) {
+    SplitFigures f;
+    const double diag = boundingBox(t).diagonal();
+    std::map<std::array<uint32_t, 3>, std::vector<const gpu::GpuTessVertex*>> interior;
+    for (const gpu::GpuTessVertex& r : vs) {
+        const glm::dvec3 cpu = evaluatePatch(t, {r.patchIndex, double(r.u), double(r.v)}, 0).position;
+        f.maxError = std::max(f.maxError, glm::distance(cpu, glm::dvec3(r.position)) / diag);
+        f.uvInDomain = f.uvInDomain && r.u >= 0 && r.v >= 0 && r.u <= 1 && r.v <= 1 &&
+                       (!isTrianglePatch(t.type) || r.u + r.v <= 1.0f + 1e-6f);
+        if (classify(t.type, glm::vec3(r.tessCoord)).kind != 0) continue;
+        uint32_t u, v;
+        std::memcpy(&u, &r.u, 4);
+        std::memcpy(&v, &r.v, 4);
+        interior[{r.patchIndex, u, v}].push_back(&r);
+    }
+    for (const auto& [key, list] : interior) {
+        if (list.size() < 2) continue;
+        ++f.interiorShared;
+        for (const gpu::GpuTessVertex* r : list)
+            if (!sameBits(r->position, list[0]->position) || !sameBits(r->normal, list[0]->normal)) ++f.interiorDiffers;
+    }
+    return f;
+}
+
+TEST_F(SharedEdgesTest, SplitPatchesKeepEdgesBitIdenticalPastLevel64) {
+    Result<PatchTable> ico = buildG1Patches(makeIcosahedron(), G1Options{});
+    ASSERT_TRUE(ico.ok()) << ico.error().message;
+    G1Options local;
+    local.construction = G1Construction::Local;
+    Result<PatchTable> gregory = buildG1Patches(makeIcosahedron(), local);
+    ASSERT_TRUE(gregory.ok()) << gregory.error().message;
+    const std::pair<const char*, PatchTable> tables[] = {
+        {"icosahedron quintic", *ico}, {"icosahedron Gregory", *gregory}, {"BB torus 4x6", closedBBTorus(4, 6, 3.2)}};
+    for (const auto& [what, table] : tables) {
+        Result<TessCapture> c = prepareCapture(*ctx, table);
+        ASSERT_TRUE(c.ok()) << c.error().message;
+        // Uniform 66 (K = 2), 129 (K = 3); adaptive 2 px at 1024 px, where some edge needs more than 64.
+        for (float level : {66.0f, 129.0f, 0.0f}) {
+            if (level == 129.0f && table.type != PatchType::QuinticTriangle) continue; // K = 3 once
+            TessellationParams p;
+            p.viewProjection = orthoScale(0.35f);
+            p.viewport = glm::vec2(1024.0f);
+            p.uniformLevel = level;
+            p.adaptivePixels = level > 0 ? 0.0f : 2.0f;
+            const float needed = adaptiveLevelNeeded(table, p);
+            if (level <= 0) {
+                ASSERT_GT(needed, 64.0f) << what;
+                p.maxLevel = needed;
+            }
+            Result<std::vector<gpu::GpuTessVertex>> vs = c->capture(*ctx, target, p);
+            ASSERT_TRUE(vs.ok()) << vs.error().message;
+            const SharedFigures e = compareSides(table, *vs);
+            const SplitFigures s = compareSplit(table, *vs);
+            std::printf("[ figures  ] %s, %s %g (K = %u): %zu edge vertices (%zu differ, %zu unequal counts, at most "
+                        "%zu segments), %zu corner vertices (%zu differ), %zu interior points from two sub-patches (%zu "
+                        "differ), GPU vs CPU %.2e of the diagonal\n",
+                        what, level > 0 ? "uniform" : "adaptive, highest level", level > 0 ? level : needed,
+                        tessellationSplit(p), e.edgePoints, e.edgeDiffers, e.countMismatches, e.maxSegments,
+                        e.cornerPoints, e.cornerDiffers, s.interiorShared, s.interiorDiffers, s.maxError);
+            EXPECT_EQ(e.differs(), 0u) << what << " level " << level;
+            EXPECT_GT(s.interiorShared, 0u) << what;
+            EXPECT_EQ(s.interiorDiffers, 0u) << what << " level " << level;
+            EXPECT_LE(s.maxError, 1e-5) << what << " level " << level;
+            EXPECT_TRUE(s.uvInDomain) << what;
+            // Every edge gets at least its adaptive level, past 64 (K odd segment levels >= level / K).
+            EXPECT_GE(float(e.maxSegments), (level > 0 ? level : needed) * 0.999f) << what;
+        }
+    }
+}
+
 void addPlanarUv(PatchTable& t) {
     PatchAttribute uv{"uv", 2, {}};
     const uint32_t n = isTrianglePatch(t.type) ? 3 : 16;

@@ -11,6 +11,7 @@
 
 #include "quintess/g1_quintic.h"
 #include "quintess/mesh.h"
+#include "quintess/mesh_generators.h"
 #include "quintess/vk_tessellation.h"
 #include "vk_test_util.h"
 
@@ -452,6 +453,70 @@ TEST_F(TessellatedMeshTest, ManyVerticesStayClosed) {
     EXPECT_EQ(m.indices.size() / 3, t.patchCount() * 41u * 41u * 2u);
     EXPECT_EQ(m.positions.size(), t.patchCount() * 41u * 41u);
     EXPECT_EQ(openEdges(m), 0u);
+}
+
+// Levels past 64 (patches drawn as K x K sub-patches): the welded mesh is closed by index, with
+// the topology of a sphere or torus, and has exactly K^2 times the triangles of one sub-patch
+// level (K times the segments for curves): every lattice point, patch edge and interior
+// sub-edge is shared.
+TEST_F(TessellatedMeshTest, SplitPatchesStayClosedPastLevel64) {
+    struct Case {
+        const char* what;
+        PatchTable table;
+        long euler;
+        bool k3; // also K = 3 (slow: ~0.5M triangles)
+    };
+    Result<PatchTable> ico = buildG1Patches(makeIcosahedron(), G1Options{});
+    ASSERT_TRUE(ico.ok()) << ico.error().message;
+    G1Options local;
+    local.construction = G1Construction::Local;
+    Result<PatchTable> gregory = buildG1Patches(makeIcosahedron(), local);
+    ASSERT_TRUE(gregory.ok()) << gregory.error().message;
+    const Case cases[] = {{"icosahedron quintic", *ico, 2, true}, {"icosahedron Gregory", *gregory, 2, false},
+                          {"BB torus 4x6", closedBBTorus(4, 6), 0, false}};
+    // K = 2 segments of level 33, K = 3 of 43 (the odd level above 129 / 3).
+    const std::array<uint32_t, 3> splits[] = {{66, 2, 33}, {129, 3, 43}};
+    for (const Case& c : cases) {
+        for (const auto& [level, k, segmentLevel] : splits) {
+            if (k == 3 && !c.k3) continue;
+            const size_t oneLevel = tessellate(c.table, uniform(float(segmentLevel))).indices.size() / 3;
+            TessellationParams p = uniform(float(level));
+            ASSERT_EQ(tessellationSplit(p), k);
+            const TessellatedMesh m = tessellate(c.table, p);
+            const size_t F = m.indices.size() / 3, E = 3 * F / 2;
+            std::printf("[ figures  ] %s, level %u (K = %u): %zu triangles, %zu vertices, %zu open edges\n", c.what,
+                        level, k, F, m.positions.size(), openEdges(m));
+            EXPECT_EQ(F, size_t(k) * k * oneLevel) << c.what << " level " << level;
+            EXPECT_EQ(openEdges(m), 0u) << c.what << " level " << level;
+            EXPECT_EQ(long(m.positions.size()) - long(E) + long(F), c.euler) << c.what << " level " << level;
+            EXPECT_EQ(m.duplicatePrimitives, 0u);
+        }
+    }
+    const PatchTable curve = test::randomBBCurveTable(6, 3);
+    const size_t segments = tessellate(curve, uniform(60)).indices.size() / 2;
+    const TessellatedMesh split = tessellate(curve, uniform(120)); // K = 2 of 60
+    EXPECT_EQ(split.indices.size() / 2, 2 * segments);
+    // A polyline: every vertex but the two ends in two segments.
+    EXPECT_EQ(split.positions.size(), split.indices.size() / 2 + 1);
+}
+
+TEST(TessellationSplit, OneUpTo64ThenSegmentsOf63) {
+    TessellationParams p;
+    const std::pair<float, uint32_t> uniform[] = {{1, 1}, {64, 1}, {64.5f, 2}, {126, 2}, {127, 3}, {1008, 16}, {5000, 16}};
+    for (const auto& [level, k] : uniform) {
+        p.uniformLevel = level;
+        EXPECT_EQ(tessellationSplit(p), k) << level;
+    }
+    p.uniformLevel = 200; // adaptive levels go by maxLevel
+    p.adaptivePixels = 4;
+    EXPECT_EQ(tessellationSplit(p), 1u);
+    p.maxLevel = 190;
+    EXPECT_EQ(tessellationSplit(p), 4u);
+    EXPECT_EQ(tessellationSubPatches(4, PatchType::QuinticTriangle), 16u);
+    EXPECT_EQ(tessellationSubPatches(4, PatchType::BBSurface), 16u);
+    EXPECT_EQ(tessellationSubPatches(4, PatchType::BBCurve), 4u);
+    EXPECT_EQ(tessellationPushConstants(p, PatchType::QuinticTriangle).viewport.z,
+              float(QUINTESS_TESS_FLAG_FRUSTUM | (3u << QUINTESS_TESS_SPLIT_SHIFT)));
 }
 
 // A device whose maxStorageBufferRange holds fewer primitives than the tessellation produces

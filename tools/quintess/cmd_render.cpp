@@ -29,7 +29,7 @@ struct RenderArgs {
     std::string displace;
     double displaceScale = 0.0, displaceMid = 0.5;
     double yaw = 30.0, pitch = 20.0, distance = 0.0, fov = 35.0;
-    float level = 0.0f, adaptive = 8.0f;
+    float level = 0.0f, adaptive = 8.0f, maxLevel = 0.0f;
     uint32_t msaa = 1;
     bool wireframe = false, controlNet = false, meshEdges = false, noLegend = false, validation = false;
     MeshInputArgs meshInput;
@@ -112,6 +112,7 @@ int runRender(const RenderArgs& a, bool patchesGiven) {
     o.fovDegrees = a.fov;
     o.level = a.level;
     o.adaptivePixels = a.adaptive;
+    o.maxLevel = a.maxLevel;
     o.msaa = a.msaa;
     o.wireframe = a.wireframe;
     o.controlNet = a.controlNet;
@@ -184,8 +185,11 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
     cmd->add_option("--distance", a->distance,
                     "Eye distance from the bounding-box centre (world units; default: auto-framed)");
     cmd->add_option("--fov", a->fov, "Vertical field of view in degrees")->capture_default_str();
-    CLI::Option* level = cmd->add_option("--level", a->level, "Uniform tessellation level (1-64)")
-                             ->check(CLI::Range(1.0f, 64.0f));
+    CLI::Option* level = cmd->add_option("--level", a->level, "Uniform tessellation level (1-1008; above 64 split patches)")
+                             ->check(CLI::Range(1.0f, 1008.0f));
+    cmd->add_option("--max-level", a->maxLevel,
+                    "With --adaptive: the highest edge level (1-1008); 0 (default): what the view needs")
+        ->check(CLI::Range(0.0f, 1008.0f));
     CLI::Option* adaptive = cmd->add_option("--adaptive", a->adaptive,
                                             "Adaptive tessellation: target segment length in pixels (default 8)")
                                 ->check(CLI::PositiveNumber);

@@ -29,7 +29,7 @@ namespace {
 
 struct TessellateArgs {
     std::string patches, output;
-    float level = 0.0f, adaptive = 0.0f;
+    float level = 0.0f, adaptive = 0.0f, maxLevel = 0.0f;
     std::vector<double> camera; // eye x y z, target x y z
     double fov = 45.0;
     std::vector<uint32_t> viewport = {1024, 1024};
@@ -209,7 +209,9 @@ int runTessellate(const TessellateArgs& a) {
     const bool obj = endsWith(a.output, ".obj"), ply = endsWith(a.output, ".ply");
     if (!obj && !ply) return fail("tessellate", "output '" + a.output + "' must end in .obj or .ply");
     if ((a.level > 0) == (a.adaptive > 0)) return fail("tessellate", "give exactly one of --level N or --adaptive PIXELS");
-    if (a.level > 0 && !(a.level >= 1 && a.level <= 64)) return fail("tessellate", "--level must be in [1, 64]");
+    if (a.level > 0 && !(a.level >= 1 && a.level <= 1008)) return fail("tessellate", "--level must be in [1, 1008]");
+    if (!(a.maxLevel == 0 || (a.maxLevel >= 1 && a.maxLevel <= 1008)))
+        return fail("tessellate", "--max-level must be in [1, 1008], or 0 for what the view needs");
     if (!a.camera.empty() && a.camera.size() != 6)
         return fail("tessellate", "--camera takes 6 numbers: eye x y z, target x y z");
     if (a.viewport.size() != 2 || a.viewport[0] == 0 || a.viewport[1] == 0)
@@ -253,6 +255,7 @@ int runTessellate(const TessellateArgs& a) {
     params.viewport = {float(a.viewport[0]), float(a.viewport[1])};
     params.uniformLevel = a.level;
     params.adaptivePixels = a.adaptive;
+    params.maxLevel = a.maxLevel;
 
     Result<std::unique_ptr<VulkanContext>> ctx = createVulkanContext();
     if (!ctx) return fail("tessellate", ctx.error().message);
@@ -267,6 +270,12 @@ int runTessellate(const TessellateArgs& a) {
         height = readPng(a.displace);
         if (!height) return fail("tessellate", "--displace: " + height.error().message);
         d = {&*height, a.displaceScale, a.displaceMid};
+    }
+    if (a.adaptive > 0 && a.maxLevel == 0) {
+        // Every edge at its adaptive level, past 64 where the view asks for it (split patches).
+        TessellationParams need = params;
+        need.displacementBound = a.displace.empty() ? 0.0f : float(displacementBound(d));
+        params.maxLevel = adaptiveLevelNeeded(*table, need);
     }
     Result<TessellatedMesh> mesh = tessellateToMesh(**ctx, *tess, *table, params, a.displace.empty() ? nullptr : &d);
     destroyGpuTessellator(**ctx, *tess);
@@ -291,7 +300,11 @@ void addTessellateCommand(CLI::App& app, int& exitCode) {
         "colours; vertices shared along patch edges)");
     cmd->add_option("PATCHES", args->patches, "Patch file (from `quintess bb` or `quintess g1`)")->required();
     cmd->add_option("-o,--output", args->output, "OUT.obj or OUT.ply")->required();
-    cmd->add_option("--level", args->level, "Uniform tessellation level in [1, 64] (fractional odd spacing)");
+    cmd->add_option("--level", args->level,
+                    "Uniform tessellation level in [1, 1008] (fractional odd spacing; above 64 each patch is drawn "
+                    "as K x K sub-patches)");
+    cmd->add_option("--max-level", args->maxLevel,
+                    "With --adaptive: the highest edge level, in [1, 1008]; 0 (default): what the view needs");
     cmd->add_option("--adaptive", args->adaptive,
                     "Adaptive levels: target edge length in pixels, from the projected boundary control "
                     "polygons (crack-free)");

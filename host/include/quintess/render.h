@@ -87,11 +87,15 @@ struct RenderOptions {
     double distance = 0.0;
     /// Vertical field of view (degrees), in (0, 180).
     double fovDegrees = 35.0;
-    /// Uniform tessellation level when > 0 (clamped to [1, 64]); otherwise adaptive.
+    /// Uniform tessellation level when > 0, in [1, 1008]: above 64 every patch is drawn as
+    /// K x K sub-patches (tessellationSplit, vk_tessellation.h); otherwise adaptive.
     float level = 0.0f;
     /// Adaptive levels: target length in pixels of one tessellated edge segment, measured on
     /// the edge's boundary control polygon (crack-free: quintess_tess.glsl).
     float adaptivePixels = 8.0f;
+    /// Adaptive levels: the highest edge level (above 64 patches are split); 0: what the view
+    /// needs (adaptiveLevelNeeded), so that every edge keeps adaptivePixels however close.
+    float maxLevel = 64.0f;
     /// Samples per pixel: 1, 2, 4, 8 (what the device supports).
     uint32_t msaa = 1;
     glm::vec3 background{1.0f, 1.0f, 1.0f}; ///< clear colour, linear 0..1
@@ -168,6 +172,7 @@ struct PatchDrawParams {
     VkExtent2D viewport{800, 600}; ///< pixels; adaptive levels and the projection use it
     float level = 0.0f;            ///< > 0: uniform
     float adaptivePixels = 8.0f;   ///< adaptive levels when level <= 0 (RenderOptions)
+    float maxLevel = 64.0f;        ///< adaptive: the highest edge level (TessellationParams::maxLevel)
     RenderShading shading = RenderShading::Lit; ///< shading mode
     bool wireframe = false;        ///< overlay: tessellation lines (needs desc.wireframe)
     bool controlNet = false;       ///< overlay: control nets (needs desc.controlNet)
@@ -199,6 +204,11 @@ Result<PatchRendererPtr> createPatchRenderer(VulkanContext& ctx, const PatchTabl
 /// which must be inside a rendering scope compatible with the renderer's desc, with viewport
 /// and scissor set. Binds its own pipelines, descriptor set and push constants.
 void recordPatchDraw(const PatchRenderer& renderer, VkCommandBuffer cmd, const PatchDrawParams& params);
+
+/// The highest adaptive edge level that drawing `table` (the renderer's) with `params` asks
+/// for (adaptiveLevelNeeded, vk_tessellation.h): set params.maxLevel to it to keep
+/// adaptivePixels however close the camera comes.
+float patchDrawLevelNeeded(const PatchRenderer& renderer, const PatchTable& table, const PatchDrawParams& params);
 
 /// The renderer's GPU patch table: the control points and indices its draws read. A compute
 /// pass may rewrite the control points between draws (an animated mesh: vk_pose.h

@@ -12,7 +12,10 @@
 // Levels: uniform, or adaptive per edge = projected length (pixels) of the edge's boundary
 // control polygon / adaptivePixels, fractional_odd_spacing, clamped to [1, 64]. Only the edge's
 // boundary control points enter an edge's level, and they are shared by the two patches of the
-// edge, so neighbours agree on the level and the surface has no cracks.
+// edge, so neighbours agree on the level and the surface has no cracks. Levels past 64
+// (TessellationParams::maxLevel, a uniform level above 64) split every patch into K x K
+// sub-patches (K segments for curves; tessellationSplit) of level at most 63 each, with patch
+// edges and the sub-patches' shared edges still bit-identical from both sides.
 //
 // The (u, v) <-> gl_TessCoord mapping and gl_TessLevelOuter edge order are documented in
 // shaders/quintess_tess.glsl. Descriptor set 0: binding 0 control points, 1 control indices,
@@ -155,8 +158,12 @@ Result<GpuBuffer> uploadDisplacement(VulkanContext& ctx, const PatchTable& table
 struct TessellationParams {
     glm::mat4 viewProjection{1.0f}; ///< world -> clip (column vectors, Vulkan clip space)
     glm::vec2 viewport{1.0f};       ///< pixels, for adaptive levels
-    float uniformLevel = 8.0f;      ///< used when adaptivePixels <= 0
+    float uniformLevel = 8.0f;      ///< used when adaptivePixels <= 0; above 64 patches are split
     float adaptivePixels = 0.0f;    ///< > 0: target edge length in pixels
+    /// Adaptive levels: the highest level of a patch edge. Up to 64 every patch is drawn whole;
+    /// above, patches are split (tessellationSplit) so that edges get up to 63 K segments.
+    /// adaptiveLevelNeeded says what a view asks for.
+    float maxLevel = 64.0f;
     uint32_t captureCapacity = 0;   ///< > 0: record up to this many TES vertices
     /// The control stage discards patches whose control points all lie outside one plane of
     /// the view frustum (conservative: such a patch is invisible). tessellateAndCapture and
@@ -189,18 +196,35 @@ struct TessellationParams {
 /// The push constants for `params` (exposed for renderers that compose their own stages).
 gpu::GpuTessParams tessellationPushConstants(const TessellationParams& params, PatchType type);
 
-/// Patches per vkCmdDraw such that one draw tessellates at most ~60,000 vertices at the highest
-/// level `params` can produce (adaptive: QUINTESS_TESS_MAX_LEVEL), and at most 64 patches. lavapipe
+/// K, the number of segments every patch edge is split into for `params`' highest level L
+/// (uniformLevel, or maxLevel with adaptive levels): 1 up to L = 64, else ceil(L / 63), at most
+/// QUINTESS_TESS_MAX_SPLIT (levels past 63 K are clamped).
+uint32_t tessellationSplit(const TessellationParams& params);
+/// Sub-patches per patch at split K: K^2 for surfaces, K for curves. A draw of P patches is
+/// P * tessellationSubPatches(...) patch vertices (recordPatchDraws).
+uint32_t tessellationSubPatches(uint32_t split, PatchType type);
+
+/// The highest unrounded edge level that adaptive levels at `params` (viewProjection, viewport,
+/// adaptivePixels, displacementBound; no instance transform) ask for on `table`, computed on the
+/// CPU as the control stage does (quintess_tess.glsl); QUINTESS_TESS_MAX_SPLIT * 63 where an
+/// edge reaches behind the eye. Set maxLevel to it to draw every edge at its adaptive level.
+float adaptiveLevelNeeded(const PatchTable& table, const TessellationParams& params);
+
+/// Patch vertices (sub-patches, when split) per vkCmdDraw such that one draw tessellates at most
+/// ~60,000 vertices at the highest level `params` can produce (adaptive: QUINTESS_TESS_MAX_LEVEL
+/// per sub-patch), and at most 64 of them. lavapipe
 /// draws larger tessellated draws wrongly (missing surface, other patches' triangles, aliased
 /// geometry-stage inputs); on other drivers the split costs a few draw calls.
 uint32_t tessellationPatchesPerDraw(const TessellationParams& params);
 /// The same for a uniform level (`level` > 0) or adaptive levels (`level` <= 0).
 uint32_t tessellationPatchesPerDraw(float level);
 
-/// Draws patches [firstPatch, firstPatch + patchCount) of instances [firstInstance,
+/// Draws patch vertices [firstPatch, firstPatch + patchCount) of instances [firstInstance,
 /// firstInstance + instanceCount) with vkCmdDraw(count, instances, first, firstInstance) in
-/// batches of at most `patchesPerDraw` patch instances per draw, the patch index being
-/// gl_VertexIndex (which includes `first`) and the instance gl_InstanceIndex. This is what
+/// batches of at most `patchesPerDraw` patch instances per draw, the patch vertex being
+/// gl_VertexIndex (which includes `first`) and the instance gl_InstanceIndex. A patch vertex is
+/// a patch, or with split patches (tessellationSplit K > 1) patch * tessellationSubPatches + sub
+/// (tess.vert): pass counts multiplied by tessellationSubPatches. This is what
 /// recordTessellatedDraw does after binding; stages of your own read the patch index from
 /// gl_VertexIndex in the vertex stage (tess.vert), never from gl_PrimitiveID, which restarts at 0
 /// in every draw.

@@ -6,10 +6,14 @@
 #include "quintess/vk_check.h"
 #include "quintess/vk_commands.h"
 #include "quintess/vk_targets.h"
+#include "quintess_shared.h"
 #include "render_internal.h"
 
 namespace quintess {
 namespace {
+
+// QUINTESS_TESS_MAX_SPLIT segments of level 63.
+constexpr float kHighestLevel = float(QUINTESS_TESS_MAX_SPLIT) * (float(QUINTESS_TESS_MAX_LEVEL) - 1.0f);
 
 Status checkOptions(const VulkanContext& ctx, const RenderOptions& o) {
     if (o.width == 0 || o.height == 0 || o.width > 16384 || o.height > 16384)
@@ -18,7 +22,8 @@ Status checkOptions(const VulkanContext& ctx, const RenderOptions& o) {
     if (!(o.fovDegrees > 0.0 && o.fovDegrees < 180.0)) return Error{"field of view must be in (0, 180) degrees"};
     if (!std::isfinite(o.yawDegrees) || !std::isfinite(o.pitchDegrees) || !std::isfinite(o.distance))
         return Error{"camera angles and distance must be finite"};
-    if (!(o.level >= 0.0f && o.level <= 64.0f)) return Error{"tessellation level must be in [1, 64]"};
+    if (!(o.level >= 0.0f && o.level <= kHighestLevel)) return Error{"tessellation level must be in [1, 1008]"};
+    if (!(o.maxLevel >= 0.0f && o.maxLevel <= kHighestLevel)) return Error{"maximum tessellation level must be in [1, 1008] (0: automatic)"};
     if (o.level <= 0.0f && !(o.adaptivePixels > 0.0f && std::isfinite(o.adaptivePixels)))
         return Error{"adaptive pixel size must be positive"};
     const VkSampleCountFlags supported =
@@ -51,6 +56,7 @@ PatchDrawParams drawParams(const RenderOptions& o, const BoundingBox& box) {
     draw.viewport = {o.width, o.height};
     draw.level = o.level;
     draw.adaptivePixels = o.adaptivePixels;
+    draw.maxLevel = o.maxLevel;
     draw.shading = o.shading;
     draw.wireframe = o.wireframe;
     draw.controlNet = o.controlNet;
@@ -62,10 +68,11 @@ PatchDrawParams drawParams(const RenderOptions& o, const BoundingBox& box) {
 
 // Draws into a fresh target of the options' size and samples and reads the colour back (alpha
 // 255).
-Result<Image> drawAndRead(VulkanContext& ctx, const PatchRenderer& renderer, const RenderOptions& o) {
+Result<Image> drawAndRead(VulkanContext& ctx, const PatchRenderer& renderer, const PatchTable& table, const RenderOptions& o) {
     Result<OffscreenTarget> target = createOffscreenTarget(ctx, o.width, o.height, VkSampleCountFlagBits(o.msaa));
     if (!target) return target.error();
-    const PatchDrawParams draw = drawParams(o, renderer.box);
+    PatchDrawParams draw = drawParams(o, renderer.box);
+    if (draw.level <= 0.0f && draw.maxLevel <= 0.0f) draw.maxLevel = patchDrawLevelNeeded(renderer, table, draw);
     const float clear[4] = {o.background.r, o.background.g, o.background.b, 1.0f};
     Status s = submitOneShot(ctx, [&](VkCommandBuffer cmd) {
         recordBeginRendering(cmd, *target, clear);
@@ -94,7 +101,7 @@ Result<Image> renderPatchesToImage(VulkanContext& ctx, const PatchTable& table, 
     Result<PatchRendererPtr> renderer = createPatchRenderer(ctx, table, rendererDesc(o));
     if (!renderer) return renderer.error();
     const auto t1 = Clock::now();
-    Result<Image> image = drawAndRead(ctx, **renderer, o);
+    Result<Image> image = drawAndRead(ctx, **renderer, table, o);
     if (!image) return image.error();
 
     double lo = o.curvatureMin, hi = o.curvatureMax;

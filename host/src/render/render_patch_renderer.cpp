@@ -171,17 +171,43 @@ void autoCurvatureRange(const PatchRenderer& r, RenderShading shading, double* l
     *hi = gaussian ? r.gaussHi : r.meanHi;
 }
 
+namespace {
+
+// The tessellation side of a draw, as the public pipelines take it (levels, split).
+TessellationParams tessellationParams(const PatchRenderer& r, const PatchDrawParams& p) {
+    const double aspect = p.viewport.height ? double(p.viewport.width) / double(p.viewport.height) : 1.0;
+    TessellationParams t;
+    t.viewProjection = glm::mat4(viewProjection(p.camera, aspect));
+    t.viewport = {float(p.viewport.width), float(p.viewport.height)};
+    t.uniformLevel = std::clamp(p.level > 0.0f ? p.level : 1.0f, 1.0f,
+                                float(QUINTESS_TESS_MAX_SPLIT) * (float(QUINTESS_TESS_MAX_LEVEL) - 1.0f));
+    t.adaptivePixels = p.level > 0.0f ? 0.0f : std::max(p.adaptivePixels, 0.25f);
+    t.maxLevel = p.maxLevel;
+    t.displacementBound = r.displacementBound;
+    return t;
+}
+
+} // namespace
+
+float patchDrawLevelNeeded(const PatchRenderer& r, const PatchTable& table, const PatchDrawParams& p) {
+    return adaptiveLevelNeeded(table, tessellationParams(r, p));
+}
+
 void recordPatchDraw(const PatchRenderer& r, VkCommandBuffer cmd, const PatchDrawParams& p) {
     const double aspect = p.viewport.height ? double(p.viewport.width) / double(p.viewport.height) : 1.0;
     const glm::dmat4 m = viewProjection(p.camera, aspect);
+    const TessellationParams levels = tessellationParams(r, p);
+    const uint32_t split = tessellationSplit(levels);
     gpu::GpuTessParams tess{};
     tess.viewProjRow0 = row(m, 0);
     tess.viewProjRow1 = row(m, 1);
     tess.viewProjRow2 = row(m, 2);
     tess.viewProjRow3 = row(m, 3);
-    tess.viewport = {float(p.viewport.width), float(p.viewport.height), 0.0f, r.displacementBound};
-    tess.uniformLevel = std::clamp(p.level > 0.0f ? p.level : 1.0f, 1.0f, float(QUINTESS_TESS_MAX_LEVEL));
-    tess.adaptivePixels = p.level > 0.0f ? 0.0f : std::max(p.adaptivePixels, 0.25f);
+    // No culling flags: the render pipelines' control stage (render_patch.tesc) culls nothing.
+    tess.viewport = {float(p.viewport.width), float(p.viewport.height), float((split - 1u) << QUINTESS_TESS_SPLIT_SHIFT),
+                     r.displacementBound};
+    tess.uniformLevel = levels.uniformLevel;
+    tess.adaptivePixels = levels.adaptivePixels;
     tess.patchType = uint32_t(r.patches.type);
     tess.captureCapacity = 0;
 
@@ -215,15 +241,16 @@ void recordPatchDraw(const PatchRenderer& r, VkCommandBuffer cmd, const PatchDra
     push();
     // Batched like the public draw (vk_tessellation.h); the patch index is gl_VertexIndex
     // (render_patch.vert).
-    const uint32_t perDraw = tessellationPatchesPerDraw(tess.adaptivePixels > 0.0f ? 0.0f : tess.uniformLevel);
-    recordPatchDraws(cmd, 0, r.patches.patchCount, perDraw);
+    const uint32_t perDraw = tessellationPatchesPerDraw(levels);
+    const uint32_t patchVertices = r.patches.patchCount * tessellationSubPatches(split, r.patches.type);
+    recordPatchDraws(cmd, 0, patchVertices, perDraw);
     if (p.wireframe && r.wireframe) {
         rp.shading = QUINTESS_SHADE_FLAT_COLOR;
         rp.value = gpu::vec4(0.1f, 0.12f, 0.3f, 1.0f);
         rp.depthOffset = 2e-4f;
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.wireframe);
         push();
-        recordPatchDraws(cmd, 0, r.patches.patchCount, perDraw);
+        recordPatchDraws(cmd, 0, patchVertices, perDraw);
     }
     if (p.controlNet && r.net) {
         rp.shading = QUINTESS_SHADE_FLAT_COLOR;

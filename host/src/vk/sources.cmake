@@ -17,6 +17,7 @@ set(AREA_SOURCES
   vk_tessellation.cpp
   vk_tessellation_mesh.cpp
   vk_tessellation_attributes.cpp
+  vk_tessellation_levels.cpp
   vk_displacement.cpp
   vk_glsl_compiler.cpp
   vk_pose.cpp

@@ -190,7 +190,8 @@ gpu::GpuTessParams tessellationPushConstants(const TessellationParams& p, PatchT
     g.viewProjRow3 = rows[3];
     const uint32_t flags = (p.cullOutsideFrustum ? QUINTESS_TESS_FLAG_FRUSTUM : 0u) |
                            (p.instanceTransforms ? QUINTESS_TESS_FLAG_INSTANCES : 0u) |
-                           (p.cullBackFaces ? QUINTESS_TESS_FLAG_BACK_FACES : 0u);
+                           (p.cullBackFaces ? QUINTESS_TESS_FLAG_BACK_FACES : 0u) |
+                           ((tessellationSplit(p) - 1u) << QUINTESS_TESS_SPLIT_SHIFT);
     g.viewport = {p.viewport.x, p.viewport.y, float(flags), p.displacementBound};
     g.uniformLevel = p.uniformLevel;
     g.adaptivePixels = p.adaptivePixels;
@@ -205,8 +206,20 @@ void recordTessellatedDraw(VkCommandBuffer cmd, const GpuTessellator& t, VkDescr
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, t.pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, t.layout.layout, 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(cmd, t.layout.layout, kStages, 0, sizeof(push), &push);
-    recordPatchDraws(cmd, 0, table.patchCount, tessellationPatchesPerDraw(params), params.instanceCount,
-                     params.firstInstance);
+    recordPatchDraws(cmd, 0, table.patchCount * tessellationSubPatches(tessellationSplit(params), t.type),
+                     tessellationPatchesPerDraw(params), params.instanceCount, params.firstInstance);
+}
+
+uint32_t tessellationSplit(const TessellationParams& params) {
+    const float level = params.adaptivePixels > 0.0f ? params.maxLevel : params.uniformLevel;
+    if (!(level > float(QUINTESS_TESS_MAX_LEVEL))) return 1;
+    const float segments = std::ceil(level / (float(QUINTESS_TESS_MAX_LEVEL) - 1.0f));
+    return uint32_t(std::min(segments, float(QUINTESS_TESS_MAX_SPLIT)));
+}
+
+uint32_t tessellationSubPatches(uint32_t split, PatchType type) {
+    const uint32_t k = std::clamp(split, 1u, uint32_t(QUINTESS_TESS_MAX_SPLIT));
+    return type == PatchType::BBCurve ? k : k * k;
 }
 
 uint32_t tessellationPatchesPerDraw(float level) {
@@ -219,7 +232,11 @@ uint32_t tessellationPatchesPerDraw(float level) {
 }
 
 uint32_t tessellationPatchesPerDraw(const TessellationParams& params) {
-    return tessellationPatchesPerDraw(params.adaptivePixels > 0.0f ? 0.0f : params.uniformLevel);
+    // Split patches: each sub-patch has at most the odd level above uniformLevel / K.
+    const uint32_t k = tessellationSplit(params);
+    return tessellationPatchesPerDraw(params.adaptivePixels > 0.0f ? 0.0f
+                                      : k == 1                      ? params.uniformLevel
+                                                                    : params.uniformLevel / float(k) + 2.0f);
 }
 
 void recordPatchDraws(VkCommandBuffer cmd, uint32_t firstPatch, uint32_t patchCount, uint32_t patchesPerDraw,
@@ -245,6 +262,7 @@ struct CaptureJob {
     const char* records;           // "vertices", "primitives"
     bool primitives = false;
     uint32_t perPatch = 0;         // the most records one patch can produce at the job's level
+    uint32_t subPatches = 1;       // patch vertices per patch (tessellationSubPatches)
 };
 
 // Records of `job` that one capture buffer holds: the buffer is bound whole, so no more than
@@ -294,7 +312,7 @@ Result<std::vector<Record>> captureInGroups(VulkanContext& ctx, const GpuTessell
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, t.pipeline);
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, t.layout.layout, 0, 1, &set->set, 0, nullptr);
             vkCmdPushConstants(cmd, t.layout.layout, kStages, 0, sizeof(push), &push);
-            recordPatchDraws(cmd, first, count, perDraw);
+            recordPatchDraws(cmd, first * job.subPatches, count * job.subPatches, perDraw);
             vkCmdEndRendering(cmd);
             recordHostReadBarrier(cmd);
         });
@@ -319,11 +337,19 @@ Result<std::vector<Record>> captureInGroups(VulkanContext& ctx, const GpuTessell
     return out;
 }
 
-// Primitives a patch can produce at `params`' highest level (triangles: fewer than two per
-// vertex of the (L + 3)^2 bound).
-uint32_t primitivesPerPatch(const TessellationParams& params) {
-    const float level = params.adaptivePixels > 0 ? float(QUINTESS_TESS_MAX_LEVEL) : std::clamp(params.uniformLevel, 1.0f, 64.0f);
-    return 2 * uint32_t((level + 3) * (level + 3));
+// Vertices a patch can produce at `params`' highest level: (L + 3)^2 per sub-patch of level L
+// (a triangle has at most ~3.2k distinct vertices at 64, a quad ~4.3k).
+uint32_t verticesPerPatch(const TessellationParams& params, PatchType type) {
+    const uint32_t k = tessellationSplit(params);
+    const float level = params.adaptivePixels > 0 ? float(QUINTESS_TESS_MAX_LEVEL)
+                        : k == 1                  ? std::clamp(params.uniformLevel, 1.0f, 64.0f)
+                                                  : std::min(64.0f, params.uniformLevel / float(k) + 2.0f);
+    return tessellationSubPatches(k, type) * uint32_t((level + 3) * (level + 3));
+}
+
+// Primitives a patch can produce (triangles: fewer than two per vertex).
+uint32_t primitivesPerPatch(const TessellationParams& params, PatchType type) {
+    return 2 * verticesPerPatch(params, type);
 }
 
 } // namespace
@@ -332,15 +358,14 @@ Result<std::vector<gpu::GpuTessVertex>> tessellateAndCapture(VulkanContext& ctx,
                                                             const GpuPatchTable& table,
                                                             const OffscreenTarget& target,
                                                             TessellationParams params, VkBuffer displacement) {
-    // Level 64 everywhere: a triangle has at most ~3.2k distinct vertices, a quad ~4.3k.
-    const float level = params.adaptivePixels > 0 ? 64.0f : std::min(64.0f, params.uniformLevel);
-    const uint32_t perPatch = uint32_t((level + 3) * (level + 3));
+    const uint32_t perPatch = verticesPerPatch(params, t.type);
     uint32_t capacity = params.captureCapacity;
     if (capacity == 0)
         capacity = std::max(1024u, uint32_t(std::min<uint64_t>(uint64_t(table.patchCount) * perPatch, 1u << 24)));
     // At least one patch's worth, so that every group of one patch fits.
     capacity = std::min(std::max(capacity, perPatch), captureCapacityLimit<gpu::GpuTessVertex>(ctx));
-    const CaptureJob<gpu::GpuTessVertex> job{"tessellateAndCapture", "vertex capture buffer", "vertices", false, perPatch};
+    const CaptureJob<gpu::GpuTessVertex> job{"tessellateAndCapture", "vertex capture buffer", "vertices", false, perPatch,
+                                             tessellationSubPatches(tessellationSplit(params), t.type)};
     return captureInGroups(ctx, t, table, target, params, job, capacity, displacement);
 }
 
@@ -352,7 +377,7 @@ Result<std::vector<gpu::GpuTessPrimitive>> drawAndCapturePrimitives(VulkanContex
                                                                     const PatchTable& table,
                                                                     TessellationParams params,
                                                                     const Displacement* displacement) {
-    const uint32_t perPatch = primitivesPerPatch(params);
+    const uint32_t perPatch = primitivesPerPatch(params, t.type);
     const uint32_t capacity = uint32_t(std::clamp<uint64_t>(uint64_t(table.patchCount()) * perPatch, 1024u,
                                                             captureCapacityLimit<gpu::GpuTessPrimitive>(ctx)));
     Result<GpuPatchTable> gpuTable = uploadPatchTable(ctx, table);
@@ -362,7 +387,7 @@ Result<std::vector<gpu::GpuTessPrimitive>> drawAndCapturePrimitives(VulkanContex
     Result<OffscreenTarget> target = createOffscreenTarget(ctx, 1, 1);
     if (!target) return target.error();
     const CaptureJob<gpu::GpuTessPrimitive> job{"tessellateToMesh", "primitive capture buffer", "primitives", true,
-                                                perPatch};
+                                                perPatch, tessellationSubPatches(tessellationSplit(params), t.type)};
     Result<std::vector<gpu::GpuTessPrimitive>> prims = captureInGroups(ctx, t, *gpuTable, *target, params, job, capacity, heights->buffer);
     destroyOffscreenTarget(ctx, *target);
     return prims;
