@@ -3,6 +3,8 @@
 // sides' edge vertices is pixels wide. With back faces culled, a crack shows the background.
 #include "render_test_util.h"
 
+#include "quintess/mesh_generators.h"
+
 #include <cmath>
 
 namespace quintess::test {
@@ -44,6 +46,41 @@ TEST_F(ZoomedEdge, SharedEdgeShowsNoBackgroundWhenTheCameraIsClose) {
         std::printf("[ figures  ] zoomed edge, level %g adaptive %g px: %zu background pixels of %zu\n", c.level,
                     c.adaptivePixels, background, covered.size());
         EXPECT_EQ(background, 0u) << "level " << c.level << " adaptive " << c.adaptivePixels;
+    }
+}
+
+// Levels past 64 (split patches, quintess_levels.glsl): the patch edge and the sub-patches' own
+// shared edges, zoomed in the same way on the icosahedron, at uniform 66 (K = 2) and 129 (K = 3).
+// (Adaptive levels this close are the highest everywhere: K = 16, minutes on lavapipe; the
+// capture tests cover adaptive split levels.)
+TEST_F(ZoomedEdge, SplitPatchEdgesShowNoBackground) {
+    Result<PatchTable> table = buildG1Patches(makeIcosahedron(), G1Options{});
+    ASSERT_TRUE(table.ok()) << table.error().message;
+    const BoundingBox box = boundingBox(*table);
+    const glm::dvec3 centre = 0.5 * (box.min + box.max);
+    // Patch 0's edge v = 0 and, at u = v = 0.25, the sub-patch edge u + v = 1/2 inside it (K = 2).
+    const std::pair<PatchCoord, float> cases[] = {{{0, 0.5, 0.0}, 66.0f}, {{0, 0.5, 0.0}, 129.0f}, {{0, 0.25, 0.25}, 66.0f}};
+    for (const auto& [at, level] : cases) {
+        const glm::dvec3 onEdge = evaluatePatch(*table, at, 0).position;
+        const glm::dvec3 dir = glm::normalize(onEdge - centre);
+        const double r = glm::length(onEdge - centre);
+        {
+            const ZoomCase c{level, 0.0f};
+            RenderOptions o = test::smallOptions();
+            o.cullBackFaces = true;
+            o.level = c.level;
+            o.adaptivePixels = c.adaptivePixels;
+            o.yawDegrees = glm::degrees(std::atan2(dir.x, dir.z));
+            o.pitchDegrees = glm::degrees(std::asin(dir.y));
+            o.distance = r * (1.0 + 2e-3);
+            o.fovDegrees = 0.2;
+            const std::vector<uint8_t> covered = test::coverageMask(*ctx, *table, o);
+            ASSERT_FALSE(covered.empty());
+            const size_t background = covered.size() - test::countCovered(covered);
+            std::printf("[ figures  ] zoomed split edge at (%g, %g), level %g adaptive %g px: %zu background pixels of "
+                        "%zu\n", at.u, at.v, c.level, c.adaptivePixels, background, covered.size());
+            EXPECT_EQ(background, 0u) << "at " << at.u << ", " << at.v << " level " << c.level;
+        }
     }
 }
 
