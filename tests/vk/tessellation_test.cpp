@@ -492,12 +492,47 @@ TEST_F(TessellatedMeshTest, SplitPatchesStayClosedPastLevel64) {
             EXPECT_EQ(m.duplicatePrimitives, 0u);
         }
     }
+    // Adaptive levels past 64: sub-patches of one patch with edges of different levels.
+    TessellationParams adaptive;
+    adaptive.viewProjection = orthoScale(0.35f);
+    adaptive.viewport = {1024, 1024};
+    adaptive.adaptivePixels = 2.0f;
+    adaptive.maxLevel = adaptiveLevelNeeded(*ico, adaptive);
+    ASSERT_GT(adaptive.maxLevel, 64.0f);
+    const TessellatedMesh a = tessellate(*ico, adaptive);
+    const size_t F = a.indices.size() / 3, E = 3 * F / 2;
+    std::printf("[ figures  ] icosahedron quintic, adaptive 2 px up to level %g (K = %u): %zu triangles, %zu open edges\n",
+                adaptive.maxLevel, tessellationSplit(adaptive), F, openEdges(a));
+    EXPECT_GT(F, 0u);
+    EXPECT_EQ(openEdges(a), 0u);
+    EXPECT_EQ(long(a.positions.size()) - long(E) + long(F), 2);
+
     const PatchTable curve = test::randomBBCurveTable(6, 3);
     const size_t segments = tessellate(curve, uniform(60)).indices.size() / 2;
     const TessellatedMesh split = tessellate(curve, uniform(120)); // K = 2 of 60
     EXPECT_EQ(split.indices.size() / 2, 2 * segments);
     // A polyline: every vertex but the two ends in two segments.
     EXPECT_EQ(split.positions.size(), split.indices.size() / 2 + 1);
+}
+
+// What adaptive levels ask for, on the CPU: the longest projected boundary polygon / pixels, over
+// the edges in view only.
+TEST(TessellationSplit, AdaptiveLevelNeededCountsTheEdgesInView) {
+    Result<PatchTable> ico = buildG1Patches(makeIcosahedron(), G1Options{});
+    ASSERT_TRUE(ico.ok()) << ico.error().message;
+    TessellationParams p;
+    p.viewProjection = orthoScale(0.35f);
+    p.viewport = {1024, 1024};
+    p.adaptivePixels = 2.0f;
+    const float all = adaptiveLevelNeeded(*ico, p);
+    EXPECT_GT(all, 64.0f);
+    p.adaptivePixels = 4.0f; // segments twice as long: half the level
+    EXPECT_NEAR(adaptiveLevelNeeded(*ico, p), all / 2, 1e-3 * all);
+    p.viewProjection = orthoScale(0.35f, {5.0f, 0.0f}); // every point right of the frustum
+    EXPECT_EQ(adaptiveLevelNeeded(*ico, p), 1.0f);
+    p.adaptivePixels = 0.0f; // uniform: the uniform level
+    p.uniformLevel = 12.0f;
+    EXPECT_EQ(adaptiveLevelNeeded(*ico, p), 12.0f);
 }
 
 TEST(TessellationSplit, OneUpTo64ThenSegmentsOf63) {

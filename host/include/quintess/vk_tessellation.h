@@ -206,8 +206,9 @@ uint32_t tessellationSubPatches(uint32_t split, PatchType type);
 
 /// The highest unrounded edge level that adaptive levels at `params` (viewProjection, viewport,
 /// adaptivePixels, displacementBound; no instance transform) ask for on `table`, computed on the
-/// CPU as the control stage does (quintess_tess.glsl); QUINTESS_TESS_MAX_SPLIT * 63 where an
-/// edge reaches behind the eye. Set maxLevel to it to draw every edge at its adaptive level.
+/// CPU as the control stage does (quintess_tess.glsl), over the edges in view (not wholly
+/// outside one frustum plane) and in front of the eye, at most QUINTESS_TESS_MAX_SPLIT * 63; 1
+/// when none is. Set maxLevel to it to draw every visible edge at its adaptive level.
 float adaptiveLevelNeeded(const PatchTable& table, const TessellationParams& params);
 
 /// Patch vertices (sub-patches, when split) per vkCmdDraw such that one draw tessellates at most

@@ -55,13 +55,21 @@ float adaptiveLevelNeeded(const PatchTable& table, const TessellationParams& par
         for (const std::vector<uint32_t>& edge : edges) {
             double length = 0.0;
             glm::dvec2 previous{};
+            bool behind = false;
+            uint32_t outside = 63; // clip planes every point lies outside of
             for (size_t m = 0; m < edge.size(); ++m) {
                 const glm::dvec4 c = proj.clip(table.point(patch, edge[m]));
-                if (c.w <= 1e-6) return float(kHighestLevel);
+                outside &= (c.x < -c.w ? 1u : 0u) | (c.x > c.w ? 2u : 0u) | (c.y < -c.w ? 4u : 0u) |
+                           (c.y > c.w ? 8u : 0u) | (c.z < 0.0 ? 16u : 0u) | (c.z > c.w ? 32u : 0u);
+                behind = behind || c.w <= 1e-6;
+                if (behind) continue;
                 const glm::dvec2 screen = (glm::dvec2(c) / c.w * 0.5 + 0.5) * proj.viewport;
                 if (m > 0) length += glm::distance(previous, screen);
                 previous = screen;
             }
+            // Edges out of view, and edges reaching behind the eye (which the control stage draws
+            // at the highest level whatever K is), do not choose K.
+            if (behind || (outside != 0 && params.displacementBound <= 0.0f)) continue;
             if (params.displacementBound > 0.0f)
                 length += double(params.displacementBound) *
                           (proj.pixelsPerUnit(table.point(patch, edge.front())) + proj.pixelsPerUnit(table.point(patch, edge.back())));
