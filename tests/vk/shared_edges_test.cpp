@@ -210,11 +210,18 @@ TEST_F(SharedEdgesTest, BBSurfaceGridEdgesAreBitIdentical) {
 // and every vertex is the CPU's evaluation of its patch at its (u, v).
 struct SplitFigures {
     size_t interiorShared = 0, interiorDiffers = 0;
+    // Shared interior points off the exact lattice (i / n, j / n), n = K times the segment level:
+    // they would hang on the tessellator's rounding (lavapipe's coordinates are fixed point, so
+    // each sub-patch's own affine map happens to agree here; a float tessellator's need not).
+    size_t offLattice = 0;
     double maxError = 0; // of the bounding-box diagonal
     bool uvInDomain = true;
 };
 
-SplitFigures compareSplit(const PatchTable& t, const std::vector<gpu::GpuTessVertex>& vs) {
+bool onLattice(float x, uint32_t n) { return float(std::round(double(x) * n)) / float(n) == x; }
+
+// `n`: the lattice of the sub-patch edges (uniform levels), 0 not to check it.
+SplitFigures compareSplit(const PatchTable& t, const std::vector<gpu::GpuTessVertex>& vs, uint32_t n) {
     SplitFigures f;
     const double diag = boundingBox(t).diagonal();
     std::map<std::array<uint32_t, 3>, std::vector<const gpu::GpuTessVertex*>> interior;
@@ -232,6 +239,7 @@ SplitFigures compareSplit(const PatchTable& t, const std::vector<gpu::GpuTessVer
     for (const auto& [key, list] : interior) {
         if (list.size() < 2) continue;
         ++f.interiorShared;
+        if (n > 0 && !(onLattice(list[0]->u, n) && onLattice(list[0]->v, n))) ++f.offLattice;
         for (const gpu::GpuTessVertex* r : list)
             if (!sameBits(r->position, list[0]->position) || !sameBits(r->normal, list[0]->normal)) ++f.interiorDiffers;
     }
@@ -239,11 +247,9 @@ SplitFigures compareSplit(const PatchTable& t, const std::vector<gpu::GpuTessVer
 }
 
 TEST_F(SharedEdgesTest, SplitPatchesKeepEdgesBitIdenticalPastLevel64) {
-    Result<PatchTable> ico = buildG1Patches(makeIcosahedron(), G1Options{});
+    Result<PatchTable> ico = icosahedronPatches(G1Construction::Global);
     ASSERT_TRUE(ico.ok()) << ico.error().message;
-    G1Options local;
-    local.construction = G1Construction::Local;
-    Result<PatchTable> gregory = buildG1Patches(makeIcosahedron(), local);
+    Result<PatchTable> gregory = icosahedronPatches(G1Construction::Local);
     ASSERT_TRUE(gregory.ok()) << gregory.error().message;
     const std::pair<const char*, PatchTable> tables[] = {
         {"icosahedron quintic", *ico}, {"icosahedron Gregory", *gregory}, {"BB torus 4x6", closedBBTorus(4, 6, 3.2)}};
@@ -266,16 +272,19 @@ TEST_F(SharedEdgesTest, SplitPatchesKeepEdgesBitIdenticalPastLevel64) {
             Result<std::vector<gpu::GpuTessVertex>> vs = c->capture(*ctx, target, p);
             ASSERT_TRUE(vs.ok()) << vs.error().message;
             const SharedFigures e = compareSides(table, *vs);
-            const SplitFigures s = compareSplit(table, *vs);
+            const uint32_t k = tessellationSplit(p);
+            const float segmentLevel = 2.0f * std::ceil((level / float(k) - 1.0f) / 2.0f) + 1.0f; // qtOddLevel
+            const SplitFigures s = compareSplit(table, *vs, level > 0 ? k * uint32_t(segmentLevel) : 0u);
             std::printf("[ figures  ] %s, %s %g (K = %u): %zu edge vertices (%zu differ, %zu unequal counts, at most "
                         "%zu segments), %zu corner vertices (%zu differ), %zu interior points from two sub-patches (%zu "
-                        "differ), GPU vs CPU %.2e of the diagonal\n",
+                        "differ, %zu off the lattice), GPU vs CPU %.2e of the diagonal\n",
                         what, level > 0 ? "uniform" : "adaptive, highest level", level > 0 ? level : needed,
                         tessellationSplit(p), e.edgePoints, e.edgeDiffers, e.countMismatches, e.maxSegments,
-                        e.cornerPoints, e.cornerDiffers, s.interiorShared, s.interiorDiffers, s.maxError);
+                        e.cornerPoints, e.cornerDiffers, s.interiorShared, s.interiorDiffers, s.offLattice, s.maxError);
             EXPECT_EQ(e.differs(), 0u) << what << " level " << level;
             EXPECT_GT(s.interiorShared, 0u) << what;
             EXPECT_EQ(s.interiorDiffers, 0u) << what << " level " << level;
+            EXPECT_EQ(s.offLattice, 0u) << what << " level " << level;
             EXPECT_LE(s.maxError, 1e-5) << what << " level " << level;
             EXPECT_TRUE(s.uvInDomain) << what;
             // Every edge gets at least its adaptive level, past 64 (K odd segment levels >= level / K).

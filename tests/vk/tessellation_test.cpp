@@ -466,11 +466,9 @@ TEST_F(TessellatedMeshTest, SplitPatchesStayClosedPastLevel64) {
         long euler;
         bool k3; // also K = 3 (slow: ~0.5M triangles)
     };
-    Result<PatchTable> ico = buildG1Patches(makeIcosahedron(), G1Options{});
+    Result<PatchTable> ico = icosahedronPatches(G1Construction::Global);
     ASSERT_TRUE(ico.ok()) << ico.error().message;
-    G1Options local;
-    local.construction = G1Construction::Local;
-    Result<PatchTable> gregory = buildG1Patches(makeIcosahedron(), local);
+    Result<PatchTable> gregory = icosahedronPatches(G1Construction::Local);
     ASSERT_TRUE(gregory.ok()) << gregory.error().message;
     const Case cases[] = {{"icosahedron quintic", *ico, 2, true}, {"icosahedron Gregory", *gregory, 2, false},
                           {"BB torus 4x6", closedBBTorus(4, 6), 0, false}};
@@ -518,7 +516,7 @@ TEST_F(TessellatedMeshTest, SplitPatchesStayClosedPastLevel64) {
 // What adaptive levels ask for, on the CPU: the longest projected boundary polygon / pixels, over
 // the edges in view only.
 TEST(TessellationSplit, AdaptiveLevelNeededCountsTheEdgesInView) {
-    Result<PatchTable> ico = buildG1Patches(makeIcosahedron(), G1Options{});
+    Result<PatchTable> ico = icosahedronPatches(G1Construction::Global);
     ASSERT_TRUE(ico.ok()) << ico.error().message;
     TessellationParams p;
     p.viewProjection = orthoScale(0.35f);

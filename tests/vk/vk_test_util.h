@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 
 #include "quintess/evaluate.h"
+#include "quintess/g1_quintic.h"
+#include "quintess/mesh_generators.h"
 #include "quintess/vk_evaluator.h"
 #include "quintess/vk_resources.h"
 #include "quintess/vk_context.h"
@@ -141,6 +143,14 @@ inline PatchTable closedBBTorus(uint32_t R, uint32_t C, double shrink = 1.0) {
             for (uint32_t i = 0; i < 4; ++i)
                 for (uint32_t j = 0; j < 4; ++j) t.controlIndices.push_back(((r + i) % R) * C + (c + j) % C);
     return t;
+}
+
+/// The G1 patches of the icosahedron: the global construction's quintics or the local one's
+/// Gregory triangles (test_vk links the builder).
+inline Result<PatchTable> icosahedronPatches(G1Construction construction) {
+    G1Options o;
+    o.construction = construction;
+    return buildG1Patches(makeIcosahedron(), o);
 }
 
 /// World [-1,1]^2-ish -> clip: x, y scaled by `s` and moved by `shift`, z mapped into [0, 1].
