@@ -490,20 +490,25 @@ TEST_F(TessellatedMeshTest, SplitPatchesStayClosedPastLevel64) {
             EXPECT_EQ(m.duplicatePrimitives, 0u);
         }
     }
-    // Adaptive levels past 64: sub-patches of one patch with edges of different levels.
-    TessellationParams adaptive;
-    adaptive.viewProjection = orthoScale(0.35f);
-    adaptive.viewport = {1024, 1024};
-    adaptive.adaptivePixels = 2.0f;
-    adaptive.maxLevel = adaptiveLevelNeeded(*ico, adaptive);
-    ASSERT_GT(adaptive.maxLevel, 64.0f);
-    const TessellatedMesh a = tessellate(*ico, adaptive);
-    const size_t F = a.indices.size() / 3, E = 3 * F / 2;
-    std::printf("[ figures  ] icosahedron quintic, adaptive 2 px up to level %g (K = %u): %zu triangles, %zu open edges\n",
-                adaptive.maxLevel, tessellationSplit(adaptive), F, openEdges(a));
-    EXPECT_GT(F, 0u);
-    EXPECT_EQ(openEdges(a), 0u);
-    EXPECT_EQ(long(a.positions.size()) - long(E) + long(F), 2);
+    // Adaptive levels past 64 (about 100: K = 2): sub-patches of one patch with edges of
+    // different levels, whose interior sub-edges must still get one level from both sides.
+    for (const Case& c : cases) {
+        if (c.table.type == PatchType::GregoryTriangle) continue;
+        TessellationParams adaptive;
+        adaptive.viewProjection = orthoScale(0.35f);
+        adaptive.viewport = {1024, 1024};
+        adaptive.adaptivePixels = 1.0f;
+        adaptive.adaptivePixels = adaptiveLevelNeeded(c.table, adaptive) / 100.0f;
+        adaptive.maxLevel = adaptiveLevelNeeded(c.table, adaptive);
+        ASSERT_EQ(tessellationSplit(adaptive), 2u) << c.what;
+        const TessellatedMesh a = tessellate(c.table, adaptive);
+        const size_t F = a.indices.size() / 3, E = 3 * F / 2;
+        std::printf("[ figures  ] %s, adaptive %.3g px up to level %g (K = 2): %zu triangles, %zu open edges\n", c.what,
+                    adaptive.adaptivePixels, adaptive.maxLevel, F, openEdges(a));
+        EXPECT_GT(F, 0u);
+        EXPECT_EQ(openEdges(a), 0u) << c.what;
+        EXPECT_EQ(long(a.positions.size()) - long(E) + long(F), c.euler) << c.what;
+    }
 
     const PatchTable curve = test::randomBBCurveTable(6, 3);
     const size_t segments = tessellate(curve, uniform(60)).indices.size() / 2;
