@@ -497,8 +497,8 @@ TEST_F(TessellatedMeshTest, SplitPatchesStayClosedPastLevel64) {
         TessellationParams adaptive;
         adaptive.viewProjection = orthoScale(0.35f);
         adaptive.viewport = {1024, 1024};
-        adaptive.adaptivePixels = 1.0f;
-        adaptive.adaptivePixels = adaptiveLevelNeeded(c.table, adaptive) / 100.0f;
+        adaptive.adaptivePixels = 16.0f; // then the pixels that ask for level 100
+        adaptive.adaptivePixels *= adaptiveLevelNeeded(c.table, adaptive) / 100.0f;
         adaptive.maxLevel = adaptiveLevelNeeded(c.table, adaptive);
         ASSERT_EQ(tessellationSplit(adaptive), 2u) << c.what;
         const TessellatedMesh a = tessellate(c.table, adaptive);
