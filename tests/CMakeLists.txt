@@ -23,11 +23,15 @@ if(QUINTESS_SANITIZE)
     "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endif()
 
-# quintess_add_gtest(NAME <exe> SOURCES <...> LIBS <qt_area ...>)
+# quintess_add_gtest(NAME <exe> [TIMEOUT s] [LABEL l] SOURCES <...> LIBS <qt_area ...>)
+# LABEL vulkan marks the tests that run on the Vulkan device (tools/gpu-check.sh: ctest -L vulkan).
 function(quintess_add_gtest)
-  cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;TIMEOUT;LABEL" "SOURCES;LIBS" ${ARGN})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
+  endif()
+  if(NOT ARG_LABEL)
+    set(ARG_LABEL host)
   endif()
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main quintess_build_flags)
@@ -36,7 +40,7 @@ function(quintess_add_gtest)
     QUINTESS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   # The environment is set by quintess_test_env.cmake below: gtest_discover_tests flattens its
   # PROPERTIES, so a list-valued ENVIRONMENT would keep only its first entry.
-  gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT})
+  gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS ${ARG_LABEL})
   set_property(GLOBAL APPEND PROPERTY QUINTESS_GTEST_TARGETS ${ARG_NAME})
 endfunction()
 

@@ -2,9 +2,10 @@
 # The real-GPU check: run as it is on a machine with a GPU and its Vulkan driver. Builds (or
 # reuses) build/, prints the device and driver, the lavapipe workarounds and whether this device
 # needs them, runs the Vulkan test suites, the compute construction of a pose, and
-# `quintess-bench --quick --json` on that device, and prints every figure. Under 8 minutes.
+# `quintess-bench --quick --json` on that device, and prints every figure. Under 8 minutes on a
+# GPU; on lavapipe (2 cores) about 14.
 #   tools/gpu-check.sh [DEVICE]      DEVICE: index or name substring (QUINTESS_DEVICE); default:
-#                                    the first non-CPU device, else whatever the runtime picks
+#                                    the library's choice, which prefers a GPU to a CPU device
 # Works with or without lavapipe installed; nothing here needs network access when build/ exists.
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -24,23 +25,34 @@ fi
 
 step "devices"
 command -v nvidia-smi > /dev/null && nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader
-if [ -n "${1:-}" ]; then
-  export QUINTESS_DEVICE=$1
-elif [ -z "${QUINTESS_DEVICE:-}" ]; then
-  # the first device that is not a CPU implementation (lavapipe, SwiftShader)
-  for i in 0 1 2 3; do
-    name=$(QUINTESS_DEVICE=$i "$build_dir/bin/quintess" info 2>/dev/null | sed -n 's/^device: *//p' | head -1)
-    [ -z "$name" ] && break
-    case "$name" in *llvmpipe*|*lavapipe*|*SwiftShader*) ;; *) export QUINTESS_DEVICE=$i; break ;; esac
-  done
-fi
-echo "QUINTESS_DEVICE=${QUINTESS_DEVICE:-<runtime default>}"
-"$build_dir/bin/quintess" info
+# The library prefers a discrete GPU, then an integrated or virtual one, then a CPU
+# implementation (lavapipe, SwiftShader); DEVICE or QUINTESS_DEVICE overrides that.
+[ -n "${1:-}" ] && export QUINTESS_DEVICE=$1
+echo "QUINTESS_DEVICE=${QUINTESS_DEVICE:-<unset: the library chooses>}"
+"$build_dir/bin/quintess" info --all
+device_line=$("$build_dir/bin/quintess" info | sed -n 's/^device [0-9]*: //p' | head -1)
+case "$device_line" in
+  *"(CPU)") cpu_device=1 ;;
+  *) cpu_device=0 ;;
+esac
+case "$device_line" in
+  *llvmpipe*) lavapipe=1 ;;
+  *) lavapipe=0 ;;
+esac
 
-step "Vulkan test suites"
-timeout 240 ctest --test-dir "$build_dir" -R "^(vk|Vulkan|Gpu|Tess|Render|Golden|Pose|GpuPose|PublicDraw)|vk_" --output-on-failure \
+step "Vulkan test suites (ctest -L vulkan)"
+# A CPU device runs them in ~11 minutes on 2 cores; a GPU in a few. Golden images are
+# lavapipe's bit-exact pictures: elsewhere they are left out here, and the renders are compared
+# with each other and with the CPU by the other tests.
+suite_limit=300
+[ "$cpu_device" -eq 1 ] && suite_limit=2400
+exclude=()
+[ "$lavapipe" -eq 0 ] && exclude=(-E '^Golden\.')
+[ "$lavapipe" -eq 0 ] && echo "(not lavapipe: the Golden.* tests, which compare with lavapipe's pictures, are left out)"
+timeout "$suite_limit" ctest --test-dir "$build_dir" -L vulkan "${exclude[@]}" --output-on-failure \
   -j "$(nproc)" 2>&1 | tail -40
 tests_rc=${PIPESTATUS[0]}
+[ "$tests_rc" -eq 124 ] && echo "(the Vulkan test suites ran past ${suite_limit} s)"
 
 step "driver workarounds on this device (needed here / applied; what each does where it is not needed)"
 # driverWorkarounds (vk_context.h): needed by driver id or limits; those applied everywhere say
@@ -50,6 +62,7 @@ step "driver workarounds on this device (needed here / applied; what each does w
 step "lavapipe workaround: batched tessellated draws (the picture, and whether this driver needs them)"
 # The batched public draw against the library renderer, and how far one unbatched draw of the
 # same 1,848 patches is off here (lavapipe: ~22k pixels at level 7; a driver without the bug: 0).
+# What batching costs in time is the bench's cull_batching_time_ratio, printed at the end.
 timeout 120 "$build_dir/bin/test_render" --gtest_filter='PublicDraw.LargeMesh*' 2>&1 | grep -E 'figures|OK|FAILED'
 
 step "compute construction of a pose (animate --device vulkan: GPU time per pose)"
@@ -63,9 +76,17 @@ done
 rm -rf "$pose_dir"
 
 step "bench --quick --json"
-timeout 180 "$build_dir/bin/quintess-bench" --quick --json --json-file "$build_dir/gpu-check-bench.json" 2>&1 | tail -60
-bench_rc=${PIPESTATUS[0]}
+timeout 180 "$build_dir/bin/quintess-bench" --quick --json --json-file "$build_dir/gpu-check-bench.json" \
+  > "$build_dir/gpu-check-bench.log" 2>&1
+bench_rc=$?
+[ "$bench_rc" -ne 0 ] && tail -20 "$build_dir/gpu-check-bench.log"
 [ -f "$build_dir/gpu-check-bench.json" ] && cat "$build_dir/gpu-check-bench.json"
+
+step "the workarounds' costs on this device (from the bench)"
+# Batched against one unbatched vkCmdDraw of the same framed mesh (1 = free; lavapipe needs it).
+[ -f "$build_dir/gpu-check-bench.json" ] &&
+  grep -oE '"cull_(mesh|patches|level|batched_draws|unbatched_draw_ms|none_draw_ms|batching_time_ratio|unbatched_vertex_ratio)": *[^,}]*' \
+    "$build_dir/gpu-check-bench.json"
 
 step "done: tests rc=$tests_rc, bench rc=$bench_rc"
 [ "$tests_rc" -eq 0 ] && [ "$bench_rc" -eq 0 ]

@@ -55,7 +55,8 @@ if(e OR NOT cull_available)
 else()
   foreach(key cull_none_draw_ms cull_none_half_draw_ms cull_back_time_ratio cull_frustum_half_time_ratio
               cull_both_half_time_ratio cull_none_tes_vertices cull_back_vertex_ratio
-              cull_frustum_half_vertex_ratio cull_both_half_vertex_ratio)
+              cull_frustum_half_vertex_ratio cull_both_half_vertex_ratio cull_batched_draws
+              cull_unbatched_draw_ms cull_batching_time_ratio cull_unbatched_vertex_ratio)
     string(JSON value ERROR_VARIABLE e GET "${out}" ${key})
     if(e OR NOT value MATCHES "^[0-9]+(\\.[0-9]*)?([eE][-+]?[0-9]+)?$" OR value EQUAL 0)
       message(FATAL_ERROR "key ${key} = ${value}: missing or not a finite positive number ${e}")
@@ -69,6 +70,11 @@ else()
       message(FATAL_ERROR "key ${key} = ${value} > 1")
     endif()
   endforeach()
+  # The public draw is batched: more than one vkCmdDraw for the bench's mesh.
+  string(JSON draws GET "${out}" cull_batched_draws)
+  if(draws LESS 2)
+    message(FATAL_ERROR "cull_batched_draws = ${draws}: the public draw was not batched")
+  endif()
 endif()
 # The per-pose rows: one per mesh, the flipped icosphere among them, with irregular vertices.
 string(JSON rows ERROR_VARIABLE e LENGTH "${out}" poses)

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <list>
 #include <random>
 #include <set>
 
@@ -40,7 +41,6 @@ struct Scene {
     VkDescriptorSet callerSet = VK_NULL_HANDLE;  // bound as set 1
     std::vector<uint8_t> callerPush;             // pushed at offset sizeof(GpuTessParams), fragment stage
     uint32_t captureCapacity = 0;                // > 0: vertex capture of every draw
-    int repetitions = 1;                         // > 1: time the fastest submission
     float clearDepth = 1.0f;                     // 0 for reverse Z
 };
 
@@ -72,17 +72,45 @@ protected:
     }
 
     void TearDown() override {
-        if (ctx)
+        if (ctx) {
             for (VkShaderModule m : modules) vkDestroyShaderModule(ctx->device, m, nullptr);
+            for (auto& [options, tess] : pipelines) destroyGpuTessellator(*ctx, tess);
+        }
         VulkanTest::TearDown();
     }
+
+    // One tessellator per distinct set of plain options: lavapipe takes seconds to compile one,
+    // and the culling tests draw dozens of scenes with a few pipelines. Pipelines with a caller's
+    // shader, render pass, layouts or push ranges are made for their scene alone.
+    static bool plain(const TessellationPipelineOptions& o) {
+        return !o.fragmentShader && !o.renderPass && o.setLayouts.empty() && o.pushConstantRanges.empty();
+    }
+    static bool samePlainOptions(const TessellationPipelineOptions& a, const TessellationPipelineOptions& b) {
+        return a.type == b.type && a.polygonMode == b.polygonMode && a.varyings == b.varyings &&
+               a.colorFormat == b.colorFormat && a.depthFormat == b.depthFormat && a.subpass == b.subpass &&
+               a.capturePrimitives == b.capturePrimitives && a.samples == b.samples && a.cullMode == b.cullMode &&
+               a.frontFace == b.frontFace && a.depthTest == b.depthTest && a.depthWrite == b.depthWrite &&
+               a.depthCompare == b.depthCompare && std::memcmp(&a.blend, &b.blend, sizeof a.blend) == 0;
+    }
+    const GpuTessellator* cachedTessellator(const TessellationPipelineOptions& o) {
+        for (auto& [options, tess] : pipelines)
+            if (samePlainOptions(options, o)) return &tess;
+        Result<GpuTessellator> tess = createGpuTessellator(*ctx, o);
+        EXPECT_TRUE(tess.ok()) << (tess.ok() ? "" : tess.error().message);
+        if (!tess) return nullptr;
+        pipelines.emplace_back(o, std::move(*tess));
+        return &pipelines.back().second;
+    }
+    std::list<std::pair<TessellationPipelineOptions, GpuTessellator>> pipelines;
 
     SceneResult draw(const PatchTable& table, Scene scene) {
         SceneResult out;
         scene.pipe.type = table.type;
         scene.pipe.samples = scene.samples;
-        Result<GpuTessellator> tess = createGpuTessellator(*ctx, scene.pipe);
-        EXPECT_TRUE(tess.ok()) << (tess.ok() ? "" : tess.error().message);
+        Result<GpuTessellator> own = plain(scene.pipe) ? Result<GpuTessellator>(Error{"cached"})
+                                                       : createGpuTessellator(*ctx, scene.pipe);
+        EXPECT_TRUE(own.ok() || plain(scene.pipe)) << (own.ok() ? "" : own.error().message);
+        const GpuTessellator* tess = own ? &*own : cachedTessellator(scene.pipe);
         Result<GpuPatchTable> patches = uploadPatchTable(*ctx, table);
         Result<OffscreenTarget> target = createOffscreenTarget(*ctx, scene.size, scene.size, scene.samples);
         EXPECT_TRUE(patches.ok() && target.ok());
@@ -104,8 +132,7 @@ protected:
                                                            instances ? instances->buffer : VK_NULL_HANDLE);
             EXPECT_TRUE(set.ok());
             Status s = set ? Status{} : Status(set.error());
-            double best = 1e30;
-            for (int rep = 0; rep < scene.repetitions && s; ++rep) {
+            if (s) {
                 const auto start = std::chrono::steady_clock::now();
                 s = submitOneShot(*ctx, [&](VkCommandBuffer cmd) {
                     vkCmdFillBuffer(cmd, capture->buffer, 0, 16, 0);
@@ -130,9 +157,8 @@ protected:
                     vkCmdEndRendering(cmd);
                     recordHostReadBarrier(cmd);
                 });
-                best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+                out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             }
-            out.seconds = best;
             if (s) s = readbackBuffer(*ctx, *capture, &out.tesInvocations, 4);
             if (s && scene.captureCapacity > 0) {
                 out.captured.resize(std::min(out.tesInvocations, scene.captureCapacity));
@@ -148,7 +174,7 @@ protected:
         if (capture) destroyBuffer(*ctx, *capture);
         if (target) destroyOffscreenTarget(*ctx, *target);
         if (patches) destroyGpuPatchTable(*ctx, *patches);
-        if (tess) destroyGpuTessellator(*ctx, *tess);
+        if (own) destroyGpuTessellator(*ctx, *own);
         return out;
     }
 
@@ -459,11 +485,11 @@ TEST_F(EngineDraw, TransformedCaptureMatchesTheCpu) {
 }
 
 // Back-face culling in the control stage drops patches and no visible pixel, on a convex and
-// a non-convex closed surface; the draw times go to docs/PERFORMANCE.md.
+// a non-convex closed surface (the draw-time gains are the bench's cull_* keys).
 TEST_F(EngineDraw, BackFaceCullingKeepsThePicture) {
-    struct Case { const char* mesh; float level; uint32_t size; int repetitions; };
-    // The cow (5,804 faces) at a lower level and without timing: the pixels are the point there.
-    for (const Case& c : {Case{"cgal_sphere966.obj", 16.0f, 512, 3}, Case{"cgal_cow.off", 6.0f, 384, 1}}) {
+    struct Case { const char* mesh; float level; uint32_t size; };
+    // The cow (5,804 faces) at a lower level.
+    for (const Case& c : {Case{"cgal_sphere966.obj", 16.0f, 512}, Case{"cgal_cow.off", 6.0f, 384}}) {
         const PatchTable table = test::g1Table(test::loadMesh(c.mesh));
         for (float shift : {0.0f, 1.0f}) { // 1: half the mesh off screen
             glm::mat4 s(1.0f);
@@ -471,7 +497,6 @@ TEST_F(EngineDraw, BackFaceCullingKeepsThePicture) {
             Scene scene;
             scene.size = c.size;
             scene.captureCapacity = 1;
-            scene.repetitions = c.repetitions;
             TessellationParams p = params(s * camera(table, c.size), c.size, c.level);
             p.cullOutsideFrustum = false;
             scene.draws = {p};

@@ -6,7 +6,7 @@ if(TARGET quintess-viewer)
   if(NOT XVFB_RUN)
     set(XVFB_RUN xvfb-run) # the tests then fail with "xvfb-run: not found"
   endif()
-  quintess_add_gtest(NAME test_viewer TIMEOUT 900
+  quintess_add_gtest(NAME test_viewer TIMEOUT 900 LABEL viewer
     SOURCES viewer/viewer_test.cpp viewer/camera_test.cpp ${PROJECT_SOURCE_DIR}/samples/viewer/camera.cpp
     LIBS quintess)
   target_include_directories(test_viewer PRIVATE ${PROJECT_SOURCE_DIR}/samples/viewer)

@@ -166,6 +166,14 @@ TEST(VulkanCliTest, TessellateArmadillo52kFacesIsClosedAndChecksHostMemory) {
                          "(QUINTESS_HOST_MEMORY_LIMIT=1G)"),
               std::string::npos)
         << small;
+    // Adaptive levels: bounded before the device is opened (every patch at its edges' highest level).
+    const std::string adaptive = run("tessellate " + patches + " --adaptive 2 -o " + obj, rc, "QUINTESS_HOST_MEMORY_LIMIT=64M");
+    EXPECT_EQ(rc, 2) << adaptive;
+    EXPECT_NE(adaptive.find("quintess tessellate: --adaptive 2: 52000 patches (the mesh and its text) needs about "),
+              std::string::npos)
+        << adaptive;
+    EXPECT_NE(adaptive.find("67108864 bytes (64.00 MiB) are available (QUINTESS_HOST_MEMORY_LIMIT=64M)"), std::string::npos)
+        << adaptive;
     const std::string out = run("tessellate " + patches + " --level 3 -o " + obj, rc);
     ASSERT_EQ(rc, 0) << out;
     const ObjCounts m = countObj(obj);

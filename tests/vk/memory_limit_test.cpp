@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "quintess/vk_evaluator.h"
 #include "quintess/vk_tessellation.h"
 #include "vk_test_util.h"
@@ -420,6 +422,9 @@ TEST(HostMemoryLimit, EstimatesFollowTheOddLevelAndThePatchType) {
     EXPECT_EQ(tessellationHostBytes(PatchType::BBCurve, 10, p, true) * 121, triangles * 9);
     p.uniformLevel = 9;
     EXPECT_EQ(tessellationHostBytes(PatchType::QuinticTriangle, 10, p, true), triangles);
+    p.uniformLevel = 66; // split two ways: 4 sub-patches of level 33 (the lattice points counted per sub-patch)
+    EXPECT_EQ(tessellationHostBytes(PatchType::BBSurface, 10, p, false), 10u * 4u * 34u * 34u * sizeof(gpu::GpuTessVertex));
+    EXPECT_EQ(tessellationHostBytes(PatchType::BBCurve, 10, p, false), 10u * 2u * 34u * sizeof(gpu::GpuTessVertex));
     p.adaptivePixels = 8; // known only once drawn
     EXPECT_EQ(tessellationHostBytes(PatchType::QuinticTriangle, 10, p, true), 0u);
 }
@@ -494,6 +499,103 @@ TEST_F(SmallDeviceTest, TessellationOverTheHostMemoryIsAnErrorBeforeAnyGpuWork) 
     destroyGpuTessellator(*ctx, *tess);
     destroyGpuTessellator(*ctx, *meshTess);
     destroyOffscreenTarget(*ctx, *target);
+}
+
+// Adaptive levels: tessellateToMesh bounds what it will produce from the table's control points
+// (every patch at its edges' highest level in that view) and checks it before any GPU work. The
+// bound must hold, and be close enough to matter.
+TEST_F(SmallDeviceTest, AdaptiveTessellationIsBoundedBeforeAnyGpuWork) {
+    Result<PatchTable> icosahedron = test::icosahedronPatches(G1Construction::Global);
+    ASSERT_TRUE(icosahedron.ok()) << icosahedron.error().message;
+    TessellationParams one;
+    one.uniformLevel = 1; // one triangle: the bytes per primitive of the estimate
+    const double perPrimitive = double(tessellationHostBytes(PatchType::QuinticTriangle, 1, one, true));
+    for (const PatchTable& t : {*icosahedron, test::closedBBTorus(8, 12)}) {
+        TessellationPipelineOptions o;
+        o.type = t.type;
+        o.capturePrimitives = true;
+        Result<GpuTessellator> tess = createGpuTessellator(*ctx, o);
+        ASSERT_TRUE(tess.ok()) << tess.error().message;
+        const BoundingBox box = boundingBox(t);
+        const glm::dvec3 centre = 0.5 * (box.min + box.max);
+        const double r = 0.5 * box.diagonal();
+        glm::dmat4 proj = glm::perspectiveRH_ZO(glm::radians(50.0), 1.0, 0.01 * r, 6.0 * r);
+        proj[1][1] *= -1.0;
+        // Outside: the eye 2.5 r from the centre, every point in front of it, the near side much
+        // finer. maxLevel 126: the draw is split two ways, and its far patches' sub-patches are
+        // at level 1 or 3 however coarse their edges are. Inside: the eye at the centre, edges
+        // reaching behind it drawn at the highest level.
+        struct View { bool inside; float maxLevel; };
+        for (const View& view : {View{false, 64.0f}, View{false, 126.0f}, View{true, 64.0f}}) {
+            const float maxLevel = view.maxLevel;
+            const glm::dvec3 eye = view.inside ? centre : centre + glm::dvec3(0.3, -2.5, 0.4) * r;
+            TessellationParams p;
+            p.viewProjection = glm::mat4(proj * glm::lookAtRH(eye, centre + glm::dvec3(0, 1, 0) * r, glm::dvec3(0, 0, 1)));
+            p.viewport = {256, 256};
+            p.adaptivePixels = 3.0f;
+            p.maxLevel = maxLevel;
+            const uint64_t bound = tessellationHostBytes(t, p, true);
+            EXPECT_EQ(tessellationHostBytes(t.type, t.patchCount(), p, true), 0u); // the table is needed
+            {
+                ScopedEnv env("QUINTESS_HOST_MEMORY_LIMIT", std::to_string(bound - 1).c_str());
+                const VkDeviceSize before = deviceMemoryInUse(*ctx);
+                Result<TessellatedMesh> m = tessellateToMesh(*ctx, *tess, t, p, nullptr);
+                ASSERT_FALSE(m.ok());
+                EXPECT_CONTAINS(m.error().message, "tessellateToMesh: adaptive levels of 3 px (up to level ");
+                EXPECT_CONTAINS(m.error().message, ") on " + std::to_string(t.patchCount()) +
+                                                       " patches (the captured primitives and the mesh built from "
+                                                       "them) needs about " + std::to_string(bound) + " bytes");
+                EXPECT_EQ(deviceMemoryInUse(*ctx), before); // refused before any GPU work
+            }
+            ScopedEnv env("QUINTESS_HOST_MEMORY_LIMIT", std::to_string(bound).c_str());
+            Result<TessellatedMesh> m = tessellateToMesh(*ctx, *tess, t, p, nullptr);
+            ASSERT_TRUE(m.ok()) << m.error().message;
+            const double triangles = double(m->indices.size() / 3), bounded = double(bound) / perPrimitive;
+            std::printf("[ figures  ] %s, adaptive 3 px, eye %s, max level %.0f (split %u): %.0f triangles, bound "
+                        "%.0f (%.2f x)\n", isTrianglePatch(t.type) ? "quintic icosahedron" : "BB torus",
+                        view.inside ? "inside" : "outside", maxLevel, tessellationSplit(p), triangles, bounded,
+                        bounded / triangles);
+            EXPECT_GE(bounded, triangles);
+            // Quads: both inner levels taken at the highest edge. Edges wholly behind the eye are
+            // drawn at level 1 but bounded at the highest.
+            if (!view.inside) {
+                EXPECT_LT(bounded, 2.0 * triangles);
+            }
+        }
+        destroyGpuTessellator(*ctx, *tess);
+    }
+}
+
+// An edge reaching behind the eye: the control stage's screen length is meaningless there (its
+// points behind project to 1e9), so the stage may draw it at the highest level, and the bound
+// must take it so. A curve from behind the eye to far ahead, its points ahead within a pixel.
+TEST_F(SmallDeviceTest, AdaptiveBoundTakesEdgesBehindTheEyeAtTheHighestLevel) {
+    PatchTable t;
+    t.type = PatchType::BBCurve;
+    for (double y : {-1.0, 50.0, 50.5, 51.0}) t.controlPoints.push_back({glm::dvec3(0.001 * y, y, 0.0), 1.0});
+    t.controlIndices = {0, 1, 2, 3};
+    glm::dmat4 proj = glm::perspectiveRH_ZO(glm::radians(50.0), 1.0, 0.01, 100.0);
+    proj[1][1] *= -1.0;
+    TessellationParams p;
+    p.viewProjection = glm::mat4(proj * glm::lookAtRH(glm::dvec3(0.0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1)));
+    p.viewport = {256, 256};
+    p.adaptivePixels = 3.0f;
+    TessellationPipelineOptions o;
+    o.type = t.type;
+    o.capturePrimitives = true;
+    Result<GpuTessellator> tess = createGpuTessellator(*ctx, o);
+    ASSERT_TRUE(tess.ok()) << tess.error().message;
+    Result<TessellatedMesh> m = tessellateToMesh(*ctx, *tess, t, p, nullptr);
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    TessellationParams one;
+    one.uniformLevel = 1;
+    const uint64_t perSegment = tessellationHostBytes(PatchType::BBCurve, 1, one, true);
+    const size_t segments = m->indices.size() / 2;
+    std::printf("[ figures  ] a curve from behind the eye: %zu segments drawn, bound %llu\n", segments,
+                (unsigned long long)(tessellationHostBytes(t, p, true) / perSegment));
+    EXPECT_GT(segments, 32u); // the stage's highest level, 63 or 64 segments
+    EXPECT_GE(tessellationHostBytes(t, p, true), segments * perSegment);
+    destroyGpuTessellator(*ctx, *tess);
 }
 
 } // namespace

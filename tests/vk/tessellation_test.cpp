@@ -379,15 +379,22 @@ PatchTable closedQuinticTetrahedron() {
 
 /// Number of undirected edges used by other than exactly two triangles.
 size_t openEdges(const TessellatedMesh& m) {
-    std::map<std::pair<uint32_t, uint32_t>, int> uses;
+    // Sorted edge keys rather than a map: millions of triangles at level 16.
+    std::vector<uint64_t> edges;
+    edges.reserve(m.indices.size());
     for (size_t f = 0; f + 2 < m.indices.size(); f += 3)
         for (int e = 0; e < 3; ++e) {
-            uint32_t a = m.indices[f + e], b = m.indices[f + (e + 1) % 3];
-            if (a > b) std::swap(a, b);
-            ++uses[{a, b}];
+            const uint32_t a = m.indices[f + e], b = m.indices[f + (e + 1) % 3];
+            edges.push_back(uint64_t(std::min(a, b)) << 32 | std::max(a, b));
         }
+    std::sort(edges.begin(), edges.end());
     size_t open = 0;
-    for (const auto& [edge, n] : uses) open += n != 2;
+    for (size_t i = 0; i < edges.size();) {
+        size_t j = i;
+        while (j < edges.size() && edges[j] == edges[i]) ++j;
+        open += j - i != 2;
+        i = j;
+    }
     return open;
 }
 
@@ -401,23 +408,35 @@ protected:
         return p;
     }
     TessellatedMesh tessellate(const PatchTable& table, const TessellationParams& p) {
-        TessellationPipelineOptions o;
-        o.type = table.type;
-        o.capturePrimitives = true;
-        Result<GpuTessellator> tess = createGpuTessellator(*ctx, o);
-        EXPECT_TRUE(tess.ok()) << (tess.ok() ? "" : tess.error().message);
-        Result<GpuPatchTable> g = uploadPatchTable(*ctx, table);
-        EXPECT_TRUE(g.ok());
+        const GpuTessellator* tess = capturePipeline(table.type);
         TessellatedMesh mesh;
-        if (tess && g) {
+        if (tess) {
             Result<TessellatedMesh> m = tessellateToMesh(*ctx, *tess, table, p, 1e-6 * boundingBox(table).diagonal());
             EXPECT_TRUE(m.ok()) << (m.ok() ? "" : m.error().message);
             if (m) mesh = std::move(*m);
         }
-        if (g) destroyGpuPatchTable(*ctx, *g);
-        if (tess) destroyGpuTessellator(*ctx, *tess);
         return mesh;
     }
+    // One primitive-capture pipeline per patch type: lavapipe takes seconds to compile one, and
+    // the closed-mesh tests tessellate dozens of tables.
+    const GpuTessellator* capturePipeline(PatchType type) {
+        auto found = pipelines.find(type);
+        if (found != pipelines.end()) return &found->second;
+        TessellationPipelineOptions o;
+        o.type = type;
+        o.capturePrimitives = true;
+        Result<GpuTessellator> tess = createGpuTessellator(*ctx, o);
+        EXPECT_TRUE(tess.ok()) << (tess.ok() ? "" : tess.error().message);
+        if (!tess) return nullptr;
+        return &pipelines.emplace(type, std::move(*tess)).first->second;
+    }
+    void TearDown() override {
+        if (ctx)
+            for (auto& [type, tess] : pipelines) destroyGpuTessellator(*ctx, tess);
+        pipelines.clear();
+        test::VulkanTest::TearDown();
+    }
+    std::map<PatchType, GpuTessellator> pipelines;
 };
 
 TEST_F(TessellatedMeshTest, ClosedBBTorusWeldsToClosedMesh) {
@@ -578,8 +597,8 @@ TEST_F(TessellatedMeshTest, CapturesInGroupsWithinTheStorageBufferRange) {
 // Every closed input tessellates to a mesh closed by index (each edge in exactly two
 // triangles) at uniform levels 1, 2, 5, 16 and adaptive 40, 8, 3 px: the shared meshes and CGAL
 // scans (fandisk, welded by distance, left 12 open edges at adaptive 8), quintic (global
-// construction), Gregory (local construction) and BB patches. Fandisk at level 16 (5.6M
-// triangles, ~1 min and ~2 GB here) is left to a manual run (docs/PERFORMANCE.md).
+// construction), Gregory (local construction) and BB patches. Fandisk at level 16 is its own
+// test (FandiskAtLevel16IsClosedByIndex), for its size.
 TEST_F(TessellatedMeshTest, ClosedMeshesStayClosedByIndexAtEveryLevel) {
     struct Input {
         std::string name;
@@ -630,6 +649,31 @@ TEST_F(TessellatedMeshTest, ClosedMeshesStayClosedByIndexAtEveryLevel) {
             EXPECT_EQ(long(m.positions.size()) - long(3 * F / 2) + long(F), in.euler) << in.name;
         }
     }
+}
+
+// Fandisk (12,946 faces, local construction) at uniform level 16: 5.6M triangles through
+// captures in groups within lavapipe's storage-buffer range, closed by index, Euler
+// characteristic 2, and exactly the triangles of level 17 (odd) per patch.
+TEST_F(TessellatedMeshTest, FandiskAtLevel16IsClosedByIndex) {
+    Result<TriangleMesh> mesh = readMesh(std::string(QUINTESS_TEST_DATA_DIR) + "/meshes/cgal_fandisk.off");
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+    G1Options o;
+    o.construction = G1Construction::Local;
+    Result<PatchTable> t = buildG1Patches(*mesh, o);
+    ASSERT_TRUE(t.ok()) << t.error().message;
+    const BoundingBox box = boundingBox(*t);
+    TessellationParams p;
+    p.viewProjection = orthoScale(float(1.8 / box.diagonal())) *
+                       glm::translate(glm::mat4(1.0f), -glm::vec3((box.min + box.max) * 0.5));
+    p.viewport = {256, 256};
+    p.uniformLevel = 16;
+    const TessellatedMesh m = tessellate(*t, p);
+    const size_t F = m.indices.size() / 3, open = openEdges(m);
+    std::printf("[ figures  ] fandisk (local), level 16: %zu triangles, %zu vertices, %zu open or overused edges\n", F,
+                m.positions.size(), open);
+    EXPECT_EQ(F, size_t(t->patchCount()) * 433u); // 1.5 (17^2 - 1) + 1 triangles per patch
+    EXPECT_EQ(open, 0u);
+    EXPECT_EQ(long(m.positions.size()) - long(3 * F / 2) + long(F), 2);
 }
 
 // The BB torus at adaptive levels just above 1 (40 px in 256 px): where a quad patch's inner

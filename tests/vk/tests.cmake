@@ -1,6 +1,6 @@
 # Vulkan tests on lavapipe (or QUINTESS_DEVICE): validation on, any validation message fails,
 # no Vulkan device fails (never skips). The first lavapipe pipeline compile can take ~20 s.
-quintess_add_gtest(NAME test_vk TIMEOUT 600
+quintess_add_gtest(NAME test_vk TIMEOUT 600 LABEL vulkan
   SOURCES vk/context_test.cpp vk/compute_test.cpp vk/tess_runtime_test.cpp vk/gpu_evaluator_test.cpp vk/tessellation_test.cpp vk/glsl_compiler_test.cpp
           vk/memory_limit_test.cpp vk/external_context_test.cpp
   LIBS qt_vk qt_shaders qt_eval qt_patch qt_io)
@@ -10,7 +10,7 @@ set_tests_properties(vk_no_driver PROPERTIES TIMEOUT 60 ENVIRONMENT
   "${QUINTESS_TEST_ENV};VK_DRIVER_FILES=/nonexistent/quintess_no_icd.json;VK_ICD_FILENAMES=/nonexistent/quintess_no_icd.json")
 # The CLI's Vulkan paths (eval --device vulkan, tessellate) as subprocesses; needs the whole
 # library (quintess_cli), so it is its own executable.
-quintess_add_gtest(NAME test_vk_cli TIMEOUT 300 SOURCES vk/cli_test.cpp vk/cli_animate_test.cpp
+quintess_add_gtest(NAME test_vk_cli TIMEOUT 300 LABEL vulkan SOURCES vk/cli_test.cpp vk/cli_animate_test.cpp
   LIBS qt_mesh qt_eval qt_patch qt_io)
 target_compile_definitions(test_vk_cli PRIVATE QUINTESS_CLI="$<TARGET_FILE:quintess_cli>")
 add_dependencies(test_vk_cli quintess_cli)
@@ -26,13 +26,13 @@ if(TARGET quintess-embed-sample)
   add_test(NAME vk_embed_sample
     COMMAND quintess-embed-sample ${PROJECT_SOURCE_DIR}/tests/data/meshes/loop_toroidal_tet.obj
             ${CMAKE_CURRENT_BINARY_DIR}/embed_sample.png --size 256 --validation --min-pixels 2000)
-  set_tests_properties(vk_embed_sample PROPERTIES TIMEOUT 180 ENVIRONMENT "${QUINTESS_TEST_ENV}")
+  set_tests_properties(vk_embed_sample PROPERTIES LABELS vulkan TIMEOUT 180 ENVIRONMENT "${QUINTESS_TEST_ENV}")
   # The same with the local construction's Gregory triangles.
   add_test(NAME vk_embed_sample_local
     COMMAND quintess-embed-sample ${PROJECT_SOURCE_DIR}/tests/data/meshes/loop_toroidal_tet.obj
             ${CMAKE_CURRENT_BINARY_DIR}/embed_sample_local.png --size 256 --construction local --validation
             --min-pixels 2000)
-  set_tests_properties(vk_embed_sample_local PROPERTIES TIMEOUT 180 ENVIRONMENT "${QUINTESS_TEST_ENV}")
+  set_tests_properties(vk_embed_sample_local PROPERTIES LABELS vulkan TIMEOUT 180 ENVIRONMENT "${QUINTESS_TEST_ENV}")
   # A 1,848-patch mesh (one unbatched draw of it is wrong on lavapipe) against its golden image
   # (regenerate: run the sample with these arguments and copy embed_sample_sphere966.png there).
   if(TARGET quintess_cli)
@@ -41,7 +41,7 @@ if(TARGET quintess-embed-sample)
               sh $<TARGET_FILE:quintess-embed-sample> ${PROJECT_SOURCE_DIR}/tests/data/meshes/cgal_sphere966.obj
               ${CMAKE_CURRENT_BINARY_DIR}/embed_sample_sphere966.png $<TARGET_FILE:quintess_cli>
               ${PROJECT_SOURCE_DIR}/tests/data/golden/llvmpipe/embed_sample_sphere966.png)
-    set_tests_properties(vk_embed_sample_sphere966 PROPERTIES TIMEOUT 240 ENVIRONMENT "${QUINTESS_TEST_ENV}")
+    set_tests_properties(vk_embed_sample_sphere966 PROPERTIES LABELS vulkan TIMEOUT 240 ENVIRONMENT "${QUINTESS_TEST_ENV}")
     # --second: three instances of one mesh and two of another, each with its own model matrix,
     # one partly outside the view, in one render pass, against its golden image (regenerate as
     # above with embed_sample_scene.png).
@@ -50,7 +50,7 @@ if(TARGET quintess-embed-sample)
               sh $<TARGET_FILE:quintess-embed-sample> ${PROJECT_SOURCE_DIR}/tests/data/meshes/loop_toroidal_tet.obj
               ${CMAKE_CURRENT_BINARY_DIR}/embed_sample_scene.png ${PROJECT_SOURCE_DIR}/tests/data/meshes/cgal_sphere966.obj
               $<TARGET_FILE:quintess_cli> ${PROJECT_SOURCE_DIR}/tests/data/golden/llvmpipe/embed_sample_scene.png)
-    set_tests_properties(vk_embed_sample_scene PROPERTIES TIMEOUT 240 ENVIRONMENT "${QUINTESS_TEST_ENV}")
+    set_tests_properties(vk_embed_sample_scene PROPERTIES LABELS vulkan TIMEOUT 240 ENVIRONMENT "${QUINTESS_TEST_ENV}")
   endif()
   # --animate: skinning -> construction -> draw per frame in one command buffer; exit 5 when the
   # last frame's control points differ from PosePlan::update of the same pose by > 1e-5 of the
@@ -59,9 +59,9 @@ if(TARGET quintess-embed-sample)
     COMMAND quintess-embed-sample ${PROJECT_SOURCE_DIR}/tests/data/meshes/loop_toroidal_tet.obj
             ${CMAKE_CURRENT_BINARY_DIR}/embed_sample_animate.png --size 256 --animate --frames 6 --validation
             --min-pixels 2000)
-  set_tests_properties(vk_embed_sample_animate PROPERTIES TIMEOUT 180 ENVIRONMENT "${QUINTESS_TEST_ENV}")
+  set_tests_properties(vk_embed_sample_animate PROPERTIES LABELS vulkan TIMEOUT 180 ENVIRONMENT "${QUINTESS_TEST_ENV}")
 endif()
 # The compute construction of animated meshes (vk_pose.h) against PosePlan::update on the CPU.
-quintess_add_gtest(NAME test_vk_pose TIMEOUT 600
+quintess_add_gtest(NAME test_vk_pose TIMEOUT 600 LABEL vulkan
   SOURCES vk/pose_test.cpp
   LIBS qt_vk qt_shaders qt_pose qt_g1 qt_mesh qt_eval qt_patch qt_io Eigen3::Eigen)

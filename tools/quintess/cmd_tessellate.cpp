@@ -166,15 +166,22 @@ int writeMesh(const TessellateArgs& a, const PatchTable& table, const Tessellate
     return std::fflush(stdout) == 0 ? 0 : fail("tessellate", "cannot write to standard output");
 }
 
+// --displace: the height map read into `height` and `d` set to displace by it; nothing without
+// --displace.
+Status readDisplacement(const TessellateArgs& a, Image& height, Displacement& d) {
+    if (a.displace.empty()) return {};
+    Result<Image> h = readPng(a.displace);
+    if (!h) return Error{"--displace: " + h.error().message};
+    height = std::move(*h);
+    d = {&height, a.displaceScale, a.displaceMid};
+    return {};
+}
+
 // --device cpu: the reference path (cpu_tessellate.h), optionally displaced.
 int runCpu(const TessellateArgs& a, const PatchTable& table) {
-    Result<Image> height = Image{};
+    Image height;
     Displacement d;
-    if (!a.displace.empty()) {
-        height = readPng(a.displace);
-        if (!height) return fail("tessellate", "--displace: " + height.error().message);
-        d = {&*height, a.displaceScale, a.displaceMid};
-    }
+    if (Status s = readDisplacement(a, height, d); !s) return fail("tessellate", s.error().message);
     Result<TessellatedMesh> mesh = tessellateOnCpu(table, uint32_t(a.level), a.displace.empty() ? nullptr : &d);
     if (!mesh) return fail("tessellate", mesh.error().message);
     std::ostringstream what;
@@ -226,15 +233,24 @@ int runTessellate(const TessellateArgs& a) {
     params.uniformLevel = a.level;
     params.adaptivePixels = a.adaptive;
     params.maxLevel = a.maxLevel;
-    if (a.level > 0) {
-        // Before the device is opened: the mesh and its text (adaptive levels are known only once drawn).
-        // The OBJ or PLY text is built whole beside the mesh: an eighth more in all (measured on
-        // 52k patches at level 8: docs/PERFORMANCE.md, "Host memory").
-        std::ostringstream level;
-        level << "--level " << a.level;
+    Image height;
+    Displacement d;
+    if (Status s = readDisplacement(a, height, d); !s) return fail("tessellate", s.error().message);
+    // For the levels and the host-memory bound below (tessellateToMesh sets it itself too).
+    if (!a.displace.empty()) params.displacementBound = float(displacementBound(d));
+    // Every edge at its adaptive level, past 64 where the view asks for it (split patches).
+    if (a.adaptive > 0 && a.maxLevel == 0) params.maxLevel = adaptiveLevelNeeded(*table, params);
+    {
+        // Before the device is opened: the mesh and its text, at most (adaptive levels: every patch
+        // at the highest level its edges can get). The OBJ or PLY text is built whole beside the
+        // mesh: an eighth more in all (measured on 52k patches at level 8: docs/PERFORMANCE.md,
+        // "Host memory").
+        std::ostringstream option;
+        if (a.level > 0) option << "--level " << a.level;
+        else option << "--adaptive " << a.adaptive;
         const std::string what = std::to_string(table->patchCount()) + " patches (the mesh and its text)";
-        const uint64_t mesh = tessellationHostBytes(table->type, table->patchCount(), params, true);
-        if (Status s = checkHostMemory(level.str(), what, mesh + mesh / 8); !s) return fail("tessellate", s.error().message);
+        const uint64_t mesh = tessellationHostBytes(*table, params, true);
+        if (Status s = checkHostMemory(option.str(), what, mesh + mesh / 8); !s) return fail("tessellate", s.error().message);
     }
 
     Result<std::unique_ptr<VulkanContext>> ctx = createVulkanContext();
@@ -244,19 +260,6 @@ int runTessellate(const TessellateArgs& a) {
     o.capturePrimitives = true;
     Result<GpuTessellator> tess = createGpuTessellator(**ctx, o);
     if (!tess) return fail("tessellate", tess.error().message);
-    Result<Image> height = Image{};
-    Displacement d;
-    if (!a.displace.empty()) {
-        height = readPng(a.displace);
-        if (!height) return fail("tessellate", "--displace: " + height.error().message);
-        d = {&*height, a.displaceScale, a.displaceMid};
-    }
-    if (a.adaptive > 0 && a.maxLevel == 0) {
-        // Every edge at its adaptive level, past 64 where the view asks for it (split patches).
-        TessellationParams need = params;
-        need.displacementBound = a.displace.empty() ? 0.0f : float(displacementBound(d));
-        params.maxLevel = adaptiveLevelNeeded(*table, need);
-    }
     Result<TessellatedMesh> mesh = tessellateToMesh(**ctx, *tess, *table, params, a.displace.empty() ? nullptr : &d);
     destroyGpuTessellator(**ctx, *tess);
     if (!mesh) return fail("tessellate", mesh.error().message);

@@ -307,8 +307,12 @@ Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellato
 /// Host memory the results of a tessellation at `params`' uniform level need, about, in bytes:
 /// for tessellateToMesh (`mesh`) the captured primitives and the indexed mesh built from them
 /// with its vertex maps, else tessellateAndCapture's captured vertices. 0 for adaptive levels,
-/// which are known only once drawn.
+/// which depend on the control points: see the overload below.
 uint64_t tessellationHostBytes(PatchType type, uint32_t patchCount, const TessellationParams& params, bool mesh);
+/// The same for `table`, adaptive levels included: there, an upper bound, every patch taken at
+/// the highest level its edges can get at `params` (edges out of view counted, an edge reaching
+/// behind the eye at the highest level). tessellateToMesh checks it before any GPU work.
+uint64_t tessellationHostBytes(const PatchTable& table, const TessellationParams& params, bool mesh);
 
 /// Host memory available to this process in bytes: env QUINTESS_HOST_MEMORY_LIMIT (a byte count
 /// as parseByteCount reads it, to pretend a smaller machine) when set, else /proc/meminfo's
@@ -318,8 +322,9 @@ Result<uint64_t> availableHostMemory();
 
 /// Error when `needBytes` exceed availableHostMemory(), naming `who`, `what` needs the memory,
 /// both sizes and where the available figure came from; ok when it fits or is unknown.
-/// tessellateAndCapture and tessellateToMesh check tessellationHostBytes this way before any
-/// GPU work.
+/// tessellateToMesh checks tessellationHostBytes(table, ...) this way before any GPU work, at
+/// uniform and adaptive levels; tessellateAndCapture checks uniform levels only (it has no control
+/// points on the host to bound adaptive ones).
 Status checkHostMemory(const std::string& who, const std::string& what, uint64_t needBytes);
 
 /// One attribute of a tessellated mesh, face-varying: `values` holds `components` values per

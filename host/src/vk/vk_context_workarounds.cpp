@@ -17,7 +17,7 @@ std::vector<DriverWorkaround> driverWorkarounds(const VulkanDeviceInfo& d) {
     w.push_back({"batched tessellated draws", lavapipe, true,
                  "every tessellated draw is split into vkCmdDraws of at most 64 patches and ~60,000 vertices "
                  "(recordPatchDraws); lavapipe garbles larger ones. Elsewhere: the same picture from "
-                 "ceil(patches / 64) draws instead of one"});
+                 "ceil(patches / 64) draws instead of one (quintess-bench: cull_batching_time_ratio)"});
     w.push_back({"stripe widths from the interpolated normal", lavapipe, true,
                  "render_surface.frag's zebra and isophote stripes take fwidth of the evaluation stage's "
                  "interpolated normal, since lavapipe's helper invocations read zeros from storage buffers. "

@@ -55,9 +55,19 @@ std::string byteCount(VkDeviceSize bytes);
 /// its storage buffers whole, and a larger range is invalid usage. The error names `what`.
 Status checkStorageBufferRange(const VulkanContext& ctx, VkDeviceSize bytes, std::string_view what);
 /// checkHostMemory for tessellationHostBytes(type, patchCount, params, mesh), naming the level
-/// and patch count: what tessellateAndCapture and tessellateToMesh call before any GPU work.
+/// and patch count: what tessellateAndCapture calls before any GPU work (nothing is checked for
+/// adaptive levels, whose vertices depend on control points it does not have).
 Status checkTessellationHostMemory(const char* who, PatchType type, uint32_t patchCount, const TessellationParams& params,
                                    bool mesh);
+/// The same for tessellationHostBytes(table, params, mesh), adaptive levels included: what
+/// tessellateToMesh calls before any GPU work.
+Status checkTessellationHostMemory(const char* who, const PatchTable& table, const TessellationParams& params, bool mesh);
+
+// vk_tessellation_levels.cpp
+/// For each patch of `table`, a level no edge of it exceeds when drawn at `params` (adaptive:
+/// every edge, in view or not, an edge reaching behind the eye at the highest level the draw's
+/// split allows; uniform: uniformLevel).
+std::vector<float> adaptivePatchLevelBounds(const PatchTable& table, const TessellationParams& params);
 /// "uploading <what>: <message>": an upload's error, naming the buffer.
 Error uploadError(std::string_view what, const Error& error);
 

@@ -406,8 +406,8 @@ Result<TessellatedMesh> tessellateToMesh(VulkanContext& ctx, const GpuTessellato
                                          TessellationParams params, const Displacement* displacement) {
     if (!t.capturePrimitives) return Error{"tessellateToMesh needs a tessellator created with capturePrimitives"};
     if (table.type != t.type) return Error{"tessellateToMesh: the patch table's type differs from the pipeline's"};
-    QUINTESS_TRY(vk::checkTessellationHostMemory("tessellateToMesh", t.type, table.patchCount(), params, true));
     params.displacementBound = displacement ? float(displacementBound(*displacement)) : 0.0f;
+    QUINTESS_TRY(vk::checkTessellationHostMemory("tessellateToMesh", table, params, true));
     Result<std::vector<gpu::GpuTessPrimitive>> prims = drawAndCapturePrimitives(ctx, t, table, params, displacement);
     if (!prims) return prims.error();
     return vk::shareTessellatedVertices(*prims, table);

@@ -1,12 +1,14 @@
-// adaptiveLevelNeeded (vk_tessellation.h): the control stage's adaptive edge level
-// (quintess_tess.glsl qtEdgeLevel4 / qtEdgeLevel6), in double on the CPU, for choosing how far
-// to split patches before drawing.
+// adaptiveLevelNeeded (vk_tessellation.h) and adaptivePatchLevelBounds (vk_internal.h): the
+// control stage's adaptive edge level (quintess_tess.glsl qtEdgeLevel4 / qtEdgeLevel6), in double
+// on the CPU, for choosing how far to split patches before drawing and for bounding what an
+// adaptive tessellation produces before it starts.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
 
 #include "quintess/vk_tessellation.h"
+#include "vk_internal.h"
 
 namespace quintess {
 namespace {
@@ -44,6 +46,37 @@ struct Projection {
     }
 };
 
+// One patch edge's boundary polygon on screen: its length in pixels (the displacement allowance
+// included), whether it reaches behind the eye, and whether it lies wholly outside one frustum
+// plane.
+struct EdgeOnScreen {
+    double pixels = 0.0;
+    bool behind = false;
+    bool outside = false;
+};
+
+EdgeOnScreen edgeOnScreen(const PatchTable& table, uint32_t patch, const std::vector<uint32_t>& edge,
+                          const Projection& proj, double displacementBound) {
+    EdgeOnScreen e;
+    glm::dvec2 previous{};
+    uint32_t outside = 63; // clip planes every point lies outside of
+    for (size_t m = 0; m < edge.size(); ++m) {
+        const glm::dvec4 c = proj.clip(table.point(patch, edge[m]));
+        outside &= (c.x < -c.w ? 1u : 0u) | (c.x > c.w ? 2u : 0u) | (c.y < -c.w ? 4u : 0u) | (c.y > c.w ? 8u : 0u) |
+                   (c.z < 0.0 ? 16u : 0u) | (c.z > c.w ? 32u : 0u);
+        e.behind = e.behind || c.w <= 1e-6;
+        if (e.behind) continue;
+        const glm::dvec2 screen = (glm::dvec2(c) / c.w * 0.5 + 0.5) * proj.viewport;
+        if (m > 0) e.pixels += glm::distance(previous, screen);
+        previous = screen;
+    }
+    e.outside = outside != 0;
+    if (displacementBound > 0.0)
+        e.pixels += displacementBound * (proj.pixelsPerUnit(table.point(patch, edge.front())) +
+                                         proj.pixelsPerUnit(table.point(patch, edge.back())));
+    return e;
+}
+
 } // namespace
 
 float adaptiveLevelNeeded(const PatchTable& table, const TessellationParams& params) {
@@ -53,29 +86,38 @@ float adaptiveLevelNeeded(const PatchTable& table, const TessellationParams& par
     double highest = 1.0;
     for (uint32_t patch = 0; patch < table.patchCount(); ++patch)
         for (const std::vector<uint32_t>& edge : edges) {
-            double length = 0.0;
-            glm::dvec2 previous{};
-            bool behind = false;
-            uint32_t outside = 63; // clip planes every point lies outside of
-            for (size_t m = 0; m < edge.size(); ++m) {
-                const glm::dvec4 c = proj.clip(table.point(patch, edge[m]));
-                outside &= (c.x < -c.w ? 1u : 0u) | (c.x > c.w ? 2u : 0u) | (c.y < -c.w ? 4u : 0u) |
-                           (c.y > c.w ? 8u : 0u) | (c.z < 0.0 ? 16u : 0u) | (c.z > c.w ? 32u : 0u);
-                behind = behind || c.w <= 1e-6;
-                if (behind) continue;
-                const glm::dvec2 screen = (glm::dvec2(c) / c.w * 0.5 + 0.5) * proj.viewport;
-                if (m > 0) length += glm::distance(previous, screen);
-                previous = screen;
-            }
+            const EdgeOnScreen e = edgeOnScreen(table, patch, edge, proj, params.displacementBound);
             // Edges out of view, and edges reaching behind the eye (which the control stage draws
             // at the highest level whatever K is), do not choose K.
-            if (behind || (outside != 0 && params.displacementBound <= 0.0f)) continue;
-            if (params.displacementBound > 0.0f)
-                length += double(params.displacementBound) *
-                          (proj.pixelsPerUnit(table.point(patch, edge.front())) + proj.pixelsPerUnit(table.point(patch, edge.back())));
-            highest = std::max(highest, length / double(params.adaptivePixels));
+            if (e.behind || (e.outside && params.displacementBound <= 0.0f)) continue;
+            highest = std::max(highest, e.pixels / double(params.adaptivePixels));
         }
     return float(std::min(highest, kHighestLevel));
 }
+
+namespace vk {
+
+std::vector<float> adaptivePatchLevelBounds(const PatchTable& table, const TessellationParams& params) {
+    const uint32_t k = tessellationSplit(params);
+    const double top = k == 1 ? double(QUINTESS_TESS_MAX_LEVEL) : double(k) * (double(QUINTESS_TESS_MAX_LEVEL) - 1.0);
+    std::vector<float> levels(table.patchCount(), float(params.uniformLevel));
+    if (params.adaptivePixels <= 0.0f) return levels;
+    const Projection proj{glm::dmat4(params.viewProjection), glm::dvec2(params.viewport)};
+    const std::vector<std::vector<uint32_t>> edges = boundaryPolygons(table.type);
+    for (uint32_t patch = 0; patch < table.patchCount(); ++patch) {
+        double highest = 1.0;
+        for (const std::vector<uint32_t>& edge : edges) {
+            // Every edge counts here, out of view or not; behind the eye the stage's screen
+            // length means nothing, so such an edge may get the highest level. A little slack
+            // for the stage's float arithmetic.
+            const EdgeOnScreen e = edgeOnScreen(table, patch, edge, proj, params.displacementBound);
+            highest = std::max(highest, e.behind ? top : 1.0001 * e.pixels / double(params.adaptivePixels));
+        }
+        levels[patch] = float(std::min(highest, top));
+    }
+    return levels;
+}
+
+} // namespace vk
 
 } // namespace quintess

@@ -1,11 +1,13 @@
 // The host-memory check of tessellateAndCapture and tessellateToMesh (vk_tessellation.h): what
-// their results take at a uniform level, against what the machine has, before any GPU work.
+// their results take at a uniform level, or at most at adaptive levels, against what the machine
+// has, before any GPU work.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #if defined(__unix__) || defined(__APPLE__)
 #include <unistd.h>
@@ -34,22 +36,42 @@ uint64_t memAvailable() {
     return 0;
 }
 
+// Bytes of one patch's results when its edges reach `level` in a draw split `k` ways
+// (tessellationSplit): k^2 sub-patches (k for curves), each at the odd level at or above
+// level / k, which fractional odd spacing gives every edge (the sub-patches' shared points
+// counted once per sub-patch: an upper bound).
+double patchBytes(PatchType type, float level, uint32_t k, bool mesh) {
+    const double sub = std::max(1.0, double(level) / double(k));
+    const double m = 2.0 * std::ceil((sub - 1.0) / 2.0) + 1.0;
+    const bool triangle = isTrianglePatch(type), curve = type == PatchType::BBCurve;
+    const double subPatches = double(tessellationSubPatches(k, type));
+    if (mesh) {
+        // A triangle at odd level m is (m + 1) / 2 concentric rings: 1.5 (m^2 - 1) + 1 triangles.
+        const double primitives = curve ? m : triangle ? 1.5 * (m * m - 1.0) + 1.0 : 2.0 * m * m;
+        return kMeshBytesPerPrimitive * primitives * subPatches;
+    }
+    // Triangles: 3 j vertices on the ring of j segments per side, j = m, m - 2, ..., 1.
+    const double rings = (m + 1.0) / 2.0;
+    const double vertices = curve ? m + 1.0 : triangle ? 3.0 * rings * rings : (m + 1.0) * (m + 1.0);
+    return double(sizeof(gpu::GpuTessVertex)) * vertices * subPatches;
+}
+
+uint64_t adaptiveBytes(PatchType type, const std::vector<float>& patchLevels, uint32_t k, bool mesh) {
+    double bytes = 0.0;
+    for (float level : patchLevels) bytes += patchBytes(type, level, k, mesh);
+    return uint64_t(bytes);
+}
+
 } // namespace
 
 uint64_t tessellationHostBytes(PatchType type, uint32_t patchCount, const TessellationParams& params, bool mesh) {
     if (params.adaptivePixels > 0.0f) return 0;
-    // Fractional odd spacing: every edge gets the odd segment count at or above the level.
-    const double n = 2.0 * std::ceil((std::max(1.0, double(params.uniformLevel)) - 1.0) / 2.0) + 1.0;
-    const bool triangle = isTrianglePatch(type), curve = type == PatchType::BBCurve;
-    if (mesh) {
-        // A triangle at odd level n is (n + 1) / 2 concentric rings: 1.5 (n^2 - 1) + 1 triangles.
-        const double primitives = curve ? n : triangle ? 1.5 * (n * n - 1.0) + 1.0 : 2.0 * n * n;
-        return uint64_t(kMeshBytesPerPrimitive * primitives * patchCount);
-    }
-    // Triangles: 3 m vertices on the ring of m segments per side, m = n, n - 2, ..., 1.
-    const double rings = (n + 1.0) / 2.0;
-    const double vertices = curve ? n + 1.0 : triangle ? 3.0 * rings * rings : (n + 1.0) * (n + 1.0);
-    return uint64_t(double(sizeof(gpu::GpuTessVertex)) * vertices * patchCount);
+    return uint64_t(patchBytes(type, params.uniformLevel, tessellationSplit(params), mesh) * patchCount);
+}
+
+uint64_t tessellationHostBytes(const PatchTable& table, const TessellationParams& params, bool mesh) {
+    if (params.adaptivePixels <= 0.0f) return tessellationHostBytes(table.type, table.patchCount(), params, mesh);
+    return adaptiveBytes(table.type, vk::adaptivePatchLevelBounds(table, params), tessellationSplit(params), mesh);
 }
 
 Result<uint64_t> availableHostMemory() {
@@ -84,6 +106,17 @@ Status checkTessellationHostMemory(const char* who, PatchType type, uint32_t pat
     std::snprintf(what, sizeof what, "level %g on %u patches (%s)", double(params.uniformLevel), patchCount,
                   mesh ? "the captured primitives and the mesh built from them" : "the captured vertices");
     return checkHostMemory(who, what, tessellationHostBytes(type, patchCount, params, mesh));
+}
+
+Status checkTessellationHostMemory(const char* who, const PatchTable& table, const TessellationParams& params, bool mesh) {
+    if (params.adaptivePixels <= 0.0f) return checkTessellationHostMemory(who, table.type, table.patchCount(), params, mesh);
+    const std::vector<float> levels = adaptivePatchLevelBounds(table, params);
+    const float highest = levels.empty() ? 1.0f : *std::max_element(levels.begin(), levels.end());
+    char what[160];
+    std::snprintf(what, sizeof what, "adaptive levels of %g px (up to level %.0f) on %u patches (%s)",
+                  double(params.adaptivePixels), std::ceil(double(highest)), table.patchCount(),
+                  mesh ? "the captured primitives and the mesh built from them" : "the captured vertices");
+    return checkHostMemory(who, what, adaptiveBytes(table.type, levels, tessellationSplit(params), mesh));
 }
 
 } // namespace vk
