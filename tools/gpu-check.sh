@@ -83,9 +83,10 @@ bench_rc=$?
 [ -f "$build_dir/gpu-check-bench.json" ] && cat "$build_dir/gpu-check-bench.json"
 
 step "the workarounds' costs on this device (from the bench)"
-# Batched against one unbatched vkCmdDraw of the same framed mesh (1 = free; lavapipe needs it).
+# Batched against one unbatched vkCmdDraw of the same framed mesh (1 = free; lavapipe needs it),
+# and whether the library batches on this device (CPU devices only).
 [ -f "$build_dir/gpu-check-bench.json" ] &&
-  grep -oE '"cull_(mesh|patches|level|batched_draws|unbatched_draw_ms|none_draw_ms|batching_time_ratio|unbatched_vertex_ratio)": *[^,}]*' \
+  grep -oE '"cull_(mesh|patches|level|batched_draws|unbatched_draw_ms|none_draw_ms|batching_time_ratio|unbatched_vertex_ratio|library_batches)": *[^,}]*' \
     "$build_dir/gpu-check-bench.json"
 
 step "done: tests rc=$tests_rc, bench rc=$bench_rc"

@@ -70,10 +70,15 @@ else()
       message(FATAL_ERROR "key ${key} = ${value} > 1")
     endif()
   endforeach()
-  # The public draw is batched: more than one vkCmdDraw for the bench's mesh.
+  # The CPU devices' batches are more than one vkCmdDraw for the bench's mesh, and whether the
+  # library batches here is said.
   string(JSON draws GET "${out}" cull_batched_draws)
   if(draws LESS 2)
-    message(FATAL_ERROR "cull_batched_draws = ${draws}: the public draw was not batched")
+    message(FATAL_ERROR "cull_batched_draws = ${draws}: the batched draw was not batched")
+  endif()
+  string(JSON kind ERROR_VARIABLE e TYPE "${out}" cull_library_batches)
+  if(e OR NOT kind STREQUAL "BOOLEAN")
+    message(FATAL_ERROR "cull_library_batches: ${kind} ${e}, not a boolean")
   endif()
 endif()
 # The per-pose rows: one per mesh, the flipped icosphere among them, with irregular vertices.

@@ -1,7 +1,9 @@
 // The Vulkan runtime: device selection, feature checks, error values, validation counting.
+#include <cstdint>
 #include <cstdlib>
 #include <string>
 
+#include "quintess/vk_tessellation.h"
 #include "quintess_shared.h"
 #include "vk_test_util.h"
 
@@ -56,7 +58,12 @@ TEST(VulkanContextTest, DriverWorkaroundsNameWhatThisDeviceNeeds) {
         const DriverWorkaround* w = findWorkaround(here, name);
         ASSERT_NE(w, nullptr);
         EXPECT_EQ(w->needed, lavapipe) << name;
-        EXPECT_TRUE(w->active) << name;
+        // Batching is the one with a cost on GPUs (draw calls): only CPU devices get it.
+        if (std::string(name) == "batched tessellated draws") {
+            EXPECT_EQ(w->active, ctx->info.type == VK_PHYSICAL_DEVICE_TYPE_CPU) << name;
+        } else {
+            EXPECT_TRUE(w->active) << name;
+        }
     }
     if (lavapipe) {
         EXPECT_TRUE(findWorkaround(here, "push constants within 128 bytes")->needed);
@@ -78,6 +85,39 @@ TEST(VulkanContextTest, DriverWorkaroundsNameWhatThisDeviceNeeds) {
     }
     EXPECT_NE(findWorkaround(driverWorkarounds(gpu), "push constants within 128 bytes")->effect.find("256 here: 160 bytes"),
               std::string::npos);
+    EXPECT_FALSE(findWorkaround(driverWorkarounds(gpu), "batched tessellated draws")->active);
+}
+
+// The draws of recordTessellatedDraw, tessellateToMesh and the renderer are batched on CPU
+// devices (lavapipe garbles larger ones) and are one vkCmdDraw on GPUs.
+TEST(VulkanContextTest, TessellatedDrawsAreBatchedOnlyOnCpuDevices) {
+    VulkanDeviceInfo lavapipe;
+    lavapipe.driverId = VK_DRIVER_ID_MESA_LLVMPIPE;
+    lavapipe.type = VK_PHYSICAL_DEVICE_TYPE_CPU;
+    VulkanDeviceInfo otherCpu;
+    otherCpu.driverId = VK_DRIVER_ID_GOOGLE_SWIFTSHADER;
+    otherCpu.type = VK_PHYSICAL_DEVICE_TYPE_CPU;
+    VulkanDeviceInfo gpu;
+    gpu.driverId = VK_DRIVER_ID_AMD_OPEN_SOURCE;
+    gpu.type = VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU;
+    VulkanDeviceInfo integrated = gpu;
+    integrated.driverId = VK_DRIVER_ID_INTEL_OPEN_SOURCE_MESA;
+    integrated.type = VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU;
+    EXPECT_TRUE(batchesTessellatedDraws(lavapipe));
+    EXPECT_TRUE(batchesTessellatedDraws(otherCpu));
+    EXPECT_FALSE(batchesTessellatedDraws(gpu));
+    EXPECT_FALSE(batchesTessellatedDraws(integrated));
+    for (float level : {1.0f, 7.0f, 16.0f, 64.0f, 129.0f}) {
+        TessellationParams p;
+        p.uniformLevel = level;
+        EXPECT_EQ(tessellationPatchesPerDraw(lavapipe, p), tessellationPatchesPerDraw(p)) << level;
+        EXPECT_LE(tessellationPatchesPerDraw(lavapipe, p), 64u) << level;
+        EXPECT_EQ(tessellationPatchesPerDraw(gpu, p), UINT32_MAX) << level;
+    }
+    TessellationParams adaptive;
+    adaptive.adaptivePixels = 8.0f;
+    EXPECT_EQ(tessellationPatchesPerDraw(otherCpu, adaptive), tessellationPatchesPerDraw(adaptive));
+    EXPECT_EQ(tessellationPatchesPerDraw(integrated, adaptive), UINT32_MAX);
 }
 
 TEST(VulkanContextTest, DeviceSelectorByIndexAndName) {

@@ -26,17 +26,20 @@ struct CullScene {
     StorageSet set;
 };
 
-// One vkCmdDraw of every patch instead of recordTessellatedDraw's batches: what the lavapipe
-// workaround costs where it is not needed (the picture of it is wrong on lavapipe).
-void recordUnbatchedDraw(VkCommandBuffer cmd, const CullScene& s, const TessellationParams& p) {
+// How a frame draws: as recordTessellatedDraw does on this device, or forced into the CPU
+// devices' batches, or forced into one vkCmdDraw (the two sides of the lavapipe workaround;
+// the picture of the second is wrong on lavapipe).
+enum class DrawMode { Library, Batched, Unbatched };
+
+void recordForcedDraw(VkCommandBuffer cmd, const CullScene& s, const TessellationParams& p, uint32_t perDraw) {
     const gpu::GpuTessParams push = tessellationPushConstants(p, s.patches.type);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, s.tess.pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, s.tess.layout.layout, 0, 1, &s.set.set, 0, nullptr);
     vkCmdPushConstants(cmd, s.tess.layout.layout, kTessellationPushConstantStages, 0, sizeof(push), &push);
-    recordPatchDraws(cmd, 0, s.patches.patchCount, s.patches.patchCount);
+    recordPatchDraws(cmd, 0, s.patches.patchCount, perDraw);
 }
 
-Status recordFrame(CullScene& s, const TessellationParams& p, bool unbatched = false) {
+Status recordFrame(CullScene& s, const TessellationParams& p, DrawMode mode = DrawMode::Library) {
     return submitOneShot(*s.ctx, [&](VkCommandBuffer cmd) {
         vkCmdFillBuffer(cmd, s.capture.buffer, 0, 16, 0);
         VkMemoryBarrier b{VK_STRUCTURE_TYPE_MEMORY_BARRIER, nullptr, VK_ACCESS_TRANSFER_WRITE_BIT,
@@ -45,8 +48,8 @@ Status recordFrame(CullScene& s, const TessellationParams& p, bool unbatched = f
                              0, 1, &b, 0, nullptr, 0, nullptr);
         const float clear[4] = {0, 0, 0, 1};
         recordBeginRendering(cmd, s.target, clear);
-        if (unbatched) recordUnbatchedDraw(cmd, s, p);
-        else recordTessellatedDraw(cmd, s.tess, s.set.set, s.patches, p);
+        if (mode == DrawMode::Library) recordTessellatedDraw(cmd, s.tess, s.set.set, s.patches, p);
+        else recordForcedDraw(cmd, s, p, mode == DrawMode::Batched ? tessellationPatchesPerDraw(p) : s.patches.patchCount);
         vkCmdEndRendering(cmd);
         recordHostReadBarrier(cmd);
     });
@@ -54,14 +57,14 @@ Status recordFrame(CullScene& s, const TessellationParams& p, bool unbatched = f
 
 // The fastest of two or more frames (more while under 0.5 s in all, at most 5), each counting
 // the evaluation stage's vertices (an atomic per vertex, the same in every configuration).
-Result<CullDraw> measureDraw(CullScene& s, TessellationParams p, bool unbatched = false) {
+Result<CullDraw> measureDraw(CullScene& s, TessellationParams p, DrawMode mode = DrawMode::Library) {
     CullDraw d;
     d.seconds = 1e300;
     p.captureCapacity = 1;
     double spent = 0.0;
     for (int run = 0; run < 5 && (run < 2 || spent < 0.5); ++run) {
         const auto t0 = Clock::now();
-        if (Status st = recordFrame(s, p, unbatched); !st) return st.error();
+        if (Status st = recordFrame(s, p, mode); !st) return st.error();
         const double t = seconds(t0, Clock::now());
         d.seconds = std::min(d.seconds, t);
         spent += t;
@@ -103,11 +106,15 @@ Status measureAll(CullScene& s, const PatchTable& table, CullRow& row) {
         if (!d) return d.error();
         row.*c.draw = *d;
     }
-    Result<CullDraw> one = measureDraw(s, configs[0].params, true);
+    Result<CullDraw> batched = measureDraw(s, configs[0].params, DrawMode::Batched);
+    if (!batched) return batched.error();
+    row.batched = *batched;
+    Result<CullDraw> one = measureDraw(s, configs[0].params, DrawMode::Unbatched);
     if (!one) return one.error();
     row.unbatched = *one;
     const uint32_t perDraw = tessellationPatchesPerDraw(configs[0].params);
     row.batchedDraws = (table.patchCount() + perDraw - 1) / perDraw;
+    row.libraryBatches = batchesTessellatedDraws(s.ctx->info);
     return {};
 }
 
@@ -176,8 +183,9 @@ void cullJson(const CullRow& r, nlohmann::ordered_json& j) {
     j["cull_both_half_vertex_ratio"] = ratio(double(r.bothHalf.vertices), double(r.noneHalf.vertices));
     j["cull_batched_draws"] = r.batchedDraws;
     j["cull_unbatched_draw_ms"] = r.unbatched.seconds * 1e3;
-    j["cull_batching_time_ratio"] = ratio(r.none.seconds, r.unbatched.seconds);
-    j["cull_unbatched_vertex_ratio"] = ratio(double(r.unbatched.vertices), double(r.none.vertices));
+    j["cull_batching_time_ratio"] = ratio(r.batched.seconds, r.unbatched.seconds);
+    j["cull_unbatched_vertex_ratio"] = ratio(double(r.unbatched.vertices), double(r.batched.vertices));
+    j["cull_library_batches"] = r.libraryBatches;
 }
 
 void printCulling(const CullRow& r) {
@@ -198,9 +206,10 @@ void printCulling(const CullRow& r) {
     line("half off screen, no culling", r.noneHalf, r.noneHalf);
     line("half off screen, frustum", r.frustumHalf, r.noneHalf);
     line("half off screen, frustum + back faces", r.bothHalf, r.noneHalf);
-    std::printf("  the framed draw in %u batched vkCmdDraws against one unbatched (the lavapipe workaround):\n",
-                r.batchedDraws);
-    line("framed, one unbatched vkCmdDraw", r.unbatched, r.none);
+    std::printf("  the framed draw in %u batched vkCmdDraws against one unbatched (the lavapipe workaround; "
+                "the library batches %s):\n", r.batchedDraws, r.libraryBatches ? "on this device" : "only on CPU devices");
+    line("framed, batched vkCmdDraws", r.batched, r.batched);
+    line("framed, one unbatched vkCmdDraw", r.unbatched, r.batched);
 }
 
 } // namespace quintess::bench

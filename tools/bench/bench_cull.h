@@ -1,8 +1,8 @@
 // quintess-bench's culling stage (bench_cull.cpp): the tessellated draw of a closed G1 mesh with
 // the control stage's culling off, frustum culling with half the mesh off screen, back-face
 // culling, and both, as ratios of draw time and of evaluation-stage vertices against the
-// unculled draw of the same camera in the same run; and that draw batched (as the public draw
-// always records it) against one unbatched vkCmdDraw.
+// unculled draw of the same camera in the same run; and that draw in the batches of CPU devices
+// (the lavapipe workaround) against one unbatched vkCmdDraw.
 #pragma once
 
 #include <cstdint>
@@ -29,10 +29,11 @@ struct CullRow {
     float level = 0.0f;                  ///< uniform level
     CullDraw none, back;                 ///< the mesh framed: no culling; back faces culled
     CullDraw noneHalf, frustumHalf, bothHalf; ///< half the mesh off screen: none, frustum, both
-    /// The framed, unculled draw as one vkCmdDraw instead of `batchedDraws` batches (the lavapipe
-    /// workaround's cost where a driver does not need it; lavapipe draws its picture wrongly).
-    CullDraw unbatched;
+    /// The framed, unculled draw forced into `batchedDraws` batches (what CPU devices get), and
+    /// as one vkCmdDraw (lavapipe draws its picture wrongly): the workaround's cost.
+    CullDraw batched, unbatched;
     uint32_t batchedDraws = 0;
+    bool libraryBatches = false; ///< batchesTessellatedDraws on this device
 };
 
 /// Draws `table` (a closed surface, outward normals) at uniform `level` into a size^2 target.

@@ -4,8 +4,8 @@
 // The pipeline draws one "vertex" per patch (patchControlPoints = 1, vertex index = patch index):
 // control points are fetched from the patch table's storage buffers by that index, so the
 // 21-point quintic and 16-point BB patches never meet maxTessellationPatchSize (32 on lavapipe).
-// Draws are split into batches of patches (recordPatchDraws): some drivers (lavapipe) corrupt
-// single draws of more than 65,536 tessellated vertices.
+// On CPU devices draws are split into batches of patches (recordPatchDraws): lavapipe corrupts
+// single draws of more than 65,536 tessellated vertices. Other devices draw every patch at once.
 // The evaluation stage computes position and the true geometric normal from the analytic
 // derivatives (shaders/quintess_eval.glsl, the compute evaluator's code).
 //
@@ -221,12 +221,19 @@ float adaptiveLevelNeeded(const PatchTable& table, const TessellationParams& par
 
 /// Patch vertices (sub-patches, when split) per vkCmdDraw such that one draw tessellates at most
 /// ~60,000 vertices at the highest level `params` can produce (adaptive: QUINTESS_TESS_MAX_LEVEL
-/// per sub-patch), and at most 64 of them. lavapipe
-/// draws larger tessellated draws wrongly (missing surface, other patches' triangles, aliased
-/// geometry-stage inputs); on other drivers the split costs a few draw calls.
+/// per sub-patch), and at most 64 of them: the batches of CPU devices. lavapipe draws larger
+/// tessellated draws wrongly (missing surface, other patches' triangles, aliased geometry-stage
+/// inputs).
 uint32_t tessellationPatchesPerDraw(const TessellationParams& params);
 /// The same for a uniform level (`level` > 0) or adaptive levels (`level` <= 0).
 uint32_t tessellationPatchesPerDraw(float level);
+/// Whether the library batches tessellated draws on `device`: on CPU devices (lavapipe needs it,
+/// and there the batches cost nothing), not on GPUs, where one draw call does it all.
+bool batchesTessellatedDraws(const VulkanDeviceInfo& device);
+/// Patch vertices per vkCmdDraw on `device`: tessellationPatchesPerDraw(params) where
+/// batchesTessellatedDraws(device), else UINT32_MAX (one draw). What recordTessellatedDraw,
+/// tessellateToMesh and the library's renderer use.
+uint32_t tessellationPatchesPerDraw(const VulkanDeviceInfo& device, const TessellationParams& params);
 
 /// Draws patch vertices [firstPatch, firstPatch + patchCount) of instances [firstInstance,
 /// firstInstance + instanceCount) with vkCmdDraw(count, instances, first, firstInstance) in
@@ -242,8 +249,8 @@ void recordPatchDraws(VkCommandBuffer cmd, uint32_t firstPatch, uint32_t patchCo
 
 /// Records the draw into the caller's command buffer, inside its render pass / dynamic
 /// rendering, with viewport and scissor already set (dynamic state): binds the pipeline and the
-/// set, pushes the constants and draws every patch of `table` in batches (recordPatchDraws with
-/// tessellationPatchesPerDraw(params) and params' instances). The caller's own sets (1 and up)
+/// set, pushes the constants and draws every patch of `table` (recordPatchDraws with
+/// tessellationPatchesPerDraw(device, params) and params' instances: batches on CPU devices). The caller's own sets (1 and up)
 /// and push constants (TessellationPipelineOptions) may be bound before or after.
 void recordTessellatedDraw(VkCommandBuffer cmd, const GpuTessellator& tessellator, VkDescriptorSet set,
                            const GpuPatchTable& table, const TessellationParams& params);

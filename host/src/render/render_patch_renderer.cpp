@@ -241,7 +241,7 @@ void recordPatchDraw(const PatchRenderer& r, VkCommandBuffer cmd, const PatchDra
     push();
     // Batched like the public draw (vk_tessellation.h); the patch index is gl_VertexIndex
     // (render_patch.vert).
-    const uint32_t perDraw = tessellationPatchesPerDraw(levels);
+    const uint32_t perDraw = tessellationPatchesPerDraw(r.ctx->info, levels);
     const uint32_t patchVertices = r.patches.patchCount * tessellationSubPatches(split, r.patches.type);
     recordPatchDraws(cmd, 0, patchVertices, perDraw);
     if (p.wireframe && r.wireframe) {

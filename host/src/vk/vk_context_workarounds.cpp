@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "quintess/vk_context.h"
+#include "quintess/vk_tessellation.h"
 #include "quintess_shared.h"
 
 namespace quintess {
@@ -14,10 +15,11 @@ std::vector<DriverWorkaround> driverWorkarounds(const VulkanDeviceInfo& d) {
     const uint32_t push = d.limits.maxPushConstantsSize;
     const uint32_t callerPush = push > sizeof(gpu::GpuTessParams) ? push - uint32_t(sizeof(gpu::GpuTessParams)) : 0;
     std::vector<DriverWorkaround> w;
-    w.push_back({"batched tessellated draws", lavapipe, true,
-                 "every tessellated draw is split into vkCmdDraws of at most 64 patches and ~60,000 vertices "
-                 "(recordPatchDraws); lavapipe garbles larger ones. Elsewhere: the same picture from "
-                 "ceil(patches / 64) draws instead of one (quintess-bench: cull_batching_time_ratio)"});
+    w.push_back({"batched tessellated draws", lavapipe, batchesTessellatedDraws(d),
+                 "on CPU devices every tessellated draw is split into vkCmdDraws of at most 64 patches and "
+                 "~60,000 vertices (recordPatchDraws, tessellationPatchesPerDraw); lavapipe garbles larger "
+                 "ones. GPUs draw every patch in one vkCmdDraw (quintess-bench: cull_batching_time_ratio "
+                 "is what batching would cost)"});
     w.push_back({"stripe widths from the interpolated normal", lavapipe, true,
                  "render_surface.frag's zebra and isophote stripes take fwidth of the evaluation stage's "
                  "interpolated normal, since lavapipe's helper invocations read zeros from storage buffers. "

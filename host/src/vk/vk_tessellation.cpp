@@ -207,8 +207,10 @@ void recordTessellatedDraw(VkCommandBuffer cmd, const GpuTessellator& t, VkDescr
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, t.pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, t.layout.layout, 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(cmd, t.layout.layout, kStages, 0, sizeof(push), &push);
-    recordPatchDraws(cmd, 0, table.patchCount * tessellationSubPatches(tessellationSplit(params), t.type),
-                     tessellationPatchesPerDraw(params), params.instanceCount, params.firstInstance);
+    // An empty tessellator (no context) draws nothing that matters: the safe batches then.
+    const uint32_t perDraw = t.context ? tessellationPatchesPerDraw(t.context->info, params) : tessellationPatchesPerDraw(params);
+    recordPatchDraws(cmd, 0, table.patchCount * tessellationSubPatches(tessellationSplit(params), t.type), perDraw,
+                     params.instanceCount, params.firstInstance);
 }
 
 uint32_t tessellationSplit(const TessellationParams& params) {
@@ -238,6 +240,14 @@ uint32_t tessellationPatchesPerDraw(const TessellationParams& params) {
     return tessellationPatchesPerDraw(params.adaptivePixels > 0.0f ? 0.0f
                                       : k == 1                      ? params.uniformLevel
                                                                     : params.uniformLevel / float(k) + 2.0f);
+}
+
+bool batchesTessellatedDraws(const VulkanDeviceInfo& device) {
+    return device.type == VK_PHYSICAL_DEVICE_TYPE_CPU || device.driverId == VK_DRIVER_ID_MESA_LLVMPIPE;
+}
+
+uint32_t tessellationPatchesPerDraw(const VulkanDeviceInfo& device, const TessellationParams& params) {
+    return batchesTessellatedDraws(device) ? tessellationPatchesPerDraw(params) : UINT32_MAX;
 }
 
 void recordPatchDraws(VkCommandBuffer cmd, uint32_t firstPatch, uint32_t patchCount, uint32_t patchesPerDraw,
@@ -302,7 +312,7 @@ Result<std::vector<Record>> captureInGroups(VulkanContext& ctx, const GpuTessell
     if (!set) return set.error();
     std::vector<Record> out;
     const gpu::GpuTessParams push = tessellationPushConstants(params, t.type);
-    const uint32_t perDraw = tessellationPatchesPerDraw(params);
+    const uint32_t perDraw = tessellationPatchesPerDraw(ctx.info, params);
     for (uint32_t first = 0; first < patches;) {
         const uint32_t count = std::min(group, patches - first);
         const uint32_t header[4] = {0, job.primitives ? capacity : 0u, 0, 0};
